@@ -1,0 +1,33 @@
+# The core: scene model, loading and validation, camera, image files. No GL.
+add_library(whitted_core STATIC
+  core/scene_loader.cpp
+  core/camera.cpp
+  core/image_io.cpp
+  core/panorama_io.cpp)
+target_include_directories(whitted_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(whitted_core PUBLIC glm::glm nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+whitted_warnings(whitted_core)
+
+# The GL layer: contexts, program assembly, upload, the render pass.
+add_library(whitted_gl STATIC
+  gl/gl.cpp
+  gl/context.cpp
+  gl/context_egl.cpp
+  gl/context_osmesa.cpp
+  gl/shader_source.cpp
+  gl/program.cpp
+  gl/program_features.cpp
+  gl/scene_upload.cpp
+  gl/render_pass.cpp
+  gl/offscreen.cpp)
+target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PkgConfig::OSMESA)
+target_compile_definitions(whitted_gl PRIVATE WHITTED_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+whitted_warnings(whitted_gl)
+
+# The front end: one executable with subcommands.
+add_executable(whitted
+  cli/main.cpp
+  cli/scene_flags.cpp
+  cli/render_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl CLI11::CLI11 Threads::Threads)
+whitted_warnings(whitted)

@@ -1,0 +1,25 @@
+// The subcommands of `whitted`. Each registers its options on the CLI11 app
+// and returns the function that runs it (returning the process exit status).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+#include "core/scene_loader.hpp"
+
+namespace whitted::cli {
+
+using Runner = std::function<int()>;
+
+// Flags shared by every command that renders a scene (render, reference...).
+struct SceneFlags {
+    std::string scene;
+    Overrides overrides;
+    std::string backend = "auto";
+};
+void add_scene_flags(CLI::App& cmd, SceneFlags& flags);
+
+Runner add_render_command(CLI::App& app);
+
+}  // namespace whitted::cli

@@ -1,0 +1,17 @@
+#include "commands.hpp"
+
+namespace whitted::cli {
+
+void add_scene_flags(CLI::App& cmd, SceneFlags& f) {
+    cmd.add_option("scene", f.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+    cmd.add_option("--width", f.overrides.width, "Image width in pixels (overrides image.width)");
+    cmd.add_option("--height", f.overrides.height, "Image height in pixels (overrides image.height)");
+    cmd.add_option("--depth", f.overrides.max_depth, "Maximum ray depth, 0 = direct light only (trace.max_depth)");
+    cmd.add_option("--aa", f.overrides.aa, "Antialiasing: an aa x aa grid of samples per pixel (trace.aa)");
+    cmd.add_option("--min-weight", f.overrides.min_weight,
+                   "Skip secondary rays whose weight is below this in every channel (trace.min_weight)");
+    cmd.add_option("--backend", f.backend, "Headless GL: auto (EGL, then OSMesa), egl or osmesa")
+        ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+}
+
+}  // namespace whitted::cli

@@ -1,0 +1,99 @@
+#include "image_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "error.hpp"
+
+namespace whitted {
+
+std::uint8_t to_8bit(float c) {
+    if (!(c > 0.0f)) return 0;  // also catches NaN
+    return static_cast<std::uint8_t>(std::lround(255.0 * std::min(static_cast<double>(c), 1.0)));
+}
+
+namespace {
+
+enum class Format { Png, Exr };
+
+Format format_for(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (ext == ".png") return Format::Png;
+    if (ext == ".exr") return Format::Exr;
+    throw InputError(path.string() + ": unsupported output format \"" + ext + "\"; use .png (8-bit) or .exr (float)");
+}
+
+}  // namespace
+
+void write_image(const Image& image, const std::filesystem::path& path) {
+    const Format format = format_for(path);
+    std::filesystem::path dir = path.parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        throw InputError(path.string() + ": the output directory " + dir.string() + " does not exist (create it first)");
+
+    // Same directory, so rename() is atomic; same extension, so OIIO picks the format.
+    std::filesystem::path tmp = dir / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());
+    const auto w = static_cast<std::size_t>(image.width);
+    const auto h = static_cast<std::size_t>(image.height);
+    bool ok = false;
+    std::string why;
+    {
+        auto out = OIIO::ImageOutput::create(tmp.string());
+        if (!out) {
+            why = OIIO::geterror();
+        } else if (format == Format::Png) {
+            std::vector<std::uint8_t> bytes(w * h * 3);
+            std::transform(image.rgb.begin(), image.rgb.end(), bytes.begin(), to_8bit);
+            OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+            ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) && out->close();
+            if (!ok) why = out->geterror();
+        } else {
+            OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
+            spec.attribute("compression", "zip");
+            ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) && out->close();
+            if (!ok) why = out->geterror();
+        }
+    }
+    if (ok) {
+        std::filesystem::rename(tmp, path, ec);
+        if (ec) {
+            ok = false;
+            why = ec.message();
+        }
+    }
+    if (!ok) {
+        std::filesystem::remove(tmp, ec);
+        throw EnvironmentError(path.string() + ": cannot write the image: " + (why.empty() ? "unknown error" : why) +
+                               " (check free space and permissions); no file was written");
+    }
+}
+
+Image read_image(const std::filesystem::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) {
+        std::string why = OIIO::geterror();
+        throw InputError(path.string() + ": cannot read the image: " + (why.empty() ? "unknown format" : why));
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
+        throw InputError(path.string() + ": the image is empty");
+    const auto w = static_cast<std::size_t>(spec.width), h = static_cast<std::size_t>(spec.height);
+    const auto nc = static_cast<std::size_t>(spec.nchannels);
+    std::vector<float> all(w * h * nc);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
+        throw InputError(path.string() + ": cannot decode the image: " + in->geterror());
+    Image img(spec.width, spec.height);
+    for (std::size_t p = 0; p < w * h; ++p)
+        for (std::size_t c = 0; c < 3; ++c) img.rgb[p * 3 + c] = all[p * nc + (nc >= 3 ? c : 0)];  // grey: replicate
+    return img;
+}
+
+}  // namespace whitted

@@ -1,0 +1,25 @@
+// Image files: PNG (8 bits, round(255 * clamp(c, 0, 1)), no transfer function)
+// and OpenEXR (linear float, unclamped), written whole or not at all.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include "image.hpp"
+
+namespace whitted {
+
+// The spec's 8-bit quantisation of one channel; NaN maps to 0.
+std::uint8_t to_8bit(float c);
+
+// Writes `image` to `path`; the format follows the extension (.png, .exr).
+// The file appears atomically (temporary file + rename) or not at all.
+// Throws InputError for an unsupported extension or a missing directory,
+// EnvironmentError when the write itself fails (disk full, permissions).
+void write_image(const Image& image, const std::filesystem::path& path);
+
+// Reads any image OpenImageIO understands, as linear RGB float (8-bit files
+// are scaled to [0, 1]). Throws InputError naming the file.
+Image read_image(const std::filesystem::path& path);
+
+}  // namespace whitted

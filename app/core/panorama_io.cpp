@@ -1,0 +1,27 @@
+#include "panorama_io.hpp"
+
+#include <cmath>
+#include <system_error>
+
+#include "error.hpp"
+#include "image_io.hpp"
+
+namespace whitted {
+
+Panorama read_panorama(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError("the panorama file " + path.string() + " does not exist (paths are relative to the scene file)");
+    Image img = read_image(path);
+    for (float v : img.rgb)
+        if (!std::isfinite(v) || v < 0.0f)
+            throw InputError("the panorama " + path.string() + " holds a negative, NaN or infinite texel; clean it first");
+    Panorama p;
+    p.path = path;
+    p.width = img.width;
+    p.height = img.height;
+    p.texels = std::move(img.rgb);
+    return p;
+}
+
+}  // namespace whitted

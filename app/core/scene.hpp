@@ -1,0 +1,95 @@
+// The scene model: what a scene file says, in double precision, with every
+// default of docs/scene-format.md applied. Shared by the GL path, the CPU
+// reference and the viewer; it knows nothing of OpenGL.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace whitted {
+
+using Color = glm::dvec3;  // linear, per channel, non-negative
+
+struct Camera {
+    glm::dvec3 position{0.0};
+    glm::dvec3 look_at{0.0, 0.0, 1.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    double vfov_degrees = 45.0;
+};
+
+// Which shading model the frame follows (docs/model.md).
+enum class Model { Whitted, Course };
+
+struct TraceSettings {
+    int max_depth = 8;
+    int aa = 1;              // aa x aa regular grid per pixel
+    double min_weight = 0.0; // adaptive depth threshold (POV-Ray's adc_bailout)
+    Model model = Model::Whitted;
+};
+
+struct Material {
+    std::string name;
+    Color ka{0.0}, kd{0.0}, ks{0.0};
+    double shininess = 1.0;
+    Color kr{0.0}, kt{0.0};
+    double ior = 1.0;
+
+    bool reflective() const { return kr.x > 0.0 || kr.y > 0.0 || kr.z > 0.0; }
+    bool transparent() const { return kt.x > 0.0 || kt.y > 0.0 || kt.z > 0.0; }
+};
+
+struct Light {
+    glm::dvec3 position{0.0};
+    Color color{1.0};
+};
+
+struct Sphere {
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+    double thickness = 0.0;  // 0: solid; otherwise a hollow shell, inner radius = radius - thickness
+    int material = 0;        // index into Scene::materials
+
+    bool hollow() const { return thickness > 0.0; }
+    double inner_radius() const { return radius - thickness; }
+};
+
+struct Checkerboard {
+    double height = 0.0;
+    double size = 1.0;
+    std::optional<double> extent;  // board covers |x| <= E and |z| <= E; nullopt: infinite
+    int materials[2] = {0, 0};
+};
+
+// An equirectangular image, RGB float, row 0 at the top (v = 0).
+struct Panorama {
+    std::filesystem::path path;
+    int width = 0, height = 0;
+    std::vector<float> texels;  // width * height * 3
+};
+
+struct Scene {
+    std::filesystem::path file;  // where it was loaded from (for messages)
+    Camera camera;
+    int width = 640, height = 480;
+    TraceSettings trace;
+    Color background{0.0};
+    Color ambient{0.0};
+    std::optional<Panorama> panorama;
+    std::vector<Light> lights;
+    std::vector<Material> materials;
+    std::vector<Sphere> spheres;
+    std::optional<Checkerboard> checkerboard;
+};
+
+// Hard limits of the program (independent of any GL): larger images are
+// rendered in tiles, so this bound is about memory, not the GL viewport.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr int kMaxDepth = 64;
+inline constexpr int kMaxAA = 16;
+
+}  // namespace whitted

@@ -1,0 +1,28 @@
+// Reading and validating scene files (docs/scene-format.md). Every problem is
+// an InputError of the form "FILE: KEY.PATH: reason (fix)".
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "scene.hpp"
+
+namespace whitted {
+
+// Reads, parses and validates a scene file, and loads its panorama.
+Scene load_scene(const std::filesystem::path& file);
+
+// Parses scene text as if read from `file` (relative paths resolve against
+// its directory). Used by load_scene and by tests.
+Scene parse_scene(std::string_view text, const std::filesystem::path& file);
+
+// Command-line overrides of the scene's image and trace settings; a value
+// that is out of range is an Error with ExitCode::Usage naming the flag.
+struct Overrides {
+    std::optional<int> width, height, max_depth, aa;
+    std::optional<double> min_weight;
+    std::optional<Model> model;
+};
+void apply_overrides(Scene& scene, const Overrides& overrides);
+
+}  // namespace whitted

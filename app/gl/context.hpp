@@ -1,0 +1,40 @@
+// Headless OpenGL contexts: EGL (an NVIDIA device when there is one, else
+// Mesa's surfaceless platform) and OSMesa. Both load the GL through glad, so
+// everything above this layer is backend-agnostic.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace whitted::gl {
+
+enum class Backend { Auto, Egl, OSMesa };
+
+const char* backend_name(Backend b);
+
+struct ContextInfo {
+    std::string backend;   // "egl" or "osmesa"
+    std::string platform;  // e.g. "device (NVIDIA)", "surfaceless", "osmesa"
+    std::string renderer, vendor, version, glsl_version;
+    int major = 0, minor = 0;
+};
+
+class HeadlessContext {
+public:
+    virtual ~HeadlessContext() = default;
+    const ContextInfo& info() const { return info_; }
+
+protected:
+    ContextInfo info_;
+    void read_info();  // fills renderer, vendor and versions once current
+};
+
+// Creates a current GL 3.3+ core context. Auto tries EGL, then OSMesa.
+// Throws EnvironmentError explaining what each backend said.
+std::unique_ptr<HeadlessContext> create_headless_context(Backend backend);
+
+// Per backend; used by create_headless_context.
+std::unique_ptr<HeadlessContext> create_egl_context();
+std::unique_ptr<HeadlessContext> create_osmesa_context();
+
+}  // namespace whitted::gl

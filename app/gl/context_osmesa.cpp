@@ -1,0 +1,44 @@
+// Mesa's off-screen GL (llvmpipe in software): needs no display and no EGL.
+#include "gl.hpp"  // glad first: it stands in for GL/gl.h, which osmesa.h includes
+
+#include <GL/osmesa.h>
+
+#include <vector>
+
+#include "context.hpp"
+#include "core/error.hpp"
+
+namespace whitted::gl {
+namespace {
+
+class OSMesaGLContext final : public HeadlessContext {
+public:
+    OSMesaGLContext() {
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
+                               OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                               OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!context_) throw EnvironmentError("OSMesa: cannot create a 3.3 core context");
+        // OSMesa needs a colour buffer to be current; we draw into our own FBO.
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
+            throw EnvironmentError("OSMesa: cannot make the context current");
+        if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)))
+            throw EnvironmentError("OSMesa: cannot load the OpenGL functions");
+        info_.backend = "osmesa";
+        info_.platform = "osmesa";
+        read_info();
+    }
+    ~OSMesaGLContext() override {
+        if (context_) OSMesaDestroyContext(context_);
+    }
+
+private:
+    OSMesaContext context_ = nullptr;
+    std::vector<unsigned char> buffer_ = std::vector<unsigned char>(4, 0);
+};
+
+}  // namespace
+
+std::unique_ptr<HeadlessContext> create_osmesa_context() { return std::make_unique<OSMesaGLContext>(); }
+
+}  // namespace whitted::gl

@@ -1,0 +1,89 @@
+#include "offscreen.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace whitted::gl {
+
+Frame render_offscreen(RenderPass& pass, int tile_size) {
+    const Scene& scene = pass.scene();
+    const int W = scene.width, H = scene.height;
+    const int tw = std::min(tile_size, W), th = std::min(tile_size, H);
+
+    GLuint fbo = 0, color = 0, query = 0;
+    glGenFramebuffers(1, &fbo);
+    glGenTextures(1, &color);
+    glGenQueries(1, &query);
+    struct Cleanup {
+        GLuint &fbo, &color, &query;
+        ~Cleanup() {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glDeleteFramebuffers(1, &fbo);
+            glDeleteTextures(1, &color);
+            glDeleteQueries(1, &query);
+        }
+    } cleanup{fbo, color, query};
+
+    glBindTexture(GL_TEXTURE_2D, color);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, tw, th, 0, GL_RGBA, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw EnvironmentError("the GL cannot render into an RGBA32F framebuffer of " + std::to_string(tw) + "x" +
+                               std::to_string(th));
+    check_errors("creating the framebuffer");
+
+    // llvmpipe (and some GPU drivers) compile the shader at its first draw;
+    // one scissored pixel first keeps that out of the measured time.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    pass.draw(0, 0, tw, th);
+    glFinish();
+    glDisable(GL_SCISSOR_TEST);
+
+    Frame frame;
+    frame.image = Image(W, H);
+    std::vector<float> tile(static_cast<std::size_t>(tw) * static_cast<std::size_t>(th) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    for (int y0 = 0; y0 < H; y0 += th) {
+        for (int x0 = 0; x0 < W; x0 += tw) {
+            const int w = std::min(tw, W - x0), h = std::min(th, H - y0);
+            auto t0 = std::chrono::steady_clock::now();
+            glBeginQuery(GL_TIME_ELAPSED, query);
+            pass.draw(x0, y0, w, h);
+            glEndQuery(GL_TIME_ELAPSED);
+            glFinish();
+            auto t1 = std::chrono::steady_clock::now();
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+            frame.gpu_timer_ms += static_cast<double>(ns) * 1e-6;
+            frame.wall_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+            // Framebuffer row r holds image row y0 + r (the shader counts rows from the top).
+            glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, tile.data());
+            for (int r = 0; r < h; ++r)
+                for (int x = 0; x < w; ++x) {
+                    const float* src = &tile[(static_cast<std::size_t>(r) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4];
+                    float* dst = frame.image.pixel(x0 + x, y0 + r);
+                    dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+                }
+            ++frame.tiles;
+            check_errors("rendering tile (" + std::to_string(x0) + ", " + std::to_string(y0) + ")");
+        }
+    }
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const bool reliable = timer_query_is_reliable(renderer ? renderer : "");
+    frame.frame_ms = reliable ? frame.gpu_timer_ms : frame.wall_ms;
+    frame.timing = reliable ? "gl-timer-query" : "wall-to-glfinish";
+    return frame;
+}
+
+bool timer_query_is_reliable(const std::string& renderer) {
+    return renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos;
+}
+
+}  // namespace whitted::gl

@@ -1,0 +1,31 @@
+// Headless frames: the render pass drawn tile by tile into a float
+// framebuffer, read back, and timed with GL timer queries.
+#pragma once
+
+#include <string>
+
+#include "core/image.hpp"
+#include "render_pass.hpp"
+
+namespace whitted::gl {
+
+struct Frame {
+    Image image;
+    double gpu_timer_ms = 0.0;  // GL_TIME_ELAPSED over the tracing draws (no compile, no readback)
+    double wall_ms = 0.0;       // host time from each draw call to its glFinish, summed
+    // The frame time to report: the GPU timer, except on software rasterisers,
+    // whose timer query covers only command submission (llvmpipe: 23 ms
+    // reported for a 6 s frame), where the wall time to glFinish is the truth.
+    double frame_ms = 0.0;
+    const char* timing = "";    // "gl-timer-query" or "wall-to-glfinish"
+    int tiles = 0;
+};
+
+// Whether the renderer's GL_TIME_ELAPSED measures real work.
+bool timer_query_is_reliable(const std::string& renderer);
+
+// Renders the pass's whole image. At most one tile_size^2 RGBA32F tile
+// lives on the GPU at a time.
+Frame render_offscreen(RenderPass& pass, int tile_size = 1024);
+
+}  // namespace whitted::gl

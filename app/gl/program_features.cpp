@@ -1,0 +1,71 @@
+#include "program_features.hpp"
+
+#include <algorithm>
+
+namespace whitted::gl {
+
+namespace {
+// Array sizes of the generic program (and the floor of the specialised ones).
+constexpr int kGenericSpheres = 64, kGenericLights = 8, kGenericMaterials = 32;
+}
+
+ProgramFeatures features_for(const Scene& scene, bool specialize) {
+    ProgramFeatures f;
+    f.max_depth = scene.trace.max_depth;
+    f.specialized = specialize;
+    f.num_spheres = static_cast<int>(scene.spheres.size());
+    f.num_lights = static_cast<int>(scene.lights.size());
+    const int nm = static_cast<int>(scene.materials.size());
+    f.course = scene.trace.model == Model::Course;
+    if (!specialize) {
+        f.sphere_capacity = std::max(kGenericSpheres, f.num_spheres);
+        f.light_capacity = std::max(kGenericLights, f.num_lights);
+        f.material_capacity = std::max(kGenericMaterials, nm);
+        f.checker = f.panorama = f.reflection = f.transmission = f.shells = true;
+        return f;
+    }
+    // GLSL has no zero-length arrays.
+    f.sphere_capacity = std::max(1, f.num_spheres);
+    f.light_capacity = std::max(1, f.num_lights);
+    f.material_capacity = std::max(1, nm);
+    f.checker = scene.checkerboard.has_value();
+    f.panorama = scene.panorama.has_value();
+    auto uses = [&](auto pred) {
+        for (const auto& s : scene.spheres)
+            if (pred(scene.materials[static_cast<std::size_t>(s.material)])) return true;
+        if (scene.checkerboard)
+            for (int m : scene.checkerboard->materials)
+                if (pred(scene.materials[static_cast<std::size_t>(m)])) return true;
+        return false;
+    };
+    // Secondary rays exist only below max_depth.
+    f.reflection = f.max_depth > 0 && uses([](const Material& m) { return m.reflective(); });
+    f.transmission = f.max_depth > 0 && uses([](const Material& m) { return m.transparent(); });
+    f.shells = std::any_of(scene.spheres.begin(), scene.spheres.end(), [](const Sphere& s) { return s.hollow(); });
+    return f;
+}
+
+std::string ProgramFeatures::defines() const {
+    auto def = [](const char* name, auto value) { return "#define " + std::string(name) + " " + std::to_string(value) + "\n"; };
+    std::string s;
+    s += def("MAX_DEPTH", max_depth);
+    s += def("SPHERE_CAPACITY", sphere_capacity);
+    s += def("LIGHT_CAPACITY", light_capacity);
+    s += def("MATERIAL_CAPACITY", material_capacity);
+    if (specialized) {
+        s += def("NUM_SPHERES", num_spheres);
+        s += def("NUM_LIGHTS", num_lights);
+    } else {
+        s += "#define NUM_SPHERES (scene.counts.x)\n#define NUM_LIGHTS (scene.counts.y)\n";
+    }
+    s += def("SPECIALIZED", int(specialized));
+    s += def("HAS_CHECKER", int(checker));
+    s += def("HAS_PANORAMA", int(panorama));
+    s += def("HAS_REFLECTION", int(reflection));
+    s += def("HAS_TRANSMISSION", int(transmission));
+    s += def("HAS_SHELLS", int(shells));
+    s += def("MODEL_COURSE", int(course));
+    return s;
+}
+
+}  // namespace whitted::gl

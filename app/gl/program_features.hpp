@@ -1,0 +1,28 @@
+// What a program is compiled for: the scene's counts and the features it
+// uses. The defines it produces are the only per-scene shader text, and they
+// are generated, never written by hand. Equal features give the same program.
+#pragma once
+
+#include <string>
+
+#include "core/scene.hpp"
+
+namespace whitted::gl {
+
+struct ProgramFeatures {
+    int max_depth = 0;
+    bool specialized = true;  // counts as constants; code for absent features removed
+    int num_spheres = 0, num_lights = 0;
+    int sphere_capacity = 1, light_capacity = 1, material_capacity = 1;
+    bool checker = false, panorama = false, reflection = false, transmission = false, shells = false;
+    bool course = false;
+
+    std::string defines() const;
+    bool operator==(const ProgramFeatures&) const = default;
+};
+
+// specialize = false gives the generic program: every feature compiled in,
+// counts read from the uniform block, arrays of a fixed capacity.
+ProgramFeatures features_for(const Scene& scene, bool specialize);
+
+}  // namespace whitted::gl

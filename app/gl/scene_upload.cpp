@@ -1,0 +1,168 @@
+#include "scene_upload.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "core/camera.hpp"
+#include "core/error.hpp"
+
+namespace whitted::gl {
+namespace {
+
+struct Vec4 {
+    float x = 0, y = 0, z = 0, w = 0;
+};
+struct IVec4 {
+    std::int32_t x = 0, y = 0, z = 0, w = 0;
+};
+
+Vec4 vec4(const glm::dvec3& v, double w = 0.0) {
+    return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), static_cast<float>(w)};
+}
+
+// std140: every member below is a vec4 or ivec4, so C++ and GLSL agree
+// without padding rules; the sizes are checked against the GL at link time.
+struct Header {
+    Vec4 cam_forward, cam_right, cam_up, background, ambient, checker, checker_bounds, checker_phase;
+    IVec4 checker_materials, counts;
+    Vec4 trace_params;
+};
+struct GpuLight {
+    Vec4 position, color;
+};
+struct GpuMaterial {
+    Vec4 ka_shininess, kd_ior, ks, kr, kt;
+};
+struct GpuSphere {
+    Vec4 center_radius, inner_material;
+};
+static_assert(sizeof(Header) == 11 * 16 && sizeof(GpuLight) == 32 && sizeof(GpuMaterial) == 80 && sizeof(GpuSphere) == 32);
+
+// x mod m in [0, m), in double: the checker's parity survives the shift.
+double positive_mod(double x, double m) {
+    double r = std::fmod(x, m);
+    return r < 0.0 ? r + m : r;
+}
+
+}  // namespace
+
+std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatures& f) {
+    const glm::dvec3 eye = scene.camera.position;
+    const CameraBasis cam = camera_basis(scene.camera, scene.width, scene.height);
+    Header h;
+    h.cam_forward = vec4(cam.forward);
+    h.cam_right = vec4(cam.right * (cam.tan_half_vfov * cam.aspect));
+    h.cam_up = vec4(cam.up * cam.tan_half_vfov);
+    h.background = vec4(scene.background, scene.panorama ? 1.0 : 0.0);
+    h.ambient = vec4(scene.ambient);
+    if (const auto& c = scene.checkerboard) {
+        h.checker = {static_cast<float>(c->height - eye.y), static_cast<float>(c->size), c->extent ? 1.0f : 0.0f, 1.0f};
+        if (c->extent) {
+            const double e = *c->extent;
+            h.checker_bounds = {static_cast<float>(-e - eye.x), static_cast<float>(e - eye.x),
+                                static_cast<float>(-e - eye.z), static_cast<float>(e - eye.z)};
+        }
+        h.checker_phase = {static_cast<float>(positive_mod(eye.x, 2.0 * c->size)), 0.0f,
+                           static_cast<float>(positive_mod(eye.z, 2.0 * c->size)), 0.0f};
+        h.checker_materials = {c->materials[0], c->materials[1], 0, 0};
+    }
+    h.counts = {static_cast<std::int32_t>(scene.spheres.size()), static_cast<std::int32_t>(scene.lights.size()), 0, 0};
+    h.trace_params = {static_cast<float>(scene.trace.min_weight), 0, 0, 0};
+
+    std::vector<GpuLight> lights(static_cast<std::size_t>(f.light_capacity));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        lights[i] = {vec4(scene.lights[i].position - eye), vec4(scene.lights[i].color)};
+    std::vector<GpuMaterial> mats(static_cast<std::size_t>(f.material_capacity));
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& m = scene.materials[i];
+        mats[i] = {vec4(m.ka, m.shininess), vec4(m.kd, m.ior), vec4(m.ks), vec4(m.kr), vec4(m.kt)};
+    }
+    std::vector<GpuSphere> spheres(static_cast<std::size_t>(f.sphere_capacity));
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
+        spheres[i] = {vec4(s.center - eye, s.radius),
+                      {static_cast<float>(s.hollow() ? s.inner_radius() : 0.0), static_cast<float>(s.material), 0, 0}};
+    }
+    std::vector<std::byte> bytes(sizeof(Header) + lights.size() * sizeof(GpuLight) + mats.size() * sizeof(GpuMaterial) +
+                                 spheres.size() * sizeof(GpuSphere));
+    std::byte* p = bytes.data();
+    auto put = [&p](const void* src, std::size_t n) {
+        std::memcpy(p, src, n);
+        p += n;
+    };
+    put(&h, sizeof h);
+    put(lights.data(), lights.size() * sizeof(GpuLight));
+    put(mats.data(), mats.size() * sizeof(GpuMaterial));
+    put(spheres.data(), spheres.size() * sizeof(GpuSphere));
+    return bytes;
+}
+
+SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& features) {
+    GLint max_block = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
+    auto bytes = scene_block_bytes(scene, features);
+    if (bytes.size() > static_cast<std::size_t>(max_block))
+        throw InputError(scene.file.string() + ": spheres: the scene needs " + std::to_string(bytes.size()) +
+                         " bytes of uniforms, more than this GL's GL_MAX_UNIFORM_BLOCK_SIZE of " +
+                         std::to_string(max_block) + " (" + std::to_string(scene.spheres.size()) +
+                         " spheres, " + std::to_string(scene.materials.size()) + " materials); use fewer spheres");
+    size_ = bytes.size();
+    glGenBuffers(1, &ubo_);
+    glBindBuffer(GL_UNIFORM_BUFFER, ubo_);
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), GL_DYNAMIC_DRAW);
+
+    glGenTextures(1, &panorama_);
+    glBindTexture(GL_TEXTURE_2D, panorama_);
+    // The shader filters by hand with texelFetch; no sampler state matters.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (scene.panorama) {
+        GLint max_tex = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_tex);
+        const Panorama& pano = *scene.panorama;
+        if (pano.width > max_tex || pano.height > max_tex)
+            throw InputError(scene.file.string() + ": panorama: " + pano.path.string() + " is " + std::to_string(pano.width) +
+                             "x" + std::to_string(pano.height) + ", beyond this GL's GL_MAX_TEXTURE_SIZE of " +
+                             std::to_string(max_tex) + "; scale it down");
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, pano.width, pano.height, 0, GL_RGB, GL_FLOAT, pano.texels.data());
+    } else {
+        const float black[3] = {0, 0, 0};
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, 1, 1, 0, GL_RGB, GL_FLOAT, black);
+    }
+    check_errors("uploading the scene");
+}
+
+SceneResources::~SceneResources() {
+    if (ubo_) glDeleteBuffers(1, &ubo_);
+    if (panorama_) glDeleteTextures(1, &panorama_);
+}
+
+void SceneResources::update(const Scene& scene, const ProgramFeatures& features) {
+    auto bytes = scene_block_bytes(scene, features);
+    glBindBuffer(GL_UNIFORM_BUFFER, ubo_);
+    if (bytes.size() == size_) {
+        glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(bytes.size()), bytes.data());
+    } else {
+        glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), GL_DYNAMIC_DRAW);
+        size_ = bytes.size();
+    }
+}
+
+void SceneResources::bind(GLuint program) const {
+    GLuint block = glGetUniformBlockIndex(program, "SceneBlock");
+    if (block == GL_INVALID_INDEX) throw EnvironmentError("the program has no SceneBlock uniform block");
+    GLint data_size = 0;
+    glGetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_DATA_SIZE, &data_size);
+    if (static_cast<std::size_t>(data_size) != size_)
+        throw EnvironmentError("SceneBlock is " + std::to_string(data_size) + " bytes in the shader but " +
+                               std::to_string(size_) + " on the host: shaders/lib/scene.glsl and scene_upload.cpp disagree");
+    glUniformBlockBinding(program, block, 0);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, panorama_);
+    GLint loc = glGetUniformLocation(program, "u_panorama");
+    if (loc >= 0) glUniform1i(loc, 0);
+}
+
+}  // namespace whitted::gl

@@ -1,0 +1,37 @@
+// The scene on the GPU: a std140 uniform block (mirroring
+// shaders/lib/scene.glsl) and the panorama texture. Positions are made
+// camera-relative in double precision before the conversion to float.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "gl.hpp"
+#include "program_features.hpp"
+
+namespace whitted::gl {
+
+// The bytes of the SceneBlock uniform block for `scene` laid out for `features`.
+std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatures& features);
+
+class SceneResources {
+public:
+    // Uploads the block and the panorama; throws InputError when the scene
+    // exceeds this GL's limits (naming the limit).
+    SceneResources(const Scene& scene, const ProgramFeatures& features);
+    ~SceneResources();
+    SceneResources(const SceneResources&) = delete;
+    SceneResources& operator=(const SceneResources&) = delete;
+
+    // Rewrites the uniform block (e.g. after the viewer moved a light).
+    void update(const Scene& scene, const ProgramFeatures& features);
+    // Binds the block to binding point 0 and the panorama to texture unit 0.
+    void bind(GLuint program) const;
+
+private:
+    GLuint ubo_ = 0, panorama_ = 0;
+    std::size_t size_ = 0;
+};
+
+}  // namespace whitted::gl

@@ -1,0 +1,36 @@
+// Program assembly: a shader is a real .glsl file with `#include "file"`
+// lines; the host prepends #version and the scene's #defines, inlines the
+// includes with #line markers, and maps compiler messages back to files.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace whitted::gl {
+
+struct ShaderSource {
+    std::string text;                         // what glShaderSource receives
+    std::vector<std::string> names;           // names[k]: file of GLSL source-string number k
+    std::vector<std::filesystem::path> files; // every file read (for hot reload)
+};
+
+// Reads `file`, resolving includes relative to the including file. `prelude`
+// (the #defines) is source-string 0, named "<defines>". Throws InputError for
+// a missing file, an include cycle or a malformed #include.
+ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
+                             const std::string& version_line = "#version 330 core");
+
+// Rewrites a driver's info log so each "0:12(5):" (Mesa) or "0(12) :" (NVIDIA)
+// reads "shaders/lib/trace.glsl:12:5:".
+std::string map_info_log(const std::string& log, const ShaderSource& source);
+
+// The directory holding whitted.frag.glsl: $WHITTED_SHADER_DIR, else the
+// installed share/whitted/shaders next to the executable, else the source
+// tree's shaders/. Throws EnvironmentError when none exists.
+std::filesystem::path shader_dir();
+
+// A path for messages: relative to the working directory when that is shorter.
+std::string display_path(const std::filesystem::path& p);
+
+}  // namespace whitted::gl

@@ -1,0 +1,32 @@
+// Direct light I_D at a hit: ambient plus Phong diffuse and specular from
+// every point light, each scaled by its shadow factor S_l.
+//
+//   I_D = ka Ia + sum_l S_l I_l (kd max(0, N.L) + ks max(0, R_L.V)^shininess)
+//
+// N faces the incoming ray, V = -d, R_L = 2 (N.L) N - L.
+
+float phong_specular(float r_dot_v, float shininess) {
+    // pow(0, 0) is undefined in GLSL; the model takes x^0 = 1.
+    return shininess == 0.0 ? 1.0 : pow(max(r_dot_v, 0.0), shininess);
+}
+
+vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
+    vec3 color = m.ka_shininess.rgb * scene.ambient.rgb;
+    vec3 V = -d;
+    for (int i = 0; i < NUM_LIGHTS; ++i) {
+        vec3 to_light = scene.lights[i].position.xyz - hit.position;
+        float dist2 = dot(to_light, to_light);
+        if (dist2 <= 0.0) continue;  // the light sits on the surface: no direction to it
+        vec3 L = to_light * inversesqrt(dist2);
+        float n_dot_l = dot(N, L);
+        if (n_dot_l <= 0.0) continue;  // light behind the surface: both terms are 0
+        // The shadow ray leaves on the lit side; it ends at the light.
+        Ray shadow = Ray(offset_ray(hit.position, N), L);
+        vec3 S = shadow_factor(shadow, length(scene.lights[i].position.xyz - shadow.origin));
+        if (!any_positive(S)) continue;
+        vec3 R_L = 2.0 * n_dot_l * N - L;
+        vec3 term = m.kd_ior.rgb * n_dot_l + m.ks.rgb * phong_specular(dot(R_L, V), m.ka_shininess.a);
+        color += S * scene.lights[i].color.rgb * term;
+    }
+    return color;
+}

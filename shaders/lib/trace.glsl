@@ -1,0 +1,98 @@
+// trace(ray, mu): the colour seen along a ray, as in the course,
+//
+//   I(P) = I_D(P) + kr I(reflected ray) + kt I(transmitted ray),
+//
+// without recursion (GLSL has none). Each pending ray carries its weight, the
+// product of the kr and kt on its path; a popped ray adds weight * I_D, then
+// pushes its reflected and transmitted children. Depth first, a node at
+// depth k leaves at most one sibling pending per level above it, so
+// MAX_DEPTH + 1 entries always suffice: the stack cannot overflow.
+
+struct PendingRay {
+    Ray ray;
+    vec3 weight;  // product of kr / kt from the primary ray to this one
+    float mu;     // index of the medium the ray travels in
+    int depth;    // 0 for the primary ray
+};
+
+const int STACK_SIZE = MAX_DEPTH + 1;
+
+// Whether a child ray of weight w gets traced: min_weight (like POV-Ray's
+// adc_bailout) drops rays whose weight is below it in every channel.
+bool worth_tracing(vec3 coefficient, vec3 w) {
+    return any_positive(coefficient) && max3(w) >= scene.trace_params.x;
+}
+
+vec3 trace(Ray primary, float mu) {
+    PendingRay stack[STACK_SIZE];
+    int top = 0;
+    stack[top++] = PendingRay(primary, vec3(1.0), mu, 0);
+    vec3 color = vec3(0.0);
+
+    while (top > 0) {
+        PendingRay cur = stack[--top];
+        vec3 d = cur.ray.dir;
+        Hit hit;
+        if (!closest_hit(cur.ray, hit)) {
+            color += cur.weight * environment(d);
+            continue;
+        }
+        Material m = scene.materials[hit.material];
+        bool entering = dot(d, hit.normal) < 0.0;
+        vec3 N = entering ? hit.normal : -hit.normal;  // N faces the ray
+        color += cur.weight * direct_light(hit, N, d, m);
+
+        if (cur.depth >= MAX_DEPTH) continue;
+
+        // Both children leave from here; at most two pushes, so top <= depth + 2.
+        vec3 reflected = d - 2.0 * dot(d, N) * N;
+        vec3 w_reflect = cur.weight * m.kr.rgb;
+        bool push_reflect = false;
+#if HAS_REFLECTION
+        push_reflect = worth_tracing(m.kr.rgb, w_reflect);
+#endif
+
+#if HAS_TRANSMISSION
+        vec3 w_transmit = cur.weight * m.kt.rgb;
+        if (worth_tracing(m.kt.rgb, w_transmit)) {
+            float eta_i, eta_t;
+            vec3 Nt;
+#if MODEL_COURSE
+            // The slides' index toggle: from air into the material's ior,
+            // from anything else back to air with the normal flipped.
+            bool into = cur.mu == 1.0;
+            eta_i = cur.mu;
+            eta_t = into ? m.kd_ior.a : 1.0;
+            Nt = into ? hit.normal : -hit.normal;
+#else
+            eta_i = entering ? hit.ior_outside : hit.ior_inside;
+            eta_t = entering ? hit.ior_inside : hit.ior_outside;
+            Nt = N;
+#endif
+            float eta = eta_i / eta_t;
+            float cos_i = dot(Nt, d);
+            float k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+            if (k >= 0.0) {
+                vec3 T = safe_normalize(eta * d - (eta * cos_i + sqrt(k)) * Nt, d);
+                // Leave on the side T goes to.
+                vec3 side = dot(T, hit.normal) >= 0.0 ? hit.normal : -hit.normal;
+                stack[top++] = PendingRay(Ray(offset_ray(hit.position, side), T), w_transmit, eta_t, cur.depth + 1);
+            }
+#if !MODEL_COURSE
+            else if (push_reflect) {
+                // Total internal reflection: the transmitted ray follows R in
+                // the same medium. It is the same ray as the reflected one, so
+                // trace it once with both weights.
+                w_reflect += w_transmit;
+            } else {
+                w_reflect = w_transmit;
+                push_reflect = true;
+            }
+#endif
+        }
+#endif
+        if (push_reflect)
+            stack[top++] = PendingRay(Ray(offset_ray(hit.position, N), reflected), w_reflect, cur.mu, cur.depth + 1);
+    }
+    return color;
+}
