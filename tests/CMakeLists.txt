@@ -14,3 +14,7 @@ function(whitted_test name)
   whitted_warnings(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl)
+whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json)
+add_dependencies(backend_test whitted)

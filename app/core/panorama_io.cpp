@@ -13,9 +13,11 @@ Panorama read_panorama(const std::filesystem::path& path) {
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError("the panorama file " + path.string() + " does not exist (paths are relative to the scene file)");
     Image img = read_image(path);
+    // Values are used as stored (lossy EXR codecs leave tiny negatives, kept
+    // as they are), but a NaN or an infinity would reach every pixel that sees it.
     for (float v : img.rgb)
-        if (!std::isfinite(v) || v < 0.0f)
-            throw InputError("the panorama " + path.string() + " holds a negative, NaN or infinite texel; clean it first");
+        if (!std::isfinite(v))
+            throw InputError("the panorama " + path.string() + " holds a NaN or infinite texel; clean it first");
     Panorama p;
     p.path = path;
     p.width = img.width;

@@ -96,6 +96,8 @@ public:
     }
 
     int integer(const json& j, const std::string& path) const {
+        if (j.is_number_float() && !std::isfinite(j.get<double>()))
+            fail(path, "must be finite (NaN and infinity are not allowed)");
         if (!j.is_number_integer()) fail(path, std::string("must be an integer, not ") + (j.is_number() ? "a fraction" : type_name(j)));
         auto v = j.get<long long>();
         if (v < -(1LL << 30) || v > (1LL << 30)) fail(path, "is out of range");
@@ -169,7 +171,10 @@ private:
             fail("camera.vfov", "must be between 0 and 180 degrees (exclusive)");
         glm::dvec3 f = c.look_at - c.position;
         if (glm::length(f) == 0.0) fail("camera.look_at", "must differ from camera.position");
-        if (glm::length(glm::cross(glm::normalize(f), c.up)) < 1e-9)
+        // Only up's direction matters: compare directions, so a very short or
+        // very long up is fine (scaled first so that its length cannot overflow).
+        const double up_scale = std::max({std::abs(c.up.x), std::abs(c.up.y), std::abs(c.up.z)});
+        if (up_scale == 0.0 || glm::length(glm::cross(glm::normalize(f), glm::normalize(c.up / up_scale))) < 1e-9)
             fail("camera.up", "must not be zero or parallel to the view direction (look_at - position)");
     }
 

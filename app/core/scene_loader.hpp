@@ -19,9 +19,9 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file);
 // Command-line overrides of the scene's image and trace settings; a value
 // that is out of range is an Error with ExitCode::Usage naming the flag.
 struct Overrides {
-    std::optional<int> width, height, max_depth, aa;
-    std::optional<double> min_weight;
-    std::optional<Model> model;
+    std::optional<int> width{}, height{}, max_depth{}, aa{};
+    std::optional<double> min_weight{};
+    std::optional<Model> model{};
 };
 void apply_overrides(Scene& scene, const Overrides& overrides);
 

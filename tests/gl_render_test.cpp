@@ -1,0 +1,248 @@
+// The GLSL tracer end to end, in process: exact background, what depth 1
+// adds over depth 0, panorama lookups, shells, tiles, shader error reports.
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <OpenImageIO/imageio.h>
+
+#include "core/camera.hpp"
+#include "core/error.hpp"
+#include "core/image_io.hpp"
+#include "gl/shader_source.hpp"
+#include "gl_fixture.hpp"
+
+namespace whitted::test {
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+    auto d = std::filesystem::temp_directory_path() / ("whitted-gl-test-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+Scene seed(int w, int h, int depth) {
+    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+    apply_overrides(s, {.width = w, .height = h, .max_depth = depth});
+    return s;
+}
+
+TEST(GlRender, ContextIsCore33OrLater) {
+    const auto& info = gl_context().info();
+    EXPECT_GE(info.major * 10 + info.minor, 33) << info.version;
+    EXPECT_FALSE(info.renderer.empty());
+}
+
+TEST(GlRender, BackgroundOnlySceneIsExactlyTheBackground) {
+    for (int aa : {1, 2}) {
+        Scene s = scene_from(R"({"camera": {"position": [0,0,0], "look_at": [0,0,1], "vfov": 60},
+                                 "image": {"width": 37, "height": 23}, "background": [0.2, 0.3, 0.8],
+                                 "trace": {"aa": )" + std::to_string(aa) + "}}");
+        Image img = render_gl(s);
+        ASSERT_EQ(img.width, 37);
+        ASSERT_EQ(img.height, 23);
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const float* p = img.pixel(x, y);
+                ASSERT_EQ(p[0], 0.2f) << x << "," << y << " aa " << aa;
+                ASSERT_EQ(p[1], 0.3f) << x << "," << y;
+                ASSERT_EQ(p[2], 0.8f) << x << "," << y;
+                ASSERT_EQ(to_8bit(p[0]), 51);
+                ASSERT_EQ(to_8bit(p[2]), 204);
+            }
+    }
+}
+
+// What a primary ray through (px, py) sees first, in double: -1 background,
+// otherwise whether that surface spawns secondary rays (kr or kt non-zero).
+int primary_class(const Scene& s, const CameraBasis& cam, double px, double py) {
+    glm::dvec3 o = s.camera.position, d = primary_direction(cam, s.width, s.height, px, py);
+    double best = 1e300;
+    int cls = -1;
+    auto classify = [&](int m) { return s.materials[static_cast<std::size_t>(m)].reflective() ||
+                                         s.materials[static_cast<std::size_t>(m)].transparent() ? 1 : 0; };
+    for (const auto& sp : s.spheres) {
+        glm::dvec3 f = o - sp.center;
+        double b = -glm::dot(f, d), disc = sp.radius * sp.radius - glm::dot(f + b * d, f + b * d);
+        if (disc < 0) continue;
+        double t = b - std::sqrt(disc);
+        if (t <= 0) t = b + std::sqrt(disc);
+        if (t > 0 && t < best) best = t, cls = classify(sp.material);
+    }
+    if (s.checkerboard && d.y != 0) {
+        double t = (s.checkerboard->height - o.y) / d.y;
+        if (t > 0 && t < best) {
+            glm::dvec3 p = o + t * d;
+            int cell = static_cast<int>(std::floor(p.x / s.checkerboard->size) + std::floor(p.z / s.checkerboard->size));
+            cls = classify(s.checkerboard->materials[cell % 2 == 0 ? 0 : 1]);
+        }
+    }
+    return cls;
+}
+
+TEST(GlRender, DepthOneDiffersFromDepthZeroOnlyOnReflectiveOrTransparentSurfaces) {
+    Scene s0 = seed(160, 120, 0), s1 = seed(160, 120, 1);
+    Image a = render_gl(s0), b = render_gl(s1);
+    const CameraBasis cam = camera_basis(s0.camera, s0.width, s0.height);
+    int plain = 0, special = 0, special_changed = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            // Classify a small neighbourhood so silhouette pixels (where float
+            // and double may disagree) are left out.
+            int c = primary_class(s0, cam, x + 0.5, y + 0.5);
+            bool edge = false;
+            for (double dx : {0.1, 0.9})
+                for (double dy : {0.1, 0.9}) edge |= primary_class(s0, cam, x + dx, y + dy) != c;
+            if (edge) continue;
+            const float *pa = a.pixel(x, y), *pb = b.pixel(x, y);
+            bool same = pa[0] == pb[0] && pa[1] == pb[1] && pa[2] == pb[2];
+            if (c == 1) {
+                ++special;
+                special_changed += !same;
+            } else {
+                ++plain;
+                EXPECT_TRUE(same) << "pixel " << x << "," << y << " changed but sees no mirror or glass";
+            }
+        }
+    EXPECT_GT(plain, 10000);
+    EXPECT_GT(special, 2000);
+    // Nearly every mirror or glass pixel gains a reflected or transmitted
+    // term. Not all: where the mirror reflects the glass ball's unlit side,
+    // that depth-1 hit has I_D = 0 (the glass has ka = 0), so the sum stays
+    // the same (measured: 3663 of 3749 change).
+    EXPECT_GT(special_changed, special * 9 / 10);
+}
+
+// A tiny synthetic panorama whose texels are all distinct.
+std::filesystem::path write_panorama(const std::filesystem::path& dir, int W, int H) {
+    std::vector<float> px(static_cast<std::size_t>(W * H * 3));
+    for (int j = 0; j < H; ++j)
+        for (int i = 0; i < W; ++i) {
+            float* p = &px[static_cast<std::size_t>((j * W + i) * 3)];
+            p[0] = static_cast<float>(i) / static_cast<float>(W), p[1] = static_cast<float>(j) / static_cast<float>(H);
+            p[2] = static_cast<float>((i * 7 + j * 3) % 11) / 11.0f;
+        }
+    auto path = dir / "pano.exr";
+    auto out = OIIO::ImageOutput::create(path.string());
+    OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::FLOAT);
+    EXPECT_TRUE(out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close());
+    return path;
+}
+
+// The spec's lookup, in double, independent of the shader.
+glm::dvec3 expected_panorama(const Panorama& p, glm::dvec3 d) {
+    double u = 0.5 + std::atan2(d.x, -d.z) / (2 * std::numbers::pi);
+    double v = std::acos(std::clamp(d.y, -1.0, 1.0)) / std::numbers::pi;
+    double x = u * p.width - 0.5, y = v * p.height - 0.5;
+    double x0 = std::floor(x), y0 = std::floor(y), fx = x - x0, fy = y - y0;
+    auto texel = [&](long i, long j) {
+        i = ((i % p.width) + p.width) % p.width;
+        j = std::clamp(j, 0L, static_cast<long>(p.height - 1));
+        const float* t = &p.texels[static_cast<std::size_t>((j * p.width + i) * 3)];
+        return glm::dvec3(t[0], t[1], t[2]);
+    };
+    long i0 = static_cast<long>(x0), j0 = static_cast<long>(y0);
+    return glm::mix(glm::mix(texel(i0, j0), texel(i0 + 1, j0), fx), glm::mix(texel(i0, j0 + 1), texel(i0 + 1, j0 + 1), fx), fy);
+}
+
+TEST(GlRender, PanoramaSamplesTheExpectedTexels) {
+    auto dir = temp_dir("pano");
+    const int W = 16, H = 8;
+    write_panorama(dir, W, H);
+    // Look forward (-z: u = 0.5), backward (+z: u wraps at 0/1), up and down (v clamps).
+    struct View { const char* look; const char* up; };
+    for (View v : {View{"[0,0,-1]", "[0,1,0]"}, View{"[0,0,1]", "[0,1,0]"}, View{"[0,1,0]", "[0,0,1]"},
+                   View{"[0,-1,0]", "[0,0,1]"}, View{"[1,0.3,0.2]", "[0,1,0]"}}) {
+        std::string json = std::string(R"({"camera": {"position": [0,0,0], "look_at": )") + v.look + R"(, "up": )" + v.up +
+                           R"(, "vfov": 100}, "image": {"width": 41, "height": 31}, "panorama": "pano.exr"})";
+        Scene s = parse_scene(json, dir / "scene.json");
+        Image img = render_gl(s);
+        const CameraBasis cam = camera_basis(s.camera, s.width, s.height);
+        double worst = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                glm::dvec3 d = primary_direction(cam, s.width, s.height, x + 0.5, y + 0.5);
+                // At the poles u is undefined (every u is the same point of
+                // the sphere but not of the image); float and double disagree.
+                if (std::hypot(d.x, d.z) < 1e-3) continue;
+                glm::dvec3 e = expected_panorama(*s.panorama, d);
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(img.pixel(x, y)[c] - e[c]));
+            }
+        // Texel steps are >= 1/16; float direction error moves the lookup by < 1e-4 of a texel.
+        EXPECT_LT(worst, 2e-3) << "looking at " << v.look;
+    }
+    // The centre pixel looking straight back sits on the seam: half texel W-1, half texel 0.
+    Scene s = parse_scene(R"({"camera": {"position": [0,0,0], "look_at": [0,0,1], "vfov": 10},
+                              "image": {"width": 1, "height": 1}, "panorama": "pano.exr"})", dir / "scene.json");
+    Image img = render_gl(s);
+    const float* t_last = &s.panorama->texels[static_cast<std::size_t>((3 * W + W - 1) * 3)];
+    const float* t_first = &s.panorama->texels[static_cast<std::size_t>((3 * W + 0) * 3)];
+    const float* t_last4 = &s.panorama->texels[static_cast<std::size_t>((4 * W + W - 1) * 3)];
+    const float* t_first4 = &s.panorama->texels[static_cast<std::size_t>((4 * W + 0) * 3)];
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(img.pixel(0, 0)[c], 0.25 * (t_last[c] + t_first[c] + t_last4[c] + t_first4[c]), 1e-5) << c;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(GlRender, GenericProgramMatchesSpecialisedProgram) {
+    Scene s = seed(96, 72, 4);
+    Image a = render_gl(s, true), b = render_gl(s, false);
+    int differ = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) differ += std::abs(a.rgb[i] - b.rgb[i]) > 1.0f / 512;
+    EXPECT_LE(differ, static_cast<int>(a.rgb.size() / 1000)) << "channels differing by more than half a level";
+}
+
+TEST(GlRender, TilesJoinSeamlessly) {
+    Scene s = seed(150, 90, 2);
+    gl_context();
+    gl::RenderPass pass(s, {});
+    Image whole = gl::render_offscreen(pass, 4096).image;
+    gl::Frame tiled = gl::render_offscreen(pass, 32);
+    EXPECT_EQ(tiled.tiles, 5 * 3);
+    EXPECT_EQ(whole.rgb, tiled.image.rgb);
+}
+
+TEST(GlRender, NoNaNOrInfinityReachesAPixel) {
+    for (const char* name : {"seed", "courtyard", "nested"}) {
+        Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + name + ".json");
+        apply_overrides(s, {.width = 64, .height = 48, .max_depth = 6, .aa = 1});
+        Image img = render_gl(s);
+        for (float v : img.rgb) ASSERT_TRUE(std::isfinite(v)) << name;
+    }
+}
+
+TEST(GlRender, ShaderErrorsNameTheFileAndLine) {
+    auto dir = temp_dir("shader");
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir, std::filesystem::copy_options::recursive);
+    {
+        std::ifstream in(dir / "lib" / "shade.glsl");
+        std::string text((std::istreambuf_iterator<char>(in)), {}), broken;
+        // Break line 12 of lib/shade.glsl.
+        int line = 1;
+        for (char ch : text) {
+            if (line == 12 && ch != '\n') continue;
+            if (line == 12 && ch == '\n') broken += "    float broken = ;";
+            broken += ch;
+            if (ch == '\n') ++line;
+        }
+        std::ofstream(dir / "lib" / "shade.glsl") << broken;
+    }
+    gl_context();
+    gl::PassOptions options;
+    options.fragment_shader = dir / "whitted.frag.glsl";
+    // The includes resolve next to the given file, so the broken copy is used.
+    try {
+        gl::RenderPass pass(seed(8, 8, 1), options);
+        FAIL() << "a broken shader compiled";
+    } catch (const InputError& e) {
+        std::string msg = e.what();
+        EXPECT_NE(msg.find("lib/shade.glsl:12:"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("does not compile"), std::string::npos) << msg;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace whitted::test
