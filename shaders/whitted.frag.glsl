@@ -20,7 +20,7 @@ out vec4 frag_color;
 Ray primary_ray(vec2 pixel) {
     vec2 ndc = vec2(2.0 * pixel.x / float(u_image_size.x) - 1.0, 1.0 - 2.0 * pixel.y / float(u_image_size.y));
     vec3 dir = scene.cam_forward.xyz + ndc.x * scene.cam_right.xyz + ndc.y * scene.cam_up.xyz;
-    return Ray(vec3(0.0), normalize(dir));  // the camera is the origin (camera-relative upload)
+    return Ray(scene.cam_origin.xyz, normalize(dir));  // 0: positions are camera-relative
 }
 
 void main() {

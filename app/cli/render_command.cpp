@@ -27,6 +27,7 @@ Runner add_render_command(CLI::App& app) {
         std::string output;
         bool json = false;
         bool no_specialize = false;
+        bool naive = false;
         std::string shader;
     };
     auto opt = std::make_shared<Options>();
@@ -35,6 +36,8 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
     cmd->add_flag("--no-specialize", opt->no_specialize, "Use the generic program (every feature compiled in)");
+    cmd->add_flag("--naive", opt->naive,
+                  "Textbook numerics (naive quadratic, fixed epsilon, world coordinates): the stress suite's negative control");
     cmd->add_option("--shader", opt->shader, "Fragment shader to use instead of shaders/whitted.frag.glsl");
 
     return [opt]() {
@@ -49,6 +52,7 @@ Runner add_render_command(CLI::App& app) {
         gl::PassOptions pass_options;
         pass_options.specialize = !opt->no_specialize;
         pass_options.fragment_shader = opt->shader;
+        pass_options.naive = opt->naive;
         gl::RenderPass pass(scene, pass_options);
         gl::Frame frame = gl::render_offscreen(pass);
         write_image(frame.image, opt->output);
@@ -59,7 +63,7 @@ Runner add_render_command(CLI::App& app) {
                 {"renderer", info.renderer},   {"backend", info.backend},   {"platform", info.platform},
                 {"gl_version", info.version},  {"width", scene.width},      {"height", scene.height},
                 {"max_depth", scene.trace.max_depth}, {"aa", scene.trace.aa}, {"min_weight", scene.trace.min_weight},
-                {"specialized", pass.features().specialized}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
+                {"specialized", pass.features().specialized}, {"naive", pass.features().naive}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
                 {"gpu_timer_ms", frame.gpu_timer_ms}, {"wall_ms", frame.wall_ms}, {"tiles", frame.tiles},
                 {"output", std::filesystem::absolute(opt->output).string()},
             };

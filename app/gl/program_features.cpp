@@ -9,8 +9,9 @@ namespace {
 constexpr int kGenericSpheres = 64, kGenericLights = 8, kGenericMaterials = 32;
 }
 
-ProgramFeatures features_for(const Scene& scene, bool specialize) {
+ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive) {
     ProgramFeatures f;
+    f.naive = naive;
     f.max_depth = scene.trace.max_depth;
     f.specialized = specialize;
     f.num_spheres = static_cast<int>(scene.spheres.size());
@@ -65,6 +66,7 @@ std::string ProgramFeatures::defines() const {
     s += def("HAS_TRANSMISSION", int(transmission));
     s += def("HAS_SHELLS", int(shells));
     s += def("MODEL_COURSE", int(course));
+    s += def("NAIVE_NUMERICS", int(naive));
     return s;
 }
 

@@ -16,6 +16,7 @@ struct ProgramFeatures {
     int sphere_capacity = 1, light_capacity = 1, material_capacity = 1;
     bool checker = false, panorama = false, reflection = false, transmission = false, shells = false;
     bool course = false;
+    bool naive = false;  // textbook numerics, the stress suite's negative control
 
     std::string defines() const;
     bool operator==(const ProgramFeatures&) const = default;
@@ -23,6 +24,6 @@ struct ProgramFeatures {
 
 // specialize = false gives the generic program: every feature compiled in,
 // counts read from the uniform block, arrays of a fixed capacity.
-ProgramFeatures features_for(const Scene& scene, bool specialize);
+ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false);
 
 }  // namespace whitted::gl

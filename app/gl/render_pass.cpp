@@ -13,7 +13,7 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const st
 }
 
 RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
-    : scene_(scene), features_(features_for(scene, options.specialize)) {
+    : scene_(scene), features_(features_for(scene, options.specialize, options.naive)) {
     program_ = build_program(features_, options.fragment_shader);
     resources_ = std::make_unique<SceneResources>(scene_, features_);
     glGenVertexArrays(1, &vao_);  // core profile draws need a VAO, even an empty one

@@ -14,6 +14,7 @@ namespace whitted::gl {
 
 struct PassOptions {
     bool specialize = true;
+    bool naive = false;  // textbook numerics (see ProgramFeatures::naive)
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
 };
 

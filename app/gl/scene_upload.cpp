@@ -23,7 +23,7 @@ Vec4 vec4(const glm::dvec3& v, double w = 0.0) {
 // std140: every member below is a vec4 or ivec4, so C++ and GLSL agree
 // without padding rules; the sizes are checked against the GL at link time.
 struct Header {
-    Vec4 cam_forward, cam_right, cam_up, background, ambient, checker, checker_bounds, checker_phase;
+    Vec4 cam_origin, cam_forward, cam_right, cam_up, background, ambient, checker, checker_bounds, checker_phase;
     IVec4 checker_materials, counts;
     Vec4 trace_params;
 };
@@ -36,7 +36,7 @@ struct GpuMaterial {
 struct GpuSphere {
     Vec4 center_radius, inner_material;
 };
-static_assert(sizeof(Header) == 11 * 16 && sizeof(GpuLight) == 32 && sizeof(GpuMaterial) == 80 && sizeof(GpuSphere) == 32);
+static_assert(sizeof(Header) == 12 * 16 && sizeof(GpuLight) == 32 && sizeof(GpuMaterial) == 80 && sizeof(GpuSphere) == 32);
 
 // x mod m in [0, m), in double: the checker's parity survives the shift.
 double positive_mod(double x, double m) {
@@ -47,9 +47,12 @@ double positive_mod(double x, double m) {
 }  // namespace
 
 std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatures& f) {
-    const glm::dvec3 eye = scene.camera.position;
+    // Camera-relative coordinates: the subtraction happens here, in double.
+    // The textbook variant keeps world coordinates, to show what that costs.
+    const glm::dvec3 eye = f.naive ? glm::dvec3(0.0) : scene.camera.position;
     const CameraBasis cam = camera_basis(scene.camera, scene.width, scene.height);
     Header h;
+    h.cam_origin = vec4(scene.camera.position - eye);
     h.cam_forward = vec4(cam.forward);
     h.cam_right = vec4(cam.right * (cam.tan_half_vfov * cam.aspect));
     h.cam_up = vec4(cam.up * cam.tan_half_vfov);

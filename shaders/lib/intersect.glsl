@@ -9,6 +9,18 @@
 // point as centre + (l -/+ sqrt_disc * d) without subtracting large numbers.
 bool sphere_roots(Ray ray, vec3 center, float radius,
                   out float t_near, out float t_far, out vec3 l, out float sqrt_disc) {
+#if NAIVE_NUMERICS
+    // The textbook quadratic: b^2 - c squares before it subtracts.
+    vec3 oc = ray.origin - center;
+    float hb = dot(oc, ray.dir);
+    float disc_naive = hb * hb - (dot(oc, oc) - radius * radius);
+    if (disc_naive < 0.0) return false;
+    sqrt_disc = sqrt(disc_naive);
+    t_near = -hb - sqrt_disc;
+    t_far = -hb + sqrt_disc;
+    l = oc - hb * ray.dir;
+    return true;
+#endif
     vec3 f = ray.origin - center;
     float b = -dot(f, ray.dir);        // b' of the chapter, with a = 1
     l = f + b * ray.dir;               // centre -> closest point of the line
@@ -32,14 +44,16 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
     if (t_near > 0.0 && t_near < t_max) {
         t = t_near;
         rel = l - sqrt_disc * ray.dir;
-        return true;
-    }
-    if (t_far > 0.0 && t_far < t_max) {
+    } else if (t_far > 0.0 && t_far < t_max) {
         t = t_far;
         rel = l + sqrt_disc * ray.dir;
-        return true;
+    } else {
+        return false;
     }
-    return false;
+#if NAIVE_NUMERICS
+    rel = ray.origin + t * ray.dir - center;  // the textbook hit point
+#endif
+    return true;
 }
 
 #if HAS_CHECKER
@@ -64,7 +78,9 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
     t = (h - ray.origin.y) / ray.dir.y;
     if (!(t > 0.0 && t < t_max)) return false;
     p = ray.origin + t * ray.dir;
+#if !NAIVE_NUMERICS
     p.y = h;  // snap: the new ray's origin is then exactly on the plane
+#endif
     if (scene.checker.z > 0.5 &&
         (p.x < scene.checker_bounds.x || p.x > scene.checker_bounds.y ||
          p.z < scene.checker_bounds.z || p.z > scene.checker_bounds.w)) return false;

@@ -30,6 +30,9 @@ vec3 safe_normalize(vec3 v, vec3 fallback) {
 // ulps per unit of n, and a fixed 1/65536 near zero, where ulps are tiny
 // (and where llvmpipe flushes denormals to zero).
 vec3 offset_ray(vec3 p, vec3 n) {
+#if NAIVE_NUMERICS
+    return p + 1e-4 * n;  // the textbook epsilon, right only near scale 1
+#endif
     const float ORIGIN = 1.0 / 32.0;
     const float FLOAT_SCALE = 1.0 / 65536.0;
     const float INT_SCALE = 256.0;

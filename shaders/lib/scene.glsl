@@ -10,6 +10,8 @@
 //   SPECIALIZED                  1 when features absent from the scene are compiled out
 //   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS
 //   MODEL_COURSE                 the slides' simplified model (docs/model.md)
+//   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed
+//                                epsilon, world coordinates): a negative control
 
 struct Material {
     vec4 ka_shininess;  // rgb: ka (ambient),  a: Phong exponent
@@ -30,6 +32,7 @@ struct Light {
 };
 
 layout(std140) uniform SceneBlock {
+    vec4 cam_origin;        // xyz: the camera position: 0, except in the textbook (NAIVE_NUMERICS) variant
     vec4 cam_forward;       // f
     vec4 cam_right;         // r * tan(vfov/2) * W/H
     vec4 cam_up;            // u * tan(vfov/2)
