@@ -7,8 +7,12 @@
 // cancellation when the ray starts close to a big sphere.
 // Returns false on a miss. `l` and `sqrt_disc` let the caller build the hit
 // point as centre + (l -/+ sqrt_disc * d) without subtracting large numbers.
+// `t_err` bounds the rounding error of a root near 0 (pbrt's idea): c = f.f - r^2
+// carries an error of a few ulps of f.f + r^2, so roots closer than that
+// to the origin cannot be told from 0. That is the ray's own surface, which it
+// must not hit again; for a ground sphere of radius 1e5 it is 1e-2, not 1e-6.
 bool sphere_roots(Ray ray, vec3 center, float radius,
-                  out float t_near, out float t_far, out vec3 l, out float sqrt_disc) {
+                  out float t_near, out float t_far, out vec3 l, out float sqrt_disc, out float t_err) {
 #if NAIVE_NUMERICS
     // The textbook quadratic: b^2 - c squares before it subtracts.
     vec3 oc = ray.origin - center;
@@ -19,6 +23,7 @@ bool sphere_roots(Ray ray, vec3 center, float radius,
     t_near = -hb - sqrt_disc;
     t_far = -hb + sqrt_disc;
     l = oc - hb * ray.dir;
+    t_err = 0.0;
     return true;
 #endif
     vec3 f = ray.origin - center;
@@ -27,31 +32,40 @@ bool sphere_roots(Ray ray, vec3 center, float radius,
     float disc = radius * radius - dot(l, l);
     if (disc < 0.0) return false;
     sqrt_disc = sqrt(disc);
-    float c = dot(f, f) - radius * radius;
+    float f2 = dot(f, f), r2 = radius * radius;
+    float c = f2 - r2;
     float q = b >= 0.0 ? b + sqrt_disc : b - sqrt_disc;   // never sign(b): sign(0) is 0
     if (q == 0.0) return false;        // tangent at the origin: only t = 0
     float t0 = c / q, t1 = q;
     t_near = min(t0, t1);
     t_far = max(t0, t1);
+    t_err = 8.0 * 5.9604645e-8 * (f2 + r2) / abs(q);  // 8 units of 2^-24
     return true;
 }
 
-// Closest hit with t in (0, t_max) of one sphere surface.
-bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 rel) {
-    float t_near, t_far, sqrt_disc;
-    vec3 l;
-    if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc)) return false;
-    if (t_near > 0.0 && t_near < t_max) {
+// Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
+// point and outward unit normal.
+bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n) {
+    float t_near, t_far, sqrt_disc, t_err;
+    vec3 l, rel;
+    if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return false;
+    if (t_near > t_err && t_near < t_max) {
         t = t_near;
         rel = l - sqrt_disc * ray.dir;
-    } else if (t_far > 0.0 && t_far < t_max) {
+    } else if (t_far > t_err && t_far < t_max) {
         t = t_far;
         rel = l + sqrt_disc * ray.dir;
     } else {
         return false;
     }
+    n = rel / radius;  // accurate to a few ulps at any distance
 #if NAIVE_NUMERICS
-    rel = ray.origin + t * ray.dir - center;  // the textbook hit point
+    p = ray.origin + t * ray.dir;  // the textbook hit point
+    n = (p - center) / radius;
+#else
+    // Build the point from the smaller numbers: centre + rel for a small
+    // sphere, origin + t d for a huge one (its centre is far from everything).
+    p = length(ray.origin) + t < length(center) + radius ? ray.origin + t * ray.dir : center + rel;
 #endif
     return true;
 }
@@ -95,19 +109,18 @@ bool closest_hit(Ray ray, out Hit hit) {
     for (int i = 0; i < NUM_SPHERES; ++i) {
         Sphere s = scene.spheres[i];
         float t;
-        vec3 rel;
-        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, rel)) {
+        vec3 p, n;
+        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n)) {
             int m = int(s.inner_material.y);
-            hit = Hit(t, s.center_radius.xyz + rel, rel / s.center_radius.w, m,
-                      1.0, scene.materials[m].kd_ior.a);
+            hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a);
             found = true;
         }
 #if HAS_SHELLS
         float inner = s.inner_material.x;
-        if (inner > 0.0 && hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, rel)) {
+        if (inner > 0.0 && hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n)) {
             int m = int(s.inner_material.y);
             // The inner surface has air inside and the material outside.
-            hit = Hit(t, s.center_radius.xyz + rel, rel / inner, m, scene.materials[m].kd_ior.a, 1.0);
+            hit = Hit(t, p, n, m, scene.materials[m].kd_ior.a, 1.0);
             found = true;
         }
 #endif
@@ -125,10 +138,10 @@ bool closest_hit(Ray ray, out Hit hit) {
 
 // How many times a straight segment (0, t_max) crosses one sphere surface.
 int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
-    float t_near, t_far, sqrt_disc;
+    float t_near, t_far, sqrt_disc, t_err;
     vec3 l;
-    if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc)) return 0;
-    return int(t_near > 0.0 && t_near < t_max) + int(t_far > 0.0 && t_far < t_max);
+    if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return 0;
+    return int(t_near > t_err && t_near < t_max) + int(t_far > t_err && t_far < t_max);
 }
 
 // S_l of the model: 1, times the kt of every surface crossed on the way to the
