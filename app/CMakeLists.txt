@@ -3,6 +3,7 @@ add_library(whitted_core STATIC
   core/scene_loader.cpp
   core/camera.cpp
   core/image_io.cpp
+  core/image_compare.cpp
   core/panorama_io.cpp)
 target_include_directories(whitted_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(whitted_core PUBLIC glm::glm nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
@@ -24,10 +25,25 @@ target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PkgConf
 target_compile_definitions(whitted_gl PRIVATE WHITTED_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 whitted_warnings(whitted_gl)
 
+# The CPU reference tracer: the spec's model in double precision, no GL.
+add_library(whitted_reference STATIC
+  reference/reference_tracer.cpp)
+target_link_libraries(whitted_reference PUBLIC whitted_core Threads::Threads)
+whitted_warnings(whitted_reference)
+
+# The numerical stress suite: shader against reference on hazardous scenes.
+add_library(whitted_stress STATIC
+  stress/stress_suite.cpp)
+target_link_libraries(whitted_stress PUBLIC whitted_gl whitted_reference)
+whitted_warnings(whitted_stress)
+
 # The front end: one executable with subcommands.
 add_executable(whitted
   cli/main.cpp
   cli/scene_flags.cpp
-  cli/render_command.cpp)
-target_link_libraries(whitted PRIVATE whitted_gl CLI11::CLI11 Threads::Threads)
+  cli/render_command.cpp
+  cli/reference_command.cpp
+  cli/compare_command.cpp
+  cli/stress_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)

@@ -2,19 +2,40 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# whitted_test(NAME SOURCES... [LIBS libs...]): a GoogleTest executable whose
-# cases are registered one by one with CTest, run from the source tree.
+# whitted_test(NAME SOURCES... [LIBS libs...] [PREFIX prefix]): a GoogleTest
+# executable whose cases are registered one by one with CTest, run from the
+# source tree; PREFIX is prepended to each case's CTest name.
 function(whitted_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "PREFIX" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
     WHITTED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WHITTED_BINARY="$<TARGET_FILE:whitted>")
   whitted_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}")
 endfunction()
 
 whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl)
 whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json)
 add_dependencies(backend_test whitted)
+
+# PREFIX: `ctest -R scene_loader` / `-R cli_errors` select these cases.
+whitted_test(scene_loader_test scene_loader_test.cpp LIBS whitted_core PREFIX scene_loader.)
+whitted_test(cli_errors_test cli_errors_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX cli_errors.)
+add_dependencies(cli_errors_test whitted)
+whitted_test(reference_test reference_test.cpp LIBS whitted_reference PREFIX reference.)
+whitted_test(image_compare_test image_compare_test.cpp LIBS whitted_core PREFIX image_compare.)
+
+# The numerical stress suite (scenes/stress/suite.json): one CTest per case,
+# each asserting its bound; then the negative control.
+file(READ ${PROJECT_SOURCE_DIR}/scenes/stress/suite.json STRESS_SUITE)
+string(REGEX MATCHALL "\"name\": \"[^\"]+\"" STRESS_NAMES "${STRESS_SUITE}")
+foreach(entry ${STRESS_NAMES})
+  string(REGEX REPLACE "\"name\": \"([^\"]+)\"" "\\1" case_name "${entry}")
+  add_test(NAME stress.${case_name} COMMAND whitted stress --case ${case_name}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/stress/suite.json)
+whitted_test(stress_teeth_test stress_teeth_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX stress_teeth.)
+add_dependencies(stress_teeth_test whitted)

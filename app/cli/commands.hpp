@@ -21,5 +21,8 @@ struct SceneFlags {
 void add_scene_flags(CLI::App& cmd, SceneFlags& flags);
 
 Runner add_render_command(CLI::App& app);
+Runner add_reference_command(CLI::App& app);
+Runner add_compare_command(CLI::App& app);
+Runner add_stress_command(CLI::App& app);
 
 }  // namespace whitted::cli

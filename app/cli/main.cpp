@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
     std::vector<std::pair<CLI::App*, cli::Runner>> commands;
     cli::Runner render = cli::add_render_command(app);
     commands.emplace_back(app.get_subcommand("render"), render);
+    cli::Runner reference = cli::add_reference_command(app);
+    commands.emplace_back(app.get_subcommand("reference"), reference);
+    cli::Runner compare = cli::add_compare_command(app);
+    commands.emplace_back(app.get_subcommand("compare"), compare);
+    cli::Runner stress = cli::add_stress_command(app);
+    commands.emplace_back(app.get_subcommand("stress"), stress);
 
     try {
         app.parse(argc, argv);

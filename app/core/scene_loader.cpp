@@ -96,8 +96,6 @@ public:
     }
 
     int integer(const json& j, const std::string& path) const {
-        if (j.is_number_float() && !std::isfinite(j.get<double>()))
-            fail(path, "must be finite (NaN and infinity are not allowed)");
         if (!j.is_number_integer()) fail(path, std::string("must be an integer, not ") + (j.is_number() ? "a fraction" : type_name(j)));
         auto v = j.get<long long>();
         if (v < -(1LL << 30) || v > (1LL << 30)) fail(path, "is out of range");
@@ -360,6 +358,18 @@ json parse_json(std::string_view text, const std::filesystem::path& file) {
         return json::parse(text.begin(), text.end(), cb, /*allow_exceptions=*/true, /*ignore_comments=*/true);
     } catch (const DuplicateKey& d) {
         throw InputError(file.string() + ": " + d.path + ": duplicate key (each key may appear once)");
+    } catch (const json::out_of_range& e) {
+        // A literal beyond the range of a double (1e999) is JSON's only way to
+        // spell infinity; nlohmann rejects it while parsing, before our
+        // callback sees the value, so the key it belongs to is the pending one.
+        if (e.id != 406) throw InputError(file.string() + ": malformed JSON: " + e.what());
+        std::string path = "(top level)";
+        if (!stack.empty()) {
+            const Frame& f = stack.back();
+            path = f.array ? index_path(f.path, static_cast<std::size_t>(f.index + 1)) : join_path(f.path, f.key);
+        }
+        throw InputError(file.string() + ": " + path +
+                         ": must be finite (NaN and infinity are not allowed; this number overflows a double)");
     } catch (const json::parse_error& e) {
         // nlohmann's message reads "[json.exception.parse_error.101] parse error at line L, column C: ...".
         std::string msg = e.what();

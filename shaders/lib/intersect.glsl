@@ -45,7 +45,8 @@ bool sphere_roots(Ray ray, vec3 center, float radius,
 
 // Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
 // point and outward unit normal.
-bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n) {
+bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
+                        out float scale) {
     float t_near, t_far, sqrt_disc, t_err;
     vec3 l, rel;
     if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return false;
@@ -58,14 +59,17 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
     } else {
         return false;
     }
-    n = rel / radius;  // accurate to a few ulps at any distance
+    n = safe_normalize(rel, ray.dir);  // rel / radius to a few ulps, at any distance
 #if NAIVE_NUMERICS
     p = ray.origin + t * ray.dir;  // the textbook hit point
     n = (p - center) / radius;
+    scale = 1.0;
 #else
     // Build the point from the smaller numbers: centre + rel for a small
     // sphere, origin + t d for a huge one (its centre is far from everything).
-    p = length(ray.origin) + t < length(center) + radius ? ray.origin + t * ray.dir : center + rel;
+    float from_ray = length(ray.origin) + t, from_center = length(center) + radius;
+    p = from_ray < from_center ? ray.origin + t * ray.dir : center + rel;
+    scale = min(from_ray, from_center);
 #endif
     return true;
 }
@@ -110,17 +114,18 @@ bool closest_hit(Ray ray, out Hit hit) {
         Sphere s = scene.spheres[i];
         float t;
         vec3 p, n;
-        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n)) {
+        float scale;
+        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, scale)) {
             int m = int(s.inner_material.y);
-            hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a);
+            hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a, scale);
             found = true;
         }
 #if HAS_SHELLS
         float inner = s.inner_material.x;
-        if (inner > 0.0 && hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n)) {
+        if (inner > 0.0 && hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n, scale)) {
             int m = int(s.inner_material.y);
             // The inner surface has air inside and the material outside.
-            hit = Hit(t, p, n, m, scene.materials[m].kd_ior.a, 1.0);
+            hit = Hit(t, p, n, m, scene.materials[m].kd_ior.a, 1.0, scale);
             found = true;
         }
 #endif
@@ -129,7 +134,7 @@ bool closest_hit(Ray ray, out Hit hit) {
     float t;
     vec3 p;
     if (hit_checker(ray, hit.t, t, p)) {
-        hit = Hit(t, p, vec3(0.0, 1.0, 0.0), checker_material(p), 1.0, 1.0);
+        hit = Hit(t, p, vec3(0.0, 1.0, 0.0), checker_material(p), 1.0, 1.0, length(ray.origin) + t);
         found = true;
     }
 #endif

@@ -14,6 +14,7 @@ struct Hit {
     int material;
     float ior_outside; // index on the side Ng points to
     float ior_inside;  // index on the other side
+    float scale;       // magnitude of the numbers `position` came from (sizes the offset)
 };
 
 // Normalises v, or returns `fallback` when v has no direction: normalize(0)
@@ -24,25 +25,19 @@ vec3 safe_normalize(vec3 v, vec3 fallback) {
 }
 
 // Moves a point off a surface along n (the side the new ray leaves on) by an
-// amount that scales with the point's coordinates: a fixed epsilon is too
-// small far from the origin and too big for tiny scenes. This is the
-// integer-ulp offset of Waechter and Binder (Ray Tracing Gems, ch. 6): 256
-// ulps per unit of n, and a fixed 1/65536 near zero, where ulps are tiny
-// (and where llvmpipe flushes denormals to zero).
-vec3 offset_ray(vec3 p, vec3 n) {
+// amount that scales with the numbers the point was computed from: a fixed
+// epsilon is too small far from the origin and too big in a tiny scene.
+// `scale` is that magnitude (|o| + t, or |centre| + radius); the error of p
+// is a few units of 2^-24 of it, and 256 of them clear it with room to spare
+// (the integer-ulp idea of Waechter and Binder, Ray Tracing Gems ch. 6, with
+// the error bound in place of their fixed offset near the origin, which is
+// 1.5% of the radius in a scene scaled by 1e-3).
+vec3 offset_ray(vec3 p, vec3 n, float scale) {
 #if NAIVE_NUMERICS
     return p + 1e-4 * n;  // the textbook epsilon, right only near scale 1
 #endif
-    const float ORIGIN = 1.0 / 32.0;
-    const float FLOAT_SCALE = 1.0 / 65536.0;
-    const float INT_SCALE = 256.0;
-    ivec3 of_i = ivec3(INT_SCALE * n);
-    vec3 p_i = vec3(intBitsToFloat(floatBitsToInt(p.x) + (p.x < 0.0 ? -of_i.x : of_i.x)),
-                    intBitsToFloat(floatBitsToInt(p.y) + (p.y < 0.0 ? -of_i.y : of_i.y)),
-                    intBitsToFloat(floatBitsToInt(p.z) + (p.z < 0.0 ? -of_i.z : of_i.z)));
-    return vec3(abs(p.x) < ORIGIN ? p.x + FLOAT_SCALE * n.x : p_i.x,
-                abs(p.y) < ORIGIN ? p.y + FLOAT_SCALE * n.y : p_i.y,
-                abs(p.z) < ORIGIN ? p.z + FLOAT_SCALE * n.z : p_i.z);
+    float magnitude = max(scale, max(abs(p.x), max(abs(p.y), abs(p.z))));
+    return p + n * max(256.0 * 5.9604645e-8 * magnitude, 1e-30);  // 1e-30: never a denormal
 }
 
 bool any_positive(vec3 c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }

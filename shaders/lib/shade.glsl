@@ -7,7 +7,8 @@
 
 float phong_specular(float r_dot_v, float shininess) {
     // pow(0, 0) is undefined in GLSL; the model takes x^0 = 1.
-    return shininess == 0.0 ? 1.0 : pow(max(r_dot_v, 0.0), shininess);
+    // R_L.V is clamped to 1 as well: rounding can exceed it, and x^200 amplifies that.
+    return shininess == 0.0 ? 1.0 : pow(clamp(r_dot_v, 0.0, 1.0), shininess);
 }
 
 vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
@@ -21,7 +22,7 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
         float n_dot_l = dot(N, L);
         if (n_dot_l <= 0.0) continue;  // light behind the surface: both terms are 0
         // The shadow ray leaves on the lit side; it ends at the light.
-        Ray shadow = Ray(offset_ray(hit.position, N), L);
+        Ray shadow = Ray(offset_ray(hit.position, N, hit.scale), L);
         vec3 S = shadow_factor(shadow, length(scene.lights[i].position.xyz - shadow.origin));
         if (!any_positive(S)) continue;
         vec3 R_L = 2.0 * n_dot_l * N - L;

@@ -8,13 +8,6 @@
 // depth k leaves at most one sibling pending per level above it, so
 // MAX_DEPTH + 1 entries always suffice: the stack cannot overflow.
 
-struct PendingRay {
-    Ray ray;
-    vec3 weight;  // product of kr / kt from the primary ray to this one
-    float mu;     // index of the medium the ray travels in
-    int depth;    // 0 for the primary ray
-};
-
 const int STACK_SIZE = MAX_DEPTH + 1;
 
 // Whether a child ray of weight w gets traced: min_weight (like POV-Ray's
@@ -23,45 +16,72 @@ bool worth_tracing(vec3 coefficient, vec3 w) {
     return any_positive(coefficient) && max3(w) >= scene.trace_params.x;
 }
 
+// The pending rays, one array per field: entry i is the ray
+// (origins[i], dirs[i]) with its weight (the product of kr / kt from the
+// primary ray to it), the index mus[i] of the medium it travels in, and its
+// depth (0 for the primary ray).
+vec3 origins[STACK_SIZE];
+vec3 dirs[STACK_SIZE];
+vec3 weights[STACK_SIZE];
+float mus[STACK_SIZE];
+int depths[STACK_SIZE];
+int top;
+
+void push(Ray ray, vec3 weight, float mu, int depth) {
+    origins[top] = ray.origin;
+    dirs[top] = ray.dir;
+    weights[top] = weight;
+    mus[top] = mu;
+    depths[top] = depth;
+    ++top;
+}
+
 vec3 trace(Ray primary, float mu) {
-    PendingRay stack[STACK_SIZE];
-    int top = 0;
-    stack[top++] = PendingRay(primary, vec3(1.0), mu, 0);
+    top = 0;
+    push(primary, vec3(1.0), mu, 0);
     vec3 color = vec3(0.0);
 
     while (top > 0) {
-        PendingRay cur = stack[--top];
-        vec3 d = cur.ray.dir;
+        --top;
+        Ray ray = Ray(origins[top], dirs[top]);
+        vec3 weight = weights[top];
+        float cur_mu = mus[top];
+        int depth = depths[top];
+        vec3 d = ray.dir;
         Hit hit;
-        if (!closest_hit(cur.ray, hit)) {
-            color += cur.weight * environment(d);
+        if (!closest_hit(ray, hit)) {
+            color += weight * environment(d);
             continue;
         }
         Material m = scene.materials[hit.material];
         bool entering = dot(d, hit.normal) < 0.0;
         vec3 N = entering ? hit.normal : -hit.normal;  // N faces the ray
-        color += cur.weight * direct_light(hit, N, d, m);
+        color += weight * direct_light(hit, N, d, m);
 
-        if (cur.depth >= MAX_DEPTH) continue;
+        if (depth >= MAX_DEPTH) continue;
 
         // Both children leave from here; at most two pushes, so top <= depth + 2.
-        vec3 reflected = d - 2.0 * dot(d, N) * N;
-        vec3 w_reflect = cur.weight * m.kr.rgb;
+        // Renormalised: a direction a little off unit length makes the next
+        // hit's normal (l -/+ sqrt_disc d) / r a little off too, and inside a
+        // thin shell, bouncing by total internal reflection, the two errors
+        // feed each other until the colour explodes (seen at depth 10).
+        vec3 reflected = safe_normalize(d - 2.0 * dot(d, N) * N, N);
+        vec3 w_reflect = weight * m.kr.rgb;
         bool push_reflect = false;
 #if HAS_REFLECTION
         push_reflect = worth_tracing(m.kr.rgb, w_reflect);
 #endif
 
 #if HAS_TRANSMISSION
-        vec3 w_transmit = cur.weight * m.kt.rgb;
+        vec3 w_transmit = weight * m.kt.rgb;
         if (worth_tracing(m.kt.rgb, w_transmit)) {
             float eta_i, eta_t;
             vec3 Nt;
 #if MODEL_COURSE
             // The slides' index toggle: from air into the material's ior,
             // from anything else back to air with the normal flipped.
-            bool into = cur.mu == 1.0;
-            eta_i = cur.mu;
+            bool into = cur_mu == 1.0;
+            eta_i = cur_mu;
             eta_t = into ? m.kd_ior.a : 1.0;
             Nt = into ? hit.normal : -hit.normal;
 #else
@@ -76,7 +96,7 @@ vec3 trace(Ray primary, float mu) {
                 vec3 T = safe_normalize(eta * d - (eta * cos_i + sqrt(k)) * Nt, d);
                 // Leave on the side T goes to.
                 vec3 side = dot(T, hit.normal) >= 0.0 ? hit.normal : -hit.normal;
-                stack[top++] = PendingRay(Ray(offset_ray(hit.position, side), T), w_transmit, eta_t, cur.depth + 1);
+                push(Ray(offset_ray(hit.position, side, hit.scale), T), w_transmit, eta_t, depth + 1);
             }
 #if !MODEL_COURSE
             else if (push_reflect) {
@@ -92,7 +112,7 @@ vec3 trace(Ray primary, float mu) {
         }
 #endif
         if (push_reflect)
-            stack[top++] = PendingRay(Ray(offset_ray(hit.position, N), reflected), w_reflect, cur.mu, cur.depth + 1);
+            push(Ray(offset_ray(hit.position, N, hit.scale), reflected), w_reflect, cur_mu, depth + 1);
     }
     return color;
 }

@@ -1,0 +1,78 @@
+// whitted reference SCENE -o OUT: the same frame as `render`, from the CPU
+// reference tracer in double precision (no GL at all).
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "core/image_io.hpp"
+#include "reference/reference_tracer.hpp"
+
+namespace whitted::cli {
+
+Runner add_reference_command(CLI::App& app) {
+    struct Options {
+        SceneFlags scene;
+        std::string output;
+        bool json = false;
+        int threads = 0;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("reference", "Render a scene with the CPU reference tracer (double precision)");
+    add_scene_flags(*cmd, opt->scene);
+    // Accepted so that render and reference take the same command line.
+    cmd->get_option("--backend")->description("Ignored: the reference tracer uses no GL");
+    cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
+    cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+    cmd->add_option("--threads", opt->threads, "Worker threads (default 0: every core)")->check(CLI::NonNegativeNumber);
+
+    return [opt]() {
+        Scene scene = load_scene(opt->scene.scene);
+        apply_overrides(scene, opt->scene.overrides);
+        const auto ext = std::filesystem::path(opt->output).extension();
+        if (ext != ".png" && ext != ".exr")
+            throw whitted::Error(ExitCode::Usage, "--output: " + opt->output + ": use a .png (8-bit) or .exr (float) file name");
+
+        reference::RenderOptions options;
+        options.threads = opt->threads;
+        const reference::RenderResult result = reference::render(scene, options);
+        write_image(result.image, opt->output);
+
+        const reference::RayStats& rays = result.stats;
+        if (opt->json) {
+            nlohmann::json j = {
+                {"renderer", "cpu-reference (double)"},
+                {"width", scene.width},
+                {"height", scene.height},
+                {"max_depth", scene.trace.max_depth},
+                {"aa", scene.trace.aa},
+                {"min_weight", scene.trace.min_weight},
+                {"model", scene.trace.model == Model::Course ? "course" : "whitted"},
+                {"frame_ms", result.wall_ms},
+                {"threads", result.threads},
+                {"output", std::filesystem::absolute(opt->output).string()},
+                {"rays",
+                 {{"primary", rays.primary},
+                  {"shadow", rays.shadow},
+                  {"reflected", rays.reflected},
+                  {"transmitted", rays.transmitted},
+                  {"tir", rays.tir},
+                  {"total", rays.total()}}},
+            };
+            std::cout << j.dump() << "\n";
+        } else {
+            std::cout << "renderer: cpu-reference (double), " << result.threads << " threads\n"
+                      << "image:    " << scene.width << "x" << scene.height << ", depth " << scene.trace.max_depth
+                      << ", aa " << scene.trace.aa << "\n"
+                      << "frame:    " << std::fixed << std::setprecision(2) << result.wall_ms << " ms (wall)\n"
+                      << "rays:     " << rays.primary << " primary, " << rays.shadow << " shadow, " << rays.reflected
+                      << " reflected, " << rays.transmitted << " transmitted, " << rays.tir << " TIR\n"
+                      << "wrote:    " << opt->output << "\n";
+        }
+        return 0;
+    };
+}
+
+}  // namespace whitted::cli

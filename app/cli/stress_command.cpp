@@ -1,0 +1,81 @@
+// whitted stress: the numerical stress suite, as a table.
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "stress/stress_suite.hpp"
+
+namespace whitted::cli {
+
+Runner add_stress_command(CLI::App& app) {
+    struct Options {
+        std::string suite = "scenes/stress/suite.json";
+        std::vector<std::string> only;
+        bool naive = false, json = false;
+        std::string backend = "auto", images;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("stress", "Run the numerical stress suite: shader against the CPU reference");
+    cmd->add_option("--suite", opt->suite, "Suite manifest (default scenes/stress/suite.json)");
+    cmd->add_option("--case", opt->only, "Run only these cases (repeatable)");
+    cmd->add_flag("--naive", opt->naive, "Run the textbook numerics (naive quadratic, fixed epsilon, world coordinates)");
+    cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    cmd->add_option("--images", opt->images, "Write each case's shader, reference and diff images to this directory");
+    cmd->add_flag("--json", opt->json, "Print one JSON object instead of the table");
+
+    return [opt]() {
+        auto cases = stress::load_suite(opt->suite);
+        if (!opt->only.empty()) {
+            std::vector<stress::Case> picked;
+            for (const auto& name : opt->only) {
+                auto it = std::find_if(cases.begin(), cases.end(), [&](const stress::Case& c) { return c.name == name; });
+                if (it == cases.end()) throw whitted::Error(ExitCode::Usage, "--case: no case named \"" + name + "\" in " + opt->suite);
+                picked.push_back(*it);
+            }
+            cases = picked;
+        }
+        auto backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
+        auto context = gl::create_headless_context(backend);
+        stress::RunOptions run_options;
+        run_options.naive = opt->naive;
+        if (!opt->images.empty()) {
+            std::filesystem::create_directories(opt->images);
+            run_options.image_dir = opt->images;
+        }
+        nlohmann::json rows = nlohmann::json::array();
+        bool all = true;
+        if (!opt->json)
+            std::cout << std::left << std::setw(16) << "case" << std::right << std::setw(10) << "bound" << std::setw(12)
+                      << "measured" << std::setw(10) << ">2 lv" << std::setw(8) << "bad px" << std::setw(6) << "NaN"
+                      << "  result\n";
+        for (const auto& c : cases) {
+            stress::Outcome o = stress::run_case(c, run_options);
+            all = all && o.pass;
+            rows.push_back({{"case", o.name}, {"kind", c.kind}, {"bound", o.bound}, {"measured", o.measured},
+                            {"strict", o.strict}, {"bad_pixels", o.bad_pixels}, {"nan", o.nans}, {"pass", o.pass},
+                            {"note", o.note}, {"why", c.why}});
+            if (!opt->json) {
+                const bool share = c.kind == "compare";
+                auto fmt = [share](double v) {
+                    std::ostringstream s;
+                    if (share) s << std::fixed << std::setprecision(3) << 100.0 * v << "%";
+                    else s << std::fixed << std::setprecision(3) << v << "lv";
+                    return s.str();
+                };
+                std::cout << std::left << std::setw(16) << o.name << std::right << std::setw(10) << fmt(o.bound)
+                          << std::setw(12) << fmt(o.measured) << std::setw(10) << fmt(o.strict) << std::setw(8)
+                          << o.bad_pixels << std::setw(6) << o.nans << "  " << (o.pass ? "pass" : "FAIL") << "\n"
+                          << std::flush;
+            }
+        }
+        if (opt->json)
+            std::cout << nlohmann::json{{"renderer", context->info().renderer}, {"naive", opt->naive}, {"pass", all}, {"cases", rows}}.dump()
+                      << "\n";
+        return all ? 0 : 1;
+    };
+}
+
+}  // namespace whitted::cli

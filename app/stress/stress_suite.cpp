@@ -1,0 +1,127 @@
+#include "stress_suite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/image_compare.hpp"
+#include "core/image_io.hpp"
+#include "core/scene_loader.hpp"
+#include "gl/offscreen.hpp"
+#include "reference/reference_tracer.hpp"
+
+namespace whitted::stress {
+namespace {
+
+Image render_gl(const Scene& scene, bool naive) {
+    gl::PassOptions options;
+    options.naive = naive;
+    gl::RenderPass pass(scene, options);
+    return gl::render_offscreen(pass).image;
+}
+
+std::size_t non_finite(const Image& img) {
+    return static_cast<std::size_t>(std::count_if(img.rgb.begin(), img.rgb.end(), [](float v) { return !std::isfinite(v); }));
+}
+
+Outcome run_compare(const Case& c, const RunOptions& o) {
+    Outcome out;
+    Scene scene = load_scene(c.scene);
+    Scene truth = load_scene(c.truth);
+    Image gl = render_gl(scene, o.naive);
+    Image ref = reference::render(truth).image;
+    CompareResult r = compare_images(gl, ref);
+    out.measured = r.outside_neighbourhood;
+    out.strict = r.over_2;
+    out.bad_pixels = static_cast<std::size_t>(std::llround(r.outside_neighbourhood * static_cast<double>(r.pixels)));
+    out.nans = r.nan_a + r.inf_a;
+    out.pass = out.measured <= c.bound && out.nans == 0;
+    if (!o.image_dir.empty()) {
+        write_image(gl, o.image_dir / (c.name + "-gl.png"));
+        write_image(ref, o.image_dir / (c.name + "-ref.png"));
+        write_image(diff_heatmap(gl, ref), o.image_dir / (c.name + "-diff.png"));
+    }
+    return out;
+}
+
+// Every level adds kr/kt-weighted, non-negative terms, so no pixel may get
+// darker as max_depth grows, and the change per level must die out.
+Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
+    Outcome out;
+    Scene scene = load_scene(c.scene);
+    const int deepest = scene.trace.max_depth;
+    Image prev;
+    std::vector<char> bad(static_cast<std::size_t>(scene.width * scene.height), 0);
+    double worst_drop = 0.0, last_change = 0.0;
+    for (int d = 0; d <= deepest; ++d) {
+        scene.trace.max_depth = d;
+        Image img = render_gl(scene, o.naive);
+        out.nans += non_finite(img);
+        if (d > 0) {
+            last_change = 0.0;
+            for (std::size_t i = 0; i < img.rgb.size(); ++i) {
+                double drop = (static_cast<double>(prev.rgb[i]) - img.rgb[i]) * 255.0;
+                if (drop > c.bound) bad[i / 3] = 1;
+                worst_drop = std::max(worst_drop, drop);
+                last_change = std::max(last_change, std::abs(drop));
+            }
+        }
+        prev = std::move(img);
+    }
+    out.bad_pixels = static_cast<std::size_t>(std::count(bad.begin(), bad.end(), 1));
+    out.measured = worst_drop;
+    out.strict = last_change;
+    // Converged: the last level changes no pixel by a whole level.
+    out.pass = out.bad_pixels == 0 && out.nans == 0 && last_change < 1.0;
+    std::ostringstream note;
+    note << "largest drop " << worst_drop << " levels; depth " << deepest - 1 << " -> " << deepest << " changes at most "
+         << last_change << " levels";
+    out.note = note.str();
+    return out;
+}
+
+}  // namespace
+
+std::vector<Case> load_suite(const std::filesystem::path& manifest) {
+    std::ifstream in(manifest);
+    if (!in) throw InputError(manifest.string() + ": cannot open the stress suite manifest");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in, nullptr, true, true);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(manifest.string() + ": malformed JSON: " + e.what());
+    }
+    std::vector<Case> cases;
+    const auto dir = manifest.parent_path();
+    for (std::size_t i = 0; i < j.at("cases").size(); ++i) {
+        const auto& e = j["cases"][i];
+        const std::string where = manifest.string() + ": cases[" + std::to_string(i) + "]";
+        try {
+            Case c;
+            c.name = e.at("name").get<std::string>();
+            c.kind = e.value("kind", "compare");
+            c.scene = dir / e.at("scene").get<std::string>();
+            c.truth = e.contains("truth") ? dir / e["truth"].get<std::string>() : c.scene;
+            c.bound = e.at("bound").get<double>();
+            c.why = e.value("why", "");
+            if (c.kind != "compare" && c.kind != "depth-sweep") throw InputError(where + ".kind: must be compare or depth-sweep");
+            cases.push_back(c);
+        } catch (const nlohmann::json::exception& ex) {
+            throw InputError(where + ": " + ex.what());
+        }
+    }
+    return cases;
+}
+
+Outcome run_case(const Case& c, const RunOptions& options) {
+    Outcome out = c.kind == "depth-sweep" ? run_depth_sweep(c, options) : run_compare(c, options);
+    out.name = c.name;
+    out.bound = c.bound;
+    return out;
+}
+
+}  // namespace whitted::stress

@@ -1,0 +1,46 @@
+// The numerical stress suite (scenes/stress/suite.json): each case renders a
+// hazardous scene with the GLSL tracer and measures it against the double-
+// precision reference, with a bound that the robust shader holds and the
+// textbook one (--naive) does not.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gl/context.hpp"
+
+namespace whitted::stress {
+
+struct Case {
+    std::string name;
+    std::string kind;                 // "compare" or "depth-sweep"
+    std::filesystem::path scene;      // what the shader renders
+    std::filesystem::path truth;      // what the reference renders (default: scene)
+    double bound = 0.0;               // compare: max share of pixels outside the 3x3 neighbourhood
+                                      // depth-sweep: max levels a pixel may drop when depth grows
+    std::string why;                  // what the case stresses
+};
+
+struct Outcome {
+    std::string name;
+    double bound = 0.0;
+    double measured = 0.0;        // the quantity the bound applies to
+    double strict = 0.0;          // share of pixels with a channel off by > 2 levels (compare)
+    std::size_t bad_pixels = 0;   // pixels outside the neighbourhood / non-monotone pixels
+    std::size_t nans = 0;         // NaN and infinite channels in the shader's image
+    bool pass = false;
+    std::string note;
+};
+
+// Reads the manifest; paths in it are relative to it. Throws InputError.
+std::vector<Case> load_suite(const std::filesystem::path& manifest);
+
+struct RunOptions {
+    bool naive = false;                  // the textbook numerics instead of the robust ones
+    std::filesystem::path image_dir;     // when set, writes <case>-gl.png, -ref.png, -diff.png there
+};
+
+Outcome run_case(const Case& c, const RunOptions& options);
+
+}  // namespace whitted::stress
