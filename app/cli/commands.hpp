@@ -17,7 +17,11 @@ struct SceneFlags {
     std::string scene;
     Overrides overrides;
     std::string backend = "auto";
+    std::string model;  // empty: the scene's trace.model
 };
+
+// Loads the scene and applies the flags (the one way every command does it).
+Scene load_with_flags(const SceneFlags& flags);
 void add_scene_flags(CLI::App& cmd, SceneFlags& flags);
 
 Runner add_render_command(CLI::App& app);

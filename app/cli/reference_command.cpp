@@ -29,11 +29,8 @@ Runner add_reference_command(CLI::App& app) {
     cmd->add_option("--threads", opt->threads, "Worker threads (default 0: every core)")->check(CLI::NonNegativeNumber);
 
     return [opt]() {
-        Scene scene = load_scene(opt->scene.scene);
-        apply_overrides(scene, opt->scene.overrides);
-        const auto ext = std::filesystem::path(opt->output).extension();
-        if (ext != ".png" && ext != ".exr")
-            throw whitted::Error(ExitCode::Usage, "--output: " + opt->output + ": use a .png (8-bit) or .exr (float) file name");
+        Scene scene = load_with_flags(opt->scene);
+        check_output_path(opt->output);  // before spending time on the frame
 
         reference::RenderOptions options;
         options.threads = opt->threads;

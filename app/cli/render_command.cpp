@@ -41,12 +41,8 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_option("--shader", opt->shader, "Fragment shader to use instead of shaders/whitted.frag.glsl");
 
     return [opt]() {
-        Scene scene = load_scene(opt->scene.scene);
-        apply_overrides(scene, opt->scene.overrides);
-        // Check the output path before spending time on the frame.
-        if (std::filesystem::path(opt->output).extension() != ".png" &&
-            std::filesystem::path(opt->output).extension() != ".exr")
-            throw whitted::Error(ExitCode::Usage, "--output: " + opt->output + ": use a .png (8-bit) or .exr (float) file name");
+        Scene scene = load_with_flags(opt->scene);
+        check_output_path(opt->output);  // before spending time on the frame
 
         auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
         gl::PassOptions pass_options;

@@ -10,8 +10,18 @@ void add_scene_flags(CLI::App& cmd, SceneFlags& f) {
     cmd.add_option("--aa", f.overrides.aa, "Antialiasing: an aa x aa grid of samples per pixel (trace.aa)");
     cmd.add_option("--min-weight", f.overrides.min_weight,
                    "Skip secondary rays whose weight is below this in every channel (trace.min_weight)");
+    cmd.add_option("--model", f.model, "Shading model: whitted (the spec's) or course (the slides' simplifications)")
+        ->check(CLI::IsMember({"whitted", "course"}));
     cmd.add_option("--backend", f.backend, "Headless GL: auto (EGL, then OSMesa), egl or osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+}
+
+Scene load_with_flags(const SceneFlags& f) {
+    Scene scene = load_scene(f.scene);
+    Overrides o = f.overrides;
+    if (!f.model.empty()) o.model = f.model == "course" ? Model::Course : Model::Whitted;
+    apply_overrides(scene, o);
+    return scene;
 }
 
 }  // namespace whitted::cli

@@ -31,13 +31,24 @@ Format format_for(const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_image(const Image& image, const std::filesystem::path& path) {
-    const Format format = format_for(path);
+void check_output_path(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (ext != ".png" && ext != ".exr")
+        throw Error(ExitCode::Usage, "--output: " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
     std::filesystem::path dir = path.parent_path();
     if (dir.empty()) dir = ".";
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec))
         throw InputError(path.string() + ": the output directory " + dir.string() + " does not exist (create it first)");
+}
+
+void write_image(const Image& image, const std::filesystem::path& path) {
+    const Format format = format_for(path);
+    check_output_path(path);
+    std::filesystem::path dir = path.parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
 
     // Same directory, so rename() is atomic; same extension, so OIIO picks the format.
     std::filesystem::path tmp = dir / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());

@@ -12,6 +12,11 @@ namespace whitted {
 // The spec's 8-bit quantisation of one channel; NaN maps to 0.
 std::uint8_t to_8bit(float c);
 
+// Checks, before any work, that `path` can take an image: a .png or .exr
+// name in a directory that exists. Throws Error(Usage) for the extension,
+// InputError for the directory.
+void check_output_path(const std::filesystem::path& path);
+
 // Writes `image` to `path`; the format follows the extension (.png, .exr).
 // The file appears atomically (temporary file + rename) or not at all.
 // Throws InputError for an unsupported extension or a missing directory,

@@ -14,8 +14,10 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const st
 
 RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
     : scene_(scene), features_(features_for(scene, options.specialize, options.naive)) {
-    program_ = build_program(features_, options.fragment_shader);
+    // Upload first: it names the GL limit a big scene exceeds, where the
+    // linker would only say the uniform block is too big.
     resources_ = std::make_unique<SceneResources>(scene_, features_);
+    program_ = build_program(features_, options.fragment_shader);
     glGenVertexArrays(1, &vao_);  // core profile draws need a VAO, even an empty one
     loc_image_size_ = program_->uniform("u_image_size");
     loc_tile_origin_ = program_->uniform("u_tile_origin");

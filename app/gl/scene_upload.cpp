@@ -154,12 +154,13 @@ void SceneResources::update(const Scene& scene, const ProgramFeatures& features)
 
 void SceneResources::bind(GLuint program) const {
     GLuint block = glGetUniformBlockIndex(program, "SceneBlock");
-    if (block == GL_INVALID_INDEX) throw EnvironmentError("the program has no SceneBlock uniform block");
+    if (block == GL_INVALID_INDEX)
+        throw InputError("the shader declares no SceneBlock uniform block (include lib/scene.glsl and use it)");
     GLint data_size = 0;
     glGetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_DATA_SIZE, &data_size);
     if (static_cast<std::size_t>(data_size) != size_)
-        throw EnvironmentError("SceneBlock is " + std::to_string(data_size) + " bytes in the shader but " +
-                               std::to_string(size_) + " on the host: shaders/lib/scene.glsl and scene_upload.cpp disagree");
+        throw InputError("the shader's SceneBlock is " + std::to_string(data_size) + " bytes but the host uploads " +
+                         std::to_string(size_) + ": the shader's copy of shaders/lib/scene.glsl differs from app/gl/scene_upload.cpp");
     glUniformBlockBinding(program, block, 0);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_);
     glActiveTexture(GL_TEXTURE0);

@@ -16,6 +16,11 @@ struct Assembler {
     ShaderSource out;
     std::vector<std::filesystem::path> open;  // include stack, for cycle detection
 
+    void append(const std::string& line, int file, int number) {
+        out.text += line + "\n";
+        out.lines.push_back({file, number});
+    }
+
     void add(const std::filesystem::path& file, const std::string& from) {
         std::filesystem::path canonical = std::filesystem::weakly_canonical(file);
         for (const auto& f : open)
@@ -26,7 +31,6 @@ struct Assembler {
         out.files.push_back(canonical);
         const int index = static_cast<int>(out.names.size());
         out.names.push_back(display_path(file));
-        out.text += "#line 1 " + std::to_string(index) + "\n";
         std::string line;
         int number = 0;
         static const std::regex include_re(R"(^\s*#\s*include\s*(.*)$)");
@@ -41,9 +45,8 @@ struct Assembler {
                 if (!std::regex_match(arg, q, quoted_re))
                     throw InputError(where + ": malformed #include; write #include \"file.glsl\"");
                 add(file.parent_path() / q[1].str(), where);
-                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
             } else {
-                out.text += line + "\n";
+                append(line, index, number);
             }
         }
         open.pop_back();
@@ -55,8 +58,11 @@ struct Assembler {
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
                              const std::string& version_line) {
     Assembler a;
-    a.out.text = version_line + "\n#line 1 0\n" + prelude + "\n";
     a.out.names.push_back("<defines>");
+    a.append(version_line, 0, 0);
+    std::istringstream defines(prelude);
+    std::string line;
+    for (int n = 1; std::getline(defines, line); ++n) a.append(line, 0, n);
     a.add(file, display_path(file));
     return std::move(a.out);
 }
@@ -68,14 +74,17 @@ std::string map_info_log(const std::string& log, const ShaderSource& source) {
     std::string line, result;
     while (std::getline(in, line)) {
         std::smatch m;
-        auto name = [&](const std::string& idx) {
-            std::size_t k = std::stoul(idx);
-            return k < source.names.size() ? source.names[k] : "<source " + idx + ">";
+        // Everything is source string 0; its line numbers index the table.
+        auto where = [&](const std::string& text_line) {
+            std::size_t k = std::stoul(text_line);
+            if (k == 0 || k > source.lines.size()) return "line " + text_line;
+            const SourceLine& s = source.lines[k - 1];
+            return source.names[static_cast<std::size_t>(s.file)] + ":" + std::to_string(s.line);
         };
         if (std::regex_search(line, m, mesa_re))
-            line = name(m[1]) + ":" + m[2].str() + ":" + m[3].str() + ":" + m.suffix().str();
+            line = where(m[2]) + ":" + m[3].str() + ":" + m.suffix().str();
         else if (std::regex_search(line, m, nvidia_re))
-            line = name(m[1]) + ":" + m[2].str() + ":" + m.suffix().str();
+            line = where(m[2]) + ":" + m.suffix().str();
         if (!line.empty()) result += line + "\n";
     }
     return result;

@@ -9,14 +9,23 @@
 
 namespace whitted::gl {
 
+struct SourceLine {
+    int file = 0;  // index into ShaderSource::names
+    int line = 0;  // 1-based line in that file
+};
+
 struct ShaderSource {
     std::string text;                         // what glShaderSource receives
-    std::vector<std::string> names;           // names[k]: file of GLSL source-string number k
+    std::vector<std::string> names;           // names[0] = "<defines>", then every file, in include order
+    std::vector<SourceLine> lines;            // lines[k]: where line k + 1 of `text` came from
     std::vector<std::filesystem::path> files; // every file read (for hot reload)
 };
 
-// Reads `file`, resolving includes relative to the including file. `prelude`
-// (the #defines) is source-string 0, named "<defines>". Throws InputError for
+// Reads `file`, resolving includes relative to the including file, after
+// `version_line` and `prelude` (the #defines, named "<defines>"). No #line
+// directives: drivers disagree on which errors honour their source-string
+// numbers (Mesa drops them for type errors), so the host keeps a table from
+// each line of the text to its file and line instead. Throws InputError for
 // a missing file, an include cycle or a malformed #include.
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
                              const std::string& version_line = "#version 330 core");

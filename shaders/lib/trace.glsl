@@ -25,7 +25,7 @@ vec3 dirs[STACK_SIZE];
 vec3 weights[STACK_SIZE];
 float mus[STACK_SIZE];
 int depths[STACK_SIZE];
-int top;
+int top = 0;
 
 void push(Ray ray, vec3 weight, float mu, int depth) {
     origins[top] = ray.origin;
