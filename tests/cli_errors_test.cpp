@@ -20,6 +20,7 @@
 
 #include "core/image.hpp"
 #include "core/image_io.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -41,42 +42,7 @@ std::string read_file(const fs::path& p) {
     return ss.str();
 }
 
-// A unique directory under the system temp directory, removed on destruction.
-class TempDir {
-public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = "whitted-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-        if (info) name += std::string("-") + info->name();
-        for (char& ch : name)  // parameterised names hold '/', which would nest directories
-            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
-        path_ = fs::temp_directory_path() / name;
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const fs::path& path() const { return path_; }
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-
-    fs::path write(const std::string& name, const std::string& contents) const {
-        fs::path p = path_ / name;
-        std::ofstream out(p, std::ios::binary);
-        out << contents;
-        out.close();
-        EXPECT_TRUE(out) << "cannot write " << p;
-        return p;
-    }
-
-private:
-    fs::path path_;
-};
+using whitted::test::TempDir;
 
 // Every entry of a directory, hidden ones included, sorted.
 std::vector<std::string> entries(const fs::path& dir) {

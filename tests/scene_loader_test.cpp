@@ -21,6 +21,7 @@
 #include "core/image_io.hpp"
 #include "core/scene.hpp"
 #include "core/scene_loader.hpp"
+#include "temp_dir.hpp"
 
 namespace whitted {
 namespace {
@@ -31,41 +32,7 @@ using json = nlohmann::json;
 // The file name inline scenes pretend to come from; every message must name it.
 const fs::path kInlineFile = "/virtual/scenes/inline_scene.json";
 
-// A unique directory under the system temp directory, removed on destruction.
-class TempDir {
-public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = "whitted-scene-loader-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-        if (info) name += std::string("-") + info->name();
-        for (char& ch : name)  // parameterised names hold '/', which would nest directories
-            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
-        path_ = fs::temp_directory_path() / name;
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const fs::path& path() const { return path_; }
-
-    fs::path write(const std::string& name, std::string_view contents) const {
-        fs::path p = path_ / name;
-        std::ofstream out(p, std::ios::binary);
-        out << contents;
-        out.close();
-        EXPECT_TRUE(out) << "cannot write " << p;
-        return p;
-    }
-
-private:
-    fs::path path_;
-};
+using whitted::test::TempDir;
 
 // A small valid scene that exercises every section; invalid cases mutate it.
 json base_scene() {
