@@ -79,6 +79,19 @@ std::string input_error(std::string_view text, const fs::path& file = kInlineFil
     return {};
 }
 
+// The message of the InputError that load_scene throws for `file`, or a
+// test failure (and "") when it throws none.
+std::string file_error(const fs::path& file) {
+    try {
+        load_scene(file);
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.code(), ExitCode::InvalidInput);
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError, " << file << " was accepted";
+    return {};
+}
+
 // Checks the contract's shape "FILE: KEY.PATH: reason": the message starts
 // with the file and exactly this key path, and the reason mentions `why`.
 void expect_invalid(std::string_view text, const std::string& key_path, const std::string& why) {
@@ -562,46 +575,31 @@ TEST(SceneLoaderInvalid, ImageSize) {
 TEST(SceneLoaderInvalid, MissingPanoramaFile) {
     TempDir dir;
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "nope.exr"; }));
-    try {
-        load_scene(file);
-        FAIL() << "a missing panorama was accepted";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
-        EXPECT_NE(msg.find((dir.path() / "nope.exr").string()), std::string::npos) << "names the resolved path: " << msg;
-        EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
-        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
+    const std::string msg = file_error(file);
+    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find((dir.path() / "nope.exr").string()), std::string::npos) << "names the resolved path: " << msg;
+    EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
 TEST(SceneLoaderInvalid, PanoramaThatIsADirectory) {
     TempDir dir;
     fs::create_directories(dir.path() / "sky.exr");
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "sky.exr"; }));
-    try {
-        load_scene(file);
-        FAIL() << "a directory was accepted as a panorama";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
-        EXPECT_NE(msg.find("sky.exr"), std::string::npos) << msg;
-    }
+    const std::string msg = file_error(file);
+    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("sky.exr"), std::string::npos) << msg;
 }
 
 TEST(SceneLoaderInvalid, UnreadablePanorama) {
     TempDir dir;
     dir.write("x.exr", "this is a text file, not an OpenEXR image\n");
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "x.exr"; }));
-    try {
-        load_scene(file);
-        FAIL() << "a text file was accepted as a panorama";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
-        EXPECT_NE(msg.find((dir.path() / "x.exr").string()), std::string::npos) << msg;
-        EXPECT_NE(msg.find("cannot read"), std::string::npos) << msg;
-        EXPECT_EQ(msg.find('\n'), std::string::npos) << "message is not one line: " << msg;
-    }
+    const std::string msg = file_error(file);
+    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find((dir.path() / "x.exr").string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cannot read"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "message is not one line: " << msg;
 }
 
 TEST(SceneLoaderInvalid, PanoramaWithInfiniteTexels) {
@@ -610,15 +608,10 @@ TEST(SceneLoaderInvalid, PanoramaWithInfiniteTexels) {
     pano.pixel(1, 0)[1] = std::numeric_limits<float>::infinity();
     write_image(pano, dir.path() / "inf.exr");
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "inf.exr"; }));
-    try {
-        load_scene(file);
-        FAIL() << "an infinite texel was accepted";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
-        EXPECT_NE(msg.find("infinite"), std::string::npos) << msg;
-        EXPECT_NE(msg.find("inf.exr"), std::string::npos) << msg;
-    }
+    const std::string msg = file_error(file);
+    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("infinite"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("inf.exr"), std::string::npos) << msg;
 }
 
 TEST(SceneLoaderInvalid, UnknownKeys) {
@@ -730,14 +723,9 @@ TEST(SceneLoaderInvalid, CheckerboardSizeAndExtent) {
 TEST(SceneLoaderInvalid, MissingSceneFile) {
     TempDir dir;
     const fs::path file = dir.path() / "does-not-exist.json";
-    try {
-        load_scene(file);
-        FAIL() << "a missing file was accepted";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
-        EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
-    }
+    const std::string msg = file_error(file);
+    EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
 }
 
 TEST(SceneLoaderInvalid, SceneFileIsADirectory) {
@@ -748,20 +736,10 @@ TEST(SceneLoaderInvalid, SceneFileIsADirectory) {
 TEST(SceneLoaderInvalid, ErrorsFromFilesNameTheFile) {
     TempDir dir;
     const fs::path file = dir.write("broken scene.json", mutated([](json& j) { j["spheres"][0]["radius"] = -1; }));
-    try {
-        load_scene(file);
-        FAIL() << "accepted";
-    } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), file.string() + ": spheres[0].radius: must be greater than 0");
-    }
+    EXPECT_EQ(file_error(file), file.string() + ": spheres[0].radius: must be greater than 0");
     const fs::path bad_json = dir.write("bad.json", "{\n  \"camera\": ,\n}\n");
-    try {
-        load_scene(bad_json);
-        FAIL() << "accepted";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(bad_json.string() + ": malformed JSON line 2, column 13", 0), 0u) << msg;
-    }
+    const std::string msg = file_error(bad_json);
+    EXPECT_EQ(msg.rfind(bad_json.string() + ": malformed JSON line 2, column 13", 0), 0u) << msg;
 }
 
 // ------------------------------------------------------------ apply_overrides
