@@ -27,11 +27,20 @@ void main() {
     // Row j = 0 is the top of the image: the host reads rows back in that order.
     ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
     vec3 sum = vec3(0.0);
+    // Some drivers end long loops by force: llvmpipe allows 65535 iterations,
+    // shared by every loop of one invocation. A tree cut short leaves rays on
+    // the stack (or samples untaken); alpha 0 tells the host, which refuses
+    // to pass such a picture off as the model's.
+    bool cut_short = false;
+    int samples = 0;
     for (int a = 0; a < u_aa; ++a) {
         for (int b = 0; b < u_aa; ++b) {
             vec2 offset = (vec2(a, b) + 0.5) / float(u_aa);
             sum += trace(primary_ray(vec2(ij) + offset), 1.0);
+            cut_short = cut_short || top > 0;
+            ++samples;
         }
     }
-    frag_color = vec4(sum / float(u_aa * u_aa), 1.0);
+    cut_short = cut_short || samples != u_aa * u_aa;
+    frag_color = vec4(sum / float(u_aa * u_aa), cut_short ? 0.0 : 1.0);
 }

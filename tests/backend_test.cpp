@@ -107,5 +107,24 @@ TEST(Backends, FailedRendersLeaveNoFileAndKeepAnOldOne) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(Backends, RayTreesCutShortByTheDriverAreAnErrorNotAPicture) {
+    auto dir = temp_dir("cut");
+    // Depth 20 in a glass shell: about 2^20 rays for some pixels, far beyond
+    // llvmpipe's 65535 loop iterations per invocation. A GPU traces it all.
+    const auto out = dir / "deep.png";
+    CommandResult r = run("render scenes/stress/depth-sweep.json --depth 20 --json -o " + out.string());
+    if (r.out.find("llvmpipe") != std::string::npos || r.status != 0) {
+        EXPECT_EQ(r.status, 3) << r.out;
+        EXPECT_NE(r.out.find("cut short"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("--min-weight"), std::string::npos) << r.out;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    }
+    // POV-Ray's bailout prunes the tree to what matters: then it completes.
+    r = run("render scenes/stress/depth-sweep.json --depth 20 --min-weight 0.0039 -o " + out.string());
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(out));
+    std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace whitted::test

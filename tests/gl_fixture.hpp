@@ -23,7 +23,9 @@ inline Image render_gl(const Scene& scene, bool specialize = true) {
     gl::PassOptions options;
     options.specialize = specialize;
     gl::RenderPass pass(scene, options);
-    return gl::render_offscreen(pass).image;
+    gl::Frame frame = gl::render_offscreen(pass);
+    EXPECT_EQ(frame.truncated_pixels, 0u) << "the driver cut ray trees short";
+    return std::move(frame.image);
 }
 
 inline Scene scene_from(const std::string& json, const std::filesystem::path& file = "inline.json") {

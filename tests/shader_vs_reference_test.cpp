@@ -30,7 +30,9 @@ TEST_P(ShaderVsReference, WithinTheMeasuredBounds) {
         // A fresh context per backend; the fixture's shared one is not used here.
         auto ctx = gl::create_headless_context(backend);
         gl::RenderPass pass(s, {});
-        const Image img = gl::render_offscreen(pass).image;
+        const gl::Frame frame = gl::render_offscreen(pass);
+        EXPECT_EQ(frame.truncated_pixels, 0u);
+        const Image& img = frame.image;
         const CompareResult r = compare_images(img, ref);
         std::printf("%-10s depth %d aa %d %-6s outside %.4f%%  strict(>2) %.4f%%  mean %.4f lv\n", p.scene, p.depth, p.aa,
                     gl::backend_name(backend), 100 * r.outside_neighbourhood, 100 * r.over_2, r.mean_abs_8bit);

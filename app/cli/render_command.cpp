@@ -51,6 +51,7 @@ Runner add_render_command(CLI::App& app) {
         pass_options.naive = opt->naive;
         gl::RenderPass pass(scene, pass_options);
         gl::Frame frame = gl::render_offscreen(pass);
+        gl::require_complete(frame, context->info().renderer);
         write_image(frame.image, opt->output);
 
         const auto& info = context->info();

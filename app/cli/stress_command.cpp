@@ -55,7 +55,7 @@ Runner add_stress_command(CLI::App& app) {
             stress::Outcome o = stress::run_case(c, run_options);
             all = all && o.pass;
             rows.push_back({{"case", o.name}, {"kind", c.kind}, {"bound", o.bound}, {"measured", o.measured},
-                            {"strict", o.strict}, {"bad_pixels", o.bad_pixels}, {"nan", o.nans}, {"pass", o.pass},
+                            {"strict", o.strict}, {"bad_pixels", o.bad_pixels}, {"nan", o.nans}, {"truncated", o.truncated}, {"pass", o.pass},
                             {"note", o.note}, {"why", c.why}});
             if (!opt->json) {
                 const bool share = c.kind == "compare";
@@ -67,7 +67,8 @@ Runner add_stress_command(CLI::App& app) {
                 };
                 std::cout << std::left << std::setw(16) << o.name << std::right << std::setw(10) << fmt(o.bound)
                           << std::setw(12) << fmt(o.measured) << std::setw(10) << fmt(o.strict) << std::setw(8)
-                          << o.bad_pixels << std::setw(6) << o.nans << "  " << (o.pass ? "pass" : "FAIL") << "\n"
+                          << o.bad_pixels << std::setw(6) << o.nans << "  " << (o.pass ? "pass" : "FAIL")
+                          << (o.truncated ? " (" + std::to_string(o.truncated) + " pixels cut short by the driver)" : "") << "\n"
                           << std::flush;
             }
         }

@@ -70,6 +70,7 @@ Frame render_offscreen(RenderPass& pass, int tile_size) {
                     const float* src = &tile[(static_cast<std::size_t>(r) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4];
                     float* dst = frame.image.pixel(x0 + x, y0 + r);
                     dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+                    frame.truncated_pixels += src[3] < 0.5f;
                 }
             ++frame.tiles;
             check_errors("rendering tile (" + std::to_string(x0) + ", " + std::to_string(y0) + ")");
@@ -80,6 +81,14 @@ Frame render_offscreen(RenderPass& pass, int tile_size) {
     frame.frame_ms = reliable ? frame.gpu_timer_ms : frame.wall_ms;
     frame.timing = reliable ? "gl-timer-query" : "wall-to-glfinish";
     return frame;
+}
+
+void require_complete(const Frame& frame, const std::string& renderer) {
+    if (frame.truncated_pixels == 0) return;
+    throw EnvironmentError(std::to_string(frame.truncated_pixels) + " of " +
+                           std::to_string(frame.image.width * frame.image.height) + " pixels traced more rays than " +
+                           renderer + " lets one pixel's loops run (llvmpipe: 65535 iterations in all) and were cut short;"
+                           " lower --depth, raise --min-weight (1/255 is POV-Ray's default), or use a GPU. No image was written");
 }
 
 bool timer_query_is_reliable(const std::string& renderer) {

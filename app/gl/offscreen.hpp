@@ -19,7 +19,13 @@ struct Frame {
     double frame_ms = 0.0;
     const char* timing = "";    // "gl-timer-query" or "wall-to-glfinish"
     int tiles = 0;
+    // Pixels the driver cut short (the shader marks them with alpha 0): their
+    // ray tree exceeded its loop-iteration limit, so they are not the model's.
+    std::size_t truncated_pixels = 0;
 };
+
+// Throws EnvironmentError naming the limit when `frame` has truncated pixels.
+void require_complete(const Frame& frame, const std::string& renderer);
 
 // Whether the renderer's GL_TIME_ELAPSED measures real work.
 bool timer_query_is_reliable(const std::string& renderer);

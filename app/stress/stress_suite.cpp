@@ -17,11 +17,14 @@
 namespace whitted::stress {
 namespace {
 
-Image render_gl(const Scene& scene, bool naive) {
+// The shader's image; pixels the driver cut short are counted in `truncated`.
+Image render_gl(const Scene& scene, bool naive, std::size_t& truncated) {
     gl::PassOptions options;
     options.naive = naive;
     gl::RenderPass pass(scene, options);
-    return gl::render_offscreen(pass).image;
+    gl::Frame frame = gl::render_offscreen(pass);
+    truncated += frame.truncated_pixels;
+    return std::move(frame.image);
 }
 
 std::size_t non_finite(const Image& img) {
@@ -32,14 +35,14 @@ Outcome run_compare(const Case& c, const RunOptions& o) {
     Outcome out;
     Scene scene = load_scene(c.scene);
     Scene truth = load_scene(c.truth);
-    Image gl = render_gl(scene, o.naive);
+    Image gl = render_gl(scene, o.naive, out.truncated);
     Image ref = reference::render(truth).image;
     CompareResult r = compare_images(gl, ref);
     out.measured = r.outside_neighbourhood;
     out.strict = r.over_2;
     out.bad_pixels = static_cast<std::size_t>(std::llround(r.outside_neighbourhood * static_cast<double>(r.pixels)));
     out.nans = r.nan_a + r.inf_a;
-    out.pass = out.measured <= c.bound && out.nans == 0;
+    out.pass = out.measured <= c.bound && out.nans == 0 && out.truncated == 0;
     if (!o.image_dir.empty()) {
         write_image(gl, o.image_dir / (c.name + "-gl.png"));
         write_image(ref, o.image_dir / (c.name + "-ref.png"));
@@ -59,7 +62,7 @@ Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
     double worst_drop = 0.0, last_change = 0.0;
     for (int d = 0; d <= deepest; ++d) {
         scene.trace.max_depth = d;
-        Image img = render_gl(scene, o.naive);
+        Image img = render_gl(scene, o.naive, out.truncated);
         out.nans += non_finite(img);
         if (d > 0) {
             last_change = 0.0;
@@ -76,7 +79,7 @@ Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
     out.measured = worst_drop;
     out.strict = last_change;
     // Converged: the last level changes no pixel by a whole level.
-    out.pass = out.bad_pixels == 0 && out.nans == 0 && last_change < 1.0;
+    out.pass = out.bad_pixels == 0 && out.nans == 0 && out.truncated == 0 && last_change < 1.0;
     std::ostringstream note;
     note << "largest drop " << worst_drop << " levels; depth " << deepest - 1 << " -> " << deepest << " changes at most "
          << last_change << " levels";

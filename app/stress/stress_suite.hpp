@@ -29,6 +29,7 @@ struct Outcome {
     double strict = 0.0;          // share of pixels with a channel off by > 2 levels (compare)
     std::size_t bad_pixels = 0;   // pixels outside the neighbourhood / non-monotone pixels
     std::size_t nans = 0;         // NaN and infinite channels in the shader's image
+    std::size_t truncated = 0;    // pixels whose ray tree the driver cut short
     bool pass = false;
     std::string note;
 };

@@ -138,5 +138,5 @@ write("light-inside", simple(
 write("depth-sweep", simple(
     {"position": [0, 1.5, -6], "look_at": [0, 0.8, 0], "vfov": 45},
     [{"center": [1.2, 1, 0.5], "radius": 1, "material": "mirror"},
-     {"center": [-1.2, 1, -0.5], "radius": 1, "thickness": 0.1, "material": "glass"}], size=(96, 72), depth=15),
-    "The seed scene for the depth sweep 0..15: every added level adds a non-negative term.")
+     {"center": [-1.2, 1, -0.5], "radius": 1, "thickness": 0.1, "material": "glass"}], size=(96, 72), depth=16),
+    "The seed scene for the depth sweep 0..16: every added level adds a non-negative term.")

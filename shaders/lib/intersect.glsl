@@ -165,7 +165,10 @@ vec3 shadow_factor(Ray ray, float dist) {
         return vec3(0.2);
 #else
         vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
-        for (int k = 0; k < n; ++k) s *= kt;
+        // kt^n without a loop (n <= 4: a shell's two surfaces, twice).
+        vec3 kt2 = kt * kt;
+        s *= (n & 1) != 0 ? kt : vec3(1.0);
+        s *= n >= 4 ? kt2 * kt2 : n >= 2 ? kt2 : vec3(1.0);
         if (!any_positive(s)) return vec3(0.0);
 #endif
     }
