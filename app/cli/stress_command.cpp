@@ -48,7 +48,7 @@ Runner add_stress_command(CLI::App& app) {
         nlohmann::json rows = nlohmann::json::array();
         bool all = true;
         if (!opt->json)
-            std::cout << std::left << std::setw(16) << "case" << std::right << std::setw(10) << "bound" << std::setw(12)
+            std::cout << std::left << std::setw(20) << "case" << std::right << std::setw(10) << "bound" << std::setw(12)
                       << "measured" << std::setw(10) << ">2 lv" << std::setw(8) << "bad px" << std::setw(6) << "NaN"
                       << "  result\n";
         for (const auto& c : cases) {
@@ -65,7 +65,7 @@ Runner add_stress_command(CLI::App& app) {
                     else s << std::fixed << std::setprecision(3) << v << "lv";
                     return s.str();
                 };
-                std::cout << std::left << std::setw(16) << o.name << std::right << std::setw(10) << fmt(o.bound)
+                std::cout << std::left << std::setw(20) << o.name << std::right << std::setw(10) << fmt(o.bound)
                           << std::setw(12) << fmt(o.measured) << std::setw(10) << fmt(o.strict) << std::setw(8)
                           << o.bad_pixels << std::setw(6) << o.nans << "  " << (o.pass ? "pass" : "FAIL")
                           << (o.truncated ? " (" + std::to_string(o.truncated) + " pixels cut short by the driver)" : "") << "\n"

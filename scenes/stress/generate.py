@@ -100,6 +100,19 @@ write("tir-boundary", simple(
     [{"center": [0, 1, 0], "radius": 2, "material": "glass"}], size=(161, 121), depth=6),
     "Inside glass, the TIR boundary (critical angle +-1e-3 and closer) crosses the image.")
 
+# The centre ray from (a, 1, 0) along +z meets the sphere (radius R about
+# (0, 1, 0)) at incidence asin(a / R): put it 1e-3 rad either side of the
+# critical angle, with a field of view narrow enough (0.02 deg, 3.5e-4 rad)
+# that the whole image stays on that side.
+theta_c = math.asin(1 / 1.5)
+for tag, delta in (("minus", -1e-3), ("plus", 1e-3)):
+    a = 2 * math.sin(theta_c + delta)
+    write("tir-critical-" + tag, simple(
+        {"position": [a, 1, 0], "look_at": [a, 1, 10], "vfov": 0.02},
+        [{"center": [0, 1, 0], "radius": 2, "material": "glass"}], size=(41, 31), depth=6),
+        f"Inside glass, every ray meets the surface within 3.5e-4 rad of the critical angle {'-' if delta < 0 else '+'} 1e-3"
+        + (": all refract." if delta < 0 else ": all reflect totally."))
+
 write("grazing", simple(
     {"position": [0, 1, 0], "look_at": [0, 1 - 0.05 * 100, 100], "vfov": 20},
     [{"center": [0, 1, 60], "radius": 1, "material": "mirror"}], size=(200, 80)),
