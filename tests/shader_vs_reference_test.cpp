@@ -1,7 +1,9 @@
 // The shader against the double-precision reference: every scene in
 // scenes/, at depth 0, 1, 4 and 8 and aa 1 and 2, on both backends.
-// Bounds (docs/accuracy.md): at most 0.1% of pixels with a channel more than
-// 2 levels outside the reference's 3x3 neighbourhood, no NaN or infinity;
+// Bounds (docs/accuracy.md), the largest measured values with a little
+// headroom: at most 0.08% of pixels with a channel more than 2 levels outside
+// the reference's 3x3 neighbourhood (the goal is 0.1%), a mean error of at
+// most 0.05 levels, no NaN or infinity;
 // the strict share (> 2 levels, pixel by pixel) is printed beside it.
 #include <cstdio>
 #include <map>
@@ -37,8 +39,8 @@ TEST_P(ShaderVsReference, WithinTheMeasuredBounds) {
         std::printf("%-10s depth %d aa %d %-6s outside %.4f%%  strict(>2) %.4f%%  mean %.4f lv\n", p.scene, p.depth, p.aa,
                     gl::backend_name(backend), 100 * r.outside_neighbourhood, 100 * r.over_2, r.mean_abs_8bit);
         EXPECT_EQ(r.nan_a + r.inf_a, 0u);
-        EXPECT_LE(r.outside_neighbourhood, 0.001) << gl::backend_name(backend);
-        EXPECT_LE(r.mean_abs_8bit, 0.1) << gl::backend_name(backend);
+        EXPECT_LE(r.outside_neighbourhood, 0.0008) << gl::backend_name(backend);
+        EXPECT_LE(r.mean_abs_8bit, 0.05) << gl::backend_name(backend);
     }
 }
 
