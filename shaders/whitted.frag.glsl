@@ -12,6 +12,8 @@
 uniform ivec2 u_image_size;   // W, H of the whole image
 uniform ivec2 u_tile_origin;  // pixel of this tile's first fragment
 uniform int u_aa;             // aa x aa regular grid per pixel
+uniform vec2 u_sample_offset; // where in its grid cell each sample sits: 0.5 (the centre) for the
+                              // spec's grid; the viewer jitters it to refine the picture
 
 out vec4 frag_color;
 
@@ -35,7 +37,7 @@ void main() {
     int samples = 0;
     for (int a = 0; a < u_aa; ++a) {
         for (int b = 0; b < u_aa; ++b) {
-            vec2 offset = (vec2(a, b) + 0.5) / float(u_aa);
+            vec2 offset = (vec2(a, b) + u_sample_offset) / float(u_aa);
             sum += trace(primary_ray(vec2(ij) + offset), 1.0);
             cut_short = cut_short || top > 0;
             ++samples;

@@ -5,11 +5,12 @@
 namespace whitted::gl {
 
 namespace {
+
 // Array sizes of the generic program (and the floor of the specialised ones).
 constexpr int kGenericSpheres = 64, kGenericLights = 8, kGenericMaterials = 32;
-}
 
-ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive) {
+// Everything the scene could use, before the viewer's switches.
+ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive) {
     ProgramFeatures f;
     f.naive = naive;
     f.max_depth = scene.trace.max_depth;
@@ -46,6 +47,17 @@ ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive) {
     return f;
 }
 
+}  // namespace
+
+ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, const Toggles& toggles) {
+    ProgramFeatures f = all_features_for(scene, specialize, naive);
+    f.shadows = toggles.shadows;
+    f.reflection = f.reflection && toggles.reflection;
+    f.transmission = f.transmission && toggles.refraction;
+    f.panorama = f.panorama && toggles.panorama;
+    return f;
+}
+
 std::string ProgramFeatures::defines() const {
     auto def = [](const char* name, auto value) { return "#define " + std::string(name) + " " + std::to_string(value) + "\n"; };
     std::string s;
@@ -65,6 +77,7 @@ std::string ProgramFeatures::defines() const {
     s += def("HAS_REFLECTION", int(reflection));
     s += def("HAS_TRANSMISSION", int(transmission));
     s += def("HAS_SHELLS", int(shells));
+    s += def("HAS_SHADOWS", int(shadows));
     s += def("MODEL_COURSE", int(course));
     s += def("NAIVE_NUMERICS", int(naive));
     return s;

@@ -9,12 +9,19 @@
 
 namespace whitted::gl {
 
+// What the viewer's switches leave on (everything, for headless frames).
+struct Toggles {
+    bool shadows = true, reflection = true, refraction = true, panorama = true;
+    bool operator==(const Toggles&) const = default;
+};
+
 struct ProgramFeatures {
     int max_depth = 0;
     bool specialized = true;  // counts as constants; code for absent features removed
     int num_spheres = 0, num_lights = 0;
     int sphere_capacity = 1, light_capacity = 1, material_capacity = 1;
     bool checker = false, panorama = false, reflection = false, transmission = false, shells = false;
+    bool shadows = true;
     bool course = false;
     bool naive = false;  // textbook numerics, the stress suite's negative control
 
@@ -24,6 +31,6 @@ struct ProgramFeatures {
 
 // specialize = false gives the generic program: every feature compiled in,
 // counts read from the uniform block, arrays of a fixed capacity.
-ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false);
+ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false, const Toggles& toggles = {});
 
 }  // namespace whitted::gl

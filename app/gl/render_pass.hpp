@@ -1,9 +1,12 @@
 // The render pass: the assembled and linked tracer program for a scene, its
-// uploaded data, and one full-screen draw per tile.
+// uploaded data, and one full-screen draw per tile. Programs are cached by
+// their features, so changing the depth back and forth (the viewer's slider)
+// compiles each program once.
 #pragma once
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "core/scene.hpp"
 #include "program.hpp"
@@ -15,6 +18,7 @@ namespace whitted::gl {
 struct PassOptions {
     bool specialize = true;
     bool naive = false;  // textbook numerics (see ProgramFeatures::naive)
+    Toggles toggles;     // the viewer's switches
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
 };
 
@@ -26,22 +30,43 @@ public:
     RenderPass& operator=(const RenderPass&) = delete;
 
     // Draws pixels [x0, x0 + w) x [y0, y0 + h) of the scene's image (y down
-    // from the top row) into the bound framebuffer's (0, 0, w, h).
+    // from the top row) into the bound framebuffer's (0, 0, w, h). The
+    // spec's aa grid by default; the viewer's progressive samples pass aa = 1
+    // and a jittered offset in [0, 1)^2.
     void draw(int x0, int y0, int w, int h);
+    void draw(int x0, int y0, int w, int h, int aa, float offset_x, float offset_y);
+
+    // Takes a changed scene or switches: re-uploads, and picks (or builds)
+    // the program for the new features. On a compile error it throws and
+    // keeps the previous state.
+    void update(const Scene& scene, const Toggles& toggles);
+    // Re-reads the shader files: builds the current program anew and, when
+    // that works, forgets every cached one. On error the old program stays.
+    void reload_shaders();
+    // Every shader file the current program was assembled from.
+    const std::vector<std::filesystem::path>& shader_files() const { return shader_files_; }
 
     const ProgramFeatures& features() const { return features_; }
     const Scene& scene() const { return scene_; }
 
 private:
+    Program& program_for(const ProgramFeatures& features);
+    void locate_uniforms();
+
     Scene scene_;
+    PassOptions options_;
     ProgramFeatures features_;
-    std::unique_ptr<Program> program_;
+    std::vector<std::pair<ProgramFeatures, std::unique_ptr<Program>>> cache_;
+    Program* program_ = nullptr;
     std::unique_ptr<SceneResources> resources_;
+    std::vector<std::filesystem::path> shader_files_;
     GLuint vao_ = 0;
-    GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1;
+    GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };
 
-// Assembles the vertex and fragment shaders for `features`.
-std::unique_ptr<Program> build_program(const ProgramFeatures& features, const std::filesystem::path& fragment_shader);
+// Assembles and links the vertex and fragment shaders for `features`;
+// `files` receives every shader file read.
+std::unique_ptr<Program> build_program(const ProgramFeatures& features, const std::filesystem::path& fragment_shader,
+                                       std::vector<std::filesystem::path>* files = nullptr);
 
 }  // namespace whitted::gl

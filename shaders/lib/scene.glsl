@@ -8,7 +8,7 @@
 //   SPHERE_CAPACITY, LIGHT_CAPACITY, MATERIAL_CAPACITY   array sizes
 //   NUM_SPHERES, NUM_LIGHTS      constants, or uniform reads when generic
 //   SPECIALIZED                  1 when features absent from the scene are compiled out
-//   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS
+//   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS, HAS_SHADOWS
 //   MODEL_COURSE                 the slides' simplified model (docs/model.md)
 //   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed
 //                                epsilon, world coordinates): a negative control

@@ -23,7 +23,11 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
         if (n_dot_l <= 0.0) continue;  // light behind the surface: both terms are 0
         // The shadow ray leaves on the lit side; it ends at the light.
         Ray shadow = Ray(offset_ray(hit.position, N, hit.scale), L);
+#if HAS_SHADOWS
         vec3 S = shadow_factor(shadow, length(scene.lights[i].position.xyz - shadow.origin));
+#else
+        vec3 S = vec3(1.0);  // the viewer's shadows switch is off
+#endif
         if (!any_positive(S)) continue;
         vec3 R_L = 2.0 * n_dot_l * N - L;
         vec3 term = m.kd_ior.rgb * n_dot_l + m.ks.rgb * phong_specular(dot(R_L, V), m.ka_shininess.a);
