@@ -1,0 +1,40 @@
+// whitted view SCENE: the interactive viewer (docs/viewer.md).
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "core/image_io.hpp"
+#include "viewer/viewer.hpp"
+
+namespace whitted::cli {
+
+Runner add_view_command(CLI::App& app) {
+    struct Options {
+        std::string scene, shader, script, screenshot;
+        int frames = 1;
+        bool json = false;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer (GLFW window, Dear ImGui panel)");
+    cmd->add_option("scene", opt->scene, "Scene file")->required();
+    cmd->add_option("--shader", opt->shader, "Fragment shader to run instead of shaders/whitted.frag.glsl (hot reloaded)");
+    cmd->add_option("--script", opt->script, "Run the commands in this file instead of waiting for the user");
+    cmd->add_option("--screenshot", opt->screenshot, "Render --frames frames, write this image (.png or .exr) and quit");
+    cmd->add_option("--frames", opt->frames, "Frames before --screenshot (1: the scene's own aa grid; more refine it)")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_flag("--json", opt->json, "On exit, print a JSON summary (renderer, frames, samples, reloads, errors)");
+    return [opt]() {
+        viewer::ViewerOptions o;
+        o.scene = opt->scene;
+        o.shader = opt->shader;
+        o.json = opt->json;
+        if (!opt->script.empty()) o.script = viewer::load_script(opt->script);
+        if (!opt->screenshot.empty()) {
+            check_output_path(opt->screenshot);
+            o.script.push_back({"frames", {std::to_string(opt->frames)}, 0});
+            o.script.push_back({"screenshot", {opt->screenshot}, 0});
+            o.script.push_back({"quit", {}, 0});
+        }
+        return viewer::run_viewer(o);
+    };
+}
+
+}  // namespace whitted::cli

@@ -1,0 +1,28 @@
+// The interactive viewer: a GLFW window showing the GLSL tracer's picture,
+// refined progressively while nothing changes, with a Dear ImGui panel for
+// the depth, antialiasing, min_weight, the switches, the lights and the
+// materials; mouse camera; hot reload of the scene and the shaders; and the
+// ray inspector (click a pixel: its ray tree, drawn and listed).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viewer_script.hpp"
+
+namespace whitted::viewer {
+
+struct ViewerOptions {
+    std::filesystem::path scene;
+    std::filesystem::path shader;        // empty: shaders/whitted.frag.glsl
+    std::vector<ScriptCommand> script;   // run instead of waiting for the user
+    bool json = false;                   // print a JSON summary on exit
+    int max_samples = 1024;              // progressive refinement stops here
+};
+
+// Runs until the window closes or the script quits; returns the exit status.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace whitted::viewer
