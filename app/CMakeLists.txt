@@ -2,6 +2,8 @@
 add_library(whitted_core STATIC
   core/scene_loader.cpp
   core/camera.cpp
+  core/camera_orbit.cpp
+  core/scene_writer.cpp
   core/image_io.cpp
   core/image_compare.cpp
   core/panorama_io.cpp)
@@ -20,14 +22,16 @@ add_library(whitted_gl STATIC
   gl/program_features.cpp
   gl/scene_upload.cpp
   gl/render_pass.cpp
-  gl/offscreen.cpp)
+  gl/offscreen.cpp
+  gl/accumulator.cpp)
 target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PkgConfig::OSMESA)
 target_compile_definitions(whitted_gl PRIVATE WHITTED_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 whitted_warnings(whitted_gl)
 
 # The CPU reference tracer: the spec's model in double precision, no GL.
 add_library(whitted_reference STATIC
-  reference/reference_tracer.cpp)
+  reference/reference_tracer.cpp
+  reference/ray_tree.cpp)
 target_link_libraries(whitted_reference PUBLIC whitted_core Threads::Threads)
 whitted_warnings(whitted_reference)
 
@@ -37,6 +41,16 @@ add_library(whitted_stress STATIC
 target_link_libraries(whitted_stress PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_stress)
 
+# The interactive viewer: GLFW window, Dear ImGui panel, progressive
+# refinement, hot reload, the ray inspector.
+add_library(whitted_viewer STATIC
+  viewer/window.cpp
+  viewer/file_watch.cpp
+  viewer/viewer_script.cpp
+  viewer/viewer.cpp)
+target_link_libraries(whitted_viewer PUBLIC whitted_gl whitted_reference glfw PkgConfig::IMGUI)
+whitted_warnings(whitted_viewer)
+
 # The front end: one executable with subcommands.
 add_executable(whitted
   cli/main.cpp
@@ -44,6 +58,8 @@ add_executable(whitted
   cli/render_command.cpp
   cli/reference_command.cpp
   cli/compare_command.cpp
-  cli/stress_command.cpp)
-target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress CLI11::CLI11 Threads::Threads)
+  cli/stress_command.cpp
+  cli/explain_command.cpp
+  cli/view_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)

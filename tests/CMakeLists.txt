@@ -25,6 +25,8 @@ whitted_test(scene_loader_test scene_loader_test.cpp LIBS whitted_core PREFIX sc
 whitted_test(cli_errors_test cli_errors_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX cli_errors.)
 add_dependencies(cli_errors_test whitted)
 whitted_test(reference_test reference_test.cpp LIBS whitted_reference PREFIX reference.)
+whitted_test(explain_test explain_test.cpp LIBS whitted_reference PREFIX explain.)
+add_dependencies(explain_test whitted)
 whitted_test(image_compare_test image_compare_test.cpp LIBS whitted_core PREFIX image_compare.)
 
 # The numerical stress suite (scenes/stress/suite.json): one CTest per case,
@@ -40,3 +42,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 whitted_test(stress_teeth_test stress_teeth_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX stress_teeth.)
 add_dependencies(stress_teeth_test whitted)
 whitted_test(shader_vs_reference_test shader_vs_reference_test.cpp LIBS whitted_gl whitted_reference PREFIX accuracy.)
+# The viewer needs an X server: each case starts its own Xvfb (xvfb-run -a).
+whitted_test(viewer_test viewer_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX viewer.)
+add_dependencies(viewer_test whitted)
+whitted_test(camera_edit_test camera_edit_test.cpp LIBS whitted_core PREFIX camera_edit.)

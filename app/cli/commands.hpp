@@ -28,5 +28,7 @@ Runner add_render_command(CLI::App& app);
 Runner add_reference_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_stress_command(CLI::App& app);
+Runner add_view_command(CLI::App& app);
+Runner add_explain_command(CLI::App& app);
 
 }  // namespace whitted::cli

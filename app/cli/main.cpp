@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("compare"), compare);
     cli::Runner stress = cli::add_stress_command(app);
     commands.emplace_back(app.get_subcommand("stress"), stress);
+    cli::Runner view = cli::add_view_command(app);
+    commands.emplace_back(app.get_subcommand("view"), view);
+    cli::Runner explain = cli::add_explain_command(app);
+    commands.emplace_back(app.get_subcommand("explain"), explain);
 
     try {
         app.parse(argc, argv);

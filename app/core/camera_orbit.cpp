@@ -18,7 +18,8 @@ void orbit(Camera& c, double yaw_degrees, double pitch_degrees) {
     // Keep 1 degree away from the poles of `up`.
     const double angle = std::acos(std::clamp(glm::dot(offset / dist, up), -1.0, 1.0));
     const double limit = glm::radians(1.0);
-    const double pitch = std::clamp(glm::radians(pitch_degrees), limit - angle, std::numbers::pi - limit - angle);
+    // A positive pitch lowers the angle to up by as much (the camera rises).
+    const double pitch = std::clamp(glm::radians(pitch_degrees), angle - std::numbers::pi + limit, angle - limit);
     const glm::dvec3 right = glm::normalize(glm::cross(-offset, up));
     offset = glm::angleAxis(-pitch, right) * offset;
     c.position = c.look_at + offset;

@@ -1,0 +1,170 @@
+// The viewer under Xvfb, on a real GLX context: scripted sessions move the
+// depth slider and the camera, a screenshot equals the headless render, and
+// shader edits on disk are picked up, or reported while the viewer goes on.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/image_io.hpp"
+#include "temp_dir.hpp"
+
+namespace whitted::test {
+namespace {
+
+const std::string kXvfb = "xvfb-run -a -s '-screen 0 1280x1024x24' ";
+
+struct Outcome {
+    int status = -1;
+    std::string out;  // stdout and stderr
+};
+
+FILE* start(const std::string& args) {
+    return ::popen((kXvfb + WHITTED_BINARY + " " + args + " 2>&1").c_str(), "r");
+}
+
+Outcome finish(FILE* p) {
+    Outcome o;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) o.out.append(buf, n);
+    const int st = ::pclose(p);
+    o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return o;
+}
+
+Outcome run(const std::string& args) { return finish(start(args)); }
+
+// The JSON summary is the one line that starts with '{'.
+nlohmann::json summary(const std::string& out) {
+    std::size_t at = 0;
+    while (at < out.size()) {
+        std::size_t end = out.find('\n', at);
+        std::string line = out.substr(at, end == std::string::npos ? std::string::npos : end - at);
+        if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
+        if (end == std::string::npos) break;
+        at = end + 1;
+    }
+    ADD_FAILURE() << "no JSON summary in:\n" << out;
+    return nlohmann::json::object();
+}
+
+std::filesystem::path script(const TempDir& dir, const std::string& text) { return dir.write("script.txt", text); }
+
+TEST(Viewer, OpensAWindowOnARealGlxContext) {
+    TempDir dir;
+    Outcome o = run("view scenes/seed.json --json --script " + script(dir, "frames 2\nquit\n").string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    EXPECT_EQ(j["platform"], "glx");
+    EXPECT_FALSE(j["renderer"].get<std::string>().empty());
+    EXPECT_EQ(j["frames"], 2);
+    EXPECT_EQ(j["samples"], 2);  // the aa 1 frame, then one refinement
+}
+
+TEST(Viewer, ScriptedSliderAndCameraChangeThePicture) {
+    TempDir dir;
+    const auto p = [&](const char* n) { return (dir / n).string(); };
+    Outcome o = run("view scenes/seed.json --json --script " +
+                    script(dir, "frames 1\nscreenshot " + p("depth8.png") + "\ndepth 0\nframes 1\nscreenshot " + p("depth0.png") +
+                                    "\norbit 30 10\nframes 1\nscreenshot " + p("orbit.png") + "\nreset\nframes 1\nscreenshot " +
+                                    p("reset.png") + "\nquit\n")
+                        .string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    EXPECT_EQ(summary(o.out)["program_depth"], 0);
+    Image d8 = read_image(p("depth8.png")), d0 = read_image(p("depth0.png"));
+    Image orbited = read_image(p("orbit.png")), reset = read_image(p("reset.png"));
+    auto differing = [](const Image& a, const Image& b) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < a.rgb.size(); i += 3) n += a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2];
+        return n;
+    };
+    // Depth 0 drops the mirror and glass terms: the two spheres change (measured ~13% of pixels).
+    EXPECT_GT(differing(d8, d0), d8.rgb.size() / 3 / 20);
+    // Orbiting moves everything but the sky.
+    EXPECT_GT(differing(d0, orbited), d0.rgb.size() / 3 / 4);
+    // Reset brings the file's camera back: the same picture, bit for bit.
+    EXPECT_EQ(differing(d0, reset), 0u);
+}
+
+TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
+    TempDir dir;
+    for (const char* scene : {"seed", "courtyard"}) {
+        const auto shot = dir / (std::string(scene) + "-view.png"), headless = dir / (std::string(scene) + "-render.png");
+        Outcome o = run(std::string("view scenes/") + scene + ".json --frames 1 --screenshot " + shot.string());
+        ASSERT_EQ(o.status, 0) << o.out;
+        Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/" + scene + ".json -o " + headless.string() + " 2>&1").c_str(), "r"));
+        ASSERT_EQ(r.status, 0) << r.out;
+        EXPECT_EQ(read_image(shot).rgb, read_image(headless).rgb) << scene;
+    }
+}
+
+// Runs a viewer on a copy of the shaders, edits lib/shade.glsl once the
+// first screenshot exists, and returns the session's outcome.
+Outcome edit_while_running(const TempDir& dir, const std::function<std::string(std::string)>& edit) {
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
+    const auto before = dir / "before.png", after = dir / "after.png";
+    const auto s = script(dir, "frames 1\nscreenshot " + before.string() + "\nwait_reload 60\nframes 1\nscreenshot " +
+                                   after.string() + "\nquit\n");
+    FILE* viewer = start("view scenes/seed.json --json --shader " + (dir / "shaders" / "whitted.frag.glsl").string() +
+                         " --script " + s.string());
+    for (int i = 0; i < 600 && !std::filesystem::exists(before); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_TRUE(std::filesystem::exists(before)) << "the viewer never wrote its first screenshot";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time, even on coarse clocks
+    const auto file = dir / "shaders" / "lib" / "shade.glsl";
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    std::ofstream(file) << edit(text);
+    return finish(viewer);
+}
+
+TEST(Viewer, AShaderEditedOnDiskIsPickedUp) {
+    TempDir dir;
+    // Drop the ambient term: every lit surface gets darker.
+    Outcome o = edit_while_running(dir, [](std::string t) {
+        const std::string from = "vec3 color = m.ka_shininess.rgb * scene.ambient.rgb;";
+        t.replace(t.find(from), from.size(), "vec3 color = vec3(0.0);");
+        return t;
+    });
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    EXPECT_GE(j["reloads"].get<int>(), 1);
+    EXPECT_EQ(j["last_error"], "");
+    Image before = read_image(dir / "before.png"), after = read_image(dir / "after.png");
+    double sum_before = 0, sum_after = 0;
+    for (float v : before.rgb) sum_before += v;
+    for (float v : after.rgb) sum_after += v;
+    EXPECT_LT(sum_after, 0.95 * sum_before);
+}
+
+TEST(Viewer, ABrokenShaderIsReportedAndTheLastGoodOneKeepsRunning) {
+    TempDir dir;
+    Outcome o = edit_while_running(dir, [](std::string t) { return t + "\nthis is not glsl;\n"; });
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    const std::string err = j["last_error"];
+    EXPECT_NE(err.find("lib/shade.glsl:"), std::string::npos) << err;
+    EXPECT_NE(err.find("does not compile"), std::string::npos) << err;
+    // Still the old program's picture.
+    EXPECT_EQ(read_image(dir / "before.png").rgb, read_image(dir / "after.png").rgb);
+}
+
+TEST(Viewer, TheInspectorListsThePixelsRayTree) {
+    TempDir dir;
+    // Pixel (480, 240) of the seed scene sees the glass shell.
+    Outcome o = run("view scenes/seed.json --json --script " + script(dir, "frames 1\ninspect 480 240\nframes 1\nquit\n").string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto nodes = summary(o.out)["inspected"]["nodes"];
+    ASSERT_GT(nodes.size(), 3u);
+    EXPECT_EQ(nodes[0]["kind"], "primary");
+    EXPECT_EQ(nodes[0]["material"], "glass");
+    bool transmitted = false;
+    for (const auto& n : nodes) transmitted |= n["kind"] == "transmitted";
+    EXPECT_TRUE(transmitted);
+}
+
+}  // namespace
+}  // namespace whitted::test
