@@ -101,19 +101,22 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
     }
 }
 
-// Runs a viewer on a copy of the shaders, edits lib/shade.glsl once the
+// Runs a viewer on copies of the seed scene and the shaders, edits `target`
+// (relative to the copy: "shaders/lib/shade.glsl" or "seed.json") once the
 // first screenshot exists, and returns the session's outcome.
-Outcome edit_while_running(const TempDir& dir, const std::function<std::string(std::string)>& edit) {
+Outcome edit_while_running(const TempDir& dir, const std::function<std::string(std::string)>& edit,
+                           const std::string& target = "shaders/lib/shade.glsl") {
     std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/scenes/seed.json", dir / "seed.json");
     const auto before = dir / "before.png", after = dir / "after.png";
     const auto s = script(dir, "frames 1\nscreenshot " + before.string() + "\nwait_reload 60\nframes 1\nscreenshot " +
                                    after.string() + "\nquit\n");
-    FILE* viewer = start("view scenes/seed.json --json --shader " + (dir / "shaders" / "whitted.frag.glsl").string() +
-                         " --script " + s.string());
+    FILE* viewer = start("view " + (dir / "seed.json").string() + " --json --shader " +
+                         (dir / "shaders" / "whitted.frag.glsl").string() + " --script " + s.string());
     for (int i = 0; i < 600 && !std::filesystem::exists(before); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     EXPECT_TRUE(std::filesystem::exists(before)) << "the viewer never wrote its first screenshot";
     std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time, even on coarse clocks
-    const auto file = dir / "shaders" / "lib" / "shade.glsl";
+    const auto file = dir / target;
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     in.close();
@@ -150,6 +153,36 @@ TEST(Viewer, ABrokenShaderIsReportedAndTheLastGoodOneKeepsRunning) {
     EXPECT_NE(err.find("does not compile"), std::string::npos) << err;
     // Still the old program's picture.
     EXPECT_EQ(read_image(dir / "before.png").rgb, read_image(dir / "after.png").rgb);
+}
+
+TEST(Viewer, ASceneEditedOnDiskIsPickedUpAndABrokenOneReported) {
+    {
+        TempDir dir;
+        // The sky turns red.
+        Outcome o = edit_while_running(dir, [](std::string t) {
+            const std::string from = "\"background\": [0.2, 0.3, 0.8]";
+            t.replace(t.find(from), from.size(), "\"background\": [1, 0, 0]");
+            return t;
+        }, "seed.json");
+        ASSERT_EQ(o.status, 0) << o.out;
+        EXPECT_EQ(summary(o.out)["last_error"], "");
+        const Image after = read_image(dir / "after.png");
+        const float* sky = after.pixel(0, 0);
+        EXPECT_EQ(sky[0], 1.0f);
+        EXPECT_EQ(sky[2], 0.0f);
+    }
+    {
+        TempDir dir;
+        Outcome o = edit_while_running(dir, [](std::string t) {
+            const std::string from = "\"radius\": 1, \"material\": \"mirror\"";
+            t.replace(t.find(from), from.size(), "\"radius\": -1, \"material\": \"mirror\"");
+            return t;
+        }, "seed.json");
+        ASSERT_EQ(o.status, 0) << o.out;
+        const std::string err = summary(o.out)["last_error"];
+        EXPECT_NE(err.find("spheres[0].radius: must be greater than 0"), std::string::npos) << err;
+        EXPECT_EQ(read_image(dir / "before.png").rgb, read_image(dir / "after.png").rgb);
+    }
 }
 
 TEST(Viewer, TheInspectorListsThePixelsRayTree) {
