@@ -185,6 +185,36 @@ TEST(Viewer, ASceneEditedOnDiskIsPickedUpAndABrokenOneReported) {
     }
 }
 
+// Thousands of frames and hundreds of reloads: the viewer's memory stays
+// flat. Bounded to about a minute on two cores.
+TEST(Viewer, SoakMemoryStaysFlatOverFramesAndReloads) {
+    TempDir dir;
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/scenes/seed.json", dir / "seed.json");
+    const std::string scene = (dir / "seed.json").string(), shader = (dir / "shaders" / "lib" / "shade.glsl").string();
+    std::string text = "frames 200\ntouch " + scene + "\nwait_reload 20\nframes 20\nmark_memory\n";
+    for (int i = 0; i < 150; ++i) text += "touch " + scene + "\nwait_reload 20\nframes 20\n";
+    for (int i = 0; i < 4; ++i) text += "touch " + shader + "\nwait_reload 30\nframes 20\n";
+    text += "mark_memory\nquit\n";
+    const auto start_time = std::chrono::steady_clock::now();
+    Outcome o = run("view " + scene + " --width 64 --height 48 --depth 3 --json --shader " +
+                    (dir / "shaders" / "whitted.frag.glsl").string() + " --script " + script(dir, text).string());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    EXPECT_EQ(j["reloads"].get<int>(), 155);
+    EXPECT_GE(j["frames"].get<int>(), 3300);
+    EXPECT_EQ(j["last_error"], "");
+    auto marks = j["rss_kb_marks"];
+    ASSERT_EQ(marks.size(), 2u);
+    const long growth = marks[1].get<long>() - marks[0].get<long>();
+    std::printf("soak: %d frames, %d reloads in %.1f s; resident %ld KiB -> %ld KiB\n", j["frames"].get<int>(),
+                j["reloads"].get<int>(), seconds, marks[0].get<long>(), marks[1].get<long>());
+    // Four shader recompiles and 150 scene reloads may settle a few MiB of
+    // allocator and JIT caches; a leak per frame or per reload would not fit.
+    EXPECT_LT(growth, 16 * 1024) << "KiB";
+}
+
 TEST(Viewer, TheInspectorListsThePixelsRayTree) {
     TempDir dir;
     // Pixel (480, 240) of the seed scene sees the glass shell.

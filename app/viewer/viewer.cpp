@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -118,6 +119,21 @@ std::string vec_text(const glm::dvec3& v) {
     return buf;
 }
 
+// Resident memory of this process, in KiB (Linux /proc), for the soak test.
+long resident_kb() {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    long value = 0;
+    while (status >> key) {
+        if (key == "VmRSS:") {
+            status >> value;
+            return value;
+        }
+        status.ignore(1 << 12, '\n');
+    }
+    return -1;
+}
+
 // The panel's width in window units; the image fills the rest.
 constexpr int kPanelWidth = 380;
 
@@ -125,6 +141,7 @@ class Viewer {
 public:
     explicit Viewer(const ViewerOptions& options) : options_(options) {
         file_scene_ = load_scene(options.scene);
+        apply_overrides(file_scene_, options.overrides);
         scene_ = file_scene_;
         // The image at its own size (up to a point) right of the panel.
         const int w = kPanelWidth + std::clamp(scene_.width, 320, 1600), h = std::clamp(scene_.height, 480, 1000);
@@ -194,34 +211,42 @@ private:
         error_source_ = source;
         error_ = message;
         errors_.push_back(message);
+        if (errors_.size() > 100) errors_.erase(errors_.begin());  // a long session keeps the latest
         std::cerr << "whitted view: " << message << "\n";
     }
 
     void watch_files() {
-        std::vector<std::filesystem::path> files = pass_->shader_files();
-        files.push_back(options_.scene);
-        if (scene_.panorama) files.push_back(scene_.panorama->path);
-        watch_.watch(files);
+        std::vector<std::filesystem::path> scene_files = {options_.scene};
+        if (scene_.panorama) scene_files.push_back(scene_.panorama->path);
+        scene_watch_.watch(scene_files);
+        shader_watch_.watch(pass_->shader_files());
     }
 
+    // Reloads what changed on disk: the scene (the panel's edits give way to
+    // the file), the shaders (recompiled; the cache of other depths is
+    // dropped), each keeping the last good state on error.
     void poll_reload() {
-        if (!watch_.changed()) return;
+        const bool scene_changed = scene_watch_.changed(), shaders_changed = shader_watch_.changed();
+        if (!scene_changed && !shaders_changed) return;
         ++reload_events_;
-        // Scene first: a new scene may need other programs anyway.
-        try {
-            Scene fresh = load_scene(options_.scene);
-            // Keep the viewer's camera only if the file's camera did not change.
-            file_scene_ = fresh;
-            scene_ = fresh;
-            if (error_source_ == "scene") error_.clear();
-        } catch (const Error& e) {
-            set_error("scene", e.what());
+        if (scene_changed) {
+            try {
+                Scene fresh = load_scene(options_.scene);
+                apply_overrides(fresh, options_.overrides);
+                file_scene_ = fresh;
+                scene_ = fresh;
+                if (error_source_ == "scene") error_.clear();
+            } catch (const Error& e) {
+                set_error("scene", e.what());
+            }
         }
-        try {
-            pass_->reload_shaders();
-            if (error_source_ == "shader" || error_source_ == "program") error_.clear();
-        } catch (const Error& e) {
-            set_error("shader", e.what());
+        if (shaders_changed) {
+            try {
+                pass_->reload_shaders();
+                if (error_source_ == "shader" || error_source_ == "program") error_.clear();
+            } catch (const Error& e) {
+                set_error("shader", e.what());
+            }
         }
         ++reloads_;
         watch_files();
@@ -386,6 +411,13 @@ private:
             } else if (c.name == "screenshot") {
                 if (dirty_) flush();
                 screenshot(c.args[0]);
+            } else if (c.name == "touch") {
+                // A new modification time, as an editor's save would give.
+                std::error_code ec;
+                std::filesystem::last_write_time(c.args[0], std::filesystem::file_time_type::clock::now(), ec);
+                if (ec) set_error("script", "touch " + c.args[0] + ": " + ec.message());
+            } else if (c.name == "mark_memory") {
+                rss_marks_.push_back(resident_kb());
             } else if (c.name == "window_shot") {
                 window_shot_ = c.args[0];
                 return Step::Idle;  // taken when this frame is drawn
@@ -559,6 +591,7 @@ private:
             {"reload_events", reload_events_}, {"reloads", reloads_},      {"errors", errors_},
             {"last_error", error_},          {"screenshots", screenshots_},
             {"max_depth", scene_.trace.max_depth}, {"program_depth", pass_->features().max_depth},
+            {"rss_kb_marks", rss_marks_},
         };
         if (tree_) {
             nlohmann::json nodes = nlohmann::json::array();
@@ -577,7 +610,7 @@ private:
     std::unique_ptr<gl::RenderPass> pass_;
     std::unique_ptr<gl::Accumulator> accum_;
     std::unique_ptr<Overlay> overlay_;
-    FileWatch watch_;
+    FileWatch scene_watch_, shader_watch_;
     bool dirty_ = true, quit_ = false;
     std::string error_, error_source_;
     std::vector<std::string> errors_, screenshots_;
@@ -595,6 +628,7 @@ private:
     int frames_left_ = 0;
     bool waiting_reload_ = false, script_failed_ = false;
     std::string window_shot_;
+    std::vector<long> rss_marks_;
     int reloads_at_wait_ = 0;
     Clock::time_point wait_deadline_;
 };

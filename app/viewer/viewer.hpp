@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "core/scene_loader.hpp"
 #include "viewer_script.hpp"
 
 namespace whitted::viewer {
 
 struct ViewerOptions {
     std::filesystem::path scene;
+    Overrides overrides;                 // --width, --height, --depth, --aa, --min-weight
     std::filesystem::path shader;        // empty: shaders/whitted.frag.glsl
     std::vector<ScriptCommand> script;   // run instead of waiting for the user
     bool json = false;                   // print a JSON summary on exit

@@ -14,6 +14,8 @@
 //   screenshot PATH       write the current picture (.png or .exr)
 //   window_shot PATH      write the whole window, panel included
 //   wait_reload SECONDS   wait until a watched file changes and is reloaded
+//   touch PATH            give a file a new modification time (a reload, for soak tests)
+//   mark_memory           record the resident memory (the summary's rss_kb_marks)
 //   quit
 #pragma once
 
