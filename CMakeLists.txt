@@ -12,10 +12,16 @@ option(WHITTED_BUILD_TESTS "Build the test suite" ON)
 # Everything lands in build/bin so the README's paths hold for every preset.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 add_subdirectory(app)
+
+# libFuzzer targets (docs/hardening.md): only with WHITTED_FUZZ=ON (the "fuzz" preset).
+if(WHITTED_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(WHITTED_BUILD_TESTS)
   enable_testing()

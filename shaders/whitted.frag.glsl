@@ -4,6 +4,7 @@
 
 #include "lib/scene.glsl"
 #include "lib/ray.glsl"
+#include "lib/stats.glsl"
 #include "lib/intersect.glsl"
 #include "lib/environment.glsl"
 #include "lib/shade.glsl"
@@ -38,6 +39,7 @@ void main() {
     for (int a = 0; a < u_aa; ++a) {
         for (int b = 0; b < u_aa; ++b) {
             vec2 offset = (vec2(a, b) + u_sample_offset) / float(u_aa);
+            COUNT_RAY(RAYS_PRIMARY);
             sum += trace(primary_ray(vec2(ij) + offset), 1.0);
             cut_short = cut_short || top > 0;
             ++samples;

@@ -46,3 +46,7 @@ whitted_test(shader_vs_reference_test shader_vs_reference_test.cpp LIBS whitted_
 whitted_test(viewer_test viewer_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX viewer.)
 add_dependencies(viewer_test whitted)
 whitted_test(camera_edit_test camera_edit_test.cpp LIBS whitted_core PREFIX camera_edit.)
+# Issue 7: --timeout, determinism, errors that name the fix, limits.
+whitted_test(hardening_test hardening_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX hardening.)
+add_dependencies(hardening_test whitted)
+whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference PREFIX ray_stats.)

@@ -12,10 +12,12 @@
 #include <string>
 #include <string_view>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "core/camera.hpp"
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_io.hpp"
@@ -321,6 +323,12 @@ TEST(SceneLoader, ShortOrLongUpVectorIsAccepted) {
     expect_vec(s.camera.up, 0, 1e-12, 0);
     const Scene big = parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e300, 1e300}; }), kInlineFile);
     expect_vec(big.camera.up, 0, 1e300, 1e300);
+    // Found with the scene fuzzer's invariants: such an up made camera_basis's cross product
+    // overflow (or underflow) into a zero basis.
+    for (const Scene& scene : {s, big, parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e-300, 0}; }), kInlineFile)}) {
+        const CameraBasis b = camera_basis(scene.camera, scene.width, scene.height);
+        for (const glm::dvec3& v : {b.forward, b.right, b.up}) EXPECT_NEAR(glm::length(v), 1.0, 1e-12);
+    }
 }
 
 TEST(SceneLoader, PanoramaLoadsRelativeToTheSceneFile) {
@@ -670,6 +678,30 @@ TEST(SceneLoaderInvalid, VfovOutOfRange) {
 TEST(SceneLoaderInvalid, LookAtEqualsPosition) {
     expect_invalid([](json& j) { j["camera"]["look_at"] = j["camera"]["position"]; }, "camera.look_at",
                    "must differ from camera.position");
+}
+
+// Found with the scene fuzzer's invariants (tests/fuzz, docs/hardening.md): look_at - position
+// overflowed (or |look_at - position|^2 underflowed), leaving a NaN or zero
+// camera basis in an accepted scene.
+TEST(SceneLoaderInvalid, LookAtTooFarOrTooCloseToPosition) {
+    expect_invalid(
+        [](json& j) {
+            j["camera"]["position"] = {-1e308, 0, 0};
+            j["camera"]["look_at"] = {1e308, 0, 0};
+        },
+        "camera.look_at", "is too far from camera.position");
+    expect_invalid(
+        [](json& j) {
+            j["camera"]["position"] = {0, 0, 0};
+            j["camera"]["look_at"] = {0, 0, 1e160};
+        },
+        "camera.look_at", "is too far from camera.position");
+    expect_invalid(
+        [](json& j) {
+            j["camera"]["position"] = {0, 0, 0};
+            j["camera"]["look_at"] = {0, 1e-160, 0};
+        },
+        "camera.look_at", "must differ from camera.position");
 }
 
 TEST(SceneLoaderInvalid, UpParallelToView) {

@@ -1,7 +1,9 @@
 // whitted reference SCENE -o OUT: the same frame as `render`, from the CPU
 // reference tracer in double precision (no GL at all).
+#include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +20,7 @@ Runner add_reference_command(CLI::App& app) {
         std::string output;
         bool json = false;
         int threads = 0;
+        double timeout = 0.0;  // seconds; 0: none
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("reference", "Render a scene with the CPU reference tracer (double precision)");
@@ -27,14 +30,29 @@ Runner add_reference_command(CLI::App& app) {
     cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
     cmd->add_option("--threads", opt->threads, "Worker threads (default 0: every core)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--timeout", opt->timeout,
+                    "Give up (status 3, no image) once this many seconds have passed, checked between rows (default 0: no limit)")
+        ->check(CLI::Range(0.0, 1e9));
 
     return [opt]() {
+        const auto start = std::chrono::steady_clock::now();
         Scene scene = load_with_flags(opt->scene);
         check_output_path(opt->output);  // before spending time on the frame
 
         reference::RenderOptions options;
         options.threads = opt->threads;
+        if (opt->timeout > 0.0)
+            options.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(opt->timeout));
         const reference::RenderResult result = reference::render(scene, options);
+        if (!result.complete) {
+            const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::ostringstream msg;
+            msg << "stopped after " << std::fixed << std::setprecision(1) << spent << " s (--timeout "
+                << std::defaultfloat << std::setprecision(6) << opt->timeout << ") with " << result.rows_done << " of " << scene.height
+                << " rows done; no image was written (raise --timeout, or lower --width, --height, --aa or --depth)";
+            throw EnvironmentError(msg.str());
+        }
         write_image(result.image, opt->output);
 
         const reference::RayStats& rays = result.stats;

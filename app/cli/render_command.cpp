@@ -1,6 +1,8 @@
 // whitted render SCENE -o OUT: one headless frame through the GLSL tracer.
+#include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +21,11 @@ gl::Backend parse_backend(const std::string& s) {
     if (s == "osmesa") return gl::Backend::OSMesa;
     return gl::Backend::Auto;
 }
+
+double rays_per_second(const gl::RayCounts& r, double ms) { return ms > 0 ? static_cast<double>(r.total()) / (ms * 1e-3) : 0.0; }
+
+// Tiles small enough that a --timeout is checked a few times a second on llvmpipe.
+constexpr int kTimeoutTileSize = 256;
 }  // namespace
 
 Runner add_render_command(CLI::App& app) {
@@ -28,7 +35,10 @@ Runner add_render_command(CLI::App& app) {
         bool json = false;
         bool no_specialize = false;
         bool naive = false;
+        bool stats = false;
         std::string shader;
+        double timeout = 0.0;  // seconds; 0: none
+        int tile = 0;          // 0: 1024, or kTimeoutTileSize with a timeout
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless with the GLSL tracer");
@@ -39,8 +49,23 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_flag("--naive", opt->naive,
                   "Textbook numerics (naive quadratic, fixed epsilon, world coordinates): the stress suite's negative control");
     cmd->add_option("--shader", opt->shader, "Fragment shader to use instead of shaders/whitted.frag.glsl");
+    cmd->add_flag("--stats", opt->stats,
+                  "Count primary, shadow, reflected, transmitted, total-internal-reflection and skipped rays (needs "
+                  "OpenGL 4.3; the counters slow the frame, so its time is not a benchmark)");
+    cmd->add_option("--timeout", opt->timeout,
+                    "Give up (status 3, no image) once this many seconds have passed, checked between tiles (default 0: no limit)")
+        ->check(CLI::Range(0.0, 1e9));
+    cmd->add_option("--tile", opt->tile,
+                    "Tile size in pixels: the image is drawn in tiles of at most N x N (default 1024; 256 with --timeout)")
+        ->check(CLI::Range(1, kMaxImageSide));
 
     return [opt]() {
+        const auto start = std::chrono::steady_clock::now();
+        gl::Deadline deadline;
+        if (opt->timeout > 0.0)
+            deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(opt->timeout));
+        const int tile = opt->tile > 0 ? opt->tile : deadline ? kTimeoutTileSize : 1024;
         Scene scene = load_with_flags(opt->scene);
         check_output_path(opt->output);  // before spending time on the frame
 
@@ -49,8 +74,18 @@ Runner add_render_command(CLI::App& app) {
         pass_options.specialize = !opt->no_specialize;
         pass_options.fragment_shader = opt->shader;
         pass_options.naive = opt->naive;
+        pass_options.count_rays = opt->stats;
         gl::RenderPass pass(scene, pass_options);
-        gl::Frame frame = gl::render_offscreen(pass);
+        gl::Frame frame = gl::render_offscreen(pass, tile, deadline);
+        if (!frame.complete) {
+            const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::ostringstream msg;
+            msg << "stopped after " << std::fixed << std::setprecision(1) << spent << " s (--timeout "
+                << std::defaultfloat << std::setprecision(6) << opt->timeout << ") with " << frame.tiles << " of " << frame.tiles_total
+                << " tiles of " << tile << "x" << tile << " done; no image was written"
+                << " (raise --timeout, or lower --width, --height, --aa or --depth)";
+            throw EnvironmentError(msg.str());
+        }
         gl::require_complete(frame, context->info().renderer);
         write_image(frame.image, opt->output);
 
@@ -61,16 +96,30 @@ Runner add_render_command(CLI::App& app) {
                 {"gl_version", info.version},  {"width", scene.width},      {"height", scene.height},
                 {"max_depth", scene.trace.max_depth}, {"aa", scene.trace.aa}, {"min_weight", scene.trace.min_weight},
                 {"specialized", pass.features().specialized}, {"naive", pass.features().naive}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
-                {"gpu_timer_ms", frame.gpu_timer_ms}, {"wall_ms", frame.wall_ms}, {"tiles", frame.tiles},
+                {"gpu_timer_ms", frame.gpu_timer_ms}, {"wall_ms", frame.wall_ms}, {"tiles", frame.tiles}, {"tile_size", tile},
                 {"output", std::filesystem::absolute(opt->output).string()},
             };
+            if (opt->stats) {
+                const gl::RayCounts& r = frame.rays;
+                j["rays"] = {{"primary", r.primary}, {"shadow", r.shadow}, {"reflected", r.reflected},
+                             {"transmitted", r.transmitted}, {"tir", r.tir}, {"skipped", r.skipped}, {"total", r.total()},
+                             {"per_second", rays_per_second(r, frame.frame_ms)}};
+            }
             std::cout << j.dump() << "\n";
         } else {
             std::cout << "renderer: " << info.renderer << " (" << info.backend << ", " << info.platform << ", OpenGL "
                       << info.major << "." << info.minor << ")\n"
                       << "image:    " << scene.width << "x" << scene.height << ", depth " << scene.trace.max_depth
                       << ", aa " << scene.trace.aa << "\n"
-                      << "frame:    " << std::fixed << std::setprecision(2) << frame.frame_ms << " ms (" << frame.timing << ")\n"
+                      << "frame:    " << std::fixed << std::setprecision(2) << frame.frame_ms << " ms (" << frame.timing << ")\n";
+            if (opt->stats) {
+                const gl::RayCounts& r = frame.rays;
+                std::cout << "rays:     " << r.primary << " primary, " << r.shadow << " shadow, " << r.reflected
+                          << " reflected, " << r.transmitted << " transmitted, " << r.tir << " TIR, " << r.skipped
+                          << " skipped (min_weight); " << r.total() << " in all, " << std::setprecision(1)
+                          << rays_per_second(r, frame.frame_ms) / 1e6 << " million per second (with counters on)\n";
+            }
+            std::cout
                       << "wrote:    " << gl::display_path(opt->output) << "\n";
         }
         return 0;

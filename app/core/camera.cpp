@@ -1,5 +1,6 @@
 #include "camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,7 +11,11 @@ namespace whitted {
 CameraBasis camera_basis(const Camera& camera, int width, int height) {
     CameraBasis b;
     b.forward = glm::normalize(camera.look_at - camera.position);
-    b.right = glm::normalize(glm::cross(b.forward, camera.up));
+    // Only up's direction matters, and the loader accepts any length: scale
+    // it to a largest component of 1 first, so the cross product can neither
+    // overflow (up = 1e300) nor underflow (up = 1e-300) into a zero basis.
+    const double up_scale = std::max({std::abs(camera.up.x), std::abs(camera.up.y), std::abs(camera.up.z)});
+    b.right = glm::normalize(glm::cross(b.forward, camera.up / up_scale));
     b.up = glm::cross(b.right, b.forward);
     b.tan_half_vfov = std::tan(camera.vfov_degrees * std::numbers::pi / 360.0);
     b.aspect = static_cast<double>(width) / static_cast<double>(height);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -27,6 +28,17 @@ Format format_for(const std::filesystem::path& path) {
     if (ext == ".png") return Format::Png;
     if (ext == ".exr") return Format::Exr;
     throw InputError(path.string() + ": unsupported output format \"" + ext + "\"; use .png (8-bit) or .exr (float)");
+}
+
+// Whether the file ends with PNG's IEND chunk (length 0, "IEND", its CRC).
+bool ends_with_png_iend(const std::filesystem::path& file) {
+    static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    if (!in || in.tellg() < 12) return false;
+    in.seekg(-12, std::ios::end);
+    unsigned char tail[12];
+    in.read(reinterpret_cast<char*>(tail), 12);
+    return in && std::equal(std::begin(tail), std::end(tail), std::begin(iend));
 }
 
 }  // namespace
@@ -72,6 +84,12 @@ void write_image(const Image& image, const std::filesystem::path& path) {
             ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) && out->close();
             if (!ok) why = out->geterror();
         }
+    }
+    if (ok && format == Format::Png && !ends_with_png_iend(tmp)) {
+        // OpenImageIO's PNG writer does not report a short write (a full disk
+        // left a truncated file and "success"); a whole PNG ends with IEND.
+        ok = false;
+        why = "the file was cut short";
     }
     if (ok) {
         std::filesystem::rename(tmp, path, ec);

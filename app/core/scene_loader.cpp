@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -168,7 +169,12 @@ private:
         if (!(c.vfov_degrees > 0.0 && c.vfov_degrees < 180.0))
             fail("camera.vfov", "must be between 0 and 180 degrees (exclusive)");
         glm::dvec3 f = c.look_at - c.position;
-        if (glm::length(f) == 0.0) fail("camera.look_at", "must differ from camera.position");
+        // normalize(f) must be a unit vector: |f|^2 may neither underflow
+        // (look_at on, or within ~1e-154 of, position) nor overflow.
+        const double f2 = glm::dot(f, f);
+        if (!std::isfinite(f2))
+            fail("camera.look_at", "is too far from camera.position (look_at - position overflows a double)");
+        if (f2 < std::numeric_limits<double>::min()) fail("camera.look_at", "must differ from camera.position");
         // Only up's direction matters: compare directions, so a very short or
         // very long up is fine (scaled first so that its length cannot overflow).
         const double up_scale = std::max({std::abs(c.up.x), std::abs(c.up.y), std::abs(c.up.z)});

@@ -41,7 +41,8 @@ std::unique_ptr<HeadlessContext> create_headless_context(Backend backend) {
     try {
         return create_osmesa_context();
     } catch (const Error& e) {
-        throw EnvironmentError("no OpenGL context: EGL: " + egl_error + "; OSMesa: " + e.what() +
+        // Each backend's message already starts with its name.
+        throw EnvironmentError("no OpenGL context: " + egl_error + "; " + e.what() +
                                " (install libegl1-mesa-dev, libosmesa6-dev and libgl1-mesa-dri)");
     }
 }

@@ -70,7 +70,9 @@ public:
         for (EGLDeviceEXT dev : devices)
             if (try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr), "device")) { finish(); return; }
         if (try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY), "default display")) { finish(); return; }
-        throw EnvironmentError("EGL: no display could be initialised (" + last_error_ + ")");
+        throw EnvironmentError("EGL: no display could be initialised (" + last_error_ +
+                               "): glvnd found no usable EGL vendor; install libegl-mesa0 (or the GPU driver's EGL), "
+                               "check __EGL_VENDOR_LIBRARY_FILENAMES and __EGL_VENDOR_LIBRARY_DIRS, or use --backend osmesa");
     }
 
     ~EglContext() override {

@@ -3,6 +3,8 @@
 
 #include <GL/osmesa.h>
 
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "context.hpp"
@@ -14,6 +16,14 @@ namespace {
 class OSMesaGLContext final : public HeadlessContext {
 public:
     OSMesaGLContext() {
+        // Mesa's OSMesa crashes (SIGSEGV) instead of failing when GALLIUM_DRIVER
+        // names a driver it lacks: say so before that can happen.
+        if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver && *driver) {
+            const std::string d = driver;
+            if (d != "llvmpipe" && d != "softpipe" && d != "swr" && d != "zink" && d != "d3d12")
+                throw EnvironmentError("OSMesa: GALLIUM_DRIVER=" + d +
+                                       " is not a software driver OSMesa can load; unset it or set GALLIUM_DRIVER=llvmpipe");
+        }
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                                OSMESA_CONTEXT_MINOR_VERSION, 3, 0};

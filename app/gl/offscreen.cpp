@@ -8,9 +8,10 @@
 
 namespace whitted::gl {
 
-Frame render_offscreen(RenderPass& pass, int tile_size) {
+Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline) {
     const Scene& scene = pass.scene();
     const int W = scene.width, H = scene.height;
+    tile_size = std::max(tile_size, 1);
     const int tw = std::min(tile_size, W), th = std::min(tile_size, H);
 
     GLuint fbo = 0, color = 0, query = 0;
@@ -45,13 +46,19 @@ Frame render_offscreen(RenderPass& pass, int tile_size) {
     pass.draw(0, 0, tw, th);
     glFinish();
     glDisable(GL_SCISSOR_TEST);
+    pass.reset_ray_counts();  // the warm-up pixel's rays are not the frame's
 
     Frame frame;
     frame.image = Image(W, H);
+    frame.tiles_total = ((W + tw - 1) / tw) * ((H + th - 1) / th);
     std::vector<float> tile(static_cast<std::size_t>(tw) * static_cast<std::size_t>(th) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    for (int y0 = 0; y0 < H; y0 += th) {
+    for (int y0 = 0; y0 < H && frame.complete; y0 += th) {
         for (int x0 = 0; x0 < W; x0 += tw) {
+            if (deadline && std::chrono::steady_clock::now() >= *deadline) {
+                frame.complete = false;
+                break;
+            }
             const int w = std::min(tw, W - x0), h = std::min(th, H - y0);
             auto t0 = std::chrono::steady_clock::now();
             glBeginQuery(GL_TIME_ELAPSED, query);
@@ -78,6 +85,7 @@ Frame render_offscreen(RenderPass& pass, int tile_size) {
     }
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const bool reliable = timer_query_is_reliable(renderer ? renderer : "");
+    frame.rays = pass.ray_counts();
     frame.frame_ms = reliable ? frame.gpu_timer_ms : frame.wall_ms;
     frame.timing = reliable ? "gl-timer-query" : "wall-to-glfinish";
     return frame;

@@ -2,6 +2,8 @@
 // framebuffer, read back, and timed with GL timer queries.
 #pragma once
 
+#include <chrono>
+#include <optional>
 #include <string>
 
 #include "core/image.hpp"
@@ -18,10 +20,16 @@ struct Frame {
     // reported for a 6 s frame), where the wall time to glFinish is the truth.
     double frame_ms = 0.0;
     const char* timing = "";    // "gl-timer-query" or "wall-to-glfinish"
-    int tiles = 0;
+    int tiles = 0;        // tiles drawn
+    int tiles_total = 0;  // tiles the image is made of
+    // False when the deadline passed before every tile was drawn: then the
+    // image holds only the first `tiles` tiles and must not be written.
+    bool complete = true;
     // Pixels the driver cut short (the shader marks them with alpha 0): their
     // ray tree exceeded its loop-iteration limit, so they are not the model's.
     std::size_t truncated_pixels = 0;
+    // Ray statistics of the frame (zero unless the pass counts rays).
+    RayCounts rays;
 };
 
 // Throws EnvironmentError naming the limit when `frame` has truncated pixels.
@@ -30,8 +38,13 @@ void require_complete(const Frame& frame, const std::string& renderer);
 // Whether the renderer's GL_TIME_ELAPSED measures real work.
 bool timer_query_is_reliable(const std::string& renderer);
 
+using Deadline = std::optional<std::chrono::steady_clock::time_point>;
+
 // Renders the pass's whole image. At most one tile_size^2 RGBA32F tile
-// lives on the GPU at a time.
-Frame render_offscreen(RenderPass& pass, int tile_size = 1024);
+// lives on the GPU at a time. With a deadline, the clock is read before each
+// tile (so after each tile but the last): once it has passed, no further tile
+// is drawn and the frame comes back with complete = false. One tile's draw
+// cannot be interrupted, so a smaller tile size stops closer to the deadline.
+Frame render_offscreen(RenderPass& pass, int tile_size = 1024, Deadline deadline = std::nullopt);
 
 }  // namespace whitted::gl

@@ -80,6 +80,7 @@ std::string ProgramFeatures::defines() const {
     s += def("HAS_SHADOWS", int(shadows));
     s += def("MODEL_COURSE", int(course));
     s += def("NAIVE_NUMERICS", int(naive));
+    s += def("COUNT_RAYS", int(count_rays));
     return s;
 }
 

@@ -24,6 +24,7 @@ struct ProgramFeatures {
     bool shadows = true;
     bool course = false;
     bool naive = false;  // textbook numerics, the stress suite's negative control
+    bool count_rays = false;  // ray statistics: GLSL 4.30 storage-buffer atomics
 
     std::string defines() const;
     bool operator==(const ProgramFeatures&) const = default;

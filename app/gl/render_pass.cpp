@@ -11,7 +11,8 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const st
     const std::filesystem::path dir = shader_dir();
     const std::filesystem::path frag = fragment_shader.empty() ? dir / "whitted.frag.glsl" : fragment_shader;
     ShaderSource vs = assemble_shader(dir / "fullscreen.vert.glsl", "");
-    ShaderSource fs = assemble_shader(frag, features.defines());
+    // Storage buffers (the ray counters) need GLSL 4.30; everything else is 3.30.
+    ShaderSource fs = assemble_shader(frag, features.defines(), features.count_rays ? "#version 430 core" : "#version 330 core");
     if (files) {
         *files = vs.files;
         files->insert(files->end(), fs.files.begin(), fs.files.end());
@@ -23,6 +24,17 @@ RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
     : scene_(scene),
       options_(options),
       features_(features_for(scene, options.specialize, options.naive, options.toggles)) {
+    features_.count_rays = options.count_rays;
+    if (options.count_rays) {
+        GLint major = 0, minor = 0;
+        glGetIntegerv(GL_MAJOR_VERSION, &major);
+        glGetIntegerv(GL_MINOR_VERSION, &minor);
+        if (major * 10 + minor < 43)
+            throw EnvironmentError("ray statistics need OpenGL 4.3 (storage buffers); this context is " +
+                                   std::to_string(major) + "." + std::to_string(minor));
+        glGenBuffers(1, &counters_);
+        reset_ray_counts();
+    }
     // Upload first: it names the GL limit a big scene exceeds, where the
     // linker would only say the uniform block is too big.
     resources_ = std::make_unique<SceneResources>(scene_, features_);
@@ -34,6 +46,25 @@ RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
 
 RenderPass::~RenderPass() {
     if (vao_) glDeleteVertexArrays(1, &vao_);
+    if (counters_) glDeleteBuffers(1, &counters_);
+}
+
+void RenderPass::reset_ray_counts() {
+    if (!counters_) return;
+    const GLuint zeros[kRayKinds] = {};
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counters_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof zeros, zeros, GL_DYNAMIC_READ);
+}
+
+RayCounts RenderPass::ray_counts() const {
+    RayCounts c;
+    if (!counters_) return c;
+    GLuint v[kRayKinds] = {};
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counters_);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof v, v);
+    c.primary = v[0], c.shadow = v[1], c.reflected = v[2], c.transmitted = v[3], c.tir = v[4], c.skipped = v[5];
+    return c;
 }
 
 Program& RenderPass::program_for(const ProgramFeatures& features) {
@@ -54,6 +85,7 @@ void RenderPass::locate_uniforms() {
 
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
     ProgramFeatures f = features_for(scene, options_.specialize, options_.naive, toggles);
+    f.count_rays = options_.count_rays;
     Program& program = program_for(f);  // may throw: nothing has changed yet
     const bool new_panorama = (scene.panorama.has_value() != scene_.panorama.has_value()) ||
                               (scene.panorama && scene.panorama->path != scene_.panorama->path);
@@ -87,6 +119,7 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
     glUniform2i(loc_tile_origin_, x0, y0);
     glUniform1i(loc_aa_, aa);
     glUniform2f(loc_sample_offset_, offset_x, offset_y);
+    if (counters_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, counters_);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);

@@ -4,6 +4,7 @@
 // compiles each program once.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -19,8 +20,17 @@ struct PassOptions {
     bool specialize = true;
     bool naive = false;  // textbook numerics (see ProgramFeatures::naive)
     Toggles toggles;     // the viewer's switches
+    bool count_rays = false;  // ray statistics (needs OpenGL 4.3)
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
 };
+
+// Ray statistics of the frames drawn since reset_ray_counts() (as the
+// shader counts them, lib/stats.glsl). 32-bit counters on the GPU.
+struct RayCounts {
+    std::uint64_t primary = 0, shadow = 0, reflected = 0, transmitted = 0, tir = 0, skipped = 0;
+    std::uint64_t total() const { return primary + shadow + reflected + transmitted; }
+};
+inline constexpr int kRayKinds = 6;
 
 class RenderPass {
 public:
@@ -46,6 +56,10 @@ public:
     // Every shader file the current program was assembled from.
     const std::vector<std::filesystem::path>& shader_files() const { return shader_files_; }
 
+    // With PassOptions::count_rays: zero the counters / read them back.
+    void reset_ray_counts();
+    RayCounts ray_counts() const;
+
     const ProgramFeatures& features() const { return features_; }
     const Scene& scene() const { return scene_; }
 
@@ -60,7 +74,7 @@ private:
     Program* program_ = nullptr;
     std::unique_ptr<SceneResources> resources_;
     std::vector<std::filesystem::path> shader_files_;
-    GLuint vao_ = 0;
+    GLuint vao_ = 0, counters_ = 0;
     GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };
 

@@ -277,9 +277,20 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
 
     const Tracer tracer(scene);
     std::atomic<int> next_row{0};
+    std::atomic<int> rows_done{0};
+    std::atomic<bool> stopped{false};
     std::vector<RayStats> stats(static_cast<std::size_t>(threads));
+    auto out_of_time = [&] {
+        if (!options.deadline) return false;
+        if (stopped.load(std::memory_order_relaxed)) return true;
+        if (std::chrono::steady_clock::now() < *options.deadline) return false;
+        stopped.store(true, std::memory_order_relaxed);
+        return true;
+    };
     auto work = [&](std::size_t worker) {
-        for (int j = next_row.fetch_add(1); j < scene.height; j = next_row.fetch_add(1))
+        while (!out_of_time()) {
+            const int j = next_row.fetch_add(1);
+            if (j >= scene.height) break;
             for (int i = 0; i < scene.width; ++i) {
                 const dvec3 c = tracer.pixel(i, j, stats[worker]);
                 float* px = result.image.pixel(i, j);
@@ -287,6 +298,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
                 px[1] = static_cast<float>(c.y);
                 px[2] = static_cast<float>(c.z);
             }
+            rows_done.fetch_add(1, std::memory_order_relaxed);
+        }
     };
     {
         std::vector<std::jthread> pool;
@@ -294,6 +307,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         work(0);
     }  // jthreads join here
     for (const RayStats& s : stats) result.stats += s;
+    result.rows_done = rows_done.load();
+    result.complete = result.rows_done == scene.height;
     result.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;
 }

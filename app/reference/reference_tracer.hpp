@@ -5,6 +5,7 @@
 // two pictures points at a bug in one of them, not at shared code.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 
@@ -99,6 +100,10 @@ glm::dvec3 offset_point(const glm::dvec3& p, const glm::dvec3& n, double scale);
 
 struct RenderOptions {
     int threads = 0;  // 0: every core std::thread reports
+    // When set, each worker reads the clock before it takes a row: once the
+    // deadline has passed no further row is started (rows under way finish)
+    // and the result comes back with complete = false.
+    std::optional<std::chrono::steady_clock::time_point> deadline{};
 };
 
 struct RenderResult {
@@ -106,6 +111,8 @@ struct RenderResult {
     RayStats stats;
     int threads = 1;   // how many ran
     double wall_ms = 0.0;
+    int rows_done = 0;     // rows traced in full
+    bool complete = true;  // false: the deadline passed first; the image is partial
 };
 
 // Renders scene.width x scene.height. The result does not depend on the

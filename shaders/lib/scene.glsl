@@ -8,6 +8,7 @@
 //   SPHERE_CAPACITY, LIGHT_CAPACITY, MATERIAL_CAPACITY   array sizes
 //   NUM_SPHERES, NUM_LIGHTS      constants, or uniform reads when generic
 //   SPECIALIZED                  1 when features absent from the scene are compiled out
+//   COUNT_RAYS                   1 for ray statistics (lib/stats.glsl; needs GLSL 4.30)
 //   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS, HAS_SHADOWS
 //   MODEL_COURSE                 the slides' simplified model (docs/model.md)
 //   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed

@@ -24,6 +24,7 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
         // The shadow ray leaves on the lit side; it ends at the light.
         Ray shadow = Ray(offset_ray(hit.position, N, hit.scale), L);
 #if HAS_SHADOWS
+        COUNT_RAY(RAYS_SHADOW);
         vec3 S = shadow_factor(shadow, length(scene.lights[i].position.xyz - shadow.origin));
 #else
         vec3 S = vec3(1.0);  // the viewer's shadows switch is off

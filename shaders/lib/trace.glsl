@@ -70,6 +70,7 @@ vec3 trace(Ray primary, float mu) {
         bool push_reflect = false;
 #if HAS_REFLECTION
         push_reflect = worth_tracing(m.kr.rgb, w_reflect);
+        if (!push_reflect && any_positive(m.kr.rgb)) COUNT_RAY(RAYS_SKIPPED);
 #endif
 
 #if HAS_TRANSMISSION
@@ -97,6 +98,7 @@ vec3 trace(Ray primary, float mu) {
                 // Leave on the side T goes to.
                 vec3 side = dot(T, hit.normal) >= 0.0 ? hit.normal : -hit.normal;
                 push(Ray(offset_ray(hit.position, side, hit.scale), T), w_transmit, eta_t, depth + 1);
+                COUNT_RAY(RAYS_TRANSMITTED);
             }
 #if !MODEL_COURSE
             else if (push_reflect) {
@@ -104,15 +106,21 @@ vec3 trace(Ray primary, float mu) {
                 // the same medium. It is the same ray as the reflected one, so
                 // trace it once with both weights.
                 w_reflect += w_transmit;
+                COUNT_RAY(RAYS_TIR);
             } else {
                 w_reflect = w_transmit;
                 push_reflect = true;
+                COUNT_RAY(RAYS_TIR);
             }
 #endif
+        } else if (any_positive(m.kt.rgb)) {
+            COUNT_RAY(RAYS_SKIPPED);
         }
 #endif
-        if (push_reflect)
+        if (push_reflect) {
             push(Ray(offset_ray(hit.position, N, hit.scale), reflected), w_reflect, cur_mu, depth + 1);
+            COUNT_RAY(RAYS_REFLECTED);
+        }
     }
     return color;
 }
