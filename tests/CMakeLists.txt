@@ -2,27 +2,42 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# whitted_test(NAME SOURCES... [LIBS libs...] [PREFIX prefix]): a GoogleTest
-# executable whose cases are registered one by one with CTest, run from the
-# source tree; PREFIX is prepended to each case's CTest name.
+# In the sanitizer build, processes that create a GL context run without the
+# leak check: Mesa unloads its driver at exit, and LeakSanitizer then finds
+# 112 bytes in two allocations whose stacks it cannot attribute to any module
+# (so no suppression can name them). ASan and UBSan stay on for them; every
+# test without GL keeps the leak check (docs/hardening.md).
+set(WHITTED_GL_TEST_ENV "")
+if(WHITTED_SANITIZE)
+  set(WHITTED_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1:halt_on_error=1")
+endif()
+
+# whitted_test(NAME SOURCES... [LIBS libs...] [PREFIX prefix] [GL]): a
+# GoogleTest executable whose cases are registered one by one with CTest, run
+# from the source tree; PREFIX is prepended to each case's CTest name; GL
+# marks tests that create GL contexts (themselves or through `whitted`).
 function(whitted_test name)
-  cmake_parse_arguments(T "" "PREFIX" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "GL" "PREFIX" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
     WHITTED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WHITTED_BINARY="$<TARGET_FILE:whitted>")
   whitted_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}")
+  set(env "")
+  if(T_GL AND WHITTED_GL_TEST_ENV)
+    set(env PROPERTIES ENVIRONMENT "${WHITTED_GL_TEST_ENV}")
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" ${env})
 endfunction()
 
-whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl)
-whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json)
+whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl GL)
+whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json GL)
 add_dependencies(backend_test whitted)
 
 # PREFIX: `ctest -R scene_loader` / `-R cli_errors` select these cases.
 whitted_test(scene_loader_test scene_loader_test.cpp LIBS whitted_core PREFIX scene_loader.)
-whitted_test(cli_errors_test cli_errors_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX cli_errors.)
+whitted_test(cli_errors_test cli_errors_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX cli_errors. GL)
 add_dependencies(cli_errors_test whitted)
 whitted_test(reference_test reference_test.cpp LIBS whitted_reference PREFIX reference.)
 whitted_test(explain_test explain_test.cpp LIBS whitted_reference PREFIX explain.)
@@ -37,16 +52,19 @@ foreach(entry ${STRESS_NAMES})
   string(REGEX REPLACE "\"name\": \"([^\"]+)\"" "\\1" case_name "${entry}")
   add_test(NAME stress.${case_name} COMMAND whitted stress --case ${case_name}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(WHITTED_GL_TEST_ENV)
+    set_tests_properties(stress.${case_name} PROPERTIES ENVIRONMENT "${WHITTED_GL_TEST_ENV}")
+  endif()
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/stress/suite.json)
-whitted_test(stress_teeth_test stress_teeth_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX stress_teeth.)
+whitted_test(stress_teeth_test stress_teeth_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX stress_teeth. GL)
 add_dependencies(stress_teeth_test whitted)
-whitted_test(shader_vs_reference_test shader_vs_reference_test.cpp LIBS whitted_gl whitted_reference PREFIX accuracy.)
+whitted_test(shader_vs_reference_test shader_vs_reference_test.cpp LIBS whitted_gl whitted_reference PREFIX accuracy. GL)
 # The viewer needs an X server: each case starts its own Xvfb (xvfb-run -a).
-whitted_test(viewer_test viewer_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX viewer.)
+whitted_test(viewer_test viewer_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX viewer. GL)
 add_dependencies(viewer_test whitted)
 whitted_test(camera_edit_test camera_edit_test.cpp LIBS whitted_core PREFIX camera_edit.)
 # Issue 7: --timeout, determinism, errors that name the fix, limits.
-whitted_test(hardening_test hardening_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX hardening.)
+whitted_test(hardening_test hardening_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX hardening. GL)
 add_dependencies(hardening_test whitted)
-whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference PREFIX ray_stats.)
+whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference PREFIX ray_stats. GL)
