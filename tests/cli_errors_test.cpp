@@ -21,6 +21,7 @@
 #include "core/image.hpp"
 #include "core/image_io.hpp"
 #include "temp_dir.hpp"
+#include "test_files.hpp"
 
 namespace {
 
@@ -29,18 +30,8 @@ using json = nlohmann::json;
 
 const fs::path kSeed = fs::path(WHITTED_SOURCE_DIR) / "scenes" / "seed.json";
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using whitted::test::quote;
+using whitted::test::read_file;
 
 using whitted::test::TempDir;
 

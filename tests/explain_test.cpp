@@ -25,6 +25,7 @@
 #include "reference/ray_tree.hpp"
 #include "reference/reference_tracer.hpp"
 #include "temp_dir.hpp"
+#include "test_files.hpp"
 
 namespace whitted::reference {
 namespace {
@@ -410,18 +411,8 @@ TEST(ExplainPixel, PixelOutsideTheImageThrows) {
 
 // ---- the command line ----
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using whitted::test::quote;
+using whitted::test::read_file;
 
 struct Result {
     int status = -1;
