@@ -2,6 +2,7 @@
 // depth slider and the camera, a screenshot equals the headless render, and
 // shader edits on disk are picked up, or reported while the viewer goes on.
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -196,6 +197,10 @@ TEST(Viewer, SoakMemoryStaysFlatOverFramesAndReloads) {
     for (int i = 0; i < 150; ++i) text += "touch " + scene + "\nwait_reload 20\nframes 20\n";
     for (int i = 0; i < 4; ++i) text += "touch " + shader + "\nwait_reload 30\nframes 20\n";
     text += "mark_memory\nquit\n";
+    // Under AddressSanitizer freed memory waits in a quarantine (up to 256
+    // MiB), which would read as growth: measure without it.
+    if (const char* asan = std::getenv("ASAN_OPTIONS"))
+        ::setenv("ASAN_OPTIONS", (std::string(asan) + ":quarantine_size_mb=0:thread_local_quarantine_size_kb=0").c_str(), 1);
     const auto start_time = std::chrono::steady_clock::now();
     Outcome o = run("view " + scene + " --width 64 --height 48 --depth 3 --json --shader " +
                     (dir / "shaders" / "whitted.frag.glsl").string() + " --script " + script(dir, text).string());
