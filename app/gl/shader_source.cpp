@@ -12,6 +12,22 @@
 namespace whitted::gl {
 namespace {
 
+// An include names a file relative to the including file; failing that,
+// relative to the shader directory, so that a student's copy of an exercise
+// anywhere on disk still finds "lib/scene.glsl".
+std::filesystem::path resolve_include(const std::filesystem::path& from, const std::string& name) {
+    std::error_code ec;
+    std::filesystem::path local = from.parent_path() / name;
+    if (std::filesystem::exists(local, ec) || std::filesystem::path(name).is_absolute()) return local;
+    try {
+        std::filesystem::path shared = shader_dir() / name;
+        if (std::filesystem::exists(shared, ec)) return shared;
+    } catch (const Error&) {
+        // No shader directory: report the file as the student wrote it.
+    }
+    return local;
+}
+
 struct Assembler {
     ShaderSource out;
     std::vector<std::filesystem::path> open;  // include stack, for cycle detection
@@ -44,7 +60,7 @@ struct Assembler {
                 std::string where = display_path(file) + ":" + std::to_string(number);
                 if (!std::regex_match(arg, q, quoted_re))
                     throw InputError(where + ": malformed #include; write #include \"file.glsl\"");
-                add(file.parent_path() / q[1].str(), where);
+                add(resolve_include(file, q[1].str()), where);
             } else {
                 append(line, index, number);
             }

@@ -21,7 +21,8 @@ struct ShaderSource {
     std::vector<std::filesystem::path> files; // every file read (for hot reload)
 };
 
-// Reads `file`, resolving includes relative to the including file, after
+// Reads `file`, resolving includes relative to the including file (else
+// relative to shader_dir(), so a copied exercise finds the library), after
 // `version_line` and `prelude` (the #defines, named "<defines>"). No #line
 // directives: drivers disagree on which errors honour their source-string
 // numbers (Mesa drops them for type errors), so the host keeps a table from

@@ -50,4 +50,5 @@ layout(std140) uniform SceneBlock {
     Sphere spheres[SPHERE_CAPACITY];
 } scene;
 
+uniform ivec2 u_image_size;  // W, H of the whole image (the tile's pixels are a part of it)
 uniform sampler2D u_panorama;  // equirectangular, RGB32F, row 0 = top (v = 0)

@@ -77,24 +77,9 @@ vec3 trace(Ray primary, float mu) {
         vec3 w_transmit = weight * m.kt.rgb;
         if (worth_tracing(m.kt.rgb, w_transmit)) {
             float eta_i, eta_t;
-            vec3 Nt;
-#if MODEL_COURSE
-            // The slides' index toggle: from air into the material's ior,
-            // from anything else back to air with the normal flipped.
-            bool into = cur_mu == 1.0;
-            eta_i = cur_mu;
-            eta_t = into ? m.kd_ior.a : 1.0;
-            Nt = into ? hit.normal : -hit.normal;
-#else
-            eta_i = entering ? hit.ior_outside : hit.ior_inside;
-            eta_t = entering ? hit.ior_inside : hit.ior_outside;
-            Nt = N;
-#endif
-            float eta = eta_i / eta_t;
-            float cos_i = dot(Nt, d);
-            float k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
-            if (k >= 0.0) {
-                vec3 T = safe_normalize(eta * d - (eta * cos_i + sqrt(k)) * Nt, d);
+            vec3 Nt, T;
+            refraction_indices(hit, entering, cur_mu, eta_i, eta_t, Nt);
+            if (refract_dir(d, Nt, eta_i, eta_t, T)) {
                 // Leave on the side T goes to.
                 vec3 side = dot(T, hit.normal) >= 0.0 ? hit.normal : -hit.normal;
                 push(Ray(offset_ray(hit.position, side, hit.scale), T), w_transmit, eta_t, depth + 1);

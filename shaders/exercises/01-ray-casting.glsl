@@ -1,0 +1,67 @@
+// Exercise 1: ray casting, primary rays and the closest sphere.
+//
+// Goal: for each pixel, the ray from the camera through it, and the closest
+// sphere it hits. There are no lights yet: the given shading paints a hit
+// kd * max(0, N.V), as bright as the surface faces the camera (exercise 2
+// replaces it with Phong's model).
+//
+//   primary ray   o = camera position (0: positions are camera-relative)
+//                 ndc = (2 x / W - 1, 1 - 2 y / H)      (y down the image)
+//                 d = normalize(f + ndc.x r + ndc.y u)
+//                 with f = scene.cam_forward, r = scene.cam_right (already
+//                 scaled by tan(vfov / 2) * W / H), u = scene.cam_up
+//   ray-sphere    |o + t d - c|^2 = r^2  ->  t^2 + 2 b t + c' = 0 (|d| = 1)
+//                 b = d.(o - c), c' = |o - c|^2 - r^2, disc = b^2 - c'
+//                 t = -b -/+ sqrt(disc): keep the smallest t > 0
+//   normal        n = (p - center) / radius, pointing out
+//
+// Run it:   whitted view scenes/exercises/spheres.json --shader THIS_FILE --depth 0
+// Check it: whitted check 1 THIS_FILE
+// Everything else is the tracer's own code, in shaders/lib/.
+
+#include "lib/scene.glsl"
+#include "lib/ray.glsl"
+#include "lib/stats.glsl"
+
+// ------------------------------------------------------------ your code --
+
+// The primary ray through `pixel` (in pixels: x to the right, y down from
+// the top row; u_image_size is W, H).
+Ray primary_ray(vec2 pixel) {
+    // TODO: the direction through the pixel, as above.
+    return Ray(scene.cam_origin.xyz, normalize(scene.cam_forward.xyz));
+}
+
+// The closest hit of the ray with the sphere (center, radius) with
+// 0 < t < t_max. On a hit set t, the point p, the outward unit normal n,
+// and scale = length(p) (later exercises use it to move new rays off the
+// surface), and return true.
+bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
+                        out float scale) {
+    // TODO: solve the quadratic.
+    t = 0.0;
+    p = vec3(0.0);
+    n = vec3(0.0, 1.0, 0.0);
+    scale = 1.0;
+    return false;
+}
+
+// The closest surface along the ray over all the spheres: scene.spheres[i]
+// for i < NUM_SPHERES, centre .center_radius.xyz, radius .center_radius.w,
+// material index int(.inner_material.y). Fill `hit` as
+//   hit = Hit(t, p, n, material, 1.0, scene.materials[material].kd_ior.a, scale);
+// (the last three: the index of refraction outside and inside, and scale).
+bool closest_hit(Ray ray, out Hit hit) {
+    hit.t = 3.0e38;
+    // TODO: test every sphere; a nearer hit replaces the one so far.
+    return false;
+}
+
+// ----------------------------------------------------- end of your code --
+
+#include "lib/panorama.glsl"
+#include "lib/environment.glsl"
+#include "exercises/support/headlight.glsl"
+#include "lib/refraction.glsl"
+#include "lib/trace.glsl"
+#include "lib/main.glsl"
