@@ -51,6 +51,17 @@ add_library(whitted_viewer STATIC
 target_link_libraries(whitted_viewer PUBLIC whitted_gl whitted_reference glfw PkgConfig::IMGUI)
 whitted_warnings(whitted_viewer)
 
+# The classroom: the course's exercises and their checker (whitted check),
+# and the contact sheet of the slides' depth sequence (whitted sheet).
+add_library(whitted_classroom STATIC
+  classroom/exercise_manifest.cpp
+  classroom/pixel_regions.cpp
+  classroom/isolated_render.cpp
+  classroom/exercise_check.cpp
+  classroom/contact_sheet.cpp)
+target_link_libraries(whitted_classroom PUBLIC whitted_gl whitted_reference)
+whitted_warnings(whitted_classroom)
+
 # The front end: one executable with subcommands.
 add_executable(whitted
   cli/main.cpp
@@ -60,6 +71,8 @@ add_executable(whitted
   cli/compare_command.cpp
   cli/stress_command.cpp
   cli/explain_command.cpp
-  cli/view_command.cpp)
-target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer CLI11::CLI11 Threads::Threads)
+  cli/view_command.cpp
+  cli/check_command.cpp
+  cli/sheet_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("view"), view);
     cli::Runner explain = cli::add_explain_command(app);
     commands.emplace_back(app.get_subcommand("explain"), explain);
+    cli::Runner check = cli::add_check_command(app);
+    commands.emplace_back(app.get_subcommand("check"), check);
+    cli::Runner sheet = cli::add_sheet_command(app);
+    commands.emplace_back(app.get_subcommand("sheet"), sheet);
 
     try {
         app.parse(argc, argv);

@@ -1,0 +1,232 @@
+#include "exercise_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/image_compare.hpp"
+#include "core/image_io.hpp"
+#include "gl/shader_source.hpp"
+#include "isolated_render.hpp"
+#include "pixel_regions.hpp"
+
+namespace whitted::classroom {
+
+namespace {
+
+std::string percent(double share) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(share < 0.01 ? 2 : share < 0.1 ? 1 : 0) << 100.0 * share << "%";
+    return s.str();
+}
+
+// Where the wrong pixels are, in words, and the key of the hint to give.
+void locate(const PixelRegions& regions, const std::vector<std::uint8_t>& wrong, std::size_t wrong_count,
+            std::string& where, std::vector<std::string>& keys) {
+    std::map<int, std::size_t> by_region;
+    std::size_t on_edges = 0, in_shadow = 0;
+    int x0 = regions.width, y0 = regions.height, x1 = -1, y1 = -1;
+    for (int y = 0; y < regions.height; ++y)
+        for (int x = 0; x < regions.width; ++x) {
+            const std::size_t i = regions.index(x, y);
+            if (!wrong[i]) continue;
+            ++by_region[regions.region[i]];
+            on_edges += regions.edge[i];
+            in_shadow += regions.shadow[i];
+            x0 = std::min(x0, x);
+            y0 = std::min(y0, y);
+            x1 = std::max(x1, x);
+            y1 = std::max(y1, y);
+        }
+    std::vector<std::pair<std::size_t, int>> ranked;
+    for (auto [r, n] : by_region) ranked.emplace_back(n, r);
+    std::sort(ranked.rbegin(), ranked.rend());
+    std::ostringstream s;
+    const double total = static_cast<double>(wrong_count);
+    for (std::size_t k = 0; k < ranked.size() && k < 3; ++k) {
+        const std::string& name = regions.names[static_cast<std::size_t>(ranked[k].second)];
+        s << (k ? ", " : "") << (name == "background" || name == "floor" ? "the " + name : "the " + name + " sphere")
+          << " " << percent(static_cast<double>(ranked[k].first) / total);
+    }
+    s << "; x " << x0 << ".." << x1 << ", y " << y0 << ".." << y1;
+    const double edge_share = static_cast<double>(on_edges) / total, shadow_share = static_cast<double>(in_shadow) / total;
+    if (edge_share > 0.6) s << "; " << percent(edge_share) << " on silhouettes";
+    if (shadow_share > 0.6) s << "; " << percent(shadow_share) << " in shadows";
+    where = s.str();
+
+    // The most specific observations first; the first one with a hint wins.
+    const double pixels = static_cast<double>(regions.width) * regions.height;
+    keys.clear();
+    if (total > 0.5 * pixels) keys.push_back("everywhere");
+    if (edge_share > 0.6) keys.push_back("edges");
+    if (shadow_share > 0.6) keys.push_back("shadow");
+    for (const auto& [count, region] : ranked) keys.push_back(regions.names[static_cast<std::size_t>(region)]);
+}
+
+std::string pick_hint(const Exercise& exercise, const ExerciseView& view, const std::vector<std::string>& keys) {
+    for (const auto& k : keys)
+        if (view.hints.count(k) || exercise.hints.count(k)) return hint_for(exercise, view, k);
+    return hint_for(exercise, view, "default");
+}
+
+// Share of pixels off by more than `tolerance` levels between `a`, read
+// through the flips, and `b`: a picture upside down or mirrored is a
+// mistake in the primary ray, whatever the exercise.
+double wrong_share_flipped(const Image& a, const Image& b, bool flip_x, bool flip_y, int tolerance) {
+    std::size_t wrong = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const float* pa = a.pixel(flip_x ? a.width - 1 - x : x, flip_y ? a.height - 1 - y : y);
+            const float* pb = b.pixel(x, y);
+            for (int c = 0; c < 3; ++c)
+                if (!std::isfinite(pa[c]) || std::abs(int(to_8bit(pa[c])) - int(to_8bit(pb[c]))) > tolerance) {
+                    ++wrong;
+                    break;
+                }
+        }
+    return static_cast<double>(wrong) / (static_cast<double>(a.width) * a.height);
+}
+
+std::string describe_job(const Exercise& exercise, const std::vector<RenderJob>& jobs, int k) {
+    const std::size_t views = exercise.views.size();
+    if (k < 0 || static_cast<std::size_t>(k) >= jobs.size()) return "";
+    const auto& view = exercise.views[static_cast<std::size_t>(k) % views];
+    return (static_cast<std::size_t>(k) < views ? "your shader, view \"" : "the reference solution, view \"") + view.name + "\"";
+}
+
+}  // namespace
+
+bool CheckReport::passed() const {
+    return problem.empty() && !views.empty() && std::all_of(views.begin(), views.end(), [](const ViewReport& v) { return v.pass; });
+}
+
+CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
+    if (!std::filesystem::is_regular_file(student))
+        throw InputError(gl::display_path(student) + ": no such shader file (start from " + gl::display_path(exercise.student) + ")");
+    if (!options.out_dir.empty()) check_output_path(options.out_dir / "x.png");
+
+    // The student's views first, then the solution's: a failure names the
+    // view it happened on.
+    std::vector<Scene> scenes;
+    for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));
+    std::vector<RenderJob> jobs;
+    for (const auto& scene : scenes) jobs.push_back({scene, student, exercise.switches, false});
+    for (const auto& scene : scenes) jobs.push_back({scene, exercise.solution, exercise.switches, true});
+
+    CheckReport report;
+    const IsolatedResult rendered = render_isolated(jobs, options.backend, options.timeout_seconds);
+    const std::string on = describe_job(exercise, jobs, rendered.failed_job);
+    const bool solution_failed = rendered.failed_job >= static_cast<int>(exercise.views.size());
+    switch (rendered.status) {
+        case IsolatedResult::Status::Ok: break;
+        case IsolatedResult::Status::Error:
+            // A broken solution is whitted's bug, not the student's.
+            if (solution_failed) throw EnvironmentError(on + ": " + rendered.message);
+            report.problem = rendered.message;
+            return report;
+        case IsolatedResult::Status::TimedOut: {
+            std::ostringstream s;
+            s << "stopped after " << options.timeout_seconds << " s on " << on
+              << ": look for a loop that never ends (a while loop whose condition does not change, a stack that never "
+                 "empties, a push without a depth limit), or raise --timeout";
+            if (solution_failed) throw EnvironmentError(s.str());
+            report.problem = s.str();
+            return report;
+        }
+        case IsolatedResult::Status::Crashed:
+            if (solution_failed) throw EnvironmentError(on + ": " + rendered.message);
+            report.problem = rendered.message + " on " + on +
+                             ": the GL driver crashed running your shader; look for an array index out of bounds (the stack)";
+            return report;
+    }
+
+    const std::size_t n_views = exercise.views.size();
+    for (std::size_t v = 0; v < n_views; ++v) {
+        const ExerciseView& view = exercise.views[v];
+        const Image& yours = rendered.images[v];
+        const Image& solution = rendered.images[n_views + v];
+        ViewReport r;
+        r.name = view.name;
+        r.why = view.why;
+        r.pixels = static_cast<std::size_t>(yours.width) * static_cast<std::size_t>(yours.height);
+        std::vector<std::uint8_t> wrong(r.pixels, 0);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < r.pixels; ++i) {
+            bool bad = false, nan = false;
+            for (int c = 0; c < 3; ++c) {
+                const float a = yours.rgb[i * 3 + c], b = solution.rgb[i * 3 + c];
+                if (!std::isfinite(a)) {
+                    nan = true;
+                    continue;
+                }
+                const int d = std::abs(int(to_8bit(a)) - int(to_8bit(b)));
+                sum += d;
+                bad = bad || d > options.level_tolerance;
+            }
+            r.nan_pixels += nan;
+            wrong[i] = bad || nan;
+            r.wrong_pixels += wrong[i];
+        }
+        r.mean_levels = sum / (3.0 * static_cast<double>(r.pixels));
+        r.wrong_share = static_cast<double>(r.wrong_pixels) / static_cast<double>(r.pixels);
+        r.pass = r.nan_pixels == 0 && r.wrong_share <= options.max_wrong_share;
+        if (r.wrong_pixels > 0) {
+            std::vector<std::string> keys;
+            locate(classify_pixels(scenes[v]), wrong, r.wrong_pixels, r.where, keys);
+            r.hint = r.nan_pixels > 0 ? "your shader writes NaN (not a number): a sqrt of a negative number (total internal "
+                                        "reflection?), a normalize of a zero vector, or 0 / 0"
+                                      : pick_hint(exercise, view, keys);
+        }
+        if (!r.pass) {
+            const double allowed = std::max(0.01, 2.0 * options.max_wrong_share);
+            if (wrong_share_flipped(yours, solution, false, true, options.level_tolerance) <= allowed) {
+                r.where = "everywhere: your picture is the solution upside down";
+                r.hint = "check the primary ray: ndc.y = 1 - 2 y / H (y runs down the image, but up in the scene)";
+            } else if (wrong_share_flipped(yours, solution, true, false, options.level_tolerance) <= allowed) {
+                r.where = "everywhere: your picture is the solution mirrored left to right";
+                r.hint = "check the primary ray: ndc.x = 2 x / W - 1 along cam_right (x runs to the right)";
+            }
+        }
+        if (!options.out_dir.empty()) {
+            const std::filesystem::path base = options.out_dir / view.name;
+            r.images = {base.string() + "-yours.png", base.string() + "-solution.png", base.string() + "-diff.png"};
+            write_image(yours, r.images[0]);
+            write_image(solution, r.images[1]);
+            write_image(diff_heatmap(yours, solution), r.images[2]);
+        }
+        report.views.push_back(std::move(r));
+    }
+    return report;
+}
+
+std::string format_report(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report) {
+    std::ostringstream s;
+    s << "exercise " << exercise.number << ": " << exercise.title << "\n"
+      << "checking " << gl::display_path(student) << " against the reference solution\n";
+    if (!report.problem.empty()) {
+        s << "FAIL  " << report.problem << "\n";
+        return s.str();
+    }
+    std::size_t failed = 0;
+    for (const auto& v : report.views) {
+        s << (v.pass ? "PASS  " : "FAIL  ") << std::left << std::setw(16) << v.name << std::right << " mean error "
+          << std::fixed << std::setprecision(2) << v.mean_levels << " levels, " << percent(v.wrong_share)
+          << " of the pixels off by more than 2 levels";
+        if (v.nan_pixels) s << ", " << v.nan_pixels << " NaN";
+        s << "\n";
+        if (!v.why.empty()) s << "      view: " << v.why << "\n";
+        if (v.wrong_pixels > 0) s << "      wrong pixels: " << v.where << "\n";
+        if (!v.pass && !v.hint.empty()) s << "      hint: " << v.hint << "\n";
+        if (!v.pass && !v.images.empty())
+            s << "      images: " << gl::display_path(v.images[0]) << ", -solution.png, -diff.png\n";
+        failed += !v.pass;
+    }
+    if (failed == 0) s << "all " << report.views.size() << " views pass\n";
+    else s << failed << " of " << report.views.size() << " views fail\n";
+    return s.str();
+}
+
+}  // namespace whitted::classroom

@@ -1,0 +1,48 @@
+// `whitted check`: a student's shader against the exercise's reference
+// solution, view by view, with where the wrong pixels are and what to look
+// at there.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "exercise_manifest.hpp"
+#include "gl/context.hpp"
+
+namespace whitted::classroom {
+
+struct CheckOptions {
+    std::filesystem::path out_dir;  // yours / solution / diff images per view; empty: none
+    gl::Backend backend = gl::Backend::Auto;
+    double timeout_seconds = 60.0;  // for all of the student's views together
+    int level_tolerance = 2;        // a pixel is wrong when a channel is off by more (8-bit levels)
+    double max_wrong_share = 0.001; // a view passes with at most this share of wrong pixels
+};
+
+struct ViewReport {
+    std::string name, why;
+    bool pass = false;
+    double mean_levels = 0.0;  // mean |yours - solution| over channels, 8-bit levels
+    double wrong_share = 0.0;  // of pixels
+    std::size_t wrong_pixels = 0, nan_pixels = 0, pixels = 0;
+    std::string where;  // "on the glass (62%), on the floor (30%); x 40..120, y 30..90"
+    std::string hint;
+    std::vector<std::filesystem::path> images;  // written, if any
+};
+
+struct CheckReport {
+    // Set when the student's shader could not be compared at all: it does
+    // not compile, ran past the limit, or crashed the driver.
+    std::string problem;
+    std::vector<ViewReport> views;
+
+    bool passed() const;
+};
+
+CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options);
+
+// The report as the command prints it.
+std::string format_report(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report);
+
+}  // namespace whitted::classroom

@@ -1,0 +1,171 @@
+#include "exercise_manifest.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "gl/shader_source.hpp"
+
+namespace whitted::classroom {
+
+using nlohmann::json;
+
+namespace {
+
+std::string read_text(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(gl::display_path(file) + ": cannot read the file");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+json parse_json(const std::filesystem::path& file) {
+    try {
+        return json::parse(read_text(file), nullptr, true, /*ignore_comments=*/true);
+    } catch (const json::parse_error& e) {
+        throw InputError(gl::display_path(file) + ": not valid JSON: " + e.what());
+    }
+}
+
+// Typed reads that name the key on error.
+struct Reader {
+    std::string file, where;
+    const json& j;
+
+    [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+        throw InputError(file + ": " + where + "." + key + ": " + why);
+    }
+    const json* find(const std::string& key) const {
+        auto it = j.find(key);
+        return it == j.end() ? nullptr : &*it;
+    }
+    std::string string(const std::string& key, bool required = true) const {
+        const json* v = find(key);
+        if (!v) {
+            if (required) fail(key, "missing");
+            return {};
+        }
+        if (!v->is_string()) fail(key, "must be a string");
+        return v->get<std::string>();
+    }
+    std::optional<int> integer(const std::string& key) const {
+        const json* v = find(key);
+        if (!v) return std::nullopt;
+        if (!v->is_number_integer()) fail(key, "must be an integer");
+        return v->get<int>();
+    }
+    Hints hints() const {
+        Hints h;
+        const json* v = find("hints");
+        if (!v) return h;
+        if (!v->is_object()) fail("hints", "must be an object of strings");
+        for (const auto& [k, text] : v->items()) {
+            if (!text.is_string()) fail("hints." + k, "must be a string");
+            h[k] = text.get<std::string>();
+        }
+        return h;
+    }
+};
+
+}  // namespace
+
+std::string Exercise::id() const {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "%02d-", number);
+    return buf + name;
+}
+
+std::filesystem::path default_manifest() { return gl::shader_dir() / "exercises" / "exercises.json"; }
+
+std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
+    const json root = parse_json(manifest);
+    const std::string file = gl::display_path(manifest);
+    const std::filesystem::path base = manifest.parent_path();
+    if (!root.is_object() || !root.contains("exercises") || !root["exercises"].is_array())
+        throw InputError(file + ": exercises: missing; the manifest is { \"exercises\": [ ... ] }");
+    std::vector<Exercise> out;
+    for (std::size_t i = 0; i < root["exercises"].size(); ++i) {
+        const json& e = root["exercises"][i];
+        Reader r{file, "exercises[" + std::to_string(i) + "]", e};
+        if (!e.is_object()) r.fail("", "must be an object");
+        Exercise ex;
+        ex.number = r.integer("number").value_or(static_cast<int>(i) + 1);
+        ex.name = r.string("name");
+        ex.title = r.string("title");
+        ex.student = base / r.string("student");
+        ex.solution = base / r.string("solution");
+        ex.hints = r.hints();
+        if (const json* s = r.find("switches")) {
+            if (!s->is_object()) r.fail("switches", "must be an object");
+            for (const auto& [k, v] : s->items()) {
+                if (!v.is_boolean()) r.fail("switches." + k, "must be true or false");
+                bool b = v.get<bool>();
+                if (k == "shadows") ex.switches.shadows = b;
+                else if (k == "reflection") ex.switches.reflection = b;
+                else if (k == "refraction") ex.switches.refraction = b;
+                else if (k == "panorama") ex.switches.panorama = b;
+                else r.fail("switches." + k, "unknown switch; use shadows, reflection, refraction or panorama");
+            }
+        }
+        const json* views = r.find("views");
+        if (!views || !views->is_array() || views->empty()) r.fail("views", "must be a non-empty array");
+        for (std::size_t k = 0; k < views->size(); ++k) {
+            const json& v = (*views)[k];
+            Reader vr{file, r.where + ".views[" + std::to_string(k) + "]", v};
+            if (!v.is_object()) vr.fail("", "must be an object");
+            ExerciseView view;
+            view.name = vr.string("name");
+            view.why = vr.string("why", false);
+            view.scene = base / vr.string("scene");
+            if (const json* c = vr.find("camera")) {
+                if (!c->is_object()) vr.fail("camera", "must be a camera object");
+                view.camera = *c;
+            }
+            view.overrides.width = vr.integer("width");
+            view.overrides.height = vr.integer("height");
+            view.overrides.max_depth = vr.integer("depth");
+            view.overrides.aa = vr.integer("aa");
+            view.hints = vr.hints();
+            ex.views.push_back(std::move(view));
+        }
+        out.push_back(std::move(ex));
+    }
+    return out;
+}
+
+const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std::string& which) {
+    for (const auto& e : exercises) {
+        if (which == e.name || which == e.id() || which == std::to_string(e.number)) return e;
+        if (which.size() == 2 && which[0] == '0' && which.substr(1) == std::to_string(e.number)) return e;
+    }
+    std::string list;
+    for (const auto& e : exercises) list += "\n  " + std::to_string(e.number) + "  " + e.name + ": " + e.title;
+    throw Error(ExitCode::Usage, "no exercise \"" + which + "\"; the exercises are:" + list);
+}
+
+Scene load_view_scene(const ExerciseView& view) {
+    Scene scene;
+    if (view.camera) {
+        json j = json::parse(read_text(view.scene), nullptr, true, true);
+        j["camera"] = *view.camera;
+        scene = parse_scene(j.dump(), view.scene);
+    } else {
+        scene = load_scene(view.scene);
+    }
+    apply_overrides(scene, view.overrides);
+    return scene;
+}
+
+std::string hint_for(const Exercise& exercise, const ExerciseView& view, const std::string& where) {
+    for (const Hints* h : {&view.hints, &exercise.hints}) {
+        auto it = h->find(where);
+        if (it != h->end()) return it->second;
+    }
+    auto it = exercise.hints.find("default");
+    return it != exercise.hints.end() ? it->second : std::string();
+}
+
+}  // namespace whitted::classroom

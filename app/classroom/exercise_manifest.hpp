@@ -1,0 +1,61 @@
+// The course's exercises (shaders/exercises/exercises.json): for each, the
+// student file, its reference solution, the switches its programs are built
+// with, and the views `whitted check` renders. Knows nothing of GL beyond
+// the switches.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scene.hpp"
+#include "core/scene_loader.hpp"
+#include "gl/program_features.hpp"
+
+namespace whitted::classroom {
+
+// Hints by where the wrong pixels are: a material name, "floor",
+// "background", "shadow", "edges", "everywhere", or "default".
+using Hints = std::map<std::string, std::string>;
+
+struct ExerciseView {
+    std::string name, why;
+    std::filesystem::path scene;
+    std::optional<nlohmann::json> camera;  // replaces the scene's camera object
+    Overrides overrides;                   // width, height, depth, aa
+    Hints hints;
+};
+
+struct Exercise {
+    int number = 0;
+    std::string name, title;  // "shadows", "Shadow rays"
+    std::filesystem::path student, solution;
+    gl::Toggles switches;
+    std::vector<ExerciseView> views;
+    Hints hints;
+
+    std::string id() const;  // "03-shadows"
+};
+
+// shader_dir()/exercises/exercises.json
+std::filesystem::path default_manifest();
+
+// Throws InputError "FILE: exercises[i].key: reason" on a malformed manifest.
+std::vector<Exercise> load_exercises(const std::filesystem::path& manifest);
+
+// By number ("3", "03"), name ("shadows") or id ("03-shadows"); a Usage
+// error listing the exercises otherwise.
+const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std::string& which);
+
+// The view's scene with its camera and overrides applied.
+Scene load_view_scene(const ExerciseView& view);
+
+// The hint for wrong pixels at `where`: the view's, else the exercise's,
+// else the exercise's "default".
+std::string hint_for(const Exercise& exercise, const ExerciseView& view, const std::string& where);
+
+}  // namespace whitted::classroom

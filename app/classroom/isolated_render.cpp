@@ -1,0 +1,138 @@
+#include "isolated_render.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "gl/offscreen.hpp"
+#include "gl/render_pass.hpp"
+
+namespace whitted::classroom {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Small tiles: the child reads its deadline between tiles, so it stops
+// (with a message) close to the limit whenever the driver lets it.
+constexpr int kTileSize = 64;
+
+void write_text(const fs::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+}
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write_raw(const fs::path& file, const Image& image) {
+    std::ofstream out(file, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(&image.width), sizeof image.width);
+    out.write(reinterpret_cast<const char*>(&image.height), sizeof image.height);
+    out.write(reinterpret_cast<const char*>(image.rgb.data()), static_cast<std::streamsize>(image.rgb.size() * sizeof(float)));
+}
+
+bool read_raw(const fs::path& file, Image& image) {
+    std::ifstream in(file, std::ios::binary);
+    int w = 0, h = 0;
+    if (!in.read(reinterpret_cast<char*>(&w), sizeof w) || !in.read(reinterpret_cast<char*>(&h), sizeof h)) return false;
+    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) return false;
+    image = Image(w, h);
+    return static_cast<bool>(in.read(reinterpret_cast<char*>(image.rgb.data()), static_cast<std::streamsize>(image.rgb.size() * sizeof(float))));
+}
+
+// The child: render every job, leaving job_K.raw, or error.txt naming the
+// job in `progress` when one fails. Never returns.
+[[noreturn]] void child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs::path& dir,
+                             std::chrono::steady_clock::time_point deadline) {
+    int code = 0;
+    try {
+        auto context = gl::create_headless_context(backend);
+        for (std::size_t k = 0; k < jobs.size(); ++k) {
+            write_text(dir / "progress", std::to_string(k));
+            gl::PassOptions options;
+            options.fragment_shader = jobs[k].shader;
+            options.toggles = jobs[k].toggles;
+            gl::RenderPass pass(jobs[k].scene, options);
+            gl::Frame frame = gl::render_offscreen(pass, kTileSize, deadline);
+            if (!frame.complete) {
+                write_text(dir / "timeout", "1");
+                _exit(4);
+            }
+            if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
+            write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
+        }
+    } catch (const std::exception& e) {
+        write_text(dir / "error.txt", e.what());
+        code = 1;
+    }
+    // _exit: the parent's atexit handlers and buffers are not the child's to run.
+    _exit(code);
+}
+
+}  // namespace
+
+IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend backend, double timeout_seconds) {
+    char pattern[] = "/tmp/whitted-check-XXXXXX";
+    if (!mkdtemp(pattern)) throw EnvironmentError(std::string("cannot create a temporary directory: ") + std::strerror(errno));
+    const fs::path dir = pattern;
+    const auto start = std::chrono::steady_clock::now();
+    const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw EnvironmentError(std::string("cannot start a render process: ") + std::strerror(errno));
+    if (pid == 0) child_main(jobs, backend, dir, start + limit);
+
+    // The child stops itself at the deadline between tiles; a draw the driver
+    // cannot interrupt (an endless loop on a real GPU) gets a few seconds more,
+    // then the kill.
+    const auto hard_limit = start + limit + std::chrono::seconds(5);
+    int status = 0;
+    bool killed = false;
+    for (;;) {
+        const pid_t r = waitpid(pid, &status, WNOHANG);
+        if (r == pid) break;
+        if (r < 0 && errno != EINTR) throw EnvironmentError(std::string("lost the render process: ") + std::strerror(errno));
+        if (!killed && std::chrono::steady_clock::now() > hard_limit) {
+            kill(pid, SIGKILL);
+            killed = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+
+    IsolatedResult result;
+    std::string progress = read_text(dir / "progress");
+    result.failed_job = progress.empty() ? 0 : std::stoi(progress);
+    if (killed || fs::exists(dir / "timeout")) {
+        result.status = IsolatedResult::Status::TimedOut;
+    } else if (WIFSIGNALED(status)) {
+        result.status = IsolatedResult::Status::Crashed;
+        result.message = std::string("the render process died of signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                         strsignal(WTERMSIG(status)) + ")";
+    } else if (WEXITSTATUS(status) != 0) {
+        result.status = IsolatedResult::Status::Error;
+        result.message = read_text(dir / "error.txt");
+        if (result.message.empty()) result.message = "the render process failed (status " + std::to_string(WEXITSTATUS(status)) + ")";
+    } else {
+        result.failed_job = -1;
+        for (std::size_t k = 0; k < jobs.size(); ++k) {
+            Image image;
+            if (!read_raw(dir / ("job_" + std::to_string(k) + ".raw"), image))
+                throw EnvironmentError("the render process left no image for frame " + std::to_string(k));
+            result.images.push_back(std::move(image));
+        }
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    return result;
+}
+
+}  // namespace whitted::classroom

@@ -1,0 +1,35 @@
+// Renders a list of frames in a child process with a hard time limit, so a
+// student's shader that loops for ever, or crashes the driver, costs the
+// checker a message, never a hang or a crash of its own. The child makes its
+// own GL context; images come back through files in a private directory.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/image.hpp"
+#include "core/scene.hpp"
+#include "gl/context.hpp"
+#include "gl/program_features.hpp"
+
+namespace whitted::classroom {
+
+struct RenderJob {
+    Scene scene;
+    std::filesystem::path shader;
+    gl::Toggles toggles;
+    bool trusted = false;  // the reference solution: its pixels must all be the model's
+};
+
+struct IsolatedResult {
+    enum class Status { Ok, Error, TimedOut, Crashed };
+    Status status = Status::Ok;
+    std::vector<Image> images;  // one per job, when Ok
+    int failed_job = -1;        // the job under way when it went wrong
+    std::string message;        // the error (a compile log...) or what happened
+};
+
+IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend backend, double timeout_seconds);
+
+}  // namespace whitted::classroom
