@@ -68,3 +68,6 @@ whitted_test(camera_edit_test camera_edit_test.cpp LIBS whitted_core PREFIX came
 whitted_test(hardening_test hardening_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX hardening. GL)
 add_dependencies(hardening_test whitted)
 whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference PREFIX ray_stats. GL)
+# Issue 6: the exercises' checker and the contact sheet.
+whitted_test(exercise_check_test exercise_check_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX exercise. GL)
+add_dependencies(exercise_check_test whitted)

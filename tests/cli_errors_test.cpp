@@ -20,6 +20,7 @@
 
 #include "core/image.hpp"
 #include "core/image_io.hpp"
+#include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
 
@@ -43,25 +44,8 @@ std::vector<std::string> entries(const fs::path& dir) {
     return names;
 }
 
-struct Result {
-    int status = -1;  // exit status; -1 if it did not exit normally
-    std::string out, err;
-};
-
-// Runs `whitted ARGS...` with stdout and stderr captured to files.
-Result whitted(const std::vector<std::string>& args) {
-    TempDir capture;
-    std::string cmd = quote(WHITTED_BINARY);
-    for (const auto& a : args) cmd += " " + quote(a);
-    const fs::path out = capture / "stdout", err = capture / "stderr";
-    cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-}
+using whitted::test::Result;
+using whitted::test::whitted;
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 

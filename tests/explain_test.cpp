@@ -24,6 +24,7 @@
 #include "core/scene_loader.hpp"
 #include "reference/ray_tree.hpp"
 #include "reference/reference_tracer.hpp"
+#include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
 
@@ -414,24 +415,8 @@ TEST(ExplainPixel, PixelOutsideTheImageThrows) {
 using whitted::test::quote;
 using whitted::test::read_file;
 
-struct Result {
-    int status = -1;
-    std::string out, err;
-};
-
-Result whitted(const std::vector<std::string>& args) {
-    test::TempDir capture;
-    std::string cmd = quote(WHITTED_BINARY);
-    for (const auto& a : args) cmd += " " + quote(a);
-    const fs::path out = capture / "stdout", err = capture / "stderr";
-    cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-}
+using whitted::test::Result;
+using whitted::test::whitted;
 
 dvec3 json_vec(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 

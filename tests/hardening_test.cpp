@@ -23,6 +23,7 @@
 #include "core/image.hpp"
 #include "core/image_io.hpp"
 #include "temp_dir.hpp"
+#include "run_whitted.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -49,38 +50,11 @@ std::string listing(const fs::path& dir) {
     return s;
 }
 
-struct Result {
-    int status = -1;  // exit status; -1 if it did not exit normally
-    std::string out, err;
-    double seconds = 0.0;
-};
-
-// Runs the shell command line `cmd` with stdout and stderr captured.
-Result run_shell(std::string cmd) {
-    TempDir capture("whitted-hardening-capture");
-    const fs::path out = capture / "stdout", err = capture / "stderr";
-    cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
-    const auto t0 = std::chrono::steady_clock::now();
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-}
-
-// Runs `PREFIX whitted ARGS...`. PREFIX is shell text placed before the
-// executable (environment assignments, wrappers such as setpriv).
-Result run_with(const std::string& prefix, const std::vector<std::string>& args) {
-    std::string cmd = prefix + (prefix.empty() ? "" : " ") + quote(WHITTED_BINARY);
-    for (const auto& a : args) cmd += " " + quote(a);
-    return run_shell(cmd);
-}
-
-Result whitted(const std::vector<std::string>& args) { return run_with("", args); }
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using whitted::test::contains;
+using whitted::test::Result;
+using whitted::test::run_shell;
+using whitted::test::run_with;
+using whitted::test::whitted;
 
 // The file's bytes with OpenEXR's capDate header attribute (the time of the
 // write, "YYYY:MM:DD HH:MM:SS", which OpenImageIO puts in every EXR) blanked:

@@ -90,6 +90,18 @@ double wrong_share_flipped(const Image& a, const Image& b, bool flip_x, bool fli
     return static_cast<double>(wrong) / (static_cast<double>(a.width) * a.height);
 }
 
+// "NaN at x 0..49, y 0..149": the box around the non-finite pixels.
+std::string nan_box(const Image& image) {
+    int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const float* p = image.pixel(x, y);
+            if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) continue;
+            x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+        }
+    return "NaN at x " + std::to_string(x0) + ".." + std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1);
+}
+
 std::string describe_job(const Exercise& exercise, const std::vector<RenderJob>& jobs, int k) {
     const std::size_t views = exercise.views.size();
     if (k < 0 || static_cast<std::size_t>(k) >= jobs.size()) return "";
@@ -176,6 +188,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         if (r.wrong_pixels > 0) {
             std::vector<std::string> keys;
             locate(classify_pixels(scenes[v]), wrong, r.wrong_pixels, r.where, keys);
+            if (r.nan_pixels > 0) r.where = nan_box(yours) + "; all wrong pixels: " + r.where;
             r.hint = r.nan_pixels > 0 ? "your shader writes NaN (not a number): a sqrt of a negative number (total internal "
                                         "reflection?), a normalize of a zero vector, or 0 / 0"
                                       : pick_hint(exercise, view, keys);

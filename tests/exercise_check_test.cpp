@@ -1,0 +1,287 @@
+// The classroom (issue 6): every exercise's stub fails its check and its
+// solution passes; every plausible wrong solution of
+// tests/exercises/mistakes.json fails with a hint that points at the
+// mistake; a shader that does not compile, never ends or writes NaN gets a
+// clear message; `whitted sheet` lays out the frames `render` makes.
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/image.hpp"
+#include "core/image_io.hpp"
+#include "run_whitted.hpp"
+#include "temp_dir.hpp"
+#include "test_files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using whitted::test::contains;
+using whitted::test::read_file;
+using whitted::test::Result;
+using whitted::test::TempDir;
+using whitted::test::whitted;
+
+const fs::path kSource = WHITTED_SOURCE_DIR;
+const fs::path kExercises = kSource / "shaders" / "exercises";
+
+json read_json(const fs::path& p) { return json::parse(read_file(p), nullptr, true, /*ignore_comments=*/true); }
+
+struct ExerciseFiles {
+    int number;
+    std::string id;  // "03-shadows"
+    std::size_t views;
+};
+
+void PrintTo(const ExerciseFiles& e, std::ostream* os) { *os << e.id; }
+
+std::vector<ExerciseFiles> exercises() {
+    std::vector<ExerciseFiles> out;
+    const json manifest = read_json(kExercises / "exercises.json");
+    for (const auto& e : manifest["exercises"]) {
+        char id[64];
+        std::snprintf(id, sizeof id, "%02d-%s", e["number"].get<int>(), e["name"].get<std::string>().c_str());
+        out.push_back({e["number"].get<int>(), id, e["views"].size()});
+    }
+    return out;
+}
+
+// A check run in its own directory (its images land there).
+Result check(const TempDir& dir, const std::vector<std::string>& args) {
+    std::vector<std::string> all{"check"};
+    all.insert(all.end(), args.begin(), args.end());
+    all.push_back("--out");
+    all.push_back((dir / "out").string());
+    return whitted(all);
+}
+
+// ---- stubs and solutions ----
+
+class Exercise : public ::testing::TestWithParam<ExerciseFiles> {};
+
+TEST_P(Exercise, StubCompilesRunsAndFailsEveryView) {
+    const auto& e = GetParam();
+    TempDir dir;
+    const Result r = check(dir, {std::to_string(e.number), (kExercises / (e.id + ".glsl")).string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_FALSE(contains(r.out, "does not compile")) << r.out;
+    const auto fails = static_cast<std::size_t>(std::count(r.out.begin(), r.out.end(), '\n'));
+    EXPECT_TRUE(contains(r.out, std::to_string(e.views) + " of " + std::to_string(e.views) + " views fail")) << r.out;
+    EXPECT_TRUE(contains(r.out, "hint: ")) << r.out;
+    EXPECT_GT(fails, e.views);
+}
+
+TEST_P(Exercise, SolutionPassesAndWritesTheImages) {
+    const auto& e = GetParam();
+    TempDir dir;
+    const Result r = check(dir, {e.id, (kExercises / "solutions" / (e.id + ".glsl")).string()});
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "all " + std::to_string(e.views) + " views pass")) << r.out;
+    EXPECT_FALSE(contains(r.out, "FAIL")) << r.out;
+    // Each view's three images, the same size; the diff of a pass is (nearly) black.
+    std::size_t diffs = 0;
+    for (const auto& f : fs::directory_iterator(dir / "out")) {
+        if (f.path().string().ends_with("-diff.png")) {
+            ++diffs;
+            const whitted::Image diff = whitted::read_image(f.path());
+            std::size_t lit = 0;
+            for (float c : diff.rgb) lit += c > 0.0f;
+            EXPECT_LE(lit, diff.rgb.size() / 1000) << f.path();
+        }
+    }
+    EXPECT_EQ(diffs, e.views);
+}
+
+INSTANTIATE_TEST_SUITE_P(Exercises, Exercise, ::testing::ValuesIn(exercises()),
+                         [](const auto& p) { return "ex" + std::to_string(p.param.number); });
+
+// ---- plausible wrong solutions ----
+
+struct Mistake {
+    std::string name, file, hint, solution;
+    int exercise;
+    std::vector<std::pair<std::string, std::string>> edits;
+};
+
+void PrintTo(const Mistake& m, std::ostream* os) { *os << "exercise " << m.exercise << ": " << m.name; }
+
+std::vector<Mistake> mistakes() {
+    std::vector<Mistake> out;
+    std::vector<ExerciseFiles> ex = exercises();
+    const json list = read_json(kSource / "tests" / "exercises" / "mistakes.json");
+    for (const auto& m : list["mistakes"]) {
+        Mistake k{m["name"], m["file"], m["hint"], "", m["exercise"].get<int>(), {}};
+        for (const auto& e : ex)
+            if (e.number == k.exercise) k.solution = e.id + ".glsl";
+        for (const auto& e : m["edits"]) k.edits.emplace_back(e["from"], e["to"]);
+        out.push_back(std::move(k));
+    }
+    return out;
+}
+
+class WrongSolution : public ::testing::TestWithParam<Mistake> {};
+
+TEST_P(WrongSolution, FailsWithAHintAtTheMistake) {
+    const Mistake& m = GetParam();
+    TempDir dir;
+    // The tracer with the mistake: a copy of shaders/ with one file edited.
+    const fs::path shaders = dir / "shaders";
+    fs::copy(kSource / "shaders", shaders, fs::copy_options::recursive);
+    const fs::path file = shaders / m.file;
+    std::string text = read_file(file);
+    for (const auto& [from, to] : m.edits) {
+        const auto at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << m.file << " no longer holds \"" << from << "\": update tests/exercises/mistakes.json";
+        ASSERT_EQ(text.find(from, at + 1), std::string::npos) << "\"" << from << "\" occurs twice in " << m.file;
+        text.replace(at, from.size(), to);
+    }
+    dir.write("shaders/" + m.file, text);
+
+    const Result r = check(dir, {std::to_string(m.exercise), (shaders / "exercises" / "solutions" / m.solution).string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "FAIL  ")) << r.out;
+    // The hint of some failing view names the mistake's place.
+    std::regex hint_line("hint: (.*)");
+    bool named = false;
+    for (std::sregex_iterator it(r.out.begin(), r.out.end(), hint_line), end; it != end; ++it)
+        named = named || contains((*it)[1].str(), m.hint);
+    EXPECT_TRUE(named) << "no hint mentions \"" << m.hint << "\":\n" << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Mistakes, WrongSolution, ::testing::ValuesIn(mistakes()), [](const auto& p) {
+    std::string n = "ex" + std::to_string(p.param.exercise) + "_" + p.param.name;
+    std::replace(n.begin(), n.end(), '-', '_');
+    return n;
+});
+
+// ---- shaders that cannot be compared ----
+
+// Exercise 8's student file with its main() replaced.
+std::string exercise8_with_main(const std::string& main_body) {
+    std::string text = read_file(kExercises / "08-antialiasing.glsl");
+    const auto at = text.find("void main() {");
+    EXPECT_NE(at, std::string::npos);
+    const auto end = text.find("\n}\n", at);
+    return text.substr(0, at) + "void main() {\n" + main_body + "\n}\n" + text.substr(end + 3);
+}
+
+TEST(CheckProblems, ACompileErrorIsShownWithTheStudentsFileAndLine) {
+    TempDir dir;
+    std::string text = read_file(kExercises / "02-phong.glsl");
+    const std::string from = "return 0.0;  // TODO";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "return r_dot_v ^ shininess;");
+    const fs::path student = dir.write("mine.glsl", text);
+    const Result r = check(dir, {"2", student.string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "FAIL  ")) << r.out;
+    EXPECT_TRUE(contains(r.out, "does not compile")) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("mine\\.glsl:[0-9]+:[0-9]+: error"))) << r.out;
+}
+
+TEST(CheckProblems, AnEndlessLoopIsStoppedAndNamed) {
+    TempDir dir;
+    // The colour is never negative: without the driver's own limit this never ends.
+    const fs::path student = dir.write("mine.glsl", exercise8_with_main(
+        "    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);\n"
+        "    vec3 sum = vec3(0.0);\n"
+        "    while (sum.x >= 0.0) sum += trace(primary_ray(vec2(ij) + 0.5), 1.0);\n"
+        "    frag_color = vec4(sum, 1.0);"));
+    const Result r = check(dir, {"8", student.string(), "--timeout", "1"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "stopped after 1 s on your shader, view \"aa-2\"")) << r.out;
+    EXPECT_TRUE(contains(r.out, "a loop that never ends")) << r.out;
+    EXPECT_LT(r.seconds, 30.0) << "the check must not wait for the shader";  // a hang guard, not a speed target
+}
+
+TEST(CheckProblems, NaNPixelsAreCountedAndExplained) {
+    TempDir dir;
+    const fs::path student = dir.write("mine.glsl", exercise8_with_main(
+        "    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);\n"
+        "    vec3 c = trace(primary_ray(vec2(ij) + 0.5), 1.0);\n"
+        "    frag_color = vec4(ij.x < 50 ? sqrt(-1.0 - c) : c, 1.0);"));
+    const Result r = check(dir, {"8", student.string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("[0-9]+ NaN"))) << r.out;
+    EXPECT_TRUE(contains(r.out, "writes NaN")) << r.out;
+    EXPECT_TRUE(contains(r.out, "NaN at x 0..49, y 0..149")) << r.out;
+}
+
+// ---- the command line ----
+
+TEST(CheckCommand, ListsTheEightExercises) {
+    const Result r = whitted({"check", "--list"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    for (const auto& e : exercises()) EXPECT_TRUE(contains(r.out, std::to_string(e.number) + "  ")) << r.out;
+    EXPECT_EQ(exercises().size(), 8u);
+}
+
+TEST(CheckCommand, AnUnknownExerciseIsAUsageErrorListingThem) {
+    TempDir dir;
+    const Result r = check(dir, {"9", (kExercises / "02-phong.glsl").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "no exercise \"9\"")) << r.err;
+    EXPECT_TRUE(contains(r.err, "shadows")) << r.err;
+}
+
+TEST(CheckCommand, AMissingShaderNamesTheFileAndTheStart) {
+    TempDir dir;
+    const Result r = check(dir, {"shadows", (dir / "nope.glsl").string()});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "nope.glsl: no such shader file (start from")) << r.err;
+    EXPECT_TRUE(contains(r.err, "03-shadows.glsl")) << r.err;
+}
+
+TEST(CheckCommand, ABrokenManifestNamesTheKey) {
+    TempDir dir;
+    const fs::path manifest = dir.write("exercises.json", R"({ "exercises": [ { "name": "x", "title": "X", "student": "a.glsl",
+        "solution": "b.glsl", "switches": { "shadow": true }, "views": [ { "name": "v", "scene": "s.json" } ] } ] })");
+    const Result r = whitted({"check", "--exercises", manifest.string(), "--list"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "exercises[0].switches.shadow: unknown switch")) << r.err;
+}
+
+// ---- the contact sheet ----
+
+TEST(Sheet, HoldsTheFramesRenderMakesInAGridWithLabels) {
+    TempDir dir;
+    const std::string seed = (kSource / "scenes" / "seed.json").string();
+    const Result r = whitted({"sheet", seed, "--width", "64", "--height", "48", "-o", (dir / "sheet.png").string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const whitted::Image sheet = whitted::read_image(dir / "sheet.png");
+    // 7 depths and the antialiased 8: two rows of four, 8-pixel gaps, a
+    // 34-pixel title and a 26-pixel label under each frame.
+    EXPECT_EQ(sheet.width, 8 + 4 * (64 + 8));
+    EXPECT_EQ(sheet.height, 34 + 2 * (48 + 26 + 8));
+
+    // Frame 5 (depth 4, the first of the second row) is render's picture.
+    ASSERT_EQ(whitted({"render", seed, "--width", "64", "--height", "48", "--depth", "4", "-o", (dir / "d4.png").string()}).status, 0);
+    const whitted::Image frame = whitted::read_image(dir / "d4.png");
+    const int x0 = 8, y0 = 34 + (48 + 26 + 8);
+    int differ = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c)
+                differ += whitted::to_8bit(sheet.pixel(x0 + x, y0 + y)[c]) != whitted::to_8bit(frame.pixel(x, y)[c]);
+    EXPECT_EQ(differ, 0);
+    // The label strip under it holds text: bright pixels on the dark ground.
+    int bright = 0;
+    for (int y = y0 + 48; y < y0 + 48 + 26; ++y)
+        for (int x = x0; x < x0 + 64; ++x) bright += sheet.pixel(x, y)[0] > 0.5f;
+    EXPECT_GT(bright, 20);
+}
+
+TEST(Sheet, ABadDepthListIsAUsageError) {
+    TempDir dir;
+    const Result r = whitted({"sheet", (kSource / "scenes" / "seed.json").string(), "--depths", "0,99", "-o", (dir / "s.png").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_FALSE(fs::exists(dir / "s.png"));
+}
+
+}  // namespace
