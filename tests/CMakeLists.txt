@@ -71,3 +71,5 @@ whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference
 # Issue 6: the exercises' checker and the contact sheet.
 whitted_test(exercise_check_test exercise_check_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX exercise. GL)
 add_dependencies(exercise_check_test whitted)
+whitted_test(course_mode_test course_mode_test.cpp LIBS whitted_gl whitted_reference PREFIX course_mode. GL)
+add_dependencies(course_mode_test whitted)

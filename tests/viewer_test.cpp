@@ -12,6 +12,7 @@
 
 #include "core/image_io.hpp"
 #include "temp_dir.hpp"
+#include "test_files.hpp"
 
 namespace whitted::test {
 namespace {
@@ -232,6 +233,61 @@ TEST(Viewer, TheInspectorListsThePixelsRayTree) {
     bool transmitted = false;
     for (const auto& n : nodes) transmitted |= n["kind"] == "transmitted";
     EXPECT_TRUE(transmitted);
+}
+
+
+// Issue 6: a student's copy of an exercise, anywhere on disk, runs live and
+// reloads when saved; its includes find the library.
+TEST(Viewer, AStudentsExerciseCopyRunsLiveAndReloads) {
+    TempDir dir;
+    const auto mine = dir / "my-phong.glsl";
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders/exercises/02-phong.glsl", mine);
+    const auto before = dir / "before.png", after = dir / "after.png";
+    const auto s = script(dir, "frames 1\nscreenshot " + before.string() + "\nwait_reload 60\nframes 1\nscreenshot " +
+                                   after.string() + "\nquit\n");
+    FILE* viewer = start("view scenes/exercises/phong.json --json --shader " + mine.string() + " --script " + s.string());
+    for (int i = 0; i < 600 && !std::filesystem::exists(before); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(std::filesystem::exists(before)) << "the viewer never wrote its first screenshot";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    std::string text = whitted::test::read_file(mine);
+    const std::string from = "return m.kd_ior.rgb;  // for now: the flat colour";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "return 0.5 * m.kd_ior.rgb;");
+    std::ofstream(mine) << text;
+    Outcome o = finish(viewer);
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    EXPECT_GE(j["reloads"].get<int>(), 1);
+    EXPECT_EQ(j["last_error"], "");
+    // The stub's flat colours, then half of them.
+    Image a = read_image(before), b = read_image(after);
+    double sa = 0, sb = 0;
+    for (float v : a.rgb) sa += v;
+    for (float v : b.rgb) sb += v;
+    EXPECT_LT(sb, 0.8 * sa);
+    EXPECT_GT(sb, 0.2 * sa);  // background unchanged, surfaces at half
+}
+
+// Issue 6: the course model beside the spec's, in the viewer: all three
+// simplifications cost more than the TIR one alone, and nothing at all
+// when the course model is off.
+TEST(Viewer, MeasuresWhatTheCourseModelCosts) {
+    TempDir dir;
+    auto cost = [&](const std::string& commands) {
+        Outcome o = run("view scenes/seed.json --width 320 --height 240 --json --script " +
+                        script(dir, commands + "measure_course\nframes 1\nquit\n").string());
+        EXPECT_EQ(o.status, 0) << o.out;
+        return summary(o.out)["course_cost"];
+    };
+    const auto all = cost("course all on\n");
+    const auto tir = cost("course all on\ncourse shadow off\ncourse index off\n");
+    const auto none = cost("course all on\ncourse all off\n");
+    ASSERT_TRUE(all.is_object() && tir.is_object() && none.is_object());
+    EXPECT_GT(all["mean_levels"].get<double>(), 1.0);
+    EXPECT_GT(all["over_2"].get<double>(), 0.05);
+    EXPECT_GT(tir["mean_levels"].get<double>(), 0.0);
+    EXPECT_LT(tir["mean_levels"].get<double>(), all["mean_levels"].get<double>());
+    EXPECT_EQ(none["mean_levels"].get<double>(), 0.0);
 }
 
 }  // namespace

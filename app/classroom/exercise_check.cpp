@@ -17,6 +17,9 @@ namespace whitted::classroom {
 
 namespace {
 
+// The reference solution's own time limit: generous, it is not on trial.
+constexpr double kSolutionSeconds = 600.0;
+
 std::string percent(double share) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(share < 0.01 ? 2 : share < 0.1 ? 1 : 0) << 100.0 * share << "%";
@@ -102,13 +105,6 @@ std::string nan_box(const Image& image) {
     return "NaN at x " + std::to_string(x0) + ".." + std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1);
 }
 
-std::string describe_job(const Exercise& exercise, const std::vector<RenderJob>& jobs, int k) {
-    const std::size_t views = exercise.views.size();
-    if (k < 0 || static_cast<std::size_t>(k) >= jobs.size()) return "";
-    const auto& view = exercise.views[static_cast<std::size_t>(k) % views];
-    return (static_cast<std::size_t>(k) < views ? "your shader, view \"" : "the reference solution, view \"") + view.name + "\"";
-}
-
 }  // namespace
 
 bool CheckReport::passed() const {
@@ -120,23 +116,30 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         throw InputError(gl::display_path(student) + ": no such shader file (start from " + gl::display_path(exercise.student) + ")");
     if (!options.out_dir.empty()) check_output_path(options.out_dir / "x.png");
 
-    // The student's views first, then the solution's: a failure names the
-    // view it happened on.
     std::vector<Scene> scenes;
     for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));
-    std::vector<RenderJob> jobs;
-    for (const auto& scene : scenes) jobs.push_back({scene, student, exercise.switches, false});
-    for (const auto& scene : scenes) jobs.push_back({scene, exercise.solution, exercise.switches, true});
+
+    // The solution first, on its own clock: the time limit is the student's.
+    std::vector<RenderJob> solution_jobs, student_jobs;
+    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true});
+    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false});
+    const IsolatedResult solutions = render_isolated(solution_jobs, options.backend, kSolutionSeconds);
+    if (solutions.status != IsolatedResult::Status::Ok) {
+        const std::string on = "the reference solution, view \"" + exercise.views[static_cast<std::size_t>(std::max(0, solutions.failed_job))].name + "\"";
+        // A broken solution is whitted's bug (or the machine's), not the student's.
+        throw EnvironmentError(on + ": " + (solutions.status == IsolatedResult::Status::TimedOut
+                                                ? "took more than " + std::to_string(static_cast<int>(kSolutionSeconds)) + " s"
+                                                : solutions.message));
+    }
 
     CheckReport report;
-    const IsolatedResult rendered = render_isolated(jobs, options.backend, options.timeout_seconds);
-    const std::string on = describe_job(exercise, jobs, rendered.failed_job);
-    const bool solution_failed = rendered.failed_job >= static_cast<int>(exercise.views.size());
+    const IsolatedResult rendered = render_isolated(student_jobs, options.backend, options.timeout_seconds);
+    const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < scenes.size()
+                               ? "your shader, view \"" + exercise.views[static_cast<std::size_t>(rendered.failed_job)].name + "\""
+                               : "your shader";
     switch (rendered.status) {
         case IsolatedResult::Status::Ok: break;
         case IsolatedResult::Status::Error:
-            // A broken solution is whitted's bug, not the student's.
-            if (solution_failed) throw EnvironmentError(on + ": " + rendered.message);
             report.problem = rendered.message;
             return report;
         case IsolatedResult::Status::TimedOut: {
@@ -144,12 +147,10 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             s << "stopped after " << options.timeout_seconds << " s on " << on
               << ": look for a loop that never ends (a while loop whose condition does not change, a stack that never "
                  "empties, a push without a depth limit), or raise --timeout";
-            if (solution_failed) throw EnvironmentError(s.str());
             report.problem = s.str();
             return report;
         }
         case IsolatedResult::Status::Crashed:
-            if (solution_failed) throw EnvironmentError(on + ": " + rendered.message);
             report.problem = rendered.message + " on " + on +
                              ": the GL driver crashed running your shader; look for an array index out of bounds (the stack)";
             return report;
@@ -159,7 +160,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (std::size_t v = 0; v < n_views; ++v) {
         const ExerciseView& view = exercise.views[v];
         const Image& yours = rendered.images[v];
-        const Image& solution = rendered.images[n_views + v];
+        const Image& solution = solutions.images[v];
         ViewReport r;
         r.name = view.name;
         r.why = view.why;
@@ -237,8 +238,9 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
             s << "      images: " << gl::display_path(v.images[0]) << ", -solution.png, -diff.png\n";
         failed += !v.pass;
     }
-    if (failed == 0) s << "all " << report.views.size() << " views pass\n";
-    else s << failed << " of " << report.views.size() << " views fail\n";
+    const std::size_t n = report.views.size();
+    if (failed == 0) s << (n == 1 ? "the view passes\n" : "all " + std::to_string(n) + " views pass\n");
+    else s << failed << " of " << n << (n == 1 ? " view fails\n" : " views fail\n");
     return s.str();
 }
 

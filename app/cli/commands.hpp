@@ -18,6 +18,7 @@ struct SceneFlags {
     Overrides overrides;
     std::string backend = "auto";
     std::string model;  // empty: the scene's trace.model
+    std::vector<std::string> course_only;  // some of shadow, index, tir: the course model with only these
 };
 
 // Loads the scene and applies the flags (the one way every command does it).

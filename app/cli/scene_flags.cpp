@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -19,6 +20,12 @@ void add_scene_flags(CLI::App& cmd, SceneFlags& f) {
                    "Skip secondary rays whose weight is below this in every channel (trace.min_weight)");
     cmd.add_option("--model", f.model, "Shading model: whitted (the spec's) or course (the slides' simplifications)")
         ->check(CLI::IsMember({"whitted", "course"}));
+    cmd.add_option("--course-only", f.course_only,
+                   "The course model with only these of its simplifications: shadow (0.2 shadows), index (the index "
+                   "toggle), tir (total internal reflection dropped); e.g. --course-only index,tir")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"shadow", "index", "tir"}))
+        ->excludes(cmd.get_option("--model"));
     cmd.add_option("--backend", f.backend, "Headless GL: auto (EGL, then OSMesa), egl or osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
 }
@@ -37,6 +44,11 @@ Scene load_with_flags(const SceneFlags& f) {
     Overrides o = f.overrides;
     if (!f.model.empty()) o.model = f.model == "course" ? Model::Course : Model::Whitted;
     apply_overrides(scene, o);
+    if (!f.course_only.empty()) {
+        auto has = [&](const char* s) { return std::find(f.course_only.begin(), f.course_only.end(), s) != f.course_only.end(); };
+        scene.trace.model = Model::Course;
+        scene.trace.course = {has("shadow"), has("index"), has("tir")};
+    }
     return scene;
 }
 

@@ -25,11 +25,25 @@ struct Camera {
 // Which shading model the frame follows (docs/model.md).
 enum class Model { Whitted, Course };
 
+// The course model's three simplifications (docs/course-mode.md). A scene's
+// "model": "course" takes all three; the CLI's --course-only picks some, to
+// show what each one costs.
+struct CourseSimplifications {
+    bool shadow = true;  // a shadowed light keeps 0.2 of its term, whatever is in the way
+    bool index = true;   // the index toggles between 1 and the material's, with the normal flipped
+    bool tir = true;     // a totally reflected transmitted ray is dropped
+};
+
 struct TraceSettings {
     int max_depth = 8;
     int aa = 1;              // aa x aa regular grid per pixel
     double min_weight = 0.0; // adaptive depth threshold (POV-Ray's adc_bailout)
     Model model = Model::Whitted;
+    CourseSimplifications course;  // which apply when model is Course
+
+    bool course_shadow() const { return model == Model::Course && course.shadow; }
+    bool course_index() const { return model == Model::Course && course.index; }
+    bool course_drops_tir() const { return model == Model::Course && course.tir; }
 };
 
 struct Material {

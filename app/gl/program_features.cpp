@@ -18,7 +18,9 @@ ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive
     f.num_spheres = static_cast<int>(scene.spheres.size());
     f.num_lights = static_cast<int>(scene.lights.size());
     const int nm = static_cast<int>(scene.materials.size());
-    f.course = scene.trace.model == Model::Course;
+    f.course_shadow = scene.trace.course_shadow();
+    f.course_index = scene.trace.course_index();
+    f.course_tir = scene.trace.course_drops_tir();
     if (!specialize) {
         f.sphere_capacity = std::max(kGenericSpheres, f.num_spheres);
         f.light_capacity = std::max(kGenericLights, f.num_lights);
@@ -78,7 +80,9 @@ std::string ProgramFeatures::defines() const {
     s += def("HAS_TRANSMISSION", int(transmission));
     s += def("HAS_SHELLS", int(shells));
     s += def("HAS_SHADOWS", int(shadows));
-    s += def("MODEL_COURSE", int(course));
+    s += def("MODEL_COURSE_SHADOW", int(course_shadow));
+    s += def("MODEL_COURSE_INDEX", int(course_index));
+    s += def("MODEL_COURSE_TIR", int(course_tir));
     s += def("NAIVE_NUMERICS", int(naive));
     s += def("COUNT_RAYS", int(count_rays));
     return s;

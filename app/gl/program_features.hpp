@@ -22,7 +22,7 @@ struct ProgramFeatures {
     int sphere_capacity = 1, light_capacity = 1, material_capacity = 1;
     bool checker = false, panorama = false, reflection = false, transmission = false, shells = false;
     bool shadows = true;
-    bool course = false;
+    bool course_shadow = false, course_index = false, course_tir = false;  // the course model's simplifications
     bool naive = false;  // textbook numerics, the stress suite's negative control
     bool count_rays = false;  // ray statistics: GLSL 4.30 storage-buffer atomics
 

@@ -104,7 +104,7 @@ public:
                 const int child = trace(Ray{tr.origin, tr.T}, m.kt, weight * m.kt, depth + 1, tr.eta_t,
                                         RayKind::Transmitted, id);
                 color += m.kt * node(child).radiance;
-            } else if (scene_.trace.model == Model::Whitted) {
+            } else if (!scene_.trace.course_drops_tir()) {
                 reflect_k += m.kt;
                 reflect = merged_tir = true;
             } else {
@@ -155,7 +155,7 @@ private:
     Transmission transmission(const Hit& hit, const dvec3& N, const dvec3& d, double mu, const Material& m) const {
         Transmission tr;
         dvec3 Nt;
-        if (scene_.trace.model == Model::Course) {
+        if (scene_.trace.course_index()) {
             const bool into = mu == 1.0;
             tr.eta_i = mu;
             tr.eta_t = into ? m.ior : 1.0;

@@ -139,7 +139,7 @@ dvec3 Tracer::shadow_factor(const dvec3& from, const dvec3& light) const {
     const double dist = glm::length(to_light);
     if (!(dist > 0.0)) return dvec3(1.0);  // nothing lies between a point and itself
     const Ray ray{from, to_light / dist};
-    const bool course = scene_.trace.model == Model::Course;
+    const bool course = scene_.trace.course_shadow();
     dvec3 s(1.0);
     auto crossings = [&](const glm::dvec3& center, double radius) {
         auto roots = sphere_roots(ray, center, radius);
@@ -218,7 +218,7 @@ dvec3 Tracer::trace(const Ray& ray, const dvec3& weight, int depth, double mu, R
     if (worth_tracing(m.kt)) {
         double eta_i, eta_t;
         dvec3 Nt;
-        if (scene_.trace.model == Model::Course) {
+        if (scene_.trace.course_index()) {
             // The slides' toggle: from air into the material, from anything
             // else back to air with the normal flipped, whatever side was hit.
             const bool into = mu == 1.0;
@@ -240,7 +240,7 @@ dvec3 Tracer::trace(const Ray& ray, const dvec3& weight, int depth, double mu, R
             const dvec3 side = glm::dot(T, hit->normal) >= 0.0 ? hit->normal : -hit->normal;  // leave where T goes
             ++stats.transmitted;
             color += m.kt * trace(Ray{offset_point(hit->position, side, hit->scale), T}, weight * m.kt, depth + 1, eta_t, stats);
-        } else if (scene_.trace.model == Model::Whitted) {
+        } else if (!scene_.trace.course_drops_tir()) {
             // Total internal reflection: the transmitted ray is the reflected
             // ray, in the same medium; trace it once with both weights.
             ++stats.tir;

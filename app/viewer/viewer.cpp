@@ -17,11 +17,13 @@
 #include "core/camera.hpp"
 #include "core/camera_orbit.hpp"
 #include "core/error.hpp"
+#include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/scene_loader.hpp"
 #include "core/scene_writer.hpp"
 #include "file_watch.hpp"
 #include "gl/accumulator.hpp"
+#include "gl/offscreen.hpp"
 #include "gl/shader_source.hpp"
 #include "reference/ray_tree.hpp"
 #include "window.hpp"
@@ -205,6 +207,44 @@ private:
             set_error("program", e.what());
         }
         if (inspected_) inspect(inspect_x_, inspect_y_);
+    }
+
+    // The course model on or off (all its simplifications), or one of them.
+    void set_course(const std::string& part, bool on) {
+        auto& parts = scene_.trace.course;
+        if (part == "all") {
+            scene_.trace.model = on ? Model::Course : Model::Whitted;
+            parts = {};
+        } else {
+            scene_.trace.model = Model::Course;
+            (part == "shadow" ? parts.shadow : part == "index" ? parts.index : parts.tir) = on;
+        }
+        course_cost_.clear();
+        changed();
+    }
+
+    // What the course's simplifications cost at the current settings: the
+    // frame (the scene's aa grid) against the spec's model, both headless in
+    // this context. A second or so on llvmpipe, so only on request.
+    void measure_course() {
+        try {
+            Scene spec = scene_;
+            spec.trace.model = Model::Whitted;
+            gl::PassOptions po;
+            po.fragment_shader = options_.shader;
+            po.toggles = toggles_;
+            gl::RenderPass spec_pass(spec, po), course_pass(scene_, po);
+            const Image a = gl::render_offscreen(course_pass).image, b = gl::render_offscreen(spec_pass).image;
+            const CompareResult r = compare_images(a, b);
+            course_mean_ = r.mean_abs_8bit;
+            course_over_2_ = r.over_2;
+            char text[160];
+            std::snprintf(text, sizeof text, "against the spec's model: mean %.2f levels, %.1f%% of the pixels off by more than 2",
+                          r.mean_abs_8bit, 100.0 * r.over_2);
+            course_cost_ = text;
+        } catch (const Error& e) {
+            set_error("program", e.what());
+        }
     }
 
     void set_error(const std::string& source, const std::string& message) {
@@ -394,6 +434,11 @@ private:
                 else if (c.args[0] == "refraction") toggles_.refraction = on;
                 else if (c.args[0] == "panorama") toggles_.panorama = on;
                 changed();
+            } else if (c.name == "course") {
+                set_course(c.args[0], c.args[1] == "on");
+            } else if (c.name == "measure_course") {
+                apply();
+                measure_course();
             } else if (c.name == "orbit") {
                 orbit(scene_.camera, num(0), num(1)), changed();
             } else if (c.name == "pan") {
@@ -500,8 +545,19 @@ private:
             if (ImGui::Checkbox("panorama", &toggles_.panorama)) changed();
         }
         bool course = scene_.trace.model == Model::Course;
-        if (ImGui::Checkbox("course model (the slides' simplifications)", &course))
-            scene_.trace.model = course ? Model::Course : Model::Whitted, changed();
+        if (ImGui::Checkbox("course model (the slides' simplifications)", &course)) set_course("all", course);
+        if (course) {
+            ImGui::Indent();
+            auto& parts = scene_.trace.course;
+            if (ImGui::Checkbox("0.2 shadows", &parts.shadow)) changed();
+            ImGui::SameLine();
+            if (ImGui::Checkbox("index toggle", &parts.index)) changed();
+            ImGui::SameLine();
+            if (ImGui::Checkbox("TIR dropped", &parts.tir)) changed();
+            if (ImGui::Button("measure the error the course accepts")) measure_course();
+            if (!course_cost_.empty()) ImGui::TextWrapped("%s", course_cost_.c_str());
+            ImGui::Unindent();
+        }
         if (ImGui::CollapsingHeader("lights")) {
             for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
                 ImGui::PushID(static_cast<int>(i));
@@ -593,6 +649,7 @@ private:
             {"max_depth", scene_.trace.max_depth}, {"program_depth", pass_->features().max_depth},
             {"rss_kb_marks", rss_marks_},
         };
+        if (!course_cost_.empty()) j["course_cost"] = {{"mean_levels", course_mean_}, {"over_2", course_over_2_}};
         if (tree_) {
             nlohmann::json nodes = nlohmann::json::array();
             for (const auto& n : tree_->nodes)
@@ -616,6 +673,8 @@ private:
     std::vector<std::string> errors_, screenshots_;
     int reloads_ = 0, reload_events_ = 0, frames_rendered_ = 0;
     double frame_ms_ = 0.0;
+    std::string course_cost_;  // the last measure_course(), for the panel
+    double course_mean_ = 0.0, course_over_2_ = 0.0;
     // input
     double last_x_ = 0, last_y_ = 0, press_x_ = 0, press_y_ = 0;
     bool was_left_ = false, was_right_ = false, dragged_ = false, key_r_ = false, key_s_ = false, key_esc_ = false;

@@ -12,7 +12,7 @@ std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
     static const std::map<std::string, int> arity = {
         {"frames", 1}, {"depth", 1}, {"aa", 1},      {"min_weight", 1}, {"toggle", 2},     {"orbit", 2},
         {"pan", 2},    {"zoom", 1},  {"reset", 0},   {"light", 4},      {"inspect", 2},    {"screenshot", 1},
-        {"wait_reload", 1}, {"window_shot", 1}, {"touch", 1}, {"mark_memory", 0}, {"quit", 0}};
+        {"wait_reload", 1}, {"window_shot", 1}, {"touch", 1}, {"mark_memory", 0}, {"course", 2}, {"measure_course", 0}, {"quit", 0}};
     std::ifstream in(file);
     if (!in) throw Error(ExitCode::Usage, "--script: cannot open " + file.string());
     std::vector<ScriptCommand> out;
@@ -30,7 +30,7 @@ std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
         if (static_cast<int>(c.args.size()) != it->second)
             throw Error(ExitCode::Usage, where + c.name + " takes " + std::to_string(it->second) + " argument(s)");
         for (std::size_t i = 0; i < c.args.size(); ++i) {
-            if (c.name == "toggle" || c.name == "screenshot" || c.name == "window_shot" || c.name == "touch") break;
+            if (c.name == "toggle" || c.name == "course" || c.name == "screenshot" || c.name == "window_shot" || c.name == "touch") break;
             try {
                 std::size_t used = 0;
                 std::stod(c.args[i], &used);
@@ -39,8 +39,10 @@ std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
                 throw Error(ExitCode::Usage, where + c.name + ": \"" + c.args[i] + "\" is not a number");
             }
         }
-        if (c.name == "toggle" && c.args[1] != "on" && c.args[1] != "off")
-            throw Error(ExitCode::Usage, where + "toggle: say on or off");
+        if ((c.name == "toggle" || c.name == "course") && c.args[1] != "on" && c.args[1] != "off")
+            throw Error(ExitCode::Usage, where + c.name + ": say on or off");
+        if (c.name == "course" && c.args[0] != "all" && c.args[0] != "shadow" && c.args[0] != "index" && c.args[0] != "tir")
+            throw Error(ExitCode::Usage, where + "course: say all, shadow, index or tir");
         out.push_back(c);
     }
     return out;

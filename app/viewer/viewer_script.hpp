@@ -16,6 +16,8 @@
 //   wait_reload SECONDS   wait until a watched file changes and is reloaded
 //   touch PATH            give a file a new modification time (a reload, for soak tests)
 //   mark_memory           record the resident memory (the summary's rss_kb_marks)
+//   course all|shadow|index|tir on|off   the course model, or one of its simplifications
+//   measure_course        measure the course model against the spec's (the summary's course_cost)
 //   quit
 #pragma once
 

@@ -8,8 +8,9 @@
 //   primary ray   o = camera position (0: positions are camera-relative)
 //                 ndc = (2 x / W - 1, 1 - 2 y / H)      (y down the image)
 //                 d = normalize(f + ndc.x r + ndc.y u)
-//                 with f = scene.cam_forward, r = scene.cam_right (already
-//                 scaled by tan(vfov / 2) * W / H), u = scene.cam_up
+//                 with f = scene.cam_forward, r = scene.cam_right and
+//                 u = scene.cam_up, already scaled: r by tan(vfov / 2) * W / H,
+//                 u by tan(vfov / 2)
 //   ray-sphere    |o + t d - c|^2 = r^2  ->  t^2 + 2 b t + c' = 0 (|d| = 1)
 //                 b = d.(o - c), c' = |o - c|^2 - r^2, disc = b^2 - c'
 //                 t = -b -/+ sqrt(disc): keep the smallest t > 0

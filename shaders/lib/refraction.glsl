@@ -4,7 +4,7 @@
 // eta_t of the one it enters, and the unit normal Nt on the incoming side.
 // `entering` is dot(d, Ng) < 0; mu is the index the ray carries.
 void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out float eta_t, out vec3 Nt) {
-#if MODEL_COURSE
+#if MODEL_COURSE_INDEX
     // The slides' index toggle: from air into the material's ior, from
     // anything else back to air, with the normal flipped.
     bool into = mu == 1.0;

@@ -10,7 +10,8 @@
 //   SPECIALIZED                  1 when features absent from the scene are compiled out
 //   COUNT_RAYS                   1 for ray statistics (lib/stats.glsl; needs GLSL 4.30)
 //   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS, HAS_SHADOWS
-//   MODEL_COURSE                 the slides' simplified model (docs/model.md)
+//   MODEL_COURSE_SHADOW, MODEL_COURSE_INDEX, MODEL_COURSE_TIR
+//                                the slides' simplifications (docs/course-mode.md)
 //   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed
 //                                epsilon, world coordinates): a negative control
 

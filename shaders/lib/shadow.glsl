@@ -12,7 +12,7 @@ vec3 shadow_factor(Ray ray, float dist) {
         n += inner_crossings(ray, sp, dist);
 #endif
         if (n == 0) continue;
-#if MODEL_COURSE
+#if MODEL_COURSE_SHADOW
         return vec3(0.2);
 #else
         vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
@@ -27,7 +27,7 @@ vec3 shadow_factor(Ray ray, float dist) {
     float t;
     vec3 p;
     if (hit_checker(ray, dist, t, p)) {
-#if MODEL_COURSE
+#if MODEL_COURSE_SHADOW
         return vec3(0.2);
 #else
         s *= scene.materials[checker_material(p)].kt.rgb;

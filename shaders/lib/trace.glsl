@@ -85,7 +85,7 @@ vec3 trace(Ray primary, float mu) {
                 push(Ray(offset_ray(hit.position, side, hit.scale), T), w_transmit, eta_t, depth + 1);
                 COUNT_RAY(RAYS_TRANSMITTED);
             }
-#if !MODEL_COURSE
+#if !MODEL_COURSE_TIR
             else if (push_reflect) {
                 // Total internal reflection: the transmitted ray follows R in
                 // the same medium. It is the same ray as the reflected one, so
