@@ -12,6 +12,7 @@ pkgs=(
   libgtest-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev
   xvfb xauth
+  fonts-dejavu-core
   clang-14 libclang-rt-14-dev
 )
 missing=()
