@@ -84,7 +84,7 @@ void print_text(std::ostream& out, const Scene& scene, const RayTree& tree) {
     out << "explain " << scene.file.filename().string() << ": pixel (" << tree.x << ", " << tree.y << ") of "
         << tree.width << "x" << tree.height << ", sample (" << num(tree.sx) << ", " << num(tree.sy)
         << "); max_depth " << tree.max_depth << ", min_weight " << num(tree.min_weight) << ", model "
-        << model_name(tree.model) << "\n";
+        << tree.model_label << "\n";
     for (const RayNode& n : tree.nodes) {
         const std::string pad(static_cast<std::size_t>(2 * n.depth), ' ');
         out << pad << "Ray " << n.id << ": " << reference::to_string(n.kind);

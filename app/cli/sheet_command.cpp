@@ -59,7 +59,7 @@ Runner add_sheet_command(CLI::App& app) {
         }
         std::ostringstream title;
         title << std::filesystem::path(opt->scene.scene).filename().string() << ", " << scene.width << "x" << scene.height
-              << ", model " << (scene.trace.model == Model::Course ? "course" : "whitted");
+              << ", model " << scene.trace.model_label();
         if (scene.trace.min_weight > 0) title << ", min_weight " << scene.trace.min_weight;
         write_image(classroom::contact_sheet(frames, opt->columns, title.str()), opt->output);
         std::cout << "wrote:    " << gl::display_path(opt->output) << "\n";

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -44,6 +45,16 @@ struct TraceSettings {
     bool course_shadow() const { return model == Model::Course && course.shadow; }
     bool course_index() const { return model == Model::Course && course.index; }
     bool course_drops_tir() const { return model == Model::Course && course.tir; }
+
+    // "whitted", "course", or "course (index, tir)" when only some apply.
+    std::string model_label() const {
+        if (model == Model::Whitted) return "whitted";
+        if (course.shadow && course.index && course.tir) return "course";
+        std::string parts;
+        for (auto [on, name] : {std::pair{course.shadow, "shadow"}, {course.index, "index"}, {course.tir, "tir"}})
+            if (on) parts += (parts.empty() ? "" : ", ") + std::string(name);
+        return "course (" + (parts.empty() ? std::string("none") : parts) + ")";
+    }
 };
 
 struct Material {

@@ -320,6 +320,7 @@ RayTree explain_pixel(const Scene& scene, int x, int y, double sx, double sy) {
     tree.max_depth = scene.trace.max_depth;
     tree.min_weight = scene.trace.min_weight;
     tree.model = scene.trace.model;
+    tree.model_label = scene.trace.model_label();
 
     const CameraBasis basis = camera_basis(scene.camera, scene.width, scene.height);
     const dvec3 dir = primary_direction(basis, scene.width, scene.height, x + sx, y + sy);

@@ -94,6 +94,7 @@ struct RayTree {
     int max_depth = 0;
     double min_weight = 0.0;
     Model model = Model::Whitted;
+    std::string model_label = "whitted";  // TraceSettings::model_label()
     std::vector<RayNode> nodes;     // nodes[id - 1]; nodes[0] is the primary ray
     glm::dvec3 pixel{0.0};          // the sample's colour, summed exactly as the reference does
     glm::dvec3 contribution_sum{0.0};  // sum of the nodes' contributions (equal up to rounding)
