@@ -1,9 +1,36 @@
 #include "context.hpp"
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include "core/error.hpp"
 #include "gl.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define WHITTED_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WHITTED_ASAN 1
+#endif
+#endif
+
 namespace whitted::gl {
+
+void keep_drivers_loaded() {
+#ifdef WHITTED_ASAN
+    // Every module loaded now (the GL driver, LLVM, the loaders) stays loaded
+    // until exit: dlopen with RTLD_NOLOAD | RTLD_NODELETE marks each one so.
+    // Otherwise Mesa unloads its driver at exit, and LeakSanitizer, which runs
+    // after that, finds the driver's allocations with stacks in no module,
+    // which no suppression can name (docs/hardening.md).
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            if (info->dlpi_name && info->dlpi_name[0]) dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+#endif
+}
 
 const char* backend_name(Backend b) {
     switch (b) {
@@ -24,6 +51,7 @@ void HeadlessContext::read_info() {
     info_.glsl_version = str(GL_SHADING_LANGUAGE_VERSION);
     glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
     glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
+    keep_drivers_loaded();
     if (info_.major * 10 + info_.minor < 33)
         throw EnvironmentError("the " + info_.backend + " context is OpenGL " + info_.version +
                                "; whitted needs 3.3 core or later");

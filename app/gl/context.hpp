@@ -29,6 +29,11 @@ protected:
     void read_info();  // fills renderer, vendor and versions once current
 };
 
+// In sanitizer builds, pins every loaded module (the GL driver among them)
+// for the life of the process, so the leak check at exit can attribute the
+// driver's allocations; does nothing otherwise. Called once a context is current.
+void keep_drivers_loaded();
+
 // Creates a current GL 3.3+ core context. Auto tries EGL, then OSMesa.
 // Throws EnvironmentError explaining what each backend said.
 std::unique_ptr<HeadlessContext> create_headless_context(Backend backend);

@@ -32,6 +32,7 @@ Window::Window(int width, int height, const std::string& title) {
         glfwTerminate();
         throw EnvironmentError("cannot load the OpenGL functions through GLFW");
     }
+    gl::keep_drivers_loaded();
     auto str = [](GLenum name) {
         const auto* s = glGetString(name);
         return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
