@@ -2,20 +2,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# In the sanitizer build, processes that create a GL context run without the
-# leak check: Mesa unloads its driver at exit, and LeakSanitizer then finds
-# 112 bytes in two allocations whose stacks it cannot attribute to any module
-# (so no suppression can name them). ASan and UBSan stay on for them; every
-# test without GL keeps the leak check (docs/hardening.md).
-set(WHITTED_GL_TEST_ENV "")
-if(WHITTED_SANITIZE)
-  set(WHITTED_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1:halt_on_error=1")
-endif()
-
 # whitted_test(NAME SOURCES... [LIBS libs...] [PREFIX prefix] [GL]): a
 # GoogleTest executable whose cases are registered one by one with CTest, run
 # from the source tree; PREFIX is prepended to each case's CTest name; GL
-# marks tests that create GL contexts (themselves or through `whitted`).
+# marks tests that create GL contexts (themselves or through `whitted`): they
+# carry the CTest label "gl" (`ctest -L gl`, or `-LE gl` on a machine without).
 function(whitted_test name)
   cmake_parse_arguments(T "GL" "PREFIX" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
@@ -24,11 +15,11 @@ function(whitted_test name)
     WHITTED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WHITTED_BINARY="$<TARGET_FILE:whitted>")
   whitted_warnings(${name})
-  set(env "")
-  if(T_GL AND WHITTED_GL_TEST_ENV)
-    set(env PROPERTIES ENVIRONMENT "${WHITTED_GL_TEST_ENV}")
+  set(labels "")
+  if(T_GL)
+    set(labels PROPERTIES LABELS gl)
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" ${env})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" ${labels})
 endfunction()
 
 whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl GL)
@@ -52,9 +43,7 @@ foreach(entry ${STRESS_NAMES})
   string(REGEX REPLACE "\"name\": \"([^\"]+)\"" "\\1" case_name "${entry}")
   add_test(NAME stress.${case_name} COMMAND whitted stress --case ${case_name}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  if(WHITTED_GL_TEST_ENV)
-    set_tests_properties(stress.${case_name} PROPERTIES ENVIRONMENT "${WHITTED_GL_TEST_ENV}")
-  endif()
+  set_tests_properties(stress.${case_name} PROPERTIES LABELS gl)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/stress/suite.json)
 whitted_test(stress_teeth_test stress_teeth_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX stress_teeth. GL)
