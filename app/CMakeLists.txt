@@ -41,6 +41,13 @@ add_library(whitted_stress STATIC
 target_link_libraries(whitted_stress PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_stress)
 
+# The benchmark sweep: frame time and error over the trace settings, the
+# Pareto front, and the CSV, JSON and SVG it is written as.
+add_library(whitted_bench STATIC
+  bench/bench.cpp)
+target_link_libraries(whitted_bench PUBLIC whitted_gl whitted_reference)
+whitted_warnings(whitted_bench)
+
 # The interactive viewer: GLFW window, Dear ImGui panel, progressive
 # refinement, hot reload, the ray inspector.
 add_library(whitted_viewer STATIC
@@ -60,6 +67,7 @@ add_executable(whitted
   cli/compare_command.cpp
   cli/stress_command.cpp
   cli/explain_command.cpp
-  cli/view_command.cpp)
-target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer CLI11::CLI11 Threads::Threads)
+  cli/view_command.cpp
+  cli/bench_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_bench CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)

@@ -30,5 +30,6 @@ Runner add_compare_command(CLI::App& app);
 Runner add_stress_command(CLI::App& app);
 Runner add_view_command(CLI::App& app);
 Runner add_explain_command(CLI::App& app);
+Runner add_bench_command(CLI::App& app);
 
 }  // namespace whitted::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("view"), view);
     cli::Runner explain = cli::add_explain_command(app);
     commands.emplace_back(app.get_subcommand("explain"), explain);
+    cli::Runner bench = cli::add_bench_command(app);
+    commands.emplace_back(app.get_subcommand("bench"), bench);
 
     try {
         app.parse(argc, argv);

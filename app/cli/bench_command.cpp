@@ -1,0 +1,169 @@
+// whitted bench [SCENES...]: the speed/accuracy sweep (app/bench/bench.hpp),
+// printed as a table and written as CSV, JSON and SVG.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "bench/bench.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "core/scene_loader.hpp"
+#include "gl/context.hpp"
+
+namespace whitted::cli {
+
+namespace {
+
+const char* const kDefaultScenes[] = {"scenes/seed.json", "scenes/courtyard.json", "scenes/nested.json"};
+
+std::string weight_text(double w) {
+    std::ostringstream s;
+    s << std::setprecision(4) << w;
+    return s.str();
+}
+
+void print_table(const bench::SweepResult& r, std::ostream& out) {
+    out << "renderer: " << r.renderer << "; frame time: median of " << r.frames << " after " << r.warmup
+        << " warm-up (" << r.timing << "); error: against the CPU reference at depth " << bench::kConvergedDepth
+        << ", min_weight " << bench::kConvergedMinWeight << "\n\n";
+    out << std::left << std::setw(14) << "scene" << std::setw(10) << "size" << std::right << std::setw(5) << "depth"
+        << std::setw(4) << "aa" << std::setw(10) << "min_w" << std::setw(9) << "program" << std::setw(11) << "frame ms"
+        << std::setw(10) << "Mrays/s" << std::setw(11) << "mean err" << std::setw(9) << ">2 lv" << "  front\n";
+    for (const bench::Point& p : r.points) {
+        out << std::left << std::setw(14) << p.scene << std::setw(10)
+            << (std::to_string(p.width) + "x" + std::to_string(p.height)) << std::right << std::setw(5) << p.depth
+            << std::setw(4) << p.aa << std::setw(10) << weight_text(p.min_weight) << std::setw(9)
+            << (p.specialize ? "spec" : "generic");
+        if (!p.ok()) {
+            out << "  failed: " << p.failure << "\n";
+            continue;
+        }
+        out << std::fixed << std::setprecision(2) << std::setw(11) << p.frame_ms << std::setprecision(1) << std::setw(10)
+            << p.rays_per_second / 1e6 << std::setprecision(4) << std::setw(11) << p.mean_error_8bit << std::setprecision(2)
+            << std::setw(8) << p.over_2 * 100 << "%" << (p.pareto ? "  *" : "") << std::defaultfloat;
+        if (p.truncated_pixels) out << "  (" << p.truncated_pixels << " pixels cut short by the driver)";
+        out << "\n";
+    }
+    // The front per scene and size, fastest first.
+    std::map<std::string, std::vector<const bench::Point*>> fronts;
+    for (const bench::Point& p : r.points)
+        if (p.pareto) fronts[p.scene + " " + std::to_string(p.width) + "x" + std::to_string(p.height)].push_back(&p);
+    for (auto& [key, front] : fronts) {
+        std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->frame_ms < b->frame_ms; });
+        out << "\nPareto front, " << key << " (fastest first):\n";
+        for (const bench::Point* p : front)
+            out << "  depth " << p->depth << ", aa " << p->aa << ", min_weight " << weight_text(p->min_weight) << ", "
+                << (p->specialize ? "specialised" : "generic") << ": " << std::fixed << std::setprecision(2) << p->frame_ms
+                << " ms, " << std::setprecision(4) << p->mean_error_8bit << " levels" << std::defaultfloat << "\n";
+    }
+}
+
+}  // namespace
+
+Runner add_bench_command(CLI::App& app) {
+    struct Options {
+        std::vector<std::string> scenes;
+        std::string depths = "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16", aa = "1,2,4", min_weights = "0,1/255,1/64",
+                    specialize = "on,off", sizes, spheres;
+        std::optional<int> width, height;
+        int frames = 5, warmup = 1;
+        std::string out, backend = "auto";
+        bool json = false;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("bench", "Sweep depth, aa, min_weight and specialisation: frame time against error");
+    cmd->add_option("scenes", opt->scenes,
+                    "Scene files (default: scenes/seed.json scenes/courtyard.json scenes/nested.json, unless --spheres)");
+    cmd->add_option("--depths", opt->depths, "Comma-separated max depths, 0 to 64 (default 0,1,...,16)");
+    cmd->add_option("--aa", opt->aa, "Comma-separated aa grid sizes, 1 to 16 (default 1,2,4)");
+    cmd->add_option("--min-weights", opt->min_weights, "Comma-separated min_weight values or fractions, 0 to 1 (default 0,1/255,1/64)");
+    cmd->add_option("--specialize", opt->specialize, "on, off or on,off: the specialised and/or generic program (default on,off)");
+    cmd->add_option("--width", opt->width, "Image width for every scene (default: each scene's own)");
+    cmd->add_option("--height", opt->height, "Image height for every scene (default: each scene's own)");
+    cmd->add_option("--sizes", opt->sizes, "Comma-separated WIDTHxHEIGHT resolutions to sweep, e.g. 160x120,320x240 (instead of --width/--height)");
+    cmd->add_option("--spheres", opt->spheres,
+                    "Also sweep generated scenes of N spheres on a grid, comma-separated, 1 to 16384 (e.g. 1,4,16,64,256,1024,4096)");
+    cmd->add_option("--frames", opt->frames, "Timed frames per point; the median is reported (default 5)")->check(CLI::Range(1, 1000));
+    cmd->add_option("--warmup", opt->warmup, "Untimed frames before them (default 1)")->check(CLI::Range(0, 1000));
+    cmd->add_option("--out", opt->out, "Directory for bench.csv, bench.json and bench.svg (and scaling.svg with --spheres)");
+    cmd->add_option("--backend", opt->backend, "Headless GL: auto (EGL, then OSMesa), egl or osmesa")
+        ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    cmd->add_flag("--json", opt->json, "Print the JSON document instead of the table");
+
+    return [opt]() {
+        // Every argument is checked before any frame, so a typo costs nothing and writes nothing.
+        bench::SweepOptions so;
+        so.depths = bench::parse_int_list("--depths", opt->depths, 0, kMaxDepth);
+        so.aas = bench::parse_int_list("--aa", opt->aa, 1, kMaxAA);
+        so.min_weights = bench::parse_number_list("--min-weights", opt->min_weights, 0.0, 1.0);
+        so.specialize = bench::parse_on_off_list("--specialize", opt->specialize);
+        so.frames = opt->frames;
+        so.warmup = opt->warmup;
+        if (!opt->sizes.empty()) {
+            if (opt->width || opt->height)
+                throw Error(ExitCode::Usage, "--sizes: cannot be combined with --width/--height; give the resolutions in --sizes alone");
+            so.sizes = bench::parse_size_list("--sizes", opt->sizes);
+        } else {
+            for (auto [name, v] : {std::pair{"--width", opt->width}, std::pair{"--height", opt->height}})
+                if (v && (*v < 1 || *v > kMaxImageSide))
+                    throw Error(ExitCode::Usage, std::string(name) + ": must be between 1 and " + std::to_string(kMaxImageSide));
+            so.sizes = {bench::Size{opt->width.value_or(0), opt->height.value_or(0)}};
+        }
+        std::vector<int> spheres;
+        if (!opt->spheres.empty()) spheres = bench::parse_int_list("--spheres", opt->spheres, 1, 16384);
+        if (!opt->out.empty()) {
+            std::error_code ec;
+            if (std::filesystem::exists(opt->out, ec) && !std::filesystem::is_directory(opt->out, ec))
+                throw Error(ExitCode::Usage, "--out: " + opt->out + " is a file, not a directory; give a directory (created if missing)");
+        }
+
+        std::vector<std::string> files = opt->scenes;
+        if (files.empty() && spheres.empty()) files.assign(std::begin(kDefaultScenes), std::end(kDefaultScenes));
+        for (const std::string& f : files) {
+            std::error_code ec;
+            if (!std::filesystem::exists(f, ec))
+                throw InputError(f + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
+                                     "run from the repository root for the default scenes, or use --spheres N)");
+            SceneFlags flags;
+            flags.scene = f;
+            so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(flags)});
+        }
+        for (int n : spheres) so.scenes.push_back({"spheres-" + std::to_string(n), bench::sphere_grid_scene(n)});
+
+        gl::Backend backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
+        auto context = gl::create_headless_context(backend);
+        const auto& info = context->info();
+        so.count_rays = info.major * 10 + info.minor >= 43;  // storage-buffer atomics
+
+        const std::size_t total = so.scenes.size() * so.sizes.size() * so.aas.size() * so.depths.size() *
+                                  so.min_weights.size() * so.specialize.size();
+        std::size_t done = 0;
+        bench::SweepResult result = bench::sweep(so, [&](const std::string& line) {
+            std::cerr << "bench: [" << ++done << "/" << total << "] " << line << "\n";
+        });
+        result.backend = info.backend;
+
+        if (!opt->out.empty()) {
+            std::string title = "whitted bench: frame time against error";
+            if (so.scenes.size() == 1) title += " (" + so.scenes.front().name + ")";
+            std::vector<std::pair<std::string, std::string>> outputs = {
+                {"bench.csv", bench::to_csv(result)},
+                {"bench.json", bench::to_json(result).dump(2) + "\n"},
+                {"bench.svg", bench::pareto_svg(result, title)},
+            };
+            if (std::string scaling = bench::scaling_svg(result); !scaling.empty()) outputs.emplace_back("scaling.svg", scaling);
+            bench::write_files_atomically(opt->out, outputs);
+        }
+        if (opt->json) {
+            std::cout << bench::to_json(result).dump() << "\n";
+        } else {
+            print_table(result, std::cout);
+            if (!opt->out.empty()) std::cout << "\nwrote: " << opt->out << "/bench.{csv,json,svg}\n";
+        }
+        return 0;
+    };
+}
+
+}  // namespace whitted::cli
