@@ -68,3 +68,6 @@ whitted_test(camera_edit_test camera_edit_test.cpp LIBS whitted_core PREFIX came
 whitted_test(hardening_test hardening_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX hardening. GL)
 add_dependencies(hardening_test whitted)
 whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference PREFIX ray_stats. GL)
+# Issue 5: `whitted bench`, its Pareto front and its error handling.
+whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
+add_dependencies(bench_test whitted)

@@ -169,7 +169,7 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 }
 
 std::vector<bool> parse_on_off_list(const std::string& option, const std::string& text) {
-    const std::string fix = "give on, off or on,off";
+    const std::string fix = "give on, off or both, e.g. " + option + " on,off";
     std::vector<bool> values;
     for (const std::string& item : split_list(option, text, fix)) {
         if (item != "on" && item != "off") usage_error(option, "'" + item + "' is neither on nor off", fix);
