@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -415,6 +416,7 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
     for (const Point* p : ok)
         if (std::find(scenes.begin(), scenes.end(), p->scene) == scenes.end()) scenes.push_back(p->scene);
     auto px = [&](const Point* p) { return x.map(std::log10(p->frame_ms)); };
+    std::vector<std::array<double, 3>> labels;  // x, baseline y, width of each label drawn
     auto py = [&](const Point* p) { return y.map(symlog(p->mean_error_8bit)); };
     for (std::size_t si = 0; si < scenes.size(); ++si) {
         const char* c = colour(si);
@@ -440,10 +442,24 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
                 svg << fmt(px(front[i])) << ',' << fmt(py(front[i])) << ' ';
             }
             svg << "'/>\n";
-            for (const Point* p : front)
+            for (const Point* p : front) {
                 svg << "<circle cx='" << fmt(px(p)) << "' cy='" << fmt(py(p)) << "' r='4.5' fill='" << c
-                    << "' stroke='black' stroke-width='0.8'/>\n<text x='" << fmt(px(p) + 6) << "' y='" << fmt(py(p) - 6)
-                    << "' font-size='10' fill='" << c << "'>" << xml_escape(point_label(*p)) << "</text>\n";
+                    << "' stroke='black' stroke-width='0.8'/>\n";
+                // Above-right, else below-right, else nothing: overlapping labels help nobody.
+                const std::string label = point_label(*p);
+                const double w = 5.5 * static_cast<double>(label.size());
+                for (double dy : {-6.0, 14.0}) {
+                    const double lx = px(p) + 6, ly = py(p) + dy;
+                    const bool clash = std::any_of(labels.begin(), labels.end(), [&](const auto& b) {
+                        return lx < b[0] + b[2] && b[0] < lx + w && std::abs(ly - b[1]) < 11;
+                    });
+                    if (clash) continue;
+                    labels.push_back({lx, ly, w});
+                    svg << "<text x='" << fmt(lx) << "' y='" << fmt(ly) << "' font-size='10' fill='" << c << "'>"
+                        << xml_escape(label) << "</text>\n";
+                    break;
+                }
+            }
         }
         const double ly = T + 10 + 20.0 * static_cast<double>(si);
         svg << "<circle cx='" << (W - R + 20) << "' cy='" << fmt(ly) << "' r='5' fill='" << c << "'/>\n<text x='"
