@@ -21,6 +21,7 @@ add_library(whitted_gl STATIC
   gl/program.cpp
   gl/program_features.cpp
   gl/scene_upload.cpp
+  gl/sphere_bvh.cpp
   gl/render_pass.cpp
   gl/offscreen.cpp
   gl/accumulator.cpp)

@@ -71,3 +71,4 @@ whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
 add_dependencies(bench_test whitted)
+whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)

@@ -69,7 +69,7 @@ std::string weight_label(double w) {
 
 std::string point_label(const Point& p) {
     return "d" + std::to_string(p.depth) + " aa" + std::to_string(p.aa) + " w" + weight_label(p.min_weight) +
-           (p.specialize ? "" : " generic");
+           (p.specialize ? "" : " generic") + (p.bvh ? " bvh" : "");
 }
 
 std::string xml_escape(const std::string& s) {
@@ -180,6 +180,17 @@ std::vector<bool> parse_on_off_list(const std::string& option, const std::string
     return values;
 }
 
+std::vector<gl::BvhMode> parse_bvh_list(const std::string& option, const std::string& text) {
+    const std::string fix = "give auto, on, off or several, e.g. " + option + " on,off";
+    std::vector<gl::BvhMode> values;
+    for (const std::string& item : split_list(option, text, fix)) {
+        if (item != "auto" && item != "on" && item != "off") usage_error(option, "'" + item + "' is not auto, on or off", fix);
+        const gl::BvhMode v = item == "on" ? gl::BvhMode::On : item == "off" ? gl::BvhMode::Off : gl::BvhMode::Auto;
+        if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+    }
+    return values;
+}
+
 std::vector<Size> parse_size_list(const std::string& option, const std::string& text) {
     const std::string fix = "give a comma-separated list of WIDTHxHEIGHT, each side from 1 to " + std::to_string(kMaxImageSide) +
                             ", e.g. " + option + " 160x120,320x240,640x480";
@@ -280,7 +291,8 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                 std::optional<Image> converged;
                 for (int depth : o.depths)
                     for (double mw : o.min_weights)
-                        for (bool spec : o.specialize) {
+                        for (bool spec : o.specialize)
+                        for (gl::BvhMode bvh : o.bvh) {
                             Point p;
                             p.scene = source.name;
                             p.spheres = static_cast<int>(base.spheres.size());
@@ -293,9 +305,11 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                             try {
                                 gl::PassOptions po;
                                 po.specialize = spec;
+                                po.bvh = bvh;
                                 Image image;
                                 {
                                     gl::RenderPass pass(s, po);
+                                    p.bvh = pass.features().bvh;
                                     for (int i = 0; i < o.warmup; ++i) gl::render_offscreen(pass, o.tile);
                                     for (int i = 0; i < o.frames; ++i) {
                                         gl::Frame f = gl::render_offscreen(pass, o.tile);
@@ -349,7 +363,7 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
 std::string to_csv(const SweepResult& r) {
     std::ostringstream csv;
     csv << "scene,spheres,width,height,depth,aa,min_weight,specialize,frames,frame_ms,frame_ms_min,frame_ms_max,timing,rays,"
-           "rays_per_second,mean_error_8bit,over_2,truncated_pixels,pareto,failure\n";
+           "rays_per_second,mean_error_8bit,over_2,truncated_pixels,pareto,bvh,failure\n";
     csv << std::setprecision(9);
     for (const Point& p : r.points) {
         const double lo = p.frames_ms.empty() ? 0.0 : *std::min_element(p.frames_ms.begin(), p.frames_ms.end());
@@ -357,7 +371,7 @@ std::string to_csv(const SweepResult& r) {
         csv << csv_field(p.scene) << ',' << p.spheres << ',' << p.width << ',' << p.height << ',' << p.depth << ',' << p.aa << ','
             << p.min_weight << ',' << (p.specialize ? "on" : "off") << ',' << p.frames_ms.size() << ',' << p.frame_ms << ','
             << lo << ',' << hi << ',' << r.timing << ',' << p.rays << ',' << p.rays_per_second << ',' << p.mean_error_8bit
-            << ',' << p.over_2 << ',' << p.truncated_pixels << ',' << (p.pareto ? 1 : 0) << ',' << csv_field(p.failure) << '\n';
+            << ',' << p.over_2 << ',' << p.truncated_pixels << ',' << (p.pareto ? 1 : 0) << ',' << (p.bvh ? "on" : "off") << ',' << csv_field(p.failure) << '\n';
     }
     return csv.str();
 }
@@ -369,7 +383,8 @@ nlohmann::json to_json(const SweepResult& r) {
                             {"aa", p.aa}, {"min_weight", p.min_weight}, {"specialize", p.specialize},
                             {"frames_ms", p.frames_ms}, {"frame_ms", p.frame_ms}, {"rays", p.rays},
                             {"rays_per_second", p.rays_per_second}, {"mean_error_8bit", p.mean_error_8bit},
-                            {"over_2", p.over_2}, {"truncated_pixels", p.truncated_pixels}, {"pareto", p.pareto}};
+                            {"over_2", p.over_2}, {"truncated_pixels", p.truncated_pixels}, {"pareto", p.pareto},
+                            {"bvh", p.bvh}};
         if (!p.ok()) j["failure"] = p.failure;
         points.push_back(std::move(j));
     }

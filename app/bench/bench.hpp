@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scene.hpp"
+#include "gl/program_features.hpp"
 
 namespace whitted::bench {
 
@@ -33,6 +34,7 @@ struct SweepOptions {
     std::vector<int> depths, aas;
     std::vector<double> min_weights;
     std::vector<bool> specialize;  // true: the specialised program
+    std::vector<gl::BvhMode> bvh{gl::BvhMode::Auto};
     std::vector<Size> sizes{Size{}};
     int frames = 5;  // timed frames per point; their median is reported
     int warmup = 1;  // untimed frames before them
@@ -46,6 +48,7 @@ struct Point {
     int width = 0, height = 0, depth = 0, aa = 1;
     double min_weight = 0.0;
     bool specialize = true;
+    bool bvh = false;               // whether the sphere hierarchy was used
     std::vector<double> frames_ms;  // every timed frame
     double frame_ms = 0.0;          // their median
     std::uint64_t rays = 0;         // from a separate, untimed, counted frame
@@ -86,6 +89,8 @@ std::vector<int> parse_int_list(const std::string& option, const std::string& te
 // Numbers, or fractions such as 1/255.
 std::vector<double> parse_number_list(const std::string& option, const std::string& text, double lo, double hi);
 std::vector<bool> parse_on_off_list(const std::string& option, const std::string& text);
+// auto, on, off.
+std::vector<gl::BvhMode> parse_bvh_list(const std::string& option, const std::string& text);
 std::vector<Size> parse_size_list(const std::string& option, const std::string& text);
 
 // A deterministic scene of n spheres on a square grid over the checkerboard,

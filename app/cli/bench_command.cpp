@@ -29,13 +29,13 @@ void print_table(const bench::SweepResult& r, std::ostream& out) {
         << " warm-up (" << r.timing << "); error: against the CPU reference at depth " << bench::kConvergedDepth
         << ", min_weight " << bench::kConvergedMinWeight << "\n\n";
     out << std::left << std::setw(14) << "scene" << std::setw(10) << "size" << std::right << std::setw(5) << "depth"
-        << std::setw(4) << "aa" << std::setw(10) << "min_w" << std::setw(9) << "program" << std::setw(11) << "frame ms"
+        << std::setw(4) << "aa" << std::setw(10) << "min_w" << std::setw(13) << "program" << std::setw(11) << "frame ms"
         << std::setw(10) << "Mrays/s" << std::setw(11) << "mean err" << std::setw(9) << ">2 lv" << "  front\n";
     for (const bench::Point& p : r.points) {
         out << std::left << std::setw(14) << p.scene << std::setw(10)
             << (std::to_string(p.width) + "x" + std::to_string(p.height)) << std::right << std::setw(5) << p.depth
-            << std::setw(4) << p.aa << std::setw(10) << weight_text(p.min_weight) << std::setw(9)
-            << (p.specialize ? "spec" : "generic");
+            << std::setw(4) << p.aa << std::setw(10) << weight_text(p.min_weight) << std::setw(13)
+            << (std::string(p.specialize ? "spec" : "generic") + (p.bvh ? "+bvh" : ""));
         if (!p.ok()) {
             out << "  failed: " << p.failure << "\n";
             continue;
@@ -55,7 +55,7 @@ void print_table(const bench::SweepResult& r, std::ostream& out) {
         out << "\nPareto front, " << key << " (fastest first):\n";
         for (const bench::Point* p : front)
             out << "  depth " << p->depth << ", aa " << p->aa << ", min_weight " << weight_text(p->min_weight) << ", "
-                << (p->specialize ? "specialised" : "generic") << ": " << std::fixed << std::setprecision(2) << p->frame_ms
+                << (p->specialize ? "specialised" : "generic") << (p->bvh ? ", bvh" : "") << ": " << std::fixed << std::setprecision(2) << p->frame_ms
                 << " ms, " << std::setprecision(4) << p->mean_error_8bit << " levels" << std::defaultfloat << "\n";
     }
 }
@@ -66,7 +66,7 @@ Runner add_bench_command(CLI::App& app) {
     struct Options {
         std::vector<std::string> scenes;
         std::string depths = "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16", aa = "1,2,4", min_weights = "0,1/255,1/64",
-                    specialize = "on,off", sizes, spheres;
+                    specialize = "on,off", bvh = "auto", sizes, spheres;
         std::optional<int> width, height;
         int frames = 5, warmup = 1;
         std::string out, backend = "auto";
@@ -80,6 +80,7 @@ Runner add_bench_command(CLI::App& app) {
     cmd->add_option("--aa", opt->aa, "Comma-separated aa grid sizes, 1 to 16 (default 1,2,4)");
     cmd->add_option("--min-weights", opt->min_weights, "Comma-separated min_weight values or fractions, 0 to 1 (default 0,1/255,1/64)");
     cmd->add_option("--specialize", opt->specialize, "on, off or on,off: the specialised and/or generic program (default on,off)");
+    cmd->add_option("--bvh", opt->bvh, "auto, on, off or several: the sphere hierarchy (auto: from 16 spheres; default auto)");
     cmd->add_option("--width", opt->width, "Image width for every scene (default: each scene's own)");
     cmd->add_option("--height", opt->height, "Image height for every scene (default: each scene's own)");
     cmd->add_option("--sizes", opt->sizes, "Comma-separated WIDTHxHEIGHT resolutions to sweep, e.g. 160x120,320x240 (instead of --width/--height)");
@@ -99,6 +100,7 @@ Runner add_bench_command(CLI::App& app) {
         so.aas = bench::parse_int_list("--aa", opt->aa, 1, kMaxAA);
         so.min_weights = bench::parse_number_list("--min-weights", opt->min_weights, 0.0, 1.0);
         so.specialize = bench::parse_on_off_list("--specialize", opt->specialize);
+        so.bvh = bench::parse_bvh_list("--bvh", opt->bvh);
         so.frames = opt->frames;
         so.warmup = opt->warmup;
         if (!opt->sizes.empty()) {
@@ -138,7 +140,7 @@ Runner add_bench_command(CLI::App& app) {
         so.count_rays = info.major * 10 + info.minor >= 43;  // storage-buffer atomics
 
         const std::size_t total = so.scenes.size() * so.sizes.size() * so.aas.size() * so.depths.size() *
-                                  so.min_weights.size() * so.specialize.size();
+                                  so.min_weights.size() * so.specialize.size() * so.bvh.size();
         std::size_t done = 0;
         bench::SweepResult result = bench::sweep(so, [&](const std::string& line) {
             std::cerr << "bench: [" << ++done << "/" << total << "] " << line << "\n";

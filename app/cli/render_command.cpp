@@ -36,6 +36,7 @@ Runner add_render_command(CLI::App& app) {
         bool no_specialize = false;
         bool naive = false;
         bool stats = false;
+        std::string bvh = "auto";
         std::string shader;
         double timeout = 0.0;  // seconds; 0: none
         int tile = 0;          // 0: 1024, or kTimeoutTileSize with a timeout
@@ -52,6 +53,9 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_flag("--stats", opt->stats,
                   "Count primary, shadow, reflected, transmitted, total-internal-reflection and skipped rays (needs "
                   "OpenGL 4.3; the counters slow the frame, so its time is not a benchmark)");
+    cmd->add_option("--bvh", opt->bvh,
+                    "Sphere hierarchy: auto (from 16 spheres), on or off (a loop over every sphere, in the uniform block)")
+        ->check(CLI::IsMember({"auto", "on", "off"}));
     cmd->add_option("--timeout", opt->timeout,
                     "Give up (status 3, no image) once this many seconds have passed, checked between tiles (default 0: no limit)")
         ->check(CLI::Range(0.0, 1e9));
@@ -75,6 +79,7 @@ Runner add_render_command(CLI::App& app) {
         pass_options.fragment_shader = opt->shader;
         pass_options.naive = opt->naive;
         pass_options.count_rays = opt->stats;
+        pass_options.bvh = opt->bvh == "on" ? gl::BvhMode::On : opt->bvh == "off" ? gl::BvhMode::Off : gl::BvhMode::Auto;
         gl::RenderPass pass(scene, pass_options);
         gl::Frame frame = gl::render_offscreen(pass, tile, deadline);
         if (!frame.complete) {
@@ -95,7 +100,7 @@ Runner add_render_command(CLI::App& app) {
                 {"renderer", info.renderer},   {"backend", info.backend},   {"platform", info.platform},
                 {"gl_version", info.version},  {"width", scene.width},      {"height", scene.height},
                 {"max_depth", scene.trace.max_depth}, {"aa", scene.trace.aa}, {"min_weight", scene.trace.min_weight},
-                {"specialized", pass.features().specialized}, {"naive", pass.features().naive}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
+                {"specialized", pass.features().specialized}, {"bvh", pass.features().bvh}, {"naive", pass.features().naive}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
                 {"gpu_timer_ms", frame.gpu_timer_ms}, {"wall_ms", frame.wall_ms}, {"tiles", frame.tiles}, {"tile_size", tile},
                 {"output", std::filesystem::absolute(opt->output).string()},
             };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sphere_bvh.hpp"
+
 namespace whitted::gl {
 
 namespace {
@@ -49,8 +51,11 @@ ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive
 
 }  // namespace
 
-ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, const Toggles& toggles) {
+ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, const Toggles& toggles, BvhMode bvh) {
     ProgramFeatures f = all_features_for(scene, specialize, naive);
+    const int n = f.num_spheres;
+    f.bvh = n > 0 && (bvh == BvhMode::On || (bvh == BvhMode::Auto && n >= kBvhMinSpheres));
+    if (f.bvh) f.sphere_capacity = 1;  // the block keeps one unused entry: GLSL has no empty arrays
     f.shadows = toggles.shadows;
     f.reflection = f.reflection && toggles.reflection;
     f.transmission = f.transmission && toggles.refraction;
@@ -81,6 +86,7 @@ std::string ProgramFeatures::defines() const {
     s += def("MODEL_COURSE", int(course));
     s += def("NAIVE_NUMERICS", int(naive));
     s += def("COUNT_RAYS", int(count_rays));
+    s += def("USE_BVH", int(bvh));
     return s;
 }
 

@@ -15,6 +15,10 @@ struct Toggles {
     bool operator==(const Toggles&) const = default;
 };
 
+// Whether the spheres are searched through a hierarchy (sphere_bvh.hpp):
+// Auto from kBvhMinSpheres spheres on, or always, or never.
+enum class BvhMode { Auto, On, Off };
+
 struct ProgramFeatures {
     int max_depth = 0;
     bool specialized = true;  // counts as constants; code for absent features removed
@@ -25,6 +29,7 @@ struct ProgramFeatures {
     bool course = false;
     bool naive = false;  // textbook numerics, the stress suite's negative control
     bool count_rays = false;  // ray statistics: GLSL 4.30 storage-buffer atomics
+    bool bvh = false;  // spheres in buffer textures under a hierarchy, not in the block
 
     std::string defines() const;
     bool operator==(const ProgramFeatures&) const = default;
@@ -32,6 +37,7 @@ struct ProgramFeatures {
 
 // specialize = false gives the generic program: every feature compiled in,
 // counts read from the uniform block, arrays of a fixed capacity.
-ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false, const Toggles& toggles = {});
+ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false, const Toggles& toggles = {},
+                             BvhMode bvh = BvhMode::Auto);
 
 }  // namespace whitted::gl

@@ -23,7 +23,7 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const st
 RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
     : scene_(scene),
       options_(options),
-      features_(features_for(scene, options.specialize, options.naive, options.toggles)) {
+      features_(features_for(scene, options.specialize, options.naive, options.toggles, options.bvh)) {
     features_.count_rays = options.count_rays;
     if (options.count_rays) {
         GLint major = 0, minor = 0;
@@ -84,12 +84,12 @@ void RenderPass::locate_uniforms() {
 }
 
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
-    ProgramFeatures f = features_for(scene, options_.specialize, options_.naive, toggles);
+    ProgramFeatures f = features_for(scene, options_.specialize, options_.naive, toggles, options_.bvh);
     f.count_rays = options_.count_rays;
     Program& program = program_for(f);  // may throw: nothing has changed yet
     const bool new_panorama = (scene.panorama.has_value() != scene_.panorama.has_value()) ||
                               (scene.panorama && scene.panorama->path != scene_.panorama->path);
-    if (new_panorama)
+    if (new_panorama || f.bvh != features_.bvh)
         resources_ = std::make_unique<SceneResources>(scene, f);
     else
         resources_->update(scene, f);

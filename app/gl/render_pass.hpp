@@ -21,6 +21,7 @@ struct PassOptions {
     bool naive = false;  // textbook numerics (see ProgramFeatures::naive)
     Toggles toggles;     // the viewer's switches
     bool count_rays = false;  // ray statistics (needs OpenGL 4.3)
+    BvhMode bvh = BvhMode::Auto;  // the sphere hierarchy (sphere_bvh.hpp)
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
 };
 

@@ -1,10 +1,12 @@
 #include "scene_upload.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "core/camera.hpp"
 #include "core/error.hpp"
+#include "sphere_bvh.hpp"
 
 namespace whitted::gl {
 namespace {
@@ -81,7 +83,7 @@ std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatur
         mats[i] = {vec4(m.ka, m.shininess), vec4(m.kd, m.ior), vec4(m.ks), vec4(m.kr), vec4(m.kt)};
     }
     std::vector<GpuSphere> spheres(static_cast<std::size_t>(f.sphere_capacity));
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+    for (std::size_t i = 0; !f.bvh && i < scene.spheres.size(); ++i) {  // with the hierarchy they live in a buffer texture
         const Sphere& s = scene.spheres[i];
         spheres[i] = {vec4(s.center - eye, s.radius),
                       {static_cast<float>(s.hollow() ? s.inner_radius() : 0.0), static_cast<float>(s.material), 0, 0}};
@@ -100,6 +102,32 @@ std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatur
     return bytes;
 }
 
+void SceneResources::upload_bvh(const Scene& scene, const ProgramFeatures& features) {
+    const glm::dvec3 eye = features.naive ? glm::dvec3(0.0) : scene.camera.position;
+    const SphereBvh bvh = build_sphere_bvh(scene.spheres, eye);
+    if (bvh.depth > kBvhMaxDepth)
+        throw EnvironmentError("the sphere hierarchy is " + std::to_string(bvh.depth) + " levels deep, more than the shader's stack holds");
+    GLint max_texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+    const std::size_t texels = std::max(bvh.nodes.size(), bvh.spheres.size()) / 4;
+    if (texels > static_cast<std::size_t>(max_texels))
+        throw InputError(scene.file.string() + ": spheres: the sphere hierarchy needs " + std::to_string(texels) +
+                         " texels, more than this GL's GL_MAX_TEXTURE_BUFFER_SIZE of " + std::to_string(max_texels) +
+                         " (" + std::to_string(scene.spheres.size()) + " spheres); use fewer spheres");
+    const std::pair<const std::vector<float>*, int> parts[2] = {{&bvh.nodes, 0}, {&bvh.spheres, 1}};
+    for (auto [data, i] : parts) {
+        if (!bvh_buffers_[i]) glGenBuffers(1, &bvh_buffers_[i]);
+        if (!bvh_textures_[i]) glGenTextures(1, &bvh_textures_[i]);
+        glBindBuffer(GL_TEXTURE_BUFFER, bvh_buffers_[i]);
+        glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data->size() * sizeof(float)), data->data(), GL_STATIC_DRAW);
+        glBindTexture(GL_TEXTURE_BUFFER, bvh_textures_[i]);
+        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, bvh_buffers_[i]);
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    check_errors("uploading the sphere hierarchy");
+}
+
 SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& features) {
     GLint max_block = 0;
     glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
@@ -110,6 +138,7 @@ SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& featur
                          std::to_string(max_block) + " (" + std::to_string(scene.spheres.size()) +
                          " spheres, " + std::to_string(scene.materials.size()) + " materials); use fewer spheres");
     size_ = bytes.size();
+    if (features.bvh) upload_bvh(scene, features);
     glGenBuffers(1, &ubo_);
     glBindBuffer(GL_UNIFORM_BUFFER, ubo_);
     glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), GL_DYNAMIC_DRAW);
@@ -139,10 +168,13 @@ SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& featur
 SceneResources::~SceneResources() {
     if (ubo_) glDeleteBuffers(1, &ubo_);
     if (panorama_) glDeleteTextures(1, &panorama_);
+    glDeleteBuffers(2, bvh_buffers_);  // names of 0 are ignored
+    glDeleteTextures(2, bvh_textures_);
 }
 
 void SceneResources::update(const Scene& scene, const ProgramFeatures& features) {
     auto bytes = scene_block_bytes(scene, features);
+    if (features.bvh) upload_bvh(scene, features);
     glBindBuffer(GL_UNIFORM_BUFFER, ubo_);
     if (bytes.size() == size_) {
         glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(bytes.size()), bytes.data());
@@ -167,6 +199,16 @@ void SceneResources::bind(GLuint program) const {
     glBindTexture(GL_TEXTURE_2D, panorama_);
     GLint loc = glGetUniformLocation(program, "u_panorama");
     if (loc >= 0) glUniform1i(loc, 0);
+    // The hierarchy on units 1 and 2, when the program has one.
+    const char* names[2] = {"u_bvh_nodes", "u_bvh_spheres"};
+    for (int i = 0; i < 2; ++i) {
+        loc = glGetUniformLocation(program, names[i]);
+        if (loc < 0 || !bvh_textures_[i]) continue;
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE1 + i));
+        glBindTexture(GL_TEXTURE_BUFFER, bvh_textures_[i]);
+        glUniform1i(loc, 1 + i);
+    }
+    glActiveTexture(GL_TEXTURE0);
 }
 
 }  // namespace whitted::gl

@@ -1,5 +1,6 @@
 // The scene on the GPU: a std140 uniform block (mirroring
-// shaders/lib/scene.glsl) and the panorama texture. Positions are made
+// shaders/lib/scene.glsl), the panorama texture and, for many spheres, the
+// sphere hierarchy in two buffer textures (sphere_bvh.hpp). Positions are made
 // camera-relative in double precision before the conversion to float.
 #pragma once
 
@@ -30,7 +31,10 @@ public:
     void bind(GLuint program) const;
 
 private:
+    void upload_bvh(const Scene& scene, const ProgramFeatures& features);
+
     GLuint ubo_ = 0, panorama_ = 0;
+    GLuint bvh_buffers_[2] = {0, 0}, bvh_textures_[2] = {0, 0};  // nodes, spheres
     std::size_t size_ = 0;
 };
 

@@ -106,30 +106,74 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
 }
 #endif
 
+// One sphere (and its inner surface) against the closest hit so far.
+void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found) {
+    float t;
+    vec3 p, n;
+    float scale;
+    if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, scale)) {
+        int m = int(s.inner_material.y);
+        hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a, scale);
+        found = true;
+    }
+#if HAS_SHELLS
+    float inner = s.inner_material.x;
+    if (inner > 0.0 && hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n, scale)) {
+        int m = int(s.inner_material.y);
+        // The inner surface has air inside and the material outside.
+        hit = Hit(t, p, n, m, scene.materials[m].kd_ior.a, 1.0, scale);
+        found = true;
+    }
+#endif
+}
+
+#if USE_BVH
+// Deep enough for any tree the host builds (kBvhMaxDepth + 2): a depth-first
+// walk keeps at most one pending sibling per level.
+const int BVH_STACK_SIZE = 32;
+
+Sphere bvh_sphere(int i) { return Sphere(texelFetch(u_bvh_spheres, 2 * i), texelFetch(u_bvh_spheres, 2 * i + 1)); }
+
+// 1 / d for the slab test, with components of 0 made tiny instead: then no
+// 0 * inf = NaN can arise, and a ray parallel to a slab is in it or not.
+vec3 bvh_inverse_dir(vec3 d) { return 1.0 / mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30))); }
+
+// Whether the segment (0, t_max) of the ray meets the box.
+bool hit_box(vec3 origin, vec3 inv_dir, vec3 lo, vec3 hi, float t_max) {
+    vec3 t0 = (lo - origin) * inv_dir, t1 = (hi - origin) * inv_dir;
+    vec3 t_near = min(t0, t1), t_far = max(t0, t1);
+    return max(max(t_near.x, t_near.y), max(t_near.z, 0.0)) <= min(min(t_far.x, t_far.y), min(t_far.z, t_max));
+}
+
+void bvh_closest_hit(Ray ray, inout Hit hit, inout bool found) {
+    vec3 inv_dir = bvh_inverse_dir(ray.dir);
+    int stack[BVH_STACK_SIZE];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        int node = stack[--sp];
+        vec4 lo = texelFetch(u_bvh_nodes, 2 * node), hi = texelFetch(u_bvh_nodes, 2 * node + 1);
+        if (!hit_box(ray.origin, inv_dir, lo.xyz, hi.xyz, hit.t)) continue;  // shrinks as hits are found
+        int first = int(lo.w), count = int(hi.w);
+        if (count == 0) {
+            stack[sp++] = first + 1;
+            stack[sp++] = first;
+        } else {
+            for (int k = 0; k < count; ++k) closest_sphere_hit(ray, bvh_sphere(first + k), hit, found);
+        }
+    }
+}
+#endif
+
 // The closest surface along the ray, over every sphere, shell and the board.
 bool closest_hit(Ray ray, out Hit hit) {
     hit.t = 3.0e38;
     bool found = false;
-    for (int i = 0; i < NUM_SPHERES; ++i) {
-        Sphere s = scene.spheres[i];
-        float t;
-        vec3 p, n;
-        float scale;
-        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, scale)) {
-            int m = int(s.inner_material.y);
-            hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a, scale);
-            found = true;
-        }
-#if HAS_SHELLS
-        float inner = s.inner_material.x;
-        if (inner > 0.0 && hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n, scale)) {
-            int m = int(s.inner_material.y);
-            // The inner surface has air inside and the material outside.
-            hit = Hit(t, p, n, m, scene.materials[m].kd_ior.a, 1.0, scale);
-            found = true;
-        }
+#if USE_BVH
+    bvh_closest_hit(ray, hit, found);
+#else
+    for (int i = 0; i < NUM_SPHERES; ++i) closest_sphere_hit(ray, scene.spheres[i], hit, found);
 #endif
-    }
 #if HAS_CHECKER
     float t;
     vec3 p;
@@ -149,29 +193,66 @@ int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
     return int(t_near > t_err && t_near < t_max) + int(t_far > t_err && t_far < t_max);
 }
 
+// Multiplies s by the kt of every crossing of the sphere's surfaces on the
+// segment (0, dist). True when that settles the shadow: s is 0 (an opaque
+// occluder), or the course model's 0.2 after any crossing.
+bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s) {
+    int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
+#if HAS_SHELLS
+    if (sp.inner_material.x > 0.0) n += sphere_crossings(ray, sp.center_radius.xyz, sp.inner_material.x, dist);
+#endif
+    if (n == 0) return false;
+#if MODEL_COURSE
+    s = vec3(0.2);
+    return true;
+#else
+    vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
+    // kt^n without a loop (n <= 4: a shell's two surfaces, twice).
+    vec3 kt2 = kt * kt;
+    s *= (n & 1) != 0 ? kt : vec3(1.0);
+    s *= n >= 4 ? kt2 * kt2 : n >= 2 ? kt2 : vec3(1.0);
+    if (!any_positive(s)) {
+        s = vec3(0.0);
+        return true;
+    }
+    return false;
+#endif
+}
+
+#if USE_BVH
+bool bvh_shadow(Ray ray, float dist, inout vec3 s) {
+    vec3 inv_dir = bvh_inverse_dir(ray.dir);
+    int stack[BVH_STACK_SIZE];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        int node = stack[--sp];
+        vec4 lo = texelFetch(u_bvh_nodes, 2 * node), hi = texelFetch(u_bvh_nodes, 2 * node + 1);
+        if (!hit_box(ray.origin, inv_dir, lo.xyz, hi.xyz, dist)) continue;
+        int first = int(lo.w), count = int(hi.w);
+        if (count == 0) {
+            stack[sp++] = first + 1;
+            stack[sp++] = first;
+        } else {
+            for (int k = 0; k < count; ++k)
+                if (shadow_through(ray, bvh_sphere(first + k), dist, s)) return true;
+        }
+    }
+    return false;
+}
+#endif
+
 // S_l of the model: 1, times the kt of every surface crossed on the way to the
 // light (shadow rays go straight, they are not refracted). Stops at the first
 // opaque occluder. The course model leaves 0.2 of the light after any crossing.
 vec3 shadow_factor(Ray ray, float dist) {
     vec3 s = vec3(1.0);
-    for (int i = 0; i < NUM_SPHERES; ++i) {
-        Sphere sp = scene.spheres[i];
-        int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
-#if HAS_SHELLS
-        if (sp.inner_material.x > 0.0) n += sphere_crossings(ray, sp.center_radius.xyz, sp.inner_material.x, dist);
-#endif
-        if (n == 0) continue;
-#if MODEL_COURSE
-        return vec3(0.2);
+#if USE_BVH
+    if (bvh_shadow(ray, dist, s)) return s;
 #else
-        vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
-        // kt^n without a loop (n <= 4: a shell's two surfaces, twice).
-        vec3 kt2 = kt * kt;
-        s *= (n & 1) != 0 ? kt : vec3(1.0);
-        s *= n >= 4 ? kt2 * kt2 : n >= 2 ? kt2 : vec3(1.0);
-        if (!any_positive(s)) return vec3(0.0);
+    for (int i = 0; i < NUM_SPHERES; ++i)
+        if (shadow_through(ray, scene.spheres[i], dist, s)) return s;
 #endif
-    }
 #if HAS_CHECKER
     float t;
     vec3 p;

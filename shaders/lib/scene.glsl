@@ -10,6 +10,8 @@
 //   SPECIALIZED                  1 when features absent from the scene are compiled out
 //   COUNT_RAYS                   1 for ray statistics (lib/stats.glsl; needs GLSL 4.30)
 //   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS, HAS_SHADOWS
+//   USE_BVH                      1: the spheres are in u_bvh_spheres under a hierarchy
+//                                (u_bvh_nodes, app/gl/sphere_bvh.hpp), not in the block
 //   MODEL_COURSE                 the slides' simplified model (docs/model.md)
 //   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed
 //                                epsilon, world coordinates): a negative control
@@ -49,5 +51,10 @@ layout(std140) uniform SceneBlock {
     Material materials[MATERIAL_CAPACITY];
     Sphere spheres[SPHERE_CAPACITY];
 } scene;
+
+#if USE_BVH
+uniform samplerBuffer u_bvh_nodes;    // 2 texels a node: (min.xyz, first), (max.xyz, count)
+uniform samplerBuffer u_bvh_spheres;  // 2 texels a sphere, leaf order: Sphere's two vec4s
+#endif
 
 uniform sampler2D u_panorama;  // equirectangular, RGB32F, row 0 = top (v = 0)
