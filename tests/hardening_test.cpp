@@ -406,7 +406,8 @@ INSTANTIATE_TEST_SUITE_P(Errors, FullDisk, ::testing::Values(std::string("exr"),
 TEST(Limits, MoreSpheresThanTheUniformBlockHoldsIsAnInputError) {
     // 32 bytes a sphere: 2100 of them are 67200 bytes, beyond llvmpipe's
     // GL_MAX_UNIFORM_BLOCK_SIZE of 65536 (the GL minimum is 16384, so every
-    // GL refuses them).
+    // GL refuses them). Only without the sphere hierarchy (--bvh off), which
+    // keeps the spheres in buffer textures; by default they render.
     json scene = json::parse(R"({
       "camera": { "position": [0, 1.5, -6], "look_at": [0, 0.8, 0], "vfov": 45 },
       "image": { "width": 8, "height": 6 },
@@ -419,7 +420,7 @@ TEST(Limits, MoreSpheresThanTheUniformBlockHoldsIsAnInputError) {
     TempDir dir;
     const fs::path file = dir.write("many.json", scene.dump());
     for (const char* specialise : {"", "--no-specialize"}) {
-        std::vector<std::string> args = {"render", file.string(), "-o", (dir / "f.png").string()};
+        std::vector<std::string> args = {"render", file.string(), "-o", (dir / "f.png").string(), "--bvh", "off"};
         if (*specialise) args.emplace_back(specialise);
         const Result r = whitted(args);
         EXPECT_EQ(r.status, 1) << specialise << ": " << r.err;
@@ -429,6 +430,9 @@ TEST(Limits, MoreSpheresThanTheUniformBlockHoldsIsAnInputError) {
         EXPECT_TRUE(contains(r.err, "use fewer spheres")) << r.err;
     }
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"many.json"});
+    const Result r = whitted({"render", file.string(), "-o", (dir / "f.png").string(), "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(json::parse(r.out)["bvh"], true);
 }
 
 TEST(Limits, TheWidestImageRendersInTiles) {

@@ -136,7 +136,8 @@ SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& featur
         throw InputError(scene.file.string() + ": spheres: the scene needs " + std::to_string(bytes.size()) +
                          " bytes of uniforms, more than this GL's GL_MAX_UNIFORM_BLOCK_SIZE of " +
                          std::to_string(max_block) + " (" + std::to_string(scene.spheres.size()) +
-                         " spheres, " + std::to_string(scene.materials.size()) + " materials); use fewer spheres");
+                         " spheres, " + std::to_string(scene.materials.size()) + " materials); use fewer spheres, or the sphere hierarchy "
+                         "(--bvh auto or on), which keeps them out of the block");
     size_ = bytes.size();
     if (features.bvh) upload_bvh(scene, features);
     glGenBuffers(1, &ubo_);
