@@ -80,7 +80,7 @@ Runner add_bench_command(CLI::App& app) {
     cmd->add_option("--aa", opt->aa, "Comma-separated aa grid sizes, 1 to 16 (default 1,2,4)");
     cmd->add_option("--min-weights", opt->min_weights, "Comma-separated min_weight values or fractions, 0 to 1 (default 0,1/255,1/64)");
     cmd->add_option("--specialize", opt->specialize, "on, off or on,off: the specialised and/or generic program (default on,off)");
-    cmd->add_option("--bvh", opt->bvh, "auto, on, off or several: the sphere hierarchy (auto: from 16 spheres; default auto)");
+    cmd->add_option("--bvh", opt->bvh, "auto, on, off or several: the sphere hierarchy (auto: from 8 spheres; default auto)");
     cmd->add_option("--width", opt->width, "Image width for every scene (default: each scene's own)");
     cmd->add_option("--height", opt->height, "Image height for every scene (default: each scene's own)");
     cmd->add_option("--sizes", opt->sizes, "Comma-separated WIDTHxHEIGHT resolutions to sweep, e.g. 160x120,320x240 (instead of --width/--height)");

@@ -54,7 +54,7 @@ Runner add_render_command(CLI::App& app) {
                   "Count primary, shadow, reflected, transmitted, total-internal-reflection and skipped rays (needs "
                   "OpenGL 4.3; the counters slow the frame, so its time is not a benchmark)");
     cmd->add_option("--bvh", opt->bvh,
-                    "Sphere hierarchy: auto (from 16 spheres), on or off (a loop over every sphere, in the uniform block)")
+                    "Sphere hierarchy: auto (from 8 spheres), on or off (a loop over every sphere, in the uniform block)")
         ->check(CLI::IsMember({"auto", "on", "off"}));
     cmd->add_option("--timeout", opt->timeout,
                     "Give up (status 3, no image) once this many seconds have passed, checked between tiles (default 0: no limit)")

@@ -13,9 +13,9 @@
 namespace whitted::gl {
 
 // Scenes with at least this many spheres use the hierarchy when the pass
-// says auto. `whitted bench --bvh on,off` measured the crossing on llvmpipe
-// (docs/benchmark.md).
-inline constexpr int kBvhMinSpheres = 16;
+// says auto. `whitted bench --bvh on,off` on llvmpipe: slower for 1 and 2
+// spheres, even at 4, 14% faster at 8, 2.1x at 64 (docs/benchmark.md).
+inline constexpr int kBvhMinSpheres = 8;
 
 // Spheres per leaf at most.
 inline constexpr int kBvhLeafSize = 4;
