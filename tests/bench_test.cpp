@@ -152,6 +152,12 @@ TEST(BenchCli, TinySweepIsSane) {
     EXPECT_GT(points[0].at("mean_error_8bit").get<double>(), 1.0) << "depth 0 misses every reflection";
     EXPECT_LT(points[3].at("mean_error_8bit").get<double>(), 0.1);
     EXPECT_LT(points[3].at("over_2").get<double>(), 0.02);
+    // --from redraws the same files from the JSON without measuring.
+    const fs::path again = dir / "again";
+    const CommandResult redraw = whitted({"bench", "--from", (out / "bench.json").string(), "--out", again.string()});
+    ASSERT_EQ(redraw.status, 0) << redraw.err;
+    EXPECT_EQ(read_file(again / "bench.csv"), read_file(out / "bench.csv"));
+    EXPECT_EQ(read_file(again / "bench.svg"), read_file(out / "bench.svg"));
     // The front is non-empty and no point dominates one on it.
     EXPECT_GT(on_front, 0);
     for (const auto& f : points) {

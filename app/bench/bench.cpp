@@ -393,6 +393,43 @@ nlohmann::json to_json(const SweepResult& r) {
             {"points", points}};
 }
 
+SweepResult from_json(const nlohmann::json& j, const std::string& file) {
+    SweepResult r;
+    try {
+        r.renderer = j.value("renderer", "");
+        r.backend = j.value("backend", "");
+        r.gl_version = j.value("gl_version", "");
+        r.timing = j.value("timing", "");
+        r.frames = j.value("frames", 0);
+        r.warmup = j.value("warmup", 0);
+        for (const auto& q : j.at("points")) {
+            Point p;
+            p.scene = q.at("scene").get<std::string>();
+            p.spheres = q.value("spheres", 0);
+            p.width = q.at("width").get<int>();
+            p.height = q.at("height").get<int>();
+            p.depth = q.at("depth").get<int>();
+            p.aa = q.at("aa").get<int>();
+            p.min_weight = q.at("min_weight").get<double>();
+            p.specialize = q.at("specialize").get<bool>();
+            p.bvh = q.value("bvh", false);
+            p.frames_ms = q.value("frames_ms", std::vector<double>{});
+            p.frame_ms = q.at("frame_ms").get<double>();
+            p.rays = q.value("rays", std::uint64_t{0});
+            p.rays_per_second = q.value("rays_per_second", 0.0);
+            p.mean_error_8bit = q.at("mean_error_8bit").get<double>();
+            p.over_2 = q.value("over_2", 0.0);
+            p.truncated_pixels = q.value("truncated_pixels", std::size_t{0});
+            p.failure = q.value("failure", "");
+            r.points.push_back(std::move(p));
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(file + ": not a bench.json written by whitted bench: " + e.what());
+    }
+    mark_pareto(r.points);
+    return r;
+}
+
 std::string pareto_svg(const SweepResult& r, const std::string& title) {
     constexpr double W = 900, H = 560, L = 80, R = 220, T = 50, B = 60;
     std::vector<const Point*> ok;

@@ -99,6 +99,9 @@ Scene sphere_grid_scene(int n);
 
 std::string to_csv(const SweepResult& result);
 nlohmann::json to_json(const SweepResult& result);
+// Reads what to_json wrote (fields it lacks take their defaults), so plots
+// can be redrawn without measuring again. Throws InputError naming the key.
+SweepResult from_json(const nlohmann::json& json, const std::string& file);
 // Frame time (log x) against mean error (symlog y), one colour per scene,
 // the Pareto front drawn and labelled.
 std::string pareto_svg(const SweepResult& result, const std::string& title);

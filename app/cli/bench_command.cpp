@@ -1,9 +1,11 @@
 // whitted bench [SCENES...]: the speed/accuracy sweep (app/bench/bench.hpp),
 // printed as a table and written as CSV, JSON and SVG.
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "bench/bench.hpp"
@@ -69,7 +71,7 @@ Runner add_bench_command(CLI::App& app) {
                     specialize = "on,off", bvh = "auto", sizes, spheres;
         std::optional<int> width, height;
         int frames = 5, warmup = 1;
-        std::string out, backend = "auto";
+        std::string out, backend = "auto", from;
         bool json = false;
     };
     auto opt = std::make_shared<Options>();
@@ -92,6 +94,7 @@ Runner add_bench_command(CLI::App& app) {
     cmd->add_option("--backend", opt->backend, "Headless GL: auto (EGL, then OSMesa), egl or osmesa")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     cmd->add_flag("--json", opt->json, "Print the JSON document instead of the table");
+    cmd->add_option("--from", opt->from, "Measure nothing: redraw the table and the files from a bench.json written before");
 
     return [opt]() {
         // Every argument is checked before any frame, so a typo costs nothing and writes nothing.
@@ -113,12 +116,44 @@ Runner add_bench_command(CLI::App& app) {
                     throw Error(ExitCode::Usage, std::string(name) + ": must be between 1 and " + std::to_string(kMaxImageSide));
             so.sizes = {bench::Size{opt->width.value_or(0), opt->height.value_or(0)}};
         }
+        // Writes the files and prints the table: the end of a sweep or of --from.
+        auto finish = [&](const bench::SweepResult& result, const std::string& only_scene) {
+            if (!opt->out.empty()) {
+                std::string title = "whitted bench: frame time against error";
+                if (!only_scene.empty()) title += " (" + only_scene + ")";
+                std::vector<std::pair<std::string, std::string>> outputs = {
+                    {"bench.csv", bench::to_csv(result)},
+                    {"bench.json", bench::to_json(result).dump(2) + "\n"},
+                    {"bench.svg", bench::pareto_svg(result, title)},
+                };
+                if (std::string scaling = bench::scaling_svg(result); !scaling.empty()) outputs.emplace_back("scaling.svg", scaling);
+                bench::write_files_atomically(opt->out, outputs);
+            }
+            if (opt->json) {
+                std::cout << bench::to_json(result).dump() << "\n";
+            } else {
+                print_table(result, std::cout);
+                if (!opt->out.empty()) std::cout << "\nwrote: " << opt->out << "/bench.{csv,json,svg}\n";
+            }
+        };
         std::vector<int> spheres;
         if (!opt->spheres.empty()) spheres = bench::parse_int_list("--spheres", opt->spheres, 1, 16384);
         if (!opt->out.empty()) {
             std::error_code ec;
             if (std::filesystem::exists(opt->out, ec) && !std::filesystem::is_directory(opt->out, ec))
                 throw Error(ExitCode::Usage, "--out: " + opt->out + " is a file, not a directory; give a directory (created if missing)");
+        }
+
+        if (!opt->from.empty()) {
+            std::ifstream in(opt->from);
+            if (!in) throw InputError(opt->from + ": cannot open (give a bench.json that whitted bench --out wrote)");
+            nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+            if (j.is_discarded()) throw InputError(opt->from + ": not JSON (give a bench.json that whitted bench --out wrote)");
+            bench::SweepResult result = bench::from_json(j, opt->from);
+            std::set<std::string> names;
+            for (const auto& p : result.points) names.insert(p.scene);
+            finish(result, names.size() == 1 ? *names.begin() : "");
+            return 0;
         }
 
         std::vector<std::string> files = opt->scenes;
@@ -147,23 +182,7 @@ Runner add_bench_command(CLI::App& app) {
         });
         result.backend = info.backend;
 
-        if (!opt->out.empty()) {
-            std::string title = "whitted bench: frame time against error";
-            if (so.scenes.size() == 1) title += " (" + so.scenes.front().name + ")";
-            std::vector<std::pair<std::string, std::string>> outputs = {
-                {"bench.csv", bench::to_csv(result)},
-                {"bench.json", bench::to_json(result).dump(2) + "\n"},
-                {"bench.svg", bench::pareto_svg(result, title)},
-            };
-            if (std::string scaling = bench::scaling_svg(result); !scaling.empty()) outputs.emplace_back("scaling.svg", scaling);
-            bench::write_files_atomically(opt->out, outputs);
-        }
-        if (opt->json) {
-            std::cout << bench::to_json(result).dump() << "\n";
-        } else {
-            print_table(result, std::cout);
-            if (!opt->out.empty()) std::cout << "\nwrote: " << opt->out << "/bench.{csv,json,svg}\n";
-        }
+        finish(result, so.scenes.size() == 1 ? so.scenes.front().name : "");
         return 0;
     };
 }
