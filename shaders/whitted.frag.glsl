@@ -41,7 +41,7 @@ void main() {
             vec2 offset = (vec2(a, b) + u_sample_offset) / float(u_aa);
             COUNT_RAY(RAYS_PRIMARY);
             sum += trace(primary_ray(vec2(ij) + offset), 1.0);
-            cut_short = cut_short || top > 0;
+            cut_short = cut_short || top > 0 || carried;
             ++samples;
         }
     }

@@ -4,9 +4,10 @@
 //
 // without recursion (GLSL has none). Each pending ray carries its weight, the
 // product of the kr and kt on its path; a popped ray adds weight * I_D, then
-// pushes its reflected and transmitted children. Depth first, a node at
-// depth k leaves at most one sibling pending per level above it, so
-// MAX_DEPTH + 1 entries always suffice: the stack cannot overflow.
+// pushes its transmitted child and goes on with its reflected one (which,
+// pushed last, would be popped next). Depth first, a node at depth k leaves
+// at most one sibling pending per level above it, so MAX_DEPTH + 1 entries
+// always suffice: the stack cannot overflow.
 
 const int STACK_SIZE = MAX_DEPTH + 1;
 
@@ -36,17 +37,33 @@ void push(Ray ray, vec3 weight, float mu, int depth) {
     ++top;
 }
 
+// True while a reflected child is carried to the next iteration instead of
+// pushed (main() counts it, like a non-empty stack, as a tree cut short).
+bool carried = false;
+
 vec3 trace(Ray primary, float mu) {
     top = 0;
-    push(primary, vec3(1.0), mu, 0);
+    // The ray to trace next. The reflected child, which would be pushed last
+    // and popped at once, is carried over in these variables instead: the
+    // same order of visits, without a store to and a load from the stack
+    // (arrays indexed per pixel, which llvmpipe's SIMD code scatters and
+    // gathers lane by lane).
+    Ray ray = primary;
+    vec3 weight = vec3(1.0);
+    float cur_mu = mu;
+    int depth = 0;
+    carried = true;
     vec3 color = vec3(0.0);
 
-    while (top > 0) {
-        --top;
-        Ray ray = Ray(origins[top], dirs[top]);
-        vec3 weight = weights[top];
-        float cur_mu = mus[top];
-        int depth = depths[top];
+    while (carried || top > 0) {
+        if (!carried) {
+            --top;
+            ray = Ray(origins[top], dirs[top]);
+            weight = weights[top];
+            cur_mu = mus[top];
+            depth = depths[top];
+        }
+        carried = false;
         vec3 d = ray.dir;
         Hit hit;
         if (!closest_hit(ray, hit)) {
@@ -60,7 +77,8 @@ vec3 trace(Ray primary, float mu) {
 
         if (depth >= MAX_DEPTH) continue;
 
-        // Both children leave from here; at most two pushes, so top <= depth + 2.
+        // Both children leave from here; at most one push (the transmitted
+        // child), so top <= depth + 1.
         // Renormalised: a direction a little off unit length makes the next
         // hit's normal (l -/+ sqrt_disc d) / r a little off too, and inside a
         // thin shell, bouncing by total internal reflection, the two errors
@@ -118,7 +136,10 @@ vec3 trace(Ray primary, float mu) {
         }
 #endif
         if (push_reflect) {
-            push(Ray(offset_ray(hit.position, N, hit.scale), reflected), w_reflect, cur_mu, depth + 1);
+            ray = Ray(offset_ray(hit.position, N, hit.scale), reflected);
+            weight = w_reflect;
+            depth = depth + 1;  // cur_mu: the reflected ray stays in the medium
+            carried = true;
             COUNT_RAY(RAYS_REFLECTED);
         }
     }
