@@ -21,6 +21,7 @@ add_library(whitted_gl STATIC
   gl/program.cpp
   gl/program_features.cpp
   gl/scene_upload.cpp
+  gl/sphere_bvh.cpp
   gl/render_pass.cpp
   gl/offscreen.cpp
   gl/accumulator.cpp)
@@ -40,6 +41,13 @@ add_library(whitted_stress STATIC
   stress/stress_suite.cpp)
 target_link_libraries(whitted_stress PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_stress)
+
+# The benchmark sweep: frame time and error over the trace settings, the
+# Pareto front, and the CSV, JSON and SVG it is written as.
+add_library(whitted_bench STATIC
+  bench/bench.cpp)
+target_link_libraries(whitted_bench PUBLIC whitted_gl whitted_reference)
+whitted_warnings(whitted_bench)
 
 # The interactive viewer: GLFW window, Dear ImGui panel, progressive
 # refinement, hot reload, the ray inspector.
@@ -73,6 +81,7 @@ add_executable(whitted
   cli/explain_command.cpp
   cli/view_command.cpp
   cli/check_command.cpp
-  cli/sheet_command.cpp)
-target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom CLI11::CLI11 Threads::Threads)
+  cli/sheet_command.cpp
+  cli/bench_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom whitted_bench CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)

@@ -10,6 +10,7 @@
 #include "lib/sphere.glsl"       // ray-sphere roots                      (exercise 1)
 #include "lib/checker.glsl"      // the checkerboard floor                (exercise 4)
 #include "lib/shell.glsl"        // the inner surface of a hollow sphere  (exercise 7)
+#include "lib/bvh.glsl"          // the sphere hierarchy's boxes (many spheres)
 #include "lib/closest_hit.glsl"  // the closest surface along a ray       (exercise 1)
 #include "lib/shadow.glsl"       // shadow rays: S_l                      (exercise 3)
 #include "lib/panorama.glsl"     // bilinear panorama texels

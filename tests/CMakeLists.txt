@@ -62,3 +62,7 @@ whitted_test(exercise_check_test exercise_check_test.cpp LIBS whitted_core nlohm
 add_dependencies(exercise_check_test whitted)
 whitted_test(course_mode_test course_mode_test.cpp LIBS whitted_gl whitted_reference PREFIX course_mode. GL)
 add_dependencies(course_mode_test whitted)
+# Issue 5: `whitted bench`, its Pareto front and its error handling.
+whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
+add_dependencies(bench_test whitted)
+whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)

@@ -33,5 +33,6 @@ Runner add_view_command(CLI::App& app);
 Runner add_explain_command(CLI::App& app);
 Runner add_check_command(CLI::App& app);
 Runner add_sheet_command(CLI::App& app);
+Runner add_bench_command(CLI::App& app);
 
 }  // namespace whitted::cli

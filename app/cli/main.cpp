@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("check"), check);
     cli::Runner sheet = cli::add_sheet_command(app);
     commands.emplace_back(app.get_subcommand("sheet"), sheet);
+    cli::Runner bench = cli::add_bench_command(app);
+    commands.emplace_back(app.get_subcommand("bench"), bench);
 
     try {
         app.parse(argc, argv);

@@ -59,6 +59,7 @@ vec3 environment(vec3 d) {
 // ----------------------------------------------------- end of your code --
 
 #include "lib/shell.glsl"
+#include "lib/bvh.glsl"
 #include "lib/closest_hit.glsl"
 #include "lib/shadow.glsl"
 #include "lib/shade.glsl"

@@ -12,8 +12,8 @@
 // MAX_DEPTH (the primary ray is depth 0) or kr is 0. The reflected ray
 // starts at offset_ray(hit.position, N, hit.scale): just off the surface.
 //
-// main() reads `top` after trace() returns: it must be 0 then (a tree the
-// driver cut short leaves rays on the stack).
+// main() reads `top` after trace() returns (tree_cut_short(), below): it
+// must be 0 then (a tree the driver cut short leaves rays on the stack).
 //
 // The material: m.kr.rgb (kr, a colour). closest_hit(ray, hit) and
 // direct_light(hit, N, d, m) are given; N must face the incoming ray:
@@ -29,6 +29,7 @@
 #include "lib/sphere.glsl"
 #include "lib/checker.glsl"
 #include "lib/shell.glsl"
+#include "lib/bvh.glsl"
 #include "lib/closest_hit.glsl"
 #include "lib/shadow.glsl"
 #include "lib/panorama.glsl"
@@ -56,6 +57,9 @@ vec3 trace(Ray primary, float mu) {
 }
 
 // ----------------------------------------------------- end of your code --
+
+// main() asks whether a ray tree was cut short: rays left on your stack.
+bool tree_cut_short() { return top > 0; }
 
 #include "lib/camera.glsl"
 #include "lib/main.glsl"

@@ -27,6 +27,7 @@
 #include "lib/sphere.glsl"
 #include "lib/checker.glsl"
 #include "lib/shell.glsl"
+#include "lib/bvh.glsl"
 #include "lib/closest_hit.glsl"
 #include "lib/shadow.glsl"
 #include "lib/panorama.glsl"

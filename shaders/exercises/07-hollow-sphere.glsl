@@ -38,6 +38,7 @@ int inner_crossings(Ray ray, Sphere s, float dist) {
 
 // ----------------------------------------------------- end of your code --
 
+#include "lib/bvh.glsl"
 #include "lib/closest_hit.glsl"
 #include "lib/shadow.glsl"
 #include "lib/panorama.glsl"

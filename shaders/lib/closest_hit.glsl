@@ -1,21 +1,47 @@
+// One sphere (and its inner surface) against the closest hit so far.
+void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found) {
+    float t, scale;
+    vec3 p, n;
+    if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, scale)) {
+        int m = int(s.inner_material.y);
+        hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a, scale);
+        found = true;
+    }
+#if HAS_SHELLS
+    if (hit_inner_surface(ray, s, hit)) found = true;
+#endif
+}
+
+#if USE_BVH
+void bvh_closest_hit(Ray ray, inout Hit hit, inout bool found) {
+    vec3 inv_dir = bvh_inverse_dir(ray.dir);
+    int stack[BVH_STACK_SIZE];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        int node = stack[--sp];
+        vec4 lo = texelFetch(u_bvh_nodes, 2 * node), hi = texelFetch(u_bvh_nodes, 2 * node + 1);
+        if (!hit_box(ray.origin, inv_dir, lo.xyz, hi.xyz, hit.t)) continue;  // shrinks as hits are found
+        int first = int(lo.w), count = int(hi.w);
+        if (count == 0) {
+            stack[sp++] = first + 1;
+            stack[sp++] = first;
+        } else {
+            for (int k = 0; k < count; ++k) closest_sphere_hit(ray, bvh_sphere(first + k), hit, found);
+        }
+    }
+}
+#endif
+
 // The closest surface along the ray, over every sphere, shell and the board.
 bool closest_hit(Ray ray, out Hit hit) {
     hit.t = 3.0e38;
     bool found = false;
-    for (int i = 0; i < NUM_SPHERES; ++i) {
-        Sphere s = scene.spheres[i];
-        float t;
-        vec3 p, n;
-        float scale;
-        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, scale)) {
-            int m = int(s.inner_material.y);
-            hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a, scale);
-            found = true;
-        }
-#if HAS_SHELLS
-        if (hit_inner_surface(ray, s, hit)) found = true;
+#if USE_BVH
+    bvh_closest_hit(ray, hit, found);
+#else
+    for (int i = 0; i < NUM_SPHERES; ++i) closest_sphere_hit(ray, scene.spheres[i], hit, found);
 #endif
-    }
 #if HAS_CHECKER
     float t;
     vec3 p;

@@ -12,6 +12,8 @@
 //   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS, HAS_SHADOWS
 //   MODEL_COURSE_SHADOW, MODEL_COURSE_INDEX, MODEL_COURSE_TIR
 //                                the slides' simplifications (docs/course-mode.md)
+//   USE_BVH                      1: the spheres are in u_bvh_spheres under a hierarchy
+//                                (u_bvh_nodes, app/gl/sphere_bvh.hpp), not in the block
 //   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed
 //                                epsilon, world coordinates): a negative control
 
@@ -52,4 +54,9 @@ layout(std140) uniform SceneBlock {
 } scene;
 
 uniform ivec2 u_image_size;  // W, H of the whole image (the tile's pixels are a part of it)
+#if USE_BVH
+uniform samplerBuffer u_bvh_nodes;    // 2 texels a node: (min.xyz, first), (max.xyz, count)
+uniform samplerBuffer u_bvh_spheres;  // 2 texels a sphere, leaf order: Sphere's two vec4s
+#endif
+
 uniform sampler2D u_panorama;  // equirectangular, RGB32F, row 0 = top (v = 0)

@@ -1,28 +1,65 @@
 // Shadow rays: how much of a light reaches a point.
 
+// Multiplies s by the kt of every crossing of the sphere's surfaces on the
+// segment (0, dist). True when that settles the shadow: s is 0 (an opaque
+// occluder), or the course model's 0.2 after any crossing.
+bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s) {
+    int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
+#if HAS_SHELLS
+    n += inner_crossings(ray, sp, dist);
+#endif
+    if (n == 0) return false;
+#if MODEL_COURSE_SHADOW
+    s = vec3(0.2);
+    return true;
+#else
+    vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
+    // kt^n without a loop (n <= 4: a shell's two surfaces, twice).
+    vec3 kt2 = kt * kt;
+    s *= (n & 1) != 0 ? kt : vec3(1.0);
+    s *= n >= 4 ? kt2 * kt2 : n >= 2 ? kt2 : vec3(1.0);
+    if (!any_positive(s)) {
+        s = vec3(0.0);
+        return true;
+    }
+    return false;
+#endif
+}
+
+#if USE_BVH
+bool bvh_shadow(Ray ray, float dist, inout vec3 s) {
+    vec3 inv_dir = bvh_inverse_dir(ray.dir);
+    int stack[BVH_STACK_SIZE];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        int node = stack[--sp];
+        vec4 lo = texelFetch(u_bvh_nodes, 2 * node), hi = texelFetch(u_bvh_nodes, 2 * node + 1);
+        if (!hit_box(ray.origin, inv_dir, lo.xyz, hi.xyz, dist)) continue;
+        int first = int(lo.w), count = int(hi.w);
+        if (count == 0) {
+            stack[sp++] = first + 1;
+            stack[sp++] = first;
+        } else {
+            for (int k = 0; k < count; ++k)
+                if (shadow_through(ray, bvh_sphere(first + k), dist, s)) return true;
+        }
+    }
+    return false;
+}
+#endif
+
 // S_l of the model: 1, times the kt of every surface crossed on the way to the
 // light (shadow rays go straight, they are not refracted). Stops at the first
 // opaque occluder. The course model leaves 0.2 of the light after any crossing.
 vec3 shadow_factor(Ray ray, float dist) {
     vec3 s = vec3(1.0);
-    for (int i = 0; i < NUM_SPHERES; ++i) {
-        Sphere sp = scene.spheres[i];
-        int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
-#if HAS_SHELLS
-        n += inner_crossings(ray, sp, dist);
-#endif
-        if (n == 0) continue;
-#if MODEL_COURSE_SHADOW
-        return vec3(0.2);
+#if USE_BVH
+    if (bvh_shadow(ray, dist, s)) return s;
 #else
-        vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
-        // kt^n without a loop (n <= 4: a shell's two surfaces, twice).
-        vec3 kt2 = kt * kt;
-        s *= (n & 1) != 0 ? kt : vec3(1.0);
-        s *= n >= 4 ? kt2 * kt2 : n >= 2 ? kt2 : vec3(1.0);
-        if (!any_positive(s)) return vec3(0.0);
+    for (int i = 0; i < NUM_SPHERES; ++i)
+        if (shadow_through(ray, scene.spheres[i], dist, s)) return s;
 #endif
-    }
 #if HAS_CHECKER
     float t;
     vec3 p;

@@ -1,0 +1,22 @@
+// The sphere hierarchy (USE_BVH, many spheres): a bounding volume hierarchy
+// the host builds (app/gl/sphere_bvh.cpp) in two buffer textures. This file
+// holds what both of its walks share; closest_hit.glsl and shadow.glsl walk it.
+
+#if USE_BVH
+// Deep enough for any tree the host builds (kBvhMaxDepth + 2): a depth-first
+// walk keeps at most one pending sibling per level.
+const int BVH_STACK_SIZE = 32;
+
+Sphere bvh_sphere(int i) { return Sphere(texelFetch(u_bvh_spheres, 2 * i), texelFetch(u_bvh_spheres, 2 * i + 1)); }
+
+// 1 / d for the slab test, with components of 0 made tiny instead: then no
+// 0 * inf = NaN can arise, and a ray parallel to a slab is in it or not.
+vec3 bvh_inverse_dir(vec3 d) { return 1.0 / mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30))); }
+
+// Whether the segment (0, t_max) of the ray meets the box.
+bool hit_box(vec3 origin, vec3 inv_dir, vec3 lo, vec3 hi, float t_max) {
+    vec3 t0 = (lo - origin) * inv_dir, t1 = (hi - origin) * inv_dir;
+    vec3 t_near = min(t0, t1), t_far = max(t0, t1);
+    return max(max(t_near.x, t_near.y), max(t_near.z, 0.0)) <= min(min(t_far.x, t_far.y), min(t_far.z, t_max));
+}
+#endif
