@@ -114,7 +114,9 @@ bool CheckReport::passed() const {
 CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
     if (!std::filesystem::is_regular_file(student))
         throw InputError(gl::display_path(student) + ": no such shader file (start from " + gl::display_path(exercise.student) + ")");
-    if (!options.out_dir.empty()) check_output_path(options.out_dir / "x.png");
+    // Before any rendering: the images' directory must exist and be writable
+    // (check_output_path takes a file name; any .png in it will do).
+    if (!options.out_dir.empty()) check_output_path(options.out_dir / "view.png");
 
     std::vector<Scene> scenes;
     for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));
