@@ -15,21 +15,10 @@ void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found) {
 #if USE_BVH
 void bvh_closest_hit(Ray ray, inout Hit hit, inout bool found) {
     vec3 inv_dir = bvh_inverse_dir(ray.dir);
-    int stack[BVH_STACK_SIZE];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        int node = stack[--sp];
-        vec4 lo = texelFetch(u_bvh_nodes, 2 * node), hi = texelFetch(u_bvh_nodes, 2 * node + 1);
-        if (!hit_box(ray.origin, inv_dir, lo.xyz, hi.xyz, hit.t)) continue;  // shrinks as hits are found
-        int first = int(lo.w), count = int(hi.w);
-        if (count == 0) {
-            stack[sp++] = first + 1;
-            stack[sp++] = first;
-        } else {
-            for (int k = 0; k < count; ++k) closest_sphere_hit(ray, bvh_sphere(first + k), hit, found);
-        }
-    }
+    int first, count;
+    bvh_begin();
+    while (bvh_next_leaf(ray, inv_dir, hit.t, first, count))  // hit.t shrinks as hits are found
+        for (int k = 0; k < count; ++k) closest_sphere_hit(ray, bvh_sphere(first + k), hit, found);
 }
 #endif
 

@@ -29,22 +29,11 @@ bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s) {
 #if USE_BVH
 bool bvh_shadow(Ray ray, float dist, inout vec3 s) {
     vec3 inv_dir = bvh_inverse_dir(ray.dir);
-    int stack[BVH_STACK_SIZE];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        int node = stack[--sp];
-        vec4 lo = texelFetch(u_bvh_nodes, 2 * node), hi = texelFetch(u_bvh_nodes, 2 * node + 1);
-        if (!hit_box(ray.origin, inv_dir, lo.xyz, hi.xyz, dist)) continue;
-        int first = int(lo.w), count = int(hi.w);
-        if (count == 0) {
-            stack[sp++] = first + 1;
-            stack[sp++] = first;
-        } else {
-            for (int k = 0; k < count; ++k)
-                if (shadow_through(ray, bvh_sphere(first + k), dist, s)) return true;
-        }
-    }
+    int first, count;
+    bvh_begin();
+    while (bvh_next_leaf(ray, inv_dir, dist, first, count))
+        for (int k = 0; k < count; ++k)
+            if (shadow_through(ray, bvh_sphere(first + k), dist, s)) return true;
     return false;
 }
 #endif
