@@ -11,25 +11,19 @@ int main(int argc, char** argv) {
     CLI::App app{"whitted: a Whitted ray tracer in one GLSL fragment shader"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "whitted 0.1.0");
+    // Each subcommand registers itself under its name and returns its runner.
+    const std::pair<const char*, cli::Runner (*)(CLI::App&)> registry[] = {
+        {"render", cli::add_render_command},   {"reference", cli::add_reference_command},
+        {"compare", cli::add_compare_command}, {"stress", cli::add_stress_command},
+        {"view", cli::add_view_command},       {"explain", cli::add_explain_command},
+        {"check", cli::add_check_command},     {"sheet", cli::add_sheet_command},
+        {"bench", cli::add_bench_command},
+    };
     std::vector<std::pair<CLI::App*, cli::Runner>> commands;
-    cli::Runner render = cli::add_render_command(app);
-    commands.emplace_back(app.get_subcommand("render"), render);
-    cli::Runner reference = cli::add_reference_command(app);
-    commands.emplace_back(app.get_subcommand("reference"), reference);
-    cli::Runner compare = cli::add_compare_command(app);
-    commands.emplace_back(app.get_subcommand("compare"), compare);
-    cli::Runner stress = cli::add_stress_command(app);
-    commands.emplace_back(app.get_subcommand("stress"), stress);
-    cli::Runner view = cli::add_view_command(app);
-    commands.emplace_back(app.get_subcommand("view"), view);
-    cli::Runner explain = cli::add_explain_command(app);
-    commands.emplace_back(app.get_subcommand("explain"), explain);
-    cli::Runner check = cli::add_check_command(app);
-    commands.emplace_back(app.get_subcommand("check"), check);
-    cli::Runner sheet = cli::add_sheet_command(app);
-    commands.emplace_back(app.get_subcommand("sheet"), sheet);
-    cli::Runner bench = cli::add_bench_command(app);
-    commands.emplace_back(app.get_subcommand("bench"), bench);
+    for (const auto& [name, add] : registry) {
+        cli::Runner run = add(app);
+        commands.emplace_back(app.get_subcommand(name), std::move(run));
+    }
 
     try {
         app.parse(argc, argv);
