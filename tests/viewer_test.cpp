@@ -103,27 +103,33 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
     }
 }
 
-// Runs a viewer on copies of the seed scene and the shaders, edits `target`
-// (relative to the copy: "shaders/lib/shade.glsl" or "seed.json") once the
-// first screenshot exists, and returns the session's outcome.
-Outcome edit_while_running(const TempDir& dir, const std::function<std::string(std::string)>& edit,
-                           const std::string& target = "shaders/lib/shade.glsl") {
-    std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
-    std::filesystem::copy(WHITTED_SOURCE_DIR "/scenes/seed.json", dir / "seed.json");
+// Runs `whitted view VIEW_ARGS` with a script that takes before.png, waits
+// for a reload and takes after.png; edits `file` once before.png exists
+// (after a second, so the modification time is new even on coarse clocks).
+Outcome edit_during_view(const TempDir& dir, const std::string& view_args, const std::filesystem::path& file,
+                         const std::function<std::string(std::string)>& edit) {
     const auto before = dir / "before.png", after = dir / "after.png";
     const auto s = script(dir, "frames 1\nscreenshot " + before.string() + "\nwait_reload 60\nframes 1\nscreenshot " +
                                    after.string() + "\nquit\n");
-    FILE* viewer = start("view " + (dir / "seed.json").string() + " --json --shader " +
-                         (dir / "shaders" / "whitted.frag.glsl").string() + " --script " + s.string());
+    FILE* viewer = start("view " + view_args + " --json --script " + s.string());
     for (int i = 0; i < 600 && !std::filesystem::exists(before); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     EXPECT_TRUE(std::filesystem::exists(before)) << "the viewer never wrote its first screenshot";
-    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time, even on coarse clocks
-    const auto file = dir / target;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     in.close();
     std::ofstream(file) << edit(text);
     return finish(viewer);
+}
+
+// The same on copies of the seed scene and the shaders; `target` is relative
+// to the copy: "shaders/lib/shade.glsl" or "seed.json".
+Outcome edit_while_running(const TempDir& dir, const std::function<std::string(std::string)>& edit,
+                           const std::string& target = "shaders/lib/shade.glsl") {
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
+    std::filesystem::copy(WHITTED_SOURCE_DIR "/scenes/seed.json", dir / "seed.json");
+    return edit_during_view(dir, (dir / "seed.json").string() + " --shader " + (dir / "shaders" / "whitted.frag.glsl").string(),
+                            dir / target, edit);
 }
 
 TEST(Viewer, AShaderEditedOnDiskIsPickedUp) {
@@ -242,25 +248,17 @@ TEST(Viewer, AStudentsExerciseCopyRunsLiveAndReloads) {
     TempDir dir;
     const auto mine = dir / "my-phong.glsl";
     std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders/exercises/02-phong.glsl", mine);
-    const auto before = dir / "before.png", after = dir / "after.png";
-    const auto s = script(dir, "frames 1\nscreenshot " + before.string() + "\nwait_reload 60\nframes 1\nscreenshot " +
-                                   after.string() + "\nquit\n");
-    FILE* viewer = start("view scenes/exercises/phong.json --json --shader " + mine.string() + " --script " + s.string());
-    for (int i = 0; i < 600 && !std::filesystem::exists(before); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ASSERT_TRUE(std::filesystem::exists(before)) << "the viewer never wrote its first screenshot";
-    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-    std::string text = whitted::test::read_file(mine);
     const std::string from = "return m.kd_ior.rgb;  // for now: the flat colour";
-    ASSERT_NE(text.find(from), std::string::npos);
-    text.replace(text.find(from), from.size(), "return 0.5 * m.kd_ior.rgb;");
-    std::ofstream(mine) << text;
-    Outcome o = finish(viewer);
+    ASSERT_NE(whitted::test::read_file(mine).find(from), std::string::npos);
+    Outcome o = edit_during_view(dir, "scenes/exercises/phong.json --shader " + mine.string(), mine, [&](std::string t) {
+        return t.replace(t.find(from), from.size(), "return 0.5 * m.kd_ior.rgb;");
+    });
     ASSERT_EQ(o.status, 0) << o.out;
     auto j = summary(o.out);
     EXPECT_GE(j["reloads"].get<int>(), 1);
     EXPECT_EQ(j["last_error"], "");
     // The stub's flat colours, then half of them.
-    Image a = read_image(before), b = read_image(after);
+    Image a = read_image(dir / "before.png"), b = read_image(dir / "after.png");
     double sa = 0, sb = 0;
     for (float v : a.rgb) sa += v;
     for (float v : b.rgb) sb += v;
