@@ -36,7 +36,7 @@ struct Reader {
     const json& j;
 
     [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-        throw InputError(file + ": " + where + "." + key + ": " + why);
+        throw InputError(file + ": " + where + (key.empty() ? "" : "." + key) + ": " + why);
     }
     const json* find(const std::string& key) const {
         auto it = j.find(key);
