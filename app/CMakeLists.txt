@@ -1,5 +1,10 @@
 # The core: scene model, loading and validation, camera, image files. No GL.
 add_library(whitted_core STATIC
+  core/input_file.cpp
+  core/output_file.cpp
+  core/signal_cleanup.cpp
+  core/printable.cpp
+  core/json_file.cpp
   core/scene_loader.cpp
   core/camera.cpp
   core/camera_orbit.cpp

@@ -9,11 +9,13 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
+#include "core/output_file.hpp"
 #include "gl/gl.hpp"
 #include "gl/offscreen.hpp"
 #include "reference/reference_tracer.hpp"
@@ -395,6 +397,7 @@ nlohmann::json to_json(const SweepResult& r) {
 
 SweepResult from_json(const nlohmann::json& j, const std::string& file) {
     SweepResult r;
+    std::string where = "(top level)";
     try {
         r.renderer = j.value("renderer", "");
         r.backend = j.value("backend", "");
@@ -402,7 +405,9 @@ SweepResult from_json(const nlohmann::json& j, const std::string& file) {
         r.timing = j.value("timing", "");
         r.frames = j.value("frames", 0);
         r.warmup = j.value("warmup", 0);
+        where = "points";
         for (const auto& q : j.at("points")) {
+            where = "points[" + std::to_string(r.points.size()) + "]";
             Point p;
             p.scene = q.at("scene").get<std::string>();
             p.spheres = q.value("spheres", 0);
@@ -424,7 +429,10 @@ SweepResult from_json(const nlohmann::json& j, const std::string& file) {
             r.points.push_back(std::move(p));
         }
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(file + ": not a bench.json written by whitted bench: " + e.what());
+        // nlohmann's text after its "[json.exception.type_error.302] " tag.
+        std::string why = e.what();
+        if (const auto tag = why.find("] "); tag != std::string::npos) why = why.substr(tag + 2);
+        throw InputError(file + ": " + where + ": " + why + " (give a bench.json that whitted bench --out wrote)");
     }
     mark_pareto(r.points);
     return r;
@@ -592,34 +600,14 @@ std::string scaling_svg(const SweepResult& r) {
 }
 
 void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
-        throw EnvironmentError(dir.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
-    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged;  // temporary, final
-    auto discard = [&] {
-        for (const auto& [tmp, final_path] : staged) std::filesystem::remove(tmp, ec);
-    };
+    ensure_output_directory(dir, "--out");
+    // Every file is staged before any is renamed: each is then either old or whole.
+    std::vector<std::unique_ptr<OutputFile>> staged;
     for (const auto& [name, contents] : files) {
-        const std::filesystem::path final_path = dir / name;
-        const std::filesystem::path tmp = dir / ("." + name + ".tmp" + std::to_string(::getpid()));
-        staged.emplace_back(tmp, final_path);
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << contents;
-        out.close();
-        if (!out) {
-            discard();
-            throw EnvironmentError(final_path.string() + ": cannot write (disk full or no permission?); nothing was written");
-        }
+        staged.push_back(std::make_unique<OutputFile>(dir / name, "bench file"));
+        staged.back()->write(contents);
     }
-    // Renames within one directory: each file is either old or whole.
-    for (const auto& [tmp, final_path] : staged) {
-        std::filesystem::rename(tmp, final_path, ec);
-        if (ec) {
-            discard();
-            throw EnvironmentError(final_path.string() + ": cannot rename the temporary file: " + ec.message());
-        }
-    }
+    for (auto& out : staged) out->commit();
 }
 
 }  // namespace whitted::bench

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "gl/shader_source.hpp"
 #include "isolated_render.hpp"
 #include "pixel_regions.hpp"
@@ -112,8 +113,10 @@ bool CheckReport::passed() const {
 }
 
 CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
-    if (!std::filesystem::is_regular_file(student))
+    std::error_code ec;
+    if (!std::filesystem::exists(student, ec))
         throw InputError(gl::display_path(student) + ": no such shader file (start from " + gl::display_path(exercise.student) + ")");
+    check_input_file(student, "shader", kMaxTextBytes);  // a directory, a pipe or a huge file, named as such
     // Before any rendering: the images' directory must exist and be writable
     // (check_output_path takes a file name; any .png in it will do).
     if (!options.out_dir.empty()) check_output_path(options.out_dir / "view.png");

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/json_file.hpp"
 #include "gl/shader_source.hpp"
 
 namespace whitted::classroom {
@@ -14,20 +16,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(gl::display_path(file) + ": cannot read the file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-json parse_json(const std::filesystem::path& file) {
-    try {
-        return json::parse(read_text(file), nullptr, true, /*ignore_comments=*/true);
-    } catch (const json::parse_error& e) {
-        throw InputError(gl::display_path(file) + ": not valid JSON: " + e.what());
-    }
+json parse_json(const std::filesystem::path& file, std::string_view what) {
+    return read_json_file(file, what, kMaxTextBytes);
 }
 
 // Typed reads that name the key on error.
@@ -81,7 +71,7 @@ std::string Exercise::id() const {
 std::filesystem::path default_manifest() { return gl::shader_dir() / "exercises" / "exercises.json"; }
 
 std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
-    const json root = parse_json(manifest);
+    const json root = parse_json(manifest, "exercise manifest");
     const std::string file = gl::display_path(manifest);
     const std::filesystem::path base = manifest.parent_path();
     if (!root.is_object() || !root.contains("exercises") || !root["exercises"].is_array())
@@ -149,7 +139,7 @@ const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std:
 Scene load_view_scene(const ExerciseView& view) {
     Scene scene;
     if (view.camera) {
-        json j = json::parse(read_text(view.scene), nullptr, true, true);
+        json j = read_json_file(view.scene, "scene file", kMaxSceneBytes);
         j["camera"] = *view.camera;
         scene = parse_scene(j.dump(), view.scene);
     } else {

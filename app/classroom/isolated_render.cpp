@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/signal_cleanup.hpp"
 #include "gl/offscreen.hpp"
 #include "gl/render_pass.hpp"
 
@@ -86,12 +87,25 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     char pattern[] = "/tmp/whitted-check-XXXXXX";
     if (!mkdtemp(pattern)) throw EnvironmentError(std::string("cannot create a temporary directory: ") + std::strerror(errno));
     const fs::path dir = pattern;
+    // Everything the child may leave in the directory, and the directory:
+    // removed if a signal ends the check before the cleanup at the end.
+    std::vector<int> slots;
+    for (const char* name : {"progress", "timeout", "error.txt"}) slots.push_back(remove_on_signal(dir / name));
+    for (std::size_t k = 0; k < jobs.size(); ++k) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ".raw")));
+    slots.push_back(remove_on_signal(dir, /*directory=*/true));
+    struct Forget {
+        std::vector<int>& slots;
+        ~Forget() {
+            for (int s : slots) forget_on_signal(s);
+        }
+    } forget{slots};
     const auto start = std::chrono::steady_clock::now();
     const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
     std::fflush(nullptr);
     const pid_t pid = fork();
     if (pid < 0) throw EnvironmentError(std::string("cannot start a render process: ") + std::strerror(errno));
     if (pid == 0) child_main(jobs, backend, dir, start + limit);
+    kill_on_signal(pid);
 
     // The child stops itself at the deadline between tiles; a draw the driver
     // cannot interrupt (an endless loop on a real GPU) gets a few seconds more,
@@ -101,7 +115,10 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     bool killed = false;
     for (;;) {
         const pid_t r = waitpid(pid, &status, WNOHANG);
-        if (r == pid) break;
+        if (r == pid) {
+            forget_child(pid);
+            break;
+        }
         if (r < 0 && errno != EINTR) throw EnvironmentError(std::string("lost the render process: ") + std::strerror(errno));
         if (!killed && std::chrono::steady_clock::now() > hard_limit) {
             kill(pid, SIGKILL);

@@ -11,6 +11,8 @@
 #include "bench/bench.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/json_file.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/context.hpp"
 
@@ -145,10 +147,7 @@ Runner add_bench_command(CLI::App& app) {
         }
 
         if (!opt->from.empty()) {
-            std::ifstream in(opt->from);
-            if (!in) throw InputError(opt->from + ": cannot open (give a bench.json that whitted bench --out wrote)");
-            nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-            if (j.is_discarded()) throw InputError(opt->from + ": not JSON (give a bench.json that whitted bench --out wrote)");
+            const nlohmann::json j = read_json_file(opt->from, "bench.json", kMaxTextBytes);
             bench::SweepResult result = bench::from_json(j, opt->from);
             std::set<std::string> names;
             for (const auto& p : result.points) names.insert(p.scene);

@@ -5,6 +5,7 @@
 #include "classroom/exercise_check.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "gl/shader_source.hpp"
 
 namespace whitted::cli {
@@ -42,9 +43,7 @@ Runner add_check_command(CLI::App& app) {
         options.backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
         options.timeout_seconds = opt->timeout;
         options.out_dir = opt->out.empty() ? std::filesystem::path("whitted-check") / exercise.id() : std::filesystem::path(opt->out);
-        std::error_code ec;
-        std::filesystem::create_directories(options.out_dir, ec);
-        if (ec) throw EnvironmentError("--out " + options.out_dir.string() + ": cannot create the directory: " + ec.message());
+        ensure_output_directory(options.out_dir, "--out");
         const auto report = classroom::check_exercise(exercise, opt->file, options);
         std::cout << classroom::format_report(exercise, opt->file, report);
         return report.passed() ? 0 : static_cast<int>(ExitCode::InvalidInput);

@@ -68,6 +68,11 @@ Runner add_compare_command(CLI::App& app) {
     return [opt]() {
         const Image a = read_image(opt->test);
         const Image b = read_image(opt->reference);
+        std::optional<OutputFile> diff;
+        if (!opt->diff.empty()) {
+            check_output_path(opt->diff, "--diff");
+            diff.emplace(opt->diff, "heat map");  // never one of A and B: they are inputs
+        }
         if (a.width != b.width || a.height != b.height)
             throw InputError(opt->test + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + " but " +
                              opt->reference + " is " + std::to_string(b.width) + "x" + std::to_string(b.height) +
@@ -75,7 +80,7 @@ Runner add_compare_command(CLI::App& app) {
         CompareOptions options;
         options.neighbourhood_tolerance = opt->tolerance;
         const CompareResult r = compare_images(a, b, options);
-        if (!opt->diff.empty()) write_image(diff_heatmap(a, b), opt->diff);
+        if (diff) write_image(diff_heatmap(a, b), *diff);
 
         // Every threshold that was given and does not hold, in words.
         std::vector<std::string> failures;

@@ -1,13 +1,78 @@
 // whitted: a GLSL Whitted ray tracer for teaching and measurement.
+#include <cmath>
 #include <iostream>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/printable.hpp"
+#include "core/signal_cleanup.hpp"
+
+namespace {
+
+using namespace whitted;
+
+// Every message reaches the terminal through here: one style, the
+// "whitted: " prefix, and no control character from the input obeyed.
+void report(const std::string& message) { std::cerr << "whitted: " << printable(message, /*keep_newlines=*/true) << "\n"; }
+
+// CLI11 converts "nan" and "inf" to doubles and its Range checks let NaN
+// through (every comparison with it is false): every number option takes
+// finite values only.
+void require_finite_numbers(CLI::App& app) {
+    static const CLI::Validator finite(
+        [](std::string& text) -> std::string {
+            double v = 0.0;
+            if (CLI::detail::lexical_cast(text, v) && !std::isfinite(v)) return "must be a finite number, not " + text;
+            return {};
+        },
+        "FINITE", "finite");
+    for (CLI::Option* o : app.get_options())
+        if (o->get_type_name().find("FLOAT") != std::string::npos) o->check(finite);
+    for (CLI::App* sub : app.get_subcommands({})) require_finite_numbers(*sub);
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// "unknown subcommand "rendr"; did you mean render? ...", naming the
+// nearest subcommands (by edit distance, or those it begins).
+std::string unknown_subcommand(std::string_view given, const std::vector<std::string>& names) {
+    std::string list, near;
+    std::size_t best = std::string::npos;
+    for (const auto& n : names) {
+        list += (list.empty() ? "" : ", ") + n;
+        const std::size_t d = n.rfind(given, 0) == 0 && !given.empty() ? 0 : edit_distance(given, n);
+        if (d < best) {
+            best = d;
+            near = n;
+        } else if (d == best) {
+            near += " or " + n;
+        }
+    }
+    std::string msg = "unknown subcommand \"" + std::string(given.substr(0, 80)) + "\"";
+    if (best <= std::max<std::size_t>(2, given.size() / 3)) msg += "; did you mean " + near + "?";
+    return msg + " (the subcommands: " + list + "; whitted --help explains them)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-    using namespace whitted;
+    install_signal_cleanup();
     CLI::App app{"whitted: a Whitted ray tracer in one GLSL fragment shader"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "whitted 0.1.0");
@@ -20,26 +85,49 @@ int main(int argc, char** argv) {
         {"bench", cli::add_bench_command},
     };
     std::vector<std::pair<CLI::App*, cli::Runner>> commands;
+    std::vector<std::string> names;
     for (const auto& [name, add] : registry) {
         cli::Runner run = add(app);
         commands.emplace_back(app.get_subcommand(name), std::move(run));
+        names.emplace_back(name);
     }
+    require_finite_numbers(app);
 
+    // The first word names the subcommand (the only top-level options are
+    // --help and --version); CLI11 would call a misspelt one "not expected".
+    if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+        report(unknown_subcommand(argv[1], names));
+        return static_cast<int>(ExitCode::Usage);
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         // --help and --version are "errors" with exit code 0.
-        int code = app.exit(e);
-        return code == 0 ? 0 : static_cast<int>(ExitCode::Usage);
+        if (e.get_exit_code() == 0) return app.exit(e);
+        std::string where = "whitted";
+        for (const auto& [cmd, run] : commands)
+            if (cmd->parsed()) where += " " + cmd->get_name();
+        if (argc < 2)
+            report("give a subcommand: " + [&] {
+                std::string l;
+                for (const auto& n : names) l += (l.empty() ? "" : ", ") + n;
+                return l;
+            }() + " (whitted --help explains them)");
+        else
+            report(std::string(e.what()) + " (" + where + " --help lists the options)");
+        return static_cast<int>(ExitCode::Usage);
     }
     try {
         for (auto& [cmd, run] : commands)
             if (cmd->parsed()) return run();
     } catch (const Error& e) {
-        std::cerr << "whitted: " << e.what() << "\n";
+        report(e.what());
         return static_cast<int>(e.code());
+    } catch (const std::bad_alloc&) {
+        report("out of memory (lower --width, --height or --aa, or use a smaller scene)");
+        return static_cast<int>(ExitCode::Environment);
     } catch (const std::exception& e) {
-        std::cerr << "whitted: internal error: " << e.what() << "\n";
+        report(std::string("internal error: ") + e.what() + " (please report it with the command line)");
         return static_cast<int>(ExitCode::Environment);
     }
     return static_cast<int>(ExitCode::Usage);

@@ -29,7 +29,7 @@ Runner add_reference_command(CLI::App& app) {
     cmd->get_option("--backend")->description("Ignored: the reference tracer uses no GL");
     cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
-    cmd->add_option("--threads", opt->threads, "Worker threads (default 0: every core)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", opt->threads, "Worker threads, at most 1024 (default 0: every core)")->check(CLI::Range(0, 1024));
     cmd->add_option("--timeout", opt->timeout,
                     "Give up (status 3, no image) once this many seconds have passed, checked between rows (default 0: no limit)")
         ->check(CLI::Range(0.0, 1e9));
@@ -37,7 +37,8 @@ Runner add_reference_command(CLI::App& app) {
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
         Scene scene = load_with_flags(opt->scene);
-        check_output_path(opt->output);  // before spending time on the frame
+        check_output_path(opt->output);
+        OutputFile output(opt->output, "image");  // reserved before the frame: an unwritable place is found first
 
         reference::RenderOptions options;
         options.threads = opt->threads;
@@ -53,7 +54,7 @@ Runner add_reference_command(CLI::App& app) {
                 << " rows done; no image was written (raise --timeout, or lower --width, --height, --aa or --depth)";
             throw EnvironmentError(msg.str());
         }
-        write_image(result.image, opt->output);
+        write_image(result.image, output);
 
         const reference::RayStats& rays = result.stats;
         if (opt->json) {

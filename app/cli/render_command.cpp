@@ -71,7 +71,8 @@ Runner add_render_command(CLI::App& app) {
                                    std::chrono::duration<double>(opt->timeout));
         const int tile = opt->tile > 0 ? opt->tile : deadline ? kTimeoutTileSize : 1024;
         Scene scene = load_with_flags(opt->scene);
-        check_output_path(opt->output);  // before spending time on the frame
+        check_output_path(opt->output);
+        OutputFile output(opt->output, "image");  // reserved before the frame: an unwritable place is found first
 
         auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
         gl::PassOptions pass_options;
@@ -92,7 +93,7 @@ Runner add_render_command(CLI::App& app) {
             throw EnvironmentError(msg.str());
         }
         gl::require_complete(frame, context->info().renderer);
-        write_image(frame.image, opt->output);
+        write_image(frame.image, output);
 
         const auto& info = context->info();
         if (opt->json) {

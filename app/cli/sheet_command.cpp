@@ -32,8 +32,9 @@ Runner add_sheet_command(CLI::App& app) {
 
     return [opt]() {
         Scene scene = load_with_flags(opt->scene);
-        check_output_path(opt->output);
         if (opt->depths.empty()) throw Error(ExitCode::Usage, "--depths: give at least one depth");
+        check_output_path(opt->output);
+        OutputFile output(opt->output, "contact sheet");  // reserved before the frames
         auto backend = opt->scene.backend == "egl" ? gl::Backend::Egl : opt->scene.backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
         auto context = gl::create_headless_context(backend);
 
@@ -61,7 +62,7 @@ Runner add_sheet_command(CLI::App& app) {
         title << std::filesystem::path(opt->scene.scene).filename().string() << ", " << scene.width << "x" << scene.height
               << ", model " << scene.trace.model_label();
         if (scene.trace.min_weight > 0) title << ", min_weight " << scene.trace.min_weight;
-        write_image(classroom::contact_sheet(frames, opt->columns, title.str()), opt->output);
+        write_image(classroom::contact_sheet(frames, opt->columns, title.str()), output);
         std::cout << "wrote:    " << gl::display_path(opt->output) << "\n";
         return 0;
     };

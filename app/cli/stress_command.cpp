@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "stress/stress_suite.hpp"
 
 namespace whitted::cli {
@@ -42,7 +43,7 @@ Runner add_stress_command(CLI::App& app) {
         stress::RunOptions run_options;
         run_options.naive = opt->naive;
         if (!opt->images.empty()) {
-            std::filesystem::create_directories(opt->images);
+            ensure_output_directory(opt->images, "--images");
             run_options.image_dir = opt->images;
         }
         nlohmann::json rows = nlohmann::json::array();

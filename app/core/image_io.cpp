@@ -10,6 +10,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include "error.hpp"
+#include "input_file.hpp"
+#include "scene.hpp"
 
 namespace whitted {
 
@@ -43,46 +45,42 @@ bool ends_with_png_iend(const std::filesystem::path& file) {
 
 }  // namespace
 
-void check_output_path(const std::filesystem::path& path) {
+void check_output_path(const std::filesystem::path& path, std::string_view flag) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
     if (ext != ".png" && ext != ".exr")
-        throw Error(ExitCode::Usage, "--output: " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
-    std::filesystem::path dir = path.parent_path();
-    if (dir.empty()) dir = ".";
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec))
-        throw InputError(path.string() + ": the output directory " + dir.string() + " does not exist (create it first)");
+        throw Error(ExitCode::Usage, std::string(flag) + ": " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
+    check_output_target(path, "image");
 }
 
 void write_image(const Image& image, const std::filesystem::path& path) {
-    const Format format = format_for(path);
-    check_output_path(path);
-    std::filesystem::path dir = path.parent_path();
-    if (dir.empty()) dir = ".";
-    std::error_code ec;
+    format_for(path);
+    OutputFile out(path, "image");
+    write_image(image, out);
+}
 
-    // Same directory, so rename() is atomic; same extension, so OIIO picks the format.
-    std::filesystem::path tmp = dir / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());
+void write_image(const Image& image, OutputFile& out) {
+    const std::filesystem::path& tmp = out.temp_path();
+    const Format format = format_for(out.target());
     const auto w = static_cast<std::size_t>(image.width);
     const auto h = static_cast<std::size_t>(image.height);
     bool ok = false;
     std::string why;
     {
-        auto out = OIIO::ImageOutput::create(tmp.string());
-        if (!out) {
+        auto writer = OIIO::ImageOutput::create(tmp.string());
+        if (!writer) {
             why = OIIO::geterror();
         } else if (format == Format::Png) {
             std::vector<std::uint8_t> bytes(w * h * 3);
             std::transform(image.rgb.begin(), image.rgb.end(), bytes.begin(), to_8bit);
             OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-            ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) && out->close();
-            if (!ok) why = out->geterror();
+            ok = writer->open(tmp.string(), spec) && writer->write_image(OIIO::TypeDesc::UINT8, bytes.data()) && writer->close();
+            if (!ok) why = writer->geterror();
         } else {
             OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
             spec.attribute("compression", "zip");
-            ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) && out->close();
-            if (!ok) why = out->geterror();
+            ok = writer->open(tmp.string(), spec) && writer->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) && writer->close();
+            if (!ok) why = writer->geterror();
         }
     }
     if (ok && format == Format::Png && !ends_with_png_iend(tmp)) {
@@ -91,21 +89,16 @@ void write_image(const Image& image, const std::filesystem::path& path) {
         ok = false;
         why = "the file was cut short";
     }
-    if (ok) {
-        std::filesystem::rename(tmp, path, ec);
-        if (ec) {
-            ok = false;
-            why = ec.message();
-        }
-    }
     if (!ok) {
-        std::filesystem::remove(tmp, ec);
-        throw EnvironmentError(path.string() + ": cannot write the image: " + (why.empty() ? "unknown error" : why) +
+        out.discard();
+        throw EnvironmentError(out.target().string() + ": cannot write the image: " + (why.empty() ? "unknown error" : why) +
                                " (check free space and permissions); no file was written");
     }
+    out.commit();
 }
 
 Image read_image(const std::filesystem::path& path) {
+    check_input_file(path, "image", kMaxImageBytes);
     auto in = OIIO::ImageInput::open(path.string());
     if (!in) {
         std::string why = OIIO::geterror();
@@ -114,6 +107,12 @@ Image read_image(const std::filesystem::path& path) {
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
         throw InputError(path.string() + ": the image is empty");
+    // The header's size, checked before anything that size is allocated.
+    if (spec.width > kMaxImageSide || spec.height > kMaxImageSide || spec.nchannels > 4 || spec.depth > 1)
+        throw InputError(path.string() + ": the image declares " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " pixels" + (spec.depth > 1 ? " x " + std::to_string(spec.depth) + " slices" : "") + " and " +
+                         std::to_string(spec.nchannels) + " channels; at most " + std::to_string(kMaxImageSide) + "x" +
+                         std::to_string(kMaxImageSide) + " pixels and 4 channels are read (is the file damaged?)");
     const auto w = static_cast<std::size_t>(spec.width), h = static_cast<std::size_t>(spec.height);
     const auto nc = static_cast<std::size_t>(spec.nchannels);
     std::vector<float> all(w * h * nc);

@@ -5,13 +5,15 @@
 
 #include "error.hpp"
 #include "image_io.hpp"
+#include "input_file.hpp"
 
 namespace whitted {
 
 Panorama read_panorama(const std::filesystem::path& path) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
+    if (!std::filesystem::exists(path, ec))
         throw InputError("the panorama file " + path.string() + " does not exist (paths are relative to the scene file)");
+    check_input_file(path, "panorama image", kMaxImageBytes);
     Image img = read_image(path);
     // Values are used as stored (lossy EXR codecs leave tiny negatives, kept
     // as they are), but a NaN or an infinity would reach every pixel that sees it.

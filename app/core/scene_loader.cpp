@@ -12,7 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "error.hpp"
+#include "input_file.hpp"
+#include "json_file.hpp"
 #include "panorama_io.hpp"
+#include "printable.hpp"
 
 namespace whitted {
 namespace {
@@ -35,13 +38,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
-std::string join_path(const std::string& base, const std::string& key) {
-    return base.empty() ? key : base + "." + key;
-}
-
-std::string index_path(const std::string& base, std::size_t i) {
-    return base + "[" + std::to_string(i) + "]";
-}
+std::string join_path(const std::string& base, const std::string& key) { return json_key_path(base, key); }
+std::string index_path(const std::string& base, std::size_t i) { return json_index_path(base, i); }
 
 const char* type_name(const json& j) {
     switch (j.type()) {
@@ -93,6 +91,11 @@ public:
         if (!j.is_number()) fail(path, std::string("must be a number, not ") + type_name(j));
         double v = j.get<double>();
         if (!std::isfinite(v)) fail(path, "must be finite (NaN and infinity are not allowed)");
+        // Every number of a scene reaches the shader as a 32-bit float.
+        if (std::abs(v) > static_cast<double>(std::numeric_limits<float>::max()))
+            fail(path, "is too large for the shader's 32-bit floats (at most 3.4e38 in magnitude)");
+        if (v != 0.0 && std::abs(v) < static_cast<double>(std::numeric_limits<float>::min()))
+            fail(path, "is too small for the shader's 32-bit floats (at least 1.2e-38 in magnitude); write 0 if 0 is meant");
         return v;
     }
 
@@ -236,7 +239,7 @@ private:
     void read_materials(const json& j, std::vector<Material>& out, std::map<std::string, int>& by_name) const {
         expect_object(j, "materials");
         for (const auto& [name, m] : j.items()) {
-            const std::string p = "materials." + name;
+            const std::string p = join_path("materials", name);
             expect_object(m, p);
             check_keys(m, p, {"ka", "kd", "ks", "shininess", "kr", "kt", "ior"});
             Material mat;
@@ -265,7 +268,7 @@ private:
         if (it != by_name.end()) return it->second;
         std::string known;
         for (const auto& [n, i] : by_name) known += (known.empty() ? "" : ", ") + n;
-        fail(path, "unknown material \"" + name + "\"; defined in \"materials\": " + (known.empty() ? "(none)" : known));
+        fail(path, "unknown material \"" + printable(name) + "\"; defined in \"materials\": " + (known.empty() ? "(none)" : printable(known)));
     }
 
     void read_spheres(const json& j, const std::map<std::string, int>& by_name, std::vector<Sphere>& out) const {
@@ -313,93 +316,15 @@ private:
     std::filesystem::path file_;
 };
 
-// Rejects duplicate keys while parsing: the last one would silently win.
-struct DuplicateKey {
-    std::string path;
-};
-
-json parse_json(std::string_view text, const std::filesystem::path& file) {
-    struct Frame {
-        bool array;
-        std::string path;
-        std::set<std::string> keys;
-        std::string key;
-        long index = -1;
-    };
-    std::vector<Frame> stack;
-    auto child_path = [&]() -> std::string {
-        if (stack.empty()) return "";
-        const Frame& f = stack.back();
-        return f.array ? index_path(f.path, static_cast<std::size_t>(f.index)) : join_path(f.path, f.key);
-    };
-    auto on_value_start = [&]() {
-        if (!stack.empty() && stack.back().array) ++stack.back().index;
-    };
-    json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
-        switch (ev) {
-            case json::parse_event_t::object_start:
-            case json::parse_event_t::array_start: {
-                on_value_start();
-                std::string p = child_path();
-                stack.push_back({ev == json::parse_event_t::array_start, p, {}, {}, -1});
-                break;
-            }
-            case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                if (!stack.empty()) stack.pop_back();
-                break;
-            case json::parse_event_t::key: {
-                Frame& f = stack.back();
-                f.key = parsed.get<std::string>();
-                if (!f.keys.insert(f.key).second) throw DuplicateKey{join_path(f.path, f.key)};
-                break;
-            }
-            case json::parse_event_t::value:
-                on_value_start();
-                break;
-        }
-        return true;
-    };
-    try {
-        return json::parse(text.begin(), text.end(), cb, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-    } catch (const DuplicateKey& d) {
-        throw InputError(file.string() + ": " + d.path + ": duplicate key (each key may appear once)");
-    } catch (const json::out_of_range& e) {
-        // A literal beyond the range of a double (1e999) is JSON's only way to
-        // spell infinity; nlohmann rejects it while parsing, before our
-        // callback sees the value, so the key it belongs to is the pending one.
-        if (e.id != 406) throw InputError(file.string() + ": malformed JSON: " + e.what());
-        std::string path = "(top level)";
-        if (!stack.empty()) {
-            const Frame& f = stack.back();
-            path = f.array ? index_path(f.path, static_cast<std::size_t>(f.index + 1)) : join_path(f.path, f.key);
-        }
-        throw InputError(file.string() + ": " + path +
-                         ": must be finite (NaN and infinity are not allowed; this number overflows a double)");
-    } catch (const json::parse_error& e) {
-        // nlohmann's message reads "[json.exception.parse_error.101] parse error at line L, column C: ...".
-        std::string msg = e.what();
-        auto at = msg.find("at line ");
-        msg = at == std::string::npos ? msg : msg.substr(at + 3);
-        throw InputError(file.string() + ": malformed JSON " + msg);
-    }
-}
-
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::filesystem::path& file) {
-    json root = parse_json(text, file);
+    json root = parse_json_text(text, file);
     return Reader(file).read(root);
 }
 
 Scene load_scene(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file.string() + ": cannot open the scene file (check the path)");
-    if (std::filesystem::is_directory(file)) throw InputError(file.string() + ": is a directory, not a scene file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw InputError(file.string() + ": cannot read the scene file");
-    return parse_scene(ss.str(), file);
+    return parse_scene(read_input_file(file, "scene file", kMaxSceneBytes), file);
 }
 
 void apply_overrides(Scene& scene, const Overrides& o) {

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "error.hpp"
+#include "input_file.hpp"
+#include "output_file.hpp"
 
 namespace whitted {
 namespace {
@@ -84,22 +86,11 @@ std::string with_camera(std::string_view t, const Camera& c, const std::filesyst
 }
 
 void write_camera(const std::filesystem::path& file, const Camera& camera) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file.string() + ": cannot open the scene file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string text = with_camera(ss.str(), camera, file);
-    const auto tmp = file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(::getpid()));
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out.flush()) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw EnvironmentError(file.string() + ": cannot write the scene file");
-        }
-    }
-    std::filesystem::rename(tmp, file);
+    const std::string text = with_camera(read_input_file(file, "scene file", kMaxSceneBytes), camera, file);
+    // The one output that replaces an input on purpose: the edit in place.
+    OutputFile out(file, "scene file", OutputFile::Input::MayReplace);
+    out.write(text);
+    out.commit();
 }
 
 }  // namespace whitted

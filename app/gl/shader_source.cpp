@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/printable.hpp"
 
 namespace whitted::gl {
 namespace {
@@ -41,8 +43,14 @@ struct Assembler {
         std::filesystem::path canonical = std::filesystem::weakly_canonical(file);
         for (const auto& f : open)
             if (f == canonical) throw InputError(from + ": #include cycle through " + display_path(file));
-        std::ifstream in(file);
-        if (!in) throw InputError(from + ": cannot open shader file " + display_path(file));
+        std::string text;
+        try {
+            text = read_input_file(file, "shader", kMaxTextBytes);
+        } catch (const InputError& e) {
+            // Name the include that asked for it, when one did.
+            throw InputError(from == display_path(file) ? std::string(e.what()) : from + ": " + e.what());
+        }
+        std::istringstream in(text);
         open.push_back(canonical);
         out.files.push_back(canonical);
         const int index = static_cast<int>(out.names.size());
@@ -129,9 +137,9 @@ std::filesystem::path shader_dir() {
 std::string display_path(const std::filesystem::path& p) {
     std::error_code ec;
     auto rel = std::filesystem::proximate(p, ec);
-    if (ec || rel.empty()) return p.string();
+    if (ec || rel.empty()) return printable(p.string());
     std::string r = rel.string();
-    return r.size() < p.string().size() ? r : p.string();
+    return printable(r.size() < p.string().size() ? r : p.string());
 }
 
 }  // namespace whitted::gl

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/json_file.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/scene_loader.hpp"
@@ -90,32 +92,42 @@ Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
 }  // namespace
 
 std::vector<Case> load_suite(const std::filesystem::path& manifest) {
-    std::ifstream in(manifest);
-    if (!in) throw InputError(manifest.string() + ": cannot open the stress suite manifest");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in, nullptr, true, true);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(manifest.string() + ": malformed JSON: " + e.what());
-    }
+    const nlohmann::json j = read_json_file(manifest, "stress suite", kMaxTextBytes);
+    const std::string file = manifest.string();
+    auto fail = [&](const std::string& where, const std::string& why) -> void {
+        throw InputError(file + ": " + where + ": " + why + " (see scenes/stress/suite.json for the shape)");
+    };
+    if (!j.is_object()) fail("(top level)", "must be an object { \"cases\": [ ... ] }");
+    const auto it = j.find("cases");
+    if (it == j.end() || !it->is_array()) fail("cases", "must be an array of cases");
     std::vector<Case> cases;
     const auto dir = manifest.parent_path();
-    for (std::size_t i = 0; i < j.at("cases").size(); ++i) {
-        const auto& e = j["cases"][i];
-        const std::string where = manifest.string() + ": cases[" + std::to_string(i) + "]";
-        try {
-            Case c;
-            c.name = e.at("name").get<std::string>();
-            c.kind = e.value("kind", "compare");
-            c.scene = dir / e.at("scene").get<std::string>();
-            c.truth = e.contains("truth") ? dir / e["truth"].get<std::string>() : c.scene;
-            c.bound = e.at("bound").get<double>();
-            c.why = e.value("why", "");
-            if (c.kind != "compare" && c.kind != "depth-sweep") throw InputError(where + ".kind: must be compare or depth-sweep");
-            cases.push_back(c);
-        } catch (const nlohmann::json::exception& ex) {
-            throw InputError(where + ": " + ex.what());
-        }
+    for (std::size_t i = 0; i < it->size(); ++i) {
+        const auto& e = (*it)[i];
+        const std::string where = json_index_path("cases", i);
+        if (!e.is_object()) fail(where, "must be an object with name, scene and bound");
+        auto text = [&](const char* key, bool required) -> std::string {
+            const auto v = e.find(key);
+            if (v == e.end()) {
+                if (required) fail(where + "." + key, "missing required key");
+                return {};
+            }
+            if (!v->is_string() || v->get<std::string>().empty()) fail(where + "." + key, "must be a non-empty string");
+            return v->get<std::string>();
+        };
+        Case c;
+        c.name = text("name", true);
+        c.kind = e.contains("kind") ? text("kind", true) : "compare";
+        c.scene = dir / text("scene", true);
+        c.truth = e.contains("truth") ? dir / text("truth", true) : c.scene;
+        const auto bound = e.find("bound");
+        if (bound == e.end()) fail(where + ".bound", "missing required key");
+        if (!bound->is_number() || !std::isfinite(bound->get<double>()) || bound->get<double>() < 0.0)
+            fail(where + ".bound", "must be a number, 0 or more");
+        c.bound = bound->get<double>();
+        if (e.contains("why")) c.why = text("why", false);
+        if (c.kind != "compare" && c.kind != "depth-sweep") fail(where + ".kind", "must be compare or depth-sweep");
+        cases.push_back(c);
     }
     return cases;
 }

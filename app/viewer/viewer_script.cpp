@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace whitted::viewer {
 
@@ -13,8 +14,7 @@ std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
         {"frames", 1}, {"depth", 1}, {"aa", 1},      {"min_weight", 1}, {"toggle", 2},     {"orbit", 2},
         {"pan", 2},    {"zoom", 1},  {"reset", 0},   {"light", 4},      {"inspect", 2},    {"screenshot", 1},
         {"wait_reload", 1}, {"window_shot", 1}, {"touch", 1}, {"mark_memory", 0}, {"course", 2}, {"measure_course", 0}, {"quit", 0}};
-    std::ifstream in(file);
-    if (!in) throw Error(ExitCode::Usage, "--script: cannot open " + file.string());
+    std::istringstream in(read_input_file(file, "viewer script", kMaxTextBytes));
     std::vector<ScriptCommand> out;
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {

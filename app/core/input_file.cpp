@@ -1,0 +1,140 @@
+#include "input_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+#include "error.hpp"
+
+namespace whitted {
+namespace {
+
+struct Seen {
+    dev_t dev;
+    ino_t ino;
+    std::string description;
+};
+
+// Inputs are few (a scene, its panorama, a shader and its includes, two
+// images): a vector is enough. Guarded: the reference tracer and the checker
+// run threads, though inputs are read from one.
+std::mutex g_mutex;
+std::vector<Seen>& seen() {
+    static std::vector<Seen> s;
+    return s;
+}
+
+void remember(const struct stat& st, const std::filesystem::path& file, std::string_view what) {
+    std::lock_guard lock(g_mutex);
+    for (const Seen& s : seen())
+        if (s.dev == st.st_dev && s.ino == st.st_ino) return;
+    seen().push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + file.string()});
+}
+
+const char* kind_of(mode_t mode) {
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISFIFO(mode)) return "a named pipe (FIFO)";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& why) { throw InputError(file.string() + ": " + why); }
+
+// The checks shared by both entry points, on what stat or fstat said.
+void check_stat(const struct stat& st, const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
+    if (!S_ISREG(st.st_mode))
+        fail(file, std::string("is ") + kind_of(st.st_mode) + ", not a " + std::string(what) + " (give the path of a regular file)");
+    if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
+        fail(file, "is " + size_in_words(static_cast<std::uintmax_t>(st.st_size)) + "; a " + std::string(what) +
+                       " may be at most " + size_in_words(max_bytes) + " (is it the right file?)");
+}
+
+[[noreturn]] void fail_open(const std::filesystem::path& file, std::string_view what, int err) {
+    if (err == ENOENT) {
+        // Say which part is missing: the file, or a directory on the way to it.
+        const std::filesystem::path dir = file.parent_path();
+        std::error_code ec;
+        if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+            fail(file, "no such " + std::string(what) + ": the directory " + dir.string() + " does not exist (check the path)");
+        fail(file, "no such " + std::string(what) + " (check the path)");
+    }
+    if (err == EACCES) fail(file, "cannot read the " + std::string(what) + ": permission denied (check its permissions, e.g. chmod a+r)");
+    if (err == ENOTDIR) fail(file, "no such " + std::string(what) + ": a part of the path is a file, not a directory (check the path)");
+    if (err == ELOOP) fail(file, "cannot read the " + std::string(what) + ": too many levels of symbolic links (check the path)");
+    if (err == ENAMETOOLONG) fail(file, "the path is too long (check the path)");
+    fail(file, "cannot read the " + std::string(what) + ": " + std::strerror(err));
+}
+
+}  // namespace
+
+std::string size_in_words(std::uintmax_t bytes) {
+    char buf[64];
+    if (bytes < 10000) std::snprintf(buf, sizeof buf, "%ju bytes", bytes);
+    else if (bytes < 10'000'000) std::snprintf(buf, sizeof buf, "%.1f kB", static_cast<double>(bytes) / 1e3);
+    else if (bytes < 10'000'000'000ull) std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / 1e6);
+    else std::snprintf(buf, sizeof buf, "%.1f GB", static_cast<double>(bytes) / 1e9);
+    return buf;
+}
+
+std::string read_input_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
+    if (file.empty()) throw InputError(std::string("the ") + std::string(what) + " path is empty (give a file name)");
+    // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever;
+    // fstat on the descriptor then refuses it (and anything else but a
+    // regular file) without a read.
+    const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) fail_open(file, what, errno);
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) fail_open(file, what, errno);
+    check_stat(st, file, what, max_bytes);
+    std::string text;
+    text.reserve(static_cast<std::size_t>(st.st_size));
+    char buf[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            fail(file, "cannot read the " + std::string(what) + ": " + std::strerror(errno));
+        }
+        if (n == 0) break;
+        // The limit holds even for a file that grows while it is read.
+        if (text.size() + static_cast<std::size_t>(n) > max_bytes)
+            fail(file, "grew past " + size_in_words(max_bytes) + " while it was read (is another program writing it?)");
+        text.append(buf, static_cast<std::size_t>(n));
+    }
+    remember(st, file, what);
+    return text;
+}
+
+void check_input_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
+    if (file.empty()) throw InputError(std::string("the ") + std::string(what) + " path is empty (give a file name)");
+    struct stat st {};
+    if (::stat(file.c_str(), &st) != 0) fail_open(file, what, errno);
+    check_stat(st, file, what, max_bytes);
+    if (::access(file.c_str(), R_OK) != 0) fail_open(file, what, errno);
+    remember(st, file, what);
+}
+
+bool is_input(const std::filesystem::path& file) { return !input_description(file).empty(); }
+
+std::string input_description(const std::filesystem::path& file) {
+    struct stat st {};
+    if (::stat(file.c_str(), &st) != 0) return {};
+    std::lock_guard lock(g_mutex);
+    for (const Seen& s : seen())
+        if (s.dev == st.st_dev && s.ino == st.st_ino) return s.description;
+    return {};
+}
+
+}  // namespace whitted

@@ -1,0 +1,37 @@
+// The files a command reads. Each is checked before use (a regular file,
+// not a pipe, device, socket or directory, and not larger than its limit),
+// read with that limit, and remembered, so that no output of the same process
+// can replace it (output_file.hpp asks is_input()).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace whitted {
+
+// Size limits, checked before a byte is read.
+inline constexpr std::uintmax_t kMaxSceneBytes = 64ull << 20;   // docs/scene-format.md
+inline constexpr std::uintmax_t kMaxTextBytes = 16ull << 20;    // shaders, suites, manifests, scripts, bench.json
+inline constexpr std::uintmax_t kMaxImageBytes = 1ull << 30;    // image files (their pixel count is checked too)
+
+// Reads the whole file. `what` names it in messages ("scene file", "shader").
+// Throws InputError "FILE: reason (fix)" when it is missing, unreadable, not
+// a regular file, or over `max_bytes`; a FIFO is never opened for blocking.
+std::string read_input_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes);
+
+// The same checks for a file a library will open itself (an image); the file
+// is remembered as an input.
+void check_input_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes);
+
+// Whether `file` (followed through links; compared by device and inode, so
+// hard links, symlinks, "./" and ".." all count) is a file this process read.
+bool is_input(const std::filesystem::path& file);
+// Which input it is, for messages ("the scene file scenes/seed.json"); empty if none.
+std::string input_description(const std::filesystem::path& file);
+
+// A size in words: "50.0 MB", "12 bytes".
+std::string size_in_words(std::uintmax_t bytes);
+
+}  // namespace whitted

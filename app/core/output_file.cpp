@@ -1,0 +1,195 @@
+#include "output_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+#include "error.hpp"
+#include "input_file.hpp"
+#include "signal_cleanup.hpp"
+
+namespace whitted {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const fs::path& target, const std::string& why) {
+    throw InputError(target.string() + ": " + why + "; nothing was written");
+}
+
+// Follows a chain of symbolic links (a dangling one included, whose target
+// will be created) to the file a rename must replace.
+fs::path resolve_links(const fs::path& target) {
+    fs::path p = target;
+    for (int hops = 0; hops < 40; ++hops) {
+        struct stat st {};
+        if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p;
+        std::error_code ec;
+        fs::path next = fs::read_symlink(p, ec);
+        if (ec) return p;
+        p = next.is_absolute() ? next : p.parent_path() / next;
+    }
+    throw InputError(target.string() + ": too many levels of symbolic links; nothing was written");
+}
+
+mode_t process_umask() {
+    // umask() can only be read by setting it; done once, before any thread
+    // of ours creates files.
+    static const mode_t mask = [] {
+        const mode_t m = ::umask(022);
+        ::umask(m);
+        return m;
+    }();
+    return mask;
+}
+
+}  // namespace
+
+fs::path check_output_target(const fs::path& target, std::string_view what, OutputFile::Input input) {
+    if (target.empty()) throw Error(ExitCode::Usage, "the " + std::string(what) + " path is empty (give a file name)");
+    const fs::path final_path = resolve_links(target);
+    fs::path dir = final_path.parent_path();
+    if (dir.empty()) dir = ".";
+    struct stat ds {};
+    if (::stat(dir.c_str(), &ds) != 0)
+        fail(target, "the output directory " + dir.string() + " does not exist (create it first)");
+    if (!S_ISDIR(ds.st_mode)) fail(target, dir.string() + " is a file, not a directory (check the path)");
+    struct stat st {};
+    if (::stat(final_path.c_str(), &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            fail(target, "is a directory; give the name of a file to write (e.g. " + (target / "out.png").string() + ")");
+        if (!S_ISREG(st.st_mode))
+            fail(target, "is not a regular file (a device, pipe or socket); give the name of a file to create or replace");
+        if (const std::string in = input_description(final_path); !in.empty() && input == OutputFile::Input::Refused)
+            fail(target, "is " + in + ", an input of this command; write the " + std::string(what) + " to another file");
+        if (::access(final_path.c_str(), W_OK) != 0)
+            fail(target, "is read-only; make it writable (chmod u+w) or write to another file");
+    }
+    return final_path;
+}
+
+OutputFile::OutputFile(fs::path target, std::string_view what, Input input)
+    : target_(std::move(target)), what_(what), input_(input) {
+    final_ = check_output_target(target_, what_, input_);
+    fs::path dir = final_.parent_path();
+    if (dir.empty()) dir = ".";
+    // ".NAME.tmp-XXXXXX.EXT" beside the final file: hidden, the same
+    // extension (writers pick the format by it), and on the same file system,
+    // so the rename is atomic. The stem is shortened to keep within NAME_MAX.
+    const std::string ext = final_.extension().string().substr(0, 16);
+    std::string stem = final_.stem().string().substr(0, 120);
+    std::string name = (dir / ("." + stem + ".tmp-XXXXXX" + ext)).string();
+    {
+        const SignalsHeld held;  // created and registered, or neither
+        fd_ = ::mkstemps(name.data(), static_cast<int>(ext.size()));
+        if (fd_ >= 0) signal_slot_ = remove_on_signal(name);
+    }
+    if (fd_ < 0) {
+        const int err = errno;
+        throw EnvironmentError(target_.string() + ": cannot create a file in " + dir.string() + ": " + std::strerror(err) +
+                               (err == EACCES || err == EROFS ? " (check the directory's permissions)" : "") +
+                               "; nothing was written");
+    }
+    temp_ = name;
+    // mkstemps makes the file private (0600); the result gets the mode the
+    // replaced file had, or what a plain create would give.
+    struct stat st {};
+    const mode_t mode = ::stat(final_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~process_umask());
+    (void)::fchmod(fd_, mode);
+    if (final_ != target_)
+        std::cerr << "whitted: note: " << target_.string() << " is a symbolic link; writing the " << what_ << " to "
+                  << final_.string() << "\n";
+}
+
+OutputFile::~OutputFile() { discard(); }
+
+void OutputFile::write(std::string_view bytes) {
+    const char* p = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd_, p, left);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            const int err = errno;
+            discard();
+            throw EnvironmentError(target_.string() + ": cannot write the " + what_ + ": " + std::strerror(err) +
+                                   " (check free space and permissions); nothing was written");
+        }
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+}
+
+void OutputFile::commit() {
+    if (done_) return;
+    if (fd_ >= 0) {
+        const int rc = ::close(fd_);
+        fd_ = -1;
+        if (rc != 0) {
+            const int err = errno;
+            discard();
+            throw EnvironmentError(target_.string() + ": cannot write the " + what_ + ": " + std::strerror(err) +
+                                   "; nothing was written");
+        }
+    }
+    try {
+        check_output_target(target_, what_, input_);
+    } catch (...) {
+        discard();
+        throw;
+    }
+    std::error_code ec;
+    fs::rename(temp_, final_, ec);
+    if (ec) {
+        discard();
+        throw EnvironmentError(target_.string() + ": cannot rename the temporary file into place: " + ec.message() +
+                               "; nothing was written");
+    }
+    forget_on_signal(signal_slot_);
+    signal_slot_ = -1;
+    done_ = true;
+}
+
+void OutputFile::discard() noexcept {
+    if (fd_ >= 0) {
+        ::close(fd_);
+        fd_ = -1;
+    }
+    if (!done_ && !temp_.empty()) ::unlink(temp_.c_str());
+    forget_on_signal(signal_slot_);
+    signal_slot_ = -1;
+    done_ = true;
+}
+
+void ensure_output_directory(const fs::path& dir, std::string_view flag) {
+    if (dir.empty()) throw Error(ExitCode::Usage, std::string(flag) + ": the directory name is empty");
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) == 0) {
+        if (S_ISDIR(st.st_mode)) return;
+        throw InputError(std::string(flag) + " " + dir.string() + ": is a file, not a directory; give a directory (created if missing)");
+    }
+    // A file on the way ("a/file/b") is named as such.
+    for (fs::path p = dir.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+        if (::stat(p.c_str(), &st) == 0) {
+            if (!S_ISDIR(st.st_mode))
+                throw InputError(std::string(flag) + " " + dir.string() + ": " + p.string() + " is a file, not a directory");
+            break;
+        }
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec)
+        throw EnvironmentError(std::string(flag) + " " + dir.string() + ": cannot create the directory: " + ec.message());
+}
+
+void write_text_file(const fs::path& target, std::string_view bytes, std::string_view what) {
+    OutputFile out(target, what);
+    out.write(bytes);
+    out.commit();
+}
+
+}  // namespace whitted
