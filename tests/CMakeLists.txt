@@ -33,6 +33,8 @@ add_dependencies(cli_errors_test whitted)
 whitted_test(reference_test reference_test.cpp LIBS whitted_reference PREFIX reference.)
 whitted_test(explain_test explain_test.cpp LIBS whitted_reference PREFIX explain.)
 add_dependencies(explain_test whitted)
+# Issue 13: inputs checked before use, outputs that never replace one, signals, strict JSON.
+whitted_test(file_safety_test file_safety_test.cpp LIBS whitted_core PREFIX file_safety.)
 whitted_test(image_compare_test image_compare_test.cpp LIBS whitted_core PREFIX image_compare.)
 
 # The numerical stress suite (scenes/stress/suite.json): one CTest per case,

@@ -1,5 +1,5 @@
 // The CPU reference tracer against hand-computed values of the rendering
-// model (/work/shared/spec/rendering-model.md): each case is small enough to
+// model (docs/model.md): each case is small enough to
 // work out on paper, so a failure points at a line of the model.
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// Scene loading and validation (docs: /work/shared/spec/rendering-model.md,
+// Scene loading and validation (docs: docs/model.md,
 // "Scene file"): the seed scene's values, defaults, comments, and every
 // invalid-input case of the contract, each checked for the exact key path,
 // the file name and the exception type.
@@ -669,10 +669,11 @@ TEST(SceneLoaderInvalid, DuplicateKeys) {
 
 TEST(SceneLoaderInvalid, VfovOutOfRange) {
     const std::string why = "must be between 0 and 180 degrees";
-    for (double v : {0.0, 180.0, -10.0, 200.0, 1e300}) {
+    for (double v : {0.0, 180.0, -10.0, 200.0, 1e30}) {
         SCOPED_TRACE(v);
         expect_invalid([v](json& j) { j["camera"]["vfov"] = v; }, "camera.vfov", why);
     }
+    expect_invalid([](json& j) { j["camera"]["vfov"] = 1e300; }, "camera.vfov", "is too large for the shader's 32-bit floats");
 }
 
 TEST(SceneLoaderInvalid, LookAtEqualsPosition) {
@@ -682,26 +683,47 @@ TEST(SceneLoaderInvalid, LookAtEqualsPosition) {
 
 // Found with the scene fuzzer's invariants (tests/fuzz, docs/hardening.md): look_at - position
 // overflowed (or |look_at - position|^2 underflowed), leaving a NaN or zero
-// camera basis in an accepted scene.
+// camera basis in an accepted scene. Such values are now refused earlier, by
+// key, as beyond the shader's 32-bit floats; within that range the
+// difference can neither overflow nor underflow a double.
 TEST(SceneLoaderInvalid, LookAtTooFarOrTooCloseToPosition) {
     expect_invalid(
         [](json& j) {
             j["camera"]["position"] = {-1e308, 0, 0};
             j["camera"]["look_at"] = {1e308, 0, 0};
         },
-        "camera.look_at", "is too far from camera.position");
+        "camera.position[0]", "is too large for the shader's 32-bit floats");
     expect_invalid(
         [](json& j) {
             j["camera"]["position"] = {0, 0, 0};
             j["camera"]["look_at"] = {0, 0, 1e160};
         },
-        "camera.look_at", "is too far from camera.position");
+        "camera.look_at[2]", "is too large for the shader's 32-bit floats");
     expect_invalid(
         [](json& j) {
             j["camera"]["position"] = {0, 0, 0};
             j["camera"]["look_at"] = {0, 1e-160, 0};
         },
-        "camera.look_at", "must differ from camera.position");
+        "camera.look_at[1]", "is too small for the shader's 32-bit floats");
+    // The smallest and largest a float holds are fine.
+    const Scene s = parse_scene(mutated([](json& j) {
+                                    j["camera"]["position"] = {0, 0, 0};
+                                    j["camera"]["look_at"] = {1.2e-38, 0, 3e38};
+                                }),
+                                kInlineFile);
+    EXPECT_EQ(s.camera.look_at.z, 3e38);
+}
+
+TEST(SceneLoaderInvalid, EveryNumberFitsTheShadersFloats) {
+    // A material value above the largest float reached the generated GLSL as inf.
+    expect_invalid([](json& j) { j["materials"]["mirror"]["kd"] = 1e39; }, "materials.mirror.kd",
+                   "is too large for the shader's 32-bit floats");
+    expect_invalid([](json& j) { j["spheres"][0]["radius"] = 1e-39; }, "spheres[0].radius",
+                   "is too small for the shader's 32-bit floats");
+    expect_invalid([](json& j) { j["lights"][0]["color"] = {1, 4e38, 1}; }, "lights[0].color[1]",
+                   "is too large for the shader's 32-bit floats");
+    expect_invalid("{\"camera\": {\"position\": [0, 0, 1e-400], \"look_at\": [0, 0, 1], \"vfov\": 45}}",
+                   "camera.position[2]", "is too small to represent (1e-400 underflows to 0)");
 }
 
 TEST(SceneLoaderInvalid, UpParallelToView) {
@@ -757,7 +779,7 @@ TEST(SceneLoaderInvalid, MissingSceneFile) {
     const fs::path file = dir.path() / "does-not-exist.json";
     const std::string msg = file_error(file);
     EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("no such scene file (check the path)"), std::string::npos) << msg;
 }
 
 TEST(SceneLoaderInvalid, SceneFileIsADirectory) {

@@ -87,11 +87,13 @@ public:
         return *it;
     }
 
-    double number(const json& j, const std::string& path) const {
+    // `to_shader`: the value reaches the shader as a 32-bit float (all but
+    // camera.up, of which only the direction is used, on the host in double).
+    double number(const json& j, const std::string& path, bool to_shader = true) const {
         if (!j.is_number()) fail(path, std::string("must be a number, not ") + type_name(j));
         double v = j.get<double>();
         if (!std::isfinite(v)) fail(path, "must be finite (NaN and infinity are not allowed)");
-        // Every number of a scene reaches the shader as a 32-bit float.
+        if (!to_shader) return v;
         if (std::abs(v) > static_cast<double>(std::numeric_limits<float>::max()))
             fail(path, "is too large for the shader's 32-bit floats (at most 3.4e38 in magnitude)");
         if (v != 0.0 && std::abs(v) < static_cast<double>(std::numeric_limits<float>::min()))
@@ -106,10 +108,11 @@ public:
         return static_cast<int>(v);
     }
 
-    glm::dvec3 vec3(const json& j, const std::string& path) const {
+    glm::dvec3 vec3(const json& j, const std::string& path, bool to_shader = true) const {
         if (!j.is_array() || j.size() != 3) fail(path, std::string("must be an array of 3 numbers [x, y, z], not ") +
                                                      (j.is_array() ? "an array of " + std::to_string(j.size()) : type_name(j)));
-        return {number(j[0], index_path(path, 0)), number(j[1], index_path(path, 1)), number(j[2], index_path(path, 2))};
+        return {number(j[0], index_path(path, 0), to_shader), number(j[1], index_path(path, 1), to_shader),
+                number(j[2], index_path(path, 2), to_shader)};
     }
 
     Color color(const json& j, const std::string& path) const {
@@ -167,7 +170,7 @@ private:
         check_keys(j, p, {"position", "look_at", "up", "vfov"});
         c.position = vec3(require(j, p, "position"), "camera.position");
         c.look_at = vec3(require(j, p, "look_at"), "camera.look_at");
-        if (auto it = j.find("up"); it != j.end()) c.up = vec3(*it, "camera.up");
+        if (auto it = j.find("up"); it != j.end()) c.up = vec3(*it, "camera.up", /*to_shader=*/false);
         c.vfov_degrees = number(require(j, p, "vfov"), "camera.vfov");
         if (!(c.vfov_degrees > 0.0 && c.vfov_degrees < 180.0))
             fail("camera.vfov", "must be between 0 and 180 degrees (exclusive)");

@@ -49,11 +49,20 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline) {
     pass.reset_ray_counts();  // the warm-up pixel's rays are not the frame's
 
     Frame frame;
-    frame.image = Image(W, H);
     frame.tiles_total = ((W + tw - 1) / tw) * ((H + th - 1) / th);
+    if (deadline && std::chrono::steady_clock::now() >= *deadline) {
+        frame.complete = false;
+        return frame;
+    }
+    // The image grows one band of tiles at a time: zeroing a 16384 x 16384
+    // float image at once takes seconds, which a --timeout could not stop.
+    frame.image.width = W;
+    frame.image.height = H;
+    frame.image.rgb.reserve(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
     std::vector<float> tile(static_cast<std::size_t>(tw) * static_cast<std::size_t>(th) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     for (int y0 = 0; y0 < H && frame.complete; y0 += th) {
+        frame.image.rgb.resize(static_cast<std::size_t>(W) * static_cast<std::size_t>(std::min(H, y0 + th)) * 3);
         for (int x0 = 0; x0 < W; x0 += tw) {
             if (deadline && std::chrono::steady_clock::now() >= *deadline) {
                 frame.complete = false;

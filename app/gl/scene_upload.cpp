@@ -186,12 +186,21 @@ SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& featur
     GLint max_block = 0;
     glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
     auto bytes = scene_block_bytes(scene, features);
-    if (bytes.size() > static_cast<std::size_t>(max_block))
-        throw InputError(scene.file.string() + ": spheres: the scene needs " + std::to_string(bytes.size()) +
-                         " bytes of uniforms, more than this GL's GL_MAX_UNIFORM_BLOCK_SIZE of " +
-                         std::to_string(max_block) + " (" + std::to_string(scene.spheres.size()) +
-                         " spheres, " + std::to_string(scene.materials.size()) + " materials); use fewer spheres, or the sphere hierarchy "
-                         "(--bvh auto or on), which keeps them out of the block");
+    if (bytes.size() > static_cast<std::size_t>(max_block)) {
+        // Blame the section that takes the most room, with its own fix.
+        const std::size_t sphere_bytes = static_cast<std::size_t>(features.sphere_capacity) * sizeof(GpuSphere);
+        const std::size_t light_bytes = static_cast<std::size_t>(features.light_capacity) * sizeof(GpuLight);
+        const std::size_t material_bytes = static_cast<std::size_t>(features.material_capacity) * sizeof(GpuMaterial);
+        std::string key = "spheres", fix = "use fewer spheres, or the sphere hierarchy (--bvh auto or on), which keeps them out of the block";
+        if (material_bytes >= sphere_bytes && material_bytes >= light_bytes)
+            key = "materials", fix = "use fewer materials (spheres can share one)";
+        else if (light_bytes >= sphere_bytes)
+            key = "lights", fix = "use fewer lights";
+        throw InputError(scene.file.string() + ": " + key + ": the scene needs " + std::to_string(bytes.size()) +
+                         " bytes of uniforms, more than this GL's GL_MAX_UNIFORM_BLOCK_SIZE of " + std::to_string(max_block) +
+                         " (" + std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.lights.size()) +
+                         " lights, " + std::to_string(scene.materials.size()) + " materials); " + fix);
+    }
     size_ = bytes.size();
     if (features.bvh) upload_bvh(scene, features);
     glGenBuffers(1, &ubo_);

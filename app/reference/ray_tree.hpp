@@ -1,7 +1,7 @@
 // The ray tree of one pixel sample, node by node: the data of the ray
 // inspector and of `whitted explain` (the course's "Raig 1..7" story of a
 // single pixel). It is traced with exactly the reference's model
-// (reference_tracer.hpp, /work/shared/spec/rendering-model.md), from the
+// (reference_tracer.hpp, docs/model.md), from the
 // Tracer's public pieces, so that the pixel total it reports is the colour
 // the reference computes for that sample.
 #pragma once

@@ -1,5 +1,5 @@
 // The CPU reference: the rendering model of the spec
-// (/work/shared/spec/rendering-model.md), in double precision, written
+// (docs/model.md), in double precision, written
 // independently of the GLSL tracer. It shares only the scene model, the
 // camera and the Image with the GL path, so that a disagreement between the
 // two pictures points at a bug in one of them, not at shared code.

@@ -1,0 +1,260 @@
+// The files a command reads and writes (issue 13): inputs are checked before
+// use and never block, outputs appear whole or not at all and never replace
+// an input, a signal leaves no temporary file, JSON is parsed strictly, and
+// text from the input is made safe to print.
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/json_file.hpp"
+#include "core/output_file.hpp"
+#include "core/printable.hpp"
+#include "core/signal_cleanup.hpp"
+#include "temp_dir.hpp"
+
+namespace whitted {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+std::vector<std::string> names(const fs::path& dir) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+template <class F>
+std::string error_of(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+// ------------------------------------------------------------ inputs
+
+TEST(InputFile, ReadsARegularFileWhole) {
+    TempDir dir;
+    write(dir / "a.json", std::string(100000, 'x'));
+    EXPECT_EQ(read_input_file(dir / "a.json", "scene file", kMaxSceneBytes).size(), 100000u);
+}
+
+TEST(InputFile, ANamedPipeIsRefusedWithoutBlocking) {
+    TempDir dir;
+    ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+    // No writer ever opens it: a blocking open would hang the test (CTest's timeout fails it).
+    const std::string e = error_of([&] { read_input_file(dir / "pipe", "scene file", kMaxSceneBytes); });
+    EXPECT_NE(e.find("named pipe"), std::string::npos) << e;
+    EXPECT_NE(e.find((dir / "pipe").string()), std::string::npos) << e;
+}
+
+TEST(InputFile, DevicesDirectoriesAndMissingFilesAreNamedAsSuch) {
+    TempDir dir;
+    EXPECT_NE(error_of([] { read_input_file("/dev/zero", "scene file", kMaxSceneBytes); }).find("character device"), std::string::npos);
+    EXPECT_NE(error_of([&] { read_input_file(dir.path(), "scene file", kMaxSceneBytes); }).find("is a directory"), std::string::npos);
+    EXPECT_NE(error_of([&] { read_input_file(dir / "none.json", "scene file", kMaxSceneBytes); }).find("no such scene file"),
+              std::string::npos);
+    const std::string in_missing_dir = error_of([&] { read_input_file(dir / "nodir" / "a.json", "shader", kMaxTextBytes); });
+    EXPECT_NE(in_missing_dir.find("the directory " + (dir / "nodir").string() + " does not exist"), std::string::npos) << in_missing_dir;
+    write(dir / "f", "x");
+    EXPECT_NE(error_of([&] { read_input_file(dir / "f" / "a.json", "shader", kMaxTextBytes); }).find("is a file, not a directory"),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { check_input_file("/dev/null", "image", kMaxImageBytes); }).find("character device"), std::string::npos);
+}
+
+TEST(InputFile, TheSizeLimitIsCheckedBeforeReading) {
+    TempDir dir;
+    write(dir / "big.json", std::string(2000, ' '));
+    const std::string e = error_of([&] { read_input_file(dir / "big.json", "scene file", 1000); });
+    EXPECT_NE(e.find("is 2000 bytes; a scene file may be at most 1000 bytes"), std::string::npos) << e;
+    EXPECT_EQ(read_input_file(dir / "big.json", "scene file", 2000).size(), 2000u);
+}
+
+TEST(InputFile, EveryAliasOfAnInputIsAnInput) {
+    TempDir dir;
+    write(dir / "s.json", "{}");
+    write(dir / "other.json", "{}");
+    fs::create_hard_link(dir / "s.json", dir / "hard.json");
+    fs::create_symlink("s.json", dir / "sym.png");
+    EXPECT_FALSE(is_input(dir / "s.json"));
+    read_input_file(dir / "s.json", "scene file", kMaxSceneBytes);
+    EXPECT_TRUE(is_input(dir / "s.json"));
+    EXPECT_TRUE(is_input(dir / "hard.json"));
+    EXPECT_TRUE(is_input(dir / "sym.png"));
+    EXPECT_TRUE(is_input(dir.path() / "." / ".." / dir.path().filename() / "s.json"));
+    EXPECT_FALSE(is_input(dir / "other.json"));
+    EXPECT_NE(input_description(dir / "hard.json").find("the scene file"), std::string::npos);
+}
+
+// ------------------------------------------------------------ outputs
+
+TEST(OutputFile, AppearsOnlyWhenCommitted) {
+    TempDir dir;
+    {
+        OutputFile out(dir / "a.csv", "table");
+        out.write("1,2\n");
+        // Meanwhile only a hidden temporary file is there, with the extension.
+        const auto during = names(dir.path());
+        ASSERT_EQ(during.size(), 1u);
+        EXPECT_EQ(during[0].rfind(".a.tmp-", 0), 0u) << during[0];
+        EXPECT_EQ(fs::path(during[0]).extension(), ".csv");
+        out.commit();
+    }
+    EXPECT_EQ(names(dir.path()), std::vector<std::string>{"a.csv"});
+    EXPECT_EQ(slurp(dir / "a.csv"), "1,2\n");
+    {
+        OutputFile out(dir / "a.csv", "table");
+        out.write("half");
+    }  // not committed: the old file stays, the temporary one goes
+    EXPECT_EQ(names(dir.path()), std::vector<std::string>{"a.csv"});
+    EXPECT_EQ(slurp(dir / "a.csv"), "1,2\n");
+}
+
+TEST(OutputFile, NeverReplacesAnInput) {
+    TempDir dir;
+    write(dir / "s.json", "scene");
+    read_input_file(dir / "s.json", "scene file", kMaxSceneBytes);
+    fs::create_hard_link(dir / "s.json", dir / "hard.png");
+    fs::create_symlink("s.json", dir / "link.png");
+    for (const fs::path& target : {dir / "s.json", dir / "hard.png", dir / "link.png", dir.path() / "." / "s.json"}) {
+        const std::string e = error_of([&] { OutputFile out(target, "image"); });
+        EXPECT_NE(e.find("an input of this command"), std::string::npos) << target << ": " << e;
+        EXPECT_NE(e.find("nothing was written"), std::string::npos) << e;
+    }
+    EXPECT_EQ(slurp(dir / "s.json"), "scene");
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+    EXPECT_EQ(names(dir.path()), (std::vector<std::string>{"hard.png", "link.png", "s.json"}));
+}
+
+TEST(OutputFile, AnInputReadAfterTheReservationIsCaughtAtCommit) {
+    TempDir dir;
+    write(dir / "late.glsl", "shader");
+    OutputFile out(dir / "late.glsl", "image");
+    out.write("image bytes");
+    read_input_file(dir / "late.glsl", "shader", kMaxTextBytes);
+    EXPECT_THROW(out.commit(), InputError);
+    EXPECT_EQ(slurp(dir / "late.glsl"), "shader");
+    EXPECT_EQ(names(dir.path()), std::vector<std::string>{"late.glsl"});
+}
+
+TEST(OutputFile, WritesThroughASymlinkAndKeepsIt) {
+    TempDir dir;
+    fs::create_directories(dir / "real");
+    write(dir / "real" / "x.png", "old");
+    fs::create_symlink("real/x.png", dir / "link.png");
+    fs::create_symlink("real/new.png", dir / "dangling.png");
+    {
+        OutputFile out(dir / "link.png", "image");
+        EXPECT_EQ(out.final_path(), dir / "real" / "x.png");
+        out.write("new");
+        out.commit();
+    }
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+    EXPECT_EQ(slurp(dir / "real" / "x.png"), "new");
+    {
+        OutputFile out(dir / "dangling.png", "image");
+        out.write("created");
+        out.commit();
+    }
+    EXPECT_TRUE(fs::is_symlink(dir / "dangling.png"));
+    EXPECT_EQ(slurp(dir / "real" / "new.png"), "created");
+}
+
+TEST(OutputFile, RefusesDirectoriesDevicesAndMissingDirectories) {
+    TempDir dir;
+    fs::create_directories(dir / "sub");
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "sub", "image"); }).find("is a directory"), std::string::npos);
+    EXPECT_NE(error_of([&] { OutputFile out("/dev/null", "image"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "nodir" / "x.png", "image"); }).find("does not exist (create it first)"),
+              std::string::npos);
+    write(dir / "file", "x");
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "file" / "x.png", "image"); }).find("is a file, not a directory"),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { ensure_output_directory(dir / "file", "--images"); }).find("--images " + (dir / "file").string() + ": is a file"),
+              std::string::npos);
+    EXPECT_EQ(names(dir.path()), (std::vector<std::string>{"file", "sub"}));
+}
+
+TEST(OutputFile, KeepsTheModeOfTheFileItReplaces) {
+    TempDir dir;
+    write(dir / "x.txt", "old");
+    ::chmod((dir / "x.txt").c_str(), 0640);
+    write_text_file(dir / "x.txt", "new", "table");
+    struct stat st {};
+    ASSERT_EQ(::stat((dir / "x.txt").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0640u);
+    EXPECT_EQ(slurp(dir / "x.txt"), "new");
+}
+
+// A signal ends the process by that signal and takes the temporary file with it.
+TEST(SignalCleanup, SigintSigtermAndSighupRemoveTheTemporaryFile) {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        TempDir dir;
+        const pid_t pid = fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            install_signal_cleanup();
+            OutputFile out(dir / "x.png", "image");
+            out.write("partial");
+            ::kill(::getpid(), sig);
+            _exit(0);  // not reached
+        }
+        int status = 0;
+        ASSERT_EQ(waitpid(pid, &status, 0), pid);
+        EXPECT_TRUE(WIFSIGNALED(status)) << "signal " << sig;
+        if (WIFSIGNALED(status)) {
+            EXPECT_EQ(WTERMSIG(status), sig);
+        }
+        EXPECT_TRUE(names(dir.path()).empty()) << "signal " << sig << " left " << names(dir.path()).size() << " files";
+    }
+}
+
+// ------------------------------------------------------------ JSON
+
+std::string json_error(const std::string& text) {
+    return error_of([&] { parse_json_text(text, "f.json"); });
+}
+
+TEST(JsonFile, StrictWhereNlohmannIsNot) {
+    EXPECT_NE(json_error(std::string("{\"a\": 1}\0garbage", 16)).find("NUL byte"), std::string::npos);
+    EXPECT_NE(json_error("{\"a\": 1} x").find("malformed JSON"), std::string::npos);
+    EXPECT_NE(json_error("{\"a\": [1, 1e-400]}").find("f.json: a[1]: is too small to represent (1e-400 underflows to 0)"),
+              std::string::npos);
+    EXPECT_NE(json_error("{\"a\": {\"b\": 1e999}}").find("f.json: a.b: must be finite"), std::string::npos);
+    EXPECT_NE(json_error("{\"a\": {\"b\": 1, \"b\": 2}}").find("f.json: a.b: duplicate key"), std::string::npos);
+    EXPECT_NE(json_error(std::string(100000, '[')).find("nested deeper than 32 levels"), std::string::npos);
+    EXPECT_EQ(parse_json_text("// comment\n{\"a\": [0, 0.0, 1e-300, -0e5]} // end\n", "f.json")["a"].size(), 4u);
+}
+
+TEST(JsonFile, KeysAreEscapedInMessages) {
+    const std::string e = json_error("{\"\\u001b[31mred\": {\"k\": 1, \"k\": 2}}");
+    EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
+    EXPECT_NE(e.find("\\e[31mred.k: duplicate key"), std::string::npos) << e;
+}
+
+TEST(Printable, EscapesEveryControlCharacter) {
+    EXPECT_EQ(printable("a\x1b[31mb\tc\nd\x7f\x01"), "a\\e[31mb\\tc\\nd\\x7f\\x01");
+    EXPECT_EQ(printable("line\nnext", true), "line\nnext");
+    EXPECT_EQ(printable("\xc2\x9b" "31m caf\xc3\xa9"), "\\u009b31m caf\xc3\xa9");  // C1 CSI escaped, é kept
+}
+
+}  // namespace
+}  // namespace whitted
