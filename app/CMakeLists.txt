@@ -5,11 +5,26 @@ add_library(whitted_core STATIC
   core/camera_orbit.cpp
   core/scene_writer.cpp
   core/image_io.cpp
+  core/png_codec.cpp
+  core/exr_codec.cpp
+  core/image_plugin.cpp
   core/image_compare.cpp
   core/panorama_io.cpp)
 target_include_directories(whitted_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(whitted_core PUBLIC glm::glm nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+target_link_libraries(whitted_core PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE PNG::PNG OpenEXR::OpenEXR
+                      OpenEXR::OpenEXRCore ${CMAKE_DL_LIBS})
 whitted_warnings(whitted_core)
+
+# The OpenImageIO plugin (core/image_plugin_abi.h): every other image format
+# and the contact sheet's text, loaded with dlopen only when needed. In
+# build/lib, where whitted looks for it (../lib from build/bin).
+add_library(whitted_oiio MODULE oiio_plugin/whitted_oiio.cpp)
+target_include_directories(whitted_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(whitted_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(whitted_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME whitted_oiio
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+whitted_warnings(whitted_oiio)
 
 # The GL layer: contexts, program assembly, upload, the render pass.
 add_library(whitted_gl STATIC
@@ -25,7 +40,9 @@ add_library(whitted_gl STATIC
   gl/render_pass.cpp
   gl/offscreen.cpp
   gl/accumulator.cpp)
-target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PkgConfig::OSMESA)
+# OSMesa: its headers only; the library is opened with dlopen (context_osmesa.cpp).
+target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(whitted_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_definitions(whitted_gl PRIVATE WHITTED_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 whitted_warnings(whitted_gl)
 
@@ -85,3 +102,5 @@ add_executable(whitted
   cli/bench_command.cpp)
 target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom whitted_bench CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)
+# Built with the executable, so that every build has its plugin beside it.
+add_dependencies(whitted whitted_oiio)

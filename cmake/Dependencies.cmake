@@ -5,6 +5,12 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
+# PNG and EXR, the formats whitted writes and reads on every run, go through
+# libpng and OpenEXR directly; OpenImageIO (some 270 shared libraries, half
+# a second to load) only links the plugin whitted_oiio, opened with dlopen
+# for the other formats and the contact sheet's text (app/core/image_plugin.hpp).
+find_package(PNG REQUIRED)
+find_package(OpenEXR 3 CONFIG REQUIRED)
 find_package(OpenImageIO REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -7,7 +7,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 pkgs=(
   build-essential cmake ninja-build pkg-config git
-  libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
+  libglfw3-dev libglm-dev libpng-dev libopenexr-dev libopenimageio-dev openimageio-tools
   libimgui-dev python3-glad nlohmann-json3-dev libcli11-dev
   libgtest-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev

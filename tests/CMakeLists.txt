@@ -22,7 +22,7 @@ function(whitted_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" ${labels})
 endfunction()
 
-whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl GL)
+whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl OpenImageIO::OpenImageIO GL)
 whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json GL)
 add_dependencies(backend_test whitted)
 
@@ -34,6 +34,10 @@ whitted_test(reference_test reference_test.cpp LIBS whitted_reference PREFIX ref
 whitted_test(explain_test explain_test.cpp LIBS whitted_reference PREFIX explain.)
 add_dependencies(explain_test whitted)
 whitted_test(image_compare_test image_compare_test.cpp LIBS whitted_core PREFIX image_compare.)
+# Issue 14: PNG and EXR through libpng and OpenEXR give OpenImageIO's values;
+# other formats through the plugin (built beside the tests, in build/lib).
+whitted_test(image_io_test image_io_test.cpp LIBS whitted_core OpenImageIO::OpenImageIO ZLIB::ZLIB PREFIX image_io.)
+add_dependencies(image_io_test whitted_oiio)
 
 # The numerical stress suite (scenes/stress/suite.json): one CTest per case,
 # each asserting its bound; then the negative control.

@@ -2,25 +2,25 @@
 
 #include <algorithm>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "core/error.hpp"
+#include "core/image_plugin.hpp"
 
 namespace whitted::classroom {
-
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 constexpr int kGap = 8;        // pixels between frames
 constexpr int kLabelRows = 26; // the strip under each frame
 constexpr int kTitleRows = 34;
-constexpr const char* kFont = "DejaVuSans";  // fonts-dejavu-core; OIIO finds it by name
+constexpr const char* kFont = "DejaVuSans";  // fonts-dejavu-core; OpenImageIO finds it by name
 
-void text(OIIO::ImageBuf& buf, int x, int y, const std::string& s, int size) {
+// The text is OpenImageIO's (render_text, through the plugin), the rest is
+// plain copying, so only the labels need the plugin.
+void text(const whitted_image_plugin& plugin, Image& sheet, int x, int y, const std::string& s, int size) {
     const float white[3] = {0.95f, 0.95f, 0.95f};
-    if (!OIIO::ImageBufAlgo::render_text(buf, x, y, s, size, kFont, white))
-        throw EnvironmentError("cannot draw the sheet's labels (" + buf.geterror() +
+    char err[512] = "";
+    if (plugin.render_text(sheet.rgb.data(), sheet.width, sheet.height, x, y, s.c_str(), size, kFont, white, err,
+                           sizeof err) != WHITTED_PLUGIN_OK)
+        throw EnvironmentError(std::string("cannot draw the sheet's labels (") + err +
                                "); install the DejaVu fonts (Debian: fonts-dejavu-core)");
 }
 }  // namespace
@@ -34,21 +34,19 @@ Image contact_sheet(const std::vector<LabelledFrame>& frames, int columns, const
     const int rows = (static_cast<int>(frames.size()) + columns - 1) / columns;
     const int W = kGap + columns * (w + kGap), H = kTitleRows + rows * (h + kLabelRows + kGap);
 
-    OIIO::ImageBuf sheet(OIIO::ImageSpec(W, H, 3, OIIO::TypeDesc::FLOAT));
+    const whitted_image_plugin& plugin = image_plugin("the contact sheet's labels");
+    Image sheet(W, H);
     const float dark[3] = {0.08f, 0.08f, 0.09f};
-    OIIO::ImageBufAlgo::fill(sheet, dark);
-    text(sheet, kGap, kTitleRows - 10, title, 20);
+    for (std::size_t p = 0; p < sheet.rgb.size(); p += 3) std::copy(dark, dark + 3, sheet.rgb.begin() + static_cast<std::ptrdiff_t>(p));
+    text(plugin, sheet, kGap, kTitleRows - 10, title, 20);
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const int col = static_cast<int>(k) % columns, row = static_cast<int>(k) / columns;
         const int x = kGap + col * (w + kGap), y = kTitleRows + row * (h + kLabelRows + kGap);
         const Image& img = frames[k].image;
-        OIIO::ImageBuf tile(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT), const_cast<float*>(img.rgb.data()));
-        OIIO::ImageBufAlgo::paste(sheet, x, y, 0, 0, tile);
-        text(sheet, x + 2, y + h + kLabelRows - 7, frames[k].label, 17);
+        for (int r = 0; r < h; ++r) std::copy(img.pixel(0, r), img.pixel(0, r) + 3 * w, sheet.pixel(x, y + r));
+        text(plugin, sheet, x + 2, y + h + kLabelRows - 7, frames[k].label, 17);
     }
-    Image out(W, H);
-    sheet.get_pixels(OIIO::ROI(0, W, 0, H, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data());
-    return out;
+    return sheet;
 }
 
 }  // namespace whitted::classroom

@@ -1,15 +1,18 @@
 #include "image_io.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <system_error>
 
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include "error.hpp"
+#include "exr_codec.hpp"
+#include "image_plugin.hpp"
+#include "png_codec.hpp"
 
 namespace whitted {
 
@@ -22,9 +25,22 @@ namespace {
 
 enum class Format { Png, Exr };
 
-Format format_for(const std::filesystem::path& path) {
+std::string lower_extension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return ext;
+}
+
+// Library messages can span lines; the CLI's errors are one line.
+std::string one_line(std::string s) {
+    for (char& ch : s)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+Format format_for(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
     if (ext == ".png") return Format::Png;
     if (ext == ".exr") return Format::Exr;
     throw InputError(path.string() + ": unsupported output format \"" + ext + "\"; use .png (8-bit) or .exr (float)");
@@ -44,8 +60,7 @@ bool ends_with_png_iend(const std::filesystem::path& file) {
 }  // namespace
 
 void check_output_path(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
         throw Error(ExitCode::Usage, "--output: " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
     std::filesystem::path dir = path.parent_path();
@@ -55,6 +70,15 @@ void check_output_path(const std::filesystem::path& path) {
         throw InputError(path.string() + ": the output directory " + dir.string() + " does not exist (create it first)");
 }
 
+void check_declared_size(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height) {
+    if (width >= 1 && height >= 1 && width <= kMaxImageFilePixels && height <= kMaxImageFilePixels &&
+        width * height <= kMaxImageFilePixels)
+        return;
+    throw InputError(path.string() + ": the image declares " + std::to_string(width) + " x " + std::to_string(height) +
+                     " pixels, more than the " + std::to_string(kMaxImageFilePixels) +
+                     " that whitted reads (kMaxImageFilePixels); use a smaller image");
+}
+
 void write_image(const Image& image, const std::filesystem::path& path) {
     const Format format = format_for(path);
     check_output_path(path);
@@ -62,32 +86,13 @@ void write_image(const Image& image, const std::filesystem::path& path) {
     if (dir.empty()) dir = ".";
     std::error_code ec;
 
-    // Same directory, so rename() is atomic; same extension, so OIIO picks the format.
+    // Same directory, so rename() is atomic.
     std::filesystem::path tmp = dir / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());
-    const auto w = static_cast<std::size_t>(image.width);
-    const auto h = static_cast<std::size_t>(image.height);
-    bool ok = false;
-    std::string why;
-    {
-        auto out = OIIO::ImageOutput::create(tmp.string());
-        if (!out) {
-            why = OIIO::geterror();
-        } else if (format == Format::Png) {
-            std::vector<std::uint8_t> bytes(w * h * 3);
-            std::transform(image.rgb.begin(), image.rgb.end(), bytes.begin(), to_8bit);
-            OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-            ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) && out->close();
-            if (!ok) why = out->geterror();
-        } else {
-            OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
-            spec.attribute("compression", "zip");
-            ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) && out->close();
-            if (!ok) why = out->geterror();
-        }
-    }
+    std::string why = format == Format::Png ? encode_png(image, tmp) : encode_exr(image, tmp);
+    bool ok = why.empty();
     if (ok && format == Format::Png && !ends_with_png_iend(tmp)) {
-        // OpenImageIO's PNG writer does not report a short write (a full disk
-        // left a truncated file and "success"); a whole PNG ends with IEND.
+        // A whole PNG ends with IEND: the last check that nothing was cut
+        // short (OpenImageIO's writer once reported success for a truncated file).
         ok = false;
         why = "the file was cut short";
     }
@@ -100,28 +105,49 @@ void write_image(const Image& image, const std::filesystem::path& path) {
     }
     if (!ok) {
         std::filesystem::remove(tmp, ec);
-        throw EnvironmentError(path.string() + ": cannot write the image: " + (why.empty() ? "unknown error" : why) +
+        throw EnvironmentError(path.string() + ": cannot write the image: " + one_line(why.empty() ? "unknown error" : why) +
                                " (check free space and permissions); no file was written");
     }
 }
 
 Image read_image(const std::filesystem::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) {
-        std::string why = OIIO::geterror();
+    unsigned char head[8] = {};
+    std::size_t got = 0;
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw InputError(path.string() + ": cannot read the image: " + std::strerror(errno));
+        in.read(reinterpret_cast<char*>(head), sizeof head);
+        got = static_cast<std::size_t>(in.gcount());
+    }
+    try {
+        if (is_png_signature(head, got)) return decode_png(path);
+        if (is_exr_signature(head, got)) return decode_exr(path);
+    } catch (const InputError& e) {
+        throw InputError(one_line(e.what()));
+    }
+    const std::string ext = lower_extension(path);
+    if (ext == ".png" || ext == ".exr")
+        throw InputError(path.string() + ": cannot read the image: it is not " + (ext == ".png" ? "a PNG" : "an OpenEXR") +
+                         " file (its first bytes do not match)");
+
+    // Every other format: OpenImageIO, through the plugin.
+    const whitted_image_plugin& plugin = image_plugin("reading " + path.string() + " (" + (ext.empty() ? std::string("a file without an extension") : "a " + ext + " file") + ")");
+    int w = 0, h = 0;
+    float* rgb = nullptr;
+    char err[512] = "";
+    const int status = plugin.read_rgb(path.c_str(), kMaxImageFilePixels, &w, &h, &rgb, err, sizeof err);
+    if (status == WHITTED_PLUGIN_TOO_LARGE) check_declared_size(path, static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h));
+    if (status != WHITTED_PLUGIN_OK || !rgb) {
+        const std::string why = one_line(err);
+        if (why == "the image is empty") throw InputError(path.string() + ": the image is empty");
+        if (why.rfind("cannot decode the image: ", 0) == 0) throw InputError(path.string() + ": " + why);
         throw InputError(path.string() + ": cannot read the image: " + (why.empty() ? "unknown format" : why));
     }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
-        throw InputError(path.string() + ": the image is empty");
-    const auto w = static_cast<std::size_t>(spec.width), h = static_cast<std::size_t>(spec.height);
-    const auto nc = static_cast<std::size_t>(spec.nchannels);
-    std::vector<float> all(w * h * nc);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
-        throw InputError(path.string() + ": cannot decode the image: " + in->geterror());
-    Image img(spec.width, spec.height);
-    for (std::size_t p = 0; p < w * h; ++p)
-        for (std::size_t c = 0; c < 3; ++c) img.rgb[p * 3 + c] = all[p * nc + (nc >= 3 ? c : 0)];  // grey: replicate
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgb.assign(rgb, rgb + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+    plugin.free_pixels(rgb);
     return img;
 }
 

@@ -1,5 +1,7 @@
 // Image files: PNG (8 bits, round(255 * clamp(c, 0, 1)), no transfer function)
-// and OpenEXR (linear float, unclamped), written whole or not at all.
+// and OpenEXR (linear float, unclamped), written whole or not at all. PNG and
+// EXR go through libpng and OpenEXR (png_codec, exr_codec); every other
+// format is read by the OpenImageIO plugin (image_plugin), loaded only then.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +10,12 @@
 #include "image.hpp"
 
 namespace whitted {
+
+// The most pixels an image file may declare: checked against the header's
+// width x height before any pixel memory is allocated, so that a hostile or
+// broken header cannot ask for gigabytes. 64 Mi pixels (768 MiB as float
+// RGB) holds an 8192 x 8192 frame and a 16384 x 4096 panorama.
+inline constexpr std::uint64_t kMaxImageFilePixels = std::uint64_t{1} << 26;
 
 // The spec's 8-bit quantisation of one channel; NaN maps to 0.
 std::uint8_t to_8bit(float c);
@@ -23,8 +31,15 @@ void check_output_path(const std::filesystem::path& path);
 // EnvironmentError when the write itself fails (disk full, permissions).
 void write_image(const Image& image, const std::filesystem::path& path);
 
-// Reads any image OpenImageIO understands, as linear RGB float (8-bit files
-// are scaled to [0, 1]). Throws InputError naming the file.
+// Reads an image as linear RGB float (8- and 16-bit files are scaled to
+// [0, 1], grey is replicated, alpha is dropped). PNG and OpenEXR are
+// recognised by their first bytes; any other format needs the OpenImageIO
+// plugin. Throws InputError naming the file (also when it declares more than
+// kMaxImageFilePixels), EnvironmentError when the plugin is needed and missing.
 Image read_image(const std::filesystem::path& path);
+
+// Throws the InputError for a file whose header declares width x height
+// pixels when that is more than kMaxImageFilePixels (or not positive).
+void check_declared_size(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height);
 
 }  // namespace whitted

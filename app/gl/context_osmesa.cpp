@@ -1,7 +1,11 @@
 // Mesa's off-screen GL (llvmpipe in software): needs no display and no EGL.
+// libOSMesa is opened with dlopen when this backend is chosen: linked, it
+// loads LLVM and its static constructors into every run of whitted, even
+// `--version` (some 10 ms), for a backend that is only the fallback.
 #include "gl.hpp"  // glad first: it stands in for GL/gl.h, which osmesa.h includes
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cstdlib>
 #include <string>
@@ -12,6 +16,42 @@
 
 namespace whitted::gl {
 namespace {
+
+// The four entry points whitted uses, from the library opened at run time.
+struct OSMesaApi {
+    decltype(&OSMesaCreateContextAttribs) create = nullptr;
+    decltype(&OSMesaMakeCurrent) make_current = nullptr;
+    decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+    decltype(&OSMesaDestroyContext) destroy = nullptr;
+};
+
+constexpr const char* kOSMesaLibrary = "libOSMesa.so.8";
+
+template <class F>
+F symbol(void* lib, const char* name) {
+    void* p = ::dlsym(lib, name);
+    if (!p) throw EnvironmentError(std::string("OSMesa: ") + kOSMesaLibrary + " lacks " + name + "; reinstall libosmesa6 or use --backend egl");
+    return reinterpret_cast<F>(p);
+}
+
+const OSMesaApi& osmesa() {
+    static const OSMesaApi api = [] {
+        // Never closed: the context's driver stays loaded for the process.
+        void* lib = ::dlopen(kOSMesaLibrary, RTLD_NOW | RTLD_LOCAL);
+        if (!lib) {
+            const char* why = ::dlerror();
+            throw EnvironmentError(std::string("OSMesa: cannot load ") + kOSMesaLibrary + " (" + (why ? why : "not found") +
+                                   "); install it (Debian: libosmesa6) or use --backend egl");
+        }
+        OSMesaApi a;
+        a.create = symbol<decltype(a.create)>(lib, "OSMesaCreateContextAttribs");
+        a.make_current = symbol<decltype(a.make_current)>(lib, "OSMesaMakeCurrent");
+        a.get_proc_address = symbol<decltype(a.get_proc_address)>(lib, "OSMesaGetProcAddress");
+        a.destroy = symbol<decltype(a.destroy)>(lib, "OSMesaDestroyContext");
+        return a;
+    }();
+    return api;
+}
 
 class OSMesaGLContext final : public HeadlessContext {
 public:
@@ -27,19 +67,19 @@ public:
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                                OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        context_ = osmesa().create(attribs, nullptr);
         if (!context_) throw EnvironmentError("OSMesa: cannot create a 3.3 core context");
         // OSMesa needs a colour buffer to be current; we draw into our own FBO.
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
+        if (!osmesa().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
             throw EnvironmentError("OSMesa: cannot make the context current");
-        if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)))
+        if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(osmesa().get_proc_address)))
             throw EnvironmentError("OSMesa: cannot load the OpenGL functions");
         info_.backend = "osmesa";
         info_.platform = "osmesa";
         read_info();
     }
     ~OSMesaGLContext() override {
-        if (context_) OSMesaDestroyContext(context_);
+        if (context_) osmesa().destroy(context_);
     }
 
 private:
