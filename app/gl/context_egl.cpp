@@ -50,8 +50,15 @@ public:
                 devices.resize(static_cast<std::size_t>(n));
             }
         }
-        // 1. An NVIDIA device: the reason to have a GPU machine at all.
+        // 1. An NVIDIA device: the reason to have a GPU machine at all. Mesa's
+        // software device is skipped unopened: initialising it only to find
+        // it is not NVIDIA loaded, relocated and unloaded the whole driver
+        // (about 60 ms of CPU) before the surfaceless display loaded it again.
+        auto query_device_string =
+            reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
         for (EGLDeviceEXT dev : devices) {
+            if (query_device_string && has_extension(query_device_string(dev, EGL_EXTENSIONS), "EGL_MESA_device_software"))
+                continue;
             if (try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr), "device")) {
                 const char* vendor = eglQueryString(display_, EGL_VENDOR);
                 if (vendor && std::string(vendor).find("NVIDIA") != std::string::npos) {
