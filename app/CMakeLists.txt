@@ -62,7 +62,13 @@ whitted_warnings(whitted_stress)
 # The benchmark sweep: frame time and error over the trace settings, the
 # Pareto front, and the CSV, JSON and SVG it is written as.
 add_library(whitted_bench STATIC
-  bench/bench.cpp)
+  bench/list_parsing.cpp
+  bench/scene_generator.cpp
+  bench/sweep.cpp
+  bench/pareto.cpp
+  bench/format.cpp
+  bench/result_files.cpp
+  bench/plots.cpp)
 target_link_libraries(whitted_bench PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_bench)
 

@@ -1,5 +1,6 @@
 // whitted bench [SCENES...]: the speed/accuracy sweep (app/bench/bench.hpp),
 // printed as a table and written as CSV, JSON and SVG.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -29,10 +30,15 @@ std::string weight_text(double w) {
 void print_table(const bench::SweepResult& r, std::ostream& out) {
     out << "renderer: " << r.renderer << "; frame time: median of " << r.frames << " after " << r.warmup
         << " warm-up (" << r.timing << "); error: against the CPU reference at depth " << bench::kConvergedDepth
-        << ", min_weight " << bench::kConvergedMinWeight << "\n\n";
+        << ", min_weight " << bench::kConvergedMinWeight << "\n";
+    if (r.process_ms > 0)
+        out << "start-up: " << std::fixed << std::setprecision(0) << r.startup_ms << " ms (scenes and GL context); process: "
+            << std::setprecision(1) << r.process_ms / 1000.0 << " s in all; each point's set-up (program, first draw) in the "
+            << "set-up column" << std::defaultfloat << "\n";
+    out << "\n";
     out << std::left << std::setw(14) << "scene" << std::setw(10) << "size" << std::right << std::setw(5) << "depth"
         << std::setw(4) << "aa" << std::setw(10) << "min_w" << std::setw(13) << "program" << std::setw(11) << "frame ms"
-        << std::setw(10) << "Mrays/s" << std::setw(11) << "mean err" << std::setw(9) << ">2 lv" << "  front\n";
+        << std::setw(10) << "set-up ms" << std::setw(10) << "Mrays/s" << std::setw(11) << "mean err" << std::setw(9) << ">2 lv" << "  front\n";
     for (const bench::Point& p : r.points) {
         out << std::left << std::setw(14) << p.scene << std::setw(10)
             << (std::to_string(p.width) + "x" + std::to_string(p.height)) << std::right << std::setw(5) << p.depth
@@ -42,8 +48,8 @@ void print_table(const bench::SweepResult& r, std::ostream& out) {
             out << "  failed: " << p.failure << "\n";
             continue;
         }
-        out << std::fixed << std::setprecision(2) << std::setw(11) << p.frame_ms << std::setprecision(1) << std::setw(10)
-            << p.rays_per_second / 1e6 << std::setprecision(4) << std::setw(11) << p.mean_error_8bit << std::setprecision(2)
+        out << std::fixed << std::setprecision(2) << std::setw(11) << p.frame_ms << std::setprecision(0) << std::setw(10)
+            << p.setup_ms << std::setprecision(1) << std::setw(10) << p.rays_per_second / 1e6 << std::setprecision(4) << std::setw(11) << p.mean_error_8bit << std::setprecision(2)
             << std::setw(8) << p.over_2 * 100 << "%" << (p.pareto ? "  *" : "") << std::defaultfloat;
         if (p.truncated_pixels) out << "  (" << p.truncated_pixels << " pixels cut short by the driver)";
         out << "\n";
@@ -136,6 +142,10 @@ Runner add_bench_command(CLI::App& app) {
                 if (!opt->out.empty()) std::cout << "\nwrote: " << opt->out << "/bench.{csv,json,svg}\n";
             }
         };
+        const auto started = std::chrono::steady_clock::now();
+        auto ms_since = [](std::chrono::steady_clock::time_point t) {
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+        };
         std::vector<int> spheres;
         if (!opt->spheres.empty()) spheres = bench::parse_int_list("--spheres", opt->spheres, 1, 16384);
         if (!opt->out.empty()) {
@@ -176,11 +186,22 @@ Runner add_bench_command(CLI::App& app) {
 
         const std::size_t total = so.scenes.size() * so.sizes.size() * so.aas.size() * so.depths.size() *
                                   so.min_weights.size() * so.specialize.size() * so.bvh.size();
+        const double startup_ms = ms_since(started);
+        const auto sweep_start = std::chrono::steady_clock::now();
         std::size_t done = 0;
         bench::SweepResult result = bench::sweep(so, [&](const std::string& line) {
-            std::cerr << "bench: [" << ++done << "/" << total << "] " << line << "\n";
+            ++done;
+            // The time left, from the mean time a point has taken so far: later
+            // points (deeper, aa 4) cost more, so it errs on the short side.
+            const double spent = ms_since(sweep_start) / 1000.0;
+            const double left = spent / static_cast<double>(done) * static_cast<double>(total - done);
+            std::ostringstream eta;
+            eta << std::fixed << std::setprecision(0) << spent << " s spent, about " << left << " s left";
+            std::cerr << "bench: [" << done << "/" << total << "] " << line << " (" << eta.str() << ")\n";
         });
         result.backend = info.backend;
+        result.startup_ms = startup_ms;
+        result.process_ms = ms_since(started);
 
         finish(result, so.scenes.size() == 1 ? so.scenes.front().name : "");
         return 0;

@@ -1,0 +1,130 @@
+#include "bench/result_files.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "bench/pareto.hpp"
+#include "core/error.hpp"
+
+namespace whitted::bench {
+
+namespace {
+
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+}  // namespace
+
+std::string to_csv(const SweepResult& r) {
+    std::ostringstream csv;
+    csv << "scene,spheres,width,height,depth,aa,min_weight,specialize,frames,frame_ms,frame_ms_min,frame_ms_max,timing,rays,"
+           "rays_per_second,mean_error_8bit,over_2,truncated_pixels,pareto,bvh,setup_ms,failure\n";
+    csv << std::setprecision(9);
+    for (const Point& p : r.points) {
+        const double lo = p.frames_ms.empty() ? 0.0 : *std::min_element(p.frames_ms.begin(), p.frames_ms.end());
+        const double hi = p.frames_ms.empty() ? 0.0 : *std::max_element(p.frames_ms.begin(), p.frames_ms.end());
+        csv << csv_field(p.scene) << ',' << p.spheres << ',' << p.width << ',' << p.height << ',' << p.depth << ',' << p.aa << ','
+            << p.min_weight << ',' << (p.specialize ? "on" : "off") << ',' << p.frames_ms.size() << ',' << p.frame_ms << ','
+            << lo << ',' << hi << ',' << r.timing << ',' << p.rays << ',' << p.rays_per_second << ',' << p.mean_error_8bit
+            << ',' << p.over_2 << ',' << p.truncated_pixels << ',' << (p.pareto ? 1 : 0) << ',' << (p.bvh ? "on" : "off") << ',' << p.setup_ms << ',' << csv_field(p.failure) << '\n';
+    }
+    return csv.str();
+}
+
+nlohmann::json to_json(const SweepResult& r) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const Point& p : r.points) {
+        nlohmann::json j = {{"scene", p.scene}, {"width", p.width}, {"height", p.height}, {"spheres", p.spheres}, {"depth", p.depth},
+                            {"aa", p.aa}, {"min_weight", p.min_weight}, {"specialize", p.specialize},
+                            {"frames_ms", p.frames_ms}, {"frame_ms", p.frame_ms}, {"rays", p.rays},
+                            {"rays_per_second", p.rays_per_second}, {"mean_error_8bit", p.mean_error_8bit},
+                            {"over_2", p.over_2}, {"truncated_pixels", p.truncated_pixels}, {"pareto", p.pareto},
+                            {"bvh", p.bvh}, {"setup_ms", p.setup_ms}};
+        if (!p.ok()) j["failure"] = p.failure;
+        points.push_back(std::move(j));
+    }
+    return {{"renderer", r.renderer}, {"backend", r.backend}, {"gl_version", r.gl_version}, {"timing", r.timing}, {"frames", r.frames},
+            {"warmup", r.warmup}, {"startup_ms", r.startup_ms}, {"process_ms", r.process_ms}, {"converged", {{"max_depth", kConvergedDepth}, {"min_weight", kConvergedMinWeight}}},
+            {"points", points}};
+}
+
+SweepResult from_json(const nlohmann::json& j, const std::string& file) {
+    SweepResult r;
+    try {
+        r.renderer = j.value("renderer", "");
+        r.backend = j.value("backend", "");
+        r.gl_version = j.value("gl_version", "");
+        r.timing = j.value("timing", "");
+        r.frames = j.value("frames", 0);
+        r.warmup = j.value("warmup", 0);
+        r.startup_ms = j.value("startup_ms", 0.0);
+        r.process_ms = j.value("process_ms", 0.0);
+        for (const auto& q : j.at("points")) {
+            Point p;
+            p.scene = q.at("scene").get<std::string>();
+            p.spheres = q.value("spheres", 0);
+            p.width = q.at("width").get<int>();
+            p.height = q.at("height").get<int>();
+            p.depth = q.at("depth").get<int>();
+            p.aa = q.at("aa").get<int>();
+            p.min_weight = q.at("min_weight").get<double>();
+            p.specialize = q.at("specialize").get<bool>();
+            p.bvh = q.value("bvh", false);
+            p.frames_ms = q.value("frames_ms", std::vector<double>{});
+            p.frame_ms = q.at("frame_ms").get<double>();
+            p.setup_ms = q.value("setup_ms", 0.0);
+            p.rays = q.value("rays", std::uint64_t{0});
+            p.rays_per_second = q.value("rays_per_second", 0.0);
+            p.mean_error_8bit = q.at("mean_error_8bit").get<double>();
+            p.over_2 = q.value("over_2", 0.0);
+            p.truncated_pixels = q.value("truncated_pixels", std::size_t{0});
+            p.failure = q.value("failure", "");
+            r.points.push_back(std::move(p));
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(file + ": not a bench.json written by whitted bench: " + e.what());
+    }
+    mark_pareto(r.points);
+    return r;
+}
+
+void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw EnvironmentError(dir.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged;  // temporary, final
+    auto discard = [&] {
+        for (const auto& [tmp, final_path] : staged) std::filesystem::remove(tmp, ec);
+    };
+    for (const auto& [name, contents] : files) {
+        const std::filesystem::path final_path = dir / name;
+        const std::filesystem::path tmp = dir / ("." + name + ".tmp" + std::to_string(::getpid()));
+        staged.emplace_back(tmp, final_path);
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out << contents;
+        out.close();
+        if (!out) {
+            discard();
+            throw EnvironmentError(final_path.string() + ": cannot write (disk full or no permission?); nothing was written");
+        }
+    }
+    // Renames within one directory: each file is either old or whole.
+    for (const auto& [tmp, final_path] : staged) {
+        std::filesystem::rename(tmp, final_path, ec);
+        if (ec) {
+            discard();
+            throw EnvironmentError(final_path.string() + ": cannot rename the temporary file: " + ec.message());
+        }
+    }
+}
+
+}  // namespace whitted::bench
