@@ -37,7 +37,7 @@ whitted_test(image_compare_test image_compare_test.cpp LIBS whitted_core PREFIX 
 # Issue 14: PNG and EXR through libpng and OpenEXR give OpenImageIO's values;
 # other formats through the plugin (built beside the tests, in build/lib).
 whitted_test(image_io_test image_io_test.cpp LIBS whitted_core OpenImageIO::OpenImageIO ZLIB::ZLIB PREFIX image_io.)
-add_dependencies(image_io_test whitted_oiio)
+add_dependencies(image_io_test whitted whitted_oiio)
 
 # The numerical stress suite (scenes/stress/suite.json): one CTest per case,
 # each asserting its bound; then the negative control.

@@ -298,4 +298,43 @@ TEST(ImageIo, OtherFormatsAreReadThroughThePlugin) {
     }
 }
 
+// Without the plugin beside it (a copy of whitted alone in a directory),
+// a .hdr is an environment error naming the file, the format, where it
+// looked and the fix; PNG and EXR still work, since they never need it.
+TEST(ImageIo, WithoutThePluginOtherFormatsNameTheFormatAndTheFix) {
+    TempDir dir;
+    fs::create_directories(dir / "bin");
+    const fs::path exe = dir / "bin" / "whitted";
+    fs::copy_file(WHITTED_BINARY, exe);
+    std::vector<float> px(4 * 3, 0.5f);
+    oiio_write(dir / "a.hdr", 2, 2, 3, OIIO::TypeDesc::FLOAT, px.data());
+    const whitted::test::Result r =
+        whitted::test::run_shell(whitted::test::quote(exe.string()) + " compare " + whitted::test::quote((dir / "a.hdr").string()) +
+                                 " " + whitted::test::quote((dir / "a.hdr").string()));
+    EXPECT_EQ(r.status, 3) << r.err;
+    const std::string lib = (dir / "lib" / "libwhitted_oiio.so").string();
+    EXPECT_EQ(r.err, "whitted: reading " + (dir / "a.hdr").string() +
+                         " (a .hdr file) needs whitted's OpenImageIO plugin libwhitted_oiio.so, which cannot be loaded: " + lib +
+                         " (missing), " + (dir / "bin" / "libwhitted_oiio.so").string() +
+                         " (missing); build it (cmake --build build --target whitted_oiio) or install OpenImageIO (Debian: "
+                         "libopenimageio-dev), or use a .png or .exr file\n");
+    // The same copy with the plugin in ../lib reads it.
+    fs::create_directories(dir / "lib");
+    fs::copy_file(fs::path(WHITTED_BINARY).parent_path().parent_path() / "lib" / "libwhitted_oiio.so", lib);
+    const whitted::test::Result ok =
+        whitted::test::run_shell(whitted::test::quote(exe.string()) + " compare " + whitted::test::quote((dir / "a.hdr").string()) +
+                                 " " + whitted::test::quote((dir / "a.hdr").string()));
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    // PNG and EXR need no plugin.
+    fs::remove(lib);
+    whitted::write_image(Image(3, 2), dir / "a.png");
+    whitted::write_image(Image(3, 2), dir / "a.exr");
+    for (const char* f : {"a.png", "a.exr"}) {
+        const whitted::test::Result r2 = whitted::test::run_shell(whitted::test::quote(exe.string()) + " compare " +
+                                                                  whitted::test::quote((dir / f).string()) + " " +
+                                                                  whitted::test::quote((dir / f).string()));
+        EXPECT_EQ(r2.status, 0) << f << ": " << r2.err;
+    }
+}
+
 }  // namespace

@@ -34,7 +34,7 @@ Image contact_sheet(const std::vector<LabelledFrame>& frames, int columns, const
     const int rows = (static_cast<int>(frames.size()) + columns - 1) / columns;
     const int W = kGap + columns * (w + kGap), H = kTitleRows + rows * (h + kLabelRows + kGap);
 
-    const whitted_image_plugin& plugin = image_plugin("the contact sheet's labels");
+    const whitted_image_plugin& plugin = image_plugin("drawing the contact sheet's labels");
     Image sheet(W, H);
     const float dark[3] = {0.08f, 0.08f, 0.09f};
     for (std::size_t p = 0; p < sheet.rgb.size(); p += 3) std::copy(dark, dark + 3, sheet.rgb.begin() + static_cast<std::ptrdiff_t>(p));
