@@ -25,6 +25,8 @@ void text(const whitted_image_plugin& plugin, Image& sheet, int x, int y, const 
 }
 }  // namespace
 
+void require_label_plugin() { image_plugin("drawing the contact sheet's labels"); }
+
 Image contact_sheet(const std::vector<LabelledFrame>& frames, int columns, const std::string& title) {
     if (frames.empty()) throw InputError("contact sheet: no frames");
     const int w = frames[0].image.width, h = frames[0].image.height;

@@ -14,6 +14,11 @@ struct LabelledFrame {
     Image image;
 };
 
+// Loads the OpenImageIO plugin the labels need (core/image_plugin.hpp), so
+// that a missing plugin is reported before the frames are rendered. Throws
+// EnvironmentError naming the fix.
+void require_label_plugin();
+
 // All frames must have the same size. Throws EnvironmentError when no font
 // can be found for the labels (Debian: fonts-dejavu-core).
 Image contact_sheet(const std::vector<LabelledFrame>& frames, int columns, const std::string& title);

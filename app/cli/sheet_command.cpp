@@ -34,6 +34,7 @@ Runner add_sheet_command(CLI::App& app) {
         Scene scene = load_with_flags(opt->scene);
         check_output_path(opt->output);
         if (opt->depths.empty()) throw Error(ExitCode::Usage, "--depths: give at least one depth");
+        classroom::require_label_plugin();  // before the frames: the labels need it
         auto backend = opt->scene.backend == "egl" ? gl::Backend::Egl : opt->scene.backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
         auto context = gl::create_headless_context(backend);
 

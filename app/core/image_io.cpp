@@ -71,7 +71,8 @@ void check_output_path(const std::filesystem::path& path) {
 }
 
 void check_declared_size(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height) {
-    if (width >= 1 && height >= 1 && width <= kMaxImageFilePixels && height <= kMaxImageFilePixels &&
+    if (width < 1 || height < 1) throw InputError(path.string() + ": the image is empty");
+    if (width <= kMaxImageFilePixels && height <= kMaxImageFilePixels &&
         width * height <= kMaxImageFilePixels)
         return;
     throw InputError(path.string() + ": the image declares " + std::to_string(width) + " x " + std::to_string(height) +

@@ -38,8 +38,8 @@ void write_image(const Image& image, const std::filesystem::path& path);
 // kMaxImageFilePixels), EnvironmentError when the plugin is needed and missing.
 Image read_image(const std::filesystem::path& path);
 
-// Throws the InputError for a file whose header declares width x height
-// pixels when that is more than kMaxImageFilePixels (or not positive).
+// Throws InputError for a file whose header declares width x height pixels
+// when that is more than kMaxImageFilePixels, or none.
 void check_declared_size(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height);
 
 }  // namespace whitted
