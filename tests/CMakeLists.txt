@@ -22,7 +22,7 @@ function(whitted_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" ${labels})
 endfunction()
 
-whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl GL)
+whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl OpenImageIO::OpenImageIO GL)
 whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json GL)
 add_dependencies(backend_test whitted)
 
@@ -36,6 +36,10 @@ add_dependencies(explain_test whitted)
 # Issue 13: inputs checked before use, outputs that never replace one, signals, strict JSON.
 whitted_test(file_safety_test file_safety_test.cpp LIBS whitted_core PREFIX file_safety.)
 whitted_test(image_compare_test image_compare_test.cpp LIBS whitted_core PREFIX image_compare.)
+# Issue 14: PNG and EXR through libpng and OpenEXR give OpenImageIO's values;
+# other formats through the plugin (built beside the tests, in build/lib).
+whitted_test(image_io_test image_io_test.cpp LIBS whitted_core OpenImageIO::OpenImageIO ZLIB::ZLIB PREFIX image_io.)
+add_dependencies(image_io_test whitted whitted_oiio)
 
 # The numerical stress suite (scenes/stress/suite.json): one CTest per case,
 # each asserting its bound; then the negative control.
@@ -66,6 +70,7 @@ whitted_test(course_mode_test course_mode_test.cpp LIBS whitted_gl whitted_refer
 add_dependencies(course_mode_test whitted)
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
+whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench PREFIX bench_plot.)
 add_dependencies(bench_test whitted)
 whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)
 # The speed-only program variants (the scene copy, its constants, the one-sample program) keep the bits.

@@ -35,6 +35,7 @@ Runner add_sheet_command(CLI::App& app) {
         if (opt->depths.empty()) throw Error(ExitCode::Usage, "--depths: give at least one depth");
         check_output_path(opt->output);
         OutputFile output(opt->output, "contact sheet");  // reserved before the frames
+        classroom::require_label_plugin();  // before the frames: the labels need it
         auto backend = opt->scene.backend == "egl" ? gl::Backend::Egl : opt->scene.backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
         auto context = gl::create_headless_context(backend);
 

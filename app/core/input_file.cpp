@@ -77,10 +77,11 @@ void check_stat(const struct stat& st, const std::filesystem::path& file, std::s
 
 std::string size_in_words(std::uintmax_t bytes) {
     char buf[64];
-    if (bytes < 10000) std::snprintf(buf, sizeof buf, "%ju bytes", bytes);
-    else if (bytes < 10'000'000) std::snprintf(buf, sizeof buf, "%.1f kB", static_cast<double>(bytes) / 1e3);
-    else if (bytes < 10'000'000'000ull) std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / 1e6);
-    else std::snprintf(buf, sizeof buf, "%.1f GB", static_cast<double>(bytes) / 1e9);
+    const double b = static_cast<double>(bytes);
+    if (bytes < 10 * 1024) std::snprintf(buf, sizeof buf, "%ju bytes", bytes);
+    else if (bytes < 10ull << 20) std::snprintf(buf, sizeof buf, "%.1f KiB", b / 1024.0);
+    else if (bytes < 10ull << 30) std::snprintf(buf, sizeof buf, "%.1f MiB", b / 1048576.0);
+    else std::snprintf(buf, sizeof buf, "%.1f GiB", b / 1073741824.0);
     return buf;
 }
 
