@@ -346,7 +346,7 @@ TEST(Errors, ReferenceOutputInMissingDirectoryExitsOne) {
     const Result r = whitted({"reference", kSeed.string(), "--width", "8", "--height", "6", "-o", output.string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(r.err, "whitted: " + output.string() + ": the output directory " + output.parent_path().string() +
-                         " does not exist (create it first)\n");
+                         " does not exist (create it first); nothing was written\n");
     EXPECT_TRUE(entries(dir.path()).empty());
 }
 

@@ -131,14 +131,14 @@ Runner add_bench_command(CLI::App& app) {
                 if (!only_scene.empty()) title += " (" + only_scene + ")";
                 std::vector<std::pair<std::string, std::string>> outputs = {
                     {"bench.csv", bench::to_csv(result)},
-                    {"bench.json", bench::to_json(result).dump(2) + "\n"},
+                    {"bench.json", bench::to_json(result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"},
                     {"bench.svg", bench::pareto_svg(result, title)},
                 };
                 if (std::string scaling = bench::scaling_svg(result); !scaling.empty()) outputs.emplace_back("scaling.svg", scaling);
                 bench::write_files_atomically(opt->out, outputs);
             }
             if (opt->json) {
-                std::cout << bench::to_json(result).dump() << "\n";
+                std::cout << bench::to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
             } else {
                 print_table(result, std::cout);
                 if (!opt->out.empty()) std::cout << "\nwrote: " << opt->out << "/bench.{csv,json,svg}\n";

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
+#include "core/printable.hpp"
 
 namespace whitted::cli {
 
@@ -137,10 +138,10 @@ Runner add_compare_command(CLI::App& app) {
                 {"failures", failures},
             };
             if (!opt->diff.empty()) j["diff"] = std::filesystem::absolute(opt->diff).string();
-            std::cout << j.dump() << "\n";
+            std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         } else {
-            std::cout << "A (test):      " << opt->test << "\n"
-                      << "B (reference): " << opt->reference << "\n"
+            std::cout << "A (test):      " << printable(opt->test) << "\n"
+                      << "B (reference): " << printable(opt->reference) << "\n"
                       << "size:          " << r.width << "x" << r.height << "\n"
                       << std::fixed << std::setprecision(4)
                       << "mean |A-B|:    " << r.mean_abs_8bit << " levels, " << std::setprecision(6) << r.mean_abs_linear << " linear\n"
@@ -156,7 +157,7 @@ Runner add_compare_command(CLI::App& app) {
                       << "off > 8:       " << percent(r.over_8) << "\n"
                       << "outside 3x3:   " << percent(r.outside_neighbourhood) << " (tolerance " << r.neighbourhood_tolerance << " levels)\n"
                       << "NaN / Inf:     A " << r.nan_a << " / " << r.inf_a << ", B " << r.nan_b << " / " << r.inf_b << "\n";
-            if (!opt->diff.empty()) std::cout << "diff:          " << opt->diff << "\n";
+            if (!opt->diff.empty()) std::cout << "diff:          " << printable(opt->diff) << "\n";
             std::cout << (pass ? "result:        pass\n" : "result:        FAIL\n");
             for (const auto& f : failures) std::cout << "  failed " << f << "\n";
         }

@@ -254,7 +254,7 @@ Runner add_explain_command(CLI::App& app) {
 
         const RayTree tree = reference::explain_pixel(scene, x, y, sx, sy);
         if (opt->json)
-            std::cout << to_json(scene, tree).dump() << "\n";
+            std::cout << to_json(scene, tree).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         else
             print_text(std::cout, scene, tree);
         return 0;

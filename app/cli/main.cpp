@@ -18,20 +18,31 @@ using namespace whitted;
 // "whitted: " prefix, and no control character from the input obeyed.
 void report(const std::string& message) { std::cerr << "whitted: " << printable(message, /*keep_newlines=*/true) << "\n"; }
 
-// CLI11 converts "nan" and "inf" to doubles and its Range checks let NaN
-// through (every comparison with it is false): every number option takes
-// finite values only.
-void require_finite_numbers(CLI::App& app) {
+// Checks CLI11 does not make, added to every option of every subcommand:
+// an option that takes a value takes a non-empty one (`--width ''` was
+// silently ignored); CLI11 converts "nan" and "inf" to doubles and its Range
+// checks let NaN through (every comparison with it is false), so number
+// options take finite values only; and "-1" wraps around into an unsigned
+// count, so those take non-negative values.
+void add_value_checks(CLI::App& app) {
+    static const CLI::Validator non_empty(
+        [](std::string& text) -> std::string { return text.empty() ? "needs a value, not an empty string" : std::string(); },
+        "", "non-empty");
     static const CLI::Validator finite(
         [](std::string& text) -> std::string {
             double v = 0.0;
             if (CLI::detail::lexical_cast(text, v) && !std::isfinite(v)) return "must be a finite number, not " + text;
             return {};
         },
-        "FINITE", "finite");
-    for (CLI::Option* o : app.get_options())
-        if (o->get_type_name().find("FLOAT") != std::string::npos) o->check(finite);
-    for (CLI::App* sub : app.get_subcommands({})) require_finite_numbers(*sub);
+        "", "finite");
+    for (CLI::Option* o : app.get_options()) {
+        if (o->get_expected_min() == 0) continue;  // a flag
+        o->check(non_empty);
+        const std::string type = o->get_type_name();
+        if (type.find("FLOAT") != std::string::npos) o->check(finite);
+        if (type.find("UINT") != std::string::npos) o->check(CLI::NonNegativeNumber);
+    }
+    for (CLI::App* sub : app.get_subcommands({})) add_value_checks(*sub);
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -91,13 +102,21 @@ int main(int argc, char** argv) {
         commands.emplace_back(app.get_subcommand(name), std::move(run));
         names.emplace_back(name);
     }
-    require_finite_numbers(app);
+    add_value_checks(app);
 
     // The first word names the subcommand (the only top-level options are
     // --help and --version); CLI11 would call a misspelt one "not expected".
     if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
         report(unknown_subcommand(argv[1], names));
         return static_cast<int>(ExitCode::Usage);
+    }
+    if (argc > 1 && argv[1][0] == '-') {
+        const std::string_view flag = argv[1];
+        if (flag != "-h" && flag != "--help" && flag != "--version" && flag.rfind("--help=", 0) != 0) {
+            report("unknown option " + std::string(flag.substr(0, 80)) +
+                   " before the subcommand; the options come after it, e.g. whitted render --help");
+            return static_cast<int>(ExitCode::Usage);
+        }
     }
     try {
         app.parse(argc, argv);

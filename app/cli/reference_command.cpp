@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/printable.hpp"
 #include "reference/reference_tracer.hpp"
 
 namespace whitted::cli {
@@ -77,7 +78,7 @@ Runner add_reference_command(CLI::App& app) {
                   {"tir", rays.tir},
                   {"total", rays.total()}}},
             };
-            std::cout << j.dump() << "\n";
+            std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         } else {
             std::cout << "renderer: cpu-reference (double), " << result.threads << " threads\n"
                       << "image:    " << scene.width << "x" << scene.height << ", depth " << scene.trace.max_depth
@@ -85,7 +86,7 @@ Runner add_reference_command(CLI::App& app) {
                       << "frame:    " << std::fixed << std::setprecision(2) << result.wall_ms << " ms (wall)\n"
                       << "rays:     " << rays.primary << " primary, " << rays.shadow << " shadow, " << rays.reflected
                       << " reflected, " << rays.transmitted << " transmitted, " << rays.tir << " TIR\n"
-                      << "wrote:    " << opt->output << "\n";
+                      << "wrote:    " << printable(opt->output) << "\n";
         }
         return 0;
     };

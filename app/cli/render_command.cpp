@@ -111,7 +111,7 @@ Runner add_render_command(CLI::App& app) {
                              {"transmitted", r.transmitted}, {"tir", r.tir}, {"skipped", r.skipped}, {"total", r.total()},
                              {"per_second", rays_per_second(r, frame.frame_ms)}};
             }
-            std::cout << j.dump() << "\n";
+            std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         } else {
             std::cout << "renderer: " << info.renderer << " (" << info.backend << ", " << info.platform << ", OpenGL "
                       << info.major << "." << info.minor << ")\n"

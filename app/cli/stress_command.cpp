@@ -74,7 +74,7 @@ Runner add_stress_command(CLI::App& app) {
             }
         }
         if (opt->json)
-            std::cout << nlohmann::json{{"renderer", context->info().renderer}, {"naive", opt->naive}, {"pass", all}, {"cases", rows}}.dump()
+            std::cout << nlohmann::json{{"renderer", context->info().renderer}, {"naive", opt->naive}, {"pass", all}, {"cases", rows}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
                       << "\n";
         return all ? 0 : 1;
     };
