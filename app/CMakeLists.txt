@@ -55,6 +55,14 @@ add_library(whitted_viewer STATIC
   viewer/window.cpp
   viewer/file_watch.cpp
   viewer/viewer_script.cpp
+  viewer/script_runner.cpp
+  viewer/layout.cpp
+  viewer/input.cpp
+  viewer/tile_plan.cpp
+  viewer/render_session.cpp
+  viewer/inspector.cpp
+  viewer/panel_text.cpp
+  viewer/panel.cpp
   viewer/viewer.cpp)
 target_link_libraries(whitted_viewer PUBLIC whitted_gl whitted_reference glfw PkgConfig::IMGUI)
 whitted_warnings(whitted_viewer)

@@ -52,6 +52,8 @@ whitted_test(shader_vs_reference_test shader_vs_reference_test.cpp LIBS whitted_
 # The viewer needs an X server: each case starts its own Xvfb (xvfb-run -a).
 whitted_test(viewer_test viewer_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX viewer. GL)
 add_dependencies(viewer_test whitted)
+# The viewer's parts that need no display: layout, input, tiles, script, inspector geometry.
+whitted_test(viewer_parts_test viewer_parts_test.cpp LIBS whitted_viewer PREFIX viewer_parts.)
 whitted_test(camera_edit_test camera_edit_test.cpp LIBS whitted_core PREFIX camera_edit.)
 # Issue 7: --timeout, determinism, errors that name the fix, limits.
 whitted_test(hardening_test hardening_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX hardening. GL)

@@ -24,8 +24,8 @@ struct Outcome {
     std::string out;  // stdout and stderr
 };
 
-FILE* start(const std::string& args) {
-    return ::popen((kXvfb + WHITTED_BINARY + " " + args + " 2>&1").c_str(), "r");
+FILE* start(const std::string& args, const std::string& xvfb = kXvfb) {
+    return ::popen((xvfb + WHITTED_BINARY + " " + args + " 2>&1").c_str(), "r");
 }
 
 Outcome finish(FILE* p) {
@@ -37,7 +37,7 @@ Outcome finish(FILE* p) {
     return o;
 }
 
-Outcome run(const std::string& args) { return finish(start(args)); }
+Outcome run(const std::string& args, const std::string& xvfb = kXvfb) { return finish(start(args, xvfb)); }
 
 // The sum of every channel of an image written by the viewer: how bright it is overall.
 double brightness(const std::filesystem::path& png) {
@@ -286,6 +286,106 @@ TEST(Viewer, MeasuresWhatTheCourseModelCosts) {
     EXPECT_GT(tir["mean_levels"].get<double>(), 0.0);
     EXPECT_LT(tir["mean_levels"].get<double>(), all["mean_levels"].get<double>());
     EXPECT_EQ(none["mean_levels"].get<double>(), 0.0);
+}
+
+
+// Issue 15: the viewer never shows a wrong frame silently. At depth 16 and
+// aa 2 llvmpipe's loop budget cuts the glass sphere's ray trees short;
+// `render` refuses that frame, and the viewer counts the same pixels,
+// reports them, can highlight them, and refuses the screenshot the same way.
+TEST(Viewer, PixelsTheDriverCutShortAreReportedHighlightedAndTheScreenshotRefused) {
+    TempDir dir;
+    const std::string size = " --width 160 --height 120 --depth 16 --aa 2";
+    Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + size + " -o " + (dir / "r.png").string() + " 2>&1").c_str(), "r"));
+    ASSERT_EQ(r.status, 3) << r.out;
+    const auto of = r.out.find(" of 19200 pixels");
+    ASSERT_NE(of, std::string::npos) << r.out;
+    const long cut = std::stol(r.out.substr(r.out.rfind(' ', of - 1) + 1));
+    ASSERT_GT(cut, 0);
+
+    const auto shot = dir / "shot.png", window = dir / "window.png";
+    Outcome o = run("view scenes/seed.json" + size + " --json --script " +
+                    script(dir, "frames 1\nhighlight on\nwindow_shot " + window.string() + "\nscreenshot " + shot.string() + "\nquit\n").string());
+    EXPECT_EQ(o.status, 3) << o.out;
+    EXPECT_FALSE(std::filesystem::exists(shot));
+    EXPECT_NE(o.out.find("cut short"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("No image was written"), std::string::npos) << o.out;
+    auto j = summary(o.out);
+    EXPECT_EQ(j["cut_short_pixels"].get<long>(), cut);
+    bool reported = false;
+    for (const auto& e : j["errors"]) reported |= e.get<std::string>().find(std::to_string(cut) + " of 19200 pixels") != std::string::npos;
+    EXPECT_TRUE(reported) << j["errors"];
+    // Highlighted: magenta where the picture has none of its own.
+    const Image w = read_image(window);
+    std::size_t magenta = 0;
+    for (std::size_t i = 0; i < w.rgb.size(); i += 3) magenta += w.rgb[i] == 1.0f && w.rgb[i + 1] == 0.0f && w.rgb[i + 2] == 1.0f;
+    EXPECT_GE(magenta, static_cast<std::size_t>(cut));
+}
+
+// Issue 15: however heavy the frame, the window refreshes and every input
+// arrives. A depth-16 aa-4 pass is drawn a few tiles per refresh while a key
+// tap, a click, the panel hidden and shown, a drag and a wheel notch arrive
+// in between; each is applied while the pass is under way, and the drag and
+// the wheel move the camera exactly as the script's orbit and zoom would.
+TEST(Viewer, StaysResponsiveAndLosesNoInputDuringAHeavyFrame) {
+    TempDir dir;
+    const std::string text =
+        "depth 16\naa 4\npasses 1\nrefreshes 5\nkey H\nrefreshes 3\nclick 80 60\nrefreshes 3\nkey Tab\nrefreshes 2\n"
+        "key Tab\nrefreshes 3\ndrag left 20 20 40 20\nrefreshes 3\nscroll 1\nrefreshes 3\nwait\nquit\n";
+    Outcome o = run("view scenes/seed.json --width 160 --height 120 --json --script " + script(dir, text).string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    const auto& in = j["input"];
+    EXPECT_EQ(in["events"], 15);  // 2 per key, 3 for the click, 4 for the drag, 2 for the wheel
+    EXPECT_EQ(in["highlight_toggles"], 1);
+    EXPECT_EQ(in["picks"], 1);
+    EXPECT_EQ(in["panel_toggles"], 2);
+    EXPECT_EQ(in["orbits"], 1);
+    EXPECT_EQ(in["zooms"], 1);
+    EXPECT_EQ(in["during_pass"], 6);  // all of them while the heavy pass was being drawn
+    EXPECT_EQ(j["highlight"], true);
+    EXPECT_EQ(j["panel"]["visible"], true);
+    EXPECT_EQ(j["inspected"]["x"], 80);
+    EXPECT_EQ(j["inspected"]["y"], 60);
+    EXPECT_EQ(j["frames"], 1);
+    // The UI loop went round many times while the pass progressed.
+    EXPECT_GE(j["refreshes_in_pass"].get<long>(), 40) << j.dump();
+    EXPECT_GT(j["tiles"].get<int>(), 40);
+    std::printf("heavy frame: pass %.0f ms in %ld refreshes, %d tiles; UI refresh median %.1f ms, p95 %.1f ms, max %.1f ms\n",
+                j["last_pass_ms"].get<double>(), j["refreshes_in_pass"].get<long>(), j["tiles"].get<int>(),
+                j["ui_ms"]["median"].get<double>(), j["ui_ms"]["p95"].get<double>(), j["ui_ms"]["max"].get<double>());
+    // The same camera moves made by script commands.
+    Outcome s = run("view scenes/seed.json --width 160 --height 120 --depth 1 --json --script " +
+                    script(dir, "orbit -6 0\nzoom 0.9\nframes 1\nquit\n").string());
+    ASSERT_EQ(s.status, 0) << s.out;
+    EXPECT_EQ(summary(s.out)["camera"], j["camera"]);
+}
+
+// Issue 15: the first window fits a 1280x800 screen even for a 1280x960
+// image (scaled to fit, its size shown), and the panel's text stays inside
+// the panel at content scales 1 and 2, narrow and wide.
+TEST(Viewer, TheWindowFitsTheScreenAndThePanelItsText) {
+    TempDir dir;
+    Outcome o = run("view scenes/seed.json --width 1280 --height 960 --depth 1 --json --script " +
+                        script(dir, "frames 1\ninspect 600 500\nrefreshes 2\nwindow_shot " + (dir / "big.png").string() + "\nquit\n").string(),
+                    "xvfb-run -a -s '-screen 0 1280x800x24' ");
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    EXPECT_LE(j["window"][0].get<int>(), j["work_area"][2].get<int>());
+    EXPECT_LE(j["window"][1].get<int>(), j["work_area"][3].get<int>());
+    EXPECT_LE(j["work_area"][3].get<int>(), 800);
+    EXPECT_LT(j["view"]["scale"].get<double>(), 1.0);
+    EXPECT_EQ(j["panel"]["overflows"], 0);
+
+    std::string text = "course all on\nframes 1\ninspect 480 240\n";
+    for (const char* step : {"ui_scale 2\n", "window_size 700 500\n", "ui_scale 1\n", "panel_width 200\n", "window_size 1200 900\n"})
+        text += std::string(step) + "refreshes 3\n";
+    text += "window_shot " + (dir / "scaled.png").string() + "\nquit\n";
+    Outcome p = run("view scenes/seed.json --depth 1 --json --script " + script(dir, text).string());
+    ASSERT_EQ(p.status, 0) << p.out;
+    auto k = summary(p.out);
+    EXPECT_EQ(k["panel"]["overflows"], 0) << k["panel"];
+    EXPECT_EQ(k["window"][0], 1200);
 }
 
 }  // namespace

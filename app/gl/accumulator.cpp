@@ -20,18 +20,18 @@ void make_target(GLuint& tex, GLuint& fbo, int w, int h) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw EnvironmentError("the GL cannot render into an RGBA32F framebuffer");
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-Image read_texture(GLuint fbo, int w, int h, float scale) {
+std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
     std::vector<float> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, px.data());
+    glReadPixels(x, y, w, h, GL_RGBA, GL_FLOAT, px.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    Image img(w, h);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * static_cast<std::size_t>(h); ++i)
-        for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = scale == 1.0f ? px[i * 4 + c] : px[i * 4 + c] * scale;
-    return img;
+    return px;
 }
 
 }  // namespace
@@ -47,80 +47,120 @@ Accumulator::~Accumulator() {
     glDeleteVertexArrays(1, &vao_);
     glDeleteTextures(1, &sample_tex_);
     glDeleteTextures(1, &accum_tex_);
+    glDeleteTextures(1, &mask_tex_);
     glDeleteFramebuffers(1, &sample_fbo_);
     glDeleteFramebuffers(1, &accum_fbo_);
 }
 
-void Accumulator::render_into_sample(RenderPass& pass, int aa, float ox, float oy) {
-    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
-    pass.draw(0, 0, width_, height_, aa, ox, oy);
+void Accumulator::resize(int w, int h) {
+    if (w == width_ && h == height_) return;
+    width_ = w, height_ = h;
+    make_target(sample_tex_, sample_fbo_, w, h);
+    make_target(accum_tex_, accum_fbo_, w, h);
+    if (!mask_tex_) glGenTextures(1, &mask_tex_);
+    glBindTexture(GL_TEXTURE_2D, mask_tex_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    cut_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+    cut_count_ = 0;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, w, h, 0, GL_RED, GL_UNSIGNED_BYTE, cut_.data());
+    check_errors("the viewer's buffers");
 }
 
-void Accumulator::blit(GLuint texture, int x, int y, int w, int h, float scale, bool flip) {
+void Accumulator::clear_cut_short() {
+    if (cut_count_ == 0) return;
+    std::fill(cut_.begin(), cut_.end(), std::uint8_t{0});
+    cut_count_ = 0;
+    glBindTexture(GL_TEXTURE_2D, mask_tex_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_, height_, GL_RED, GL_UNSIGNED_BYTE, cut_.data());
+}
+
+void Accumulator::blit(GLuint texture, int x, int y, int w, int h, float scale, int mode) {
     glUseProgram(present_->id());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, mask_tex_);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, texture);
     glUniform1i(present_->uniform("u_image"), 0);
+    glUniform1i(present_->uniform("u_mask"), 1);
     glUniform2f(present_->uniform("u_origin"), static_cast<float>(x), static_cast<float>(y));
     glUniform2f(present_->uniform("u_size"), static_cast<float>(w), static_cast<float>(h));
     glUniform1f(present_->uniform("u_scale"), scale);
-    glUniform1i(present_->uniform("u_flip"), flip ? 1 : 0);
+    glUniform1i(present_->uniform("u_mode"), mode);
     glViewport(x, y, w, h);
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
 }
 
-void Accumulator::add_sample(float weight) {
+std::size_t Accumulator::draw_tile(RenderPass& pass, const TileRect& r, bool first, int aa, float ox, float oy) {
+    // The pass covers the whole sample buffer; the scissor keeps all but the
+    // tile's fragments from running. Texture row r is image row r.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(r.x, r.y, r.w, r.h);
+    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
+    pass.draw(0, 0, width_, height_, aa, ox, oy);
     glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    blit(sample_tex_, 0, 0, width_, height_, weight, false);
-    glDisable(GL_BLEND);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
-void Accumulator::restart(RenderPass& pass) {
-    const Scene& s = pass.scene();
-    if (s.width != width_ || s.height != height_) {
-        width_ = s.width, height_ = s.height;
-        make_target(sample_tex_, sample_fbo_, width_, height_);
-        make_target(accum_tex_, accum_fbo_, width_, height_);
+    if (first) {
+        glDisable(GL_BLEND);  // the first pass replaces the old picture
+    } else {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
     }
-    render_into_sample(pass, s.trace.aa, 0.5f, 0.5f);
-    glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT);
-    samples_ = s.trace.aa * s.trace.aa;
-    refinements_ = 0;
-    add_sample(static_cast<float>(samples_));  // the first frame is the mean of aa^2 samples
-    check_errors("the viewer's first frame");
+    blit(sample_tex_, 0, 0, width_, height_, first ? static_cast<float>(aa * aa) : 1.0f, 0);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    // Reading the tile back waits for it, and tells which pixels were cut short.
+    tile_ = read_rgba(sample_fbo_, r.x, r.y, r.w, r.h);
+    std::size_t cut = 0;
+    bool new_cut = false;
+    for (int row = 0; row < r.h; ++row)
+        for (int col = 0; col < r.w; ++col) {
+            if (tile_[(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col)) * 4 + 3] >= 0.5f)
+                continue;
+            ++cut;
+            std::uint8_t& m = cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x + col)];
+            if (!m) m = 255, ++cut_count_, new_cut = true;
+        }
+    if (new_cut) {
+        std::vector<std::uint8_t> sub(static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h));
+        for (int row = 0; row < r.h; ++row)
+            std::copy_n(&cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x)],
+                        r.w, &sub[static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w)]);
+        glBindTexture(GL_TEXTURE_2D, mask_tex_);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.w, r.h, GL_RED, GL_UNSIGNED_BYTE, sub.data());
+    }
+    check_errors("drawing a tile of the viewer's picture");
+    return cut;
 }
 
-void Accumulator::refine(RenderPass& pass, float ox, float oy) {
-    render_into_sample(pass, 1, ox, oy);
-    add_sample(1.0f);
-    ++samples_;
-    ++refinements_;
-}
-
-void Accumulator::present(int window_width, int window_height, int x, int y, int w, int h) {
-    // Letterbox: the largest rectangle of the image's aspect in the area.
-    const double scale = std::min(static_cast<double>(w) / width_, static_cast<double>(h) / height_);
-    view_w = std::max(1, static_cast<int>(width_ * scale));
-    view_h = std::max(1, static_cast<int>(height_ * scale));
-    view_x = x + (w - view_w) / 2;
-    view_y = y + (h - view_h) / 2;
+void Accumulator::present(int window_width, int window_height, int x, int y, int w, int h, bool highlight) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, window_width, window_height);
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    blit(accum_tex_, view_x, view_y, view_w, view_h, 1.0f / static_cast<float>(samples_), true);
+    blit(accum_tex_, x, y, w, h, 1.0f, highlight ? 2 : 1);
+}
+
+Image Accumulator::first_pass() const {
+    const std::vector<float> px = read_rgba(sample_fbo_, 0, 0, width_, height_);
+    Image img(width_, height_);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); ++i)
+        for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = px[i * 4 + c];
+    return img;
 }
 
 Image Accumulator::mean() const {
-    if (refinements_ == 0) return read_texture(sample_fbo_, width_, height_, 1.0f);
-    return read_texture(accum_fbo_, width_, height_, 1.0f / static_cast<float>(samples_));
+    const std::vector<float> px = read_rgba(accum_fbo_, 0, 0, width_, height_);
+    Image img(width_, height_);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); ++i) {
+        const float n = px[i * 4 + 3];
+        for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = n > 0 ? px[i * 4 + c] / n : 0.0f;
+    }
+    return img;
 }
 
 }  // namespace whitted::gl

@@ -1,16 +1,27 @@
-// Progressive refinement for the viewer: each frame of the render pass is
-// added, with the number of samples it stands for, into a float buffer; the
-// screen shows the running mean. The first frame after a change is the
-// scene's own aa grid, exactly as the headless render makes it.
+// Progressive refinement for the viewer, tile by tile: a pass of the render
+// pass (the scene's aa grid, or one jittered sample per pixel) is drawn into
+// a sample buffer one scissored rectangle at a time and added, with the
+// number of samples it stands for, into a float accumulation buffer whose
+// alpha counts each pixel's samples; the screen shows each pixel's mean. A
+// picture's first pass replaces what it covers, so until a tile is redrawn
+// the screen keeps the previous picture there. Pixels the driver cut short
+// (the shader's alpha 0) are counted and can be highlighted.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/image.hpp"
 #include "program.hpp"
 #include "render_pass.hpp"
 
 namespace whitted::gl {
+
+// Image pixels [x, x + w) x [y, y + h), row 0 the top.
+struct TileRect {
+    int x = 0, y = 0, w = 0, h = 0;
+};
 
 class Accumulator {
 public:
@@ -19,33 +30,38 @@ public:
     Accumulator(const Accumulator&) = delete;
     Accumulator& operator=(const Accumulator&) = delete;
 
-    // Starts over at the scene's size and draws its aa grid (the headless frame).
-    void restart(RenderPass& pass);
-    // Adds one jittered sample per pixel at offset (ox, oy) in [0, 1)^2.
-    void refine(RenderPass& pass, float ox, float oy);
-    // Clears the window's framebuffer and draws the running mean into the
-    // area (x, y, w, h) of it, letterboxed.
-    void present(int window_width, int window_height, int x, int y, int w, int h);
+    // Makes the buffers w x h (cleared when the size changes).
+    void resize(int w, int h);
+    // Forgets which pixels were cut short (a new picture).
+    void clear_cut_short();
+    // Draws `r` of one pass and adds it in: first (the picture's first pass,
+    // the aa grid at offset 0.5) replaces, a refinement adds. Waits for the
+    // GL (it reads the tile back). Returns the tile's pixels cut short.
+    std::size_t draw_tile(RenderPass& pass, const TileRect& r, bool first, int aa, float ox, float oy);
+    // Clears the window's framebuffer and draws each pixel's mean into the
+    // window rectangle (x, y, w, h) (GL's, y up); with `highlight` the pixels
+    // cut short are magenta.
+    void present(int window_width, int window_height, int x, int y, int w, int h, bool highlight);
 
-    // The running mean; with no refinement yet, the first frame exactly.
+    // The sample buffer: after a complete first pass, exactly the headless frame.
+    Image first_pass() const;
+    // Each pixel's mean of the samples added so far.
     Image mean() const;
-    int samples_per_pixel() const { return samples_; }
-    int refinements() const { return refinements_; }
+    // Pixels cut short since clear_cut_short().
+    std::size_t cut_short() const { return cut_count_; }
     int width() const { return width_; }
     int height() const { return height_; }
-    // The rectangle present() used, in window pixels (for mouse picking).
-    int view_x = 0, view_y = 0, view_w = 1, view_h = 1;
 
 private:
-    void render_into_sample(RenderPass& pass, int aa, float ox, float oy);
-    void add_sample(float weight);
-    void blit(GLuint texture, int x, int y, int w, int h, float scale, bool flip);
+    void blit(GLuint texture, int x, int y, int w, int h, float scale, int mode);
 
     std::unique_ptr<Program> present_;
     GLuint vao_ = 0;
-    GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0;
+    GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
     int width_ = 0, height_ = 0;
-    int samples_ = 0, refinements_ = 0;
+    std::vector<std::uint8_t> cut_;  // 255 where a sample was cut short, row 0 the top
+    std::size_t cut_count_ = 0;
+    std::vector<float> tile_;        // read-back scratch
 };
 
 }  // namespace whitted::gl

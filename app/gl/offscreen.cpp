@@ -91,12 +91,18 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline) {
     return frame;
 }
 
+std::string cut_short_message(std::size_t truncated, std::size_t total, const std::string& renderer) {
+    return std::to_string(truncated) + " of " + std::to_string(total) + " pixels traced more rays than " + renderer +
+           " lets one pixel's loops run (llvmpipe: 65535 iterations in all) and were cut short;"
+           " lower --depth, raise --min-weight (1/255 is POV-Ray's default), or use a GPU";
+}
+
 void require_complete(const Frame& frame, const std::string& renderer) {
     if (frame.truncated_pixels == 0) return;
-    throw EnvironmentError(std::to_string(frame.truncated_pixels) + " of " +
-                           std::to_string(frame.image.width * frame.image.height) + " pixels traced more rays than " +
-                           renderer + " lets one pixel's loops run (llvmpipe: 65535 iterations in all) and were cut short;"
-                           " lower --depth, raise --min-weight (1/255 is POV-Ray's default), or use a GPU. No image was written");
+    throw EnvironmentError(cut_short_message(frame.truncated_pixels,
+                                             static_cast<std::size_t>(frame.image.width) * static_cast<std::size_t>(frame.image.height),
+                                             renderer) +
+                           ". No image was written");
 }
 
 bool timer_query_is_reliable(const std::string& renderer) {

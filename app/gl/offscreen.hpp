@@ -34,6 +34,10 @@ struct Frame {
 
 // Throws EnvironmentError naming the limit when `frame` has truncated pixels.
 void require_complete(const Frame& frame, const std::string& renderer);
+// What require_complete says (without "No image was written"): how many of
+// `total` pixels were cut short, by which limit, and the fix. The viewer
+// shows it too.
+std::string cut_short_message(std::size_t truncated, std::size_t total, const std::string& renderer);
 
 // Whether the renderer's GL_TIME_ELAPSED measures real work.
 bool timer_query_is_reliable(const std::string& renderer);

@@ -1,20 +1,19 @@
 #include "viewer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <thread>
+#include <optional>
 
-#include <glm/geometric.hpp>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <nlohmann/json.hpp>
 
-#include "core/camera.hpp"
 #include "core/camera_orbit.hpp"
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
@@ -22,104 +21,21 @@
 #include "core/scene_loader.hpp"
 #include "core/scene_writer.hpp"
 #include "file_watch.hpp"
-#include "gl/accumulator.hpp"
 #include "gl/offscreen.hpp"
-#include "gl/shader_source.hpp"
+#include "inspector.hpp"
+#include "input.hpp"
+#include "layout.hpp"
+#include "panel.hpp"
+#include "panel_text.hpp"
 #include "reference/ray_tree.hpp"
+#include "render_session.hpp"
+#include "script_runner.hpp"
 #include "window.hpp"
 
 namespace whitted::viewer {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Halton (2, 3): well-spread jitter offsets for progressive samples.
-float halton(int index, int base) {
-    float f = 1.0f, r = 0.0f;
-    for (int i = index; i > 0; i /= base) {
-        f /= static_cast<float>(base);
-        r += f * static_cast<float>(i % base);
-    }
-    return r;
-}
-
-// The inspector's lines, projected into the image rectangle's NDC.
-class Overlay {
-public:
-    Overlay() {
-        const auto dir = gl::shader_dir();
-        program_ = std::make_unique<gl::Program>(gl::assemble_shader(dir / "overlay.vert.glsl", ""),
-                                                 gl::assemble_shader(dir / "overlay.frag.glsl", ""));
-        glGenVertexArrays(1, &vao_);
-        glGenBuffers(1, &vbo_);
-        glBindVertexArray(vao_);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(2 * sizeof(float)));
-        glBindVertexArray(0);
-    }
-    ~Overlay() {
-        glDeleteBuffers(1, &vbo_);
-        glDeleteVertexArrays(1, &vao_);
-    }
-
-    // Builds the segments of `tree` as the scene's camera sees them.
-    void set(const reference::RayTree& tree, const Scene& scene) {
-        vertices_.clear();
-        const CameraBasis cam = camera_basis(scene.camera, scene.width, scene.height);
-        const glm::dvec3 eye = scene.camera.position;
-        const double near = 1e-6 * std::max(1.0, glm::length(scene.camera.look_at - eye));
-        auto segment = [&](glm::dvec3 a, glm::dvec3 b, glm::vec3 color) {
-            // Clip against the plane just in front of the camera.
-            double za = glm::dot(a - eye, cam.forward), zb = glm::dot(b - eye, cam.forward);
-            if (za < near && zb < near) return;
-            if (za < near) a = a + (b - a) * ((near - za) / (zb - za)), za = near;
-            if (zb < near) b = b + (a - b) * ((near - zb) / (za - zb)), zb = near;
-            for (auto [p, z] : {std::pair{a, za}, std::pair{b, zb}}) {
-                const glm::dvec3 v = p - eye;
-                vertices_.push_back(static_cast<float>(glm::dot(v, cam.right) / (z * cam.tan_half_vfov * cam.aspect)));
-                vertices_.push_back(static_cast<float>(glm::dot(v, cam.up) / (z * cam.tan_half_vfov)));
-                vertices_.insert(vertices_.end(), {color.r, color.g, color.b});
-            }
-        };
-        const double reach = 4.0 * glm::length(scene.camera.look_at - eye);  // how far a miss is drawn
-        for (const auto& n : tree.nodes) {
-            if (n.skipped) continue;
-            glm::vec3 color = n.kind == reference::RayKind::Primary     ? glm::vec3(1.0f)
-                              : n.kind == reference::RayKind::Reflected ? glm::vec3(0.3f, 0.9f, 1.0f)
-                                                                        : glm::vec3(1.0f, 0.6f, 0.2f);
-            segment(n.origin, n.hit == reference::HitKind::Nothing ? n.origin + reach * n.direction : n.point, color);
-            for (const auto& l : n.lights)
-                if (l.shadow_ray) segment(l.shadow_from, l.shadow_to, glm::vec3(1.0f, 0.95f, 0.3f));
-        }
-    }
-    void clear() { vertices_.clear(); }
-
-    void draw(int x, int y, int w, int h) {
-        if (vertices_.empty()) return;
-        glViewport(x, y, w, h);
-        glUseProgram(program_->id());
-        glBindVertexArray(vao_);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(float)), vertices_.data(),
-                     GL_STREAM_DRAW);
-        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices_.size() / 5));
-        glBindVertexArray(0);
-    }
-
-private:
-    std::unique_ptr<gl::Program> program_;
-    GLuint vao_ = 0, vbo_ = 0;
-    std::vector<float> vertices_;
-};
-
-std::string vec_text(const glm::dvec3& v) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", v.x, v.y, v.z);
-    return buf;
-}
 
 // Resident memory of this process, in KiB (Linux /proc), for the soak test.
 long resident_kb() {
@@ -136,82 +52,117 @@ long resident_kb() {
     return -1;
 }
 
-// The panel's width in window units; the image fills the rest.
-constexpr int kPanelWidth = 380;
+nlohmann::json vec_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-class Viewer {
+// The viewer's loop and the state the parts share; each refresh: events,
+// script, reloads, input, the changes, tiles within the budget, the draw.
+class Viewer final : public ScriptTarget {
 public:
     explicit Viewer(const ViewerOptions& options) : options_(options) {
         file_scene_ = load_scene(options.scene);
         apply_overrides(file_scene_, options.overrides);
         scene_ = file_scene_;
-        // The image at its own size (up to a point) right of the panel.
-        const int w = kPanelWidth + std::clamp(scene_.width, 320, 1600), h = std::clamp(scene_.height, 480, 1000);
-        window_ = std::make_unique<Window>(w, h, "whitted - " + options.scene.filename().string());
-        glfwSetWindowUserPointer(window_->handle(), this);
+        if (!options.script.empty()) runner_.emplace(options.script);
+        window_ = std::make_unique<Window>("whitted - " + options.scene.filename().string());
+        GLFWwindow* win = window_->handle();
+        glfwSetWindowUserPointer(win, this);
         gl::PassOptions po;
         po.fragment_shader = options.shader;
         po.bake_scene = false;  // the material and light sliders would recompile the program at every step
-        pass_ = std::make_unique<gl::RenderPass>(scene_, po);
-        accum_ = std::make_unique<gl::Accumulator>();
-        overlay_ = std::make_unique<Overlay>();
+        session_ = std::make_unique<RenderSession>(scene_, po);
+        overlay_ = std::make_unique<RayOverlay>();
         watch_files();
+
+        // Our callbacks first: ImGui's, installed next, call them after their own.
+        glfwSetKeyCallback(win, [](GLFWwindow* w, int key, int, int action, int mods) {
+            self(w).queue_.push({InputEvent::Kind::Key, key, action, mods, 0, 0});
+        });
+        glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int button, int action, int mods) {
+            self(w).queue_.push({InputEvent::Kind::Button, button, action, mods, 0, 0});
+        });
+        glfwSetCursorPosCallback(win, [](GLFWwindow* w, double x, double y) {
+            self(w).queue_.push({InputEvent::Kind::Move, 0, 0, 0, x, y});
+        });
+        glfwSetScrollCallback(win, [](GLFWwindow* w, double dx, double dy) {
+            self(w).queue_.push({InputEvent::Kind::Scroll, 0, 0, 0, dx, dy});
+        });
+        glfwSetWindowContentScaleCallback(win, [](GLFWwindow* w, float xs, float) { self(w).pending_scale_ = xs; });
 
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
-        ImGui_ImplGlfw_InitForOpenGL(window_->handle(), true);
+        ImGui_ImplGlfw_InitForOpenGL(win, true);
         ImGui_ImplOpenGL3_Init("#version 330 core");
-        glfwSetScrollCallback(window_->handle(), [](GLFWwindow* win, double dx, double dy) {
-            ImGui_ImplGlfw_ScrollCallback(win, dx, dy);
-            auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(win));
-            if (!ImGui::GetIO().WantCaptureMouse) self->zoom_by(std::pow(0.9, dy));
-        });
+        panel_.set_scale(window_->content_scale());
+
+        // The first window fits the monitor's work area; the image is scaled to fit.
+        const WorkArea work = window_->work_area();
+        work_area_ = work;
+        const Size size = first_window_size(scene_.width, scene_.height, 380.0 * panel_.scale(), {work.w, work.h});
+        window_->show(size.w, size.h);
+        first_size_ = size;
     }
 
-    ~Viewer() {
+    ~Viewer() override {
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
     }
 
     int run() {
-        while (!glfwWindowShouldClose(window_->handle()) && !quit_) {
-            glfwPollEvents();
+        int status = 0;
+        GLFWwindow* win = window_->handle();
+        while (!glfwWindowShouldClose(win) && !quit_) {
+            const auto t0 = Clock::now();
+            // Nothing to draw and no script: sleep until input (a 10 Hz tick for the file watch).
+            if (!runner_ && !dirty_ && !session_->in_pass() && !wants_pass()) glfwWaitEventsTimeout(0.1);
+            else glfwPollEvents();
+            if (pending_scale_ > 0) panel_.set_scale(pending_scale_), pending_scale_ = 0;
+            if (runner_) {
+                try {
+                    const auto s = runner_->step(*this);
+                    if (s != ScriptRunner::Status::Running) {
+                        status = runner_->exit_code();
+                        break;
+                    }
+                } catch (const Error& e) {
+                    set_error("script", e.what());
+                    status = static_cast<int>(e.code());
+                    break;
+                }
+            }
             poll_reload();
-            Step step = Step::Frame;
-            if (options_.script.empty()) handle_input();
-            else step = step_script();
-            if (step == Step::Done) break;
-            render_frame(step == Step::Frame);
+            handle_input();
+            if (dirty_) flush();
+            int allowed = runner_ ? pending_passes_ : wants_pass() ? 1 : 0;
+            const bool was_in_pass = session_->in_pass() || allowed > 0;
+            frames_ += session_->step(options_.tile_budget_ms, allowed);
+            if (runner_) pending_passes_ = allowed;
+            check_cut_short();
+            if (pending_screenshot_ && session_->has_picture()) screenshot(*pending_screenshot_), pending_screenshot_.reset();
+            draw();
+            ++refreshes_;
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            ui_ms_ = ui_ms_ == 0 ? ms : 0.9 * ui_ms_ + 0.1 * ms;
+            if (was_in_pass) {
+                ++refreshes_in_pass_;
+                if (ui_times_.size() < 100000) ui_times_.push_back(ms);
+            }
         }
         if (options_.json) print_summary();
-        return script_failed_ ? 1 : 0;
+        return status;
     }
 
-private:
-    int window_width() const {
-        int w, h;
-        glfwGetWindowSize(window_->handle(), &w, &h);
-        return w;
+    // ------------------------------------------------------------ ScriptTarget
+    void set_depth(int d) override { scene_.trace.max_depth = d, changed(); }
+    void set_aa(int aa) override { scene_.trace.aa = aa, changed(); }
+    void set_min_weight(double w) override { scene_.trace.min_weight = w, changed(); }
+    void set_toggle(const std::string& name, bool on) override {
+        (name == "shadows" ? toggles_.shadows : name == "reflection" ? toggles_.reflection : name == "refraction" ? toggles_.refraction : toggles_.panorama) = on;
+        changed();
     }
-
-    // ------------------------------------------------------------ state changes
-    void changed() { dirty_ = true; }
-
-    void apply() {
-        // The pass compiles what the new state needs; on error keep the old.
-        try {
-            pass_->update(scene_, toggles_);
-            if (error_source_ == "program") error_.clear();
-        } catch (const Error& e) {
-            set_error("program", e.what());
-        }
-        if (inspected_) inspect(inspect_x_, inspect_y_);
-    }
-
     // The course model on or off (all its simplifications), or one of them.
-    void set_course(const std::string& part, bool on) {
+    void set_course(const std::string& part, bool on) override {
         auto& parts = scene_.trace.course;
         if (part == "all") {
             scene_.trace.model = on ? Model::Course : Model::Whitted;
@@ -223,11 +174,11 @@ private:
         course_cost_.clear();
         changed();
     }
-
     // What the course's simplifications cost at the current settings: the
     // frame (the scene's aa grid) against the spec's model, both headless in
     // this context. A second or so on llvmpipe, so only on request.
-    void measure_course() {
+    void measure_course() override {
+        if (dirty_) flush();
         try {
             Scene spec = scene_;
             spec.trace.model = Model::Whitted;
@@ -247,6 +198,103 @@ private:
             set_error("program", e.what());
         }
     }
+    void orbit(double yaw, double pitch) override { whitted::orbit(scene_.camera, yaw, pitch), changed(); }
+    void pan(double right, double up) override { whitted::pan(scene_.camera, right, up), changed(); }
+    void zoom(double f) override { whitted::zoom(scene_.camera, f), changed(); }
+    void reset_camera() override {
+        scene_.camera = file_scene_.camera;
+        changed();
+    }
+    std::size_t light_count() const override { return scene_.lights.size(); }
+    void move_light(std::size_t i, double x, double y, double z) override { scene_.lights[i].position = {x, y, z}, changed(); }
+    int image_width() const override { return scene_.width; }
+    int image_height() const override { return scene_.height; }
+    // Traces pixel (x, y)'s ray tree with the CPU reference, for the panel and the overlay.
+    void inspect(int x, int y) override {
+        try {
+            tree_ = reference::explain_pixel(scene_, x, y);
+            overlay_->set(project_tree(*tree_, scene_));
+            inspected_ = true, inspect_x_ = x, inspect_y_ = y;
+        } catch (const std::exception& e) {
+            set_error("inspector", e.what());
+        }
+    }
+    void set_highlight(bool on) override { highlight_ = on; }
+    bool picture_ready() const override {
+        return !dirty_ && session_->has_picture() && !session_->in_pass() && pending_passes_ == 0;
+    }
+    // The picture; refused, as `render` refuses it, when the driver cut pixels short.
+    bool screenshot(const std::string& path) override {
+        if (session_->cut_short() > 0) {
+            set_error("screenshot", path + ": " + cut_message() + ". No image was written");
+            return false;
+        }
+        try {
+            write_image(session_->picture(), path);
+            screenshots_.push_back(path);
+            std::cerr << "whitted view: wrote " << path << " (" << session_->samples_per_pixel() << " samples per pixel)\n";
+            return true;
+        } catch (const Error& e) {
+            set_error("screenshot", e.what());
+            return false;
+        }
+    }
+    void window_shot(const std::string& path) override { window_shot_ = path; }
+    void request_passes(int n) override { pending_passes_ += n; }
+    int passes_pending() const override { return pending_passes_; }
+    int reloads() const override { return reloads_; }
+    long refreshes() const override { return refreshes_; }
+    void touch(const std::string& path) override {
+        // A new modification time, as an editor's save would give.
+        std::error_code ec;
+        std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ec);
+        if (ec) set_error("script", "touch " + path + ": " + ec.message());
+    }
+    void mark_memory() override { rss_marks_.push_back(resident_kb()); }
+    void post(const InputEvent& e) override { queue_.push(e); }
+    void pixel_to_window(int x, int y, double& wx, double& wy) const override {
+        pixel_centre(view_, scene_.width, scene_.height, x, y, wx, wy);
+    }
+    void image_origin(double& wx, double& wy) const override { wx = view_.x, wy = view_.y; }
+    void set_ui_scale(float s) override { pending_scale_ = s; }
+    void set_panel_width(double w) override { panel_.set_width(w); }
+    void set_window_size(int w, int h) override { glfwSetWindowSize(window_->handle(), w, h); }
+    void report(const std::string& message) override { set_error("script", message); }
+
+private:
+    static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
+
+    // Interactive: refine while below the sample cap.
+    bool wants_pass() const { return !runner_ && session_->samples_per_pixel() < options_.max_samples; }
+
+    void changed() { dirty_ = true; }
+
+    // Applies pending changes: the program for them (on error the old one
+    // stays), then a new picture.
+    void flush() {
+        dirty_ = false;
+        try {
+            session_->update(scene_, toggles_);
+            if (error_source_ == "program") error_.clear();
+        } catch (const Error& e) {
+            set_error("program", e.what());
+        }
+        cut_reported_ = false;
+        if (inspected_) inspect(inspect_x_, inspect_y_);
+    }
+
+    std::string cut_message() const {
+        return gl::cut_short_message(session_->cut_short(), session_->pixel_count(), window_->info().renderer);
+    }
+
+    // Says once per picture, in the panel, on stderr and in the summary's
+    // errors, that the driver cut pixels short.
+    void check_cut_short() {
+        if (cut_reported_ || session_->cut_short() == 0 || !session_->has_picture()) return;
+        cut_reported_ = true;
+        ++cut_short_frames_;
+        set_error("driver", cut_message());
+    }
 
     void set_error(const std::string& source, const std::string& message) {
         error_source_ = source;
@@ -260,7 +308,7 @@ private:
         std::vector<std::filesystem::path> scene_files = {options_.scene};
         if (scene_.panorama) scene_files.push_back(scene_.panorama->path);
         scene_watch_.watch(scene_files);
-        shader_watch_.watch(pass_->shader_files());
+        shader_watch_.watch(session_->pass().shader_files());
     }
 
     // Reloads what changed on disk: the scene (the panel's edits give way to
@@ -283,7 +331,7 @@ private:
         }
         if (shaders_changed) {
             try {
-                pass_->reload_shaders();
+                session_->reload_shaders();
                 if (error_source_ == "shader" || error_source_ == "program") error_.clear();
             } catch (const Error& e) {
                 set_error("shader", e.what());
@@ -294,83 +342,102 @@ private:
         changed();
     }
 
-    void zoom_by(double f) {
-        zoom(scene_.camera, f);
-        changed();
-    }
-
     // ------------------------------------------------------------ input
+    // Every queued event, in order; the panel keeps what falls on it.
     void handle_input() {
-        GLFWwindow* win = window_->handle();
         const ImGuiIO& io = ImGui::GetIO();
-        double mx, my;
-        glfwGetCursorPos(win, &mx, &my);
-        const bool left = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-        const bool right = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                           glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-        const bool shift = glfwGetKey(win, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-        if (!io.WantCaptureMouse) {
-            const double dx = mx - last_x_, dy = my - last_y_;
-            if (left && !was_left_) press_x_ = mx, press_y_ = my, dragged_ = false;
-            if (left && was_left_ && (dx != 0 || dy != 0)) {
-                dragged_ = true;
-                orbit(scene_.camera, -0.3 * dx, 0.3 * dy);
-                changed();
+        UiFocus focus;
+        focus.owns_keyboard = io.WantTextInput;
+        focus.owns_mouse = [&](double x, double y) {
+            if (panel_.visible() && x < panel_.width()) return true;
+            // A popup of the panel (a colour picker) reaches over the image: ImGui says so for its own cursor.
+            return io.WantCaptureMouse && std::abs(io.MousePos.x - x) < 0.5 && std::abs(io.MousePos.y - y) < 0.5;
+        };
+        for (const InputEvent& e : queue_.take()) {
+            for (const Action& a : interpreter_.feed(e, focus)) {
+                ++actions_[static_cast<std::size_t>(a.kind)];
+                if (session_->in_pass()) ++actions_in_pass_;
+                switch (a.kind) {
+                case Action::Kind::Orbit: orbit(a.a, a.b); break;
+                case Action::Kind::Pan: pan(-a.a / view_.h, a.b / view_.h); break;
+                case Action::Kind::Zoom: zoom(a.a); break;
+                case Action::Kind::Pick:
+                    if (auto p = pixel_at(view_, scene_.width, scene_.height, a.a, a.b)) inspect(p->x, p->y);
+                    break;
+                case Action::Kind::ResetCamera: reset_camera(); break;
+                case Action::Kind::Screenshot: pending_screenshot_ = options_.scene.stem().string() + "-view.png"; break;
+                case Action::Kind::Quit: quit_ = true; break;
+                case Action::Kind::ToggleHighlight: highlight_ = !highlight_; break;
+                case Action::Kind::TogglePanel: panel_.set_visible(!panel_.visible()); break;
+                }
             }
-            if (!left && was_left_ && !dragged_) click(press_x_, press_y_, shift);
-            if (right && was_right_ && (dx != 0 || dy != 0)) {
-                pan(scene_.camera, -dx / accum_->view_h, dy / accum_->view_h);
-                changed();
-            }
-        }
-        last_x_ = mx, last_y_ = my, was_left_ = left, was_right_ = right;
-        if (!io.WantCaptureKeyboard) {
-            auto pressed = [&](int key, bool& was) {
-                const bool now = glfwGetKey(win, key) == GLFW_PRESS;
-                const bool edge = now && !was;
-                was = now;
-                return edge;
-            };
-            if (pressed(GLFW_KEY_R, key_r_)) reset_camera();
-            if (pressed(GLFW_KEY_S, key_s_)) screenshot(options_.scene.stem().string() + "-view.png");
-            if (pressed(GLFW_KEY_ESCAPE, key_esc_)) quit_ = true;
         }
     }
 
-    // A click picks the image pixel under the cursor for the inspector.
-    void click(double mx, double my, bool) {
+    // ------------------------------------------------------------ drawing
+    void draw() {
+        GLFWwindow* win = window_->handle();
         int fb_w, fb_h, win_w, win_h;
-        glfwGetFramebufferSize(window_->handle(), &fb_w, &fb_h);
-        glfwGetWindowSize(window_->handle(), &win_w, &win_h);
+        glfwGetFramebufferSize(win, &fb_w, &fb_h);
+        glfwGetWindowSize(win, &win_w, &win_h);
+        win_w = std::max(win_w, 1), win_h = std::max(win_h, 1);
         const double sx = static_cast<double>(fb_w) / win_w, sy = static_cast<double>(fb_h) / win_h;
-        const double fx = mx * sx - accum_->view_x, fy = (fb_h - my * sy) - accum_->view_y;
-        if (fx < 0 || fy < 0 || fx >= accum_->view_w || fy >= accum_->view_h) return;
-        const int px = static_cast<int>(fx / accum_->view_w * scene_.width);
-        const int py = scene_.height - 1 - static_cast<int>(fy / accum_->view_h * scene_.height);
-        inspect(px, py);
-    }
+        if (panel_.visible() && panel_.width() <= 0) panel_.set_width(default_panel_width(win_w, panel_.scale()));
+        const double left = panel_.visible() ? clamp_panel_width(panel_.width(), win_w, panel_.scale()) : 0.0;
+        Rect v = fit_image({left, 0, win_w - left, static_cast<double>(win_h)}, scene_.width, scene_.height);
+        // Whole window units: scripted drags then move by exact amounts.
+        view_ = {std::round(v.x), std::round(v.y), std::round(v.w), std::round(v.h)};
+        const int gx = static_cast<int>(view_.x * sx), gw = static_cast<int>(view_.w * sx), gh = static_cast<int>(view_.h * sy);
+        const int gy = fb_h - static_cast<int>((view_.y + view_.h) * sy);
+        session_->present(fb_w, fb_h, gx, gy, std::max(gw, 1), std::max(gh, 1), highlight_);
+        if (inspected_) overlay_->draw(gx, gy, std::max(gw, 1), std::max(gh, 1));
 
-    void inspect(int x, int y) {
-        inspect_x_ = std::clamp(x, 0, scene_.width - 1);
-        inspect_y_ = std::clamp(y, 0, scene_.height - 1);
-        tree_ = reference::explain_pixel(scene_, inspect_x_, inspect_y_);
-        overlay_->set(*tree_, scene_);
-        inspected_ = true;
-    }
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        PanelStatus st;
+        st.renderer = window_->info().renderer;
+        st.image_w = scene_.width, st.image_h = scene_.height;
+        st.view_scale = view_.w / scene_.width;
+        st.samples = session_->samples_per_pixel();
+        st.passes = session_->passes();
+        st.in_pass = session_->in_pass();
+        st.pass_progress = session_->pass_progress();
+        st.ui_ms = ui_ms_;
+        st.pass_ms = session_->last_pass_ms();
+        st.cut_short = session_->cut_short();
+        st.pixels = session_->pixel_count();
+        if (st.cut_short) st.cut_short_message = cut_message();
+        st.highlight = highlight_;
+        st.error = error_;
+        st.course_cost = course_cost_;
+        st.tree = tree_ ? &*tree_ : nullptr;
+        const PanelRequests rq = panel_.draw(scene_, toggles_, st, win_h, win_w);
+        max_overflows_ = std::max(max_overflows_, overflows());
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-    void reset_camera() {
-        scene_.camera = file_scene_.camera;
-        changed();
-    }
-
-    void screenshot(const std::string& path) {
-        try {
-            write_image(accum_->mean(), path);
-            screenshots_.push_back(path);
-            std::cerr << "whitted view: wrote " << path << " (" << accum_->samples_per_pixel() << " samples per pixel)\n";
-        } catch (const Error& e) {
-            set_error("screenshot", e.what());
+        if (rq.changed) changed();
+        if (rq.course) set_course(rq.course->first, rq.course->second);
+        if (rq.measure_course) measure_course();
+        if (rq.reset_camera) reset_camera();
+        if (rq.write_camera) {
+            try {
+                write_camera(options_.scene, scene_.camera);
+            } catch (const Error& e) {
+                set_error("camera", e.what());
+            }
         }
+        if (rq.screenshot) pending_screenshot_ = options_.scene.stem().string() + "-view.png";
+        if (rq.toggle_highlight) highlight_ = !highlight_;
+        if (rq.hide) panel_.set_visible(false);
+        if (rq.show) panel_.set_visible(true);
+
+        if (!window_shot_.empty()) {
+            save_window(window_shot_, fb_w, fb_h);
+            window_shot_.clear();
+        }
+        glfwSwapBuffers(win);
     }
 
     // The whole window, panel included (for documentation).
@@ -392,263 +459,36 @@ private:
         }
     }
 
-    // ------------------------------------------------------------ script
-    // Frame: render (refining if nothing changed); Idle: only redraw (waiting
-    // for a file); Done: the script is over. Refinement happens only in
-    // "frames", so a scripted screenshot never depends on timing.
-    enum class Step { Frame, Idle, Done };
-
-    // Runs commands until one needs frames.
-    Step step_script() {
-        if (frames_left_ > 0) {
-            --frames_left_;
-            return Step::Frame;
-        }
-        if (waiting_reload_) {
-            if (reloads_ > reloads_at_wait_) {
-                waiting_reload_ = false;
-            } else if (Clock::now() > wait_deadline_) {
-                set_error("script", "wait_reload: nothing changed on disk in time");
-                script_failed_ = true;
-                return Step::Done;
-            } else {
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-                return Step::Idle;
-            }
-        }
-        while (pc_ < options_.script.size()) {
-            const ScriptCommand& c = options_.script[pc_++];
-            auto num = [&](std::size_t i) { return std::stod(c.args[i]); };
-            if (c.name == "frames") {
-                frames_left_ = std::max(0, static_cast<int>(num(0)) - 1);
-                return Step::Frame;
-            } else if (c.name == "depth") {
-                scene_.trace.max_depth = std::clamp(static_cast<int>(num(0)), 0, kMaxDepth), changed();
-            } else if (c.name == "aa") {
-                scene_.trace.aa = std::clamp(static_cast<int>(num(0)), 1, kMaxAA), changed();
-            } else if (c.name == "min_weight") {
-                scene_.trace.min_weight = std::clamp(num(0), 0.0, 1.0), changed();
-            } else if (c.name == "toggle") {
-                const bool on = c.args[1] == "on";
-                if (c.args[0] == "shadows") toggles_.shadows = on;
-                else if (c.args[0] == "reflection") toggles_.reflection = on;
-                else if (c.args[0] == "refraction") toggles_.refraction = on;
-                else if (c.args[0] == "panorama") toggles_.panorama = on;
-                changed();
-            } else if (c.name == "course") {
-                set_course(c.args[0], c.args[1] == "on");
-            } else if (c.name == "measure_course") {
-                apply();
-                measure_course();
-            } else if (c.name == "orbit") {
-                orbit(scene_.camera, num(0), num(1)), changed();
-            } else if (c.name == "pan") {
-                pan(scene_.camera, num(0), num(1)), changed();
-            } else if (c.name == "zoom") {
-                zoom_by(num(0));
-            } else if (c.name == "reset") {
-                reset_camera();
-            } else if (c.name == "light") {
-                const auto i = static_cast<std::size_t>(num(0));
-                if (i < scene_.lights.size()) scene_.lights[i].position = {num(1), num(2), num(3)}, changed();
-            } else if (c.name == "inspect") {
-                if (dirty_) flush();
-                inspect(static_cast<int>(num(0)), static_cast<int>(num(1)));
-            } else if (c.name == "screenshot") {
-                if (dirty_) flush();
-                screenshot(c.args[0]);
-            } else if (c.name == "touch") {
-                // A new modification time, as an editor's save would give.
-                std::error_code ec;
-                std::filesystem::last_write_time(c.args[0], std::filesystem::file_time_type::clock::now(), ec);
-                if (ec) set_error("script", "touch " + c.args[0] + ": " + ec.message());
-            } else if (c.name == "mark_memory") {
-                rss_marks_.push_back(resident_kb());
-            } else if (c.name == "window_shot") {
-                window_shot_ = c.args[0];
-                return Step::Idle;  // taken when this frame is drawn
-            } else if (c.name == "wait_reload") {
-                waiting_reload_ = true;
-                reloads_at_wait_ = reloads_;
-                wait_deadline_ = Clock::now() + std::chrono::milliseconds(static_cast<int>(num(0) * 1000));
-                return Step::Idle;
-            } else if (c.name == "quit") {
-                return Step::Done;
-            }
-        }
-        return Step::Done;  // the script ran out
-    }
-
-    // Applies pending changes and draws their first frame now.
-    void flush() {
-        apply();
-        accum_->restart(*pass_);
-        dirty_ = false;
-    }
-
-    // ------------------------------------------------------------ frame
-    void render_frame(bool may_refine) {
-        const auto t0 = Clock::now();
-        if (dirty_) {
-            flush();
-        } else if (may_refine && accum_->samples_per_pixel() < options_.max_samples) {
-            const int k = accum_->refinements() + 1;
-            accum_->refine(*pass_, halton(k, 2), halton(k, 3));
-        }
-        glFinish();
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        frame_ms_ = frame_ms_ == 0 ? ms : 0.9 * frame_ms_ + 0.1 * ms;
-        ++frames_rendered_;
-
-        int fb_w, fb_h;
-        glfwGetFramebufferSize(window_->handle(), &fb_w, &fb_h);
-        const int panel = static_cast<int>(kPanelWidth * static_cast<float>(fb_w) / static_cast<float>(std::max(1, window_width())));
-        accum_->present(fb_w, fb_h, panel, 0, std::max(1, fb_w - panel), fb_h);
-        if (inspected_) overlay_->draw(accum_->view_x, accum_->view_y, accum_->view_w, accum_->view_h);
-        draw_panel();
-        if (!window_shot_.empty()) {
-            save_window(window_shot_, fb_w, fb_h);
-            window_shot_.clear();
-        }
-        glfwSwapBuffers(window_->handle());
-    }
-
-    void draw_panel() {
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        ImGui::NewFrame();
-        ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-        ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), ImGui::GetIO().DisplaySize.y), ImGuiCond_Always);
-        ImGui::Begin("whitted", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-        ImGui::Text("%s", window_->info().renderer.c_str());
-        ImGui::Text("%dx%d  samples %d  %.1f ms  %.1f FPS", scene_.width, scene_.height, accum_->samples_per_pixel(),
-                    frame_ms_, frame_ms_ > 0 ? 1000.0 / frame_ms_ : 0.0);
-        if (!error_.empty()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-            ImGui::TextWrapped("%s", error_.c_str());
-            ImGui::PopStyleColor();
-        }
-        ImGui::Separator();
-        if (ImGui::SliderInt("depth", &scene_.trace.max_depth, 0, 16)) changed();
-        ImGui::SameLine();
-        ImGui::TextDisabled("(slides: 0 1 2 3 4 6 8)");
-        if (ImGui::SliderInt("aa", &scene_.trace.aa, 1, 4)) changed();
-        float mw = static_cast<float>(scene_.trace.min_weight);
-        if (ImGui::SliderFloat("min_weight", &mw, 0.0f, 0.1f, "%.4f", ImGuiSliderFlags_Logarithmic))
-            scene_.trace.min_weight = mw, changed();
-        if (ImGui::Checkbox("shadows", &toggles_.shadows)) changed();
-        ImGui::SameLine();
-        if (ImGui::Checkbox("reflection", &toggles_.reflection)) changed();
-        ImGui::SameLine();
-        if (ImGui::Checkbox("refraction", &toggles_.refraction)) changed();
-        if (scene_.panorama) {
-            ImGui::SameLine();
-            if (ImGui::Checkbox("panorama", &toggles_.panorama)) changed();
-        }
-        bool course = scene_.trace.model == Model::Course;
-        if (ImGui::Checkbox("course model (the slides' simplifications)", &course)) set_course("all", course);
-        if (course) {
-            ImGui::Indent();
-            auto& parts = scene_.trace.course;
-            if (ImGui::Checkbox("0.2 shadows", &parts.shadow)) changed();
-            ImGui::SameLine();
-            if (ImGui::Checkbox("index toggle", &parts.index)) changed();
-            ImGui::SameLine();
-            if (ImGui::Checkbox("TIR dropped", &parts.tir)) changed();
-            if (ImGui::Button("measure the error the course accepts")) measure_course();
-            if (!course_cost_.empty()) ImGui::TextWrapped("%s", course_cost_.c_str());
-            ImGui::Unindent();
-        }
-        if (ImGui::CollapsingHeader("lights")) {
-            for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
-                ImGui::PushID(static_cast<int>(i));
-                float p[3] = {static_cast<float>(scene_.lights[i].position.x), static_cast<float>(scene_.lights[i].position.y),
-                              static_cast<float>(scene_.lights[i].position.z)};
-                float c[3] = {static_cast<float>(scene_.lights[i].color.x), static_cast<float>(scene_.lights[i].color.y),
-                              static_cast<float>(scene_.lights[i].color.z)};
-                if (ImGui::DragFloat3("position", p, 0.05f)) scene_.lights[i].position = {p[0], p[1], p[2]}, changed();
-                if (ImGui::ColorEdit3("colour", c, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
-                    scene_.lights[i].color = {c[0], c[1], c[2]}, changed();
-                ImGui::PopID();
-            }
-        }
-        if (ImGui::CollapsingHeader("materials")) {
-            for (auto& m : scene_.materials) {
-                if (!ImGui::TreeNode(m.name.c_str())) continue;
-                auto color = [&](const char* label, Color& col) {
-                    float v[3] = {static_cast<float>(col.x), static_cast<float>(col.y), static_cast<float>(col.z)};
-                    if (ImGui::ColorEdit3(label, v, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
-                        col = {std::max(0.0f, v[0]), std::max(0.0f, v[1]), std::max(0.0f, v[2])}, changed();
-                };
-                color("ka", m.ka);
-                color("kd", m.kd);
-                color("ks", m.ks);
-                color("kr", m.kr);
-                color("kt", m.kt);
-                float sh = static_cast<float>(m.shininess), ior = static_cast<float>(m.ior);
-                if (ImGui::DragFloat("shininess", &sh, 1.0f, 0.0f, 1000.0f)) m.shininess = std::max(0.0f, sh), changed();
-                if (ImGui::DragFloat("ior", &ior, 0.01f, 0.1f, 4.0f)) m.ior = std::max(0.01f, ior), changed();
-                ImGui::TreePop();
-            }
-        }
-        if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) {
-            ImGui::TextDisabled("left drag: orbit, right/middle: pan, wheel: zoom, R: reset");
-            if (ImGui::Button("reset (R)")) reset_camera();
-            ImGui::SameLine();
-            if (ImGui::Button("write camera to the scene file")) {
-                try {
-                    write_camera(options_.scene, scene_.camera);
-                } catch (const Error& e) {
-                    set_error("camera", e.what());
-                }
-            }
-            ImGui::SameLine();
-            if (ImGui::Button("screenshot (S)")) screenshot(options_.scene.stem().string() + "-view.png");
-        }
-        draw_inspector();
-        ImGui::End();
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    }
-
-    void draw_inspector() {
-        if (!ImGui::CollapsingHeader("ray inspector (click a pixel)", ImGuiTreeNodeFlags_DefaultOpen) || !tree_) return;
-        const auto& t = *tree_;
-        ImGui::Text("pixel (%d, %d): %s", t.x, t.y, vec_text(t.pixel).c_str());
-        for (const auto& n : t.nodes) {
-            std::string label = "Ray " + std::to_string(n.id) + ": " + reference::to_string(n.kind) + ", depth " +
-                                std::to_string(n.depth);
-            if (n.skipped) label += " (skipped: " + n.skip_reason + ")";
-            const ImGuiTreeNodeFlags open = n.id <= 2 ? ImGuiTreeNodeFlags_DefaultOpen : 0;
-            if (!ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(n.id)), open, "%s", label.c_str()))
-                continue;
-            ImGui::Text("weight %s", vec_text(n.weight).c_str());
-            if (n.hit == reference::HitKind::Nothing) {
-                ImGui::Text("hits nothing: environment %s", vec_text(n.environment).c_str());
-            } else {
-                ImGui::Text("hits %s%s at %s, t = %.4g", n.material_name.c_str(),
-                            n.hit == reference::HitKind::Checkerboard ? " (board)" : n.inner_surface ? " (inner surface)" : "",
-                            vec_text(n.point).c_str(), n.t);
-                ImGui::Text("%s, eta %.3g -> %.3g", n.entering ? "entering" : "leaving", n.eta_i, n.eta_t);
-                ImGui::Text("I_D %s (ambient %s)", vec_text(n.direct).c_str(), vec_text(n.ambient).c_str());
-                for (const auto& l : n.lights)
-                    ImGui::Text("  light %d: N.L %.3f, S %s (%d surfaces)%s", l.light, l.n_dot_l, vec_text(l.S).c_str(),
-                                l.surfaces_crossed, l.behind ? ", behind" : "");
-            }
-            ImGui::Text("contributes %s", vec_text(n.contribution).c_str());
-            ImGui::TreePop();
-        }
-    }
-
     void print_summary() const {
         const auto& info = window_->info();
+        std::vector<double> t = ui_times_;
+        std::sort(t.begin(), t.end());
+        auto at = [&](double q) { return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))]; };
+        int win_w, win_h;
+        glfwGetWindowSize(window_->handle(), &win_w, &win_h);
+        auto count = [&](Action::Kind k) { return actions_[static_cast<std::size_t>(k)]; };
         nlohmann::json j = {
             {"renderer", info.renderer},     {"gl_version", info.version}, {"platform", info.platform},
-            {"frames", frames_rendered_},    {"samples", accum_->samples_per_pixel()},
+            {"frames", frames_},             {"samples", session_->samples_per_pixel()},
             {"reload_events", reload_events_}, {"reloads", reloads_},      {"errors", errors_},
             {"last_error", error_},          {"screenshots", screenshots_},
-            {"max_depth", scene_.trace.max_depth}, {"program_depth", pass_->features().max_depth},
+            {"max_depth", scene_.trace.max_depth}, {"program_depth", session_->pass().features().max_depth},
             {"rss_kb_marks", rss_marks_},
+            {"cut_short_pixels", session_->cut_short()}, {"cut_short_frames", cut_short_frames_}, {"highlight", highlight_},
+            {"refreshes", refreshes_},       {"refreshes_in_pass", refreshes_in_pass_}, {"tiles", session_->tiles_drawn()},
+            // The UI's refresh times while a pass was being drawn.
+            {"ui_ms", {{"median", at(0.5)}, {"p95", at(0.95)}, {"max", t.empty() ? 0.0 : t.back()}}},
+            {"last_pass_ms", session_->last_pass_ms()},
+            {"input", {{"events", interpreter_.events()}, {"orbits", count(Action::Kind::Orbit)}, {"pans", count(Action::Kind::Pan)},
+                       {"zooms", count(Action::Kind::Zoom)}, {"picks", count(Action::Kind::Pick)},
+                       {"resets", count(Action::Kind::ResetCamera)}, {"highlight_toggles", count(Action::Kind::ToggleHighlight)},
+                       {"panel_toggles", count(Action::Kind::TogglePanel)}, {"during_pass", actions_in_pass_}}},
+            {"camera", {{"position", vec_json(scene_.camera.position)}, {"look_at", vec_json(scene_.camera.look_at)},
+                        {"up", vec_json(scene_.camera.up)}}},
+            {"window", {win_w, win_h}},      {"first_window", {first_size_.w, first_size_.h}},
+            {"work_area", {work_area_.x, work_area_.y, work_area_.w, work_area_.h}},
+            {"view", {{"x", view_.x}, {"y", view_.y}, {"w", view_.w}, {"h", view_.h}, {"scale", view_.w / scene_.width}}},
+            {"panel", {{"visible", panel_.visible()}, {"width", panel_.width()}, {"scale", panel_.scale()}, {"overflows", max_overflows_}}},
         };
         if (!course_cost_.empty()) j["course_cost"] = {{"mean_levels", course_mean_}, {"over_2", course_over_2_}};
         if (tree_) {
@@ -665,32 +505,33 @@ private:
     Scene file_scene_, scene_;
     gl::Toggles toggles_;
     std::unique_ptr<Window> window_;
-    std::unique_ptr<gl::RenderPass> pass_;
-    std::unique_ptr<gl::Accumulator> accum_;
-    std::unique_ptr<Overlay> overlay_;
+    std::unique_ptr<RenderSession> session_;
+    std::unique_ptr<RayOverlay> overlay_;
+    Panel panel_;
+    InputQueue queue_;
+    InputInterpreter interpreter_;
+    std::optional<ScriptRunner> runner_;
     FileWatch scene_watch_, shader_watch_;
-    bool dirty_ = true, quit_ = false;
+    bool dirty_ = true, quit_ = false, highlight_ = false, cut_reported_ = false;
+    float pending_scale_ = 0;
     std::string error_, error_source_;
     std::vector<std::string> errors_, screenshots_;
-    int reloads_ = 0, reload_events_ = 0, frames_rendered_ = 0;
-    double frame_ms_ = 0.0;
+    std::optional<std::string> pending_screenshot_;
+    int reloads_ = 0, reload_events_ = 0, frames_ = 0, pending_passes_ = 0, cut_short_frames_ = 0, max_overflows_ = 0;
+    long refreshes_ = 0, refreshes_in_pass_ = 0, actions_in_pass_ = 0;
+    std::array<long, 9> actions_{};
+    double ui_ms_ = 0.0;
+    std::vector<double> ui_times_;
     std::string course_cost_;  // the last measure_course(), for the panel
     double course_mean_ = 0.0, course_over_2_ = 0.0;
-    // input
-    double last_x_ = 0, last_y_ = 0, press_x_ = 0, press_y_ = 0;
-    bool was_left_ = false, was_right_ = false, dragged_ = false, key_r_ = false, key_s_ = false, key_esc_ = false;
-    // inspector
+    Rect view_;                // the image on screen, window units
+    WorkArea work_area_;
+    Size first_size_;
     std::optional<reference::RayTree> tree_;
     bool inspected_ = false;
     int inspect_x_ = 0, inspect_y_ = 0;
-    // script
-    std::size_t pc_ = 0;
-    int frames_left_ = 0;
-    bool waiting_reload_ = false, script_failed_ = false;
     std::string window_shot_;
     std::vector<long> rss_marks_;
-    int reloads_at_wait_ = 0;
-    Clock::time_point wait_deadline_;
 };
 
 }  // namespace

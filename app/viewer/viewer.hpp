@@ -1,8 +1,11 @@
 // The interactive viewer: a GLFW window showing the GLSL tracer's picture,
-// refined progressively while nothing changes, with a Dear ImGui panel for
-// the depth, antialiasing, min_weight, the switches, the lights and the
-// materials; mouse camera; hot reload of the scene and the shaders; and the
-// ray inspector (click a pixel: its ray tree, drawn and listed).
+// drawn a few tiles per display refresh and refined progressively while
+// nothing changes, with a Dear ImGui panel for the depth, antialiasing,
+// min_weight, the switches, the lights and the materials; mouse camera;
+// hot reload of the scene and the shaders; the ray inspector (click a
+// pixel: its ray tree, drawn and listed); and a warning, never silence,
+// when the driver cut pixels short. Its parts: render_session (the picture
+// and its passes), panel, input, inspector, script_runner, layout.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +25,7 @@ struct ViewerOptions {
     std::vector<ScriptCommand> script;   // run instead of waiting for the user
     bool json = false;                   // print a JSON summary on exit
     int max_samples = 1024;              // progressive refinement stops here
+    double tile_budget_ms = 20.0;        // tracing time per display refresh (at least one tile)
 };
 
 // Runs until the window closes or the script quits; returns the exit status.

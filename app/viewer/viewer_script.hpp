@@ -1,39 +1,43 @@
-// Scripted viewer sessions (--script FILE), for tests and demos: one command
-// per line, '#' starts a comment.
-//
-//   frames N              render N frames (the first after a change is the
-//                         scene's aa grid; later ones refine it)
-//   depth D | aa N | min_weight W
-//   toggle shadows|reflection|refraction|panorama on|off
-//   orbit YAW PITCH       degrees, about look_at
-//   pan RIGHT UP          fractions of the viewing distance
-//   zoom FACTOR           < 1 moves closer
-//   reset                 the scene file's camera
-//   light I X Y Z         move light I
-//   inspect X Y           open the ray inspector on image pixel (X, Y)
-//   screenshot PATH       write the current picture (.png or .exr)
-//   window_shot PATH      write the whole window, panel included
-//   wait_reload SECONDS   wait until a watched file changes and is reloaded
-//   touch PATH            give a file a new modification time (a reload, for soak tests)
-//   mark_memory           record the resident memory (the summary's rss_kb_marks)
-//   course all|shadow|index|tir on|off   the course model, or one of its simplifications
-//   measure_course        measure the course model against the spec's (the summary's course_cost)
-//   quit
+// Scripted viewer sessions (--script FILE), for tests, demos and the docs'
+// pictures: one command per line, '#' starts a comment. docs/viewer.md lists
+// the commands; load_script() checks each line's command, its arguments
+// and their ranges, and names FILE:LINE in its error.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace whitted::viewer {
 
 struct ScriptCommand {
+    ScriptCommand() = default;
+    ScriptCommand(std::string name_, std::vector<std::string> args_, int line_, std::string file_ = {})
+        : name(std::move(name_)), args(std::move(args_)), line(line_), file(std::move(file_)) {}
     std::string name;
     std::vector<std::string> args;
-    int line = 0;
+    int line = 0;      // 0: made by the program (--screenshot), not read from a file
+    std::string file;  // the script's path, for errors
+    // "FILE:LINE: " for an error message ("--screenshot: " for line 0).
+    std::string where() const;
 };
+
+struct ScriptCommandSpec {
+    const char* name;
+    const char* args;  // the arguments, for errors and the docs
+    const char* what;  // what it does
+};
+// Every command, in the order docs/viewer.md lists them.
+const std::vector<ScriptCommandSpec>& script_commands();
 
 // Parses and checks every line; throws Error(Usage) naming file:line.
 std::vector<ScriptCommand> load_script(const std::filesystem::path& file);
+// The same on text (the tests).
+std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file);
+
+// A number a script gives: a decimal, or a fraction such as 1/255.
+// Throws std::invalid_argument when it is neither.
+double script_number(const std::string& text);
 
 }  // namespace whitted::viewer

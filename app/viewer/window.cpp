@@ -12,14 +12,15 @@ std::string glfw_error() {
 }
 }  // namespace
 
-Window::Window(int width, int height, const std::string& title) {
+Window::Window(const std::string& title) {
     if (!glfwInit())
         throw EnvironmentError("cannot start GLFW: " + glfw_error() + " (is there a display? try xvfb-run)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    window_ = glfwCreateWindow(640, 480, title.c_str(), nullptr, nullptr);
     if (!window_) {
         std::string why = glfw_error();
         glfwTerminate();
@@ -44,6 +45,28 @@ Window::Window(int width, int height, const std::string& title) {
     info_.version = str(GL_VERSION);
     glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
     glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
+}
+
+WorkArea Window::work_area() const {
+    WorkArea a{0, 0, 1280, 800};
+    if (GLFWmonitor* m = glfwGetPrimaryMonitor()) glfwGetMonitorWorkarea(m, &a.x, &a.y, &a.w, &a.h);
+    int left = 0, top = 0, right = 0, bottom = 0;
+    glfwGetWindowFrameSize(window_, &left, &top, &right, &bottom);
+    a.x += left, a.y += top, a.w -= left + right, a.h -= top + bottom;
+    return a;
+}
+
+float Window::content_scale() const {
+    float xs = 1.0f, ys = 1.0f;
+    glfwGetWindowContentScale(window_, &xs, &ys);
+    return xs > 0 ? xs : 1.0f;
+}
+
+void Window::show(int w, int h) {
+    const WorkArea a = work_area();
+    glfwSetWindowSize(window_, w, h);
+    glfwSetWindowPos(window_, a.x, a.y);
+    glfwShowWindow(window_);
 }
 
 Window::~Window() {

@@ -1,4 +1,6 @@
 // A GLFW window with a current OpenGL 3.3+ core context, loaded through glad.
+// It opens hidden, so that the viewer can size it to the monitor's work area
+// before it is shown.
 #pragma once
 
 #include <string>
@@ -12,15 +14,28 @@
 
 namespace whitted::viewer {
 
+struct WorkArea {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
 class Window {
 public:
-    Window(int width, int height, const std::string& title);
+    explicit Window(const std::string& title);
     ~Window();
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
 
     GLFWwindow* handle() const { return window_; }
     const gl::ContextInfo& info() const { return info_; }
+
+    // The primary monitor's work area (the screen less panels and docks),
+    // less the window manager's frame around this window.
+    WorkArea work_area() const;
+    // The monitor's content scale (1 at 96 dpi; GLFW reads Xft.dpi on X11).
+    float content_scale() const;
+    // Sizes the window (window units), places it at the work area's
+    // top-left corner and shows it.
+    void show(int w, int h);
 
 private:
     GLFWwindow* window_ = nullptr;

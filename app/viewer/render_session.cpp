@@ -1,0 +1,96 @@
+#include "render_session.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace whitted::viewer {
+
+float halton(int index, int base) {
+    float f = 1.0f, r = 0.0f;
+    for (int i = index; i > 0; i /= base) {
+        f /= static_cast<float>(base);
+        r += f * static_cast<float>(i % base);
+    }
+    return r;
+}
+
+RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options)
+    : pass_(std::make_unique<gl::RenderPass>(scene, options)) {
+    restart();
+}
+
+void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
+    pass_->update(scene, toggles);
+    restart();
+}
+
+void RenderSession::reload_shaders() {
+    pass_->reload_shaders();
+    restart();
+}
+
+void RenderSession::restart() {
+    const Scene& s = pass_->scene();
+    accum_.resize(s.width, s.height);
+    accum_.clear_cut_short();
+    in_pass_ = false;
+    passes_ = samples_ = 0;
+}
+
+std::size_t RenderSession::pixel_count() const {
+    return static_cast<std::size_t>(accum_.width()) * static_cast<std::size_t>(accum_.height());
+}
+
+void RenderSession::begin_pass() {
+    const Scene& s = pass_->scene();
+    plan_.reset(s.width, s.height);
+    first_ = passes_ == 0;
+    ox_ = first_ ? 0.5f : halton(passes_, 2);
+    oy_ = first_ ? 0.5f : halton(passes_, 3);
+    in_pass_ = true;
+    pass_ms_ = 0.0;
+}
+
+int RenderSession::step(double budget_ms, int& passes_allowed) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    int completed = 0;
+    for (;;) {
+        if (!in_pass_) {
+            if (passes_allowed <= 0) break;
+            begin_pass();
+        }
+        const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        // As many tiles as the rest of the budget holds at the last measured cost.
+        const double tile_ms = ms_per_pixel_ * TilePlan::kTile * TilePlan::kTile;
+        const int tiles = tile_ms > 0 ? static_cast<int>(std::clamp((budget_ms - spent) / tile_ms, 1.0, 1e6)) : 1;
+        const gl::TileRect r = plan_.next(tiles);
+        const auto t0 = Clock::now();
+        accum_.draw_tile(*pass_, r, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        ++tiles_;
+        pass_ms_ += ms;
+        const double per_pixel = ms / std::max(1, r.w * r.h);
+        ms_per_pixel_ = ms_per_pixel_ == 0 ? per_pixel : 0.5 * ms_per_pixel_ + 0.5 * per_pixel;
+        if (plan_.done()) {
+            in_pass_ = false;
+            samples_ += first_ ? pass_->scene().trace.aa * pass_->scene().trace.aa : 1;
+            ++passes_;
+            ++completed;
+            --passes_allowed;
+            last_pass_ms_ = pass_ms_;
+        }
+        if (std::chrono::duration<double, std::milli>(Clock::now() - start).count() >= budget_ms) break;
+    }
+    return completed;
+}
+
+Image RenderSession::picture() const {
+    // The first pass alone is read as it was drawn: a mean of aa^2 samples
+    // scaled up and down again could differ from the headless frame's bits.
+    if (passes_ == 1 && !in_pass_) return accum_.first_pass();
+    return accum_.mean();
+}
+
+}  // namespace whitted::viewer

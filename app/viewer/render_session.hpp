@@ -1,0 +1,76 @@
+// The viewer's picture: the render pass and its progressive passes, drawn
+// a few tiles at a time within a time budget per display refresh, so that
+// however long a frame takes the window keeps redrawing and taking input.
+// A picture starts with the scene's aa grid (the headless frame, exactly);
+// each further pass adds one jittered sample per pixel (Halton 2, 3). A
+// change restarts the picture; until its first pass reaches a tile the
+// screen keeps the previous picture there.
+#pragma once
+
+#include <memory>
+
+#include "core/image.hpp"
+#include "core/scene.hpp"
+#include "gl/accumulator.hpp"
+#include "gl/render_pass.hpp"
+#include "tile_plan.hpp"
+
+namespace whitted::viewer {
+
+class RenderSession {
+public:
+    RenderSession(const Scene& scene, const gl::PassOptions& options);
+
+    // A changed scene or switches: the program for them (may throw, keeping
+    // the old state), then a new picture.
+    void update(const Scene& scene, const gl::Toggles& toggles);
+    // Re-reads the shader files (may throw), then a new picture.
+    void reload_shaders();
+    // Starts the picture over: its first pass next.
+    void restart();
+
+    // Draws tiles until `budget_ms` have passed (at least one tile when
+    // there is work). A pass under way always goes on; a new one starts only
+    // while `passes_allowed` > 0, which each completed pass decrements.
+    // Returns the passes completed.
+    int step(double budget_ms, int& passes_allowed);
+
+    bool in_pass() const { return in_pass_; }
+    // The picture's first pass is complete: it can be saved.
+    bool has_picture() const { return passes_ > 0; }
+    int passes() const { return passes_; }           // complete passes of this picture
+    int samples_per_pixel() const { return samples_; }
+    double pass_progress() const { return in_pass_ ? plan_.progress() : 0.0; }
+    double last_pass_ms() const { return last_pass_ms_; }
+    int tiles_drawn() const { return tiles_; }        // since the start, all pictures
+    std::size_t cut_short() const { return accum_.cut_short(); }
+    std::size_t pixel_count() const;
+
+    // The picture: after the first pass alone that pass exactly (equal to
+    // `whitted render`), later each pixel's mean. Needs has_picture().
+    Image picture() const;
+    // Draws the picture into the window rectangle (GL's, y up).
+    void present(int fb_w, int fb_h, int x, int y, int w, int h, bool highlight) {
+        accum_.present(fb_w, fb_h, x, y, w, h, highlight);
+    }
+
+    gl::RenderPass& pass() { return *pass_; }
+    const gl::RenderPass& pass() const { return *pass_; }
+
+private:
+    void begin_pass();
+
+    std::unique_ptr<gl::RenderPass> pass_;
+    gl::Accumulator accum_;
+    TilePlan plan_;
+    bool in_pass_ = false, first_ = true;
+    int passes_ = 0, samples_ = 0, tiles_ = 0;
+    float ox_ = 0.5f, oy_ = 0.5f;
+    double ms_per_pixel_ = 0.0;  // running estimate, to size the next run of tiles
+    double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
+};
+
+// Halton (2, 3): well-spread jitter offsets for the progressive samples.
+float halton(int index, int base);
+
+}  // namespace whitted::viewer

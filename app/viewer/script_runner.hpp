@@ -1,0 +1,86 @@
+// Runs a checked script (viewer_script.hpp) against the viewer, a few
+// commands per display refresh: it goes on until a command has to wait
+// (for passes, a reload, refreshes, a picture to save), so the window keeps
+// refreshing while a script waits. Input commands (key, click, drag,
+// scroll) post events into the same queue GLFW's callbacks fill.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "input.hpp"
+#include "viewer_script.hpp"
+
+namespace whitted::viewer {
+
+// What a script drives: the viewer, or a fake in the tests.
+class ScriptTarget {
+public:
+    virtual ~ScriptTarget() = default;
+    virtual void set_depth(int depth) = 0;
+    virtual void set_aa(int aa) = 0;
+    virtual void set_min_weight(double w) = 0;
+    virtual void set_toggle(const std::string& name, bool on) = 0;
+    virtual void set_course(const std::string& part, bool on) = 0;
+    virtual void measure_course() = 0;
+    virtual void orbit(double yaw, double pitch) = 0;
+    virtual void pan(double right, double up) = 0;
+    virtual void zoom(double factor) = 0;
+    virtual void reset_camera() = 0;
+    virtual std::size_t light_count() const = 0;
+    virtual void move_light(std::size_t i, double x, double y, double z) = 0;
+    virtual int image_width() const = 0;
+    virtual int image_height() const = 0;
+    virtual void inspect(int x, int y) = 0;
+    virtual void set_highlight(bool on) = 0;
+    // The picture is complete (its first pass, and every pass asked for, done).
+    virtual bool picture_ready() const = 0;
+    // Writes the picture; false when refused (pixels cut short: the error is reported).
+    virtual bool screenshot(const std::string& path) = 0;
+    virtual void window_shot(const std::string& path) = 0;  // at the next refresh
+    virtual void request_passes(int n) = 0;
+    virtual int passes_pending() const = 0;
+    virtual int reloads() const = 0;
+    virtual long refreshes() const = 0;
+    virtual void touch(const std::string& path) = 0;
+    virtual void mark_memory() = 0;
+    virtual void post(const InputEvent& e) = 0;
+    // The window position of image pixel (x, y)'s centre, and of the image's top-left corner.
+    virtual void pixel_to_window(int x, int y, double& wx, double& wy) const = 0;
+    virtual void image_origin(double& wx, double& wy) const = 0;
+    virtual void set_ui_scale(float s) = 0;
+    virtual void set_panel_width(double w) = 0;
+    virtual void set_window_size(int w, int h) = 0;
+    virtual void report(const std::string& message) = 0;  // an error for the panel, stderr and the summary
+};
+
+class ScriptRunner {
+public:
+    enum class Status { Running, Done, Failed };
+
+    explicit ScriptRunner(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}
+
+    // Runs commands until one waits or the script ends. A value the scene
+    // cannot take (a light it lacks, a pixel outside the image) throws
+    // Error(Usage) naming FILE:LINE.
+    Status step(ScriptTarget& target);
+    // 1 when wait_reload timed out, 3 when a screenshot was refused.
+    int exit_code() const { return exit_code_; }
+
+private:
+    enum class Wait { None, Passes, Reload, Refreshes, Picture };
+    bool waiting(ScriptTarget& target);
+
+    std::vector<ScriptCommand> commands_;
+    std::size_t pc_ = 0;
+    Wait wait_ = Wait::None;
+    int reloads_at_wait_ = 0;
+    long refresh_target_ = 0;
+    std::chrono::steady_clock::time_point deadline_;
+    const ScriptCommand* pending_screenshot_ = nullptr;
+    int exit_code_ = 0;
+};
+
+}  // namespace whitted::viewer

@@ -1,0 +1,317 @@
+// The viewer's parts that need no display: the layout, the input
+// interpreter, the tile plan, the script's checks and its runner (against
+// a fake viewer), and where the inspector draws the rays.
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "core/camera.hpp"
+#include "core/error.hpp"
+#include "core/scene_loader.hpp"
+#include "reference/ray_tree.hpp"
+#include "viewer/input.hpp"
+#include "viewer/inspector.hpp"
+#include "viewer/layout.hpp"
+#include "viewer/script_runner.hpp"
+#include "viewer/tile_plan.hpp"
+#include "viewer/viewer_script.hpp"
+
+namespace whitted::viewer {
+namespace {
+
+// ------------------------------------------------------------------ layout
+
+TEST(Layout, TheFirstWindowFitsTheWorkAreaWithTheImageScaledDown) {
+    // The case: a 1280x960 scene on a 1280x800 screen.
+    const Size s = first_window_size(1280, 960, 380, {1280, 800});
+    EXPECT_LE(s.w, 1280);
+    EXPECT_LE(s.h, 800);
+    // The image keeps its aspect in the room beside the panel: 800 high, 1066 wide would not fit 900.
+    EXPECT_EQ(s.h, 675);
+    EXPECT_EQ(s.w, 380 + 900);
+}
+
+TEST(Layout, ASmallImageGetsItsOwnSize) {
+    const Size s = first_window_size(640, 480, 380, {1920, 1080});
+    EXPECT_EQ(s.w, 380 + 640);
+    EXPECT_EQ(s.h, 480);
+}
+
+TEST(Layout, ThePanelScalesButLeavesRoomForTheImage) {
+    EXPECT_EQ(default_panel_width(1600, 1.0), 380);
+    EXPECT_EQ(default_panel_width(1600, 2.0), 720);  // 760 would be more than 45%
+    EXPECT_EQ(default_panel_width(600, 1.0), 270);
+    EXPECT_EQ(clamp_panel_width(50, 1000, 1.0), 200);
+    EXPECT_EQ(clamp_panel_width(950, 1000, 1.0), 800);
+    EXPECT_EQ(clamp_panel_width(500, 1000, 1.0), 500);
+}
+
+TEST(Layout, PixelsRoundTripThroughTheScaledImage) {
+    const Rect view = fit_image({380, 0, 900, 675}, 1280, 960);
+    EXPECT_DOUBLE_EQ(view.w, 900);
+    EXPECT_DOUBLE_EQ(view.h, 675);
+    for (auto [x, y] : {std::pair{0, 0}, {1279, 959}, {640, 480}, {17, 900}}) {
+        double wx, wy;
+        pixel_centre(view, 1280, 960, x, y, wx, wy);
+        auto p = pixel_at(view, 1280, 960, wx, wy);
+        ASSERT_TRUE(p);
+        EXPECT_EQ(p->x, x);
+        EXPECT_EQ(p->y, y);
+    }
+    EXPECT_FALSE(pixel_at(view, 1280, 960, 379, 10));  // on the panel
+}
+
+// ------------------------------------------------------------------ input
+
+std::vector<Action> feed(InputInterpreter& in, std::initializer_list<InputEvent> events, bool panel_owns = false) {
+    UiFocus focus;
+    focus.owns_mouse = [&](double x, double) { return panel_owns && x < 100; };
+    std::vector<Action> out;
+    for (const auto& e : events)
+        for (const auto& a : in.feed(e, focus)) out.push_back(a);
+    return out;
+}
+
+InputEvent move(double x, double y) { return {InputEvent::Kind::Move, 0, 0, 0, x, y}; }
+InputEvent button(int b, int action) { return {InputEvent::Kind::Button, b, action, 0, 0, 0}; }
+InputEvent key(int k, int action) { return {InputEvent::Kind::Key, k, action, 0, 0, 0}; }
+
+TEST(Input, AKeyTappedBetweenTwoRefreshesIsNotLost) {
+    // Press and release both queued before the viewer looks: polling the
+    // key's state at the refresh would see it up and miss it.
+    InputInterpreter in;
+    auto a = feed(in, {key(GLFW_KEY_H, GLFW_PRESS), key(GLFW_KEY_H, GLFW_RELEASE), key(GLFW_KEY_R, GLFW_PRESS),
+                       key(GLFW_KEY_R, GLFW_RELEASE)});
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].kind, Action::Kind::ToggleHighlight);
+    EXPECT_EQ(a[1].kind, Action::Kind::ResetCamera);
+}
+
+TEST(Input, AQuickClickIsAPickAtItsPressPosition) {
+    InputInterpreter in;
+    auto a = feed(in, {move(300, 200), button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS), button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE)});
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_EQ(a[0].kind, Action::Kind::Pick);
+    EXPECT_EQ(a[0].a, 300);
+    EXPECT_EQ(a[0].b, 200);
+}
+
+TEST(Input, AQuickDragOrbitsByItsWholeLength) {
+    InputInterpreter in;
+    auto a = feed(in, {move(300, 200), button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS), move(320, 210),
+                       button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE)});
+    ASSERT_EQ(a.size(), 1u);  // no pick after a drag
+    EXPECT_EQ(a[0].kind, Action::Kind::Orbit);
+    EXPECT_DOUBLE_EQ(a[0].a, -6.0);
+    EXPECT_DOUBLE_EQ(a[0].b, 3.0);
+    auto p = feed(in, {button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_PRESS), move(330, 205), button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_RELEASE)});
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_EQ(p[0].kind, Action::Kind::Pan);
+    EXPECT_EQ(p[0].a, 10);
+    EXPECT_EQ(p[0].b, -5);
+}
+
+TEST(Input, ThePanelKeepsThePressesThatFallOnIt) {
+    InputInterpreter in;
+    auto a = feed(in, {move(50, 50), button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS), move(80, 60),
+                       button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE), {InputEvent::Kind::Scroll, 0, 0, 0, 0, 1}},
+                  true);
+    EXPECT_TRUE(a.empty());
+    auto z = feed(in, {move(500, 50), {InputEvent::Kind::Scroll, 0, 0, 0, 0, 2}}, true);
+    ASSERT_EQ(z.size(), 1u);
+    EXPECT_DOUBLE_EQ(z[0].a, 0.81);
+}
+
+// ------------------------------------------------------------------ tiles
+
+TEST(TilePlan, APassCoversEveryPixelOnceWhateverTheRunLengths) {
+    for (int tiles : {1, 3, 7, 50, 1000}) {
+        TilePlan plan;
+        plan.reset(100, 37);
+        std::vector<int> covered(100 * 37, 0);
+        int runs = 0;
+        while (!plan.done()) {
+            const auto r = plan.next(tiles);
+            ++runs;
+            ASSERT_GT(r.w, 0);
+            ASSERT_GT(r.h, 0);
+            for (int y = r.y; y < r.y + r.h; ++y)
+                for (int x = r.x; x < r.x + r.w; ++x) ++covered[static_cast<std::size_t>(y * 100 + x)];
+        }
+        for (int c : covered) ASSERT_EQ(c, 1) << tiles;
+        EXPECT_DOUBLE_EQ(plan.progress(), 1.0);
+        if (tiles == 1) {
+            EXPECT_EQ(runs, 7 * 3);  // 16-pixel tiles: 7 columns, 3 rows
+        }
+        if (tiles == 1000) {
+            EXPECT_EQ(runs, 1);
+        }
+    }
+}
+
+// ------------------------------------------------------------------ script
+
+TEST(Script, ValuesOutOfRangeAreErrorsWithTheLineNumber) {
+    auto error = [](const std::string& text) {
+        try {
+            parse_script(text, "s.txt");
+        } catch (const Error& e) {
+            EXPECT_EQ(e.code(), ExitCode::Usage);
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(error("frames 1\ndepth 99\n"), "s.txt:2: depth: 99 is out of range; give an integer from 0 to 64");
+    EXPECT_EQ(error("aa 0\n"), "s.txt:1: aa: 0 is out of range; give an integer from 1 to 16");
+    EXPECT_EQ(error("# c\n\naa 2.5\n"), "s.txt:3: aa: 2.5 is out of range; give an integer from 1 to 16");
+    EXPECT_EQ(error("min_weight 2\n"), "s.txt:1: min_weight: 2 is out of range; give a number from 0 to 1");
+    EXPECT_EQ(error("zoom 0\n"), "s.txt:1: zoom: 0 is out of range; give a number greater than 0 and at most 1e+06");
+    EXPECT_EQ(error("zoom x\n"), "s.txt:1: zoom: \"x\" is not a number; give a number greater than 0 and at most 1e+06");
+    EXPECT_EQ(error("toggle shadows maybe\n"), "s.txt:1: toggle: \"maybe\" is not one of toggle shadows|reflection|refraction|panorama on|off");
+    EXPECT_EQ(error("frames\n"), "s.txt:1: frames takes 1 argument(s): frames N");
+    EXPECT_EQ(error("fly 1\n"), "s.txt:1: unknown command \"fly\" (docs/viewer.md lists the commands)");
+    EXPECT_EQ(error("inspect -1 3\n"), "s.txt:1: inspect: -1 is out of range; give an integer from 0 to 65535");
+}
+
+TEST(Script, MinWeightTakesAFraction) {
+    auto c = parse_script("min_weight 1/255\n", "s.txt");
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_DOUBLE_EQ(script_number(c[0].args[0]), 1.0 / 255);
+}
+
+TEST(Script, EveryCommandHasASpecAndEverySpecParses) {
+    std::set<std::string> names;
+    for (const auto& s : script_commands()) {
+        names.insert(s.name);
+        EXPECT_GT(std::string(s.what).size(), 5u) << s.name;
+    }
+    EXPECT_EQ(names.size(), script_commands().size());
+    EXPECT_TRUE(names.count("frames") && names.count("key") && names.count("drag") && names.count("quit"));
+}
+
+// A viewer that records what the script asks of it.
+struct FakeViewer : ScriptTarget {
+    std::vector<std::string> log;
+    std::vector<InputEvent> events;
+    int pending = 0, reload_count = 0;
+    long refresh_count = 0;
+    bool ready = true, refuse = false;
+    void set_depth(int d) override { log.push_back("depth " + std::to_string(d)); }
+    void set_aa(int a) override { log.push_back("aa " + std::to_string(a)); }
+    void set_min_weight(double) override { log.push_back("min_weight"); }
+    void set_toggle(const std::string& n, bool) override { log.push_back("toggle " + n); }
+    void set_course(const std::string& p, bool) override { log.push_back("course " + p); }
+    void measure_course() override {}
+    void orbit(double, double) override { log.push_back("orbit"); }
+    void pan(double, double) override {}
+    void zoom(double) override {}
+    void reset_camera() override {}
+    std::size_t light_count() const override { return 1; }
+    void move_light(std::size_t, double, double, double) override { log.push_back("light"); }
+    int image_width() const override { return 160; }
+    int image_height() const override { return 120; }
+    void inspect(int, int) override { log.push_back("inspect"); }
+    void set_highlight(bool) override {}
+    bool picture_ready() const override { return ready && pending == 0; }
+    bool screenshot(const std::string& p) override {
+        log.push_back("screenshot " + p);
+        return !refuse;
+    }
+    void window_shot(const std::string&) override {}
+    void request_passes(int n) override { pending += n; }
+    int passes_pending() const override { return pending; }
+    int reloads() const override { return reload_count; }
+    long refreshes() const override { return refresh_count; }
+    void touch(const std::string&) override {}
+    void mark_memory() override {}
+    void post(const InputEvent& e) override { events.push_back(e); }
+    void pixel_to_window(int x, int y, double& wx, double& wy) const override { wx = 400 + x, wy = y; }
+    void image_origin(double& wx, double& wy) const override { wx = 400, wy = 0; }
+    void set_ui_scale(float) override {}
+    void set_panel_width(double) override {}
+    void set_window_size(int, int) override {}
+    void report(const std::string& m) override { log.push_back("report " + m); }
+};
+
+TEST(ScriptRunner, FramesWaitForThePassesAndInputGoesThroughTheQueue) {
+    FakeViewer v;
+    ScriptRunner r(parse_script("depth 3\nframes 2\nkey H\ndrag left 10 20 30 20\npasses 1\nrefreshes 2\nwait\nquit\n", "s.txt"));
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);
+    EXPECT_EQ(v.log, std::vector<std::string>{"depth 3"});
+    EXPECT_EQ(v.pending, 2);
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // still waiting
+    EXPECT_TRUE(v.events.empty());
+    v.pending = 0;
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // now at refreshes
+    ASSERT_EQ(v.events.size(), 6u);                       // key press + release, move press move release
+    EXPECT_EQ(v.events[0].kind, InputEvent::Kind::Key);
+    EXPECT_EQ(v.events[1].action, GLFW_RELEASE);
+    EXPECT_EQ(v.events[2].x, 410);
+    EXPECT_EQ(v.events[4].x, 430);
+    EXPECT_EQ(v.pending, 1);  // passes does not wait
+    v.refresh_count = 2;
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // wait: the pass is pending
+    v.pending = 0;
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Done);
+}
+
+TEST(ScriptRunner, RunTimeValuesTheSceneCannotTakeNameTheLine) {
+    FakeViewer v;
+    ScriptRunner r(parse_script("light 0 1 2 3\nlight 1 1 2 3\n", "s.txt"));
+    try {
+        r.step(v);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "s.txt:2: light 1: the scene has 1 light(s); give an index from 0 to 0");
+    }
+    ScriptRunner r2(parse_script("inspect 160 0\n", "s.txt"));
+    try {
+        r2.step(v);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "s.txt:1: inspect 160 0: outside the 160x120 image; give a pixel from 0 0 to 159 119");
+    }
+}
+
+TEST(ScriptRunner, AScreenshotWaitsForThePictureAndARefusalEndsTheScriptWithStatus3) {
+    FakeViewer v;
+    v.ready = false;
+    ScriptRunner r(parse_script("screenshot a.png\nscreenshot b.png\nquit\n", "s.txt"));
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);
+    EXPECT_EQ(v.pending, 1);  // it asked for the picture
+    v.ready = true, v.pending = 0, v.refuse = true;
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Failed);
+    EXPECT_EQ(r.exit_code(), 3);
+    EXPECT_EQ(v.log, std::vector<std::string>{"screenshot a.png"});  // b.png never attempted
+}
+
+// ------------------------------------------------------------------ inspector
+
+TEST(Inspector, ThePrimaryRayIsSeenEndOnAtItsPixelAndTheOthersStartWhereItHits) {
+    Scene scene = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+    const int x = 480, y = 240;  // the glass shell
+    const auto tree = reference::explain_pixel(scene, x, y);
+    const auto segments = project_tree(tree, scene);
+    ASSERT_GE(segments.size(), 3u);
+    // The pixel centre in the image's device coordinates.
+    const float px = 2.0f * (x + 0.5f) / static_cast<float>(scene.width) - 1.0f;
+    const float py = 1.0f - 2.0f * (y + 0.5f) / static_cast<float>(scene.height);
+    // The primary ray: a small cross centred on its pixel, not a line across the image.
+    for (int i = 0; i < 2; ++i) {
+        const auto& s = segments[static_cast<std::size_t>(i)];
+        EXPECT_NEAR((s.a.x + s.b.x) / 2, px, 1e-4);
+        EXPECT_NEAR((s.a.y + s.b.y) / 2, py, 1e-4);
+        EXPECT_LT(std::abs(s.a.x - s.b.x), 0.05f);
+    }
+    // The next ray (transmitted into the glass) starts at the primary hit, which is on the pixel.
+    const auto& next = segments[2];
+    EXPECT_NEAR(next.a.x, px, 2e-3);
+    EXPECT_NEAR(next.a.y, py, 2e-3);
+}
+
+}  // namespace
+}  // namespace whitted::viewer
