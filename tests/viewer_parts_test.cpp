@@ -129,25 +129,27 @@ TEST(Input, ThePanelKeepsThePressesThatFallOnIt) {
 // ------------------------------------------------------------------ tiles
 
 TEST(TilePlan, APassCoversEveryPixelOnceWhateverTheRunLengths) {
-    for (int tiles : {1, 3, 7, 50, 1000}) {
+    for (long long pixels : {1LL, 50LL, 350LL, 400LL, 1300LL, 100000LL}) {
         TilePlan plan;
         plan.reset(100, 37);
         std::vector<int> covered(100 * 37, 0);
         int runs = 0;
         while (!plan.done()) {
-            const auto r = plan.next(tiles);
+            const auto r = plan.next(pixels);
             ++runs;
             ASSERT_GT(r.w, 0);
             ASSERT_GT(r.h, 0);
+            // Never more than asked, but for the one column a run needs at the least.
+            EXPECT_LE(static_cast<long long>(r.w) * r.h, std::max(pixels, 4LL)) << pixels;
             for (int y = r.y; y < r.y + r.h; ++y)
                 for (int x = r.x; x < r.x + r.w; ++x) ++covered[static_cast<std::size_t>(y * 100 + x)];
         }
-        for (int c : covered) ASSERT_EQ(c, 1) << tiles;
+        for (int c : covered) ASSERT_EQ(c, 1) << pixels;
         EXPECT_DOUBLE_EQ(plan.progress(), 1.0);
-        if (tiles == 1) {
-            EXPECT_EQ(runs, 7 * 3);  // 16-pixel tiles: 7 columns, 3 rows
+        if (pixels == 1) {
+            EXPECT_EQ(runs, 10 * 100);  // nine bands of 4 rows and one of 1, one column at a time
         }
-        if (tiles == 1000) {
+        if (pixels == 100000) {
             EXPECT_EQ(runs, 1);
         }
     }

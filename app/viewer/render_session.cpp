@@ -36,6 +36,7 @@ void RenderSession::restart() {
     accum_.clear_cut_short();
     in_pass_ = false;
     passes_ = samples_ = 0;
+    last_run_pixels_ = 0;  // start small: the new settings may cost far more a pixel
 }
 
 std::size_t RenderSession::pixel_count() const {
@@ -62,10 +63,14 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
             begin_pass();
         }
         const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        // As many tiles as the rest of the budget holds at the last measured cost.
-        const double tile_ms = ms_per_pixel_ * TilePlan::kTile * TilePlan::kTile;
-        const int tiles = tile_ms > 0 ? static_cast<int>(std::clamp((budget_ms - spent) / tile_ms, 1.0, 1e6)) : 1;
-        const gl::TileRect r = plan_.next(tiles);
+        // As many pixels as the rest of the budget holds at the last measured
+        // cost, but at most twice the last run: a run that moves from the sky
+        // onto the glass may cost a hundred times more a pixel.
+        const double room = std::max(0.0, budget_ms - spent);
+        long long pixels = ms_per_pixel_ > 0 ? static_cast<long long>(room / ms_per_pixel_) : TilePlan::kBand;
+        pixels = std::clamp<long long>(pixels, 1, std::max<long long>(TilePlan::kBand, 2 * last_run_pixels_));
+        const gl::TileRect r = plan_.next(pixels);
+        last_run_pixels_ = static_cast<long long>(r.w) * r.h;
         const auto t0 = Clock::now();
         accum_.draw_tile(*pass_, r, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

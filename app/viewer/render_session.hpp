@@ -67,6 +67,7 @@ private:
     int passes_ = 0, samples_ = 0, tiles_ = 0;
     float ox_ = 0.5f, oy_ = 0.5f;
     double ms_per_pixel_ = 0.0;  // running estimate, to size the next run of tiles
+    long long last_run_pixels_ = 0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
 };
 

@@ -6,28 +6,25 @@ namespace whitted::viewer {
 
 void TilePlan::reset(int w, int h) {
     w_ = w, h_ = h;
-    cols_ = (w + kTile - 1) / kTile;
-    rows_ = (h + kTile - 1) / kTile;
-    col_ = row_ = 0;
+    x_ = y_ = 0;
     covered_ = 0;
 }
 
-gl::TileRect TilePlan::next(int tiles) {
+gl::TileRect TilePlan::next(long long pixels) {
     if (done()) return {};
-    tiles = std::max(tiles, 1);
     gl::TileRect r;
-    r.y = row_ * kTile;
-    if (col_ == 0 && tiles >= cols_) {
-        const int k = std::min(tiles / cols_, rows_ - row_);
-        r.x = 0, r.w = w_, r.h = std::min(k * kTile, h_ - r.y);
-        row_ += k;
+    r.y = y_;
+    const int band = std::min(kBand, h_ - y_);
+    if (x_ == 0 && pixels >= static_cast<long long>(w_) * band) {
+        const long long bands = std::max(1LL, pixels / (static_cast<long long>(w_) * kBand));
+        r.x = 0, r.w = w_;
+        r.h = static_cast<int>(std::min<long long>(bands * kBand, h_ - y_));
+        y_ += r.h;
     } else {
-        const int m = std::min(tiles, cols_ - col_);
-        r.x = col_ * kTile;
-        r.w = std::min(m * kTile, w_ - r.x);
-        r.h = std::min(kTile, h_ - r.y);
-        col_ += m;
-        if (col_ == cols_) col_ = 0, ++row_;
+        const long long cols = std::clamp<long long>(pixels / band, 1, w_ - x_);
+        r.x = x_, r.w = static_cast<int>(cols), r.h = band;
+        x_ += r.w;
+        if (x_ == w_) x_ = 0, y_ += band;
     }
     covered_ += static_cast<long long>(r.w) * r.h;
     return r;

@@ -144,10 +144,9 @@ public:
             ++refreshes_;
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
             ui_ms_ = ui_ms_ == 0 ? ms : 0.9 * ui_ms_ + 0.1 * ms;
-            if (was_in_pass) {
-                ++refreshes_in_pass_;
-                if (ui_times_.size() < 100000) ui_times_.push_back(ms);
-            }
+            if (was_in_pass) ++refreshes_in_pass_;
+            auto& times = was_in_pass ? ui_times_ : idle_times_;
+            if (times.size() < 100000) times.push_back(ms);
         }
         if (options_.json) print_summary();
         return status;
@@ -461,9 +460,11 @@ private:
 
     void print_summary() const {
         const auto& info = window_->info();
-        std::vector<double> t = ui_times_;
-        std::sort(t.begin(), t.end());
-        auto at = [&](double q) { return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))]; };
+        auto stats = [](std::vector<double> t) {
+            std::sort(t.begin(), t.end());
+            auto at = [&](double q) { return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))]; };
+            return nlohmann::json{{"median", at(0.5)}, {"p95", at(0.95)}, {"max", t.empty() ? 0.0 : t.back()}, {"count", t.size()}};
+        };
         int win_w, win_h;
         glfwGetWindowSize(window_->handle(), &win_w, &win_h);
         auto count = [&](Action::Kind k) { return actions_[static_cast<std::size_t>(k)]; };
@@ -476,8 +477,8 @@ private:
             {"rss_kb_marks", rss_marks_},
             {"cut_short_pixels", session_->cut_short()}, {"cut_short_frames", cut_short_frames_}, {"highlight", highlight_},
             {"refreshes", refreshes_},       {"refreshes_in_pass", refreshes_in_pass_}, {"tiles", session_->tiles_drawn()},
-            // The UI's refresh times while a pass was being drawn.
-            {"ui_ms", {{"median", at(0.5)}, {"p95", at(0.95)}, {"max", t.empty() ? 0.0 : t.back()}}},
+            // The UI's refresh times while a pass was being drawn, and while none was.
+            {"ui_ms", stats(ui_times_)}, {"idle_ui_ms", stats(idle_times_)},
             {"last_pass_ms", session_->last_pass_ms()},
             {"input", {{"events", interpreter_.events()}, {"orbits", count(Action::Kind::Orbit)}, {"pans", count(Action::Kind::Pan)},
                        {"zooms", count(Action::Kind::Zoom)}, {"picks", count(Action::Kind::Pick)},
@@ -521,7 +522,7 @@ private:
     long refreshes_ = 0, refreshes_in_pass_ = 0, actions_in_pass_ = 0;
     std::array<long, 9> actions_{};
     double ui_ms_ = 0.0;
-    std::vector<double> ui_times_;
+    std::vector<double> ui_times_, idle_times_;
     std::string course_cost_;  // the last measure_course(), for the panel
     double course_mean_ = 0.0, course_over_2_ = 0.0;
     Rect view_;                // the image on screen, window units
