@@ -26,7 +26,8 @@ double clamp_panel_width(double wanted, double window_w, double ui_scale);
 
 // The first window: the panel beside the image at its own size, shrunk (the
 // image scaled down, its aspect kept) until it fits `work` (the monitor's
-// work area less the window frame); at least 320 units wide for the image.
+// work area less the window frame); at least 320 x 480 units for the image
+// (a small image is scaled up, so that the panel has room).
 Size first_window_size(int image_w, int image_h, double panel_w, Size work);
 
 // The largest rectangle of the image's aspect inside `area`, centred.

@@ -1,6 +1,7 @@
 #include "panel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -30,7 +31,7 @@ void Panel::set_scale(float scale) {
     scale = std::clamp(scale, 0.5f, 4.0f);
     if (scale == scale_) return;
     const bool rebuild = scale_ != 0.0f;
-    if (width_ > 0 && scale_ > 0) width_ *= scale / scale_;
+    if (user_width_ > 0 && scale_ > 0) user_width_ *= scale / scale_;
     scale_ = scale;
     ImGuiIO& io = ImGui::GetIO();
     if (rebuild) ImGui_ImplOpenGL3_DestroyFontsTexture();
@@ -49,6 +50,10 @@ void Panel::set_scale(float scale) {
     ImGui::GetStyle() = style;
 }
 
+void Panel::layout(double window_w) {
+    width_ = user_width_ > 0 ? clamp_panel_width(user_width_, window_w, scale_) : default_panel_width(window_w, scale_);
+}
+
 PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus& st, double height, double window_w) {
     PanelRequests rq;
     reset_overflows();
@@ -59,13 +64,12 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
         ImGui::End();
         return rq;
     }
-    if (width_ <= 0) width_ = default_panel_width(window_w, scale_);
-    width_ = clamp_panel_width(width_, window_w, scale_);
+    layout(window_w);
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width_), static_cast<float>(height)), ImGuiCond_Always);
     ImGui::Begin("whitted", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
     // The right edge is the resize handle; keep what the user dragged it to.
-    width_ = clamp_panel_width(ImGui::GetWindowSize().x, window_w, scale_);
+    if (std::abs(ImGui::GetWindowSize().x - width_) > 0.5) user_width_ = ImGui::GetWindowSize().x, layout(window_w);
     const float label_w = ImGui::CalcTextSize("min_weight").x + ImGui::GetStyle().ItemInnerSpacing.x;
     ImGui::PushItemWidth(-label_w);
 

@@ -47,9 +47,13 @@ public:
     // The fonts and sizes for a content scale (1: 96 dpi); rebuilds the font atlas.
     void set_scale(float scale);
     float scale() const { return scale_; }
-    // Its width in window units (0 until the first layout), and a width asked for.
+    // Its width in window units (0 until the first layout). It follows the
+    // window and the scale (layout.hpp) until the user drags its edge, or a
+    // script sets it; from then on it stays, within the window.
     double width() const { return width_; }
-    void set_width(double w) { width_ = w; }
+    void set_width(double w) { user_width_ = w; }
+    // The width for a window this wide.
+    void layout(double window_w);
     bool visible() const { return visible_; }
     void set_visible(bool v) { visible_ = v; }
 
@@ -59,7 +63,7 @@ public:
 
 private:
     float scale_ = 0.0f;
-    double width_ = 0.0;
+    double width_ = 0.0, user_width_ = 0.0;
     bool visible_ = true;
 };
 

@@ -381,8 +381,8 @@ private:
         glfwGetWindowSize(win, &win_w, &win_h);
         win_w = std::max(win_w, 1), win_h = std::max(win_h, 1);
         const double sx = static_cast<double>(fb_w) / win_w, sy = static_cast<double>(fb_h) / win_h;
-        if (panel_.visible() && panel_.width() <= 0) panel_.set_width(default_panel_width(win_w, panel_.scale()));
-        const double left = panel_.visible() ? clamp_panel_width(panel_.width(), win_w, panel_.scale()) : 0.0;
+        panel_.layout(win_w);
+        const double left = panel_.visible() ? panel_.width() : 0.0;
         Rect v = fit_image({left, 0, win_w - left, static_cast<double>(win_h)}, scene_.width, scene_.height);
         // Whole window units: scripted drags then move by exact amounts.
         view_ = {std::round(v.x), std::round(v.y), std::round(v.w), std::round(v.h)};
