@@ -2,6 +2,8 @@
 // interpreter, the tile plan, the script's checks and its runner (against
 // a fake viewer), and where the inspector draws the rays.
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -193,6 +195,21 @@ TEST(Script, EveryCommandHasASpecAndEverySpecParses) {
     }
     EXPECT_EQ(names.size(), script_commands().size());
     EXPECT_TRUE(names.count("frames") && names.count("key") && names.count("drag") && names.count("quit"));
+}
+
+// Item 7 of issue 15: docs/viewer.md lists every command with its arguments.
+TEST(Script, EveryCommandIsDocumented) {
+    std::ifstream in(WHITTED_SOURCE_DIR "/docs/viewer.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string doc = "\n" + text.str();
+    for (const auto& s : script_commands()) {
+        const std::string usage = std::string(s.name) + (*s.args ? std::string(" ") + s.args : "");
+        const auto at = doc.find("\n" + usage);
+        ASSERT_NE(at, std::string::npos) << usage;
+        const char next = doc[at + 1 + usage.size()];
+        EXPECT_TRUE(next == ' ' || next == '\n') << usage;
+    }
 }
 
 // A viewer that records what the script asks of it.

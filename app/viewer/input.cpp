@@ -58,9 +58,8 @@ std::vector<Action> InputInterpreter::feed(const InputEvent& e, const UiFocus& f
 }
 
 int key_code(const std::string& name) {
-    static const std::map<std::string, int> keys = {{"R", GLFW_KEY_R},     {"S", GLFW_KEY_S},
-                                                    {"H", GLFW_KEY_H},     {"Tab", GLFW_KEY_TAB},
-                                                    {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE}};
+    static const std::map<std::string, int> keys = {
+        {"R", GLFW_KEY_R}, {"S", GLFW_KEY_S}, {"H", GLFW_KEY_H}, {"Tab", GLFW_KEY_TAB}, {"Escape", GLFW_KEY_ESCAPE}};
     auto it = keys.find(name);
     return it == keys.end() ? -1 : it->second;
 }

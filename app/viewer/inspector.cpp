@@ -41,17 +41,17 @@ std::vector<OverlaySegment> project_tree(const reference::RayTree& tree, const S
                                                                           : glm::vec3(1.0f, 0.6f, 0.2f);
         const glm::dvec3 end = n.hit == reference::HitKind::Nothing ? n.origin + reach * n.direction : n.point;
         if (n.kind == reference::RayKind::Primary) {
-            // End on: a cross at the pixel the ray leaves through, 6 pixels across.
+            // End on: a cross at the pixel the ray leaves through, 8 pixels across.
             const double z = glm::dot(end - eye, cam.forward);
             const glm::vec2 c = z > near ? project(end, z) : project(eye + n.direction, glm::dot(n.direction, cam.forward));
-            const float dx = 6.0f / static_cast<float>(scene.width), dy = 6.0f / static_cast<float>(scene.height);
+            const float dx = 8.0f / static_cast<float>(scene.width), dy = 8.0f / static_cast<float>(scene.height);
             out.push_back({c - glm::vec2(dx, dy), c + glm::vec2(dx, dy), color});
             out.push_back({c - glm::vec2(dx, -dy), c + glm::vec2(dx, -dy), color});
         } else {
             segment(n.origin, end, color);
         }
         for (const auto& l : n.lights)
-            if (l.shadow_ray) segment(l.shadow_from, l.shadow_to, glm::vec3(1.0f, 0.95f, 0.3f));
+            if (l.shadow_ray) segment(l.shadow_from, l.shadow_to, glm::vec3(1.0f, 0.85f, 0.1f));
     }
     return out;
 }
