@@ -93,6 +93,12 @@ void RayOverlay::draw(int x, int y, int w, int h) {
     glBindVertexArray(0);
 }
 
+void Inspector::inspect(const Scene& scene, int x, int y) {
+    reference::RayTree tree = reference::explain_pixel(scene, x, y);
+    overlay_.set(project_tree(tree, scene));
+    tree_ = std::move(tree);
+}
+
 namespace {
 std::string vec_text(const glm::dvec3& v) {
     char buf[96];

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -45,6 +46,26 @@ private:
     std::unique_ptr<gl::Program> program_;
     GLuint vao_ = 0, vbo_ = 0;
     std::vector<float> vertices_;
+};
+
+// The inspected pixel: its tree, kept up to date with the scene, and drawn.
+class Inspector {
+public:
+    // Traces pixel (x, y) of `scene` (throws std::invalid_argument outside the image).
+    void inspect(const Scene& scene, int x, int y);
+    // The scene changed: the same pixel again.
+    void refresh(const Scene& scene) {
+        if (tree_) inspect(scene, tree_->x, tree_->y);
+    }
+    const reference::RayTree* tree() const { return tree_ ? &*tree_ : nullptr; }
+    // Over the image rectangle (GL's, y up); nothing before a pixel is inspected.
+    void draw(int x, int y, int w, int h) {
+        if (tree_) overlay_.draw(x, y, w, h);
+    }
+
+private:
+    std::optional<reference::RayTree> tree_;
+    RayOverlay overlay_;
 };
 
 // The tree, node by node, in the panel (Dear ImGui): kind, depth, weight,

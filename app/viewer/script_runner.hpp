@@ -66,6 +66,8 @@ public:
     // cannot take (a light it lacks, a pixel outside the image) throws
     // Error(Usage) naming FILE:LINE.
     Status step(ScriptTarget& target);
+    // Waiting for a file to change (wait_reload): the viewer may sleep a little.
+    bool waiting_on_disk() const { return wait_ == Wait::Reload; }
     // 1 when wait_reload timed out, 3 when a screenshot was refused.
     int exit_code() const { return exit_code_; }
 

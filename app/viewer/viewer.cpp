@@ -20,6 +20,7 @@
 #include "core/image_io.hpp"
 #include "core/scene_loader.hpp"
 #include "core/scene_writer.hpp"
+#include "error_log.hpp"
 #include "file_watch.hpp"
 #include "gl/offscreen.hpp"
 #include "inspector.hpp"
@@ -27,7 +28,7 @@
 #include "layout.hpp"
 #include "panel.hpp"
 #include "panel_text.hpp"
-#include "reference/ray_tree.hpp"
+#include "refresh_stats.hpp"
 #include "render_session.hpp"
 #include "script_runner.hpp"
 #include "window.hpp"
@@ -70,7 +71,7 @@ public:
         po.fragment_shader = options.shader;
         po.bake_scene = false;  // the material and light sliders would recompile the program at every step
         session_ = std::make_unique<RenderSession>(scene_, po);
-        overlay_ = std::make_unique<RayOverlay>();
+        inspector_ = std::make_unique<Inspector>();
         watch_files();
 
         // Our callbacks first: ImGui's, installed next, call them after their own.
@@ -114,8 +115,10 @@ public:
         GLFWwindow* win = window_->handle();
         while (!glfwWindowShouldClose(win) && !quit_) {
             const auto t0 = Clock::now();
-            // Nothing to draw and no script: sleep until input (a 10 Hz tick for the file watch).
-            if (!runner_ && !dirty_ && !session_->in_pass() && !wants_pass()) glfwWaitEventsTimeout(0.1);
+            // Nothing to draw: sleep until input (a 10 Hz tick for the file
+            // watch; 50 Hz while a script waits for a file to change).
+            const bool idle = !dirty_ && !session_->in_pass() && (runner_ ? runner_->waiting_on_disk() : !wants_pass());
+            if (idle) glfwWaitEventsTimeout(runner_ ? 0.02 : 0.1);
             else glfwPollEvents();
             if (pending_scale_ > 0) panel_.set_scale(pending_scale_), pending_scale_ = 0;
             if (runner_) {
@@ -141,12 +144,7 @@ public:
             check_cut_short();
             if (pending_screenshot_ && session_->has_picture()) screenshot(*pending_screenshot_), pending_screenshot_.reset();
             draw();
-            ++refreshes_;
-            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            ui_ms_ = ui_ms_ == 0 ? ms : 0.9 * ui_ms_ + 0.1 * ms;
-            if (was_in_pass) ++refreshes_in_pass_;
-            auto& times = was_in_pass ? ui_times_ : idle_times_;
-            if (times.size() < 100000) times.push_back(ms);
+            stats_.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), was_in_pass);
         }
         if (options_.json) print_summary();
         return status;
@@ -211,9 +209,7 @@ public:
     // Traces pixel (x, y)'s ray tree with the CPU reference, for the panel and the overlay.
     void inspect(int x, int y) override {
         try {
-            tree_ = reference::explain_pixel(scene_, x, y);
-            overlay_->set(project_tree(*tree_, scene_));
-            inspected_ = true, inspect_x_ = x, inspect_y_ = y;
+            inspector_->inspect(scene_, x, y);
         } catch (const std::exception& e) {
             set_error("inspector", e.what());
         }
@@ -242,7 +238,7 @@ public:
     void request_passes(int n) override { pending_passes_ += n; }
     int passes_pending() const override { return pending_passes_; }
     int reloads() const override { return reloads_; }
-    long refreshes() const override { return refreshes_; }
+    long refreshes() const override { return stats_.count(); }
     void touch(const std::string& path) override {
         // A new modification time, as an editor's save would give.
         std::error_code ec;
@@ -274,12 +270,16 @@ private:
         dirty_ = false;
         try {
             session_->update(scene_, toggles_);
-            if (error_source_ == "program") error_.clear();
+            errors_.clear({"program"});
         } catch (const Error& e) {
             set_error("program", e.what());
         }
         cut_reported_ = false;
-        if (inspected_) inspect(inspect_x_, inspect_y_);
+        try {
+            inspector_->refresh(scene_);
+        } catch (const std::exception& e) {
+            set_error("inspector", e.what());
+        }
     }
 
     std::string cut_message() const {
@@ -295,13 +295,7 @@ private:
         set_error("driver", cut_message());
     }
 
-    void set_error(const std::string& source, const std::string& message) {
-        error_source_ = source;
-        error_ = message;
-        errors_.push_back(message);
-        if (errors_.size() > 100) errors_.erase(errors_.begin());  // a long session keeps the latest
-        std::cerr << "whitted view: " << message << "\n";
-    }
+    void set_error(const std::string& source, const std::string& message) { errors_.report(source, message); }
 
     void watch_files() {
         std::vector<std::filesystem::path> scene_files = {options_.scene};
@@ -323,7 +317,7 @@ private:
                 apply_overrides(fresh, options_.overrides);
                 file_scene_ = fresh;
                 scene_ = fresh;
-                if (error_source_ == "scene") error_.clear();
+                errors_.clear({"scene"});
             } catch (const Error& e) {
                 set_error("scene", e.what());
             }
@@ -331,7 +325,7 @@ private:
         if (shaders_changed) {
             try {
                 session_->reload_shaders();
-                if (error_source_ == "shader" || error_source_ == "program") error_.clear();
+                errors_.clear({"shader", "program"});
             } catch (const Error& e) {
                 set_error("shader", e.what());
             }
@@ -389,7 +383,7 @@ private:
         const int gx = static_cast<int>(view_.x * sx), gw = static_cast<int>(view_.w * sx), gh = static_cast<int>(view_.h * sy);
         const int gy = fb_h - static_cast<int>((view_.y + view_.h) * sy);
         session_->present(fb_w, fb_h, gx, gy, std::max(gw, 1), std::max(gh, 1), highlight_);
-        if (inspected_) overlay_->draw(gx, gy, std::max(gw, 1), std::max(gh, 1));
+        inspector_->draw(gx, gy, std::max(gw, 1), std::max(gh, 1));
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -402,15 +396,15 @@ private:
         st.passes = session_->passes();
         st.in_pass = session_->in_pass();
         st.pass_progress = session_->pass_progress();
-        st.ui_ms = ui_ms_;
+        st.ui_ms = stats_.mean_ms();
         st.pass_ms = session_->last_pass_ms();
         st.cut_short = session_->cut_short();
         st.pixels = session_->pixel_count();
         if (st.cut_short) st.cut_short_message = cut_message();
         st.highlight = highlight_;
-        st.error = error_;
+        st.error = errors_.last();
         st.course_cost = course_cost_;
-        st.tree = tree_ ? &*tree_ : nullptr;
+        st.tree = inspector_->tree();
         const PanelRequests rq = panel_.draw(scene_, toggles_, st, win_h, win_w);
         max_overflows_ = std::max(max_overflows_, overflows());
         ImGui::Render();
@@ -460,25 +454,20 @@ private:
 
     void print_summary() const {
         const auto& info = window_->info();
-        auto stats = [](std::vector<double> t) {
-            std::sort(t.begin(), t.end());
-            auto at = [&](double q) { return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))]; };
-            return nlohmann::json{{"median", at(0.5)}, {"p95", at(0.95)}, {"max", t.empty() ? 0.0 : t.back()}, {"count", t.size()}};
-        };
         int win_w, win_h;
         glfwGetWindowSize(window_->handle(), &win_w, &win_h);
         auto count = [&](Action::Kind k) { return actions_[static_cast<std::size_t>(k)]; };
         nlohmann::json j = {
             {"renderer", info.renderer},     {"gl_version", info.version}, {"platform", info.platform},
             {"frames", frames_},             {"samples", session_->samples_per_pixel()},
-            {"reload_events", reload_events_}, {"reloads", reloads_},      {"errors", errors_},
-            {"last_error", error_},          {"screenshots", screenshots_},
+            {"reload_events", reload_events_}, {"reloads", reloads_},      {"errors", errors_.all()},
+            {"last_error", errors_.last()},          {"screenshots", screenshots_},
             {"max_depth", scene_.trace.max_depth}, {"program_depth", session_->pass().features().max_depth},
             {"rss_kb_marks", rss_marks_},
             {"cut_short_pixels", session_->cut_short()}, {"cut_short_frames", cut_short_frames_}, {"highlight", highlight_},
-            {"refreshes", refreshes_},       {"refreshes_in_pass", refreshes_in_pass_}, {"tiles", session_->tiles_drawn()},
+            {"refreshes", stats_.count()},   {"refreshes_in_pass", stats_.in_pass()}, {"tiles", session_->tiles_drawn()},
             // The UI's refresh times while a pass was being drawn, and while none was.
-            {"ui_ms", stats(ui_times_)}, {"idle_ui_ms", stats(idle_times_)},
+            {"ui_ms", stats_.busy_json()}, {"idle_ui_ms", stats_.idle_json()},
             {"last_pass_ms", session_->last_pass_ms()},
             {"input", {{"events", interpreter_.events()}, {"orbits", count(Action::Kind::Orbit)}, {"pans", count(Action::Kind::Pan)},
                        {"zooms", count(Action::Kind::Zoom)}, {"picks", count(Action::Kind::Pick)},
@@ -492,12 +481,12 @@ private:
             {"panel", {{"visible", panel_.visible()}, {"width", panel_.width()}, {"scale", panel_.scale()}, {"overflows", max_overflows_}}},
         };
         if (!course_cost_.empty()) j["course_cost"] = {{"mean_levels", course_mean_}, {"over_2", course_over_2_}};
-        if (tree_) {
+        if (const auto* tree = inspector_->tree()) {
             nlohmann::json nodes = nlohmann::json::array();
-            for (const auto& n : tree_->nodes)
+            for (const auto& n : tree->nodes)
                 nodes.push_back({{"id", n.id}, {"kind", reference::to_string(n.kind)}, {"depth", n.depth},
                                  {"skipped", n.skipped}, {"material", n.material_name}});
-            j["inspected"] = {{"x", tree_->x}, {"y", tree_->y}, {"nodes", nodes}};
+            j["inspected"] = {{"x", tree->x}, {"y", tree->y}, {"nodes", nodes}};
         }
         std::cout << j.dump() << "\n";
     }
@@ -507,7 +496,7 @@ private:
     gl::Toggles toggles_;
     std::unique_ptr<Window> window_;
     std::unique_ptr<RenderSession> session_;
-    std::unique_ptr<RayOverlay> overlay_;
+    std::unique_ptr<Inspector> inspector_;
     Panel panel_;
     InputQueue queue_;
     InputInterpreter interpreter_;
@@ -515,22 +504,18 @@ private:
     FileWatch scene_watch_, shader_watch_;
     bool dirty_ = true, quit_ = false, highlight_ = false, cut_reported_ = false;
     float pending_scale_ = 0;
-    std::string error_, error_source_;
-    std::vector<std::string> errors_, screenshots_;
+    ErrorLog errors_;
+    RefreshStats stats_;
+    std::vector<std::string> screenshots_;
     std::optional<std::string> pending_screenshot_;
     int reloads_ = 0, reload_events_ = 0, frames_ = 0, pending_passes_ = 0, cut_short_frames_ = 0, max_overflows_ = 0;
-    long refreshes_ = 0, refreshes_in_pass_ = 0, actions_in_pass_ = 0;
+    long actions_in_pass_ = 0;
     std::array<long, 9> actions_{};
-    double ui_ms_ = 0.0;
-    std::vector<double> ui_times_, idle_times_;
     std::string course_cost_;  // the last measure_course(), for the panel
     double course_mean_ = 0.0, course_over_2_ = 0.0;
     Rect view_;                // the image on screen, window units
     WorkArea work_area_;
     Size first_size_;
-    std::optional<reference::RayTree> tree_;
-    bool inspected_ = false;
-    int inspect_x_ = 0, inspect_y_ = 0;
     std::string window_shot_;
     std::vector<long> rss_marks_;
 };

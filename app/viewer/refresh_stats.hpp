@@ -1,0 +1,41 @@
+// How long the viewer's refreshes take: while a pass is being drawn and
+// while none is (the summary's ui_ms and idle_ui_ms), and a running mean
+// for the panel.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace whitted::viewer {
+
+class RefreshStats {
+public:
+    void add(double ms, bool in_pass) {
+        mean_ = mean_ == 0 ? ms : 0.9 * mean_ + 0.1 * ms;
+        ++count_;
+        if (in_pass) ++in_pass_;
+        auto& t = in_pass ? busy_ : idle_;
+        if (t.size() < 100000) t.push_back(ms);
+    }
+    double mean_ms() const { return mean_; }
+    long count() const { return count_; }
+    long in_pass() const { return in_pass_; }
+    nlohmann::json busy_json() const { return summary(busy_); }
+    nlohmann::json idle_json() const { return summary(idle_); }
+
+private:
+    static nlohmann::json summary(std::vector<double> t) {
+        std::sort(t.begin(), t.end());
+        auto at = [&](double q) {
+            return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))];
+        };
+        return {{"median", at(0.5)}, {"p95", at(0.95)}, {"max", t.empty() ? 0.0 : t.back()}, {"count", t.size()}};
+    }
+    double mean_ = 0.0;
+    long count_ = 0, in_pass_ = 0;
+    std::vector<double> busy_, idle_;
+};
+
+}  // namespace whitted::viewer
