@@ -96,8 +96,9 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
     ImGui::Separator();
     if (ImGui::SliderInt("depth", &scene.trace.max_depth, 0, 16)) rq.changed = true;
     check_fits();
-    ImGui::TextDisabled("the slides: 0 1 2 3 4 6 8");
-    check_fits();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    wrapped("the slides: 0 1 2 3 4 6 8");
+    ImGui::PopStyleColor();
     if (ImGui::SliderInt("aa", &scene.trace.aa, 1, 4)) rq.changed = true;
     check_fits();
     float mw = static_cast<float>(scene.trace.min_weight);

@@ -406,7 +406,12 @@ private:
         st.course_cost = course_cost_;
         st.tree = inspector_->tree();
         const PanelRequests rq = panel_.draw(scene_, toggles_, st, win_h, win_w);
-        max_overflows_ = std::max(max_overflows_, overflows());
+        // ImGui places its scrollbar from the last frame's content, so the
+        // frame right after a resize or a new scale may lay out once against
+        // the old one; the count is of frames whose layout had settled.
+        const std::array<double, 4> layout = {static_cast<double>(win_w), static_cast<double>(win_h), panel_.width(), panel_.scale()};
+        if (layout == last_layout_) max_overflows_ = std::max(max_overflows_, overflows());
+        last_layout_ = layout;
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -514,6 +519,7 @@ private:
     std::string course_cost_;  // the last measure_course(), for the panel
     double course_mean_ = 0.0, course_over_2_ = 0.0;
     Rect view_;                // the image on screen, window units
+    std::array<double, 4> last_layout_{};  // window w, h, panel width, scale of the last frame
     WorkArea work_area_;
     Size first_size_;
     std::string window_shot_;
