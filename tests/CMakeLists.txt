@@ -68,3 +68,24 @@ add_dependencies(bench_test whitted)
 whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)
 # The speed-only program variants (the scene copy, its constants, the one-sample program) keep the bits.
 whitted_test(program_variants_test program_variants_test.cpp LIBS whitted_gl PREFIX variants. GL)
+
+# Issue 13: the hostile-input suite (tests/hostile/, docs/hardening.md): hundreds
+# of generated cases, one CTest test per group. Each run works in a temporary
+# directory the script creates and removes; the source tree is only read.
+# Under a sanitizer every process is about 3x slower: the time limits scale.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(HOSTILE_TIME_SCALE 1)
+if(WHITTED_SANITIZE)
+  set(HOSTILE_TIME_SCALE 3)
+endif()
+foreach(group cli render reference explain compare sheet stress check bench view scale signals)
+  add_test(NAME hostile.${group}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
+                   --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --group ${group}
+                   --time-scale ${HOSTILE_TIME_SCALE}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 1800)
+  if(group MATCHES "^(render|sheet|stress|check|bench|view|scale|signals)$")
+    set_tests_properties(hostile.${group} PROPERTIES LABELS gl)
+  endif()
+endforeach()
