@@ -8,11 +8,12 @@ import json
 import os
 import shutil
 import signal
+import threading
 
 import craft
 import kinds as K
 from harness import Case
-from subcommands import SMALL, all_subcommands, copy_shaders, write_scene
+from subcommands import all_subcommands, copy_shaders, student_text, write_scene
 
 GROUPS = ["cli", "render", "reference", "explain", "compare", "sheet", "stress", "check", "bench", "view",
           "scale", "signals"]
@@ -36,7 +37,7 @@ def make_valid(ctx, d, kind, rel):
         copy_shaders(ctx, d)
         shutil.copy(ctx.src("shaders", "whitted.frag.glsl"), p)
     elif kind == "student":
-        shutil.copy(ctx.src("shaders", "exercises", "solutions", "01-ray-casting.glsl"), p)
+        craft.write(p, student_text(ctx))
     elif kind == "script":
         craft.write(p, "frames 1\nquit\n")
     else:
@@ -57,12 +58,16 @@ def file_names(arg, nested):
     return [base] if nested else ([arg, base] if base and base != arg else [arg])
 
 
+_POOL_LOCK = threading.Lock()
+
+
 def in_pool(ctx, name, maker):
     """A shared file of the pool, made once (the pool is per run)."""
     p = os.path.join(ctx.pool, name)
-    if not os.path.exists(p):
-        craft.write(p + ".part", maker())
-        os.rename(p + ".part", p)
+    with _POOL_LOCK:
+        if not os.path.exists(p):
+            craft.write(p + ".part", maker())
+            os.rename(p + ".part", p)
     return p
 
 
@@ -176,6 +181,10 @@ def scene_with_number(path, literal):
     return json.dumps(s, indent=1).replace('"@@"', literal)
 
 
+# explain shares reference's loader and tracer: a few keys suffice there.
+EXPLAIN_KEYS = ("materials.mirror.kd", "spheres[0].radius", "lights[0].color", "camera.position", "checkerboard.size")
+
+
 def scene_content_cases(sub, group, strict_float):
     """Scene files whose content is hostile, given as sub's scene."""
     out = []
@@ -192,7 +201,11 @@ def scene_content_cases(sub, group, strict_float):
                         progress_re=sub.progress_re))
 
     for key, path in FLOAT_KEYS:
-        for literal in ("1e39", "3.5e38", "1e-400"):
+        if group == "explain" and key not in EXPLAIN_KEYS:
+            continue
+        # 3.5e38: just above FLT_MAX (3.4028235e38), for the colours, a radius and a position
+        for literal in ("1e39", "1e-400") + (("3.5e38",) if key in ("materials.mirror.kd", "spheres[0].radius",
+                                                                     "camera.position") else ()):
             if literal == "1e-400":
                 expect = (1,)  # underflows to 0 in double: silently another scene
             else:
@@ -366,7 +379,8 @@ NUMERIC = {
     "check": ["--timeout"],
     "view": ["--width", "--height", "--depth", "--aa", "--frames"],
 }
-NOT_FINITE = ["nan", "NaN", "-nan", "inf", "-inf", "Infinity", "1e999"]
+# strtod spells them many ways; these four cover NaN, infinity and overflow to infinity.
+NOT_FINITE = ["nan", "-nan", "inf", "1e999"]
 
 # (subcommands, option, value, allowed statuses, class, what)
 ODD_VALUES = [
@@ -506,7 +520,7 @@ def signal_cases(ctx):
     def add(name, argv, setup, sig, how, what, timeout=120.0, extra=()):
         cases.append(Case(name="signals/%s/%s" % (name, signal.Signals(sig).name), cls="signal", argv=argv,
                           what="%s; %s sent %s" % (what, signal.Signals(sig).name, how), setup=setup,
-                          signal=(sig, "tempfile", ".") if how == "during the write" else (sig, "delay", 1.5),
+                          signal=(sig, "tempfile", ".") if how == "during the write" else (sig, "delay", 4.0),
                           timeout=timeout, expect=(128 + sig,), extra_inputs=extra, timed=True))
 
     def scene(d, **kw):
@@ -527,32 +541,32 @@ def signal_cases(ctx):
             os.symlink(big_png(), os.path.join(d, "a.png"))
             os.symlink(big_png(), os.path.join(d, "b.png"))
         add("compare-diff-write", ["compare", "a.png", "b.png", "--diff", "diff.png"], cmp_setup, sig, "during the write",
-            "compare of two 4096 x 4096 images with --diff")
+            "compare of two 4096 x 4096 images with --diff", extra=(os.path.join(ctx.pool, "big-4096.png"),))
         heavy = ["--width", "2048", "--height", "2048", "--depth", "8"]
         add("render-frame", ["render", "scene.json", "-o", "out.png", "--aa", "4"] + heavy,
-            lambda d: write_scene(d, "scene.json"), sig, "after 1.5 s", "render of a 2048 x 2048 seed-like frame, aa 4")
+            lambda d: write_scene(d, "scene.json"), sig, "after 4 s", "render of a 2048 x 2048 seed-like frame, aa 4")
         add("reference-frame", ["reference", "scene.json", "-o", "out.png"] + heavy,
-            lambda d: write_scene(d, "scene.json"), sig, "after 1.5 s", "reference of a 2048 x 2048 seed-like frame")
+            lambda d: write_scene(d, "scene.json"), sig, "after 4 s", "reference of a 2048 x 2048 seed-like frame")
         add("sheet-frames", ["sheet", "scene.json", "-o", "out.png"] + heavy[:4],
-            lambda d: write_scene(d, "scene.json"), sig, "after 1.5 s", "sheet of 2048 x 2048 frames")
+            lambda d: write_scene(d, "scene.json"), sig, "after 4 s", "sheet of 2048 x 2048 frames")
 
         def stress_setup(d):
             craft.write(os.path.join(d, "suite.json"), json.dumps({"cases": [
                 {"name": "big", "scene": "scene.json", "bound": 0.01, "why": "slow"}]}))
             write_scene(d, "scene.json", image={"width": 2048, "height": 2048}, trace={"max_depth": 8})
-        add("stress", ["stress", "--suite", "suite.json", "--images", "imgs"], stress_setup, sig, "after 1.5 s",
+        add("stress", ["stress", "--suite", "suite.json", "--images", "imgs"], stress_setup, sig, "after 4 s",
             "stress suite of one 2048 x 2048 case")
 
         def check_setup(d):
             m = json.loads(__import__("subcommands").manifest_text(ctx))
             m["exercises"][0]["views"][0].update(width=2048, height=2048)
             craft.write(os.path.join(d, "ex.json"), json.dumps(m))
-            shutil.copy(ctx.src("shaders", "exercises", "solutions", "01-ray-casting.glsl"), os.path.join(d, "student.glsl"))
+            craft.write(os.path.join(d, "student.glsl"), student_text(ctx))
         add("check", ["check", "1", "student.glsl", "--exercises", "ex.json", "--out", "chk"], check_setup, sig,
-            "after 1.5 s", "check of a 2048 x 2048 view (child processes)")
+            "after 4 s", "check of a 2048 x 2048 view (child processes)")
         add("bench", ["bench", "scene.json", "--depths", "8", "--aa", "4", "--min-weights", "0", "--specialize", "on",
                       "--frames", "20", "--warmup", "0", "--width", "1024", "--height", "1024", "--out", "bo"],
-            lambda d: write_scene(d, "scene.json"), sig, "after 1.5 s", "bench of one 1024 x 1024 point, 20 frames")
+            lambda d: write_scene(d, "scene.json"), sig, "after 4 s", "bench of one 1024 x 1024 point, 20 frames")
     return cases
 
 

@@ -178,6 +178,14 @@ class Stress(Sub):
         return argv
 
 
+def student_text(ctx):
+    """Exercise 1's solution as a student would hand it in: its includes
+    rewritten to the shader-directory form (lib/...) that works from anywhere."""
+    with open(ctx.src("shaders", "exercises", "solutions", "01-ray-casting.glsl")) as f:
+        text = f.read()
+    return text.replace('"../../lib/', '"lib/').replace('"../support/', '"exercises/support/')
+
+
 def manifest_text(ctx, scene=None, solution=None, student="student.glsl"):
     view = {"name": "spheres", "scene": scene or ctx.src("scenes", "exercises", "spheres.json"),
             "width": 8, "height": 8, "why": "tiny"}
@@ -200,8 +208,7 @@ class Check(Sub):
             solution = paths.get("manifest-solution")
             craft.write(os.path.join(d, "ex.json"), manifest_text(self.ctx, scene, solution))
         if "FILE" not in paths and d is not None:
-            shutil.copy(self.ctx.src("shaders", "exercises", "solutions", "01-ray-casting.glsl"),
-                        os.path.join(d, "student.glsl"))
+            craft.write(os.path.join(d, "student.glsl"), student_text(self.ctx))
         return ["check", "1", paths.get("FILE", "student.glsl"), "--exercises", paths.get("--exercises", "ex.json"),
                 "--out", paths.get("--out", "chk"), "--timeout", "60"]
 
