@@ -98,7 +98,7 @@ def input_case(sub, role, kind, group, view_xvfb=False):
                                          describe(kind, arg)),
                 setup=setup, expect=kind.status or role.status, names=names, stdin=kind.stdin,
                 timeout=kind.timeout + (10 if xvfb else 0), skip=kind.skip, ctrl=kind.ctrl, timed=kind.timed,
-                xvfb=xvfb, progress_re=sub.progress_re)
+                xvfb=xvfb, progress_re=sub.progress_re, report_on_stdout=sub.report_on_stdout)
 
 
 def make_valid_for(ctx, d, role, arg):
@@ -198,7 +198,7 @@ def scene_content_cases(sub, group, strict_float):
         files, dirs = outputs_of(argv)
         out.append(Case(outputs=files, output_dirs=dirs, name="%s/scene/%s" % (group, kind), cls=cls, argv=argv, what="scene.json: " + kind.replace("-", " "),
                         setup=setup, expect=expect, names=list(names), ctrl=ctrl, timeout=timeout, timed=timed,
-                        progress_re=sub.progress_re))
+                        progress_re=sub.progress_re, report_on_stdout=sub.report_on_stdout))
 
     for key, path in FLOAT_KEYS:
         if group == "explain" and key not in EXPLAIN_KEYS:
@@ -260,7 +260,7 @@ def output_cases(sub, group, out_role, xvfb):
         cases.append(Case(name="%s/%s/%s" % (group, out_role, kind), cls=cls, argv=argv, what=what, setup=setup,
                           expect=expect, names=list(names), outputs=outputs, keep_links=keep_links,
                           output_dirs=output_dirs, ctrl=ctrl, xvfb=xvfb, timeout=timeout + (10 if xvfb else 0),
-                          progress_re=sub.progress_re))
+                          progress_re=sub.progress_re, report_on_stdout=sub.report_on_stdout))
 
     if role.kind == "file":
         s = "s" + ext  # an input whose name is a valid output name
@@ -438,7 +438,7 @@ def option_cases(sub, group, subname):
         tag = value.encode("unicode_escape").decode().replace("/", "%") or "empty"
         cases.append(Case(name="%s/%s=%s" % (group, opt, tag), cls=cls, argv=argv, what="%s %s: %s" % (opt, tag, what),
                           setup=setup, expect=expect, names=[opt], ctrl=ctrl, check=check,
-                          outputs=outputs_of(argv)[0], output_dirs=outputs_of(argv)[1], progress_re=sub.progress_re))
+                          outputs=outputs_of(argv)[0], output_dirs=outputs_of(argv)[1], progress_re=sub.progress_re, report_on_stdout=sub.report_on_stdout))
 
     for opt in NUMERIC.get(subname, []):
         for v in NOT_FINITE:
@@ -474,7 +474,7 @@ def option_cases(sub, group, subname):
         cases.append(Case(name="%s/parser/%s" % (group, what.replace(" ", "-")), cls="cli", argv=argv, what=what,
                           setup=lambda d: sub.setup(d, {}), expect=(2,), names=names,
                           outputs=outputs_of(argv)[0], output_dirs=outputs_of(argv)[1],
-                          ctrl=K.ESC in "".join(argv), progress_re=sub.progress_re))
+                          ctrl=K.ESC in "".join(argv), progress_re=sub.progress_re, report_on_stdout=sub.report_on_stdout))
     return cases
 
 

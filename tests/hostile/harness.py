@@ -44,6 +44,7 @@ class Case:
     ctrl: bool = False              # the input holds control characters: check stdout too
     timed: bool = False             # print the run time even when it passes
     progress_re: Optional[str] = None  # stderr lines that are progress, not the message
+    report_on_stdout: bool = False  # `check`: a shader that fails is reported in the stdout report
     check: Optional[Callable] = None   # extra check(result) -> [reasons]
     skip: Optional[str] = None      # a reason to skip (printed, counted)
 
@@ -303,7 +304,18 @@ class Runner:
             lines = [l for l in err_text.splitlines() if l.strip()]
             if case.progress_re:
                 lines = [l for l in lines if not re.match(case.progress_re, l)]
-            if not lines:
+            out_text = r.stdout.decode("utf-8", "backslashreplace")
+            if not lines and case.report_on_stdout and r.status == 1 and "FAIL" in out_text:
+                # check's verdict: the report on stdout is the message
+                if case.names and not any(n in out_text for n in case.names):
+                    why.append("report names none of: %s" % ", ".join(repr(n) for n in case.names))
+                bad = control_bytes(r.stdout.replace(b"\t", b""))
+                if bad and not case.ctrl:
+                    why.append("raw control characters in the stdout report: %s" % ", ".join("0x%02x" % b for b in bad))
+                lines = None
+            if lines is None:
+                pass
+            elif not lines:
                 why.append("no message on stderr")
             elif not lines[0].startswith("whitted: "):
                 why.append("message does not start with 'whitted: ': %r" % visible(lines[0].encode(), 1))

@@ -44,6 +44,7 @@ class Sub:
     inputs = []
     outputs = []
     progress_re = None
+    report_on_stdout = False
 
     def __init__(self, ctx):
         self.ctx = ctx
@@ -197,6 +198,7 @@ def manifest_text(ctx, scene=None, solution=None, student="student.glsl"):
 
 class Check(Sub):
     name = "check"
+    report_on_stdout = True
     inputs = [Role("FILE", "student", "student.glsl"), Role("--exercises", "manifest", "ex.json"),
               Role("manifest-scene", "scene", "view.json", nested=True),
               Role("manifest-solution", "student", "solution.glsl", nested=True, status=(1, 3))]
