@@ -590,7 +590,7 @@ def scale_cases(ctx, subs):
             def setup(d, sub=sub, path=path, name=name, make=make):
                 in_pool(ctx, name + ".json", make)
                 sub.setup(d, {"scene": path})
-            cases.append(Case(name="scale/%s/%s" % (subname, name), cls="big-scene", argv=argv,
+            cases.append(Case(outputs=outputs_of(argv)[0], name="scale/%s/%s" % (subname, name), cls="big-scene", argv=argv,
                               what="the scene is %s (shared, %s)" % (name, path), setup=setup, expect=expect,
                               names=[name + ".json"] + names, timeout=30.0, timed=True, extra_inputs=[path]))
     return cases
