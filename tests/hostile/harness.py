@@ -117,6 +117,14 @@ def _session_processes(sid):
     return procs
 
 
+def _comm(pid):
+    try:
+        with open("/proc/%d/comm" % pid) as f:
+            return f.read().strip()
+    except OSError:
+        return ""
+
+
 def _reader(stream, sink):
     total = 0
     while True:
@@ -242,11 +250,18 @@ class Runner:
                 pass
         rc = p.wait()
         r.seconds = time.monotonic() - start
-        # Anything of the session still running is a leftover (e.g. a child of `check`).
-        left = [pid for pid, _ in _session_processes(p.pid)]
+        # Anything of the session still running is a leftover (e.g. a child of
+        # `check`); the X server that xvfb-run stops without waiting is not.
+        deadline = time.monotonic() + 3
+        while True:
+            left = [pid for pid, _ in _session_processes(p.pid)
+                    if not (case.xvfb and _comm(pid) in ("Xvfb", "xauth", "xvfb-run"))]
+            if not left or time.monotonic() > deadline:
+                break
+            time.sleep(0.05)
         if left and not (r.timed_out or r.memory_killed):
             r.reasons.append("left %d process(es) running after it exited: %s" % (len(left), left))
-        if left:
+        if left or _session_processes(p.pid):
             try:
                 os.killpg(p.pid, signal.SIGKILL)
             except ProcessLookupError:
