@@ -35,23 +35,23 @@ Ray primary_ray(vec2 pixel) {
 
 // The closest hit of the ray with the sphere (center, radius) with
 // 0 < t < t_max. On a hit set t, the point p, the outward unit normal n,
-// and scale = length(p) (later exercises use it to move new rays off the
-// surface), and return true.
+// and error = 1e-6 * length(p), how far p may lie off the surface (later
+// exercises move new rays off the surface by it), and return true.
 bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
-                        out float scale) {
+                        out float error) {
     // TODO: solve the quadratic.
     t = 0.0;
     p = vec3(0.0);
     n = vec3(0.0, 1.0, 0.0);
-    scale = 1.0;
+    error = 0.0;
     return false;
 }
 
 // The closest surface along the ray over all the spheres: scene.spheres[i]
 // for i < NUM_SPHERES, centre .center_radius.xyz, radius .center_radius.w,
 // material index int(.inner_material.y). Fill `hit` as
-//   hit = Hit(t, p, n, material, 1.0, scene.materials[material].kd_ior.a, scale);
-// (the last three: the index of refraction outside and inside, and scale).
+//   hit = Hit(t, p, n, material, 1.0, scene.materials[material].kd_ior.a, error);
+// (the last three: the index of refraction outside and inside, and error).
 bool closest_hit(Ray ray, out Hit hit) {
     hit.t = 3.0e38;
     // TODO: test every sphere; a nearer hit replaces the one so far.

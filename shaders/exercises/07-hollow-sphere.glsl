@@ -9,7 +9,7 @@
 // material: on the side it points to is the material (ior_outside = its
 // ior, scene.materials[m].kd_ior.a), on the other side air (ior_inside = 1).
 // It counts only when it is nearer than the closest hit so far (hit.t).
-// hit_sphere_surface(ray, center, radius, t_max, t, p, n, scale) tests one
+// hit_sphere_surface(ray, center, radius, t_max, t, p, n, error) tests one
 // sphere surface; sphere_crossings(ray, center, radius, dist) counts the
 // crossings of a shadow segment (0, dist) with one.
 //
@@ -26,7 +26,7 @@
 
 // The inner surface of s as a candidate closest hit: when it is hit nearer
 // than hit.t, replace `hit` with it and return true.
-//   hit = Hit(t, p, n, material, ior_outside, ior_inside, scale);
+//   hit = Hit(t, p, n, material, ior_outside, ior_inside, error);
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
     return false;  // TODO
 }

@@ -1,10 +1,10 @@
 // One sphere (and its inner surface) against the closest hit so far.
 void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found) {
-    float t, scale;
+    float t, error;
     vec3 p, n;
-    if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, scale)) {
+    if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, error)) {
         int m = int(s.inner_material.y);
-        hit = Hit(t, p, n, m, 1.0, material_at(m).kd_ior.a, scale);
+        hit = Hit(t, p, n, m, 1.0, material_at(m).kd_ior.a, error);
         found = true;
     }
 #if HAS_SHELLS
@@ -35,7 +35,8 @@ bool closest_hit(Ray ray, out Hit hit) {
     float t;
     vec3 p;
     if (hit_checker(ray, hit.t, t, p)) {
-        hit = Hit(t, p, vec3(0.0, 1.0, 0.0), checker_material(p), 1.0, 1.0, length(ray.origin) + t);
+        // p.y is the board's height exactly: no error along the normal.
+        hit = Hit(t, p, vec3(0.0, 1.0, 0.0), checker_material(p), 1.0, 1.0, 0.0);
         found = true;
     }
 #endif

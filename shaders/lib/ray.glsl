@@ -14,7 +14,7 @@ struct Hit {
     int material;
     float ior_outside; // index on the side Ng points to
     float ior_inside;  // index on the other side
-    float scale;       // magnitude of the numbers `position` came from (sizes the offset)
+    float error;       // bound on how far `position` may lie off the true surface, along `normal`
 };
 
 // Normalises v, or returns `fallback` when v has no direction: normalize(0)
@@ -24,20 +24,22 @@ vec3 safe_normalize(vec3 v, vec3 fallback) {
     return len2 > 1e-30 ? v * inversesqrt(len2) : fallback;
 }
 
-// Moves a point off a surface along n (the side the new ray leaves on) by an
-// amount that scales with the numbers the point was computed from: a fixed
-// epsilon is too small far from the origin and too big in a tiny scene.
-// `scale` is that magnitude (|o| + t, or |centre| + radius); the error of p
-// is a few units of 2^-24 of it, and 256 of them clear it with room to spare
-// (the integer-ulp idea of Waechter and Binder, Ray Tracing Gems ch. 6, with
-// the error bound in place of their fixed offset near the origin, which is
-// 1.5% of the radius in a scene scaled by 1e-3).
-vec3 offset_ray(vec3 p, vec3 n, float scale) {
+// The unit roundoff of float, 2^-24: one rounding moves x by at most u |x|.
+const float UNIT_ROUNDOFF = 5.9604645e-8;
+
+// Moves a hit point off its surface along n, the geometric normal on the side
+// the new ray travels to, by no more than the point's rounding error:
+// `error` bounds how far p may lie from the true surface along the normal
+// (pbrt's dot(|n|, pError), Pharr et al. 3e 3.9; the hit functions compute
+// it), and u dot(|n|, |p|) covers the rounding of the addition itself, so
+// the new origin is on the new ray's side of the surface and no farther.
+// A bigger offset changes fates: near a rim it turns a refraction into a
+// total internal reflection (scenes/stress/shell-rim.json).
+vec3 offset_ray(vec3 p, vec3 n, float error) {
 #if NAIVE_NUMERICS
     return p + 1e-4 * n;  // the textbook epsilon, right only near scale 1
 #endif
-    float magnitude = max(scale, max(abs(p.x), max(abs(p.y), abs(p.z))));
-    return p + n * max(256.0 * 5.9604645e-8 * magnitude, 1e-30);  // 1e-30: never a denormal
+    return p + n * (error + UNIT_ROUNDOFF * dot(abs(n), abs(p)));
 }
 
 bool any_positive(vec3 c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }

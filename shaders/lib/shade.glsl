@@ -22,7 +22,7 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
         float n_dot_l = dot(N, L);
         if (n_dot_l <= 0.0) continue;  // light behind the surface: both terms are 0
         // The shadow ray leaves on the lit side; it ends at the light.
-        Ray shadow = Ray(offset_ray(hit.position, N, hit.scale), L);
+        Ray shadow = Ray(offset_ray(hit.position, N, hit.error), L);
 #if HAS_SHADOWS
         COUNT_RAY(RAYS_SHADOW);
         vec3 S = shadow_factor(shadow, length(scene.lights[i].position.xyz - shadow.origin));

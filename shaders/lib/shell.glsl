@@ -9,11 +9,11 @@
 // is the material's and the index inside is air's.
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
     float inner = s.inner_material.x;
-    float t, scale;
+    float t, error;
     vec3 p, n;
-    if (inner <= 0.0 || !hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n, scale)) return false;
+    if (inner <= 0.0 || !hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n, error)) return false;
     int m = int(s.inner_material.y);
-    hit = Hit(t, p, n, m, material_at(m).kd_ior.a, 1.0, scale);
+    hit = Hit(t, p, n, m, material_at(m).kd_ior.a, 1.0, error);
     return true;
 }
 

@@ -40,14 +40,15 @@ bool sphere_roots(Ray ray, vec3 center, float radius,
     float t0 = c / q, t1 = q;
     t_near = min(t0, t1);
     t_far = max(t0, t1);
-    t_err = 8.0 * 5.9604645e-8 * (f2 + r2) / abs(q);  // 8 units of 2^-24
+    t_err = 8.0 * UNIT_ROUNDOFF * (f2 + r2) / abs(q);
     return true;
 }
 
 // Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
-// point and outward unit normal.
+// point, outward unit normal, and the bound on the point's distance from the
+// surface that offset_ray() needs.
 bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
-                        out float scale) {
+                        out float error) {
     float t_near, t_far, sqrt_disc, t_err;
     vec3 l, rel;
     if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return false;
@@ -64,13 +65,15 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
 #if NAIVE_NUMERICS
     p = ray.origin + t * ray.dir;  // the textbook hit point
     n = (p - center) / radius;
-    scale = 1.0;
+    error = 0.0;
 #else
-    // Build the point from the smaller numbers: centre + rel for a small
-    // sphere, origin + t d for a huge one (its centre is far from everything).
-    float from_ray = length(ray.origin) + t, from_center = length(center) + radius;
-    p = from_ray < from_center ? ray.origin + t * ray.dir : center + rel;
-    scale = min(from_ray, from_center);
+    // pbrt's re-projection onto the surface: p = centre + radius n. However
+    // far the ray came, the point is then within a few roundings of the
+    // sphere: n carries at most 6.5 u of relative error per component (dot,
+    // inversesqrt to 2 ulp, the product), radius n one more, and the sum
+    // u |p|, so along n the error is at most 7.5 u radius + u dot(|n|, |p|).
+    p = center + radius * n;
+    error = UNIT_ROUNDOFF * (8.0 * radius + dot(abs(n), abs(p)));
 #endif
     return true;
 }

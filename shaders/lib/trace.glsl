@@ -109,7 +109,7 @@ vec3 trace(Ray primary, float mu) {
             if (refract_dir(d, Nt, eta_i, eta_t, T)) {
                 // Leave on the side T goes to.
                 vec3 side = dot(T, hit.normal) >= 0.0 ? hit.normal : -hit.normal;
-                push(Ray(offset_ray(hit.position, side, hit.scale), T), w_transmit, eta_t, depth + 1);
+                push(Ray(offset_ray(hit.position, side, hit.error), T), w_transmit, eta_t, depth + 1);
                 COUNT_RAY(RAYS_TRANSMITTED);
             }
 #if !MODEL_COURSE_TIR
@@ -130,7 +130,7 @@ vec3 trace(Ray primary, float mu) {
         }
 #endif
         if (push_reflect) {
-            ray = Ray(offset_ray(hit.position, N, hit.scale), reflected);
+            ray = Ray(offset_ray(hit.position, N, hit.error), reflected);
             weight = w_reflect;
             depth = depth + 1;  // cur_mu: the reflected ray stays in the medium
             carried = true;
