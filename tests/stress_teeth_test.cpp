@@ -20,9 +20,11 @@ nlohmann::json run_suite(const std::string& flags) {
 }
 
 TEST(StressTeeth, NaiveNumericsFailWhereTheRobustShaderPasses) {
-    // The cases where float32 textbook code is known to break (numerics.md §1-2).
+    // The cases where float32 textbook code is known to break (numerics.md §1-2),
+    // and the shell's rim, where an offset bigger than the hit point's error
+    // traps grazing rays by total internal reflection.
     const std::set<std::string> must_fail = {"scale-1e-3", "scale-1e3",  "translate-1e4", "translate-1e5",
-                                             "tiny-sphere", "far-sphere", "ground-sphere"};
+                                             "tiny-sphere", "far-sphere", "ground-sphere", "shell-rim"};
     std::string cases;
     for (const auto& c : must_fail) cases += " --case " + c;
     nlohmann::json naive = run_suite("--naive" + cases);

@@ -153,3 +153,33 @@ write("depth-sweep", simple(
     [{"center": [1.2, 1, 0.5], "radius": 1, "material": "mirror"},
      {"center": [-1.2, 1, -0.5], "radius": 1, "thickness": 0.1, "material": "glass"}], size=(96, 72), depth=16),
     "The seed scene for the depth sweep 0..16: every added level adds a non-negative term.")
+
+# The course's glass shell alone (no light, no board), seen from the course's
+# camera through a field of view of 0.01 deg centred on the top of its
+# silhouette: the rows sweep the rays' impact parameter from outside the
+# sphere to 4.9e-4 inside the rim, so the primary rays graze the outer surface
+# at every incidence from 90 to 88.2 deg, at a different offset in every pixel.
+# Inside the wall such a ray is totally reflected at the inner surface and
+# meets the outer one again just inside the critical angle: it must leave.
+# An origin offset of 256 ulp (1e-4 here) pushed it past the critical angle
+# and trapped it until the depth limit (the pixel went dark): rays within
+# 1.1e-4 of the rim, the lower half of this picture.
+cam = [0.0, 1.5, -6.0]
+centre = [-1.2, 1.0, -0.5]
+v = [centre[i] - cam[i] for i in range(3)]
+D = math.sqrt(sum(x * x for x in v))
+w = [x / D for x in v]
+alpha = math.asin(1.0 / D)  # half-angle of the silhouette cone
+# Tilt the view direction up by alpha, in the plane of w and the world's up.
+up = [0.0, 1.0, 0.0]
+k = sum(a * b for a, b in zip(up, w))
+u = [up[i] - k * w[i] for i in range(3)]
+ul = math.sqrt(sum(x * x for x in u))
+u = [x / ul for x in u]
+top = [math.cos(alpha) * w[i] + math.sin(alpha) * u[i] for i in range(3)]
+look = [cam[i] + D * math.cos(alpha) * top[i] for i in range(3)]
+write("shell-rim", simple(
+    {"position": cam, "look_at": look, "vfov": 0.01},
+    [{"center": centre, "radius": 1, "thickness": 0.1, "material": "glass"}],
+    checker=False, lights=[], materials={"glass": MATERIALS["glass"]}),
+    "Rays grazing the top rim of the course's glass shell, at incidences from 90 to 88.2 deg.")
