@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 
 namespace whitted::cli {
@@ -45,7 +46,7 @@ Runner add_check_command(CLI::App& app) {
         options.out_dir = opt->out.empty() ? std::filesystem::path("whitted-check") / exercise.id() : std::filesystem::path(opt->out);
         ensure_output_directory(options.out_dir, "--out");
         const auto report = classroom::check_exercise(exercise, opt->file, options);
-        std::cout << classroom::format_report(exercise, opt->file, report);
+        std::cout << printable(classroom::format_report(exercise, opt->file, report), /*keep_newlines=*/true);
         return report.passed() ? 0 : static_cast<int>(ExitCode::InvalidInput);
     };
 }

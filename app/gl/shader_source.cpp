@@ -1,5 +1,6 @@
 #include "shader_source.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -40,7 +41,9 @@ struct Assembler {
     }
 
     void add(const std::filesystem::path& file, const std::string& from) {
-        std::filesystem::path canonical = std::filesystem::weakly_canonical(file);
+        std::error_code ec;
+        std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+        if (ec) canonical = std::filesystem::absolute(file, ec);  // a link loop: read_input_file names it
         for (const auto& f : open)
             if (f == canonical) throw InputError(from + ": #include cycle through " + display_path(file));
         std::string text;
@@ -50,6 +53,10 @@ struct Assembler {
             // Name the include that asked for it, when one did.
             throw InputError(from == display_path(file) ? std::string(e.what()) : from + ": " + e.what());
         }
+        // The GLSL compiler would stop at a NUL and ignore the rest.
+        if (const auto nul = text.find('\0'); nul != std::string::npos)
+            throw InputError(display_path(file) + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n')) +
+                             ": holds a NUL byte; a shader is text (is it the right file?)");
         std::istringstream in(text);
         open.push_back(canonical);
         out.files.push_back(canonical);

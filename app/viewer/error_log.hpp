@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/printable.hpp"
+
 namespace whitted::viewer {
 
 class ErrorLog {
@@ -16,7 +18,7 @@ public:
         last_ = message;
         all_.push_back(message);
         if (all_.size() > 100) all_.erase(all_.begin());  // a long session keeps the latest
-        std::cerr << "whitted view: " << message << "\n";
+        std::cerr << "whitted: " << printable(message, /*keep_newlines=*/true) << "\n";
     }
     // The last error is gone when it came from one of these sources.
     void clear(std::initializer_list<const char*> sources) {

@@ -33,7 +33,7 @@ bool ScriptRunner::waiting(ScriptTarget& t) {
         }
         wait_ = Wait::None;
         if (!t.screenshot(pending_screenshot_->args[0])) {
-            exit_code_ = 3;
+            exit_code_ = t.screenshot_failure_status();
             pc_ = commands_.size();
         }
         return false;

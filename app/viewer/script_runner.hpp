@@ -39,6 +39,9 @@ public:
     virtual bool picture_ready() const = 0;
     // Writes the picture; false when refused (pixels cut short: the error is reported).
     virtual bool screenshot(const std::string& path) = 0;
+    // The exit status a refused screenshot ends the script with: 1 when its
+    // name was wrong (an input, a directory), 3 when the picture or the disk was.
+    virtual int screenshot_failure_status() const { return 3; }
     virtual void window_shot(const std::string& path) = 0;  // at the next refresh
     virtual void request_passes(int n) = 0;
     virtual int passes_pending() const = 0;
@@ -68,7 +71,7 @@ public:
     Status step(ScriptTarget& target);
     // Waiting for a file to change (wait_reload): the viewer may sleep a little.
     bool waiting_on_disk() const { return wait_ == Wait::Reload; }
-    // 1 when wait_reload timed out, 3 when a screenshot was refused.
+    // 1 when wait_reload timed out, screenshot_failure_status() when a screenshot was refused.
     int exit_code() const { return exit_code_; }
 
 private:

@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
+#include "core/printable.hpp"
 #include "core/scene_loader.hpp"
 #include "core/scene_writer.hpp"
 #include "error_log.hpp"
@@ -227,13 +228,15 @@ public:
         try {
             write_image(session_->picture(), path);
             screenshots_.push_back(path);
-            std::cerr << "whitted view: wrote " << path << " (" << session_->samples_per_pixel() << " samples per pixel)\n";
+            std::cerr << "whitted: wrote " << printable(path) << " (" << session_->samples_per_pixel() << " samples per pixel)\n";
             return true;
         } catch (const Error& e) {
+            screenshot_status_ = static_cast<int>(e.code());
             set_error("screenshot", e.what());
             return false;
         }
     }
+    int screenshot_failure_status() const override { return screenshot_status_; }
     void window_shot(const std::string& path) override { window_shot_ = path; }
     void request_passes(int n) override { pending_passes_ += n; }
     int passes_pending() const override { return pending_passes_; }
@@ -296,6 +299,7 @@ private:
     }
 
     void set_error(const std::string& source, const std::string& message) { errors_.report(source, message); }
+    int screenshot_status_ = 3;  // of the last refused screenshot: 1 for a bad output name, 3 otherwise
 
     void watch_files() {
         std::vector<std::filesystem::path> scene_files = {options_.scene};

@@ -208,6 +208,8 @@ def scene_content_cases(sub, group, strict_float):
                                                                      "camera.position") else ()):
             if literal == "1e-400":
                 expect = (1,)  # underflows to 0 in double: silently another scene
+            elif key == "camera.up":
+                expect = (0, 1)  # only its direction is used, on the host in double (docs/scene-format.md)
             else:
                 expect = (1,) if strict_float else (0, 1)  # the CPU tracers compute in double
             case("%s=%s" % (key, literal), "float-range", scene_with_number(path, literal), expect,
@@ -472,7 +474,9 @@ def option_cases(sub, group, subname):
         if subname in ("bench", "stress", "check", "compare") and what == "no arguments":
             continue  # these have defaults for everything / other status rules
         cases.append(Case(name="%s/parser/%s" % (group, what.replace(" ", "-")), cls="cli", argv=argv, what=what,
-                          setup=lambda d: sub.setup(d, {}), expect=(2,), names=names,
+                          setup=lambda d: sub.setup(d, {}),
+                          # bench takes any number of scenes: extra words are scene names
+                          expect=(1, 2) if subname == "bench" and what == "extra positional arguments" else (2,), names=names,
                           outputs=outputs_of(argv)[0], output_dirs=outputs_of(argv)[1],
                           ctrl=K.ESC in "".join(argv), progress_re=sub.progress_re, report_on_stdout=sub.report_on_stdout))
     return cases
@@ -559,11 +563,11 @@ def signal_cases(ctx):
 
         def check_setup(d):
             m = json.loads(__import__("subcommands").manifest_text(ctx))
-            m["exercises"][0]["views"][0].update(width=2048, height=2048)
+            m["exercises"][0]["views"][0].update(width=4096, height=4096)
             craft.write(os.path.join(d, "ex.json"), json.dumps(m))
             craft.write(os.path.join(d, "student.glsl"), student_text(ctx))
         add("check", ["check", "1", "student.glsl", "--exercises", "ex.json", "--out", "chk"], check_setup, sig,
-            "after 4 s", "check of a 2048 x 2048 view (child processes)")
+            "after 4 s", "check of a 4096 x 4096 view (child processes)")
         add("bench", ["bench", "scene.json", "--depths", "8", "--aa", "4", "--min-weights", "0", "--specialize", "on",
                       "--frames", "20", "--warmup", "0", "--width", "1024", "--height", "1024", "--out", "bo"],
             lambda d: write_scene(d, "scene.json"), sig, "after 4 s", "bench of one 1024 x 1024 point, 20 frames")
