@@ -10,6 +10,7 @@
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/input_file.hpp"
+#include "core/output_file.hpp"
 #include "gl/shader_source.hpp"
 #include "isolated_render.hpp"
 #include "pixel_regions.hpp"
@@ -120,6 +121,12 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // Before any rendering: the images' directory must exist and be writable
     // (check_output_path takes a file name; any .png in it will do).
     if (!options.out_dir.empty()) check_output_path(options.out_dir / "view.png");
+    // Every image it will write, checked before the first: none may be an
+    // input (the student's file), so none is written when one would be.
+    if (!options.out_dir.empty())
+        for (const auto& view : exercise.views)
+            for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"})
+                check_output_target(options.out_dir / (view.name + suffix), "image");
 
     std::vector<Scene> scenes;
     for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));

@@ -108,6 +108,10 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
             if (!v.is_object()) vr.fail("", "must be an object");
             ExerciseView view;
             view.name = vr.string("name");
+            // The name becomes image file names under --out: no path in it.
+            if (view.name.empty() || view.name[0] == '.' ||
+                view.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
+                vr.fail("name", "must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
             view.why = vr.string("why", false);
             view.scene = base / vr.string("scene");
             if (const json* c = vr.find("camera")) {

@@ -80,9 +80,26 @@ std::string unknown_subcommand(std::string_view given, const std::vector<std::st
     return msg + " (the subcommands: " + list + "; whitted --help explains them)";
 }
 
+// Results go to stdout: a failed write there (a full disk, /dev/full) is
+// an environment error, not a success.
+int finish(int status) {
+    std::cout.flush();
+    if (!std::cout && status == 0) {
+        report("cannot write the results to standard output (is the disk full or the pipe closed?)");
+        return static_cast<int>(ExitCode::Environment);
+    }
+    return status;
+}
+
+int run(int argc, char** argv);
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) { return finish(run(argc, argv)); }
+
+namespace {
+
+int run(int argc, char** argv) {
     install_signal_cleanup();
     CLI::App app{"whitted: a Whitted ray tracer in one GLSL fragment shader"};
     app.require_subcommand(1);
@@ -151,3 +168,5 @@ int main(int argc, char** argv) {
     }
     return static_cast<int>(ExitCode::Usage);
 }
+
+}  // namespace

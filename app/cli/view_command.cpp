@@ -34,7 +34,7 @@ Runner add_view_command(CLI::App& app) {
         o.json = opt->json;
         if (!opt->script.empty()) o.script = viewer::load_script(opt->script);
         if (!opt->screenshot.empty()) {
-            check_output_path(opt->screenshot);
+            check_output_path(opt->screenshot, "--screenshot");
             o.script.push_back({"frames", {std::to_string(opt->frames)}, 0});
             o.script.push_back({"screenshot", {opt->screenshot}, 0});
             o.script.push_back({"quit", {}, 0});

@@ -48,7 +48,12 @@ public:
         }
         return true;
     }
-    bool string(string_t&) override { return value(); }
+    bool string(string_t& s) override {
+        value();
+        // "\u0000" would cut a file name short, here and in every message.
+        if (s.find('\0') != string_t::npos) fail(path(), "holds a NUL character (\\u0000); remove it");
+        return true;
+    }
     bool binary(binary_t&) override { return value(); }
     bool start_object(std::size_t) override { return open(false); }
     bool key(string_t& k) override {

@@ -52,6 +52,10 @@ mode_t process_umask() {
 
 fs::path check_output_target(const fs::path& target, std::string_view what, OutputFile::Input input) {
     if (target.empty()) throw Error(ExitCode::Usage, "the " + std::string(what) + " path is empty (give a file name)");
+    if (target.filename().native().size() > 255)
+        throw InputError(target.string().substr(0, 80) + "...: the file name is longer than 255 bytes; choose a shorter one; nothing was written");
+    if (target.native().size() >= 4096)
+        throw InputError(target.string().substr(0, 80) + "...: the path is longer than 4095 bytes; choose a shorter one; nothing was written");
     const fs::path final_path = resolve_links(target);
     fs::path dir = final_path.parent_path();
     if (dir.empty()) dir = ".";

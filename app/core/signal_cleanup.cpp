@@ -25,7 +25,14 @@ std::array<std::atomic<pid_t>, kChildren> g_child{};
 static_assert(std::atomic<int>::is_always_lock_free && std::atomic<pid_t>::is_always_lock_free,
               "the signal handler reads these");
 
+// Set by the first handler to run. A second signal can arrive while it
+// cleans up (timeout(1) sends SIGTERM to the process and to its group, and
+// a user presses ^C twice) and be delivered to another thread: that one
+// must neither end the process early nor clean up twice, so it returns.
+std::atomic<bool> g_cleaning{false};
+
 void on_signal(int sig) {
+    if (g_cleaning.exchange(true)) return;
     const int saved_errno = errno;
     for (auto& c : g_child) {
         const pid_t pid = c.load(std::memory_order_acquire);
@@ -36,9 +43,12 @@ void on_signal(int sig) {
     for (std::size_t i = 0; i < kSlots; ++i)
         if (g_state[i].load(std::memory_order_acquire) == static_cast<int>(SlotState::Directory)) ::rmdir(g_path[i].data());
     // End by the same signal with its default action: the status a shell
-    // shows as 128 + sig, and a parent's WIFSIGNALED. The handler was
-    // installed with SA_RESETHAND, so the signal is now at its default; it is
-    // blocked while the handler runs and is delivered as the handler returns.
+    // shows as 128 + sig, and a parent's WIFSIGNALED. The signal is blocked
+    // while the handler runs and is delivered as it returns.
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    ::sigaction(sig, &dfl, nullptr);
     errno = saved_errno;
     ::raise(sig);
 }
@@ -51,7 +61,7 @@ void install_signal_cleanup() {
     sigemptyset(&sa.sa_mask);
     // Hold the other two off while cleaning up, so one handler runs at a time.
     for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&sa.sa_mask, s);
-    sa.sa_flags = SA_RESETHAND;
+    sa.sa_flags = 0;
     for (int s : {SIGINT, SIGTERM, SIGHUP}) {
         struct sigaction old {};
         // A signal the caller chose to ignore (nohup, a shell's background

@@ -34,8 +34,15 @@ std::filesystem::path resolve_include(const std::filesystem::path& from, const s
 struct Assembler {
     ShaderSource out;
     std::vector<std::filesystem::path> open;  // include stack, for cycle detection
+    static constexpr int kMaxIncludes = 1000;  // the tracer has about 20
+    int includes = 0;
 
     void append(const std::string& line, int file, int number) {
+        // An #include repeated at every level doubles the text each time.
+        if (out.text.size() + line.size() >= kMaxTextBytes)
+            throw InputError(out.names[static_cast<std::size_t>(file)] + ":" + std::to_string(number) +
+                             ": the shader with its #includes passes " + size_in_words(kMaxTextBytes) +
+                             " (is a file included over and over?)");
         out.text += line + "\n";
         out.lines.push_back({file, number});
     }
@@ -75,6 +82,11 @@ struct Assembler {
                 std::string where = display_path(file) + ":" + std::to_string(number);
                 if (!std::regex_match(arg, q, quoted_re))
                     throw InputError(where + ": malformed #include; write #include \"file.glsl\"");
+                // The same file may be included many times (no cycle), but
+                // each level doubling them would never end.
+                if (++includes > kMaxIncludes)
+                    throw InputError(where + ": more than " + std::to_string(kMaxIncludes) +
+                                     " #includes in all (is a file included over and over?)");
                 add(resolve_include(file, q[1].str()), where);
             } else {
                 append(line, index, number);

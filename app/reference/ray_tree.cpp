@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/camera.hpp"
+#include "core/error.hpp"
 #include "reference_tracer.hpp"
 
 namespace whitted::reference {
@@ -30,6 +31,8 @@ struct Transmission {
     dvec3 T{0.0};       // the refracted direction (when !tir)
     dvec3 origin{0.0};  // its start, off the surface on the side T leaves to
 };
+
+constexpr std::size_t kMaxTreeRays = 1'000'000;
 
 class Explainer {
 public:
@@ -129,6 +132,11 @@ private:
     RayNode& node(int id) { return tree_.nodes[static_cast<std::size_t>(id - 1)]; }
 
     int add(RayNode n) {
+        // A tree may hold 2^(depth+1) rays: refuse one too large to show
+        // before it fills the memory.
+        if (tree_.nodes.size() >= kMaxTreeRays)
+            throw InputError("this pixel's ray tree has more than " + std::to_string(kMaxTreeRays) +
+                             " rays; lower --depth or raise --min-weight (1/255 prunes what cannot change the pixel)");
         const int id = static_cast<int>(tree_.nodes.size()) + 1;
         n.id = id;
         if (n.parent > 0) node(n.parent).children.push_back(id);

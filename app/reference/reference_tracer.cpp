@@ -196,6 +196,8 @@ dvec3 Tracer::trace(const Ray& ray, RayStats& stats) const {
 // I(P) = I_D(P) + kr I(reflected) + kt I(transmitted), recursively; `weight`
 // is the product of kr/kt from the primary ray to this one (for min_weight).
 dvec3 Tracer::trace(const Ray& ray, const dvec3& weight, int depth, double mu, RayStats& stats) const {
+    // The clock is read every 4096 rays of this thread: cheap, and often enough.
+    if (deadline_ && (stats.total() & 4095) == 0 && std::chrono::steady_clock::now() >= *deadline_) throw OutOfTime{};
     const dvec3 d = ray.dir;
     const std::optional<Hit> hit = closest_hit(ray);
     if (!hit) return environment(d);
@@ -275,7 +277,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     threads = std::clamp(threads, 1, std::max(1, scene.height));
     result.threads = threads;
 
-    const Tracer tracer(scene);
+    Tracer tracer(scene);
+    tracer.set_deadline(options.deadline);
     std::atomic<int> next_row{0};
     std::atomic<int> rows_done{0};
     std::atomic<bool> stopped{false};
@@ -291,12 +294,17 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         while (!out_of_time()) {
             const int j = next_row.fetch_add(1);
             if (j >= scene.height) break;
-            for (int i = 0; i < scene.width; ++i) {
-                const dvec3 c = tracer.pixel(i, j, stats[worker]);
-                float* px = result.image.pixel(i, j);
-                px[0] = static_cast<float>(c.x);
-                px[1] = static_cast<float>(c.y);
-                px[2] = static_cast<float>(c.z);
+            try {
+                for (int i = 0; i < scene.width; ++i) {
+                    const dvec3 c = tracer.pixel(i, j, stats[worker]);
+                    float* px = result.image.pixel(i, j);
+                    px[0] = static_cast<float>(c.x);
+                    px[1] = static_cast<float>(c.y);
+                    px[2] = static_cast<float>(c.z);
+                }
+            } catch (const Tracer::OutOfTime&) {
+                stopped.store(true, std::memory_order_relaxed);
+                break;
             }
             rows_done.fetch_add(1, std::memory_order_relaxed);
         }

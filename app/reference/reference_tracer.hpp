@@ -68,6 +68,11 @@ public:
     // The mean of the aa x aa grid samples of pixel (i, j), j = 0 the top row.
     glm::dvec3 pixel(int i, int j, RayStats& stats) const;
 
+    // A time after which trace() throws OutOfTime: one pixel's tree can be
+    // 2^(depth+1) rays, so a deadline checked only between rows may never come.
+    struct OutOfTime {};
+    void set_deadline(std::optional<std::chrono::steady_clock::time_point> deadline) { deadline_ = deadline; }
+
 private:
     glm::dvec3 trace(const Ray& ray, const glm::dvec3& weight, int depth, double mu, RayStats& stats) const;
     glm::dvec3 direct_light(const Hit& hit, const glm::dvec3& N, const glm::dvec3& d, const Material& m,
@@ -77,6 +82,7 @@ private:
 
     const Scene& scene_;
     CameraBasis basis_;
+    std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 // Bilinear lookup of an equirectangular panorama (u wraps, v clamps, texel

@@ -117,6 +117,10 @@ std::vector<Case> load_suite(const std::filesystem::path& manifest) {
         };
         Case c;
         c.name = text("name", true);
+        // The name becomes image file names under --images: no path in it.
+        if (c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos ||
+            c.name[0] == '.')
+            fail(where + ".name", "must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
         c.kind = e.contains("kind") ? text("kind", true) : "compare";
         c.scene = dir / text("scene", true);
         c.truth = e.contains("truth") ? dir / text("truth", true) : c.scene;
