@@ -241,6 +241,8 @@ TEST(JsonFile, StrictWhereNlohmannIsNot) {
     EXPECT_NE(json_error("{\"a\": {\"b\": 1e999}}").find("f.json: a.b: must be finite"), std::string::npos);
     EXPECT_NE(json_error("{\"a\": {\"b\": 1, \"b\": 2}}").find("f.json: a.b: duplicate key"), std::string::npos);
     EXPECT_NE(json_error(std::string(100000, '[')).find("nested deeper than 32 levels"), std::string::npos);
+    EXPECT_NE(json_error("{\"panorama\": \"sky.exr\\u0000junk\"}").find("f.json: panorama: holds a NUL character"),
+              std::string::npos);
     EXPECT_EQ(parse_json_text("// comment\n{\"a\": [0, 0.0, 1e-300, -0e5]} // end\n", "f.json")["a"].size(), 4u);
 }
 

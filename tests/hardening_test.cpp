@@ -139,6 +139,48 @@ TEST(Timeout, ReferenceStopsBetweenRowsAndWritesNothing) {
     EXPECT_TRUE(entries(dir.path()).empty()) << "left " << listing(dir.path());
 }
 
+TEST(Timeout, ReferenceStopsInsideOnePixelsTree) {
+    // At depth 64 the glass shell's tree is about 2^65 rays: no row ever
+    // ends, so the deadline must be read inside the tree (found by a probe).
+    TempDir dir;
+    const fs::path output = dir / "ref.png";
+    const Result r = whitted({"reference", kSeed.string(), "--width", "8", "--height", "8", "--depth", "64", "--threads", "1",
+                              "--timeout", "1", "-o", output.string()});
+    ASSERT_EQ(r.status, 3) << r.err;
+    EXPECT_TRUE(contains(r.err, "(--timeout 1) with ")) << r.err;
+    EXPECT_TRUE(entries(dir.path()).empty()) << "left " << listing(dir.path());
+}
+
+TEST(Limits, ExplainRefusesATreeTooLargeToShow) {
+    const Result r = whitted({"explain", kSeed.string(), "--width", "8", "--height", "8", "--pixel", "5,4", "--depth", "64"});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "whitted: this pixel's ray tree has more than 1000000 rays; lower --depth or raise --min-weight")) << r.err;
+}
+
+TEST(Limits, AnIncludeBombIsRefusedByCount) {
+    // Each file includes the next twice: no cycle, 2^40 lines if expanded.
+    TempDir dir;
+    for (int i = 0; i < 40; ++i) {
+        std::ofstream f(dir / ("i" + std::to_string(i) + ".glsl"));
+        if (i < 39) f << "#include \"i" << i + 1 << ".glsl\"\n#include \"i" << i + 1 << ".glsl\"\n";
+        else f << "// leaf\n";
+    }
+    std::ofstream(dir / "main.glsl") << read_file(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "whitted.frag.glsl")
+                                     << "#include \"i0.glsl\"\n";
+    const Result r = whitted({"render", kSeed.string(), "--width", "8", "--height", "8", "--shader", (dir / "main.glsl").string(),
+                              "-o", (dir / "out.png").string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "more than 1000 #includes in all")) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(Errors, AFailedWriteToStdoutIsStatusThree) {
+    // Inside sh -c: run_shell adds its own redirections after the command.
+    const Result r = run_shell("sh -c " + quote("exec " + quote(WHITTED_BINARY) + " --version > /dev/full"));
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_TRUE(contains(r.err, "whitted: cannot write the results to standard output")) << r.err;
+}
+
 TEST(Timeout, ReferenceWithinTheTimeoutWritesTheImage) {
     TempDir dir;
     const fs::path output = dir / "ref.png";
