@@ -178,6 +178,15 @@ class Runner:
                                                               (["xvfb-run", "-a", "whitted"] if case.xvfb else ["whitted"]) + list(case.argv)))
 
     def run(self, case):
+        r = self._run_once(case)
+        # xvfb-run exits 5 when it cannot remove its own temporary directory
+        # (seen under load, with whitted's status and message as they should
+        # be): that is the wrapper's failure, not whitted's, so run it again.
+        if case.xvfb and not r.skipped and r.status == 5:
+            r = self._run_once(case)
+        return r
+
+    def _run_once(self, case):
         with self._lock:
             self._n += 1
             n = self._n
