@@ -4,6 +4,7 @@ add_library(whitted_core STATIC
   core/output_file.cpp
   core/signal_cleanup.cpp
   core/printable.cpp
+  core/edit_distance.cpp
   core/json_file.cpp
   core/scene_loader.cpp
   core/camera.cpp

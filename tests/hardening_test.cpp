@@ -292,7 +292,7 @@ TEST(Errors, SceneThatIsADirectorySaysSo) {
         const Result r = whitted({command, scene.string(), "-o", (dir / "f.png").string()});
         EXPECT_EQ(r.status, 1) << r.err;
         EXPECT_EQ(r.err, "whitted: " + scene.string() +
-                             ": is a directory, not a scene file (give the path of a .json scene, e.g. scenes/seed.json)\n");
+                             ": is a directory, not a scene file (give the path of a regular file)\n");
     }
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"scene.json"});
 }
@@ -315,7 +315,7 @@ TEST(Errors, SceneWithoutReadPermissionNamesPermissions) {
             fs::create_directory(as_dir);
             const Result r = whitted({"render", as_dir.string(), "-o", (dir / "f.png").string()});
             EXPECT_EQ(r.status, 1) << r.err;
-            EXPECT_TRUE(contains(r.err, "is a directory, not a scene file (give the path")) << r.err;
+            EXPECT_TRUE(contains(r.err, "is a directory, not a scene file (give the path of a regular file)")) << r.err;
             return;
         }
     }

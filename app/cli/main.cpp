@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "core/edit_distance.hpp"
 #include "core/error.hpp"
 #include "core/printable.hpp"
 #include "core/signal_cleanup.hpp"
@@ -43,21 +44,6 @@ void add_value_checks(CLI::App& app) {
         if (type.find("UINT") != std::string::npos) o->check(CLI::NonNegativeNumber);
     }
     for (CLI::App* sub : app.get_subcommands({})) add_value_checks(*sub);
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
 }
 
 // "unknown subcommand "rendr"; did you mean render? ...", naming the

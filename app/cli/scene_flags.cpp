@@ -1,9 +1,4 @@
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -31,15 +26,6 @@ void add_scene_flags(CLI::App& cmd, SceneFlags& f) {
 }
 
 Scene load_with_flags(const SceneFlags& f) {
-    // What the loader would only call "cannot open", said with its cause and fix.
-    std::error_code ec;
-    if (std::filesystem::is_directory(f.scene, ec))
-        throw InputError(f.scene + ": is a directory, not a scene file (give the path of a .json scene, e.g. scenes/seed.json)");
-    if (std::filesystem::exists(f.scene, ec) && ::access(f.scene.c_str(), R_OK) != 0) {
-        const int err = errno;
-        throw InputError(f.scene + ": cannot read the scene file: " + std::strerror(err) +
-                         " (check its permissions, e.g. chmod a+r " + f.scene + ")");
-    }
     Scene scene = load_scene(f.scene);
     Overrides o = f.overrides;
     if (!f.model.empty()) o.model = f.model == "course" ? Model::Course : Model::Whitted;

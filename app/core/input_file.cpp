@@ -66,7 +66,9 @@ void check_stat(const struct stat& st, const std::filesystem::path& file, std::s
             fail(file, "no such " + std::string(what) + ": the directory " + dir.string() + " does not exist (check the path)");
         fail(file, "no such " + std::string(what) + " (check the path)");
     }
-    if (err == EACCES) fail(file, "cannot read the " + std::string(what) + ": permission denied (check its permissions, e.g. chmod a+r)");
+    if (err == EACCES)
+        fail(file, "cannot read the " + std::string(what) + ": Permission denied (check its permissions, e.g. chmod a+r " +
+                       file.string() + ")");
     if (err == ENOTDIR) fail(file, "no such " + std::string(what) + ": a part of the path is a file, not a directory (check the path)");
     if (err == ELOOP) fail(file, "cannot read the " + std::string(what) + ": too many levels of symbolic links (check the path)");
     if (err == ENAMETOOLONG) fail(file, "the path is too long (check the path)");

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "edit_distance.hpp"
 #include "error.hpp"
 #include "input_file.hpp"
 #include "json_file.hpp"
@@ -21,22 +22,6 @@ namespace whitted {
 namespace {
 
 using json = nlohmann::json;
-
-// Levenshtein distance, for "did you mean" hints on unknown keys.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
 
 std::string join_path(const std::string& base, const std::string& key) { return json_key_path(base, key); }
 std::string index_path(const std::string& base, std::size_t i) { return json_index_path(base, i); }
