@@ -20,8 +20,16 @@ struct Result {
     double seconds = 0.0;
 };
 
-// Runs the shell command line `cmd` with stdout and stderr captured.
-inline Result run_shell(std::string cmd) {
+// LeakSanitizer's stop-the-world tracer itself sometimes crashes at exit
+// under the asan preset (google/sanitizers#1353): a sanitizer failure after
+// the program's work, which says nothing about whitted.
+inline bool lsan_tracer_crashed(const std::string& err) {
+    return err.find("Tracer caught signal") != std::string::npos &&
+           err.find("LeakSanitizer has encountered a fatal error") != std::string::npos;
+}
+
+// Runs the shell command line `cmd` once with stdout and stderr captured.
+inline Result run_shell_once(std::string cmd) {
     TempDir capture("whitted-capture");
     const std::filesystem::path out = capture / "stdout", err = capture / "stderr";
     cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
@@ -32,6 +40,13 @@ inline Result run_shell(std::string cmd) {
     r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
     r.out = read_file(out);
     r.err = read_file(err);
+    return r;
+}
+
+// As run_shell_once, run again once when only LeakSanitizer's tracer failed.
+inline Result run_shell(const std::string& cmd) {
+    Result r = run_shell_once(cmd);
+    if (lsan_tracer_crashed(r.err)) r = run_shell_once(cmd);
     return r;
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/image_io.hpp"
+#include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
 
@@ -37,7 +38,12 @@ Outcome finish(FILE* p) {
     return o;
 }
 
-Outcome run(const std::string& args, const std::string& xvfb = kXvfb) { return finish(start(args, xvfb)); }
+// Run again once when only LeakSanitizer's tracer crashed at exit (asan preset).
+Outcome run(const std::string& args, const std::string& xvfb = kXvfb) {
+    Outcome o = finish(start(args, xvfb));
+    if (lsan_tracer_crashed(o.out)) o = finish(start(args, xvfb));
+    return o;
+}
 
 // The sum of every channel of an image written by the viewer: how bright it is overall.
 double brightness(const std::filesystem::path& png) {

@@ -159,6 +159,11 @@ def control_bytes(data):
     return sorted({b for b in data if (b < 0x20 and b != 0x0A) or b == 0x7F})
 
 
+def lsan_tracer_crashed(result):
+    err = result.stderr or b""
+    return b"Tracer caught signal" in err and b"LeakSanitizer has encountered a fatal error" in err
+
+
 class Runner:
     def __init__(self, whitted, work, time_scale=1.0, memory_mb=3072):
         self.whitted = whitted
@@ -183,6 +188,11 @@ class Runner:
         # (seen under load, with whitted's status and message as they should
         # be): that is the wrapper's failure, not whitted's, so run it again.
         if case.xvfb and not r.skipped and r.status == 5:
+            r = self._run_once(case)
+        # Under the asan preset LeakSanitizer's own stop-the-world tracer
+        # sometimes crashes at exit (google/sanitizers#1353): a sanitizer
+        # failure after whitted's work, not whitted's; run it again once.
+        elif not r.skipped and lsan_tracer_crashed(r):
             r = self._run_once(case)
         return r
 
