@@ -256,4 +256,29 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     return s.str();
 }
 
+nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report) {
+    nlohmann::json views = nlohmann::json::array();
+    std::string failing, first_hint;
+    for (const auto& v : report.views) {
+        nlohmann::json j = {{"name", v.name},           {"pass", v.pass},         {"mean_levels", v.mean_levels},
+                            {"wrong_share", v.wrong_share}, {"wrong_pixels", v.wrong_pixels}, {"nan_pixels", v.nan_pixels},
+                            {"pixels", v.pixels},       {"where", v.where},       {"hint", v.pass ? "" : v.hint}};
+        nlohmann::json images = nlohmann::json::array();
+        for (const auto& i : v.images) images.push_back(gl::display_path(i));
+        j["images"] = images;
+        views.push_back(j);
+        if (!v.pass && failing.empty()) {
+            failing = "view " + v.name;
+            first_hint = v.hint;
+        }
+    }
+    if (!report.problem.empty()) {
+        failing = "problem";
+        first_hint = report.problem;
+    }
+    return {{"exercise", exercise.number}, {"name", exercise.name},    {"file", gl::display_path(student)},
+            {"pass", report.passed()},     {"problem", report.problem}, {"failing", failing},
+            {"first_hint", first_hint},    {"views", views}};
+}
+
 }  // namespace whitted::classroom

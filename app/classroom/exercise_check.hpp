@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "exercise_manifest.hpp"
 #include "gl/context.hpp"
 
@@ -44,5 +46,9 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
 
 // The report as the command prints it.
 std::string format_report(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report);
+
+// The report as `check --json` prints it (docs/exercises.md, "The JSON
+// report"): pass, problem, the first failure and its hint, then every view.
+nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report);
 
 }  // namespace whitted::classroom

@@ -15,7 +15,7 @@ Runner add_check_command(CLI::App& app) {
     struct Options {
         std::string exercise, file, out, manifest, backend = "auto";
         double timeout = 60.0;
-        bool list = false;
+        bool list = false, json = false;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("check", "Check a student's shader for a course exercise against its reference solution");
@@ -25,6 +25,7 @@ Runner add_check_command(CLI::App& app) {
     cmd->add_option("--out", opt->out, "Directory for each view's yours / solution / diff images (default whitted-check/NN-name)");
     cmd->add_option("--timeout", opt->timeout, "Stop the student's shader after this many seconds (default 60)")->check(CLI::Range(0.1, 3600.0));
     cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    cmd->add_flag("--json", opt->json, "Print one JSON object (per view: pass, numbers, hint) instead of text");
     cmd->add_option("--exercises", opt->manifest, "Exercise manifest (default shaders/exercises/exercises.json)");
 
     return [opt]() {
@@ -46,7 +47,10 @@ Runner add_check_command(CLI::App& app) {
         options.out_dir = opt->out.empty() ? std::filesystem::path("whitted-check") / exercise.id() : std::filesystem::path(opt->out);
         ensure_output_directory(options.out_dir, "--out");
         const auto report = classroom::check_exercise(exercise, opt->file, options);
-        std::cout << printable(classroom::format_report(exercise, opt->file, report), /*keep_newlines=*/true);
+        if (opt->json)
+            std::cout << classroom::report_json(exercise, opt->file, report).dump() << "\n";
+        else
+            std::cout << printable(classroom::format_report(exercise, opt->file, report), /*keep_newlines=*/true);
         return report.passed() ? 0 : static_cast<int>(ExitCode::InvalidInput);
     };
 }
