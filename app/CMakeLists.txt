@@ -100,6 +100,7 @@ whitted_warnings(whitted_viewer)
 # and the contact sheet of the slides' depth sequence (whitted sheet).
 add_library(whitted_classroom STATIC
   classroom/exercise_manifest.cpp
+  classroom/probe_set.cpp
   classroom/pixel_regions.cpp
   classroom/isolated_render.cpp
   classroom/exercise_check.cpp

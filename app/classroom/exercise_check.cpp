@@ -110,7 +110,14 @@ std::string nan_box(const Image& image) {
 }  // namespace
 
 bool CheckReport::passed() const {
-    return problem.empty() && !views.empty() && std::all_of(views.begin(), views.end(), [](const ViewReport& v) { return v.pass; });
+    return problem.empty() && !views.empty() && std::all_of(views.begin(), views.end(), [](const ViewReport& v) { return v.pass; }) &&
+           first_probe_failure() == nullptr;
+}
+
+const ProbeFailure* CheckReport::first_probe_failure() const {
+    for (const auto& p : probes)
+        if (!p.failures.empty()) return &p.failures.front();
+    return nullptr;
 }
 
 CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
@@ -131,28 +138,51 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     std::vector<Scene> scenes;
     for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));
 
-    // The solution first, on its own clock: the time limit is the student's.
+    // The jobs: the probes first (a few pixels each), then the views.
+    const std::size_t n_probes = exercise.probes.size();
     std::vector<RenderJob> solution_jobs, student_jobs;
-    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true});
-    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false});
+    const std::filesystem::path probe_main = gl::shader_dir() / "exercises" / "probes" / "probe_main.glsl";
+    for (const auto& f : exercise.probes) {
+        const Scene scene = probe_scene(f);
+        solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}});
+        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}});
+    }
+    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, {}, {}});
+    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, {}, {}});
+    auto job_name = [&](int job) {
+        const std::size_t k = static_cast<std::size_t>(std::max(0, job));
+        return k < n_probes ? "probe " + exercise.probes[k].name : "view \"" + exercise.views[k - n_probes].name + "\"";
+    };
+    // The solution first, on its own clock: the time limit is the student's.
     const IsolatedResult solutions = render_isolated(solution_jobs, options.backend, kSolutionSeconds);
     if (solutions.status != IsolatedResult::Status::Ok) {
-        const std::string on = "the reference solution, view \"" + exercise.views[static_cast<std::size_t>(std::max(0, solutions.failed_job))].name + "\"";
+        const std::string on = "the reference solution, " + job_name(solutions.failed_job);
         // A broken solution is whitted's bug (or the machine's), not the student's.
         throw EnvironmentError(on + ": " + (solutions.status == IsolatedResult::Status::TimedOut
                                                 ? "took more than " + std::to_string(static_cast<int>(kSolutionSeconds)) + " s"
                                                 : solutions.message));
     }
+    // The yardstick must agree with what the probe files say the model gives.
+    for (std::size_t k = 0; k < n_probes; ++k) {
+        const ProbeOutcome own = judge_expectations(exercise.probes[k], solutions.images[k]);
+        if (!own.failures.empty())
+            throw EnvironmentError("the reference solution disagrees with " + gl::display_path(exercise.probes[k].file) +
+                                   ", which states the model's result: " + own.failures.front().message +
+                                   " (a bug in whitted or in the probe file, not in your shader)");
+    }
 
     CheckReport report;
     const IsolatedResult rendered = render_isolated(student_jobs, options.backend, options.timeout_seconds);
-    const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < scenes.size()
-                               ? "your shader, view \"" + exercise.views[static_cast<std::size_t>(rendered.failed_job)].name + "\""
+    const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < student_jobs.size()
+                               ? "your shader, " + job_name(rendered.failed_job)
                                : "your shader";
     switch (rendered.status) {
         case IsolatedResult::Status::Ok: break;
         case IsolatedResult::Status::Error:
-            report.problem = rendered.message;
+            report.problem = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < n_probes
+                                 ? on + " (it calls your " + exercise.probes[static_cast<std::size_t>(rendered.failed_job)].name +
+                                       " as the exercise declares it; keep its name and arguments): " + rendered.message
+                                 : rendered.message;
             return report;
         case IsolatedResult::Status::TimedOut: {
             std::ostringstream s;
@@ -168,11 +198,14 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             return report;
     }
 
+    for (std::size_t k = 0; k < n_probes; ++k)
+        report.probes.push_back(judge_probe(exercise.probes[k], solutions.images[k], rendered.images[k]));
+
     const std::size_t n_views = exercise.views.size();
     for (std::size_t v = 0; v < n_views; ++v) {
         const ExerciseView& view = exercise.views[v];
-        const Image& yours = rendered.images[v];
-        const Image& solution = solutions.images[v];
+        const Image& yours = rendered.images[n_probes + v];
+        const Image& solution = solutions.images[n_probes + v];
         ViewReport r;
         r.name = view.name;
         r.why = view.why;
@@ -236,6 +269,18 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
         s << "FAIL  " << report.problem << "\n";
         return s.str();
     }
+    // The probes first: a failing one names the function and the case.
+    const bool probe_failed = report.first_probe_failure() != nullptr;
+    for (const auto& p : report.probes) {
+        s << (p.failures.empty() ? "PASS  " : "FAIL  ") << std::left << std::setw(16) << p.function << std::right << " ";
+        if (p.failures.empty())
+            s << "all " << p.cases << " probe cases agree with the solution\n";
+        else
+            s << p.failures.size() << " of " << p.cases << " probe cases differ from the solution\n";
+        constexpr std::size_t kShown = 3;
+        for (std::size_t k = 0; k < p.failures.size() && k < kShown; ++k) s << "      " << p.failures[k].message << "\n";
+        if (p.failures.size() > kShown) s << "      ... and " << p.failures.size() - kShown << " more\n";
+    }
     std::size_t failed = 0;
     for (const auto& v : report.views) {
         s << (v.pass ? "PASS  " : "FAIL  ") << std::left << std::setw(16) << v.name << std::right << " mean error "
@@ -245,7 +290,7 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
         s << "\n";
         if (!v.why.empty()) s << "      view: " << v.why << "\n";
         if (v.wrong_pixels > 0) s << "      wrong pixels: " << v.where << "\n";
-        if (!v.pass && !v.hint.empty()) s << "      hint: " << v.hint << "\n";
+        if (!v.pass && !v.hint.empty() && !probe_failed) s << "      hint: " << v.hint << "\n";
         if (!v.pass && !v.images.empty())
             s << "      images: " << gl::display_path(v.images[0]) << ", -solution.png, -diff.png\n";
         failed += !v.pass;
@@ -253,6 +298,8 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     const std::size_t n = report.views.size();
     if (failed == 0) s << (n == 1 ? "the view passes\n" : "all " + std::to_string(n) + " views pass\n");
     else s << failed << " of " << n << (n == 1 ? " view fails\n" : " views fail\n");
+    if (const ProbeFailure* f = report.first_probe_failure())
+        s << "start with the first probe that fails: " << f->message.substr(0, f->message.find('(')) << "\n";
     return s.str();
 }
 
@@ -272,13 +319,25 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
             first_hint = v.hint;
         }
     }
+    nlohmann::json probes = nlohmann::json::array();
+    for (const auto& p : report.probes) {
+        nlohmann::json failures = nlohmann::json::array();
+        for (const auto& f : p.failures) failures.push_back({{"case", f.case_index}, {"result", f.result}, {"message", f.message}});
+        probes.push_back({{"function", p.function}, {"pass", p.failures.empty()}, {"cases", p.cases}, {"failures", failures}});
+    }
+    for (const auto& p : report.probes)
+        if (!p.failures.empty()) {
+            failing = "probe " + p.function;
+            first_hint = p.failures.front().message;
+            break;
+        }
     if (!report.problem.empty()) {
         failing = "problem";
         first_hint = report.problem;
     }
-    return {{"exercise", exercise.number}, {"name", exercise.name},    {"file", gl::display_path(student)},
-            {"pass", report.passed()},     {"problem", report.problem}, {"failing", failing},
-            {"first_hint", first_hint},    {"views", views}};
+    return {{"exercise", exercise.number}, {"name", exercise.name},      {"file", gl::display_path(student)},
+            {"pass", report.passed()},     {"problem", report.problem},   {"failing", failing},
+            {"first_hint", first_hint},    {"probes", probes},            {"views", views}};
 }
 
 }  // namespace whitted::classroom

@@ -37,7 +37,11 @@ struct CheckReport {
     // Set when the student's shader could not be compared at all: it does
     // not compile, ran past the limit, or crashed the driver.
     std::string problem;
+    std::vector<ProbeOutcome> probes;  // first: a failing probe decides the hint
     std::vector<ViewReport> views;
+
+    // The first failing probe's first failure, if any.
+    const ProbeFailure* first_probe_failure() const;
 
     bool passed() const;
 };

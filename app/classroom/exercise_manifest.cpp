@@ -125,6 +125,8 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
             view.hints = vr.hints();
             ex.views.push_back(std::move(view));
         }
+        // The probes live in a file of their own: long lists of cases.
+        if (const std::string probes = r.string("probes", false); !probes.empty()) ex.probes = load_probes(base / probes);
         out.push_back(std::move(ex));
     }
     return out;

@@ -15,6 +15,7 @@
 #include "core/scene.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/program_features.hpp"
+#include "probe_set.hpp"
 
 namespace whitted::classroom {
 
@@ -36,6 +37,7 @@ struct Exercise {
     std::filesystem::path student, solution;
     gl::Toggles switches;
     std::vector<ExerciseView> views;
+    std::vector<ProbeFunction> probes;  // the stage functions check calls directly
     Hints hints;
 
     std::string id() const;  // "03-shadows"

@@ -64,6 +64,8 @@ bool read_raw(const fs::path& file, Image& image) {
             gl::PassOptions options;
             options.fragment_shader = jobs[k].shader;
             options.toggles = jobs[k].toggles;
+            options.extra_defines = jobs[k].extra_defines;
+            options.appended_shaders = jobs[k].appended;
             gl::RenderPass pass(jobs[k].scene, options);
             gl::Frame frame = gl::render_offscreen(pass, kTileSize, deadline);
             if (!frame.complete) {

@@ -20,6 +20,10 @@ struct RenderJob {
     std::filesystem::path shader;
     gl::Toggles toggles;
     bool trusted = false;  // the reference solution: its pixels must all be the model's
+    // A probe instead of a picture (probe_set.hpp): its constants, and the
+    // files assembled after the shader (the function's run_probe, the main).
+    std::string extra_defines;
+    std::vector<std::filesystem::path> appended;
 };
 
 struct IsolatedResult {

@@ -6,13 +6,14 @@
 
 namespace whitted::gl {
 
-std::unique_ptr<Program> build_program(const ProgramFeatures& features, const std::filesystem::path& fragment_shader,
+std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options,
                                        std::vector<std::filesystem::path>* files) {
     const std::filesystem::path dir = shader_dir();
-    const std::filesystem::path frag = fragment_shader.empty() ? dir / "whitted.frag.glsl" : fragment_shader;
+    const std::filesystem::path frag = options.fragment_shader.empty() ? dir / "whitted.frag.glsl" : options.fragment_shader;
     ShaderSource vs = assemble_shader(dir / "fullscreen.vert.glsl", "");
     // Storage buffers (the ray counters) need GLSL 4.30; everything else is 3.30.
-    ShaderSource fs = assemble_shader(frag, features.defines(), features.count_rays ? "#version 430 core" : "#version 330 core");
+    ShaderSource fs = assemble_shader(frag, features.defines() + options.extra_defines,
+                                      features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders);
     if (files) {
         *files = vs.files;
         files->insert(files->end(), fs.files.begin(), fs.files.end());
@@ -70,7 +71,7 @@ RayCounts RenderPass::ray_counts() const {
 Program& RenderPass::program_for(const ProgramFeatures& features) {
     auto it = std::find_if(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == features; });
     if (it == cache_.end()) {
-        cache_.emplace_back(features, build_program(features, options_.fragment_shader, &shader_files_));
+        cache_.emplace_back(features, build_program(features, options_, &shader_files_));
         it = cache_.end() - 1;
     }
     return *it->second;
@@ -102,7 +103,7 @@ void RenderPass::update(const Scene& scene, const Toggles& toggles) {
 
 void RenderPass::reload_shaders() {
     std::vector<std::filesystem::path> files;
-    auto fresh = build_program(features_, options_.fragment_shader, &files);  // may throw: keep the old ones
+    auto fresh = build_program(features_, options_, &files);  // may throw: keep the old ones
     cache_.clear();
     cache_.emplace_back(features_, std::move(fresh));
     program_ = cache_.back().second.get();

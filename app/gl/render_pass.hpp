@@ -24,6 +24,10 @@ struct PassOptions {
     BvhMode bvh = BvhMode::Auto;  // the sphere hierarchy (sphere_bvh.hpp)
     bool bake_scene = true;       // what does not move with the camera compiled in (ProgramFeatures::scene_constants)
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
+    // The checker's probes (app/classroom/probe_set.hpp): more #defines after
+    // the features' own, and files assembled after the fragment shader.
+    std::string extra_defines;
+    std::vector<std::filesystem::path> appended_shaders;
 };
 
 // Ray statistics of the frames drawn since reset_ray_counts() (as the
@@ -82,7 +86,7 @@ private:
 
 // Assembles and links the vertex and fragment shaders for `features`;
 // `files` receives every shader file read.
-std::unique_ptr<Program> build_program(const ProgramFeatures& features, const std::filesystem::path& fragment_shader,
+std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options,
                                        std::vector<std::filesystem::path>* files = nullptr);
 
 }  // namespace whitted::gl

@@ -99,7 +99,7 @@ struct Assembler {
 }  // namespace
 
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
-                             const std::string& version_line) {
+                             const std::string& version_line, const std::vector<std::filesystem::path>& after) {
     Assembler a;
     a.out.names.push_back("<defines>");
     a.append(version_line, 0, 0);
@@ -107,6 +107,7 @@ ShaderSource assemble_shader(const std::filesystem::path& file, const std::strin
     std::string line;
     for (int n = 1; std::getline(defines, line); ++n) a.append(line, 0, n);
     a.add(file, display_path(file));
+    for (const auto& f : after) a.add(f, display_path(f));
     return std::move(a.out);
 }
 

@@ -28,8 +28,11 @@ struct ShaderSource {
 // numbers (Mesa drops them for type errors), so the host keeps a table from
 // each line of the text to its file and line instead. Throws InputError for
 // a missing file, an include cycle or a malformed #include.
+// `after` files follow `file`, as if it included them at its end (the
+// checker's probe: a main() that calls a student's stage functions).
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
-                             const std::string& version_line = "#version 330 core");
+                             const std::string& version_line = "#version 330 core",
+                             const std::vector<std::filesystem::path>& after = {});
 
 // Rewrites a driver's info log so each "0:12(5):" (Mesa) or "0(12) :" (NVIDIA)
 // reads "shaders/lib/trace.glsl:12:5:".

@@ -1,4 +1,7 @@
 // The pixel: the mean of an aa x aa grid of samples, each traced from the camera.
+// (`whitted check` builds its probes with WHITTED_PROBE: they bring their own
+// main(), shaders/exercises/probes/probe_main.glsl.)
+#ifndef WHITTED_PROBE
 
 uniform ivec2 u_tile_origin;  // pixel of this tile's first fragment
 uniform int u_aa;             // aa x aa regular grid per pixel
@@ -38,3 +41,4 @@ void main() {
 #endif
     frag_color = vec4(sum / float(u_aa * u_aa), cut_short ? 0.0 : 1.0);
 }
+#endif

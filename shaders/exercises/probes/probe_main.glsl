@@ -1,0 +1,23 @@
+// The checker's probe (docs/exercises.md, "Probes"): instead of a picture,
+// `whitted check` runs one of your stage functions directly, on arguments it
+// chose to reach every branch, and compares what it returns with the
+// reference solution's results on the same arguments.
+//
+// The host defines PROBE_CASES cases of PROBE_ARGS vec4 arguments each in
+// the constant array PROBE_ARG, and PROBE_ROWS results. Column i of the
+// frame is case i; row k holds result k. The function's own probe file
+// (included before this one) turns the arguments into a call:
+//   void run_probe(vec4 arg[PROBE_ARGS], out vec3 result[PROBE_ROWS])
+
+uniform ivec2 u_tile_origin;  // pixel of this tile's first fragment
+out vec4 frag_color;
+
+void main() {
+    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
+    vec4 arg[PROBE_ARGS];
+    for (int k = 0; k < PROBE_ARGS; ++k) arg[k] = PROBE_ARG[ij.x * PROBE_ARGS + k];
+    vec3 result[PROBE_ROWS];
+    for (int k = 0; k < PROBE_ROWS; ++k) result[k] = vec3(0.0);
+    run_probe(arg, result);
+    frag_color = vec4(result[ij.y], 1.0);
+}
