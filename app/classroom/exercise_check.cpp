@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -30,8 +31,9 @@ std::string percent(double share) {
 
 // Where the wrong pixels are, in words, and the key of the hint to give.
 void locate(const PixelRegions& regions, const std::vector<std::uint8_t>& wrong, std::size_t wrong_count,
-            std::string& where, std::vector<std::string>& keys) {
-    std::map<int, std::size_t> by_region;
+            std::string& where, std::vector<std::string>& keys, std::vector<std::string>& shares) {
+    std::map<int, std::size_t> by_region, region_size;
+    for (int r : regions.region) ++region_size[r];
     std::size_t on_edges = 0, in_shadow = 0;
     int x0 = regions.width, y0 = regions.height, x1 = -1, y1 = -1;
     for (int y = 0; y < regions.height; ++y)
@@ -49,6 +51,12 @@ void locate(const PixelRegions& regions, const std::vector<std::uint8_t>& wrong,
     std::vector<std::pair<std::size_t, int>> ranked;
     for (auto [r, n] : by_region) ranked.emplace_back(n, r);
     std::sort(ranked.rbegin(), ranked.rend());
+    // For the hint: each region by the share of its own pixels that are
+    // wrong, so a small sphere that is all wrong outranks a big floor a
+    // little wrong at its edges.
+    std::vector<std::pair<double, int>> by_share;
+    for (auto [r, n] : by_region) by_share.emplace_back(static_cast<double>(n) / static_cast<double>(region_size[r]), r);
+    std::stable_sort(by_share.begin(), by_share.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     std::ostringstream s;
     const double total = static_cast<double>(wrong_count);
     for (std::size_t k = 0; k < ranked.size() && k < 3; ++k) {
@@ -65,16 +73,47 @@ void locate(const PixelRegions& regions, const std::vector<std::uint8_t>& wrong,
     // The most specific observations first; the first one with a hint wins.
     const double pixels = static_cast<double>(regions.width) * regions.height;
     keys.clear();
-    if (total > 0.5 * pixels) keys.push_back("everywhere");
-    if (edge_share > 0.6) keys.push_back("edges");
-    if (shadow_share > 0.6) keys.push_back("shadow");
-    for (const auto& [count, region] : ranked) keys.push_back(regions.names[static_cast<std::size_t>(region)]);
+    shares.clear();
+    if (total > 0.5 * pixels) {
+        keys.push_back("everywhere");
+        shares.push_back(percent(total / pixels) + " of the picture wrong");
+    }
+    if (edge_share > 0.6) {
+        keys.push_back("edges");
+        shares.push_back(percent(edge_share) + " of the wrong pixels on silhouettes");
+    }
+    if (shadow_share > 0.6) {
+        keys.push_back("shadow");
+        shares.push_back(percent(shadow_share) + " of the wrong pixels in shadows");
+    }
+    for (const auto& [share, region] : by_share) {
+        const std::string& name = regions.names[static_cast<std::size_t>(region)];
+        keys.push_back(name);
+        shares.push_back(percent(share) + " of " + (name == "background" || name == "floor" ? "the " + name : "the " + name + " sphere") +
+                         "'s pixels wrong");
+    }
 }
 
-std::string pick_hint(const Exercise& exercise, const ExerciseView& view, const std::vector<std::string>& keys) {
-    for (const auto& k : keys)
-        if (view.hints.count(k) || exercise.hints.count(k)) return hint_for(exercise, view, k);
+// The hint of the first observation that has one, with the share it rests on.
+std::string pick_hint(const Exercise& exercise, const ExerciseView& view, const std::vector<std::string>& keys,
+                      const std::vector<std::string>& shares) {
+    for (std::size_t k = 0; k < keys.size(); ++k)
+        if (view.hints.count(keys[k]) || exercise.hints.count(keys[k]))
+            return "(" + shares[k] + ") " + hint_for(exercise, view, keys[k]);
     return hint_for(exercise, view, "default");
+}
+
+// Whether every channel of `yours` lies within the range the solutions
+// span, widened by the tolerance: right formulas whose precision differs on
+// the driver (acos against atan) land anywhere between them.
+bool between_solutions(const float* yours, const float* solution, const std::vector<const float*>& alternatives, int tolerance) {
+    for (int c = 0; c < 3; ++c) {
+        int lo = to_8bit(solution[c]), hi = lo;
+        for (const float* a : alternatives) lo = std::min(lo, int(to_8bit(a[c]))), hi = std::max(hi, int(to_8bit(a[c])));
+        const int v = to_8bit(yours[c]);
+        if (v < lo - tolerance || v > hi + tolerance) return false;
+    }
+    return true;
 }
 
 // Share of pixels off by more than `tolerance` levels between `a`, read
@@ -148,10 +187,14 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}});
     }
     for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, {}, {}});
+    for (const auto& alternative : exercise.alternatives)
+        for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, {}, {}});
     for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, {}, {}});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
-        return k < n_probes ? "probe " + exercise.probes[k].name : "view \"" + exercise.views[k - n_probes].name + "\"";
+        if (k < n_probes) return "probe " + exercise.probes[k].name;
+        const std::size_t v = (k - n_probes) % exercise.views.size();
+        return (k - n_probes >= exercise.views.size() ? "an alternative solution, " : std::string()) + "view \"" + exercise.views[v].name + "\"";
     };
     // The solution first, on its own clock: the time limit is the student's.
     const IsolatedResult solutions = render_isolated(solution_jobs, options.backend, kSolutionSeconds);
@@ -211,7 +254,12 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         r.why = view.why;
         r.pixels = static_cast<std::size_t>(yours.width) * static_cast<std::size_t>(yours.height);
         std::vector<std::uint8_t> wrong(r.pixels, 0);
+        std::vector<const Image*> alternatives;
+        for (std::size_t a = 0; a < exercise.alternatives.size(); ++a)
+            alternatives.push_back(&solutions.images[n_probes + (a + 1) * n_views + v]);
+        std::vector<const float*> alt_pixels(alternatives.size());
         double sum = 0.0;
+        std::size_t finite = 0;
         for (std::size_t i = 0; i < r.pixels; ++i) {
             bool bad = false, nan = false;
             for (int c = 0; c < 3; ++c) {
@@ -224,20 +272,26 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                 sum += d;
                 bad = bad || d > options.level_tolerance;
             }
+            if (bad && !nan && !alternatives.empty()) {
+                for (std::size_t a = 0; a < alternatives.size(); ++a) alt_pixels[a] = &alternatives[a]->rgb[i * 3];
+                bad = !between_solutions(&yours.rgb[i * 3], &solution.rgb[i * 3], alt_pixels, options.level_tolerance);
+            }
             r.nan_pixels += nan;
+            finite += !nan;
             wrong[i] = bad || nan;
             r.wrong_pixels += wrong[i];
         }
-        r.mean_levels = sum / (3.0 * static_cast<double>(r.pixels));
+        // Over the pixels that have a value: a NaN has no error in levels.
+        r.mean_levels = finite ? sum / (3.0 * static_cast<double>(finite)) : 0.0;
         r.wrong_share = static_cast<double>(r.wrong_pixels) / static_cast<double>(r.pixels);
         r.pass = r.nan_pixels == 0 && r.wrong_share <= options.max_wrong_share;
         if (r.wrong_pixels > 0) {
-            std::vector<std::string> keys;
-            locate(classify_pixels(scenes[v]), wrong, r.wrong_pixels, r.where, keys);
+            std::vector<std::string> keys, shares;
+            locate(classify_pixels(scenes[v]), wrong, r.wrong_pixels, r.where, keys, shares);
             if (r.nan_pixels > 0) r.where = nan_box(yours) + "; all wrong pixels: " + r.where;
             r.hint = r.nan_pixels > 0 ? "your shader writes NaN (not a number): a sqrt of a negative number (total internal "
                                         "reflection?), a normalize of a zero vector, or 0 / 0"
-                                      : pick_hint(exercise, view, keys);
+                                      : pick_hint(exercise, view, keys, shares);
         }
         if (!r.pass) {
             const double allowed = std::max(0.01, 2.0 * options.max_wrong_share);
@@ -283,10 +337,14 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     }
     std::size_t failed = 0;
     for (const auto& v : report.views) {
-        s << (v.pass ? "PASS  " : "FAIL  ") << std::left << std::setw(16) << v.name << std::right << " mean error "
-          << std::fixed << std::setprecision(2) << v.mean_levels << " levels, " << percent(v.wrong_share)
-          << " of the pixels off by more than 2 levels";
-        if (v.nan_pixels) s << ", " << v.nan_pixels << " NaN";
+        s << (v.pass ? "PASS  " : "FAIL  ") << std::left << std::setw(16) << v.name << std::right << " ";
+        if (v.nan_pixels)  // first: a NaN pixel has no error in levels, and the mean leaves it out
+            s << v.nan_pixels << " pixels (" << percent(static_cast<double>(v.nan_pixels) / static_cast<double>(v.pixels))
+              << ") are NaN; the others: mean error " << std::fixed << std::setprecision(2) << v.mean_levels << " levels, "
+              << v.wrong_pixels - v.nan_pixels << " off by more than 2 levels";
+        else
+            s << "mean error " << std::fixed << std::setprecision(2) << v.mean_levels << " levels, " << percent(v.wrong_share)
+              << " of the pixels off by more than 2 levels";
         s << "\n";
         if (!v.why.empty()) s << "      view: " << v.why << "\n";
         if (v.wrong_pixels > 0) s << "      wrong pixels: " << v.where << "\n";

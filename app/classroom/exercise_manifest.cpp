@@ -87,6 +87,13 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
         ex.title = r.string("title");
         ex.student = base / r.string("student");
         ex.solution = base / r.string("solution");
+        if (const json* alts = r.find("alternatives")) {
+            if (!alts->is_array()) r.fail("alternatives", "must be a list of shader files");
+            for (std::size_t k = 0; k < alts->size(); ++k) {
+                if (!(*alts)[k].is_string()) r.fail("alternatives[" + std::to_string(k) + "]", "must be a shader file name");
+                ex.alternatives.push_back(base / (*alts)[k].get<std::string>());
+            }
+        }
         ex.hints = r.hints();
         if (const json* s = r.find("switches")) {
             if (!s->is_object()) r.fail("switches", "must be an object");

@@ -35,6 +35,10 @@ struct Exercise {
     int number = 0;
     std::string name, title;  // "shadows", "Shadow rays"
     std::filesystem::path student, solution;
+    // Other correct solutions whose pixels differ from the solution's by
+    // the driver's precision (acos against atan): a student's pixel passes
+    // where it lies between theirs and the solution's.
+    std::vector<std::filesystem::path> alternatives;
     gl::Toggles switches;
     std::vector<ExerciseView> views;
     std::vector<ProbeFunction> probes;  // the stage functions check calls directly
