@@ -1,0 +1,8 @@
+// Probe: direct_light(hit, N, d, m), exercise 2. Arguments: the hit point,
+// its normal (also N: it faces the ray), the ray's direction and the
+// material index. Result: I_D.
+void run_probe(vec4 arg[PROBE_ARGS], out vec3 result[PROBE_ROWS]) {
+    int m = int(arg[3].x);
+    Hit hit = Hit(1.0, arg[0].xyz, arg[1].xyz, m, 1.0, 1.0, 0.0);
+    result[0] = direct_light(hit, arg[1].xyz, arg[2].xyz, material_at(m));
+}
