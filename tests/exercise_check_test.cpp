@@ -146,12 +146,10 @@ TEST_P(WrongSolution, FailsWithAHintAtTheMistake) {
     const Result r = check(dir, {std::to_string(m.exercise), (shaders / "exercises" / "solutions" / m.solution).string()});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_TRUE(contains(r.out, "FAIL  ")) << r.out;
-    // The hint of some failing view names the mistake's place.
-    std::regex hint_line("hint: (.*)");
-    bool named = false;
-    for (std::sregex_iterator it(r.out.begin(), r.out.end(), hint_line), end; it != end; ++it)
-        named = named || contains((*it)[1].str(), m.hint);
-    EXPECT_TRUE(named) << "no hint mentions \"" << m.hint << "\":\n" << r.out;
+    // The first hint names the mistake's function or quantity.
+    std::smatch first;
+    ASSERT_TRUE(std::regex_search(r.out, first, std::regex("hint: (.*)"))) << r.out;
+    EXPECT_TRUE(contains(first[1].str(), m.hint)) << "the first hint does not mention \"" << m.hint << "\":\n" << r.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Mistakes, WrongSolution, ::testing::ValuesIn(mistakes()), [](const auto& p) {
@@ -208,7 +206,9 @@ TEST(CheckProblems, NaNPixelsAreCountedAndExplained) {
         "    frag_color = vec4(ij.x < 50 ? sqrt(-1.0 - c) : c, 1.0);"));
     const Result r = check(dir, {"8", student.string()});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
-    EXPECT_TRUE(std::regex_search(r.out, std::regex("[0-9]+ NaN"))) << r.out;
+    // Columns 0..49 of 200 x 150: the NaN count comes first, and the mean
+    // (which cannot include a NaN) is said to be over the others.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("7500 pixels \\(25%\\) are NaN; the others: mean error [0-9.]+ levels, [0-9]+ off"))) << r.out;
     EXPECT_TRUE(contains(r.out, "writes NaN")) << r.out;
     EXPECT_TRUE(contains(r.out, "NaN at x 0..49, y 0..149")) << r.out;
 }

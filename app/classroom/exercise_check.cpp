@@ -357,7 +357,7 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     if (failed == 0) s << (n == 1 ? "the view passes\n" : "all " + std::to_string(n) + " views pass\n");
     else s << failed << " of " << n << (n == 1 ? " view fails\n" : " views fail\n");
     if (const ProbeFailure* f = report.first_probe_failure())
-        s << "start with the first probe that fails: " << f->message.substr(0, f->message.find('(')) << "\n";
+        s << "hint: start with " << f->message.substr(0, f->message.find('(')) << ", the first function that differs: " << f->message << "\n";
     return s.str();
 }
 
