@@ -35,7 +35,11 @@ bool closest_hit(Ray ray, out Hit hit) {
     float t;
     vec3 p;
     if (hit_checker(ray, hit.t, t, p)) {
-        // p.y is the board's height exactly: no error along the normal.
+        // On the plane exactly (lib/checker.glsl snaps p.y already; a
+        // student's hit_checker may not), so no error along the normal.
+#if !NAIVE_NUMERICS
+        p.y = scene.checker.x;
+#endif
         hit = Hit(t, p, vec3(0.0, 1.0, 0.0), checker_material(p), 1.0, 1.0, 0.0);
         found = true;
     }
