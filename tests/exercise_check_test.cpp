@@ -4,6 +4,7 @@
 // mistake; a shader that does not compile, never ends or writes NaN gets a
 // clear message; `whitted sheet` lays out the frames `render` makes.
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -156,6 +157,48 @@ INSTANTIATE_TEST_SUITE_P(Mistakes, WrongSolution, ::testing::ValuesIn(mistakes()
     std::string n = "ex" + std::to_string(p.param.exercise) + "_" + p.param.name;
     std::replace(n.begin(), n.end(), '-', '_');
     return n;
+});
+
+// ---- submissions the checker was not designed for ----
+
+struct Submission {
+    std::string file, verdict, function;
+    int exercise;
+};
+
+void PrintTo(const Submission& s, std::ostream* os) { *os << s.file; }
+
+std::vector<Submission> submissions() {
+    std::vector<Submission> out;
+    const json list = read_json(kSource / "tests" / "exercises" / "submissions.json");
+    for (const auto& s : list["submissions"])
+        out.push_back({s["file"], s["verdict"], s.value("function", std::string()), s["exercise"].get<int>()});
+    return out;
+}
+
+class StudentSubmission : public ::testing::TestWithParam<Submission> {};
+
+// A right one passes; a wrong one fails with a first hint that names the
+// function that holds its mistake.
+TEST_P(StudentSubmission, GetsItsVerdictAndAHintAtTheMistake) {
+    const Submission& s = GetParam();
+    TempDir dir;
+    const Result r = check(dir, {std::to_string(s.exercise), (kSource / "tests" / "exercises" / "submissions" / s.file).string()});
+    if (s.verdict == "pass") {
+        EXPECT_EQ(r.status, 0) << r.out << r.err;
+        return;
+    }
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    std::smatch first;
+    ASSERT_TRUE(std::regex_search(r.out, first, std::regex("hint: (.*)"))) << r.out;
+    EXPECT_TRUE(contains(first[1].str(), s.function)) << "the first hint does not name " << s.function << ":\n" << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Submissions, StudentSubmission, ::testing::ValuesIn(submissions()), [](const auto& p) {
+    std::string n = p.param.file.substr(0, p.param.file.size() - 5);  // without .glsl
+    for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return "ex" + n;
 });
 
 // ---- shaders that cannot be compared ----

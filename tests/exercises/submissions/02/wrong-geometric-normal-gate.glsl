@@ -1,0 +1,61 @@
+// Exercise 2: Phong direct light, I_D.
+//
+// Goal: the light a point receives directly from the point lights, without
+// shadows yet (exercise 3 adds them):
+//
+//   I_D = ka Ia + sum over lights l of I_l (kd max(0, N.L) + ks max(0, R_L.V)^shininess)
+//
+//   N    the unit normal, already turned to face the incoming ray
+//   L    the unit vector from the point to the light
+//   V    -d, towards the viewer
+//   R_L  2 (N.L) N - L, L reflected about N
+//   A light behind the surface (N.L <= 0) adds nothing, neither diffuse nor
+//   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
+//
+// The scene: scene.ambient.rgb (Ia); scene.lights[i].position.xyz and
+// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka_shininess.rgb (ka),
+// m.ka_shininess.a (shininess), m.kd_ior.rgb (kd), m.ks.rgb (ks).
+// hit.position is the point.
+//
+// Run it:   whitted view scenes/exercises/phong.json --shader THIS_FILE --depth 0
+// Check it: whitted check 2 THIS_FILE
+
+#include "lib/scene.glsl"
+#include "lib/ray.glsl"
+#include "lib/stats.glsl"
+#include "lib/sphere.glsl"
+#include "lib/checker.glsl"
+#include "lib/shell.glsl"
+#include "lib/bvh.glsl"
+#include "lib/closest_hit.glsl"
+#include "lib/shadow.glsl"
+#include "lib/panorama.glsl"
+#include "lib/environment.glsl"
+
+// ------------------------------------------------------------ your code --
+
+float phong_specular(float r_dot_v, float shininess) {
+    return shininess == 0.0 ? 1.0 : pow(clamp(r_dot_v, 0.0, 1.0), shininess);
+}
+
+vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
+    vec3 color = m.ka_shininess.rgb * scene.ambient.rgb;
+    vec3 V = -d;
+    for (int i = 0; i < NUM_LIGHTS; ++i) {
+        vec3 to_light = scene.lights[i].position.xyz - hit.position;
+        if (dot(to_light, to_light) <= 0.0) continue;
+        vec3 L = normalize(to_light);
+        float nl = dot(hit.normal, L);       // is the light on the outside?
+        if (nl <= 0.0) continue;
+        vec3 R = 2.0 * nl * N - L;
+        color += scene.lights[i].color.rgb * (m.kd_ior.rgb * nl + m.ks.rgb * phong_specular(dot(R, V), m.ka_shininess.a));
+    }
+    return color;
+}
+
+// ----------------------------------------------------- end of your code --
+
+#include "lib/refraction.glsl"
+#include "lib/trace.glsl"
+#include "lib/camera.glsl"
+#include "lib/main.glsl"

@@ -1,0 +1,61 @@
+// Exercise 3: shadow rays.
+//
+// Goal: S_l, the share of light l that reaches the point. direct_light()
+// (shaders/lib/shade.glsl) already multiplies each light by it; here you
+// write it. The shadow ray leaves the point (already moved off the surface)
+// towards the light and ends at it: only surfaces with 0 < t < dist count.
+// Shadow rays go straight (they are not refracted), and each surface they
+// cross lets through kt of the light (an opaque one, kt = 0, none of it):
+//
+//   S_l = product over the surfaces crossed of kt
+//
+// The helpers: sphere_crossings(ray, center, radius, dist) says how many
+// times the segment (0, dist) crosses one sphere surface (0, 1 or 2);
+// inner_crossings(ray, sphere, dist) the same for a hollow sphere's inner
+// surface; hit_checker(ray, dist, t, p) whether it meets the board, and
+// checker_material(p) the cell's material there. A sphere's material is
+// scene.materials[int(scene.spheres[i].inner_material.y)], its kt .kt.rgb.
+// The inner surfaces and the board exist only in scenes that have them: keep
+// their parts inside #if HAS_SHELLS ... #endif and #if HAS_CHECKER ... #endif.
+//
+// Run it:   whitted view scenes/exercises/shadows.json --shader THIS_FILE --depth 0
+// Check it: whitted check 3 THIS_FILE
+
+#include "lib/scene.glsl"
+#include "lib/ray.glsl"
+#include "lib/stats.glsl"
+#include "lib/sphere.glsl"
+#include "lib/checker.glsl"
+#include "lib/shell.glsl"
+#include "lib/bvh.glsl"
+#include "lib/closest_hit.glsl"
+
+// ------------------------------------------------------------ your code --
+
+vec3 shadow_factor(Ray ray, float dist) {
+    vec3 s = vec3(1.0);
+    for (int i = 0; i < NUM_SPHERES; ++i) {
+        Sphere sp = scene.spheres[i];
+        int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
+#if HAS_SHELLS
+        n += inner_crossings(ray, sp, dist);
+#endif
+        s *= pow(scene.materials[int(sp.inner_material.y)].kt.rgb, vec3(float(n)));   // kt^n
+    }
+#if HAS_CHECKER
+    float t;
+    vec3 p;
+    if (hit_checker(ray, dist, t, p)) s *= scene.materials[checker_material(p)].kt.rgb;
+#endif
+    return s;
+}
+
+// ----------------------------------------------------- end of your code --
+
+#include "lib/panorama.glsl"
+#include "lib/environment.glsl"
+#include "lib/shade.glsl"
+#include "lib/refraction.glsl"
+#include "lib/trace.glsl"
+#include "lib/camera.glsl"
+#include "lib/main.glsl"

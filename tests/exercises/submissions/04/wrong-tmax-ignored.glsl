@@ -1,0 +1,79 @@
+// Exercise 4: the checkerboard and the panorama.
+//
+// Goal 1, the board: the plane y = h (scene.checker.x) with square cells of
+// side `size` (scene.checker.y), two materials in a checker pattern:
+//
+//   t = (h - o.y) / d.y, a hit when t > 0 (and d.y is not 0)
+//   cell = floor(x / size) + floor(z / size): even takes the first material
+//          (scene.checker_materials.x), odd the second (.y)
+//   with an extent E (scene.checker.z > 0.5): only |x| <= E and |z| <= E,
+//          stored as the bounds scene.checker_bounds = (xmin, xmax, zmin, zmax)
+//
+// Positions are camera-relative: add scene.checker_phase.xz to p.xz before
+// taking the cells (it holds the camera's own position, modulo two cells).
+//
+// Goal 2, the panorama: an equirectangular image of everything around the
+// scene. A ray that hits nothing sees the panorama in its direction d:
+//
+//   u = 0.5 + atan(d.x, -d.z) / (2 pi)   around the horizon
+//   v = acos(d.y) / pi                   0 straight up, 1 straight down
+//
+// panorama_texels(vec2(u, v)) reads it (bilinear, u wraps). Scenes without a
+// panorama (HAS_PANORAMA 0) show scene.background.rgb instead.
+//
+// Run it:   whitted view scenes/exercises/board.json --shader THIS_FILE --depth 0
+//           whitted view scenes/exercises/panorama.json --shader THIS_FILE --depth 0
+// Check it: whitted check 4 THIS_FILE
+
+#include "lib/scene.glsl"
+#include "lib/ray.glsl"
+#include "lib/stats.glsl"
+#include "lib/sphere.glsl"
+#include "lib/panorama.glsl"
+
+// ------------------------------------------------------------ your code --
+
+int checker_material(vec3 p) {
+    vec2 cell = floor((p.xz + scene.checker_phase.xz) / scene.checker.y);
+    return mod(cell.x + cell.y, 2.0) < 0.5 ? scene.checker_materials.x : scene.checker_materials.y;
+}
+
+bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
+#if !SPECIALIZED
+    if (scene.checker.w < 0.5) return false;
+#endif
+    float h = scene.checker.x;
+    if (ray.dir.y == 0.0) return false;
+    t = (h - ray.origin.y) / ray.dir.y;
+    if (t <= 0.0) return false;
+    p = ray.origin + t * ray.dir;
+    p.y = h;
+    if (scene.checker.z > 0.5 && (p.x < scene.checker_bounds.x || p.x > scene.checker_bounds.y ||
+                                  p.z < scene.checker_bounds.z || p.z > scene.checker_bounds.w)) return false;
+    return true;
+}
+
+vec3 environment(vec3 d) {
+#if HAS_PANORAMA
+#if !SPECIALIZED
+    if (scene.background.w < 0.5) return scene.background.rgb;
+#endif
+    float u = (d.x == 0.0 && d.z == 0.0) ? 0.5 : 0.5 + atan(d.x, -d.z) / (2.0 * PI);
+    float v = atan(length(d.xz), d.y) / PI;
+    return panorama_texels(vec2(u, v));
+#else
+    return scene.background.rgb;
+#endif
+}
+
+// ----------------------------------------------------- end of your code --
+
+#include "lib/shell.glsl"
+#include "lib/bvh.glsl"
+#include "lib/closest_hit.glsl"
+#include "lib/shadow.glsl"
+#include "lib/shade.glsl"
+#include "lib/refraction.glsl"
+#include "lib/trace.glsl"
+#include "lib/camera.glsl"
+#include "lib/main.glsl"

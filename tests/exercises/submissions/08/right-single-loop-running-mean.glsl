@@ -1,0 +1,56 @@
+// Exercise 8: antialiasing.
+//
+// Goal: one ray per pixel shows jagged edges. Trace an aa x aa grid of
+// samples per pixel (u_aa) and take their mean:
+//
+//   sample (a, b), 0 <= a, b < aa, at pixel + ((a + 0.5) / aa, (b + 0.5) / aa)
+//   colour = the sum of trace(primary_ray(sample), 1.0) / (aa * aa)
+//
+// (u_sample_offset is 0.5, 0.5 here; the viewer moves it to refine the
+// picture progressively: (vec2(a, b) + u_sample_offset) / aa is the sample.)
+// The pixel (i, j) of this fragment is u_tile_origin + ivec2(gl_FragCoord.xy):
+// x to the right, y down from the top row.
+//
+// Run it:   whitted view scenes/seed.json --shader THIS_FILE --aa 4
+// Check it: whitted check 8 THIS_FILE
+
+#include "lib/scene.glsl"
+#include "lib/ray.glsl"
+#include "lib/stats.glsl"
+#include "lib/sphere.glsl"
+#include "lib/checker.glsl"
+#include "lib/shell.glsl"
+#include "lib/bvh.glsl"
+#include "lib/closest_hit.glsl"
+#include "lib/shadow.glsl"
+#include "lib/panorama.glsl"
+#include "lib/environment.glsl"
+#include "lib/shade.glsl"
+#include "lib/refraction.glsl"
+#include "lib/trace.glsl"
+#include "lib/camera.glsl"
+
+uniform ivec2 u_tile_origin;
+uniform int u_aa;
+uniform vec2 u_sample_offset;
+out vec4 frag_color;
+
+// ------------------------------------------------------------ your code --
+
+void main() {
+    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
+    int n = u_aa * u_aa;
+    vec3 mean = vec3(0.0);
+    bool cut = false;
+    for (int s = 0; s < n; ++s) {
+        int a = s % u_aa;            // s >= 0: % is well defined
+        int b = s / u_aa;
+        vec2 pixel = vec2(ij) + (vec2(float(a), float(b)) + u_sample_offset) / float(u_aa);
+        vec3 c = trace(primary_ray(pixel), 1.0);
+        mean += (c - mean) / float(s + 1);      // running mean
+        cut = cut || tree_cut_short();
+    }
+    frag_color = vec4(mean, cut ? 0.0 : 1.0);
+}
+
+// ----------------------------------------------------- end of your code --

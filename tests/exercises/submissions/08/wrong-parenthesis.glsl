@@ -1,0 +1,49 @@
+// Exercise 8: antialiasing.
+//
+// Goal: one ray per pixel shows jagged edges. Trace an aa x aa grid of
+// samples per pixel (u_aa) and take their mean:
+//
+//   sample (a, b), 0 <= a, b < aa, at pixel + ((a + 0.5) / aa, (b + 0.5) / aa)
+//   colour = the sum of trace(primary_ray(sample), 1.0) / (aa * aa)
+//
+// (u_sample_offset is 0.5, 0.5 here; the viewer moves it to refine the
+// picture progressively: (vec2(a, b) + u_sample_offset) / aa is the sample.)
+// The pixel (i, j) of this fragment is u_tile_origin + ivec2(gl_FragCoord.xy):
+// x to the right, y down from the top row.
+//
+// Run it:   whitted view scenes/seed.json --shader THIS_FILE --aa 4
+// Check it: whitted check 8 THIS_FILE
+
+#include "lib/scene.glsl"
+#include "lib/ray.glsl"
+#include "lib/stats.glsl"
+#include "lib/sphere.glsl"
+#include "lib/checker.glsl"
+#include "lib/shell.glsl"
+#include "lib/bvh.glsl"
+#include "lib/closest_hit.glsl"
+#include "lib/shadow.glsl"
+#include "lib/panorama.glsl"
+#include "lib/environment.glsl"
+#include "lib/shade.glsl"
+#include "lib/refraction.glsl"
+#include "lib/trace.glsl"
+#include "lib/camera.glsl"
+
+uniform ivec2 u_tile_origin;
+uniform int u_aa;
+uniform vec2 u_sample_offset;
+out vec4 frag_color;
+
+// ------------------------------------------------------------ your code --
+
+void main() {
+    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
+    vec3 sum = vec3(0.0);
+    for (int a = 0; a < u_aa; ++a)
+        for (int b = 0; b < u_aa; ++b)
+            sum += trace(primary_ray(vec2(ij) + vec2(a, b) / float(u_aa) + u_sample_offset), 1.0);
+    frag_color = vec4(sum / float(u_aa * u_aa), 1.0);
+}
+
+// ----------------------------------------------------- end of your code --
