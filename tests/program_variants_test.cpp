@@ -4,8 +4,11 @@
 // program without it.
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "gl/program_features.hpp"
+#include "gl/render_pass.hpp"
+#include "gl/scene_layout.hpp"
 #include "gl/scene_upload.hpp"
 #include "gl_fixture.hpp"
 
@@ -111,6 +114,52 @@ TEST(SingleSample, EachDrawGetsTheProgramForItsSamples) {
     EXPECT_TRUE(pass.features().single_sample);
     pass.draw(0, 0, 32, 24, 2, 0.5f, 0.5f);
     EXPECT_FALSE(pass.features().single_sample);
+}
+
+
+// The block's layout is written once on the host (gl/scene_layout.hpp):
+// every member of every struct, in every array slot, sits where the linker
+// put it, in the generic program (the one that keeps every array whole).
+TEST(SceneLayout, EveryMemberSitsWhereTheGlPutsIt) {
+    gl_context();
+    const Scene s = scene_file("seed", 32, 24);
+    const gl::ProgramFeatures f = gl::features_for(s, /*specialize=*/false);
+    gl::PassOptions options;
+    options.specialize = false;
+    const auto program = gl::build_program(f, options);
+    auto offset_of = [&](const std::string& member) -> long {
+        const std::string name = "scene_block." + member;
+        const char* names[1] = {name.c_str()};
+        GLuint index = GL_INVALID_INDEX;
+        glGetUniformIndices(program->id(), 1, names, &index);
+        if (index == GL_INVALID_INDEX) return -1;
+        GLint offset = -1;
+        glGetActiveUniformsiv(program->id(), 1, &index, GL_UNIFORM_OFFSET, &offset);
+        return offset;
+    };
+    std::size_t checked = 0;
+    for (const auto& m : gl::kHeaderMembers) {
+        EXPECT_EQ(offset_of(m.name), static_cast<long>(m.offset)) << m.name;
+        ++checked;
+    }
+    const gl::BlockArrays at = gl::block_arrays(f.light_capacity, f.material_capacity, f.sphere_capacity);
+    auto check_array = [&](const char* array, std::span<const gl::BlockMember> members, std::size_t first, int count, std::size_t stride) {
+        for (int i = 0; i < count; ++i)
+            for (const auto& m : members) {
+                const std::string name = std::string(array) + "[" + std::to_string(i) + "]." + m.name;
+                EXPECT_EQ(offset_of(name), static_cast<long>(first + static_cast<std::size_t>(i) * stride + m.offset)) << name;
+                ++checked;
+            }
+    };
+    check_array("lights", gl::kLightMembers, at.lights, f.light_capacity, sizeof(gl::GpuLight));
+    check_array("materials", gl::kMaterialMembers, at.materials, f.material_capacity, sizeof(gl::GpuMaterial));
+    check_array("spheres", gl::kSphereMembers, at.spheres, f.sphere_capacity, sizeof(gl::GpuSphere));
+    // 12 header members and every slot of the generic program's arrays.
+    EXPECT_EQ(checked, 12u + 2u * static_cast<std::size_t>(f.light_capacity) + 7u * static_cast<std::size_t>(f.material_capacity) +
+                           4u * static_cast<std::size_t>(f.sphere_capacity));
+    GLint block_size = 0;
+    glGetActiveUniformBlockiv(program->id(), glGetUniformBlockIndex(program->id(), "SceneBlock"), GL_UNIFORM_BLOCK_DATA_SIZE, &block_size);
+    EXPECT_EQ(static_cast<std::size_t>(block_size), at.end);
 }
 
 }  // namespace

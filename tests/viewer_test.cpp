@@ -149,7 +149,7 @@ TEST(Viewer, AShaderEditedOnDiskIsPickedUp) {
     TempDir dir;
     // Drop the ambient term: every lit surface gets darker.
     Outcome o = edit_while_running(dir, [](std::string t) {
-        const std::string from = "vec3 color = m.ka_shininess.rgb * scene.ambient.rgb;";
+        const std::string from = "vec3 color = m.ka * scene.ambient.rgb;";
         t.replace(t.find(from), from.size(), "vec3 color = vec3(0.0);");
         return t;
     });
@@ -257,10 +257,10 @@ TEST(Viewer, AStudentsExerciseCopyRunsLiveAndReloads) {
     TempDir dir;
     const auto mine = dir / "my-phong.glsl";
     std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders/exercises/02-phong.glsl", mine);
-    const std::string from = "return m.kd_ior.rgb;  // for now: the flat colour";
+    const std::string from = "return m.kd;  // for now: the flat colour";
     ASSERT_NE(whitted::test::read_file(mine).find(from), std::string::npos);
     Outcome o = edit_during_view(dir, "scenes/exercises/phong.json --shader " + mine.string(), mine, [&](std::string t) {
-        return t.replace(t.find(from), from.size(), "return 0.5 * m.kd_ior.rgb;");
+        return t.replace(t.find(from), from.size(), "return 0.5 * m.kd;");
     });
     ASSERT_EQ(o.status, 0) << o.out;
     auto j = summary(o.out);

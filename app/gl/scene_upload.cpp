@@ -5,43 +5,24 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 
 #include "core/camera.hpp"
 #include "core/error.hpp"
+#include "scene_layout.hpp"
 #include "sphere_bvh.hpp"
 
 namespace whitted::gl {
 namespace {
 
-struct Vec4 {
-    float x = 0, y = 0, z = 0, w = 0;
-};
-struct IVec4 {
-    std::int32_t x = 0, y = 0, z = 0, w = 0;
-};
-
 Vec4 vec4(const glm::dvec3& v, double w = 0.0) {
     return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), static_cast<float>(w)};
 }
 
-// std140: every member below is a vec4 or ivec4, so C++ and GLSL agree
-// without padding rules; the sizes are checked against the GL at link time.
-struct Header {
-    Vec4 cam_origin, cam_forward, cam_right, cam_up, background, ambient, checker, checker_bounds, checker_phase;
-    IVec4 checker_materials, counts;
-    Vec4 trace_params;
-};
-struct GpuLight {
-    Vec4 position, color;
-};
-struct GpuMaterial {
-    Vec4 ka_shininess, kd_ior, ks, kr, kt;
-};
-struct GpuSphere {
-    Vec4 center_radius, inner_material;
-};
-static_assert(sizeof(Header) == 12 * 16 && sizeof(GpuLight) == 32 && sizeof(GpuMaterial) == 80 && sizeof(GpuSphere) == 32);
+void put3(float (&out)[3], const glm::dvec3& v) {
+    out[0] = static_cast<float>(v.x), out[1] = static_cast<float>(v.y), out[2] = static_cast<float>(v.z);
+}
 
 // x mod m in [0, m), in double: the checker's parity survives the shift.
 double positive_mod(double x, double m) {
@@ -56,7 +37,7 @@ std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatur
     // The textbook variant keeps world coordinates, to show what that costs.
     const glm::dvec3 eye = f.naive ? glm::dvec3(0.0) : scene.camera.position;
     const CameraBasis cam = camera_basis(scene.camera, scene.width, scene.height);
-    Header h;
+    GpuHeader h;
     h.cam_origin = vec4(scene.camera.position - eye);
     h.cam_forward = vec4(cam.forward);
     h.cam_right = vec4(cam.right * (cam.tan_half_vfov * cam.aspect));
@@ -83,15 +64,21 @@ std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatur
     std::vector<GpuMaterial> mats(static_cast<std::size_t>(f.material_capacity));
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
-        mats[i] = {vec4(m.ka, m.shininess), vec4(m.kd, m.ior), vec4(m.ks), vec4(m.kr), vec4(m.kt)};
+        GpuMaterial& g = mats[i];
+        put3(g.ka, m.ka), put3(g.kd, m.kd), put3(g.ks, m.ks), put3(g.kr, m.kr), put3(g.kt, m.kt);
+        g.shininess = static_cast<float>(m.shininess);
+        g.ior = static_cast<float>(m.ior);
     }
     std::vector<GpuSphere> spheres(static_cast<std::size_t>(f.sphere_capacity));
     for (std::size_t i = 0; !f.bvh && i < scene.spheres.size(); ++i) {  // with the hierarchy they live in a buffer texture
         const Sphere& s = scene.spheres[i];
-        spheres[i] = {vec4(s.center - eye, s.radius),
-                      {static_cast<float>(s.hollow() ? s.inner_radius() : 0.0), static_cast<float>(s.material), 0, 0}};
+        GpuSphere& g = spheres[i];
+        put3(g.center, s.center - eye);
+        g.radius = static_cast<float>(s.radius);
+        g.inner_radius = static_cast<float>(s.hollow() ? s.inner_radius() : 0.0);
+        g.material = static_cast<std::int32_t>(s.material);
     }
-    std::vector<std::byte> bytes(sizeof(Header) + lights.size() * sizeof(GpuLight) + mats.size() * sizeof(GpuMaterial) +
+    std::vector<std::byte> bytes(sizeof(GpuHeader) + lights.size() * sizeof(GpuLight) + mats.size() * sizeof(GpuMaterial) +
                                  spheres.size() * sizeof(GpuSphere));
     std::byte* p = bytes.data();
     auto put = [&p](const void* src, std::size_t n) {
@@ -107,52 +94,58 @@ std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatur
 
 std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
     std::vector<std::byte> bytes = scene_block_bytes(scene, f);
-    const std::size_t n = bytes.size() / 16;  // vec4s
-    auto floats = [&](std::size_t v) {
-        float x[4];
-        std::memcpy(x, bytes.data() + v * 16, sizeof x);
-        return std::array<float, 4>{x[0], x[1], x[2], x[3]};
-    };
-    auto clear = [&](std::size_t v, int components) { std::memset(bytes.data() + v * 16, 0, static_cast<std::size_t>(components) * 4); };
-    // What the shader's copy_scene() takes from the block instead (lib/scene.glsl).
-    const std::size_t lights = 12, materials = lights + 2 * static_cast<std::size_t>(f.light_capacity),
-                      spheres = materials + 5 * static_cast<std::size_t>(f.material_capacity);
-    for (std::size_t v : {0, 1, 2, 3, 6, 7, 8, 11}) clear(v, 4);  // camera, the board's plane, bounds and phase, min_weight
-    for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i) clear(lights + 2 * i, 4);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(f.sphere_capacity); ++i) clear(spheres + 2 * i, 8);
+    const BlockArrays at = block_arrays(f.light_capacity, f.material_capacity, f.sphere_capacity);
+    if (at.end != bytes.size()) throw std::logic_error("scene_constants_glsl: the block's layout changed");
+    // What the shader's copy_scene() takes from the block instead (lib/scene.glsl):
+    // the camera, the board's plane, bounds and phase, min_weight, the
+    // lights' positions and the spheres.
+    auto clear = [&](std::size_t offset, std::size_t n) { std::memset(bytes.data() + offset, 0, n); };
+    for (const char* name : {"cam_origin", "cam_forward", "cam_right", "cam_up", "checker", "checker_bounds", "checker_phase", "trace_params"})
+        for (const auto& m : kHeaderMembers)
+            if (std::strcmp(m.name, name) == 0) clear(m.offset, 16);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i) clear(at.lights + i * sizeof(GpuLight), 16);
+    clear(at.spheres, at.end - at.spheres);
 
     auto literal = [](float v) {
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));  // 9 digits read back to the same float
-        std::string s = buf;
-        if (s.find_first_of(".e") == std::string::npos) s += ".0";  // a float literal: -0 stays -0
-        return s;
+        std::string t = buf;
+        if (t.find_first_of(".e") == std::string::npos) t += ".0";  // a float literal: -0 stays -0
+        return t;
     };
-    auto vec4 = [&](std::size_t v) {
-        const auto x = floats(v);
-        return "vec4(" + literal(x[0]) + ", " + literal(x[1]) + ", " + literal(x[2]) + ", " + literal(x[3]) + ")";
-    };
-    auto ivec4 = [&](std::size_t v) {
-        std::int32_t x[4];
-        std::memcpy(x, bytes.data() + v * 16, sizeof x);
-        return "ivec4(" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ", " + std::to_string(x[2]) + ", " +
-               std::to_string(x[3]) + ")";
-    };
-    auto array = [&](const char* type, std::size_t first, int count, int vecs) {
-        std::string s = std::string(type) + "[](";
-        for (int i = 0; i < count; ++i) {
-            s += (i ? ", " : "") + std::string(type) + "(";
-            for (int k = 0; k < vecs; ++k) s += (k ? ", " : "") + vec4(first + static_cast<std::size_t>(i * vecs + k));
-            s += ")";
+    // One member, read at `offset` as the table says it is laid out.
+    auto member = [&](const BlockMember& m, std::size_t offset) -> std::string {
+        float x[4];
+        std::int32_t k[4];
+        std::memcpy(x, bytes.data() + offset, sizeof x);
+        std::memcpy(k, bytes.data() + offset, sizeof k);
+        switch (m.type) {
+            case GlslType::Float: return literal(x[0]);
+            case GlslType::Int: return std::to_string(k[0]);
+            case GlslType::Vec3: return "vec3(" + literal(x[0]) + ", " + literal(x[1]) + ", " + literal(x[2]) + ")";
+            case GlslType::Vec4:
+                return "vec4(" + literal(x[0]) + ", " + literal(x[1]) + ", " + literal(x[2]) + ", " + literal(x[3]) + ")";
+            case GlslType::IVec4:
+                return "ivec4(" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ", " +
+                       std::to_string(k[3]) + ")";
         }
-        return s + ")";
+        return {};
+    };
+    auto value = [&](const char* type, std::span<const BlockMember> members, std::size_t base) {
+        std::string t = std::string(type) + "(";
+        for (std::size_t i = 0; i < members.size(); ++i) t += (i ? ", " : "") + member(members[i], base + members[i].offset);
+        return t + ")";
+    };
+    auto array = [&](const char* type, std::span<const BlockMember> members, std::size_t first, int count, std::size_t stride) {
+        std::string t = std::string(type) + "[](";
+        for (int i = 0; i < count; ++i) t += (i ? ", " : "") + value(type, members, first + static_cast<std::size_t>(i) * stride);
+        return t + ")";
     };
     std::string s = "Scene(";
-    for (std::size_t v = 0; v < 12; ++v) s += (v == 9 || v == 10 ? ivec4(v) : vec4(v)) + ", ";
-    s += array("Light", lights, f.light_capacity, 2) + ", " + array("Material", materials, f.material_capacity, 5) + ", " +
-         array("Sphere", spheres, f.sphere_capacity, 2) + ")";
-    if (spheres + 2 * static_cast<std::size_t>(f.sphere_capacity) != n)
-        throw std::logic_error("scene_constants_glsl: the block's layout changed");
+    for (const auto& m : kHeaderMembers) s += member(m, m.offset) + ", ";
+    s += array("Light", kLightMembers, at.lights, f.light_capacity, sizeof(GpuLight)) + ", " +
+         array("Material", kMaterialMembers, at.materials, f.material_capacity, sizeof(GpuMaterial)) + ", " +
+         array("Sphere", kSphereMembers, at.spheres, f.sphere_capacity, sizeof(GpuSphere)) + ")";
     return s;
 }
 

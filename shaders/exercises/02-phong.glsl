@@ -12,9 +12,9 @@
 //   A light behind the surface (N.L <= 0) adds nothing, neither diffuse nor
 //   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
 //
-// The scene: scene.ambient.rgb (Ia); scene.lights[i].position.xyz and
-// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka_shininess.rgb (ka),
-// m.ka_shininess.a (shininess), m.kd_ior.rgb (kd), m.ks.rgb (ks).
+// The scene: scene.ambient.rgb (Ia); scene.lights[i].position and
+// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),
+// m.shininess (shininess), m.kd (kd), m.ks (ks).
 // hit.position is the point.
 //
 // Run it:   whitted view scenes/exercises/phong.json --shader THIS_FILE --depth 0
@@ -42,7 +42,7 @@ float phong_specular(float r_dot_v, float shininess) {
 // I_D at the hit for a ray of direction d; N faces the ray.
 vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
     // TODO: ambient, then the diffuse and specular terms of every light.
-    return m.kd_ior.rgb;  // for now: the flat colour
+    return m.kd;  // for now: the flat colour
 }
 
 // ----------------------------------------------------- end of your code --

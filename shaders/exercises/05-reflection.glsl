@@ -15,7 +15,7 @@
 // main() reads `top` after trace() returns (tree_cut_short(), below): it
 // must be 0 then (a tree the driver cut short leaves rays on the stack).
 //
-// The material: m.kr.rgb (kr, a colour). closest_hit(ray, hit) and
+// The material: m.kr (kr, a colour). closest_hit(ray, hit) and
 // direct_light(hit, N, d, m) are given; N must face the incoming ray:
 // N = dot(d, hit.normal) < 0 ? hit.normal : -hit.normal.
 // Refraction is exercise 6: these scenes are traced without it.

@@ -7,7 +7,11 @@
 // walk keeps at most one pending sibling per level.
 const int BVH_STACK_SIZE = 32;
 
-Sphere bvh_sphere(int i) { return Sphere(texelFetch(u_bvh_spheres, 2 * i), texelFetch(u_bvh_spheres, 2 * i + 1)); }
+// Sphere i of the hierarchy's buffer: (centre, radius), (inner radius, material).
+Sphere bvh_sphere(int i) {
+    vec4 a = texelFetch(u_bvh_spheres, 2 * i), b = texelFetch(u_bvh_spheres, 2 * i + 1);
+    return Sphere(a.xyz, a.w, b.x, int(b.y));
+}
 
 // 1 / d for the slab test, with components of 0 made tiny instead: then no
 // 0 * inf = NaN can arise, and a ray parallel to a slab is in it or not.

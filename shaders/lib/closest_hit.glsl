@@ -2,9 +2,9 @@
 void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found) {
     float t, error;
     vec3 p, n;
-    if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, error)) {
-        int m = int(s.inner_material.y);
-        hit = Hit(t, p, n, m, 1.0, material_at(m).kd_ior.a, error);
+    if (hit_sphere_surface(ray, s.center, s.radius, hit.t, t, p, n, error)) {
+        int m = s.material;
+        hit = Hit(t, p, n, m, 1.0, material_at(m).ior, error);
         found = true;
     }
 #if HAS_SHELLS

@@ -9,7 +9,7 @@ void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out f
     // anything else back to air, with the normal flipped.
     bool into = mu == 1.0;
     eta_i = mu;
-    eta_t = into ? material_at(hit.material).kd_ior.a : 1.0;
+    eta_t = into ? material_at(hit.material).ior : 1.0;
     Nt = into ? hit.normal : -hit.normal;
 #else
     // The spec's model: each surface knows the index on both of its sides.

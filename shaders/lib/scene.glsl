@@ -1,4 +1,4 @@
-// The scene as the host uploads it (app/gl/scene_upload.cpp mirrors this
+// The scene as the host uploads it (app/gl/scene_layout.hpp describes this
 // layout byte for byte). All positions are relative to the camera: the host
 // subtracts the camera position in double precision before converting to
 // float, so the camera sits at the origin and float error stays small.
@@ -21,22 +21,29 @@
 //   NAIVE_NUMERICS               the textbook numerics (naive quadratic, fixed
 //                                epsilon, world coordinates): a negative control
 
+// In std140 a vec3 takes 16 bytes unless a float follows it, which then
+// fills the fourth: these structs are the host's bytes as they are
+// (app/gl/scene_layout.hpp describes them once; a test checks every offset).
 struct Material {
-    vec4 ka_shininess;  // rgb: ka (ambient),  a: Phong exponent
-    vec4 kd_ior;        // rgb: kd (diffuse),  a: index of refraction
-    vec4 ks;            // rgb: ks (specular)
-    vec4 kr;            // rgb: kr (reflection weight)
-    vec4 kt;            // rgb: kt (transmission weight)
+    vec3 ka;          // ambient
+    float shininess;  // Phong exponent
+    vec3 kd;          // diffuse
+    float ior;        // index of refraction
+    vec3 ks;          // specular
+    vec3 kr;          // reflection weight
+    vec3 kt;          // transmission weight
 };
 
 struct Sphere {
-    vec4 center_radius;   // xyz: centre, w: outer radius
-    vec4 inner_material;  // x: inner radius (0 for a solid sphere), y: material index
+    vec3 center;
+    float radius;        // outer radius
+    float inner_radius;  // 0 for a solid sphere
+    int material;        // index into scene.materials
 };
 
 struct Light {
-    vec4 position;  // xyz
-    vec4 color;     // rgb: I_l
+    vec3 position;
+    vec3 color;  // I_l
 };
 
 // Everything the shader knows about the scene. The host uploads it as the

@@ -12,10 +12,10 @@ float phong_specular(float r_dot_v, float shininess) {
 }
 
 vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
-    vec3 color = m.ka_shininess.rgb * scene.ambient.rgb;
+    vec3 color = m.ka * scene.ambient.rgb;
     vec3 V = -d;
     for (int i = 0; i < NUM_LIGHTS; ++i) {
-        vec3 to_light = scene.lights[i].position.xyz - hit.position;
+        vec3 to_light = scene.lights[i].position - hit.position;
         float dist2 = dot(to_light, to_light);
         if (dist2 <= 0.0) continue;  // the light sits on the surface: no direction to it
         vec3 L = to_light * inversesqrt(dist2);
@@ -25,14 +25,14 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
         Ray shadow = Ray(offset_ray(hit.position, N, hit.error), L);
 #if HAS_SHADOWS
         COUNT_RAY(RAYS_SHADOW);
-        vec3 S = shadow_factor(shadow, length(scene.lights[i].position.xyz - shadow.origin));
+        vec3 S = shadow_factor(shadow, length(scene.lights[i].position - shadow.origin));
 #else
         vec3 S = vec3(1.0);  // the viewer's shadows switch is off
 #endif
         if (!any_positive(S)) continue;
         vec3 R_L = 2.0 * n_dot_l * N - L;
-        vec3 term = m.kd_ior.rgb * n_dot_l + m.ks.rgb * phong_specular(dot(R_L, V), m.ka_shininess.a);
-        color += S * scene.lights[i].color.rgb * term;
+        vec3 term = m.kd * n_dot_l + m.ks * phong_specular(dot(R_L, V), m.shininess);
+        color += S * scene.lights[i].color * term;
     }
     return color;
 }

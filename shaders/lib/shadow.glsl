@@ -4,7 +4,7 @@
 // segment (0, dist). True when that settles the shadow: s is 0 (an opaque
 // occluder), or the course model's 0.2 after any crossing.
 bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s) {
-    int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
+    int n = sphere_crossings(ray, sp.center, sp.radius, dist);
 #if HAS_SHELLS
     n += inner_crossings(ray, sp, dist);
 #endif
@@ -13,7 +13,7 @@ bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s) {
     s = vec3(0.2);
     return true;
 #else
-    vec3 kt = material_at(int(sp.inner_material.y)).kt.rgb;
+    vec3 kt = material_at(sp.material).kt;
     // kt^n without a loop (n <= 4: a shell's two surfaces, twice).
     vec3 kt2 = kt * kt;
     s *= (n & 1) != 0 ? kt : vec3(1.0);
@@ -56,7 +56,7 @@ vec3 shadow_factor(Ray ray, float dist) {
 #if MODEL_COURSE_SHADOW
         return vec3(0.2);
 #else
-        s *= material_at(checker_material(p)).kt.rgb;
+        s *= material_at(checker_material(p)).kt;
 #endif
     }
 #endif

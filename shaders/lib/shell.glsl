@@ -1,5 +1,5 @@
 // The hollow sphere: a shell of material between the outer radius and an
-// inner one (inner_material.x, 0 for a solid sphere), with air in the cavity.
+// inner one (inner_radius, 0 for a solid sphere), with air in the cavity.
 // The outer surface is an ordinary sphere; this file adds the inner one.
 
 #if HAS_SHELLS
@@ -8,18 +8,18 @@
 // from the centre, into the material, so the index on the side Ng points to
 // is the material's and the index inside is air's.
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
-    float inner = s.inner_material.x;
+    float inner = s.inner_radius;
     float t, error;
     vec3 p, n;
-    if (inner <= 0.0 || !hit_sphere_surface(ray, s.center_radius.xyz, inner, hit.t, t, p, n, error)) return false;
-    int m = int(s.inner_material.y);
-    hit = Hit(t, p, n, m, material_at(m).kd_ior.a, 1.0, error);
+    if (inner <= 0.0 || !hit_sphere_surface(ray, s.center, inner, hit.t, t, p, n, error)) return false;
+    int m = s.material;
+    hit = Hit(t, p, n, m, material_at(m).ior, 1.0, error);
     return true;
 }
 
 // How many times the shadow segment (0, dist) crosses the inner surface of s.
 int inner_crossings(Ray ray, Sphere s, float dist) {
-    float inner = s.inner_material.x;
-    return inner > 0.0 ? sphere_crossings(ray, s.center_radius.xyz, inner, dist) : 0;
+    float inner = s.inner_radius;
+    return inner > 0.0 ? sphere_crossings(ray, s.center, inner, dist) : 0;
 }
 #endif

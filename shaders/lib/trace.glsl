@@ -93,16 +93,16 @@ vec3 trace(Ray primary, float mu) {
         // thin shell, bouncing by total internal reflection, the two errors
         // feed each other until the colour explodes (seen at depth 10).
         vec3 reflected = safe_normalize(d - 2.0 * dot(d, N) * N, N);
-        vec3 w_reflect = weight * m.kr.rgb;
+        vec3 w_reflect = weight * m.kr;
         bool push_reflect = false;
 #if HAS_REFLECTION
-        push_reflect = worth_tracing(m.kr.rgb, w_reflect);
-        if (!push_reflect && any_positive(m.kr.rgb)) COUNT_RAY(RAYS_SKIPPED);
+        push_reflect = worth_tracing(m.kr, w_reflect);
+        if (!push_reflect && any_positive(m.kr)) COUNT_RAY(RAYS_SKIPPED);
 #endif
 
 #if HAS_TRANSMISSION
-        vec3 w_transmit = weight * m.kt.rgb;
-        if (worth_tracing(m.kt.rgb, w_transmit)) {
+        vec3 w_transmit = weight * m.kt;
+        if (worth_tracing(m.kt, w_transmit)) {
             float eta_i, eta_t;
             vec3 Nt, T;
             refraction_indices(hit, entering, cur_mu, eta_i, eta_t, Nt);
@@ -125,7 +125,7 @@ vec3 trace(Ray primary, float mu) {
                 COUNT_RAY(RAYS_TIR);
             }
 #endif
-        } else if (any_positive(m.kt.rgb)) {
+        } else if (any_positive(m.kt)) {
             COUNT_RAY(RAYS_SKIPPED);
         }
 #endif

@@ -3,7 +3,7 @@
 // far's t. Results: whether it replaced the hit, then the hit: t, position,
 // normal, material, the indices outside and inside (x, y).
 void run_probe(vec4 arg[PROBE_ARGS], out vec3 result[PROBE_ROWS]) {
-    Sphere s = Sphere(vec4(arg[2].xyz, arg[3].x), vec4(arg[4].x, arg[5].x, 0.0, 0.0));
+    Sphere s = Sphere(arg[2].xyz, arg[3].x, arg[4].x, int(arg[5].x));
     Hit hit = Hit(arg[6].x, vec3(0.0), vec3(0.0, 1.0, 0.0), -1, 1.0, 1.0, 0.0);
     bool replaced = hit_inner_surface(Ray(arg[0].xyz, arg[1].xyz), s, hit);
     result[0] = vec3(replaced ? 1.0 : 0.0);

@@ -67,13 +67,13 @@ bool closest_hit(Ray ray, out Hit hit) {
     hit.t = 3.0e38;
     bool any_hit = false;
     for (int i = 0; i < NUM_SPHERES; i++) {
-        vec4 cr = scene.spheres[i].center_radius;
+        Sphere sp = scene.spheres[i];
         float t, e;
         vec3 p, n;
-        if (!hit_sphere_surface(ray, cr.xyz, cr.w, 3.0e38, t, p, n, e)) continue;
+        if (!hit_sphere_surface(ray, sp.center, sp.radius, 3.0e38, t, p, n, e)) continue;
         if (t >= hit.t) continue;
-        int mat = int(scene.spheres[i].inner_material.y);
-        hit = Hit(t, p, n, mat, 1.0, scene.materials[mat].kd_ior.a, e);
+        int mat = scene.spheres[i].material;
+        hit = Hit(t, p, n, mat, 1.0, scene.materials[mat].ior, e);
         any_hit = true;
     }
     return any_hit;

@@ -65,7 +65,7 @@ bool closest_hit(Ray ray, out Hit hit) {
     for (int i = 0; i < NUM_SPHERES; ++i) {
         float t, err;
         vec3 p, n;
-        if (hit_sphere_surface(ray, scene.spheres[i].center_radius.xyz, scene.spheres[i].center_radius.w, best_t,
+        if (hit_sphere_surface(ray, scene.spheres[i].center, scene.spheres[i].radius, best_t,
                                t, p, n, err)) {
             best = i;
             best_t = t;
@@ -75,8 +75,8 @@ bool closest_hit(Ray ray, out Hit hit) {
         }
     }
     if (best < 0) return false;
-    int m = int(scene.spheres[best].inner_material.y);
-    hit = Hit(best_t, best_p, best_n, m, 1.0, scene.materials[m].kd_ior.a, best_err);
+    int m = scene.spheres[best].material;
+    hit = Hit(best_t, best_p, best_n, m, 1.0, scene.materials[m].ior, best_err);
     return true;
 }
 

@@ -61,9 +61,9 @@ bool closest_hit(Ray ray, out Hit hit) {
         Sphere s = scene.spheres[i];
         float t, err;
         vec3 p, n;
-        if (hit_sphere_surface(ray, s.center_radius.xyz, s.center_radius.w, hit.t, t, p, n, err)) {
-            int m = int(s.inner_material.y);
-            hit = Hit(t, p, n, m, 1.0, scene.materials[m].kd_ior.a, err);
+        if (hit_sphere_surface(ray, s.center, s.radius, hit.t, t, p, n, err)) {
+            int m = s.material;
+            hit = Hit(t, p, n, m, 1.0, scene.materials[m].ior, err);
             found = true;
         }
     }

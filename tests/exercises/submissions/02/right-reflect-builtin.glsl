@@ -12,9 +12,9 @@
 //   A light behind the surface (N.L <= 0) adds nothing, neither diffuse nor
 //   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
 //
-// The scene: scene.ambient.rgb (Ia); scene.lights[i].position.xyz and
-// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka_shininess.rgb (ka),
-// m.ka_shininess.a (shininess), m.kd_ior.rgb (kd), m.ks.rgb (ks).
+// The scene: scene.ambient.rgb (Ia); scene.lights[i].position and
+// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),
+// m.shininess (shininess), m.kd (kd), m.ks (ks).
 // hit.position is the point.
 //
 // Run it:   whitted view scenes/exercises/phong.json --shader THIS_FILE --depth 0
@@ -42,22 +42,22 @@ float phong_specular(float r_dot_v, float shininess) {
 }
 
 vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
-    vec3 I = m.ka_shininess.rgb * scene.ambient.rgb;
+    vec3 I = m.ka * scene.ambient.rgb;
     for (int i = 0; i < NUM_LIGHTS; ++i) {
-        vec3 to_light = scene.lights[i].position.xyz - hit.position;
+        vec3 to_light = scene.lights[i].position - hit.position;
         float len = length(to_light);
         if (len == 0.0) continue;           // light on the point: no direction
         vec3 L = to_light / len;
         float nl = dot(N, L);
         if (nl > 0.0) {
             vec3 R = reflect(-L, N);        // -L - 2 (N.-L) N = 2 (N.L) N - L
-            float spec = phong_specular(dot(R, -d), m.ka_shininess.a);
+            float spec = phong_specular(dot(R, -d), m.shininess);
             vec3 S = vec3(1.0);
 #if HAS_SHADOWS
             Ray sr = Ray(offset_ray(hit.position, N, hit.error), L);
-            S = shadow_factor(sr, length(scene.lights[i].position.xyz - sr.origin));
+            S = shadow_factor(sr, length(scene.lights[i].position - sr.origin));
 #endif
-            I += S * scene.lights[i].color.rgb * (m.kd_ior.rgb * nl + m.ks.rgb * spec);
+            I += S * scene.lights[i].color * (m.kd * nl + m.ks * spec);
         }
     }
     return I;

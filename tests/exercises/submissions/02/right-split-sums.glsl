@@ -12,9 +12,9 @@
 //   A light behind the surface (N.L <= 0) adds nothing, neither diffuse nor
 //   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
 //
-// The scene: scene.ambient.rgb (Ia); scene.lights[i].position.xyz and
-// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka_shininess.rgb (ka),
-// m.ka_shininess.a (shininess), m.kd_ior.rgb (kd), m.ks.rgb (ks).
+// The scene: scene.ambient.rgb (Ia); scene.lights[i].position and
+// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),
+// m.shininess (shininess), m.kd (kd), m.ks (ks).
 // hit.position is the point.
 //
 // Run it:   whitted view scenes/exercises/phong.json --shader THIS_FILE --depth 0
@@ -46,7 +46,7 @@ float phong_specular(float r_dot_v, float shininess) {
 vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
     vec3 diffuse_sum = vec3(0.0);
     vec3 specular_sum = vec3(0.0);
-    float n = m.ka_shininess.a;
+    float n = m.shininess;
     int count = NUM_LIGHTS;
     for (int i = 0; i < count; ++i) {
         Light l = scene.lights[i];
@@ -61,7 +61,7 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
             specular_sum += l.color.rgb * phong_specular(dot(R, -d), n);
         }
     }
-    return m.ka_shininess.rgb * scene.ambient.rgb + m.kd_ior.rgb * diffuse_sum + m.ks.rgb * specular_sum;
+    return m.ka * scene.ambient.rgb + m.kd * diffuse_sum + m.ks * specular_sum;
 }
 
 // ----------------------------------------------------- end of your code --

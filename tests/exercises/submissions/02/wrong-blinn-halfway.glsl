@@ -12,9 +12,9 @@
 //   A light behind the surface (N.L <= 0) adds nothing, neither diffuse nor
 //   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
 //
-// The scene: scene.ambient.rgb (Ia); scene.lights[i].position.xyz and
-// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka_shininess.rgb (ka),
-// m.ka_shininess.a (shininess), m.kd_ior.rgb (kd), m.ks.rgb (ks).
+// The scene: scene.ambient.rgb (Ia); scene.lights[i].position and
+// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),
+// m.shininess (shininess), m.kd (kd), m.ks (ks).
 // hit.position is the point.
 //
 // Run it:   whitted view scenes/exercises/phong.json --shader THIS_FILE --depth 0
@@ -39,16 +39,16 @@ float phong_specular(float r_dot_v, float shininess) {
 }
 
 vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
-    vec3 color = m.ka_shininess.rgb * scene.ambient.rgb;
+    vec3 color = m.ka * scene.ambient.rgb;
     vec3 V = -d;
     for (int i = 0; i < NUM_LIGHTS; ++i) {
-        vec3 to_light = scene.lights[i].position.xyz - hit.position;
+        vec3 to_light = scene.lights[i].position - hit.position;
         if (dot(to_light, to_light) <= 0.0) continue;
         vec3 L = normalize(to_light);
         float nl = dot(N, L);
         if (nl <= 0.0) continue;
         vec3 H = normalize(L + V);                 // halfway vector
-        color += scene.lights[i].color.rgb * (m.kd_ior.rgb * nl + m.ks.rgb * phong_specular(dot(N, H), m.ka_shininess.a));
+        color += scene.lights[i].color * (m.kd * nl + m.ks * phong_specular(dot(N, H), m.shininess));
     }
     return color;
 }

@@ -14,7 +14,7 @@
 // inner_crossings(ray, sphere, dist) the same for a hollow sphere's inner
 // surface; hit_checker(ray, dist, t, p) whether it meets the board, and
 // checker_material(p) the cell's material there. A sphere's material is
-// scene.materials[int(scene.spheres[i].inner_material.y)], its kt .kt.rgb.
+// scene.materials[scene.spheres[i].material], its kt .kt.
 // The inner surfaces and the board exist only in scenes that have them: keep
 // their parts inside #if HAS_SHELLS ... #endif and #if HAS_CHECKER ... #endif.
 //
@@ -39,23 +39,23 @@ vec3 shadow_factor(Ray ray, float dist) {
         float t;
         vec3 p;
         if (hit_checker(ray, dist, t, p)) {
-            s = scene.materials[checker_material(p)].kt.rgb;
+            s = scene.materials[checker_material(p)].kt;
             if (s == vec3(0.0)) return s;
         }
     }
 #endif
     for (int i = 0; i < NUM_SPHERES; i++) {
-        vec3 c = scene.spheres[i].center_radius.xyz;
-        float r = scene.spheres[i].center_radius.w;
-        Material m = scene.materials[int(scene.spheres[i].inner_material.y)];
+        vec3 c = scene.spheres[i].center;
+        float r = scene.spheres[i].radius;
+        Material m = scene.materials[scene.spheres[i].material];
         int outer = sphere_crossings(ray, c, r, dist);
         if (outer == 0) continue;     // the inner surface lies inside the outer one
-        if (m.kt.rgb == vec3(0.0)) return vec3(0.0);   // opaque: nothing gets through
-        s *= outer == 2 ? m.kt.rgb * m.kt.rgb : m.kt.rgb;
+        if (m.kt == vec3(0.0)) return vec3(0.0);   // opaque: nothing gets through
+        s *= outer == 2 ? m.kt * m.kt : m.kt;
 #if HAS_SHELLS
         int inner = inner_crossings(ray, scene.spheres[i], dist);
-        if (inner >= 1) s *= m.kt.rgb;
-        if (inner == 2) s *= m.kt.rgb;
+        if (inner >= 1) s *= m.kt;
+        if (inner == 2) s *= m.kt;
 #endif
     }
     return s;

@@ -14,7 +14,7 @@
 // inner_crossings(ray, sphere, dist) the same for a hollow sphere's inner
 // surface; hit_checker(ray, dist, t, p) whether it meets the board, and
 // checker_material(p) the cell's material there. A sphere's material is
-// scene.materials[int(scene.spheres[i].inner_material.y)], its kt .kt.rgb.
+// scene.materials[scene.spheres[i].material], its kt .kt.
 // The inner surfaces and the board exist only in scenes that have them: keep
 // their parts inside #if HAS_SHELLS ... #endif and #if HAS_CHECKER ... #endif.
 //
@@ -37,12 +37,12 @@ vec3 shadow_factor(Ray ray, float dist) {
     int i = 0;
     while (i < NUM_SPHERES) {
         Sphere sp = scene.spheres[i];
-        int crossings = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
+        int crossings = sphere_crossings(ray, sp.center, sp.radius, dist);
 #if HAS_SHELLS
         crossings += inner_crossings(ray, sp, dist);
 #endif
         if (crossings > 0) {
-            vec3 kt = scene.materials[int(sp.inner_material.y)].kt.rgb;
+            vec3 kt = scene.materials[sp.material].kt;
             s *= pow(kt, vec3(float(crossings)));     // exponent >= 1: pow(0, n) = 0
         }
         ++i;
@@ -51,7 +51,7 @@ vec3 shadow_factor(Ray ray, float dist) {
     float tb;
     vec3 pb;
     bool board = hit_checker(ray, dist, tb, pb);
-    if (board) s *= scene.materials[checker_material(pb)].kt.rgb;
+    if (board) s *= scene.materials[checker_material(pb)].kt;
 #endif
     return s;
 }

@@ -14,7 +14,7 @@
 // inner_crossings(ray, sphere, dist) the same for a hollow sphere's inner
 // surface; hit_checker(ray, dist, t, p) whether it meets the board, and
 // checker_material(p) the cell's material there. A sphere's material is
-// scene.materials[int(scene.spheres[i].inner_material.y)], its kt .kt.rgb.
+// scene.materials[scene.spheres[i].material], its kt .kt.
 // The inner surfaces and the board exist only in scenes that have them: keep
 // their parts inside #if HAS_SHELLS ... #endif and #if HAS_CHECKER ... #endif.
 //
@@ -36,17 +36,17 @@ vec3 shadow_factor(Ray ray, float dist) {
     vec3 s = vec3(1.0);
     for (int i = 0; i < NUM_SPHERES; ++i) {
         Sphere sp = scene.spheres[i];
-        int n = sphere_crossings(ray, sp.center_radius.xyz, sp.center_radius.w, dist);
+        int n = sphere_crossings(ray, sp.center, sp.radius, dist);
 #if HAS_SHELLS
         n += inner_crossings(ray, sp, dist);
 #endif
-        float kt = scene.materials[int(sp.inner_material.y)].kt.r;
+        float kt = scene.materials[sp.material].kt.r;
         for (int k = 0; k < n; ++k) s *= kt;
     }
 #if HAS_CHECKER
     float t;
     vec3 p;
-    if (hit_checker(ray, dist, t, p)) s *= scene.materials[checker_material(p)].kt.rgb;
+    if (hit_checker(ray, dist, t, p)) s *= scene.materials[checker_material(p)].kt;
 #endif
     return s;
 }

@@ -15,7 +15,7 @@
 // main() reads `top` after trace() returns (tree_cut_short(), below): it
 // must be 0 then (a tree the driver cut short leaves rays on the stack).
 //
-// The material: m.kr.rgb (kr, a colour). closest_hit(ray, hit) and
+// The material: m.kr (kr, a colour). closest_hit(ray, hit) and
 // direct_light(hit, N, d, m) are given; N must face the incoming ray:
 // N = dot(d, hit.normal) < 0 ? hit.normal : -hit.normal.
 // Refraction is exercise 6: these scenes are traced without it.
@@ -71,7 +71,7 @@ vec3 trace(Ray primary, float mu) {
                 vec3 N = faceforward(hit.normal, d, hit.normal);   // -Ng unless d.Ng < 0
                 Material m = scene.materials[hit.material];
                 sum += w * direct_light(hit, N, d, m);
-                vec3 kr = m.kr.rgb;
+                vec3 kr = m.kr;
                 vec3 wk = w * kr;
                 if (k < MAX_DEPTH && (kr.r > 0.0 || kr.g > 0.0 || kr.b > 0.0) && max3(wk) >= scene.trace_params.x) {
                     vec3 R = d + 2.0 * dot(-d, N) * N;

@@ -15,7 +15,7 @@
 // main() reads `top` after trace() returns (tree_cut_short(), below): it
 // must be 0 then (a tree the driver cut short leaves rays on the stack).
 //
-// The material: m.kr.rgb (kr, a colour). closest_hit(ray, hit) and
+// The material: m.kr (kr, a colour). closest_hit(ray, hit) and
 // direct_light(hit, N, d, m) are given; N must face the incoming ray:
 // N = dot(d, hit.normal) < 0 ? hit.normal : -hit.normal.
 // Refraction is exercise 6: these scenes are traced without it.
@@ -62,8 +62,8 @@ vec3 trace(Ray primary, float mu) {
         vec3 N = dot(d, hit.normal) < 0.0 ? hit.normal : -hit.normal;
         Material m = scene.materials[hit.material];
         color += weight * direct_light(hit, N, d, m);
-        vec3 next = weight * m.kr.rgb;
-        if (!any_positive(m.kr.rgb) || max3(next) < scene.trace_params.x) break;
+        vec3 next = weight * m.kr;
+        if (!any_positive(m.kr) || max3(next) < scene.trace_params.x) break;
         vec3 R = d - 2.0 * dot(d, N) * N;
         ray = Ray(offset_ray(hit.position, N, hit.error), normalize(R));
         weight = next;

@@ -40,7 +40,7 @@ void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out f
 #if MODEL_COURSE_INDEX
     bool into = mu == 1.0;
     eta_i = mu;
-    eta_t = into ? scene.materials[hit.material].kd_ior.a : 1.0;
+    eta_t = into ? scene.materials[hit.material].ior : 1.0;
     Nt = into ? hit.normal : -hit.normal;
 #else
     eta_i = entering ? hit.ior_outside : hit.ior_inside;

@@ -37,7 +37,7 @@
 // ------------------------------------------------------------ your code --
 
 void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out float eta_t, out vec3 Nt) {
-    float ior = scene.materials[hit.material].kd_ior.a;
+    float ior = scene.materials[hit.material].ior;
     eta_i = entering ? 1.0 : ior;      // from air into the material, or back out
     eta_t = entering ? ior : 1.0;
     Nt = entering ? hit.normal : -hit.normal;

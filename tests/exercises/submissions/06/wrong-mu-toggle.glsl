@@ -39,7 +39,7 @@
 void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out float eta_t, out vec3 Nt) {
     // the ray carries its medium: in air it enters the material, otherwise it goes back to air
     eta_i = mu;
-    eta_t = mu == 1.0 ? scene.materials[hit.material].kd_ior.a : 1.0;
+    eta_t = mu == 1.0 ? scene.materials[hit.material].ior : 1.0;
     Nt = entering ? hit.normal : -hit.normal;
 }
 

@@ -1,13 +1,13 @@
 // Exercise 7: the hollow sphere.
 //
 // Goal: a sphere with a "thickness" is a shell: material between the outer
-// radius and an inner radius (scene.spheres[i].inner_material.x, 0 for a
+// radius and an inner radius (scene.spheres[i].inner_radius, 0 for a
 // solid sphere), air in the cavity. The outer surface is an ordinary
 // sphere; you add the inner one, to the closest hit and to the shadows.
 //
 // The inner surface's normal points away from the centre, into the
 // material: on the side it points to is the material (ior_outside = its
-// ior, scene.materials[m].kd_ior.a), on the other side air (ior_inside = 1).
+// ior, scene.materials[m].ior), on the other side air (ior_inside = 1).
 // It counts only when it is nearer than the closest hit so far (hit.t).
 // hit_sphere_surface(ray, center, radius, t_max, t, p, n, error) tests one
 // sphere surface; sphere_crossings(ray, center, radius, dist) counts the
@@ -27,18 +27,18 @@
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
     float t, e;
     vec3 p, n;
-    bool inner = s.inner_material.x > 0.0 &&
-                 hit_sphere_surface(ray, s.center_radius.xyz, s.inner_material.x, hit.t, t, p, n, e);
+    bool inner = s.inner_radius > 0.0 &&
+                 hit_sphere_surface(ray, s.center, s.inner_radius, hit.t, t, p, n, e);
     if (inner) {
-        int m = int(s.inner_material.y);
-        float ior = scene.materials[m].kd_ior.a;
+        int m = s.material;
+        float ior = scene.materials[m].ior;
         hit = Hit(t, p, n, m, ior, 1.0, e);
     }
     return inner;
 }
 
 int inner_crossings(Ray ray, Sphere s, float dist) {
-    return s.inner_material.x > 0.0 ? sphere_crossings(ray, s.center_radius.xyz, s.inner_material.x, dist) : 0;
+    return s.inner_radius > 0.0 ? sphere_crossings(ray, s.center, s.inner_radius, dist) : 0;
 }
 
 // ----------------------------------------------------- end of your code --

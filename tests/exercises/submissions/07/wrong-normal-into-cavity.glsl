@@ -1,13 +1,13 @@
 // Exercise 7: the hollow sphere.
 //
 // Goal: a sphere with a "thickness" is a shell: material between the outer
-// radius and an inner radius (scene.spheres[i].inner_material.x, 0 for a
+// radius and an inner radius (scene.spheres[i].inner_radius, 0 for a
 // solid sphere), air in the cavity. The outer surface is an ordinary
 // sphere; you add the inner one, to the closest hit and to the shadows.
 //
 // The inner surface's normal points away from the centre, into the
 // material: on the side it points to is the material (ior_outside = its
-// ior, scene.materials[m].kd_ior.a), on the other side air (ior_inside = 1).
+// ior, scene.materials[m].ior), on the other side air (ior_inside = 1).
 // It counts only when it is nearer than the closest hit so far (hit.t).
 // hit_sphere_surface(ray, center, radius, t_max, t, p, n, error) tests one
 // sphere surface; sphere_crossings(ray, center, radius, dist) counts the
@@ -25,20 +25,20 @@
 // ------------------------------------------------------------ your code --
 
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
-    float r_in = s.inner_material.x;
+    float r_in = s.inner_radius;
     if (r_in <= 0.0) return false;
     float t, err;
     vec3 p, n;
-    if (!hit_sphere_surface(ray, s.center_radius.xyz, r_in, hit.t, t, p, n, err)) return false;
-    int m = int(s.inner_material.y);
+    if (!hit_sphere_surface(ray, s.center, r_in, hit.t, t, p, n, err)) return false;
+    int m = s.material;
     // the inner surface faces the cavity: its normal points to the centre
-    hit = Hit(t, p, -n, m, scene.materials[m].kd_ior.a, 1.0, err);
+    hit = Hit(t, p, -n, m, scene.materials[m].ior, 1.0, err);
     return true;
 }
 
 int inner_crossings(Ray ray, Sphere s, float dist) {
-    if (s.inner_material.x <= 0.0) return 0;
-    return sphere_crossings(ray, s.center_radius.xyz, s.inner_material.x, dist);
+    if (s.inner_radius <= 0.0) return 0;
+    return sphere_crossings(ray, s.center, s.inner_radius, dist);
 }
 
 // ----------------------------------------------------- end of your code --
