@@ -48,8 +48,8 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
 }
 
 // The closest surface along the ray over all the spheres: scene.spheres[i]
-// for i < NUM_SPHERES, centre .center, radius .radius,
-// material index int(.material). Fill `hit` as
+// for i < NUM_SPHERES, with .center, .radius and .material (the index of
+// its material in scene.materials). Fill `hit` as
 //   hit = Hit(t, p, n, material, 1.0, scene.materials[material].ior, error);
 // (the last three: the index of refraction outside and inside, and error).
 bool closest_hit(Ray ray, out Hit hit) {

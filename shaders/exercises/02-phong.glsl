@@ -13,7 +13,7 @@
 //   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
 //
 // The scene: scene.ambient.rgb (Ia); scene.lights[i].position and
-// .color.rgb (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),
+// .color (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),
 // m.shininess (shininess), m.kd (kd), m.ks (ks).
 // hit.position is the point.
 //

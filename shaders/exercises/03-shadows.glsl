@@ -14,7 +14,7 @@
 // inner_crossings(ray, sphere, dist) the same for a hollow sphere's inner
 // surface; hit_checker(ray, dist, t, p) whether it meets the board, and
 // checker_material(p) the cell's material there. A sphere's material is
-// scene.materials[scene.spheres[i].material], its kt .kt.
+// scene.materials[scene.spheres[i].material], and its kt is .kt.
 // The inner surfaces and the board exist only in scenes that have them: keep
 // their parts inside #if HAS_SHELLS ... #endif and #if HAS_CHECKER ... #endif.
 //
