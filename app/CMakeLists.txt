@@ -3,6 +3,7 @@ add_library(whitted_core STATIC
   core/input_file.cpp
   core/output_file.cpp
   core/signal_cleanup.cpp
+  core/child_processes.cpp
   core/printable.cpp
   core/edit_distance.cpp
   core/json_file.cpp
@@ -103,7 +104,9 @@ add_library(whitted_classroom STATIC
   classroom/pixel_regions.cpp
   classroom/isolated_render.cpp
   classroom/exercise_check.cpp
-  classroom/contact_sheet.cpp)
+  classroom/contact_sheet.cpp
+  classroom/submissions.cpp
+  classroom/gradebook.cpp)
 target_link_libraries(whitted_classroom PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_classroom)
 
@@ -119,7 +122,9 @@ add_executable(whitted
   cli/view_command.cpp
   cli/check_command.cpp
   cli/sheet_command.cpp
-  cli/bench_command.cpp)
+  cli/bench_command.cpp
+  cli/grade_command.cpp
+  cli/exercise_command.cpp)
 target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom whitted_bench CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)
 # Built with the executable, so that every build has its plugin beside it.

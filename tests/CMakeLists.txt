@@ -70,6 +70,9 @@ whitted_test(exercise_check_test exercise_check_test.cpp LIBS whitted_core nlohm
 add_dependencies(exercise_check_test whitted)
 whitted_test(course_mode_test course_mode_test.cpp LIBS whitted_gl whitted_reference PREFIX course_mode. GL)
 add_dependencies(course_mode_test whitted)
+# Issue 12: whitted grade (a class into a gradebook) and whitted exercise (a student's copy).
+whitted_test(grade_test grade_test.cpp LIBS whitted_classroom nlohmann_json::nlohmann_json PREFIX grade. GL)
+add_dependencies(grade_test whitted)
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
 whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench PREFIX bench_plot.)

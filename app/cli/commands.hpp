@@ -34,5 +34,7 @@ Runner add_explain_command(CLI::App& app);
 Runner add_check_command(CLI::App& app);
 Runner add_sheet_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
+Runner add_grade_command(CLI::App& app);
+Runner add_exercise_command(CLI::App& app);
 
 }  // namespace whitted::cli

@@ -21,6 +21,7 @@ std::array<std::array<char, kPathBytes>, kSlots> g_path{};
 
 constexpr std::size_t kChildren = 64;
 std::array<std::atomic<pid_t>, kChildren> g_child{};
+std::array<std::atomic<pid_t>, kChildren> g_group{};
 
 static_assert(std::atomic<int>::is_always_lock_free && std::atomic<pid_t>::is_always_lock_free,
               "the signal handler reads these");
@@ -37,6 +38,10 @@ void on_signal(int sig) {
     for (auto& c : g_child) {
         const pid_t pid = c.load(std::memory_order_acquire);
         if (pid > 0) ::kill(pid, SIGKILL);
+    }
+    for (auto& g : g_group) {
+        const pid_t group = g.load(std::memory_order_acquire);
+        if (group > 0) ::kill(-group, SIGTERM);
     }
     for (std::size_t i = 0; i < kSlots; ++i)
         if (g_state[i].load(std::memory_order_acquire) == static_cast<int>(SlotState::File)) ::unlink(g_path[i].data());
@@ -110,6 +115,20 @@ void forget_child(pid_t child) {
     for (auto& c : g_child) {
         pid_t expected = child;
         if (c.compare_exchange_strong(expected, 0, std::memory_order_acq_rel)) return;
+    }
+}
+
+void terminate_group_on_signal(pid_t group) {
+    for (auto& g : g_group) {
+        pid_t expected = 0;
+        if (g.compare_exchange_strong(expected, group, std::memory_order_acq_rel)) return;
+    }
+}
+
+void forget_group(pid_t group) {
+    for (auto& g : g_group) {
+        pid_t expected = group;
+        if (g.compare_exchange_strong(expected, 0, std::memory_order_acq_rel)) return;
     }
 }
 

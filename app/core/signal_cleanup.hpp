@@ -39,4 +39,10 @@ private:
 void kill_on_signal(pid_t child);
 void forget_child(pid_t child);
 
+// A process group (a child started in its own group, with its own children)
+// the handler sends SIGTERM, so that each of its processes runs its own
+// cleanup (a `whitted check` removes its temporary files) before it ends.
+void terminate_group_on_signal(pid_t group);
+void forget_group(pid_t group);
+
 }  // namespace whitted

@@ -1,0 +1,207 @@
+#include "child_processes.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+#include "error.hpp"
+#include "signal_cleanup.hpp"
+
+extern char** environ;
+
+namespace whitted {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// After SIGTERM, how long a group has to end before SIGKILL; and how long a
+// finished command's children may keep its pipes open.
+constexpr auto kGrace = std::chrono::seconds(2);
+
+struct Running {
+    std::size_t index = 0;
+    pid_t pid = -1;  // also the process group
+    int out_fd = -1, err_fd = -1;
+    Clock::time_point start, deadline;
+    Clock::time_point terminated{};  // when SIGTERM was sent (epoch: not yet)
+    Clock::time_point leader_ended{};
+    bool killed = false, reaped = false, timed_out = false;
+    ChildOutcome outcome;
+};
+
+void close_fd(int& fd) {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
+}
+
+// Reads what is there; false at end of file (or on an error).
+bool drain(int fd, std::string& into, std::size_t cap) {
+    char buf[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        const std::size_t room = into.size() < cap ? cap - into.size() : 0;
+        into.append(buf, std::min(room, static_cast<std::size_t>(n)));
+        return true;
+    }
+}
+
+// Starts one command in its own process group, stdin from /dev/null.
+bool start(const ChildCommand& c, Running& r) {
+    int out[2], err[2];
+    if (::pipe2(out, O_CLOEXEC) != 0) {
+        r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
+        return false;
+    }
+    if (::pipe2(err, O_CLOEXEC) != 0) {
+        r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
+        ::close(out[0]);
+        ::close(out[1]);
+        return false;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    // Its own group (so a time limit ends its children too), no signal
+    // held, and SIGINT and SIGTERM at their defaults even where this process
+    // was started with them ignored (then the child's own handler takes over).
+    sigset_t none, defaults;
+    sigemptyset(&none);
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    posix_spawnattr_setpgroup(&attr, 0);
+    posix_spawnattr_setsigmask(&attr, &none);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    std::vector<char*> argv;
+    for (const auto& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    int rc = 0;
+    {
+        // Started and registered for the signal handler, or neither.
+        const SignalsHeld held;
+        rc = ::posix_spawn(&r.pid, c.program.c_str(), &actions, &attr, argv.data(), environ);
+        if (rc == 0) terminate_group_on_signal(r.pid);
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    ::close(out[1]);
+    ::close(err[1]);
+    if (rc != 0) {
+        ::close(out[0]);
+        ::close(err[0]);
+        r.outcome.start_error = "cannot start " + c.program + ": " + std::strerror(rc);
+        return false;
+    }
+    r.out_fd = out[0];
+    r.err_fd = err[0];
+    r.start = Clock::now();
+    r.deadline = r.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c.limit_seconds));
+    return true;
+}
+
+}  // namespace
+
+void run_child_commands(const std::vector<ChildCommand>& commands, int jobs,
+                        const std::function<void(std::size_t, const ChildOutcome&)>& done, std::size_t max_output_bytes) {
+    // Children whose parent (a `whitted check`) died come to this process,
+    // which reaps them, instead of to init.
+    ::prctl(PR_SET_CHILD_SUBREAPER, 1);
+    jobs = std::max(1, jobs);
+    std::vector<Running> running;
+    std::size_t next = 0;
+    while (next < commands.size() || !running.empty()) {
+        while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
+            Running r;
+            r.index = next;
+            if (!start(commands[next], r)) {
+                done(next++, r.outcome);
+                continue;
+            }
+            running.push_back(std::move(r));
+            ++next;
+        }
+        if (running.empty()) continue;
+
+        std::vector<pollfd> fds;
+        for (const auto& r : running)
+            for (int fd : {r.out_fd, r.err_fd})
+                if (fd >= 0) fds.push_back({fd, POLLIN, 0});
+        if (!fds.empty()) {
+            if (::poll(fds.data(), fds.size(), 50) < 0 && errno != EINTR)
+                throw EnvironmentError(std::string("cannot wait for the checks: poll: ") + std::strerror(errno));
+        } else {
+            ::usleep(20000);
+        }
+        for (auto& r : running) {
+            for (const auto& p : fds) {
+                if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
+                if (p.fd == r.out_fd && !drain(r.out_fd, r.outcome.out, max_output_bytes)) close_fd(r.out_fd);
+                if (p.fd == r.err_fd && !drain(r.err_fd, r.outcome.err, max_output_bytes)) close_fd(r.err_fd);
+            }
+        }
+        // Reap: the leaders, and any orphaned grandchild that came to us.
+        for (;;) {
+            int status = 0;
+            const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+            if (pid <= 0) break;
+            for (auto& r : running)
+                if (r.pid == pid && !r.reaped) {
+                    r.reaped = true;
+                    r.leader_ended = Clock::now();
+                    r.outcome.seconds = std::chrono::duration<double>(r.leader_ended - r.start).count();
+                    if (WIFEXITED(status)) {
+                        r.outcome.end = ChildOutcome::End::Exited;
+                        r.outcome.exit_status = WEXITSTATUS(status);
+                    } else {
+                        r.outcome.end = ChildOutcome::End::Signalled;
+                        r.outcome.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+                    }
+                }
+        }
+        const auto now = Clock::now();
+        for (auto& r : running) {
+            const bool pipes_open = r.out_fd >= 0 || r.err_fd >= 0;
+            // Over the limit, or ended but its children still hold the pipes.
+            const bool overdue = (!r.reaped && now > r.deadline) || (r.reaped && pipes_open && now > r.leader_ended + kGrace);
+            if (overdue && r.terminated == Clock::time_point{}) {
+                r.timed_out = !r.reaped;
+                r.terminated = now;
+                ::kill(-r.pid, SIGTERM);
+            } else if (r.terminated != Clock::time_point{} && !r.killed && now > r.terminated + kGrace) {
+                r.killed = true;
+                ::kill(-r.pid, SIGKILL);
+            }
+        }
+        // A command is over when its leader is reaped and its pipes closed.
+        for (auto it = running.begin(); it != running.end();) {
+            if (it->reaped && it->out_fd < 0 && it->err_fd < 0) {
+                if (it->timed_out) it->outcome.end = ChildOutcome::End::TimedOut;
+                forget_group(it->pid);
+                const std::size_t index = it->index;
+                const ChildOutcome outcome = std::move(it->outcome);
+                it = running.erase(it);
+                done(index, outcome);
+            } else {
+                ++it;
+            }
+        }
+    }
+}
+
+}  // namespace whitted

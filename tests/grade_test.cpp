@@ -1,0 +1,380 @@
+// Grading a class (issue 12): `whitted grade DIR` checks each submission in
+// a child process of its own and writes a gradebook; a broken, endless or
+// unattributable submission is a row with its reason, never the end of the
+// run; SIGINT leaves neither temporary files nor processes. `whitted
+// exercise N DIR` makes a student's copy that finds the tracer's library.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "classroom/submissions.hpp"
+#include "run_whitted.hpp"
+#include "temp_dir.hpp"
+#include "test_files.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using whitted::test::contains;
+using whitted::test::read_file;
+using whitted::test::Result;
+using whitted::test::TempDir;
+using whitted::test::whitted;
+
+const fs::path kSource = WHITTED_SOURCE_DIR;
+const fs::path kExercises = kSource / "shaders" / "exercises";
+
+// A solution as a student hands it in: its includes relative to the
+// solutions folder ("../../lib/sphere.glsl") become the student files'
+// ("lib/sphere.glsl"), which resolve in the shader directory from anywhere.
+std::string solution(const std::string& id) {
+    std::string text = read_file(kExercises / "solutions" / (id + ".glsl"));
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"#include \"../../", "#include \""},
+                                   {"#include \"../support/", "#include \"exercises/support/"}})
+        for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at)) text.replace(at, from.size(), to);
+    return text;
+}
+std::string stub(const std::string& id) { return read_file(kExercises / (id + ".glsl")); }
+
+// Exercise 8's student file with a main() that never ends (its colour is
+// never negative; only the time limit stops it).
+std::string endless_loop() {
+    std::string text = stub("08-antialiasing");
+    const auto at = text.find("void main() {");
+    EXPECT_NE(at, std::string::npos);
+    const auto end = text.find("\n}\n", at);
+    return text.substr(0, at) +
+           "void main() {\n"
+           "    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);\n"
+           "    vec3 sum = vec3(0.0);\n"
+           "    while (sum.x >= 0.0) sum += trace(primary_ray(vec2(ij) + 0.5), 1.0);\n"
+           "    frag_color = vec4(sum, 1.0);\n}\n" +
+           text.substr(end + 3);
+}
+
+void write(const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+json read_json(const fs::path& p) { return json::parse(read_file(p)); }
+
+const json* row(const json& book, const std::string& file) {
+    for (const auto& r : book["submissions"])
+        if (r["file"] == file) return &r;
+    return nullptr;
+}
+
+// Files a writer left half-done (OutputFile's ".NAME.tmp-XXXXXX.EXT").
+std::vector<std::string> temp_files(const fs::path& dir) {
+    std::vector<std::string> found;
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (contains(it->path().filename().string(), ".tmp-")) found.push_back(it->path().string());
+    return found;
+}
+
+// The processes whose command line mentions `part` (the test's own
+// temporary directory: every check and render process of the run has it).
+std::vector<pid_t> processes_mentioning(const std::string& part) {
+    std::vector<pid_t> found;
+    std::error_code ec;
+    for (fs::directory_iterator it("/proc", ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::string cmdline = read_file(it->path() / "cmdline");
+        for (char& c : cmdline)
+            if (c == '\0') c = ' ';
+        std::string state = read_file(it->path() / "stat");
+        const auto close = state.rfind(')');
+        if (close != std::string::npos && close + 2 < state.size() && state[close + 2] == 'Z') continue;  // a zombie is not running
+        if (contains(cmdline, part)) found.push_back(static_cast<pid_t>(std::stol(name)));
+    }
+    return found;
+}
+
+std::set<std::string> check_temp_dirs() {
+    std::set<std::string> found;
+    std::error_code ec;
+    for (fs::directory_iterator it("/tmp", ec), end; !ec && it != end; it.increment(ec))
+        if (it->path().filename().string().rfind("whitted-check-", 0) == 0) found.insert(it->path().string());
+    return found;
+}
+
+// ---- the file names ----
+
+std::vector<whitted::classroom::Exercise> course() {
+    return whitted::classroom::load_exercises(kExercises / "exercises.json");
+}
+
+TEST(GradeNames, TheRecognisedFormsGiveTheirExercise) {
+    const auto ex = course();
+    for (const char* name : {"03-shadows.glsl", "3.glsl", "03.glsl", "ex3.glsl", "ex-3.glsl", "Ex_03.glsl", "exercise3.glsl",
+                             "exercise-03.glsl", "shadows.glsl", "SHADOWS.GLSL", "3_shadows.glsl"}) {
+        const auto m = whitted::classroom::exercise_from_name(name, ex);
+        ASSERT_NE(m.exercise, nullptr) << name << ": " << m.why_not;
+        EXPECT_EQ(m.exercise->number, 3) << name;
+    }
+    EXPECT_EQ(whitted::classroom::exercise_from_name("8.glsl", ex).exercise->name, "antialiasing");
+}
+
+TEST(GradeNames, OtherNamesAreRefusedWithTheReason) {
+    const auto ex = course();
+    const auto reason = [&](const char* name) {
+        const auto m = whitted::classroom::exercise_from_name(name, ex);
+        EXPECT_EQ(m.exercise, nullptr) << name;
+        return m.why_not;
+    };
+    EXPECT_TRUE(contains(reason("my-shader.glsl"), "names recognised are NN-NAME"));
+    EXPECT_TRUE(contains(reason("shadows-v2.glsl"), "names recognised"));
+    EXPECT_TRUE(contains(reason("03-phong.glsl"), "its number 3 and its name phong disagree (phong is exercise 2)"));
+    EXPECT_TRUE(contains(reason("9.glsl"), "exercise 9 is not in the course"));
+    EXPECT_TRUE(contains(reason("ex123.glsl"), "names recognised"));
+    EXPECT_TRUE(contains(reason("03-shadows.txt"), "not a .glsl file"));
+    EXPECT_TRUE(contains(reason("-3.glsl"), "names recognised"));
+}
+
+// ---- a class ----
+
+TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    write(dir / "alice" / "01-ray-casting.glsl", solution("01-ray-casting"));                 // passes
+    write(dir / "alice" / "ex2.glsl", stub("02-phong"));                                       // the stub: fails
+    std::string broken = stub("02-phong");
+    broken.replace(broken.find("return 0.0;  // TODO"), 20, "return r_dot_v ^ shininess;");
+    write(dir / "bob" / "phong.glsl", broken);                                                 // does not compile
+    write(dir / "bob" / "lab" / "8.glsl", endless_loop());                                     // never ends
+    write(dir / "bob" / "my-shader.glsl", solution("01-ray-casting"));                         // no exercise in its name
+    write(dir / "bob" / "notes.txt", "done\n");
+    write(dir / "carol.glsl", solution("01-ray-casting"));                                    // a student's file: no exercise
+
+    const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "2"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+
+    const json book = read_json(out / "gradebook.json");
+    ASSERT_EQ(book["submissions"].size(), 4u) << book.dump(2);
+    const json* pass = row(book, "alice/01-ray-casting.glsl");
+    ASSERT_TRUE(pass);
+    EXPECT_EQ((*pass)["result"], "pass");
+    EXPECT_EQ((*pass)["student"], "alice");
+    EXPECT_EQ((*pass)["exercise"], 1);
+    EXPECT_TRUE((*pass)["check"]["pass"].get<bool>());
+    EXPECT_GT((*pass)["seconds"].get<double>(), 0.0);
+
+    const json* fail = row(book, "alice/ex2.glsl");
+    ASSERT_TRUE(fail);
+    EXPECT_EQ((*fail)["result"], "fail");
+    EXPECT_EQ((*fail)["exercise"], 2);
+    EXPECT_EQ((*fail)["failing"], (*fail)["check"]["failing"]);
+    EXPECT_FALSE((*fail)["first_hint"].get<std::string>().empty());
+
+    const json* broken_row = row(book, "bob/phong.glsl");
+    ASSERT_TRUE(broken_row);
+    EXPECT_EQ((*broken_row)["result"], "fail");
+    EXPECT_TRUE(contains((*broken_row)["first_hint"].get<std::string>(), "does not compile")) << broken_row->dump(2);
+
+    const json* loop = row(book, "bob/lab/8.glsl");
+    ASSERT_TRUE(loop);
+    EXPECT_EQ((*loop)["result"], "fail");
+    EXPECT_EQ((*loop)["exercise"], 8);
+    EXPECT_TRUE(contains((*loop)["first_hint"].get<std::string>(), "stopped after 2 s")) << loop->dump(2);
+
+    std::map<std::string, std::string> skipped;
+    for (const auto& s : book["skipped"]) skipped[s["file"]] = s["reason"];
+    EXPECT_EQ(skipped.size(), 3u) << book["skipped"].dump(2);
+    EXPECT_TRUE(contains(skipped["bob/my-shader.glsl"], "names recognised are NN-NAME")) << skipped["bob/my-shader.glsl"];
+    EXPECT_EQ(skipped["bob/notes.txt"], "not a .glsl file");
+    EXPECT_TRUE(contains(skipped["carol.glsl"], "--exercise N")) << skipped["carol.glsl"];
+
+    const json& students = book["summary"]["students"];
+    ASSERT_EQ(students.size(), 3u) << students.dump();
+    EXPECT_EQ(students[0], json({{"student", "alice"}, {"passed", 1}, {"failed", 1}, {"errors", 0}, {"total", 2}}));
+    EXPECT_EQ(students[1], json({{"student", "bob"}, {"passed", 0}, {"failed", 2}, {"errors", 0}, {"total", 2}}));
+    EXPECT_EQ(students[2]["total"], 0);
+    const json& exercises = book["summary"]["exercises"];
+    ASSERT_EQ(exercises.size(), 3u);
+    EXPECT_EQ(exercises[1], json({{"exercise", 2}, {"name", "phong"}, {"passed", 0}, {"failed", 2}, {"errors", 0}, {"total", 2}}));
+
+    const std::string csv = read_file(out / "gradebook.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), "student,exercise,file,result,failing,first_hint,seconds");
+    EXPECT_TRUE(contains(csv, "\nalice,01-ray-casting,alice/01-ray-casting.glsl,pass,,,")) << csv;
+    EXPECT_TRUE(contains(csv, "\nalice,02-phong,alice/ex2.glsl,fail,")) << csv;
+    EXPECT_TRUE(contains(csv, "\nbob,08-antialiasing,bob/lab/8.glsl,fail,")) << csv;
+    EXPECT_TRUE(contains(csv, "\nbob,,bob/notes.txt,skipped,,not a .glsl file,\n")) << csv;
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 + 3) << csv;
+
+    // Each check's images in the student's own directory.
+    EXPECT_TRUE(fs::exists(out / "alice" / "02-phong" / "spheres-yours.png"));
+    EXPECT_TRUE(fs::exists(out / "bob" / "08-antialiasing"));
+    EXPECT_TRUE(temp_files(out).empty());
+    // The tables on stdout.
+    EXPECT_TRUE(contains(r.out, "alice  01-ray-casting")) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\n02-phong +0/2\n"))) << r.out;
+    EXPECT_TRUE(contains(r.out, "bob    0/2")) << r.out;
+    EXPECT_TRUE(contains(r.out, "not checked (3):")) << r.out;
+    EXPECT_TRUE(processes_mentioning(dir.string()).empty());
+}
+
+TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    write(dir / "dora" / "lab-one.glsl", solution("01-ray-casting"));
+    write(dir / "dora" / "slow.glsl", endless_loop());
+    write(dir / "dora" / "helpers" / "util.glsl", "// not a submission\n");
+    write(dir / "grade.json", R"({ "files": [ { "glob": "*/helpers/*", "ignore": true },
+                                              { "glob": "*/lab-one.glsl", "exercise": "ray-casting" },
+                                              { "glob": "*/slow.glsl", "exercise": 8 } ] })");
+    // The student's time limit is far; the whole check's limit stops it.
+    const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "100", "--limit", "3"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const json book = read_json(out / "gradebook.json");
+    ASSERT_EQ(book["submissions"].size(), 2u) << book.dump(2);
+    EXPECT_EQ((*row(book, "dora/lab-one.glsl"))["result"], "pass");
+    const json& slow = *row(book, "dora/slow.glsl");
+    EXPECT_EQ(slow["result"], "fail");
+    EXPECT_EQ(slow["failing"], "time limit");
+    EXPECT_TRUE(contains(slow["first_hint"].get<std::string>(), "did not finish within 3 s")) << slow.dump(2);
+    ASSERT_EQ(book["skipped"].size(), 1u);
+    EXPECT_TRUE(contains(book["skipped"][0]["reason"].get<std::string>(), "ignored by the grade manifest's files[0]"));
+    // The killed check's process group is gone, render process included.
+    EXPECT_TRUE(processes_mentioning(dir.string()).empty());
+    EXPECT_TRUE(temp_files(out).empty());
+}
+
+TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    for (const char* s : {"a", "b", "c"}) write(dir / s / "08-antialiasing.glsl", endless_loop());
+    const auto before = check_temp_dirs();
+    const std::string bin = WHITTED_BINARY;
+    const std::string log = (tmp / "log").string();
+    std::vector<std::string> args = {bin, "grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "60"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, (log + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t grade = -1;
+    ASSERT_EQ(posix_spawn(&grade, bin.c_str(), &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+
+    // Wait until both checks run (and their render processes), then ^C.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (processes_mentioning(dir.string()).size() < 5 && std::chrono::steady_clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_GE(processes_mentioning(dir.string()).size(), 5u) << "grade, two checks and their render processes";
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(kill(grade, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(grade, &status, 0), grade);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
+
+    // The checks end by their own cleanup, within moments.
+    const auto gone = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!processes_mentioning(dir.string()).empty() && std::chrono::steady_clock::now() < gone)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_TRUE(processes_mentioning(dir.string()).empty());
+    EXPECT_TRUE(temp_files(out).empty());
+    EXPECT_FALSE(fs::exists(out / "gradebook.csv"));
+    EXPECT_FALSE(fs::exists(out / "gradebook.json"));
+    // No check's private directory is left (another program's may come and go meanwhile).
+    std::set<std::string> left;
+    while (std::chrono::steady_clock::now() < gone) {
+        left.clear();
+        for (const auto& d : check_temp_dirs())
+            if (!before.count(d)) left.insert(d);
+        if (left.empty()) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    EXPECT_TRUE(left.empty()) << *left.begin();
+}
+
+TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
+    TempDir tmp;
+    const fs::path out = tmp / "book";
+    Result r = whitted({"grade", (tmp / "nope").string(), "--out", out.string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "nope: no such directory")) << r.err;
+
+    write(tmp / "class" / "ann" / "notes.glsl", "void main() {}\n");
+    r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "no submission to check")) << r.err;
+    EXPECT_TRUE(contains(r.err, "ann/notes.glsl: its name says no exercise")) << r.err;
+    EXPECT_FALSE(fs::exists(out / "gradebook.csv"));
+
+    write(tmp / "class" / "grade.json", R"({ "files": [ { "glob": "*", "exercise": 12 } ] })");
+    r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "grade.json: files[0].exercise: no exercise \"12\"")) << r.err;
+
+    r = whitted({"grade", (tmp / "class").string(), "--jobs", "0"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    fs::remove(tmp / "class" / "grade.json");
+    r = whitted({"grade", (tmp / "class").string(), "--out", (tmp / "class").string()});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "is the submissions directory itself")) << r.err;
+}
+
+// ---- a student's copy ----
+
+TEST(ExerciseCopy, CopiesTheFileSaysHowToViewAndCheckAndNeverReplaces) {
+    TempDir tmp;
+    const fs::path dir = tmp / "mine";
+    Result r = whitted({"exercise", "3", dir.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path copy = dir / "03-shadows.glsl";
+    EXPECT_EQ(read_file(copy), stub("03-shadows"));
+    EXPECT_TRUE(contains(r.out, "whitted view ")) << r.out;
+    EXPECT_TRUE(contains(r.out, "scenes/exercises/shadows.json --shader " + copy.string())) << r.out;
+    EXPECT_TRUE(contains(r.out, "whitted check 3 " + copy.string())) << r.out;
+
+    // A second copy would replace the student's work: refused, file untouched.
+    write(copy, "// my work\n");
+    r = whitted({"exercise", "shadows", dir.string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "03-shadows.glsl: already exists; whitted exercise never replaces a file")) << r.err;
+    EXPECT_EQ(read_file(copy), "// my work\n");
+    EXPECT_TRUE(temp_files(dir).empty());
+
+    r = whitted({"exercise", "12", dir.string()});
+    EXPECT_EQ(r.status, 2) << r.err;
+}
+
+TEST(ExerciseCopy, TheCopyFindsTheLibraryAndPassesWhenItIsTheSolution) {
+    TempDir tmp;
+    const fs::path dir = tmp / "mine";
+    ASSERT_EQ(whitted({"exercise", "1", dir.string()}).status, 0);
+    const fs::path copy = dir / "01-ray-casting.glsl";
+    // The stub as copied compiles there and fails; the solution there passes.
+    Result r = whitted({"check", "1", copy.string(), "--out", (tmp / "out").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_FALSE(contains(r.out, "does not compile")) << r.out;
+    write(copy, solution("01-ray-casting"));
+    r = whitted({"check", "1", copy.string(), "--out", (tmp / "out").string()});
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+}
+
+}  // namespace
