@@ -112,7 +112,7 @@ json gradebook_json(const Gradebook& book) {
 }
 
 std::string gradebook_text(const Gradebook& book) {
-    std::size_t w = 7;
+    std::size_t w = 9;
     for (const auto& s : book.students) w = std::max(w, s.size() + 2);
     std::ostringstream s;
     s << pad("student", w) << pad("exercise", 22) << "result  time    failing: first hint\n";
@@ -138,10 +138,16 @@ std::string gradebook_text(const Gradebook& book) {
         if (st["errors"].get<int>() > 0) s << "  (" << st["errors"].get<int>() << " not graded)";
         s << "\n";
     }
-    if (!book.skipped.empty()) {
-        s << "\nnot checked (" << book.skipped.size() << "):\n";
-        for (const auto& k : book.skipped) s << "  " << k.relative << ": " << k.reason << "\n";
+    // Files a manifest rule ignores were named by the teacher: counted here,
+    // listed in the CSV and JSON; every other skipped file is listed.
+    std::size_t ignored = 0, listed = 0;
+    for (const auto& k : book.skipped) (k.reason.rfind("ignored by", 0) == 0 ? ignored : listed)++;
+    if (listed > 0) {
+        s << "\nnot checked (" << listed << "):\n";
+        for (const auto& k : book.skipped)
+            if (k.reason.rfind("ignored by", 0) != 0) s << "  " << k.relative << ": " << k.reason << "\n";
     }
+    if (ignored > 0) s << "\n" << ignored << (ignored == 1 ? " file" : " files") << " ignored by the grade manifest (listed in the gradebook)\n";
     return s.str();
 }
 
