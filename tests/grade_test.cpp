@@ -228,9 +228,9 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     EXPECT_TRUE(fs::exists(out / "bob" / "08-antialiasing"));
     EXPECT_TRUE(temp_files(out).empty());
     // The tables on stdout.
-    EXPECT_TRUE(contains(r.out, "alice  01-ray-casting")) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\nalice +01-ray-casting +PASS "))) << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("\n02-phong +0/2\n"))) << r.out;
-    EXPECT_TRUE(contains(r.out, "bob    0/2")) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\nbob +0/2\n"))) << r.out;
     EXPECT_TRUE(contains(r.out, "not checked (3):")) << r.out;
     EXPECT_TRUE(processes_mentioning(dir.string()).empty());
 }

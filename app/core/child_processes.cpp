@@ -124,6 +124,19 @@ void run_child_commands(const std::vector<ChildCommand>& commands, int jobs,
     ::prctl(PR_SET_CHILD_SUBREAPER, 1);
     jobs = std::max(1, jobs);
     std::vector<Running> running;
+    // Leaving early (`done` threw): the checks still running are ended as a
+    // signal would end them, not left to run on their own.
+    struct EndAll {
+        std::vector<Running>& running;
+        ~EndAll() {
+            for (auto& r : running) {
+                if (!r.reaped) ::kill(-r.pid, SIGTERM);
+                forget_group(r.pid);
+                close_fd(r.out_fd);
+                close_fd(r.err_fd);
+            }
+        }
+    } end_all{running};
     std::size_t next = 0;
     while (next < commands.size() || !running.empty()) {
         while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
