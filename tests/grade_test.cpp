@@ -16,6 +16,7 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -261,14 +262,9 @@ TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
     EXPECT_TRUE(temp_files(out).empty());
 }
 
-TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
-    TempDir tmp;
-    const fs::path dir = tmp / "class", out = tmp / "book";
-    for (const char* s : {"a", "b", "c"}) write(dir / s / "08-antialiasing.glsl", endless_loop());
-    const auto before = check_temp_dirs();
-    const std::string bin = WHITTED_BINARY;
-    const std::string log = (tmp / "log").string();
-    std::vector<std::string> args = {bin, "grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "60"};
+// Starts `whitted ARGS...` without waiting, its output to LOG and LOG.err.
+pid_t start_whitted(std::vector<std::string> args, const std::string& log) {
+    args.insert(args.begin(), WHITTED_BINARY);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -276,9 +272,80 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, (log + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t grade = -1;
-    ASSERT_EQ(posix_spawn(&grade, bin.c_str(), &actions, nullptr, argv.data(), environ), 0);
+    pid_t pid = -1;
+    EXPECT_EQ(posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
+    return pid;
+}
+
+pid_t parent_of(pid_t pid) {
+    const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) return -1;
+    std::istringstream rest(stat.substr(close + 2));
+    std::string state;
+    long ppid = -1;
+    rest >> state >> ppid;
+    return static_cast<pid_t>(ppid);
+}
+
+TEST(Grade, ACheckThatDiesIsAFailWithTheSignalAndItsChildrenEnd) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    write(dir / "eve" / "8.glsl", endless_loop());
+    const pid_t grade = start_whitted({"grade", dir.string(), "--out", out.string(), "--timeout", "60"}, (tmp / "log").string());
+    // The check is the child of grade; its render process, the check's child.
+    pid_t check = -1;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < until) {
+        int children = 0;
+        for (pid_t p : processes_mentioning(dir.string() + "/eve"))
+            if (parent_of(p) == grade) check = p;
+            else ++children;
+        if (check > 0 && children > 0) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_GT(check, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(kill(check, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(grade, &status, 0), grade);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << read_file(tmp / "log.err");
+    const json book = read_json(out / "gradebook.json");
+    const json& eve = *row(book, "eve/8.glsl");
+    EXPECT_EQ(eve["result"], "fail");
+    EXPECT_EQ(eve["failing"], "crash");
+    EXPECT_TRUE(contains(eve["first_hint"].get<std::string>(), "the check died of signal 9 (Killed)")) << eve.dump(2);
+    // The orphaned render process was ended with the check's group.
+    EXPECT_TRUE(processes_mentioning(dir.string()).empty());
+}
+
+TEST(Grade, AChecksEnvironmentErrorIsNotTheStudentsFail) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    write(dir / "fay" / "ex2.glsl", stub("02-phong"));
+    // Each check finds no shader directory: status 3, the machine's fault.
+    const Result r = whitted::test::run_with("WHITTED_SHADER_DIR=" + (tmp / "none").string(),
+                                             {"grade", dir.string(), "--out", out.string(), "--exercises", (kExercises / "exercises.json").string()});
+    EXPECT_EQ(r.status, 3) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "no submission could be checked")) << r.err;
+    const json book = read_json(out / "gradebook.json");
+    const json& fay = *row(book, "fay/ex2.glsl");
+    EXPECT_EQ(fay["result"], "error");
+    EXPECT_EQ(fay["failing"], "environment");
+    EXPECT_TRUE(contains(fay["first_hint"].get<std::string>(), "WHITTED_SHADER_DIR")) << fay.dump(2);
+    EXPECT_EQ(book["summary"]["students"][0]["errors"], 1);
+    EXPECT_EQ(book["summary"]["students"][0]["failed"], 0);
+    EXPECT_TRUE(contains(read_file(out / "gradebook.csv"), "\nfay,02-phong,fay/ex2.glsl,error,environment,")) << read_file(out / "gradebook.csv");
+}
+
+TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    for (const char* s : {"a", "b", "c"}) write(dir / s / "08-antialiasing.glsl", endless_loop());
+    const auto before = check_temp_dirs();
+    const pid_t grade = start_whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "60"}, (tmp / "log").string());
+    ASSERT_GT(grade, 0);
 
     // Wait until both checks run (and their render processes), then ^C.
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);

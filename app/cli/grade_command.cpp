@@ -199,9 +199,11 @@ Runner add_grade_command(CLI::App& app) {
         write_text_file(json_file, classroom::gradebook_json(book).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
                         "gradebook");
         std::cout << printable(classroom::gradebook_text(book), /*keep_newlines=*/true);
-        std::cout << "\ngradebook: " << gl::display_path(csv) << ", " << gl::display_path(json_file) << " (" << book.graded.size()
-                  << " submissions of " << book.students.size() << " students in " << std::fixed << std::setprecision(1) << book.seconds
-                  << " s, " << jobs << (jobs == 1 ? " job" : " jobs") << ")\n";
+        const auto count = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+        std::cout << "\ngradebook: " << gl::display_path(csv) << ", " << gl::display_path(json_file) << " ("
+                  << count(book.graded.size(), "submission", "submissions") << " of " << count(book.students.size(), "student", "students")
+                  << " in " << std::fixed << std::setprecision(1) << book.seconds << " s, " << count(static_cast<std::size_t>(jobs), "job", "jobs")
+                  << ")\n";
 
         // Nothing graded at all because every check failed for a reason of
         // the machine (no GL): that is the environment's status, not 0.
