@@ -199,6 +199,18 @@ void run_child_commands(const std::vector<ChildCommand>& commands, int jobs,
             } else if (r.terminated != Clock::time_point{} && !r.killed && now > r.terminated + kGrace) {
                 r.killed = true;
                 ::kill(-r.pid, SIGKILL);
+            } else if (r.killed && now > r.terminated + 3 * kGrace) {
+                // Still there after SIGKILL: a process that left the group
+                // holds the pipes, or the leader is stuck in the kernel. Stop
+                // waiting for it (waitpid(-1) reaps it if it ever ends).
+                close_fd(r.out_fd);
+                close_fd(r.err_fd);
+                if (!r.reaped) {
+                    r.reaped = true;
+                    r.outcome.end = ChildOutcome::End::Signalled;
+                    r.outcome.signal = SIGKILL;
+                    r.outcome.seconds = std::chrono::duration<double>(now - r.start).count();
+                }
             }
         }
         // A command is over when its leader is reaped and its pipes closed.
