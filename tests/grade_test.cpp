@@ -405,6 +405,38 @@ TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
     EXPECT_TRUE(contains(r.err, "is the submissions directory itself")) << r.err;
 }
 
+// ---- check --json, what grade reads ----
+
+TEST(CheckJson, ExitStatusesAreZeroPassOneFailTwoUsageThreeEnvironment) {
+    TempDir tmp;
+    write(tmp / "mine" / "02-phong.glsl", solution("02-phong"));
+    Result r = whitted({"check", "2", (tmp / "mine" / "02-phong.glsl").string(), "--json", "--out", (tmp / "out").string()});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    json report = json::parse(r.out);
+    EXPECT_TRUE(report["pass"].get<bool>());
+    EXPECT_EQ(report["failing"], "");
+    for (const char* key : {"exercise", "name", "file", "pass", "problem", "failing", "first_hint", "views"})
+        EXPECT_TRUE(report.contains(key)) << key;
+
+    r = whitted({"check", "2", (kExercises / "02-phong.glsl").string(), "--json", "--out", (tmp / "out").string()});
+    ASSERT_EQ(r.status, 1) << r.out << r.err;
+    report = json::parse(r.out);
+    EXPECT_FALSE(report["pass"].get<bool>());
+    EXPECT_FALSE(report["failing"].get<std::string>().empty());
+    EXPECT_FALSE(report["first_hint"].get<std::string>().empty());
+
+    r = whitted({"check", "2", "--json"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(r.out.empty());
+
+    r = whitted::test::run_with("WHITTED_SHADER_DIR=" + (tmp / "none").string(),
+                                {"check", "2", (kExercises / "02-phong.glsl").string(), "--json", "--exercises",
+                                 (kExercises / "exercises.json").string(), "--out", (tmp / "out").string()});
+    EXPECT_EQ(r.status, 3) << r.out << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_TRUE(contains(r.err, "WHITTED_SHADER_DIR")) << r.err;
+}
+
 // ---- a student's copy ----
 
 TEST(ExerciseCopy, CopiesTheFileSaysHowToViewAndCheckAndNeverReplaces) {
