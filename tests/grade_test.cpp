@@ -242,15 +242,23 @@ TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
     write(dir / "dora" / "lab-one.glsl", solution("01-ray-casting"));
     write(dir / "dora" / "slow.glsl", endless_loop());
     write(dir / "dora" / "helpers" / "util.glsl", "// not a submission\n");
+    write(dir / "01" / "gus.glsl", solution("01-ray-casting"));  // a folder per exercise, a file per student
     write(dir / "grade.json", R"({ "files": [ { "glob": "*/helpers/*", "ignore": true },
+                                              { "glob": "01/*", "exercise": 1, "student": "file" },
                                               { "glob": "*/lab-one.glsl", "exercise": "ray-casting" },
                                               { "glob": "*/slow.glsl", "exercise": 8 } ] })");
     // The student's time limit is far; the whole check's limit stops it.
     const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "100", "--limit", "3"});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     const json book = read_json(out / "gradebook.json");
-    ASSERT_EQ(book["submissions"].size(), 2u) << book.dump(2);
+    ASSERT_EQ(book["submissions"].size(), 3u) << book.dump(2);
     EXPECT_EQ((*row(book, "dora/lab-one.glsl"))["result"], "pass");
+    EXPECT_EQ((*row(book, "01/gus.glsl"))["student"], "gus");
+    EXPECT_EQ((*row(book, "01/gus.glsl"))["result"], "pass");
+    const json& students = book["summary"]["students"];
+    ASSERT_EQ(students.size(), 2u) << students.dump();  // dora and gus; the folder 01 is no student
+    EXPECT_EQ(students[0]["student"], "dora");
+    EXPECT_EQ(students[1]["student"], "gus");
     const json& slow = *row(book, "dora/slow.glsl");
     EXPECT_EQ(slow["result"], "fail");
     EXPECT_EQ(slow["failing"], "time limit");
@@ -396,6 +404,10 @@ TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
     r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "grade.json: files[0].exercise: no exercise \"12\"")) << r.err;
+    write(tmp / "class" / "grade.json", R"({ "files": [ { "glob": "*", "exercise": 2, "student": "name" } ] })");
+    r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "grade.json: files[0].student: must be \"folder\"")) << r.err;
 
     r = whitted({"grade", (tmp / "class").string(), "--jobs", "0"});
     EXPECT_EQ(r.status, 2) << r.err;

@@ -63,8 +63,8 @@ std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<
         const std::string at = name + ": files[" + std::to_string(i) + "]";
         if (!r.is_object()) throw InputError(at + ": must be an object { \"glob\": ..., \"exercise\": ... }");
         for (const auto& [k, v] : r.items())
-            if (k != "glob" && k != "exercise" && k != "ignore")
-                throw InputError(at + "." + k + ": unknown key; a rule has \"glob\" and \"exercise\" (or \"ignore\": true)");
+            if (k != "glob" && k != "exercise" && k != "ignore" && k != "student")
+                throw InputError(at + "." + k + ": unknown key; a rule has \"glob\" and \"exercise\" (or \"ignore\": true), and may have \"student\"");
         GradeRule rule;
         if (!r.contains("glob") || !r["glob"].is_string() || r["glob"].get<std::string>().empty())
             throw InputError(at + ".glob: missing; give a pattern for paths under the submissions directory, e.g. \"*/lab3.glsl\"");
@@ -84,6 +84,12 @@ std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<
                 throw InputError(at + ".exercise: no exercise \"" + which + "\" in the course (its numbers: " + numbers(exercises) +
                                  "; whitted check --list names them)");
             }
+        }
+        if (r.contains("student")) {
+            const json& st = r["student"];
+            if (!st.is_string() || (st.get<std::string>() != "folder" && st.get<std::string>() != "file"))
+                throw InputError(at + ".student: must be \"folder\" (the student is the top folder, the default) or \"file\" (the file's name)");
+            rule.student_from_file = st.get<std::string>() == "file";
         }
         if (rule.ignore == (rule.exercise != nullptr))
             throw InputError(at + ": give either \"exercise\" or \"ignore\": true");
@@ -131,10 +137,11 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     };
     SubmissionList list;
     // The exercise of one file, by the order the header gives; null with a reason.
-    const auto attribute = [&](const std::string& relative, bool top_level, std::string& reason) -> const Exercise* {
+    const auto attribute = [&](const std::string& relative, bool top_level, std::string& reason, bool* from_file = nullptr) -> const Exercise* {
         for (std::size_t i = 0; i < rules.size(); ++i)
             if (::fnmatch(rules[i].glob.c_str(), relative.c_str(), 0) == 0) {
                 if (rules[i].ignore) reason = "ignored by the grade manifest's files[" + std::to_string(i) + "]";
+                if (from_file) *from_file = rules[i].student_from_file;
                 return rules[i].exercise;
             }
         if (!is_glsl(relative)) {
@@ -160,7 +167,6 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
         const std::string top = entry.filename().string();
         if (hidden(entry) || excluded(entry) || (top == "grade.json" && fs::is_regular_file(entry, ec))) continue;
         if (fs::is_directory(fs::symlink_status(entry, ec))) {
-            list.students.push_back(top);
             std::vector<fs::path> files;
             fs::recursive_directory_iterator it(entry, ec), end;
             if (ec) throw InputError(gl::display_path(entry) + ": cannot read the directory: " + ec.message());
@@ -184,14 +190,23 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
                     continue;
                 }
                 std::string reason;
-                if (const Exercise* e = attribute(relative, false, reason)) {
-                    list.submissions.push_back({top, e, f, relative});
+                bool from_file = false;
+                if (const Exercise* e = attribute(relative, false, reason, &from_file)) {
+                    list.submissions.push_back({from_file ? f.stem().string() : top, e, f, relative});
                     ++attributed;
                 } else {
                     list.skipped.push_back({top, relative, reason});
                 }
             }
             if (attributed == 0) list.skipped.push_back({top, top + "/", "nothing to check: no file in this folder was attributed to an exercise"});
+            // A folder of one exercise whose files are the students is no student.
+            const bool own = std::any_of(list.submissions.begin(), list.submissions.end(), [&](const Submission& s) {
+                return s.student == top && s.relative.rfind(top + "/", 0) == 0;
+            });
+            if (own || attributed == 0 || std::any_of(list.skipped.begin(), list.skipped.end(), [&](const SkippedFile& k) {
+                    return k.student == top && k.relative.rfind(top + "/", 0) == 0 && k.reason.rfind("ignored by", 0) != 0;
+                }))
+                list.students.push_back(top);
         } else {
             const bool shader = is_glsl(entry);
             std::string reason;
@@ -232,6 +247,7 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
         return std::tie(a.student, a.exercise->number, a.relative) < std::tie(b.student, b.exercise->number, b.relative);
     });
     list.submissions = std::move(kept);
+    for (const auto& sub : list.submissions) list.students.push_back(sub.student);
     std::sort(list.skipped.begin(), list.skipped.end(),
               [](const SkippedFile& a, const SkippedFile& b) { return a.relative < b.relative; });
     std::sort(list.students.begin(), list.students.end());

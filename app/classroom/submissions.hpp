@@ -42,10 +42,15 @@ struct GradeRule {
     std::string glob;
     const Exercise* exercise = nullptr;
     bool ignore = false;
+    // "student": "file": the student is the file's name without its
+    // extension, not the folder (a tree of one folder per exercise,
+    // 03/ann.glsl, 03/ben.glsl).
+    bool student_from_file = false;
 };
 
 // Reads a grade manifest: { "files": [ { "glob": "*/lab3.glsl", "exercise": 3 },
-// { "glob": "*/notes/*", "ignore": true } ] }. An exercise is given as in
+// { "glob": "*/notes/*", "ignore": true }, { "glob": "03/*", "exercise": 3,
+// "student": "file" } ] }. An exercise is given as in
 // `whitted check` (3, "03", "shadows", "03-shadows"). Throws InputError
 // "FILE: files[i].key: reason".
 std::vector<GradeRule> load_grade_rules(const std::filesystem::path& file, const std::vector<Exercise>& exercises);
