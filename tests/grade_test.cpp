@@ -398,7 +398,7 @@ TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "no submission to check")) << r.err;
     EXPECT_TRUE(contains(r.err, "ann/notes.glsl: its name says no exercise")) << r.err;
-    EXPECT_FALSE(fs::exists(out / "gradebook.csv"));
+    EXPECT_FALSE(fs::exists(out)) << "not even the output directory";
 
     write(tmp / "class" / "grade.json", R"({ "files": [ { "glob": "*", "exercise": 12 } ] })");
     r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});

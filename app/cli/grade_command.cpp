@@ -145,11 +145,6 @@ Runner add_grade_command(CLI::App& app) {
         const fs::path out = opt->out;
         if (fs::exists(out, ec) && fs::equivalent(out, dir, ec))
             throw Error(ExitCode::Usage, "--out " + opt->out + ": is the submissions directory itself; give another directory (default whitted-grade)");
-        ensure_output_directory(out, "--out");
-        const fs::path csv = out / "gradebook.csv", json_file = out / "gradebook.json";
-        check_output_target(csv, "gradebook");
-        check_output_target(json_file, "gradebook");
-
         const auto list = classroom::find_submissions(dir, exercises, rules, every, fs::absolute(out));
         if (list.submissions.empty()) {
             std::string why;
@@ -160,6 +155,11 @@ Runner add_grade_command(CLI::App& app) {
                              "like 03-shadows.glsl or ex3.glsl (or map them with grade.json); nothing was written" +
                              (why.empty() ? std::string() : ":" + why));
         }
+
+        ensure_output_directory(out, "--out");
+        const fs::path csv = out / "gradebook.csv", json_file = out / "gradebook.json";
+        check_output_target(csv, "gradebook");
+        check_output_target(json_file, "gradebook");
 
         const double limit = opt->limit > 0.0 ? opt->limit : 2.0 * opt->timeout + 60.0;
         int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::thread::hardware_concurrency());
