@@ -113,14 +113,6 @@ std::vector<pid_t> processes_mentioning(const std::string& part) {
     return found;
 }
 
-std::set<std::string> check_temp_dirs() {
-    std::set<std::string> found;
-    std::error_code ec;
-    for (fs::directory_iterator it("/tmp", ec), end; !ec && it != end; it.increment(ec))
-        if (it->path().filename().string().rfind("whitted-check-", 0) == 0) found.insert(it->path().string());
-    return found;
-}
-
 // ---- the file names ----
 
 std::vector<whitted::classroom::Exercise> course() {
@@ -351,8 +343,13 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";
     for (const char* s : {"a", "b", "c"}) write(dir / s / "08-antialiasing.glsl", endless_loop());
-    const auto before = check_temp_dirs();
+    // The checks make their private directories in $TMPDIR: this run's own,
+    // so no other program's come and go in it.
+    const fs::path scratch = tmp / "scratch";
+    fs::create_directories(scratch);
+    ASSERT_EQ(setenv("TMPDIR", scratch.c_str(), 1), 0);
     const pid_t grade = start_whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "60"}, (tmp / "log").string());
+    unsetenv("TMPDIR");
     ASSERT_GT(grade, 0);
 
     // Wait until both checks run (and their render processes), then ^C.
@@ -361,6 +358,7 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_GE(processes_mentioning(dir.string()).size(), 5u) << "grade, two checks and their render processes";
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_FALSE(fs::is_empty(scratch)) << "the running checks' private directories are in $TMPDIR";
     ASSERT_EQ(kill(grade, SIGINT), 0);
     int status = 0;
     ASSERT_EQ(waitpid(grade, &status, 0), grade);
@@ -374,16 +372,8 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
     EXPECT_TRUE(temp_files(out).empty());
     EXPECT_FALSE(fs::exists(out / "gradebook.csv"));
     EXPECT_FALSE(fs::exists(out / "gradebook.json"));
-    // No check's private directory is left (another program's may come and go meanwhile).
-    std::set<std::string> left;
-    while (std::chrono::steady_clock::now() < gone) {
-        left.clear();
-        for (const auto& d : check_temp_dirs())
-            if (!before.count(d)) left.insert(d);
-        if (left.empty()) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
-    EXPECT_TRUE(left.empty()) << *left.begin();
+    // No check's private directory is left; the checks made some.
+    EXPECT_TRUE(fs::is_empty(scratch)) << fs::directory_iterator(scratch)->path();
 }
 
 TEST(Grade, BadInputIsNamedAndNothingIsWritten) {

@@ -86,8 +86,13 @@ bool read_raw(const fs::path& file, Image& image) {
 }  // namespace
 
 IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend backend, double timeout_seconds) {
-    char pattern[] = "/tmp/whitted-check-XXXXXX";
-    if (!mkdtemp(pattern)) throw EnvironmentError(std::string("cannot create a temporary directory: ") + std::strerror(errno));
+    // $TMPDIR when set (temp_directory_path), else /tmp.
+    std::error_code tmp_ec;
+    fs::path tmp = fs::temp_directory_path(tmp_ec);
+    if (tmp_ec) tmp = "/tmp";
+    std::string pattern = (tmp / "whitted-check-XXXXXX").string();
+    if (!mkdtemp(pattern.data()))
+        throw EnvironmentError("cannot create a temporary directory in " + tmp.string() + ": " + std::strerror(errno));
     const fs::path dir = pattern;
     // Everything the child may leave in the directory, and the directory:
     // removed if a signal ends the check before the cleanup at the end.

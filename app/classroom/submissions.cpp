@@ -180,7 +180,7 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
             }
             if (ec) throw InputError(gl::display_path(entry) + ": cannot read the directory: " + ec.message());
             std::sort(files.begin(), files.end());
-            std::size_t attributed = 0;
+            std::size_t attributed = 0, ignored = 0, regular = 0;
             for (const fs::path& f : files) {
                 const std::string relative = fs::relative(f, dir, ec).generic_string();
                 if (fs::is_directory(fs::symlink_status(f, ec))) continue;
@@ -191,19 +191,24 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
                 }
                 std::string reason;
                 bool from_file = false;
+                ++regular;
                 if (const Exercise* e = attribute(relative, false, reason, &from_file)) {
                     list.submissions.push_back({from_file ? f.stem().string() : top, e, f, relative});
                     ++attributed;
                 } else {
+                    ignored += reason.rfind("ignored by", 0) == 0;
                     list.skipped.push_back({top, relative, reason});
                 }
             }
-            if (attributed == 0) list.skipped.push_back({top, top + "/", "nothing to check: no file in this folder was attributed to an exercise"});
+            // A folder the manifest leaves out on purpose is no student either.
+            if (attributed == 0 && !(regular > 0 && ignored == regular))
+                list.skipped.push_back({top, top + "/", "nothing to check: no file in this folder was attributed to an exercise"});
             // A folder of one exercise whose files are the students is no student.
             const bool own = std::any_of(list.submissions.begin(), list.submissions.end(), [&](const Submission& s) {
                 return s.student == top && s.relative.rfind(top + "/", 0) == 0;
             });
-            if (own || attributed == 0 || std::any_of(list.skipped.begin(), list.skipped.end(), [&](const SkippedFile& k) {
+            const bool left_out = attributed == 0 && regular > 0 && ignored == regular;
+            if (own || (attributed == 0 && !left_out) || std::any_of(list.skipped.begin(), list.skipped.end(), [&](const SkippedFile& k) {
                     return k.student == top && k.relative.rfind(top + "/", 0) == 0 && k.reason.rfind("ignored by", 0) != 0;
                 }))
                 list.students.push_back(top);
