@@ -16,8 +16,8 @@ from harness import Case
 from subcommands import all_subcommands, copy_shaders, student_text, write_scene
 
 GROUPS = ["cli", "render", "reference", "explain", "compare", "sheet", "stress", "check", "bench", "view",
-          "scale", "signals"]
-GL_GROUPS = {"render", "sheet", "stress", "check", "bench", "view", "scale", "signals"}
+          "grade", "exercise", "scale", "signals"]
+GL_GROUPS = {"render", "sheet", "stress", "check", "bench", "view", "grade", "scale", "signals"}
 
 EXT = {"scene": ".json", "suite": ".json", "manifest": ".json", "bench": ".json", "shader": ".glsl",
        "student": ".glsl", "script": ".txt", "image": ".png"}
@@ -335,7 +335,8 @@ def output_cases(sub, group, out_role, xvfb):
                 lambda d: craft.write(os.path.join(d, "file.txt"), "x"), (1,), names=("file.txt",))
             cases[-1].argv = [a if a != "8" else "16384" for a in cases[-1].argv]
     else:
-        inside = {"stress": "tiny-gl.png", "check": "spheres-yours.png", "bench": "bench.json"}[sub.name]
+        inside = {"stress": "tiny-gl.png", "check": "spheres-yours.png", "bench": "bench.json", "grade": "gradebook.csv",
+                  "exercise": "student.glsl"}[sub.name]
         add("is-a-file", "output-dir-is-file", {out_role: "d.txt"}, "%s is a regular file" % out_role,
             lambda d: craft.write(os.path.join(d, "d.txt"), "x"), (1, 2), names=("d.txt",))
         add("is-a-fifo", "output-dir-is-file", {out_role: "d.fifo"}, "%s is a FIFO" % out_role,
@@ -380,6 +381,7 @@ NUMERIC = {
     "bench": ["--depths", "--aa", "--min-weights", "--width", "--height", "--spheres", "--frames", "--warmup"],
     "check": ["--timeout"],
     "view": ["--width", "--height", "--depth", "--aa", "--frames"],
+    "grade": ["--jobs", "--timeout", "--limit"],
 }
 # strtod spells them many ways; these four cover NaN, infinity and overflow to infinity.
 NOT_FINITE = ["nan", "-nan", "inf", "1e999"]
@@ -633,7 +635,8 @@ def build(group, ctx):
         view_xvfb = subname == "view"
         outs = {"render": (["out.png"], []), "reference": (["out.png"], []), "explain": ([], []),
                 "compare": ([], []), "sheet": (["sheet.png"], []), "stress": ([], []), "check": ([], ["chk"]),
-                "bench": ([], []), "bench-from": ([], []), "view": (["shot.png"], [])}[subname]
+                "bench": ([], []), "bench-from": ([], []), "view": (["shot.png"], []), "grade": ([], ["book"]),
+                "exercise": ([], ["copy"])}[subname]
         cases += baseline_cases(sub, label, outs, view_xvfb)
         if subname in ("render", "sheet"):
             cases += baseline_cases(sub, label, outs, view_xvfb, {"shader": "sh/mine.frag.glsl"})

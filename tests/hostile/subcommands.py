@@ -262,6 +262,40 @@ class View(Sub):
         return argv
 
 
+class Grade(Sub):
+    """grade DIR: a class of one student (ann) whose exercise 1 passes, under
+    the tiny manifest; the hostile parts are the grade manifest and --out."""
+    name = "grade"
+    report_on_stdout = True
+    inputs = [Role("--manifest", "manifest", "grade.json")]
+    outputs = [Role("--out", "dir", "book")]
+
+    def setup(self, d, paths):
+        if d is not None:
+            craft.write(os.path.join(d, "ex.json"), manifest_text(self.ctx))
+            os.makedirs(os.path.join(d, "class", "ann"), exist_ok=True)
+            craft.write(os.path.join(d, "class", "ann", "1.glsl"), student_text(self.ctx))
+        argv = ["grade", "class", "--exercises", "ex.json", "--out", paths.get("--out", "book"), "--jobs", "1", "--timeout", "60"]
+        if "--manifest" in paths:
+            argv += ["--manifest", paths["--manifest"]]
+        return argv
+
+
+class ExerciseCopy(Sub):
+    """exercise 1 DIR: the student's copy of exercise 1 made in DIR."""
+    name = "exercise"
+    gl = False
+    report_on_stdout = True
+    inputs = [Role("--exercises", "manifest", "ex.json")]
+    outputs = [Role("DIR", "dir", "copy")]
+
+    def setup(self, d, paths):
+        if "--exercises" not in paths and d is not None:
+            craft.write(os.path.join(d, "ex.json"), manifest_text(self.ctx))
+            craft.write(os.path.join(d, "student.glsl"), student_text(self.ctx))
+        return ["exercise", "1", paths.get("DIR", "copy"), "--exercises", paths.get("--exercises", "ex.json")]
+
+
 def all_subcommands(ctx):
     return {c.name if c is not BenchFrom else "bench-from": c(ctx)
-            for c in (Render, Reference, Explain, Compare, Sheet, Stress, Check, Bench, BenchFrom, View)}
+            for c in (Render, Reference, Explain, Compare, Sheet, Stress, Check, Bench, BenchFrom, View, Grade, ExerciseCopy)}
