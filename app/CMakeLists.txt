@@ -5,6 +5,8 @@ add_library(whitted_core STATIC
   core/signal_cleanup.cpp
   core/printable.cpp
   core/edit_distance.cpp
+  core/number_text.cpp
+  core/progress.cpp
   core/json_file.cpp
   core/scene_loader.cpp
   core/camera.cpp

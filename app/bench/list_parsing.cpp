@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bench/format.hpp"
+#include "core/number_text.hpp"
 #include "core/error.hpp"
 
 namespace whitted::bench {
@@ -58,16 +59,9 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
                             format_number(hi) + ", e.g. " + option + " 0,1/255,1/64";
     std::vector<double> values;
     for (const std::string& item : split_list(option, text, fix)) {
-        double v = 0.0;
-        const auto slash = item.find('/');
-        if (slash == std::string::npos) {
-            if (!parse_whole(item, v)) usage_error(option, "'" + item + "' is not a number", fix);
-        } else {
-            double num = 0.0, den = 0.0;
-            if (!parse_whole(item.substr(0, slash), num) || !parse_whole(item.substr(slash + 1), den) || den == 0.0)
-                usage_error(option, "'" + item + "' is not a number or a fraction", fix);
-            v = num / den;
-        }
+        const auto parsed = parse_number_or_fraction(item);
+        if (!parsed) usage_error(option, "'" + item + "' is not a number or a fraction", fix);
+        const double v = *parsed;
         if (!std::isfinite(v) || v < lo || v > hi) usage_error(option, item + " is out of range", fix);
         values.push_back(v);
     }

@@ -16,11 +16,13 @@
 #include "core/json_file.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/context.hpp"
+#include "gl/shader_source.hpp"
 
 namespace whitted::cli {
 
 namespace {
 
+// Where whitted is installed or built (gl::data_file), so bench works from any directory.
 const char* const kDefaultScenes[] = {"scenes/seed.json", "scenes/courtyard.json", "scenes/nested.json"};
 
 std::string weight_text(double w) {
@@ -77,34 +79,42 @@ Runner add_bench_command(CLI::App& app) {
         std::vector<std::string> scenes;
         std::string depths = "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16", aa = "1,2,4", min_weights = "0,1/255,1/64",
                     specialize = "on,off", bvh = "auto", sizes, spheres;
-        std::optional<int> width, height;
+        SceneFlags scene;  // --width, --height, --model, --course-only, --backend: for every scene
+        ProgressFlags progress;
         int frames = 5, warmup = 1;
-        std::string out, backend = "auto", from;
+        std::string out, from;
         bool json = false;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("bench", "Sweep depth, aa, min_weight and specialisation: frame time against error");
     cmd->add_option("scenes", opt->scenes,
-                    "Scene files (default: scenes/seed.json scenes/courtyard.json scenes/nested.json, unless --spheres)");
+                    "Scene files (default: the seed, courtyard and nested scenes that ship with whitted, unless --spheres)");
     cmd->add_option("--depths", opt->depths, "Comma-separated max depths, 0 to 64 (default 0,1,...,16)");
     cmd->add_option("--aa", opt->aa, "Comma-separated aa grid sizes, 1 to 16 (default 1,2,4)");
     cmd->add_option("--min-weights", opt->min_weights, "Comma-separated min_weight values or fractions, 0 to 1 (default 0,1/255,1/64)");
     cmd->add_option("--specialize", opt->specialize, "on, off or on,off: the specialised and/or generic program (default on,off)");
     cmd->add_option("--bvh", opt->bvh, "auto, on, off or several: the sphere hierarchy (auto: from 8 spheres; default auto)");
-    cmd->add_option("--width", opt->width, "Image width for every scene (default: each scene's own)");
-    cmd->add_option("--height", opt->height, "Image height for every scene (default: each scene's own)");
+    add_scene_options(*cmd, opt->scene,
+                      {{"--depth", "bench sweeps the depths of --depths; give --depths instead, e.g. --depths 4"},
+                       {"--min-weight", "bench sweeps the values of --min-weights; give --min-weights instead, e.g. --min-weights 1/255"}},
+                      {"--aa"});
     cmd->add_option("--sizes", opt->sizes, "Comma-separated WIDTHxHEIGHT resolutions to sweep, e.g. 160x120,320x240 (instead of --width/--height)");
     cmd->add_option("--spheres", opt->spheres,
                     "Also sweep generated scenes of N spheres on a grid, comma-separated, 1 to 16384 (e.g. 1,4,16,64,256,1024,4096)");
     cmd->add_option("--frames", opt->frames, "Timed frames per point; the median is reported (default 5)")->check(CLI::Range(1, 1000));
     cmd->add_option("--warmup", opt->warmup, "Untimed frames before them (default 1)")->check(CLI::Range(0, 1000));
     cmd->add_option("--out", opt->out, "Directory for bench.csv, bench.json and bench.svg (and scaling.svg with --spheres)");
-    cmd->add_option("--backend", opt->backend, "Headless GL: auto (EGL, then OSMesa), egl or osmesa")
-        ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     cmd->add_flag("--json", opt->json, "Print the JSON document instead of the table");
     cmd->add_option("--from", opt->from, "Measure nothing: redraw the table and the files from a bench.json written before");
+    add_progress_flags(*cmd, opt->progress);
 
-    return [opt]() {
+    return [opt, cmd]() {
+        // --from measures nothing: an option that says what to measure would be ignored.
+        if (!opt->from.empty())
+            for (const CLI::Option* o : cmd->get_options())
+                if (o->count() > 0 && o->get_name() != "--from" && o->get_name() != "--out" && o->get_name() != "--json")
+                    throw Error(ExitCode::Usage, "--from: measures nothing, so " + (o->get_name().empty() ? std::string("a scene") : o->get_name()) +
+                                                     " has no effect with it; drop it (only --out and --json go with --from)");
         // Every argument is checked before any frame, so a typo costs nothing and writes nothing.
         bench::SweepOptions so;
         so.depths = bench::parse_int_list("--depths", opt->depths, 0, kMaxDepth);
@@ -115,14 +125,14 @@ Runner add_bench_command(CLI::App& app) {
         so.frames = opt->frames;
         so.warmup = opt->warmup;
         if (!opt->sizes.empty()) {
-            if (opt->width || opt->height)
+            if (opt->scene.overrides.width || opt->scene.overrides.height)
                 throw Error(ExitCode::Usage, "--sizes: cannot be combined with --width/--height; give the resolutions in --sizes alone");
             so.sizes = bench::parse_size_list("--sizes", opt->sizes);
         } else {
-            for (auto [name, v] : {std::pair{"--width", opt->width}, std::pair{"--height", opt->height}})
+            for (auto [name, v] : {std::pair{"--width", opt->scene.overrides.width}, std::pair{"--height", opt->scene.overrides.height}})
                 if (v && (*v < 1 || *v > kMaxImageSide))
                     throw Error(ExitCode::Usage, std::string(name) + ": must be between 1 and " + std::to_string(kMaxImageSide));
-            so.sizes = {bench::Size{opt->width.value_or(0), opt->height.value_or(0)}};
+            so.sizes = {bench::Size{opt->scene.overrides.width.value_or(0), opt->scene.overrides.height.value_or(0)}};
         }
         // Writes the files and prints the table: the end of a sweep or of --from.
         auto finish = [&](const bench::SweepResult& result, const std::string& only_scene) {
@@ -166,38 +176,39 @@ Runner add_bench_command(CLI::App& app) {
         }
 
         std::vector<std::string> files = opt->scenes;
-        if (files.empty() && spheres.empty()) files.assign(std::begin(kDefaultScenes), std::end(kDefaultScenes));
+        if (files.empty() && spheres.empty())
+            for (const char* f : kDefaultScenes) files.push_back(gl::data_file(f).string());
+        // The size is the sweep's (--width, --height, --sizes); the model applies to every scene.
+        SceneFlags model_only;
+        model_only.overrides.model = opt->scene.overrides.model;
+        model_only.overrides.course = opt->scene.overrides.course;
         for (const std::string& f : files) {
             std::error_code ec;
             if (!std::filesystem::exists(f, ec))
-                throw InputError(f + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
-                                     "run from the repository root for the default scenes, or use --spheres N)");
-            SceneFlags flags;
-            flags.scene = f;
-            so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(flags)});
+                throw InputError(gl::display_path(f) + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
+                                     "or use --spheres N)");
+            so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(f, model_only)});
         }
-        for (int n : spheres) so.scenes.push_back({"spheres-" + std::to_string(n), bench::sphere_grid_scene(n)});
+        for (int n : spheres) {
+            Scene generated = bench::sphere_grid_scene(n);
+            apply_overrides(generated, model_only.overrides);
+            so.scenes.push_back({"spheres-" + std::to_string(n), std::move(generated)});
+        }
 
-        gl::Backend backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
-        auto context = gl::create_headless_context(backend);
+        auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
         const auto& info = context->info();
         so.count_rays = info.major * 10 + info.minor >= 43;  // storage-buffer atomics
 
         const std::size_t total = so.scenes.size() * so.sizes.size() * so.aas.size() * so.depths.size() *
                                   so.min_weights.size() * so.specialize.size() * so.bvh.size();
         const double startup_ms = ms_since(started);
-        const auto sweep_start = std::chrono::steady_clock::now();
-        std::size_t done = 0;
+        auto progress = make_progress(opt->progress, "bench", total, "points");
         bench::SweepResult result = bench::sweep(so, [&](const std::string& line) {
-            ++done;
-            // The time left, from the mean time a point has taken so far: later
-            // points (deeper, aa 4) cost more, so it errs on the short side.
-            const double spent = ms_since(sweep_start) / 1000.0;
-            const double left = spent / static_cast<double>(done) * static_cast<double>(total - done);
-            std::ostringstream eta;
-            eta << std::fixed << std::setprecision(0) << spent << " s spent, about " << left << " s left";
-            std::cerr << "bench: [" << done << "/" << total << "] " << line << " (" << eta.str() << ")\n";
+            progress->note(line);
+            progress->advance();
         });
+        progress->finish();
+        progress.reset();
         result.backend = info.backend;
         result.startup_ms = startup_ms;
         result.process_ms = ms_since(started);

@@ -3,27 +3,53 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 
+#include "core/progress.hpp"
 #include "core/scene_loader.hpp"
+#include "gl/context.hpp"
 
 namespace whitted::cli {
 
 using Runner = std::function<int()>;
 
-// Flags shared by every command that renders a scene (render, reference...).
+// The scene options, defined once here so that --depth, --aa,
+// --min-weight, --model, --course-only, --width, --height and --backend
+// mean the same in every subcommand that takes a scene.
 struct SceneFlags {
     std::string scene;
     Overrides overrides;
     std::string backend = "auto";
-    std::string model;  // empty: the scene's trace.model
-    std::vector<std::string> course_only;  // some of shadow, index, tir: the course model with only these
 };
 
+// A scene option that makes no sense for a subcommand, and why: it is
+// refused with the reason (a usage error), never silently ignored.
+using Refusals = std::vector<std::pair<std::string, std::string>>;
+
+// The positional "scene" and every scene option, but those refused.
+void add_scene_flags(CLI::App& cmd, SceneFlags& flags, const Refusals& refused = {});
+// The scene options without the positional scene, and without `own`: the
+// flags the command defines itself (bench's --aa is a list of grids).
+void add_scene_options(CLI::App& cmd, SceneFlags& flags, const Refusals& refused, const std::vector<std::string>& own);
+// Refuses `flag` on `cmd` with `why` (a usage error naming the flag).
+void refuse_flag(CLI::App& cmd, const std::string& flag, const std::string& why);
 // Loads the scene and applies the flags (the one way every command does it).
 Scene load_with_flags(const SceneFlags& flags);
-void add_scene_flags(CLI::App& cmd, SceneFlags& flags);
+Scene load_with_flags(const std::string& file, const SceneFlags& flags);
+
+// --backend, for the commands that take no scene (stress, check).
+void add_backend_flag(CLI::App& cmd, std::string& backend);
+gl::Backend parse_backend(const std::string& name);
+
+// --progress and --quiet (docs/cli.md#progress).
+struct ProgressFlags {
+    bool force = false, quiet = false;
+};
+void add_progress_flags(CLI::App& cmd, ProgressFlags& flags);
+// The reporter for `what` on stderr, as the flags and the terminal say.
+std::unique_ptr<Progress> make_progress(const ProgressFlags& flags, std::string what, std::uint64_t total, std::string unit);
 
 Runner add_render_command(CLI::App& app);
 Runner add_reference_command(CLI::App& app);

@@ -229,8 +229,8 @@ Runner add_explain_command(CLI::App& app) {
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("explain", "Explain one pixel: its ray tree, ray by ray, from the CPU reference");
-    add_scene_flags(*cmd, opt->scene);
-    cmd->get_option("--backend")->description("Ignored: the reference tracer uses no GL");
+    add_scene_flags(*cmd, opt->scene,
+                    {{"--backend", "explain traces on the CPU and uses no GL; drop --backend"}});
     cmd->add_option("--pixel", opt->pixel, "Pixel X,Y (0,0 = top left)")->required();
     cmd->add_option("--sample", opt->sample, "Sample offset SX,SY in [0,1) within the pixel (default 0.5,0.5)");
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");

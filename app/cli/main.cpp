@@ -1,6 +1,8 @@
 // whitted: a GLSL Whitted ray tracer for teaching and measurement.
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <regex>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -46,6 +48,31 @@ void add_value_checks(CLI::App& app) {
     for (CLI::App* sub : app.get_subcommands({})) add_value_checks(*sub);
 }
 
+// CLI11's messages in the style of the others: lower case, the option
+// first, what is wrong and the fix.
+std::string parser_message(const std::string& what, const CLI::App* cmd) {
+    static const std::regex unexpected(R"(^The following arguments? (?:was|were) not expected: (.*)$)");
+    static const std::regex convert(R"(^Could not convert: (\S+) = (.*)$)");
+    static const std::regex missing(R"(^(\S+): \d+ required \S+ missing$)");
+    std::smatch m;
+    if (std::regex_match(what, m, unexpected))
+        return "unknown option or extra argument: " + m[1].str();
+    if (std::regex_match(what, m, convert)) {
+        std::string kind = "a value of its kind";
+        if (const CLI::Option* o = cmd ? cmd->get_option_no_throw(m[1].str()) : nullptr) {
+            const std::string type = o->get_type_name();
+            if (type.find("INT") != std::string::npos) kind = "an integer";
+            else if (type.find("FLOAT") != std::string::npos) kind = "a number";
+        }
+        return m[1].str() + ": '" + m[2].str() + "' is not " + kind;
+    }
+    if (std::regex_match(what, m, missing)) return m[1].str() + ": needs a value";
+    std::string text = what;
+    if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z' && (text.size() < 2 || !(text[1] >= 'A' && text[1] <= 'Z')))
+        text[0] = static_cast<char>(text[0] - 'A' + 'a');
+    return text;
+}
+
 // "unknown subcommand "rendr"; did you mean render? ...", naming the
 // nearest subcommands (by edit distance, or those it begins).
 std::string unknown_subcommand(std::string_view given, const std::vector<std::string>& names) {
@@ -87,6 +114,9 @@ namespace {
 
 int run(int argc, char** argv) {
     install_signal_cleanup();
+    // Results on stdout line by line, also into a pipe (a stress table read
+    // as it runs); progress goes to stderr (core/progress.hpp).
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
     CLI::App app{"whitted: a Whitted ray tracer in one GLSL fragment shader"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "whitted 0.1.0");
@@ -127,8 +157,12 @@ int run(int argc, char** argv) {
         // --help and --version are "errors" with exit code 0.
         if (e.get_exit_code() == 0) return app.exit(e);
         std::string where = "whitted";
+        const CLI::App* parsed = nullptr;
         for (const auto& [cmd, run] : commands)
-            if (cmd->parsed()) where += " " + cmd->get_name();
+            if (cmd->parsed()) {
+                where += " " + cmd->get_name();
+                parsed = cmd;
+            }
         if (argc < 2)
             report("give a subcommand: " + [&] {
                 std::string l;
@@ -136,7 +170,7 @@ int run(int argc, char** argv) {
                 return l;
             }() + " (whitted --help explains them)");
         else
-            report(std::string(e.what()) + " (" + where + " --help lists the options)");
+            report(parser_message(e.what(), parsed) + " (" + where + " --help lists the options)");
         return static_cast<int>(ExitCode::Usage);
     }
     try {

@@ -18,6 +18,7 @@ namespace whitted::cli {
 Runner add_reference_command(CLI::App& app) {
     struct Options {
         SceneFlags scene;
+        ProgressFlags progress;
         std::string output;
         bool json = false;
         int threads = 0;
@@ -25,15 +26,15 @@ Runner add_reference_command(CLI::App& app) {
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("reference", "Render a scene with the CPU reference tracer (double precision)");
-    add_scene_flags(*cmd, opt->scene);
-    // Accepted so that render and reference take the same command line.
-    cmd->get_option("--backend")->description("Ignored: the reference tracer uses no GL");
+    add_scene_flags(*cmd, opt->scene,
+                    {{"--backend", "the reference tracer runs on the CPU and uses no GL; drop --backend"}});
     cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
     cmd->add_option("--threads", opt->threads, "Worker threads, at most 1024 (default 0: every core)")->check(CLI::Range(0, 1024));
     cmd->add_option("--timeout", opt->timeout,
                     "Give up (status 3, no image) once this many seconds have passed, checked between rows (default 0: no limit)")
         ->check(CLI::Range(0.0, 1e9));
+    add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
@@ -46,7 +47,11 @@ Runner add_reference_command(CLI::App& app) {
         if (opt->timeout > 0.0)
             options.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(opt->timeout));
+        auto progress = make_progress(opt->progress, "reference", static_cast<std::uint64_t>(scene.height), "rows");
+        options.on_row = [&] { progress->advance(); };
         const reference::RenderResult result = reference::render(scene, options);
+        if (result.complete) progress->finish();
+        progress.reset();
         if (!result.complete) {
             const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::ostringstream msg;

@@ -16,12 +16,6 @@
 namespace whitted::cli {
 
 namespace {
-gl::Backend parse_backend(const std::string& s) {
-    if (s == "egl") return gl::Backend::Egl;
-    if (s == "osmesa") return gl::Backend::OSMesa;
-    return gl::Backend::Auto;
-}
-
 double rays_per_second(const gl::RayCounts& r, double ms) { return ms > 0 ? static_cast<double>(r.total()) / (ms * 1e-3) : 0.0; }
 
 // Tiles small enough that a --timeout is checked a few times a second on llvmpipe.
@@ -31,6 +25,7 @@ constexpr int kTimeoutTileSize = 256;
 Runner add_render_command(CLI::App& app) {
     struct Options {
         SceneFlags scene;
+        ProgressFlags progress;
         std::string output;
         bool json = false;
         bool no_specialize = false;
@@ -62,6 +57,7 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_option("--tile", opt->tile,
                     "Tile size in pixels: the image is drawn in tiles of at most N x N (default 1024; 256 with --timeout)")
         ->check(CLI::Range(1, kMaxImageSide));
+    add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
@@ -82,7 +78,13 @@ Runner add_render_command(CLI::App& app) {
         pass_options.count_rays = opt->stats;
         pass_options.bvh = opt->bvh == "on" ? gl::BvhMode::On : opt->bvh == "off" ? gl::BvhMode::Off : gl::BvhMode::Auto;
         gl::RenderPass pass(scene, pass_options);
-        gl::Frame frame = gl::render_offscreen(pass, tile, deadline);
+        gl::Frame frame;
+        {
+            const int across = (scene.width + tile - 1) / tile, down = (scene.height + tile - 1) / tile;
+            auto progress = make_progress(opt->progress, "render", static_cast<std::uint64_t>(across * down), "tiles");
+            frame = gl::render_offscreen(pass, tile, deadline, [&](int, int) { progress->advance(); });
+            if (frame.complete && frame.truncated_pixels == 0) progress->finish();
+        }
         if (!frame.complete) {
             const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::ostringstream msg;

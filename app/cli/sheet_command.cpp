@@ -16,19 +16,22 @@ namespace whitted::cli {
 Runner add_sheet_command(CLI::App& app) {
     struct Options {
         SceneFlags scene;
+        ProgressFlags progress;
         std::string output, shader;
         std::vector<int> depths{0, 1, 2, 3, 4, 6, 8};
         int final_aa = 4, columns = 4;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("sheet", "Render the slides' depth sequence of a scene as one labelled contact sheet");
-    add_scene_flags(*cmd, opt->scene);
+    add_scene_flags(*cmd, opt->scene,
+                    {{"--depth", "the sheet renders every depth of --depths; give --depths instead, e.g. --depths 3"}});
     cmd->add_option("-o,--output", opt->output, "Output image (.png or .exr)")->required();
     cmd->add_option("--depths", opt->depths, "Depths of the sequence (default 0,1,2,3,4,6,8)")->delimiter(',')->check(CLI::Range(0, kMaxDepth));
     cmd->add_option("--final-aa", opt->final_aa, "Antialiasing of the last frame, the deepest again (default 4; 1: leave it out)")
         ->check(CLI::Range(1, kMaxAA));
     cmd->add_option("--columns", opt->columns, "Frames per row (default 4)")->check(CLI::Range(1, 64));
     cmd->add_option("--shader", opt->shader, "Fragment shader to use instead of shaders/whitted.frag.glsl");
+    add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
         Scene scene = load_with_flags(opt->scene);
@@ -36,8 +39,7 @@ Runner add_sheet_command(CLI::App& app) {
         check_output_path(opt->output);
         OutputFile output(opt->output, "contact sheet");  // reserved before the frames
         classroom::require_label_plugin();  // before the frames: the labels need it
-        auto backend = opt->scene.backend == "egl" ? gl::Backend::Egl : opt->scene.backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
-        auto context = gl::create_headless_context(backend);
+        auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
 
         struct Setting { int depth, aa; };
         std::vector<Setting> settings;
@@ -45,6 +47,7 @@ Runner add_sheet_command(CLI::App& app) {
         if (opt->final_aa > 1) settings.push_back({opt->depths.back(), opt->final_aa});
 
         std::vector<classroom::LabelledFrame> frames;
+        auto progress = make_progress(opt->progress, "sheet", settings.size(), "frames");
         for (const auto& s : settings) {
             Scene frame_scene = scene;
             frame_scene.trace.max_depth = s.depth;
@@ -57,8 +60,10 @@ Runner add_sheet_command(CLI::App& app) {
             std::string label = "depth " + std::to_string(s.depth);
             if (s.aa > 1) label += ", aa " + std::to_string(s.aa);
             frames.push_back({label, std::move(frame.image)});
-            std::cout << "rendered " << label << " (" << static_cast<int>(frame.frame_ms) << " ms)\n";
+            progress->note("rendered " + label + " (" + std::to_string(static_cast<int>(frame.frame_ms)) + " ms)");
+            progress->advance();
         }
+        progress->finish();
         std::ostringstream title;
         title << std::filesystem::path(opt->scene.scene).filename().string() << ", " << scene.width << "x" << scene.height
               << ", model " << scene.trace.model_label();

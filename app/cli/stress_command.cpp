@@ -7,39 +7,47 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "gl/shader_source.hpp"
 #include "stress/stress_suite.hpp"
 
 namespace whitted::cli {
 
 Runner add_stress_command(CLI::App& app) {
     struct Options {
-        std::string suite = "scenes/stress/suite.json";
+        std::string suite;  // empty: the suite that ships with whitted
         std::vector<std::string> only;
         bool naive = false, json = false;
         std::string backend = "auto", images;
+        ProgressFlags progress;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("stress", "Run the numerical stress suite: shader against the CPU reference");
-    cmd->add_option("--suite", opt->suite, "Suite manifest (default scenes/stress/suite.json)");
+    cmd->add_option("--suite", opt->suite, "Suite manifest (default: scenes/stress/suite.json where whitted is installed or built)");
     cmd->add_option("--case", opt->only, "Run only these cases (repeatable)");
     cmd->add_flag("--naive", opt->naive, "Run the textbook numerics (naive quadratic, fixed epsilon, world coordinates)");
-    cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    add_backend_flag(*cmd, opt->backend);
     cmd->add_option("--images", opt->images, "Write each case's shader, reference and diff images to this directory");
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of the table");
+    add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
-        auto cases = stress::load_suite(opt->suite);
+        const std::string suite = opt->suite.empty() ? gl::data_file("scenes/stress/suite.json").string() : opt->suite;
+        auto cases = stress::load_suite(suite);
         if (!opt->only.empty()) {
             std::vector<stress::Case> picked;
             for (const auto& name : opt->only) {
                 auto it = std::find_if(cases.begin(), cases.end(), [&](const stress::Case& c) { return c.name == name; });
-                if (it == cases.end()) throw whitted::Error(ExitCode::Usage, "--case: no case named \"" + name + "\" in " + opt->suite);
+                if (it == cases.end()) {
+                    std::string names;
+                    for (const auto& c : cases) names += (names.empty() ? "" : ", ") + c.name;
+                    throw whitted::Error(ExitCode::Usage, "--case: no case named \"" + name + "\" in " + gl::display_path(suite) +
+                                                              " (its cases: " + names + ")");
+                }
                 picked.push_back(*it);
             }
             cases = picked;
         }
-        auto backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
-        auto context = gl::create_headless_context(backend);
+        auto context = gl::create_headless_context(parse_backend(opt->backend));
         stress::RunOptions run_options;
         run_options.naive = opt->naive;
         if (!opt->images.empty()) {
@@ -52,8 +60,11 @@ Runner add_stress_command(CLI::App& app) {
             std::cout << std::left << std::setw(20) << "case" << std::right << std::setw(10) << "bound" << std::setw(12)
                       << "measured" << std::setw(10) << ">2 lv" << std::setw(8) << "bad px" << std::setw(6) << "NaN"
                       << "  result\n";
+        auto progress = make_progress(opt->progress, "stress", cases.size(), "cases");
         for (const auto& c : cases) {
+            progress->note(c.name);
             stress::Outcome o = stress::run_case(c, run_options);
+            progress->advance();
             all = all && o.pass;
             rows.push_back({{"case", o.name}, {"kind", c.kind}, {"bound", o.bound}, {"measured", o.measured},
                             {"strict", o.strict}, {"bad_pixels", o.bad_pixels}, {"nan", o.nans}, {"truncated", o.truncated}, {"pass", o.pass},
@@ -73,6 +84,7 @@ Runner add_stress_command(CLI::App& app) {
                           << std::flush;
             }
         }
+        progress->finish();
         if (opt->json)
             std::cout << nlohmann::json{{"renderer", context->info().renderer}, {"naive", opt->naive}, {"pass", all}, {"cases", rows}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
                       << "\n";

@@ -8,28 +8,29 @@ namespace whitted::cli {
 
 Runner add_view_command(CLI::App& app) {
     struct Options {
-        std::string scene, shader, script, screenshot;
+        SceneFlags scene;
+        std::string shader, script, screenshot;
         int frames = 1;
-        Overrides overrides;
         bool json = false;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer (GLFW window, Dear ImGui panel)");
-    cmd->add_option("scene", opt->scene, "Scene file")->required();
-    cmd->add_option("--width", opt->overrides.width, "Image width (overrides image.width)");
-    cmd->add_option("--height", opt->overrides.height, "Image height (overrides image.height)");
-    cmd->add_option("--depth", opt->overrides.max_depth, "Initial depth (overrides trace.max_depth)");
-    cmd->add_option("--aa", opt->overrides.aa, "Antialiasing grid of the first frame (overrides trace.aa)");
+    add_scene_flags(*cmd, opt->scene,
+                    {{"--backend", "the viewer draws in a window through GLFW, not in a headless context; drop "
+                                               "--backend (render, sheet and bench take it)"}});
     cmd->add_option("--shader", opt->shader, "Fragment shader to run instead of shaders/whitted.frag.glsl (hot reloaded)");
     cmd->add_option("--script", opt->script, "Run the commands in this file instead of waiting for the user");
     cmd->add_option("--screenshot", opt->screenshot, "Render --frames frames, write this image (.png or .exr) and quit");
     cmd->add_option("--frames", opt->frames, "Frames before --screenshot (1: the scene's own aa grid; more refine it)")
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--json", opt->json, "On exit, print a JSON summary (renderer, frames, samples, reloads, errors)");
-    return [opt]() {
+    return [opt, cmd]() {
+        if (cmd->count("--frames") > 0 && opt->screenshot.empty())
+            throw Error(ExitCode::Usage, "--frames: counts the passes before --screenshot, and there is none; give --screenshot OUT "
+                                         "too (or a script's frames command)");
         viewer::ViewerOptions o;
-        o.scene = opt->scene;
-        o.overrides = opt->overrides;
+        o.scene = opt->scene.scene;
+        o.overrides = opt->scene.overrides;
         o.shader = opt->shader;
         o.json = opt->json;
         if (!opt->script.empty()) o.script = viewer::load_script(opt->script);

@@ -338,6 +338,10 @@ void apply_overrides(Scene& scene, const Overrides& o) {
         scene.trace.min_weight = *o.min_weight;
     }
     if (o.model) scene.trace.model = *o.model;
+    if (o.course) {
+        scene.trace.model = Model::Course;
+        scene.trace.course = *o.course;
+    }
 }
 
 }  // namespace whitted

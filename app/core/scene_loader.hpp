@@ -22,6 +22,7 @@ struct Overrides {
     std::optional<int> width{}, height{}, max_depth{}, aa{};
     std::optional<double> min_weight{};
     std::optional<Model> model{};
+    std::optional<CourseSimplifications> course{};  // --course-only: the course model with only these
 };
 void apply_overrides(Scene& scene, const Overrides& overrides);
 

@@ -8,7 +8,7 @@
 
 namespace whitted::gl {
 
-Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline) {
+Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const TileCallback& on_tile) {
     const Scene& scene = pass.scene();
     const int W = scene.width, H = scene.height;
     tile_size = std::max(tile_size, 1);
@@ -90,6 +90,7 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline) {
                 }
             ++frame.tiles;
             check_errors("rendering tile (" + std::to_string(x0) + ", " + std::to_string(y0) + ")");
+            if (on_tile) on_tile(frame.tiles, frame.tiles_total);
         }
     }
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

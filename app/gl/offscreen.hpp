@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -49,6 +50,9 @@ using Deadline = std::optional<std::chrono::steady_clock::time_point>;
 // tile (so after each tile but the last): once it has passed, no further tile
 // is drawn and the frame comes back with complete = false. One tile's draw
 // cannot be interrupted, so a smaller tile size stops closer to the deadline.
-Frame render_offscreen(RenderPass& pass, int tile_size = 1024, Deadline deadline = std::nullopt);
+// `on_tile`, when set, is called after each tile with the tiles drawn and
+// the tiles in all (for a progress line).
+using TileCallback = std::function<void(int done, int total)>;
+Frame render_offscreen(RenderPass& pass, int tile_size = 1024, Deadline deadline = std::nullopt, const TileCallback& on_tile = {});
 
 }  // namespace whitted::gl

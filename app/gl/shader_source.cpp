@@ -5,6 +5,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -151,6 +152,22 @@ std::filesystem::path shader_dir() {
     std::filesystem::path source_tree = WHITTED_SOURCE_SHADER_DIR;
     if (ok(source_tree)) return source_tree;
     throw EnvironmentError("cannot find the shaders (whitted.frag.glsl); set WHITTED_SHADER_DIR to the shaders/ directory");
+}
+
+std::filesystem::path data_file(const std::filesystem::path& relative) {
+    std::vector<std::filesystem::path> roots;
+    try {
+        roots.push_back(shader_dir().parent_path());
+    } catch (const Error&) {
+        // No shaders: the other places may still hold the data.
+    }
+    std::error_code ec;
+    if (auto exe = std::filesystem::read_symlink("/proc/self/exe", ec); !ec)
+        roots.push_back(exe.parent_path().parent_path() / "share" / "whitted");
+    roots.push_back(std::filesystem::path(WHITTED_SOURCE_SHADER_DIR).parent_path());
+    for (const auto& root : roots)
+        if (std::filesystem::exists(root / relative, ec)) return root / relative;
+    return roots.front() / relative;
 }
 
 std::string display_path(const std::filesystem::path& p) {

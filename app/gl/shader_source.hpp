@@ -40,6 +40,13 @@ std::string map_info_log(const std::string& log, const ShaderSource& source);
 // tree's shaders/. Throws EnvironmentError when none exists.
 std::filesystem::path shader_dir();
 
+// A data file that ships with whitted (e.g. "scenes/stress/suite.json"), so
+// that the defaults work from any directory: beside shader_dir() (the
+// installed share/whitted/, or the source tree), else in the installed
+// share/whitted/ or the source tree. When none holds it, the first of them
+// (for the message).
+std::filesystem::path data_file(const std::filesystem::path& relative);
+
 // A path for messages: relative to the working directory when that is shorter.
 std::string display_path(const std::filesystem::path& p);
 

@@ -307,6 +307,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
                 break;
             }
             rows_done.fetch_add(1, std::memory_order_relaxed);
+            if (options.on_row) options.on_row();
         }
     };
     {

@@ -5,6 +5,8 @@
 // two pictures points at a bug in one of them, not at shared code.
 #pragma once
 
+#include <functional>
+
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -110,6 +112,8 @@ struct RenderOptions {
     // deadline has passed no further row is started (rows under way finish)
     // and the result comes back with complete = false.
     std::optional<std::chrono::steady_clock::time_point> deadline{};
+    // Called by the worker that finished a row (from several threads at once).
+    std::function<void()> on_row{};
 };
 
 struct RenderResult {

@@ -20,7 +20,7 @@ namespace whitted::viewer {
 
 struct ViewerOptions {
     std::filesystem::path scene;
-    Overrides overrides;                 // --width, --height, --depth, --aa, --min-weight
+    Overrides overrides;                 // the scene options: --width, --height, --depth, --aa, --min-weight, --model, --course-only
     std::filesystem::path shader;        // empty: shaders/whitted.frag.glsl
     std::vector<ScriptCommand> script;   // run instead of waiting for the user
     bool json = false;                   // print a JSON summary on exit
