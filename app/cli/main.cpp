@@ -54,6 +54,7 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
     static const std::regex unexpected(R"(^The following arguments? (?:was|were) not expected: (.*)$)");
     static const std::regex convert(R"(^Could not convert: (\S+) = (.*)$)");
     static const std::regex missing(R"(^(\S+): \d+ required \S+ missing$)");
+    static const std::regex excludes(R"(^(\S+) excludes (\S+)$)");
     std::smatch m;
     if (std::regex_match(what, m, unexpected))
         return "unknown option or extra argument: " + m[1].str();
@@ -67,6 +68,7 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
         return m[1].str() + ": '" + m[2].str() + "' is not " + kind;
     }
     if (std::regex_match(what, m, missing)) return m[1].str() + ": needs a value";
+    if (std::regex_match(what, m, excludes)) return m[1].str() + ": excludes " + m[2].str() + "; give one of them";
     std::string text = what;
     if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z' && (text.size() < 2 || !(text[1] >= 'A' && text[1] <= 'Z')))
         text[0] = static_cast<char>(text[0] - 'A' + 'a');
