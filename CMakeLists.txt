@@ -18,6 +18,12 @@ include(cmake/Warnings.cmake)
 
 add_subdirectory(app)
 
+# The data beside the installed executable: the tracer's shaders and the
+# exercises (shaders/exercises, whose manifest names ../../scenes/...), the
+# scenes, their panoramas and the stress suite.
+install(DIRECTORY shaders/ DESTINATION share/whitted/shaders)
+install(DIRECTORY scenes/ DESTINATION share/whitted/scenes PATTERN "*.py" EXCLUDE)
+
 # libFuzzer targets (docs/hardening.md): only with WHITTED_FUZZ=ON (the "fuzz" preset).
 if(WHITTED_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -126,3 +126,10 @@ target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stres
 whitted_warnings(whitted)
 # Built with the executable, so that every build has its plugin beside it.
 add_dependencies(whitted whitted_oiio)
+
+# cmake --install build --prefix P: P/bin/whitted, its plugin in P/lib
+# (where image_plugin.cpp looks: ../lib from the executable), and the data
+# in P/share/whitted, where the executable finds it (gl::shader_dir,
+# gl::data_file) from any working directory.
+install(TARGETS whitted RUNTIME DESTINATION bin)
+install(TARGETS whitted_oiio LIBRARY DESTINATION lib)

@@ -105,3 +105,9 @@ foreach(group cli render reference explain compare sheet stress check bench view
     set_tests_properties(hostile.${group} PROPERTIES LABELS gl)
   endif()
 endforeach()
+
+# Issue 15: cmake --install into a temporary prefix; the installed whitted
+# and build/bin/whitted run render, stress, check and bench from elsewhere.
+add_test(NAME install.from_anywhere
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} $<TARGET_FILE:whitted>)
+set_tests_properties(install.from_anywhere PROPERTIES LABELS gl TIMEOUT 600)
