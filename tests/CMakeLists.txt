@@ -111,3 +111,7 @@ endforeach()
 add_test(NAME install.from_anywhere
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} $<TARGET_FILE:whitted>)
 set_tests_properties(install.from_anywhere PROPERTIES LABELS gl TIMEOUT 600)
+
+# Issue 15: the pictures in docs/images are what scripts/docs-images.sh makes from the current code.
+add_test(NAME docs.images COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_images_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:whitted>)
+set_tests_properties(docs.images PROPERTIES LABELS gl TIMEOUT 900)
