@@ -20,7 +20,7 @@ nlohmann::json run_suite(const std::string& flags) {
 }
 
 TEST(StressTeeth, NaiveNumericsFailWhereTheRobustShaderPasses) {
-    // The cases where float32 textbook code is known to break (numerics.md §1-2),
+    // The cases where float32 textbook code is known to break (scale and translation: docs/accuracy.md, the stress suite),
     // and the shell's rim, where an offset bigger than the hit point's error
     // traps grazing rays by total internal reflection.
     const std::set<std::string> must_fail = {"scale-1e-3", "scale-1e3",  "translate-1e4", "translate-1e5",
