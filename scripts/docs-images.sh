@@ -100,10 +100,12 @@ fi
 
 # README.md and docs/benchmark.md: measured, so only on request.
 if [ "$bench" = 1 ]; then
-    "$whitted" bench "$scenes/seed.json" --width 320 --height 240 --depths 0,1,2,4,8,16 --aa 1,2 --out "$work/bench" >/dev/null
+    # The commands of docs/benchmark.md.
+    "$whitted" bench "$scenes/seed.json" --width 320 --height 240 --depths 0,1,2,3,4,5,6,8,10,12,16 \
+        --aa 1,2 --min-weights 0,1/255,1/64 --specialize on,off --frames 5 --warmup 1 --out "$work/bench" >/dev/null
     cp "$work/bench/bench.svg" "$out/bench-seed.svg"
-    "$whitted" bench --spheres 1,4,16,64,256,1024,4096 --depths 8 --aa 1 --min-weights 0 --specialize on --bvh on,off \
-        --width 320 --height 240 --out "$work/scaling" >/dev/null
+    "$whitted" bench --spheres 1,4,16,64,256,1024,4096 --sizes 160x120,320x240 --depths 8 --aa 1 \
+        --min-weights 1/255 --specialize on --bvh on,off --frames 3 --warmup 1 --out "$work/scaling" >/dev/null
     cp "$work/scaling/scaling.svg" "$out/bench-scaling.svg"
 fi
 echo "docs-images.sh: wrote the pictures under $out"

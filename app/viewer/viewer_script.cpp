@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/input_file.hpp"
 #include "core/scene.hpp"
 
@@ -115,19 +116,11 @@ const std::vector<ScriptCommandSpec>& script_commands() {
     return specs;
 }
 
+// The numbers and fractions of the command line's --min-weight (core/number_text).
 double script_number(const std::string& text) {
-    auto parse = [](const std::string& s) {
-        std::size_t used = 0;
-        const double v = std::stod(s, &used);
-        if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument("not a number");
-        return v;
-    };
-    if (auto slash = text.find('/'); slash != std::string::npos) {
-        const double num = parse(text.substr(0, slash)), den = parse(text.substr(slash + 1));
-        if (den == 0) throw std::invalid_argument("division by zero");
-        return num / den;
-    }
-    return parse(text);
+    const auto v = parse_number_or_fraction(text);
+    if (!v) throw std::invalid_argument("not a number or a fraction");
+    return *v;
 }
 
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file) {
