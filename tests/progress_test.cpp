@@ -53,18 +53,21 @@ TEST(Progress, PlainLinesEveryFewSecondsWithShareAndTimeLeft) {
     Progress p("reference", 10, "rows", c.options(ProgressMode::Auto, false), out);
     c.now = 2.0;
     p.advance(2);
+    p.tick();  // off a terminal, the first line comes after 5 s
+    EXPECT_EQ(out.str(), "");
+    c.now = 5.0;
     p.tick();
-    EXPECT_EQ(out.str(), "reference: 20% (2 of 10 rows), 2 s spent, about 8 s left\n");
-    c.now = 3.0;
+    EXPECT_EQ(out.str(), "reference: 20% (2 of 10 rows), 5 s spent, about 20 s left\n");
+    c.now = 8.0;
     p.advance();
     p.tick();  // within 5 s of the last line: nothing
     const std::string so_far = out.str();
     EXPECT_EQ(std::count(so_far.begin(), so_far.end(), '\n'), 1) << so_far;
-    c.now = 7.5;
+    c.now = 10.4;
     p.advance(2);
     p.note("row 5");
     p.tick();
-    EXPECT_TRUE(contains(out.str(), "reference: 50% (5 of 10 rows), 8 s spent, about 8 s left; row 5\n")) << out.str();
+    EXPECT_TRUE(contains(out.str(), "reference: 50% (5 of 10 rows), 10 s spent, about 10 s left; row 5\n")) << out.str();
     c.now = 15.0;
     p.advance(5);
     p.finish();

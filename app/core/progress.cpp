@@ -1,5 +1,6 @@
 #include "core/progress.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -86,7 +87,10 @@ void Progress::tick() {
     std::lock_guard lock(mutex_);
     if (finished_) return;
     const double elapsed = now - start_;
-    if (options_.mode == ProgressMode::Auto && elapsed < options_.delay_s) return;
+    // Off a terminal the first line waits a whole period: a log gets a line
+    // every few seconds, and a job of a few seconds says nothing but its result.
+    const double delay = options_.terminal ? options_.delay_s : std::max(options_.delay_s, options_.plain_every_s);
+    if (options_.mode == ProgressMode::Auto && elapsed < delay) return;
     const double every = options_.terminal ? options_.live_every_s : options_.plain_every_s;
     if (shown_ && now - last_draw_ < every) return;
     draw(now, false);

@@ -27,7 +27,7 @@ struct ProgressOptions {
     ProgressMode mode = ProgressMode::Auto;
     bool terminal = false;       // live line (\r) rather than plain lines; see stderr_is_terminal()
     int width = 80;              // the terminal's columns: a live line longer than this would wrap
-    double delay_s = 1.0;        // Auto: nothing before this
+    double delay_s = 1.0;        // Auto: nothing before this (off a terminal, nothing before plain_every_s)
     double plain_every_s = 5.0;  // a plain line this often
     double live_every_s = 0.2;   // the live line redrawn this often
     // Seconds since some fixed start; tests pass their own clock and no ticker.
