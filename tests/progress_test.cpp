@@ -181,3 +181,23 @@ TEST(ProgressCli, SheetSaysItsFramesOnStderrAndOnlyTheFileOnStdout) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ProgressCli, StressAndBenchCountTheirCasesAndPoints) {
+    whitted::test::TempDir dir;
+    const auto stress = whitted::test::whitted({"stress", "--case", "scale-1", "--progress"});
+    ASSERT_EQ(stress.status, 0) << stress.err;
+    EXPECT_TRUE(contains(stress.err, "stress: done, 1 cases in ")) << stress.err;
+    EXPECT_TRUE(contains(stress.out, "scale-1")) << stress.out;
+    const std::string seed = std::string(WHITTED_SOURCE_DIR) + "/scenes/seed.json";
+    const auto bench = whitted::test::whitted({"bench", seed, "--depths", "0,1", "--aa", "1", "--min-weights", "0", "--specialize", "on",
+                                               "--width", "8", "--height", "6", "--frames", "1", "--warmup", "0", "--progress"});
+    ASSERT_EQ(bench.status, 0) << bench.err;
+    EXPECT_TRUE(contains(bench.err, "bench: done, 2 points in ")) << bench.err;
+    EXPECT_FALSE(contains(bench.out, "bench: ")) << bench.out;
+    const auto quiet = whitted::test::whitted({"stress", "--case", "scale-1", "--quiet"});
+    EXPECT_EQ(quiet.err, "");
+}
+
+}  // namespace
