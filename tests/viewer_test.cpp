@@ -116,6 +116,21 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
     }
 }
 
+// Issue 15, item 4: the scene options mean in the viewer what they mean in render.
+TEST(Viewer, SceneOptionsMeanWhatTheyMeanInRender) {
+    TempDir dir;
+    const std::string options = " --width 64 --height 48 --course-only tir --min-weight 1/255 --depth 4";
+    const auto shot = dir / "view.png", headless = dir / "render.png", plain = dir / "plain.png";
+    Outcome o = run("view scenes/seed.json" + options + " --screenshot " + shot.string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    for (const auto& [args, file] : {std::pair{options, headless}, std::pair{std::string(" --width 64 --height 48"), plain}}) {
+        Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + args + " -o " + file.string() + " 2>&1").c_str(), "r"));
+        ASSERT_EQ(r.status, 0) << r.out;
+    }
+    EXPECT_EQ(read_image(shot).rgb, read_image(headless).rgb);
+    EXPECT_NE(read_image(shot).rgb, read_image(plain).rgb) << "the options changed nothing";
+}
+
 // Runs `whitted view VIEW_ARGS` with a script that takes before.png, waits
 // for a reload and takes after.png; edits `file` once before.png exists
 // (after a second, so the modification time is new even on coarse clocks).
