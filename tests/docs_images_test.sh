@@ -12,7 +12,9 @@ source=$1 whitted=$2
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/whitted-docs-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 not_compared="viewer.png viewer-cut-short.png course/viewer-course.png bench-seed.svg bench-scaling.svg"
-WHITTED=$whitted "$source/scripts/docs-images.sh" --no-viewer --out "$tmp/made" >"$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+make() { WHITTED=$whitted "$source/scripts/docs-images.sh" --no-viewer --out "$tmp/made" >"$tmp/log" 2>&1; }
+# Once more when only LeakSanitizer's own tracer crashed at exit (asan preset, google/sanitizers#1353).
+make || { grep -q "LeakSanitizer has encountered a fatal error" "$tmp/log" && make; } || { cat "$tmp/log"; exit 1; }
 failures=0
 cd "$source/docs/images"
 for f in $(find . -type f | sed 's|^\./||' | sort); do

@@ -14,7 +14,11 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 run() {
     local what=$1
     shift
-    if ! (cd "$tmp/elsewhere" && "$@") >"$tmp/out" 2>"$tmp/err"; then
+    # Once more when only LeakSanitizer's own tracer crashed at exit (asan
+    # preset, google/sanitizers#1353; run_whitted.hpp does the same).
+    if ! (cd "$tmp/elsewhere" && "$@") >"$tmp/out" 2>"$tmp/err" &&
+        ! { grep -q "LeakSanitizer has encountered a fatal error" "$tmp/err" &&
+            (cd "$tmp/elsewhere" && "$@") >"$tmp/out" 2>"$tmp/err"; }; then
         fail "$what exited $? ($*): $(head -c 2000 "$tmp/err")"
         return 1
     fi
