@@ -30,6 +30,11 @@ add_dependencies(backend_test whitted)
 whitted_test(scene_loader_test scene_loader_test.cpp LIBS whitted_core PREFIX scene_loader.)
 whitted_test(cli_errors_test cli_errors_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX cli_errors. GL)
 add_dependencies(cli_errors_test whitted)
+# Issue 15: one definition of the scene options, refusals with a reason; progress on stderr.
+whitted_test(cli_options_test cli_options_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX cli_options. GL)
+add_dependencies(cli_options_test whitted)
+whitted_test(progress_test progress_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX progress. GL)
+add_dependencies(progress_test whitted)
 whitted_test(reference_test reference_test.cpp LIBS whitted_reference PREFIX reference.)
 whitted_test(explain_test explain_test.cpp LIBS whitted_reference PREFIX explain.)
 add_dependencies(explain_test whitted)
@@ -103,3 +108,13 @@ foreach(group cli render reference explain compare sheet stress check bench view
     set_tests_properties(hostile.${group} PROPERTIES LABELS gl)
   endif()
 endforeach()
+
+# Issue 15: cmake --install into a temporary prefix; the installed whitted
+# and build/bin/whitted run render, stress, check and bench from elsewhere.
+add_test(NAME install.from_anywhere
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} $<TARGET_FILE:whitted>)
+set_tests_properties(install.from_anywhere PROPERTIES LABELS gl TIMEOUT 600)
+
+# Issue 15: the pictures in docs/images are what scripts/docs-images.sh makes from the current code.
+add_test(NAME docs.images COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_images_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:whitted>)
+set_tests_properties(docs.images PROPERTIES LABELS gl TIMEOUT 900)
