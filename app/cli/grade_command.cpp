@@ -112,6 +112,7 @@ Runner add_grade_command(CLI::App& app) {
         std::string dir, out = "whitted-grade", manifest, exercise, exercises, backend = "auto";
         int jobs = 0;
         double timeout = 60.0, limit = 0.0;
+        ProgressFlags progress;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("grade", "Check every submission of a class (one folder or .glsl file per student) into a gradebook");
@@ -126,6 +127,7 @@ Runner add_grade_command(CLI::App& app) {
         ->check(CLI::Range(0.1, 10000.0));
     cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     cmd->add_option("--exercises", opt->exercises, "Exercise manifest (default shaders/exercises/exercises.json)");
+    add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
@@ -185,14 +187,19 @@ Runner add_grade_command(CLI::App& app) {
         book.timeout = opt->timeout;
         book.limit = limit;
         book.graded.resize(list.submissions.size());
-        std::size_t finished = 0;
+        // The shared reporter (core/progress): the share graded and the time
+        // left, with the last submission and its result; the rows are on stdout.
+        auto progress = make_progress(opt->progress, "grade", commands.size(), "submissions");
         run_child_commands(commands, jobs, [&](std::size_t i, const ChildOutcome& o) {
             book.graded[i] = grade_outcome(list.submissions[i], o, limit);
             const auto& g = book.graded[i];
-            std::cerr << "  [" << ++finished << "/" << commands.size() << "] " << printable(g.submission.relative) << "  "
-                      << g.submission.exercise->id() << "  " << classroom::result_name(g.result) << "  " << std::fixed
-                      << std::setprecision(1) << g.seconds << " s\n";
+            std::ostringstream last;
+            last << printable(g.submission.relative) << " " << classroom::result_name(g.result) << " in " << std::fixed
+                 << std::setprecision(1) << g.seconds << " s";
+            progress->note(last.str());
+            progress->advance();
         });
+        progress->finish();
         book.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         write_text_file(csv, classroom::gradebook_csv(book), "gradebook");
