@@ -273,6 +273,13 @@ TEST(CheckCommand, AnUnknownExerciseIsAUsageErrorListingThem) {
     EXPECT_TRUE(contains(r.err, "shadows")) << r.err;
 }
 
+TEST(CheckCommand, ListWithAnExerciseIsRefusedNotIgnored) {
+    const Result r = whitted({"check", "--list", "3", (kExercises / "03-shadows.glsl").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "check --list: lists every exercise and takes no exercise or file")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 TEST(CheckCommand, AMissingShaderNamesTheFileAndTheStart) {
     TempDir dir;
     const Result r = check(dir, {"shadows", (dir / "nope.glsl").string()});

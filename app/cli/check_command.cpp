@@ -31,6 +31,9 @@ Runner add_check_command(CLI::App& app) {
     return [opt]() {
         const std::filesystem::path manifest = opt->manifest.empty() ? classroom::default_manifest() : std::filesystem::path(opt->manifest);
         const auto exercises = classroom::load_exercises(manifest);
+        if (opt->list && (!opt->exercise.empty() || !opt->file.empty()))
+            throw Error(ExitCode::Usage, "check --list: lists every exercise and takes no exercise or file; give either --list or "
+                                         "an exercise and a shader file");
         if (opt->list) {
             for (const auto& e : exercises) {
                 std::cout << e.number << "  " << e.name << ": " << e.title << "\n     " << gl::display_path(e.student) << "\n";
