@@ -115,10 +115,13 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
     };
     // One member, read at `offset` as the table says it is laid out.
     auto member = [&](const BlockMember& m, std::size_t offset) -> std::string {
-        float x[4];
-        std::int32_t k[4];
-        std::memcpy(x, bytes.data() + offset, sizeof x);
-        std::memcpy(k, bytes.data() + offset, sizeof k);
+        // Only the member's own bytes: a float at the end of the block has
+        // no 12 more after it.
+        const std::size_t size = m.type == GlslType::Float || m.type == GlslType::Int ? 4 : m.type == GlslType::Vec3 ? 12 : 16;
+        float x[4] = {};
+        std::int32_t k[4] = {};
+        std::memcpy(x, bytes.data() + offset, size);
+        std::memcpy(k, bytes.data() + offset, size);
         switch (m.type) {
             case GlslType::Float: return literal(x[0]);
             case GlslType::Int: return std::to_string(k[0]);
