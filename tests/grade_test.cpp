@@ -239,8 +239,10 @@ TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
                                               { "glob": "01/*", "exercise": 1, "student": "file" },
                                               { "glob": "*/lab-one.glsl", "exercise": "ray-casting" },
                                               { "glob": "*/slow.glsl", "exercise": 8 } ] })");
-    // The student's time limit is far; the whole check's limit stops it.
-    const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "100", "--limit", "3"});
+    // The student's time limit is far; the whole check's limit stops the
+    // endless loop. The limit is one a passing check meets on any machine
+    // (under ASan, beside the loop, a check of exercise 1 took over 3 s).
+    const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "300", "--limit", "15"});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     const json book = read_json(out / "gradebook.json");
     ASSERT_EQ(book["submissions"].size(), 3u) << book.dump(2);
@@ -254,7 +256,7 @@ TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
     const json& slow = *row(book, "dora/slow.glsl");
     EXPECT_EQ(slow["result"], "fail");
     EXPECT_EQ(slow["failing"], "time limit");
-    EXPECT_TRUE(contains(slow["first_hint"].get<std::string>(), "did not finish within 3 s")) << slow.dump(2);
+    EXPECT_TRUE(contains(slow["first_hint"].get<std::string>(), "did not finish within 15 s")) << slow.dump(2);
     ASSERT_EQ(book["skipped"].size(), 1u);
     EXPECT_TRUE(contains(book["skipped"][0]["reason"].get<std::string>(), "ignored by the grade manifest's files[0]"));
     // The killed check's process group is gone, render process included.
