@@ -288,6 +288,47 @@ TEST(CheckCommand, AMissingShaderNamesTheFileAndTheStart) {
     EXPECT_TRUE(contains(r.err, "03-shadows.glsl")) << r.err;
 }
 
+// Exercise 3 with its own probe file: the real one, with `edit` applied.
+fs::path exercise3_with_probes(const TempDir& dir, const std::string& from, const std::string& to) {
+    std::string probes = read_file(kExercises / "probes" / "03-shadows.json");
+    const auto at = probes.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) probes.replace(at, from.size(), to);
+    // Its paths, made absolute: the copy lives elsewhere.
+    for (const std::string rel : {"\"shadow_factor.glsl\"", "\"../../../scenes/exercises/probes/shadows.json\""}) {
+        const std::string abs = "\"" + (kExercises / "probes" / rel.substr(1, rel.size() - 2)).lexically_normal().string() + "\"";
+        probes.replace(probes.find(rel), rel.size(), abs);
+    }
+    dir.write("probes.json", probes);
+    const std::string manifest = R"({ "exercises": [ { "number": 3, "name": "shadows", "title": "Shadow rays", "student": ")" +
+                                 (kExercises / "03-shadows.glsl").string() + R"(", "solution": ")" +
+                                 (kExercises / "solutions" / "03-shadows.glsl").string() +
+                                 R"(", "probes": "probes.json", "views": [ { "name": "v", "scene": ")" +
+                                 (kSource / "scenes" / "exercises" / "shadows.json").string() + R"(", "width": 16, "height": 12 } ] } ] })";
+    return dir.write("exercises.json", manifest);
+}
+
+TEST(CheckCommand, ABrokenProbeFileNamesTheKey) {
+    TempDir dir;
+    const fs::path manifest = exercise3_with_probes(dir, R"("type": "vec3", "abs": 1e-4)", R"("type": "vec5", "abs": 1e-4)");
+    const Result r = whitted({"check", "--exercises", manifest.string(), "3", (kExercises / "solutions" / "03-shadows.glsl").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "probes.json: functions[0].results[0].type: must be float, int, bool, vec2 or vec3")) << r.err;
+}
+
+// A probe file whose stated value the solution does not give is whitted's
+// bug: status 3, and the student is not blamed.
+TEST(CheckCommand, ASolutionThatDisagreesWithItsProbeFileIsAnEnvironmentError) {
+    TempDir dir;
+    const fs::path manifest = exercise3_with_probes(dir, R"x("rule": "an unobstructed light arrives whole: S = (1, 1, 1)", "expect": [[1, 1, 1]])x",
+                                                    R"x("rule": "an unobstructed light arrives whole: S = (1, 1, 1)", "expect": [[0.5, 1, 1]])x");
+    const Result r = whitted({"check", "--exercises", manifest.string(), "3", (kExercises / "solutions" / "03-shadows.glsl").string()});
+    EXPECT_EQ(r.status, 3) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "the reference solution disagrees with")) << r.err;
+    EXPECT_TRUE(contains(r.err, "S: expected (0.5, 1, 1), got (1, 1, 1)")) << r.err;
+    EXPECT_TRUE(contains(r.err, "not in your shader")) << r.err;
+}
+
 TEST(CheckCommand, ABrokenManifestNamesTheKey) {
     TempDir dir;
     const fs::path manifest = dir.write("exercises.json", R"({ "exercises": [ { "name": "x", "title": "X", "student": "a.glsl",

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
-#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
