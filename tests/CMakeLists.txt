@@ -14,6 +14,9 @@ function(whitted_test name)
   target_compile_definitions(${name} PRIVATE
     WHITTED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WHITTED_BINARY="$<TARGET_FILE:whitted>")
+  # Test code at -O1 compiles a third faster than at -O3 (build time is most
+  # of CI's, .ci/run); it drives whitted and the libraries, which stay optimised.
+  target_compile_options(${name} PRIVATE -O1)
   whitted_warnings(${name})
   set(labels "")
   if(T_GL)

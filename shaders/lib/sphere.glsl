@@ -44,13 +44,13 @@ bool sphere_roots(Ray ray, vec3 center, float radius,
     return true;
 }
 
-// Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
-// point, outward unit normal, and the bound on the point's distance from the
-// surface that offset_ray() needs.
-bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
-                        out float error) {
+// The nearest root of one sphere surface with t in (t_err, t_max): its
+// distance, and the vector rel from the centre to the point (l -/+ sqrt_disc
+// d, which keeps its bits at any distance). Enough to compare surfaces;
+// sphere_surface_hit() makes the rest of the hit from it.
+bool sphere_surface_root(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 rel) {
     float t_near, t_far, sqrt_disc, t_err;
-    vec3 l, rel;
+    vec3 l;
     if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return false;
     if (t_near > t_err && t_near < t_max) {
         t = t_near;
@@ -61,6 +61,13 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
     } else {
         return false;
     }
+    return true;
+}
+
+// The point, outward unit normal and the bound on the point's distance from
+// the surface (what offset_ray() needs) of the root at `rel` from the centre.
+void sphere_surface_hit(Ray ray, vec3 center, float radius, float t, vec3 rel, out vec3 p, out vec3 n,
+                        out float error) {
     n = safe_normalize(rel, ray.dir);  // rel / radius to a few ulps, at any distance
 #if NAIVE_NUMERICS
     p = ray.origin + t * ray.dir;  // the textbook hit point
@@ -75,6 +82,16 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
     p = center + radius * n;
     error = UNIT_ROUNDOFF * (8.0 * radius + dot(abs(n), abs(p)));
 #endif
+}
+
+// Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
+// point, outward unit normal, and the bound on the point's distance from the
+// surface that offset_ray() needs.
+bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
+                        out float error) {
+    vec3 rel;
+    if (!sphere_surface_root(ray, center, radius, t_max, t, rel)) return false;
+    sphere_surface_hit(ray, center, radius, t, rel, p, n, error);
     return true;
 }
 
