@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -15,6 +16,8 @@
 
 namespace whitted::gl {
 namespace {
+
+constexpr const char* kTracerFile = "whitted.frag.glsl";
 
 // An include names a file relative to the including file; failing that,
 // relative to the shader directory, so that a student's copy of an exercise
@@ -97,16 +100,32 @@ struct Assembler {
     }
 };
 
+// The prelude of the tracer `file` includes (lib/prelude.glsl beside that
+// whitted.frag.glsl), when it includes one and is not the tracer itself
+// (which includes its prelude first anyway).
+std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path& file) {
+    Assembler first;  // the program as written: which files it reads
+    first.out.names.push_back("<defines>");
+    first.add(file, display_path(file));
+    for (std::size_t k = 1; k < first.out.files.size(); ++k)
+        if (first.out.files[k].filename() == kTracerFile) return first.out.files[k].parent_path() / "lib" / "prelude.glsl";
+    return std::nullopt;
+}
+
 }  // namespace
 
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
                              const std::string& version_line, const std::vector<std::filesystem::path>& after) {
+    const std::optional<std::filesystem::path> tracer = tracer_prelude(file);
     Assembler a;
     a.out.names.push_back("<defines>");
     a.append(version_line, 0, 0);
     std::istringstream defines(prelude);
     std::string line;
     for (int n = 1; std::getline(defines, line); ++n) a.append(line, 0, n);
+    // An exercise's stage comes before the tracer it includes, and uses the
+    // types and the stages the prelude declares (docs/extending-the-shader.md).
+    if (tracer) a.add(*tracer, display_path(file));
     a.add(file, display_path(file));
     for (const auto& f : after) a.add(f, display_path(f));
     return std::move(a.out);

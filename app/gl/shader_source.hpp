@@ -30,6 +30,10 @@ struct ShaderSource {
 // a missing file, an include cycle or a malformed #include.
 // `after` files follow `file`, as if it included them at its end (the
 // checker's probe: a main() that calls a student's stage functions).
+// When `file` includes the tracer (a file named whitted.frag.glsl) without
+// being it, that tracer's lib/prelude.glsl comes first, after the defines:
+// an exercise's file holds its stage, then includes the tracer, and the
+// stage needs the types and the prototypes the prelude declares.
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
                              const std::string& version_line = "#version 330 core",
                              const std::vector<std::filesystem::path>& after = {});

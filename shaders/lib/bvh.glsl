@@ -2,6 +2,8 @@
 // the host builds (app/gl/sphere_bvh.cpp) in two buffer textures. This file
 // holds the walk; closest_hit.glsl and shadow.glsl test the leaves it yields.
 
+#ifndef WHITTED_OWN_BVH  // an exercise's file may bring its own (whitted.frag.glsl)
+
 #if USE_BVH
 // Deep enough for any tree the host builds (kBvhMaxDepth + 2): a depth-first
 // walk keeps at most one pending sibling per level.
@@ -51,3 +53,4 @@ bool bvh_next_leaf(Ray ray, vec3 inv_dir, float t_max, out int first, out int co
     return false;
 }
 #endif
+#endif  // WHITTED_OWN_BVH

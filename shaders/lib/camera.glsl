@@ -1,5 +1,7 @@
 // The spec's pinhole camera: the primary ray through a point of the image.
 
+#ifndef WHITTED_OWN_CAMERA  // an exercise's file may bring its own (whitted.frag.glsl)
+
 // (pixel.x, pixel.y) is the sample position in pixels, x to the right, y down
 // from the top row; the image plane spans ndc -1..1 on both axes.
 Ray primary_ray(vec2 pixel) {
@@ -7,3 +9,4 @@ Ray primary_ray(vec2 pixel) {
     vec3 dir = scene.cam_forward.xyz + ndc.x * scene.cam_right.xyz + ndc.y * scene.cam_up.xyz;
     return Ray(scene.cam_origin.xyz, normalize(dir));  // 0: positions are camera-relative
 }
+#endif  // WHITTED_OWN_CAMERA

@@ -1,5 +1,7 @@
 // The checkerboard floor: the plane y = height and the material of its cells.
 
+#ifndef WHITTED_OWN_CHECKER  // an exercise's file may bring its own (whitted.frag.glsl)
+
 #if HAS_CHECKER
 // Material of the board at p (camera-relative): floor(x/size) + floor(z/size)
 // even takes materials[0]. checker_phase holds the camera's world position
@@ -31,4 +33,4 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
     return true;
 }
 #endif
-
+#endif  // WHITTED_OWN_CHECKER

@@ -1,4 +1,5 @@
 // One sphere (and its inner surface) against the closest hit so far.
+#ifndef WHITTED_OWN_CLOSEST_HIT  // an exercise's file may bring its own (whitted.frag.glsl)
 void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found) {
     float t, error;
     vec3 p, n;
@@ -46,4 +47,4 @@ bool closest_hit(Ray ray, out Hit hit) {
 #endif
     return found;
 }
-
+#endif  // WHITTED_OWN_CLOSEST_HIT

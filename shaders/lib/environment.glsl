@@ -1,6 +1,8 @@
 // What a ray that hits nothing sees: the panorama, or the background colour.
 // (The bilinear lookup itself is lib/panorama.glsl.)
 
+#ifndef WHITTED_OWN_ENVIRONMENT  // an exercise's file may bring its own (whitted.frag.glsl)
+
 #if HAS_PANORAMA
 // Where direction d lands on the equirectangular panorama, in [0, 1]^2:
 // u = 0.5 + atan2(d.x, -d.z) / 2pi around the horizon, v = acos(d.y) / pi
@@ -26,3 +28,4 @@ vec3 environment(vec3 d) {
     return scene.background.rgb;
 #endif
 }
+#endif  // WHITTED_OWN_ENVIRONMENT

@@ -1,8 +1,20 @@
 // The pixel: the mean of an aa x aa grid of samples, each traced from the camera.
 // (`whitted check` builds its probes with WHITTED_PROBE: they bring their own
-// main(), shaders/exercises/probes/probe_main.glsl.)
-#ifndef WHITTED_PROBE
+// main(), shaders/exercises/probes/probe_main.glsl.) Two stages, each of
+// which an exercise's file may bring instead (whitted.frag.glsl): the
+// sample's position (WHITTED_OWN_SAMPLE_POSITION) and main() with its
+// uniforms and output (WHITTED_OWN_MAIN).
 
+#ifndef WHITTED_OWN_SAMPLE_POSITION
+// Where sample (a, b) of the aa x aa grid of `pixel` sits on the image plane,
+// in pixels (x to the right, y down): `offset` is where in its grid cell the
+// sample sits, (0.5, 0.5) for the centre.
+vec2 sample_position(ivec2 pixel, int a, int b, int aa, vec2 offset) {
+    return vec2(pixel) + (vec2(a, b) + offset) / float(aa);
+}
+#endif  // WHITTED_OWN_SAMPLE_POSITION
+
+#if !defined(WHITTED_PROBE) && !defined(WHITTED_OWN_MAIN)
 uniform ivec2 u_tile_origin;  // pixel of this tile's first fragment
 uniform int u_aa;             // aa x aa regular grid per pixel
 uniform vec2 u_sample_offset; // where in its grid cell each sample sits: 0.5 (the centre) for the
@@ -21,8 +33,9 @@ void main() {
     bool cut_short = false;
 #if SINGLE_SAMPLE
     // The host's program for one sample a pixel (aa 1): the same sample as
-    // the loops below would take, without them. llvmpipe runs a loop around
-    // trace() 15-25% slower even when it turns once.
+    // the loops below would take, sample_position(ij, 0, 0, 1, u_sample_offset),
+    // without them. llvmpipe runs a loop around trace() 15-25% slower even
+    // when it turns once.
     COUNT_RAY(RAYS_PRIMARY);
     sum = trace(primary_ray(vec2(ij) + u_sample_offset), 1.0);
     cut_short = tree_cut_short();
@@ -30,9 +43,8 @@ void main() {
     int samples = 0;
     for (int a = 0; a < u_aa; ++a) {
         for (int b = 0; b < u_aa; ++b) {
-            vec2 offset = (vec2(a, b) + u_sample_offset) / float(u_aa);
             COUNT_RAY(RAYS_PRIMARY);
-            sum += trace(primary_ray(vec2(ij) + offset), 1.0);
+            sum += trace(primary_ray(sample_position(ij, a, b, u_aa, u_sample_offset)), 1.0);
             cut_short = cut_short || tree_cut_short();
             ++samples;
         }

@@ -3,6 +3,8 @@
 // uses only a few bits for the weights, which would not match the
 // double-precision reference. u wraps around; v clamps at the poles.
 
+#ifndef WHITTED_OWN_PANORAMA  // an exercise's file may bring its own (whitted.frag.glsl)
+
 #if HAS_PANORAMA
 vec3 panorama_texels(vec2 uv) {
     ivec2 size = textureSize(u_panorama, 0);
@@ -21,3 +23,4 @@ vec3 panorama_texels(vec2 uv) {
     return mix(top, bottom, f.y);
 }
 #endif
+#endif  // WHITTED_OWN_PANORAMA

@@ -1,5 +1,7 @@
 // Refraction: Snell's law and the indices on both sides of a surface.
 
+#ifndef WHITTED_OWN_REFRACTION  // an exercise's file may bring its own (whitted.frag.glsl)
+
 // The indices a ray crosses at a hit: eta_i of the medium it travels in,
 // eta_t of the one it enters, and the unit normal Nt on the incoming side.
 // `entering` is dot(d, Ng) < 0; mu is the index the ray carries.
@@ -31,3 +33,4 @@ bool refract_dir(vec3 d, vec3 N, float eta_i, float eta_t, out vec3 T) {
     T = safe_normalize(eta * d - (eta * cos_i + sqrt(k)) * N, d);
     return true;
 }
+#endif  // WHITTED_OWN_REFRACTION

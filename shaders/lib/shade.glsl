@@ -4,7 +4,8 @@
 //   I_D = ka Ia + sum_l S_l I_l (kd max(0, N.L) + ks max(0, R_L.V)^shininess)
 //
 // N faces the incoming ray, V = -d, R_L = 2 (N.L) N - L.
-
+#ifndef WHITTED_OWN_SHADE  // an exercise's file may bring its own (whitted.frag.glsl)
+#ifndef WHITTED_HEADLIGHT
 float phong_specular(float r_dot_v, float shininess) {
     // pow(0, 0) is undefined in GLSL; the model takes x^0 = 1.
     // R_L.V is clamped to 1 as well: rounding can exceed it, and x^200 amplifies that.
@@ -36,3 +37,13 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
     }
     return color;
 }
+#else
+// Exercise 1's shading (WHITTED_HEADLIGHT): no lights yet, only a lamp on
+// the camera. A surface is as bright as it faces the viewer, kd * max(0, N.V),
+// which shows both where the closest hit is and whether its normal points
+// the right way.
+vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
+    return m.kd * max(0.0, dot(N, -d));
+}
+#endif  // WHITTED_HEADLIGHT
+#endif  // WHITTED_OWN_SHADE

@@ -1,5 +1,7 @@
 // Shadow rays: how much of a light reaches a point.
 
+#ifndef WHITTED_OWN_SHADOW  // an exercise's file may bring its own (whitted.frag.glsl)
+
 // Multiplies s by the kt of every crossing of the sphere's surfaces on the
 // segment (0, dist). True when that settles the shadow: s is 0 (an opaque
 // occluder), or the course model's 0.2 after any crossing.
@@ -62,3 +64,4 @@ vec3 shadow_factor(Ray ray, float dist) {
 #endif
     return s;
 }
+#endif  // WHITTED_OWN_SHADOW

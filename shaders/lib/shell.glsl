@@ -2,6 +2,8 @@
 // inner one (inner_radius, 0 for a solid sphere), with air in the cavity.
 // The outer surface is an ordinary sphere; this file adds the inner one.
 
+#ifndef WHITTED_OWN_SHELL  // an exercise's file may bring its own (whitted.frag.glsl)
+
 #if HAS_SHELLS
 // The inner surface of sphere s as a candidate closest hit: replaces `hit`
 // (and returns true) when it is nearer than hit.t. Its normal points away
@@ -23,3 +25,4 @@ int inner_crossings(Ray ray, Sphere s, float dist) {
     return inner > 0.0 ? sphere_crossings(ray, s.center, inner, dist) : 0;
 }
 #endif
+#endif  // WHITTED_OWN_SHELL

@@ -1,6 +1,8 @@
 // Ray-sphere intersection: the roots, the closest hit of one surface, and
 // the crossings a shadow segment makes.
 
+#ifndef WHITTED_OWN_SPHERE  // an exercise's file may bring its own (whitted.frag.glsl)
+
 // The two roots of a unit-direction ray against a sphere, computed the
 // stable way (Ray Tracing Gems, ch. 7): the discriminant from the closest-
 // approach vector l (Hearn and Baker), so a small or distant sphere keeps its
@@ -85,4 +87,4 @@ int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
     if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return 0;
     return int(t_near > t_err && t_near < t_max) + int(t_far > t_err && t_far < t_max);
 }
-
+#endif  // WHITTED_OWN_SPHERE

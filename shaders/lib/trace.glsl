@@ -9,6 +9,8 @@
 // at most one sibling pending per level above it, so MAX_DEPTH + 1 entries
 // always suffice: the stack cannot overflow.
 
+#ifndef WHITTED_OWN_TRACE  // an exercise's file may bring its own (whitted.frag.glsl)
+
 const int STACK_SIZE = MAX_DEPTH + 1;
 
 // Every node has at most two children, so a tree has at most
@@ -139,3 +141,4 @@ vec3 trace(Ray primary, float mu) {
     }
     return color;
 }
+#endif  // WHITTED_OWN_TRACE

@@ -1,0 +1,81 @@
+// What every stage sees: the scene block, the types, the ray counters, and a
+// prototype of every stage function, so that a stage may call a stage that
+// comes after it in whitted.frag.glsl. The host puts this file in front of
+// any program that includes the tracer (app/gl/shader_source.cpp): an
+// exercise's file holds its stage first and includes the tracer last, and
+// its code needs Ray, Hit and scene before that (docs/extending-the-shader.md,
+// "Replacing a stage"). The tracer includes it too; the guard keeps one copy.
+//
+// A prototype of a function that no program defines is harmless as long as
+// nothing calls it: an exercise that brings its own closest_hit() leaves
+// closest_sphere_hit() declared and undefined, and nothing calls that.
+// Each prototype sits under the same feature test as its definition.
+#ifndef WHITTED_PRELUDE
+#define WHITTED_PRELUDE 1
+
+#include "scene.glsl"        // the scene's uniform block, Material, Sphere, Light
+#include "ray.glsl"          // Ray, Hit, offsets
+#include "stats.glsl"        // ray counters (render --stats)
+
+// lib/sphere.glsl (exercise 1)
+bool sphere_roots(Ray ray, vec3 center, float radius,
+                  out float t_near, out float t_far, out vec3 l, out float sqrt_disc, out float t_err);
+bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
+                        out float error);
+int sphere_crossings(Ray ray, vec3 center, float radius, float t_max);
+
+// lib/checker.glsl (exercise 4)
+#if HAS_CHECKER
+int checker_material(vec3 p);
+bool hit_checker(Ray ray, float t_max, out float t, out vec3 p);
+#endif
+
+// lib/shell.glsl (exercise 7)
+#if HAS_SHELLS
+bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit);
+int inner_crossings(Ray ray, Sphere s, float dist);
+#endif
+
+// lib/bvh.glsl
+#if USE_BVH
+Sphere bvh_sphere(int i);
+vec3 bvh_inverse_dir(vec3 d);
+bool hit_box(vec3 origin, vec3 inv_dir, vec3 lo, vec3 hi, float t_max);
+void bvh_begin();
+bool bvh_next_leaf(Ray ray, vec3 inv_dir, float t_max, out int first, out int count);
+#endif
+
+// lib/closest_hit.glsl (exercise 1)
+void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout bool found);
+bool closest_hit(Ray ray, out Hit hit);
+
+// lib/shadow.glsl (exercise 3)
+bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s);
+vec3 shadow_factor(Ray ray, float dist);
+
+// lib/panorama.glsl
+#if HAS_PANORAMA
+vec3 panorama_texels(vec2 uv);
+#endif
+
+// lib/environment.glsl (exercise 4)
+vec3 environment(vec3 d);
+
+// lib/shade.glsl (exercise 2)
+float phong_specular(float r_dot_v, float shininess);
+vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m);
+
+// lib/refraction.glsl (exercise 6)
+void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out float eta_t, out vec3 Nt);
+bool refract_dir(vec3 d, vec3 N, float eta_i, float eta_t, out vec3 T);
+
+// lib/trace.glsl (exercises 5, 6)
+bool tree_cut_short();
+vec3 trace(Ray primary, float mu);
+
+// lib/camera.glsl (exercise 1)
+Ray primary_ray(vec2 pixel);
+
+// lib/main.glsl (exercise 8)
+vec2 sample_position(ivec2 pixel, int a, int b, int aa, vec2 offset);
+#endif
