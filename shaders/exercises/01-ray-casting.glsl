@@ -18,11 +18,13 @@
 //
 // Run it:   whitted view scenes/exercises/spheres.json --shader THIS_FILE --depth 0
 // Check it: whitted check 1 THIS_FILE
-// Everything else is the tracer's own code, in shaders/lib/.
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_HEADLIGHT        // the given shading: a lamp on the camera
+#define WHITTED_OWN_CAMERA       // primary_ray(), below
+#define WHITTED_OWN_SPHERE       // hit_sphere_surface()
+#define WHITTED_OWN_CLOSEST_HIT  // closest_hit()
 
 // ------------------------------------------------------------ your code --
 
@@ -60,9 +62,5 @@ bool closest_hit(Ray ray, out Hit hit) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "exercises/support/headlight.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/main.glsl"
+// Everything else is the tracer's own code (shaders/whitted.frag.glsl).
+#include "whitted.frag.glsl"

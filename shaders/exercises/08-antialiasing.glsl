@@ -7,28 +7,18 @@
 //   colour = the sum of trace(primary_ray(sample), 1.0) / (aa * aa)
 //
 // (u_sample_offset is 0.5, 0.5 here; the viewer moves it to refine the
-// picture progressively: (vec2(a, b) + u_sample_offset) / aa is the sample.)
-// The pixel (i, j) of this fragment is u_tile_origin + ivec2(gl_FragCoord.xy):
-// x to the right, y down from the top row.
+// picture progressively: pixel + (vec2(a, b) + u_sample_offset) / aa is the
+// sample.) The pixel (i, j) of this fragment is
+// u_tile_origin + ivec2(gl_FragCoord.xy): x to the right, y down from the
+// top row.
 //
 // Run it:   whitted view scenes/seed.json --shader THIS_FILE --aa 4
 // Check it: whitted check 8 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "lib/shade.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_SAMPLE_POSITION  // sample_position(), below
+#define WHITTED_OWN_MAIN             // main(), its uniforms and its output
 
 uniform ivec2 u_tile_origin;
 uniform int u_aa;
@@ -37,11 +27,22 @@ out vec4 frag_color;
 
 // ------------------------------------------------------------ your code --
 
+// Where sample (a, b) of the aa x aa grid of `pixel` sits, in pixels:
+// `offset` is where in its cell of the grid the sample sits, (0.5, 0.5) for
+// the cell's centre (main() passes u_sample_offset).
+vec2 sample_position(ivec2 pixel, int a, int b, int aa, vec2 offset) {
+    return vec2(pixel) + vec2(0.5);  // TODO: the sample, not the pixel's centre
+}
+
 void main() {
     ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
-    // TODO: the aa x aa samples and their mean.
-    vec3 color = trace(primary_ray(vec2(ij) + vec2(0.5)), 1.0);
+    // TODO: the aa x aa samples, each at sample_position(ij, a, b, u_aa,
+    // u_sample_offset), and their mean.
+    vec3 color = trace(primary_ray(sample_position(ij, 0, 0, u_aa, u_sample_offset)), 1.0);
     frag_color = vec4(color, 1.0);
 }
 
 // ----------------------------------------------------- end of your code --
+
+// Everything else is the tracer's own code (shaders/whitted.frag.glsl).
+#include "whitted.frag.glsl"

@@ -1,15 +1,10 @@
 // Exercise 4, an alternative solution: the header's formulas written as they
 // stand (see environment() below).
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/panorama.glsl"
+
+// The tracer takes environment() from this file instead of its own.
+#define WHITTED_OWN_ENVIRONMENT  // environment(), below
 
 // ------------------------------------------------------------ your code --
-
-// The board as the tracer has it (lib/checker.glsl).
-#include "lib/checker.glsl"
 
 // The panorama with v = acos(d.y) / pi as the header writes it. The tracer
 // computes the same angle as atan(|d.xz|, d.y), which llvmpipe evaluates
@@ -28,12 +23,5 @@ vec3 environment(vec3 d) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/shade.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+// Everything else, the board included, is the tracer's own.
+#include "../../whitted.frag.glsl"

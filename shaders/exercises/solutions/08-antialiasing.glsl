@@ -1,2 +1,3 @@
-// Exercise 8, solution: the tracer's own main() (shaders/lib/main.glsl).
+// Exercise 8, solution: the tracer's own sample_position() and main()
+// (shaders/lib/main.glsl).
 #include "../../whitted.frag.glsl"
