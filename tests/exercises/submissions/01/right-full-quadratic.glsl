@@ -20,9 +20,12 @@
 // Check it: whitted check 1 THIS_FILE
 // Everything else is the tracer's own code, in shaders/lib/.
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_HEADLIGHT
+#define WHITTED_OWN_CAMERA
+#define WHITTED_OWN_SPHERE
+#define WHITTED_OWN_CLOSEST_HIT
 
 // ------------------------------------------------------------ your code --
 
@@ -81,9 +84,4 @@ bool closest_hit(Ray ray, out Hit hit) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "exercises/support/headlight.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

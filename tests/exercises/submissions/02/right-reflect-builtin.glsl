@@ -20,17 +20,9 @@
 // Run it:   whitted view scenes/exercises/phong.json --shader THIS_FILE --depth 0
 // Check it: whitted check 2 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_SHADE
 
 // ------------------------------------------------------------ your code --
 
@@ -65,7 +57,4 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

@@ -21,14 +21,9 @@
 // Run it:   whitted view scenes/exercises/shadows.json --shader THIS_FILE --depth 0
 // Check it: whitted check 3 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_SHADOW
 
 // ------------------------------------------------------------ your code --
 
@@ -53,10 +48,4 @@ vec3 shadow_factor(Ray ray, float dist) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "lib/shade.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

@@ -25,11 +25,10 @@
 //           whitted view scenes/exercises/panorama.json --shader THIS_FILE --depth 0
 // Check it: whitted check 4 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/panorama.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_CHECKER
+#define WHITTED_OWN_ENVIRONMENT
 
 // ------------------------------------------------------------ your code --
 
@@ -75,12 +74,4 @@ vec3 environment(vec3 d) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/shade.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

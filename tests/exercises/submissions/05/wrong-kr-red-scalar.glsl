@@ -23,18 +23,9 @@
 // Run it:   whitted view scenes/exercises/mirrors.json --shader THIS_FILE
 // Check it: whitted check 5 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "lib/shade.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_TRACE
 
 // ------------------------------------------------------------ your code --
 
@@ -84,5 +75,4 @@ vec3 trace(Ray primary, float mu) {
 // main() asks whether a ray tree was cut short: rays left on your stack.
 bool tree_cut_short() { return top > 0; }
 
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

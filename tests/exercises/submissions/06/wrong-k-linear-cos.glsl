@@ -21,18 +21,9 @@
 // Run it:   whitted view scenes/exercises/glass.json --shader THIS_FILE
 // Check it: whitted check 6 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "lib/shade.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_REFRACTION
 
 // ------------------------------------------------------------ your code --
 
@@ -53,6 +44,4 @@ bool refract_dir(vec3 d, vec3 N, float eta_i, float eta_t, out vec3 T) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

@@ -16,11 +16,9 @@
 // Run it:   whitted view scenes/exercises/shells.json --shader THIS_FILE
 // Check it: whitted check 7 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_SHELL
 
 // ------------------------------------------------------------ your code --
 
@@ -43,13 +41,4 @@ int inner_crossings(Ray ray, Sphere s, float dist) {
 
 // ----------------------------------------------------- end of your code --
 
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "lib/shade.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
-#include "lib/main.glsl"
+#include "whitted.frag.glsl"

@@ -14,21 +14,9 @@
 // Run it:   whitted view scenes/seed.json --shader THIS_FILE --aa 4
 // Check it: whitted check 8 THIS_FILE
 
-#include "lib/scene.glsl"
-#include "lib/ray.glsl"
-#include "lib/stats.glsl"
-#include "lib/sphere.glsl"
-#include "lib/checker.glsl"
-#include "lib/shell.glsl"
-#include "lib/bvh.glsl"
-#include "lib/closest_hit.glsl"
-#include "lib/shadow.glsl"
-#include "lib/panorama.glsl"
-#include "lib/environment.glsl"
-#include "lib/shade.glsl"
-#include "lib/refraction.glsl"
-#include "lib/trace.glsl"
-#include "lib/camera.glsl"
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_MAIN
 
 uniform ivec2 u_tile_origin;
 uniform int u_aa;
@@ -49,3 +37,5 @@ void main() {
 }
 
 // ----------------------------------------------------- end of your code --
+
+#include "whitted.frag.glsl"
