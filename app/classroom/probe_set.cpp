@@ -201,7 +201,10 @@ Scene probe_scene(const ProbeFunction& f) {
 std::string probe_defines(const ProbeFunction& f) {
     std::ostringstream s;
     const std::size_t n = f.cases.size() * f.args.size();
+    // A stage that is main() itself (exercise 8) becomes an ordinary function
+    // the probe does not call: probe_main.glsl #undefs main for its own.
     s << "#define WHITTED_PROBE 1\n"
+      << "#define main whitted_stage_main\n"
       << "#define PROBE_CASES " << f.cases.size() << "\n"
       << "#define PROBE_ARGS " << f.args.size() << "\n"
       << "#define PROBE_ROWS " << f.results.size() << "\n"

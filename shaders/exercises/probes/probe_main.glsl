@@ -9,9 +9,15 @@
 // (included before this one) turns the arguments into a call:
 //   void run_probe(vec4 arg[PROBE_ARGS], out vec3 result[PROBE_ROWS])
 
+// An exercise whose stage is main() itself (exercise 8, WHITTED_OWN_MAIN)
+// declares these in its header; its main() is then an ordinary function,
+// renamed by the host's probe defines (app/classroom/probe_set.cpp).
+#ifndef WHITTED_OWN_MAIN
 uniform ivec2 u_tile_origin;  // pixel of this tile's first fragment
 out vec4 frag_color;
+#endif
 
+#undef main
 void main() {
     ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
     vec4 arg[PROBE_ARGS];
