@@ -12,7 +12,7 @@
 // sees the scene and the types (docs/extending-the-shader.md).
 
 #include "lib/prelude.glsl"      // scene block, Ray/Hit, stats, prototypes
-#include "lib/sphere.glsl"       // WHITTED_OWN_SPHERE       ray-sphere roots            (exercise 1)
+#include "lib/sphere.glsl"       // WHITTED_OWN_SPHERE       hit_sphere_surface()        (exercise 1)
 #include "lib/checker.glsl"      // WHITTED_OWN_CHECKER      the checkerboard floor      (exercise 4)
 #include "lib/shell.glsl"        // WHITTED_OWN_SHELL        a hollow sphere's inside    (exercise 7)
 #include "lib/bvh.glsl"          // WHITTED_OWN_BVH          the sphere hierarchy's boxes (many spheres)

@@ -1,8 +1,6 @@
 // Ray-sphere intersection: the roots, the closest hit of one surface, and
 // the crossings a shadow segment makes.
 
-#ifndef WHITTED_OWN_SPHERE  // an exercise's file may bring its own (whitted.frag.glsl)
-
 // The two roots of a unit-direction ray against a sphere, computed the
 // stable way (Ray Tracing Gems, ch. 7): the discriminant from the closest-
 // approach vector l (Hearn and Baker), so a small or distant sphere keeps its
@@ -46,6 +44,10 @@ bool sphere_roots(Ray ray, vec3 center, float radius,
     return true;
 }
 
+// WHITTED_OWN_SPHERE: an exercise's file brings its own hit_sphere_surface()
+// (exercise 1); sphere_roots() and sphere_crossings(), which the shadows use,
+// stay the tracer's (whitted.frag.glsl).
+#ifndef WHITTED_OWN_SPHERE
 // Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
 // point, outward unit normal, and the bound on the point's distance from the
 // surface that offset_ray() needs.
@@ -79,6 +81,7 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
 #endif
     return true;
 }
+#endif  // WHITTED_OWN_SPHERE
 
 // How many times a straight segment (0, t_max) crosses one sphere surface.
 int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
@@ -87,4 +90,3 @@ int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
     if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return 0;
     return int(t_near > t_err && t_near < t_max) + int(t_far > t_err && t_far < t_max);
 }
-#endif  // WHITTED_OWN_SPHERE
