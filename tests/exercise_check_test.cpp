@@ -7,6 +7,7 @@
 #include <cctype>
 #include <filesystem>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,73 @@ TEST_P(Exercise, SolutionPassesAndWritesTheImages) {
 
 INSTANTIATE_TEST_SUITE_P(Exercises, Exercise, ::testing::ValuesIn(exercises()),
                          [](const auto& p) { return "ex" + std::to_string(p.param.number); });
+
+// ---- one include, one stage (issue 12, item 6) ----
+
+// Every exercise file and every solution holds exactly one #include, the
+// tracer's, after the student's code: the include order is written only in
+// shaders/whitted.frag.glsl.
+TEST(OneInclude, EveryExerciseAndSolutionIncludesOnlyTheTracerOnceAfterItsCode) {
+    const std::regex include_re(R"(^\s*#\s*include\s*(.*)$)");
+    std::size_t files = 0;
+    for (const fs::path& dir : {kExercises, kExercises / "solutions"})
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            if (entry.path().extension() != ".glsl") continue;
+            ++files;
+            const std::string text = read_file(entry.path());
+            std::vector<std::string> includes;
+            std::size_t last_include = 0, offset = 0;
+            std::istringstream in(text);
+            for (std::string line; std::getline(in, line); offset += line.size() + 1) {
+                std::smatch m;
+                if (std::regex_match(line, m, include_re)) {
+                    includes.push_back(m[1].str());
+                    last_include = offset;
+                }
+            }
+            ASSERT_EQ(includes.size(), 1u) << entry.path() << " holds " << includes.size() << " #include lines";
+            EXPECT_TRUE(std::regex_match(includes[0], std::regex(R"re("(\.\./\.\./)?whitted\.frag\.glsl")re"))) << entry.path() << ": " << includes[0];
+            const auto end_of_code = text.find("end of your code");
+            if (end_of_code != std::string::npos) {
+                EXPECT_GT(last_include, end_of_code) << entry.path();
+            }
+        }
+    EXPECT_EQ(files, 17u);  // 8 exercises, 9 solutions
+}
+
+// A file that defines a stage's WHITTED_OWN_ macro and the stage replaces
+// the tracer's: here a direct light of one flat colour, which the tracer's
+// Phong shading never gives, and which stages after it (trace()) use.
+TEST(OneInclude, AStageInTheStudentsFileReplacesTheTracersOwn) {
+    TempDir dir;
+    const fs::path mine = dir.write("flat.glsl",
+                                    "#define WHITTED_OWN_SHADE\n"
+                                    "vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) { return vec3(0.25, 0.5, 1.0); }\n"
+                                    "#include \"whitted.frag.glsl\"\n");
+    const fs::path scene = kSource / "scenes" / "exercises" / "phong.json";
+    auto render = [&](const std::vector<std::string>& shader, const std::string& out) {
+        std::vector<std::string> args{"render", scene.string(), "--width", "40", "--height", "30", "--depth", "0", "-o", (dir / out).string()};
+        args.insert(args.end(), shader.begin(), shader.end());
+        const Result r = whitted(args);
+        EXPECT_EQ(r.status, 0) << r.out << r.err;
+        return whitted::read_image(dir / out);
+    };
+    const whitted::Image yours = render({"--shader", mine.string()}, "flat.exr");
+    const whitted::Image tracer = render({}, "tracer.exr");
+    ASSERT_EQ(yours.rgb.size(), tracer.rgb.size());
+    std::size_t flat = 0, tracer_flat = 0, differ = 0;
+    for (std::size_t i = 0; i + 2 < yours.rgb.size(); i += 3) {
+        auto is_flat = [&](const whitted::Image& im) {
+            return im.rgb[i] == 0.25f && im.rgb[i + 1] == 0.5f && im.rgb[i + 2] == 1.0f;
+        };
+        flat += is_flat(yours);
+        tracer_flat += is_flat(tracer);
+        differ += yours.rgb[i] != tracer.rgb[i] || yours.rgb[i + 1] != tracer.rgb[i + 1] || yours.rgb[i + 2] != tracer.rgb[i + 2];
+    }
+    EXPECT_GT(flat, yours.rgb.size() / 3 / 10) << "the file's direct_light() was not used";
+    EXPECT_EQ(tracer_flat, 0u);
+    EXPECT_EQ(differ, flat) << "only the surfaces' pixels change; the sky is the tracer's environment()";
+}
 
 // ---- plausible wrong solutions ----
 
