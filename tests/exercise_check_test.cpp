@@ -271,9 +271,13 @@ INSTANTIATE_TEST_SUITE_P(Submissions, StudentSubmission, ::testing::ValuesIn(sub
 
 // ---- shaders that cannot be compared ----
 
-// Exercise 8's student file with its main() replaced.
+// Exercise 8's student file with its main() replaced, and its
+// sample_position() written (the probe of a stub's would fail first).
 std::string exercise8_with_main(const std::string& main_body) {
     std::string text = read_file(kExercises / "08-antialiasing.glsl");
+    const std::string todo = "return vec2(pixel) + vec2(0.5);  // TODO: the sample, not the pixel's centre";
+    EXPECT_NE(text.find(todo), std::string::npos);
+    text.replace(text.find(todo), todo.size(), "return vec2(pixel) + (vec2(a, b) + offset) / float(aa);");
     const auto at = text.find("void main() {");
     EXPECT_NE(at, std::string::npos);
     const auto end = text.find("\n}\n", at);
