@@ -44,14 +44,13 @@ using whitted::test::whitted;
 const fs::path kSource = WHITTED_SOURCE_DIR;
 const fs::path kExercises = kSource / "shaders" / "exercises";
 
-// A solution as a student hands it in: its includes relative to the
-// solutions folder ("../../lib/sphere.glsl") become the student files'
-// ("lib/sphere.glsl"), which resolve in the shader directory from anywhere.
+// A solution as a student hands it in: its include relative to the
+// solutions folder ("../../whitted.frag.glsl") becomes the student files'
+// ("whitted.frag.glsl"), which resolves in the shader directory from anywhere.
 std::string solution(const std::string& id) {
     std::string text = read_file(kExercises / "solutions" / (id + ".glsl"));
-    for (const auto& [from, to] : {std::pair<std::string, std::string>{"#include \"../../", "#include \""},
-                                   {"#include \"../support/", "#include \"exercises/support/"}})
-        for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at)) text.replace(at, from.size(), to);
+    const std::string from = "#include \"../../", to = "#include \"";
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at)) text.replace(at, from.size(), to);
     return text;
 }
 std::string stub(const std::string& id) { return read_file(kExercises / (id + ".glsl")); }

@@ -180,11 +180,12 @@ class Stress(Sub):
 
 
 def student_text(ctx):
-    """Exercise 1's solution as a student would hand it in: its includes
-    rewritten to the shader-directory form (lib/...) that works from anywhere."""
+    """Exercise 1's solution as a student would hand it in: its include of
+    the tracer rewritten to the shader-directory form ("whitted.frag.glsl")
+    that works from anywhere."""
     with open(ctx.src("shaders", "exercises", "solutions", "01-ray-casting.glsl")) as f:
         text = f.read()
-    return text.replace('"../../lib/', '"lib/').replace('"../support/', '"exercises/support/')
+    return text.replace('"../../', '"')
 
 
 def manifest_text(ctx, scene=None, solution=None, student="student.glsl"):
