@@ -74,7 +74,7 @@ Runner add_exercise_command(CLI::App& app) {
 
         const std::string file = shell_word(gl::display_path(target));
         std::cout << "copied exercise " << e.number << ", " << printable(e.title) << ", to " << printable(gl::display_path(target))
-                  << "\n(its #include lines find the tracer's library in " << printable(gl::display_path(gl::shader_dir()))
+                  << "\n(its #include line finds the tracer in " << printable(gl::display_path(gl::shader_dir()))
                   << ", the program's shader directory)\n\nview it, in each scene the checker renders:\n";
         // One command per scene and overrides; under it, the views it shows.
         std::vector<std::pair<std::string, std::string>> commands;
