@@ -19,7 +19,7 @@ GLuint compile(GLenum stage, const ShaderSource& src) {
     std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
     glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
     glDeleteShader(shader);
-    std::string main_file = src.names.size() > 1 ? src.names[1] : "shader";
+    std::string main_file = !src.name.empty() ? src.name : src.names.size() > 1 ? src.names[1] : "shader";
     throw InputError(main_file + ": the shader does not compile:\n" + map_info_log(log.data(), src));
 }
 
@@ -48,7 +48,7 @@ Program::Program(const ShaderSource& vertex, const ShaderSource& fragment) {
         glGetProgramInfoLog(id_, static_cast<GLsizei>(log.size()), nullptr, log.data());
         glDeleteProgram(id_);
         id_ = 0;
-        std::string main_file = fragment.names.size() > 1 ? fragment.names[1] : "shader";
+        std::string main_file = !fragment.name.empty() ? fragment.name : fragment.names.size() > 1 ? fragment.names[1] : "shader";
         throw InputError(main_file + ": the program does not link:\n" + map_info_log(log.data(), fragment));
     }
 }

@@ -127,6 +127,7 @@ ShaderSource assemble_shader(const std::filesystem::path& file, const std::strin
     // types and the stages the prelude declares (docs/extending-the-shader.md).
     if (tracer) a.add(*tracer, display_path(file));
     a.add(file, display_path(file));
+    a.out.name = display_path(file);
     for (const auto& f : after) a.add(f, display_path(f));
     return std::move(a.out);
 }

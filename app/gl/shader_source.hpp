@@ -15,6 +15,7 @@ struct SourceLine {
 };
 
 struct ShaderSource {
+    std::string name;                         // the file assembled, for messages (not the prelude before it)
     std::string text;                         // what glShaderSource receives
     std::vector<std::string> names;           // names[0] = "<defines>", then every file, in include order
     std::vector<SourceLine> lines;            // lines[k]: where line k + 1 of `text` came from
