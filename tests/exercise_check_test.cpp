@@ -296,6 +296,10 @@ TEST(CheckProblems, ACompileErrorIsShownWithTheStudentsFileAndLine) {
     EXPECT_TRUE(contains(r.out, "FAIL  ")) << r.out;
     EXPECT_TRUE(contains(r.out, "does not compile")) << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("mine\\.glsl:[0-9]+:[0-9]+: error"))) << r.out;
+    // The program is named by the student's file, not by the tracer's
+    // prelude the host put in front of it.
+    EXPECT_TRUE(contains(r.out, "mine.glsl: the shader does not compile")) << r.out;
+    EXPECT_FALSE(contains(r.out, "prelude.glsl: the shader")) << r.out;
 }
 
 TEST(CheckProblems, AnEndlessLoopIsStoppedAndNamed) {
