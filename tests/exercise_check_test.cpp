@@ -105,6 +105,7 @@ INSTANTIATE_TEST_SUITE_P(Exercises, Exercise, ::testing::ValuesIn(exercises()),
 
 // ---- one include, one stage (issue 12, item 6) ----
 
+
 // Every exercise file and every solution holds exactly one #include, the
 // tracer's, after the student's code: the include order is written only in
 // shaders/whitted.frag.glsl.
@@ -134,6 +135,26 @@ TEST(OneInclude, EveryExerciseAndSolutionIncludesOnlyTheTracerOnceAfterItsCode) 
             }
         }
     EXPECT_EQ(files, 17u);  // 8 exercises, 9 solutions
+}
+
+// The class's submissions, converted by scripts/one-include.py (only their
+// include lines changed), are in the same form.
+TEST(OneInclude, EverySubmissionIncludesOnlyTheTracerOnce) {
+    const std::regex include_re(R"(^\s*#\s*include\s*(.*)$)");
+    std::size_t files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(kSource / "tests" / "exercises" / "submissions")) {
+        if (entry.path().extension() != ".glsl") continue;
+        ++files;
+        std::istringstream in(read_file(entry.path()));
+        std::vector<std::string> includes;
+        for (std::string line; std::getline(in, line);) {
+            std::smatch m;
+            if (std::regex_match(line, m, include_re)) includes.push_back(m[1].str());
+        }
+        ASSERT_EQ(includes.size(), 1u) << entry.path();
+        EXPECT_EQ(includes[0], "\"whitted.frag.glsl\"") << entry.path();
+    }
+    EXPECT_EQ(files, read_json(kSource / "tests" / "exercises" / "submissions.json")["submissions"].size());
 }
 
 // A file that defines a stage's WHITTED_OWN_ macro and the stage replaces
