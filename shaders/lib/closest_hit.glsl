@@ -1,3 +1,4 @@
+#ifndef WHITTED_OWN_CLOSEST_HIT  // an exercise's file may bring its own (whitted.frag.glsl)
 // The nearest outer sphere surface so far, kept as its root only: the rest
 // of its Hit (a normalisation, the re-projection, the error bound, the
 // material's index) is made once, for the surface that stays nearest, not
@@ -71,4 +72,4 @@ bool closest_hit(Ray ray, out Hit hit) {
     if (outer.pending) finish_outer_hit(ray, outer, hit);
     return found;
 }
-
+#endif  // WHITTED_OWN_CLOSEST_HIT

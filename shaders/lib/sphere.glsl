@@ -84,6 +84,11 @@ void sphere_surface_hit(Ray ray, vec3 center, float radius, float t, vec3 rel, o
 #endif
 }
 
+// WHITTED_OWN_SPHERE: an exercise's file brings its own hit_sphere_surface()
+// (exercise 1); sphere_roots(), the two functions above (the tracer's closest
+// hit uses them) and sphere_crossings(), which the shadows use, stay the
+// tracer's (whitted.frag.glsl).
+#ifndef WHITTED_OWN_SPHERE
 // Closest hit with t in (t_err, t_max) of one sphere surface: its distance,
 // point, outward unit normal, and the bound on the point's distance from the
 // surface that offset_ray() needs.
@@ -94,6 +99,7 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
     sphere_surface_hit(ray, center, radius, t, rel, p, n, error);
     return true;
 }
+#endif  // WHITTED_OWN_SPHERE
 
 // How many times a straight segment (0, t_max) crosses one sphere surface.
 int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
@@ -102,4 +108,3 @@ int sphere_crossings(Ray ray, vec3 center, float radius, float t_max) {
     if (!sphere_roots(ray, center, radius, t_near, t_far, l, sqrt_disc, t_err)) return 0;
     return int(t_near > t_err && t_near < t_max) + int(t_far > t_err && t_far < t_max);
 }
-
