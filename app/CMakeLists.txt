@@ -11,6 +11,7 @@ add_library(whitted_core STATIC
   core/json_file.cpp
   core/scene_loader.cpp
   core/camera.cpp
+  core/secondary_ray_cells.cpp
   core/camera_orbit.cpp
   core/scene_writer.cpp
   core/image_io.cpp

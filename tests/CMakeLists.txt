@@ -87,6 +87,7 @@ whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench PREFIX bench
 add_dependencies(bench_test whitted)
 whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)
 # The speed-only program variants (the scene copy, its constants, the one-sample program) keep the bits.
+whitted_test(secondary_ray_cells_test secondary_ray_cells_test.cpp LIBS whitted_core PREFIX cells.)
 whitted_test(program_variants_test program_variants_test.cpp LIBS whitted_gl PREFIX variants. GL)
 
 # Issue 13: the hostile-input suite (tests/hostile/, docs/hardening.md): hundreds

@@ -1,9 +1,11 @@
 // The program variants that exist only for speed (docs/benchmark.md): the
-// per-pixel copy of the scene, the scene's constants compiled in, and the
-// one-sample program without the aa loops. Each must give the bits of the
-// program without it.
+// per-pixel copy of the scene, the scene's constants compiled in, the
+// one-sample program without the aa loops, and the depth-0 program in the
+// cells where no reflective or transparent surface is seen. Each must give
+// the bits of the program without it.
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <span>
 
 #include "gl/program_features.hpp"
@@ -27,16 +29,38 @@ struct Rendered {
     Image image;
 };
 
-Rendered render_with(const Scene& s, bool bake, bool specialize = true) {
+Rendered render_with(const Scene& s, bool bake, bool specialize = true, bool shallow_cells = true, int tile = 1024,
+                     double* shallow = nullptr) {
     gl_context();
     gl::PassOptions options;
     options.bake_scene = bake;
     options.specialize = specialize;
+    options.shallow_cells = shallow_cells;
     gl::RenderPass pass(s, options);
-    gl::Frame frame = gl::render_offscreen(pass);
+    gl::Frame frame = gl::render_offscreen(pass, tile);
     EXPECT_EQ(frame.truncated_pixels, 0u);
+    if (shallow) *shallow = pass.shallow_fraction();
     return {pass.features(), std::move(frame.image)};
 }
+
+// An RGBA32F framebuffer to draw a pass into, bound while it lives (the
+// surfaceless context's default framebuffer is incomplete).
+struct Target {
+    GLuint fbo = 0, tex = 0;
+    Target(int w, int h) {
+        glGenFramebuffers(1, &fbo);
+        glGenTextures(1, &tex);
+        glBindTexture(GL_TEXTURE_2D, tex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    }
+    ~Target() {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glDeleteFramebuffers(1, &fbo);
+        glDeleteTextures(1, &tex);
+    }
+};
 
 int channels_differing(const Image& a, const Image& b) {
     int n = 0;
@@ -76,7 +100,100 @@ TEST_P(Scenes, CopyAndOneSampleProgramGiveTheBitsOfTheGenericProgram) {
     EXPECT_EQ(channels_differing(fast.image, generic.image), 0);
 }
 
+// In one tile and in tiles that cut across the 16-pixel cells, one sample
+// and four a pixel.
+TEST_P(Scenes, DepthZeroCellsGiveTheBitsOfOneProgram) {
+    for (int aa : {1, 2}) {
+        Scene s = scene_file(GetParam(), 160, 120);
+        s.trace.aa = aa;
+        double shallow = -1.0;
+        const Rendered split = render_with(s, true, true, true, 1024, &shallow);
+        const Rendered tiled = render_with(s, true, true, true, 37);
+        const Rendered one = render_with(s, true, true, false);
+        EXPECT_EQ(channels_differing(split.image, one.image), 0) << "aa " << aa;
+        EXPECT_EQ(channels_differing(tiled.image, one.image), 0) << "aa " << aa << ", tiles of 37";
+        if (std::string(GetParam()) == "seed") {
+            EXPECT_GT(shallow, 0.5) << "the board and the sky around the seed's two spheres";
+            EXPECT_LT(shallow, 0.9);
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(, Scenes, ::testing::Values("seed", "courtyard", "nested"));
+
+// Random scenes, some with the eye inside a glass sphere, spheres at the
+// image's edges, behind the eye, huge and tiny, every kind of material: the
+// cells must never give a pixel that sees a mirror or glass the depth-0
+// program.
+TEST(DepthZeroCells, RandomScenesGiveTheBitsOfOneProgram) {
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int split = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        Scene s = scene_file("seed", 48 + static_cast<int>(24 * (u(rng) + 1.0)), 36 + static_cast<int>(18 * (u(rng) + 1.0)));
+        s.trace.max_depth = 1 + static_cast<int>(3 * (u(rng) + 1.0));
+        s.camera.vfov_degrees = 20.0 + 60.0 * (u(rng) + 1.0);
+        s.camera.position = {u(rng) * 3.0, 1.0 + u(rng), -6.0 + u(rng) * 3.0};
+        s.camera.look_at = {u(rng), 0.8 + u(rng) * 0.5, 0.0};
+        s.spheres.clear();
+        const int n = 1 + static_cast<int>(3 * (u(rng) + 1.0));
+        for (int i = 0; i < n; ++i) {
+            Sphere sp;
+            sp.center = {u(rng) * 4.0, 1.0 + u(rng), u(rng) * 4.0};
+            sp.radius = std::exp(u(rng) * 1.5) * 0.6;
+            sp.thickness = u(rng) > 0.5 ? sp.radius * 0.1 : 0.0;
+            sp.material = static_cast<int>(rng() % s.materials.size());
+            s.spheres.push_back(sp);
+        }
+        if (trial % 8 == 0) {  // the eye inside glass
+            s.spheres[0].center = s.camera.position;
+            for (std::size_t m = 0; m < s.materials.size(); ++m)
+                if (s.materials[m].name == "glass") s.spheres[0].material = static_cast<int>(m);
+        }
+        double shallow = 0.0;
+        const Rendered a = render_with(s, true, true, true, 1024, &shallow);
+        const Rendered b = render_with(s, true, true, false);
+        ASSERT_EQ(channels_differing(a.image, b.image), 0) << "trial " << trial << ", " << n << " spheres, depth " << s.trace.max_depth;
+        split += shallow > 0.0;
+    }
+    EXPECT_GT(split, 10) << "most scenes should have some depth-0 cells";
+}
+
+// The viewer draws tiles under its own scissor: the cells' scissors must
+// stay inside it and leave it as they found it.
+TEST(DepthZeroCells, KeepTheCallersScissor) {
+    const Scene s = scene_file("seed", 64, 48);
+    gl_context();
+    gl::RenderPass pass(s, {});
+    Target target(64, 48);
+    glClearColor(-1.0f, -1.0f, -1.0f, -1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(5, 7, 20, 30);
+    pass.draw(0, 0, 64, 48);
+    GLint box[4] = {};
+    glGetIntegerv(GL_SCISSOR_BOX, box);
+    EXPECT_EQ(glIsEnabled(GL_SCISSOR_TEST), GL_TRUE);
+    EXPECT_EQ(box[0], 5);
+    EXPECT_EQ(box[1], 7);
+    EXPECT_EQ(box[2], 20);
+    EXPECT_EQ(box[3], 30);
+    glDisable(GL_SCISSOR_TEST);
+    std::vector<float> px(64 * 48 * 4);
+    glReadPixels(0, 0, 64, 48, GL_RGBA, GL_FLOAT, px.data());
+    int drawn_outside = 0, missing_inside = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const bool in = x >= 5 && x < 25 && y >= 7 && y < 37;
+            const bool drawn = px[(static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x)) * 4 + 3] > 0.5f;
+            drawn_outside += !in && drawn;
+            missing_inside += in && !drawn;
+        }
+    EXPECT_EQ(drawn_outside, 0);
+    EXPECT_EQ(missing_inside, 0);
+    EXPECT_GT(pass.shallow_fraction(), 0.0);
+    gl::check_errors("drawing");
+}
 
 TEST(SceneConstants, DoNotFollowTheCameraButDoFollowTheMaterials) {
     Scene s = scene_file("seed", 64, 48);
@@ -109,11 +226,13 @@ TEST(SingleSample, EachDrawGetsTheProgramForItsSamples) {
     s.trace.aa = 2;
     gl_context();
     gl::RenderPass pass(s, {});
+    Target target(32, 24);
     EXPECT_FALSE(pass.features().single_sample);
     pass.draw(0, 0, 32, 24, 1, 0.5f, 0.5f);
     EXPECT_TRUE(pass.features().single_sample);
     pass.draw(0, 0, 32, 24, 2, 0.5f, 0.5f);
     EXPECT_FALSE(pass.features().single_sample);
+    gl::check_errors("drawing");
 }
 
 

@@ -29,6 +29,7 @@ Runner add_render_command(CLI::App& app) {
         std::string output;
         bool json = false;
         bool no_specialize = false;
+        bool no_shallow_cells = false;
         bool naive = false;
         bool stats = false;
         std::string bvh = "auto";
@@ -42,6 +43,9 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
     cmd->add_flag("--no-specialize", opt->no_specialize, "Use the generic program (every feature compiled in)");
+    cmd->add_flag("--no-shallow-cells", opt->no_shallow_cells,
+                  "Draw every pixel with the scene's program (by default, cells of the image where no reflective or "
+                  "transparent surface is seen get the depth-0 program: the same bits, faster)");
     cmd->add_flag("--naive", opt->naive,
                   "Textbook numerics (naive quadratic, fixed epsilon, world coordinates): the stress suite's negative control");
     cmd->add_option("--shader", opt->shader, "Fragment shader to use instead of shaders/whitted.frag.glsl");
@@ -73,6 +77,7 @@ Runner add_render_command(CLI::App& app) {
         auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
         gl::PassOptions pass_options;
         pass_options.specialize = !opt->no_specialize;
+        pass_options.shallow_cells = !opt->no_shallow_cells;
         pass_options.fragment_shader = opt->shader;
         pass_options.naive = opt->naive;
         pass_options.count_rays = opt->stats;
@@ -103,7 +108,8 @@ Runner add_render_command(CLI::App& app) {
                 {"renderer", info.renderer},   {"backend", info.backend},   {"platform", info.platform},
                 {"gl_version", info.version},  {"width", scene.width},      {"height", scene.height},
                 {"max_depth", scene.trace.max_depth}, {"aa", scene.trace.aa}, {"min_weight", scene.trace.min_weight},
-                {"specialized", pass.features().specialized}, {"bvh", pass.features().bvh}, {"naive", pass.features().naive}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
+                {"specialized", pass.features().specialized}, {"bvh", pass.features().bvh}, {"naive", pass.features().naive},
+                {"shallow_fraction", pass.shallow_fraction()}, {"frame_ms", frame.frame_ms}, {"timing", frame.timing},
                 {"gpu_timer_ms", frame.gpu_timer_ms}, {"wall_ms", frame.wall_ms}, {"tiles", frame.tiles}, {"tile_size", tile},
                 {"output", std::filesystem::absolute(opt->output).string()},
             };

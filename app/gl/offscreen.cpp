@@ -8,6 +8,39 @@
 
 namespace whitted::gl {
 
+namespace {
+
+// A tile read back as RGBA into the image's RGB at (x0, y0); returns how
+// many of its pixels were cut short (alpha 0).
+std::size_t copy_tile(const std::vector<float>& rgba, int x0, int y0, int w, int h, Image& image) {
+    std::size_t cut = 0;
+    for (int r = 0; r < h; ++r)
+        for (int x = 0; x < w; ++x) {
+            const float* src = &rgba[(static_cast<std::size_t>(r) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4];
+            float* dst = image.pixel(x0 + x, y0 + r);
+            dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+            cut += src[3] < 0.5f;
+        }
+    return cut;
+}
+
+// The whole image in one tile: RGBA to RGB in the read-back buffer itself,
+// which becomes the image's. A fresh image would cost a page fault every
+// 4 KiB, some 8 ms for 640 x 480 on a VM.
+std::size_t take_whole_tile(std::vector<float>& rgba, Image& image) {
+    const std::size_t n = rgba.size() / 4;
+    std::size_t cut = 0;
+    for (std::size_t i = 0; i < n; ++i) {  // forwards: 3i + k <= 4i + k, read before it is overwritten
+        cut += rgba[4 * i + 3] < 0.5f;
+        rgba[3 * i] = rgba[4 * i], rgba[3 * i + 1] = rgba[4 * i + 1], rgba[3 * i + 2] = rgba[4 * i + 2];
+    }
+    rgba.resize(n * 3);
+    image.rgb = std::move(rgba);
+    return cut;
+}
+
+}  // namespace
+
 Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const TileCallback& on_tile) {
     const Scene& scene = pass.scene();
     const int W = scene.width, H = scene.height;
@@ -39,13 +72,8 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const
                                std::to_string(th));
     check_errors("creating the framebuffer");
 
-    // llvmpipe (and some GPU drivers) compile the shader at its first draw;
-    // one scissored pixel first keeps that out of the measured time.
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, 1, 1);
-    pass.draw(0, 0, tw, th);
-    glFinish();
-    glDisable(GL_SCISSOR_TEST);
+    // One pixel with each program first: compiling them is not the frame.
+    pass.warm_up(tw, th);
     pass.reset_ray_counts();  // the warm-up pixel's rays are not the frame's
 
     Frame frame;
@@ -58,11 +86,12 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const
     // float image at once takes seconds, which a --timeout could not stop.
     frame.image.width = W;
     frame.image.height = H;
-    frame.image.rgb.reserve(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
+    const bool one_tile = tw == W && th == H;
+    if (!one_tile) frame.image.rgb.reserve(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
     std::vector<float> tile(static_cast<std::size_t>(tw) * static_cast<std::size_t>(th) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     for (int y0 = 0; y0 < H && frame.complete; y0 += th) {
-        frame.image.rgb.resize(static_cast<std::size_t>(W) * static_cast<std::size_t>(std::min(H, y0 + th)) * 3);
+        if (!one_tile) frame.image.rgb.resize(static_cast<std::size_t>(W) * static_cast<std::size_t>(std::min(H, y0 + th)) * 3);
         for (int x0 = 0; x0 < W; x0 += tw) {
             if (deadline && std::chrono::steady_clock::now() >= *deadline) {
                 frame.complete = false;
@@ -81,13 +110,7 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const
             frame.wall_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
             // Framebuffer row r holds image row y0 + r (the shader counts rows from the top).
             glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, tile.data());
-            for (int r = 0; r < h; ++r)
-                for (int x = 0; x < w; ++x) {
-                    const float* src = &tile[(static_cast<std::size_t>(r) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4];
-                    float* dst = frame.image.pixel(x0 + x, y0 + r);
-                    dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
-                    frame.truncated_pixels += src[3] < 0.5f;
-                }
+            frame.truncated_pixels += one_tile ? take_whole_tile(tile, frame.image) : copy_tile(tile, x0, y0, w, h, frame.image);
             ++frame.tiles;
             check_errors("rendering tile (" + std::to_string(x0) + ", " + std::to_string(y0) + ")");
             if (on_tile) on_tile(frame.tiles, frame.tiles_total);

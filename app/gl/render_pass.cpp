@@ -40,6 +40,7 @@ RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
     // linker would only say the uniform block is too big.
     resources_ = std::make_unique<SceneResources>(scene_, features_);
     program_ = &program_for(features_);
+    if (splits(features_)) cells_ = SecondaryRayCells(scene_);
     locate_uniforms();
     glGenVertexArrays(1, &vao_);  // core profile draws need a VAO, even an empty one
     check_errors("building the render pass");
@@ -98,6 +99,7 @@ void RenderPass::update(const Scene& scene, const Toggles& toggles) {
     options_.toggles = toggles;
     features_ = f;
     program_ = &program;
+    cells_ = splits(f) ? SecondaryRayCells(scene_) : SecondaryRayCells();
     locate_uniforms();
 }
 
@@ -113,6 +115,23 @@ void RenderPass::reload_shaders() {
 
 void RenderPass::draw(int x0, int y0, int w, int h) { draw(x0, y0, w, h, scene_.trace.aa, 0.5f, 0.5f); }
 
+namespace {
+// The program for the cells no reflective or transparent surface is seen
+// in: nothing below depth 0, so none of the secondary-ray code.
+ProgramFeatures shallow(ProgramFeatures f) {
+    f.max_depth = 0;
+    f.reflection = f.transmission = false;
+    return f;
+}
+}  // namespace
+
+bool RenderPass::splits(const ProgramFeatures& f) const {
+    return options_.shallow_cells && f.specialized && f.max_depth > 0 && (f.reflection || f.transmission) &&
+           options_.fragment_shader.empty() && options_.extra_defines.empty() && options_.appended_shaders.empty();
+}
+
+double RenderPass::shallow_fraction() const { return splits(features_) ? 1.0 - cells_.marked_fraction() : 0.0; }
+
 void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, float offset_y) {
     // The program made for this many samples (the one-sample program has no aa loops).
     const ProgramFeatures f = with_samples(features_, aa);
@@ -121,12 +140,62 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
         features_ = f;
         locate_uniforms();
     }
-    glUseProgram(program_->id());
-    resources_->bind(program_->id());
-    glUniform2i(loc_image_size_, scene_.width, scene_.height);
-    glUniform2i(loc_tile_origin_, x0, y0);
-    glUniform1i(loc_aa_, aa);
-    glUniform2f(loc_sample_offset_, offset_x, offset_y);
+    if (!splits(f)) {
+        draw_with(*program_, x0, y0, w, h, aa, offset_x, offset_y);
+        return;
+    }
+    // A scissor the caller set (the viewer's tiles, the warm-up pixel) still holds.
+    PixelRect region{x0, y0, x0 + w, y0 + h};
+    GLint box[4] = {0, 0, w, h};
+    const bool scissored = glIsEnabled(GL_SCISSOR_TEST) == GL_TRUE;
+    if (scissored) {
+        glGetIntegerv(GL_SCISSOR_BOX, box);
+        region = {std::max(region.x0, x0 + box[0]), std::max(region.y0, y0 + box[1]),
+                  std::min(region.x1, x0 + box[0] + box[2]), std::min(region.y1, y0 + box[1] + box[3])};
+    }
+    const std::vector<PixelRect> plain = cells_.rects(region, false);
+    if (plain.empty()) {
+        draw_with(*program_, x0, y0, w, h, aa, offset_x, offset_y);
+        return;
+    }
+    Program& depth0 = program_for(shallow(f));
+    const std::vector<PixelRect> deep = cells_.rects(region, true);
+    // Each rectangle by a scissor on the tile's own viewport, so that every
+    // fragment sees the same gl_FragCoord (and pixel) as in one draw.
+    glEnable(GL_SCISSOR_TEST);
+    for (const auto& [rects, program] : {std::pair{&plain, &depth0}, std::pair{&deep, program_}})
+        for (const PixelRect& r : *rects) {
+            glScissor(r.x0 - x0, r.y0 - y0, r.x1 - r.x0, r.y1 - r.y0);
+            draw_with(*program, x0, y0, w, h, aa, offset_x, offset_y);
+        }
+    glScissor(box[0], box[1], box[2], box[3]);
+    if (!scissored) glDisable(GL_SCISSOR_TEST);
+}
+
+void RenderPass::warm_up(int w, int h) {
+    const ProgramFeatures f = with_samples(features_, scene_.trace.aa);
+    if (!(f == features_)) {
+        program_ = &program_for(f);
+        features_ = f;
+        locate_uniforms();
+    }
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    draw_with(*program_, 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
+    if (splits(f) && !cells_.rects({0, 0, scene_.width, scene_.height}, false).empty())
+        draw_with(program_for(shallow(f)), 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
+    glDisable(GL_SCISSOR_TEST);
+    glFinish();
+}
+
+void RenderPass::draw_with(Program& program, int x0, int y0, int w, int h, int aa, float offset_x, float offset_y) {
+    const bool current = &program == program_;
+    glUseProgram(program.id());
+    resources_->bind(program.id());
+    glUniform2i(current ? loc_image_size_ : program.uniform("u_image_size"), scene_.width, scene_.height);
+    glUniform2i(current ? loc_tile_origin_ : program.uniform("u_tile_origin"), x0, y0);
+    glUniform1i(current ? loc_aa_ : program.uniform("u_aa"), aa);
+    glUniform2f(current ? loc_sample_offset_ : program.uniform("u_sample_offset"), offset_x, offset_y);
     if (counters_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, counters_);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/scene.hpp"
+#include "core/secondary_ray_cells.hpp"
 #include "program.hpp"
 #include "program_features.hpp"
 #include "scene_upload.hpp"
@@ -23,6 +24,12 @@ struct PassOptions {
     bool count_rays = false;  // ray statistics (needs OpenGL 4.3)
     BvhMode bvh = BvhMode::Auto;  // the sphere hierarchy (sphere_bvh.hpp)
     bool bake_scene = true;       // what does not move with the camera compiled in (ProgramFeatures::scene_constants)
+    // Cells of the image whose primary rays can meet no reflective or
+    // transparent surface drawn with the depth-0 program, which has no
+    // secondary-ray code (core/secondary_ray_cells.hpp): the same bits,
+    // several times faster there on llvmpipe. Specialised programs of the
+    // tracer only: never for an exercise's or a probe's file.
+    bool shallow_cells = true;
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
     // The checker's probes (app/classroom/probe_set.hpp): more #defines after
     // the features' own, and files assembled after the fragment shader.
@@ -51,6 +58,10 @@ public:
     // and a jittered offset in [0, 1)^2.
     void draw(int x0, int y0, int w, int h);
     void draw(int x0, int y0, int w, int h, int aa, float offset_x, float offset_y);
+    // Draws pixel (0, 0) of a w x h tile with every program a frame of the
+    // scene's aa uses, and waits: llvmpipe (and some GPU drivers) compile a
+    // shader at its first draw, which a timed frame should not include.
+    void warm_up(int w, int h);
 
     // Takes a changed scene or switches: re-uploads, and picks (or builds)
     // the program for the new features. On a compile error it throws and
@@ -67,11 +78,16 @@ public:
     RayCounts ray_counts() const;
 
     const ProgramFeatures& features() const { return features_; }
+    // The fraction of the image drawn with the depth-0 program (0 when the
+    // image is drawn with one program).
+    double shallow_fraction() const;
     const Scene& scene() const { return scene_; }
 
 private:
     Program& program_for(const ProgramFeatures& features);
     void locate_uniforms();
+    bool splits(const ProgramFeatures& features) const;
+    void draw_with(Program& program, int x0, int y0, int w, int h, int aa, float offset_x, float offset_y);
 
     Scene scene_;
     PassOptions options_;
@@ -80,6 +96,7 @@ private:
     Program* program_ = nullptr;
     std::unique_ptr<SceneResources> resources_;
     std::vector<std::filesystem::path> shader_files_;
+    SecondaryRayCells cells_;
     GLuint vao_ = 0, counters_ = 0;
     GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };
