@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <span>
@@ -98,13 +99,18 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
     if (at.end != bytes.size()) throw std::logic_error("scene_constants_glsl: the block's layout changed");
     // What the shader's copy_scene() takes from the block instead (lib/scene.glsl):
     // the camera, the board's plane, bounds and phase, min_weight, the
-    // lights' positions and the spheres.
+    // lights' positions and the spheres, but for each sphere's material and
+    // whether it is hollow (its inner radius, which the shader only compares
+    // with 0: the value it computes with is the block's).
     auto clear = [&](std::size_t offset, std::size_t n) { std::memset(bytes.data() + offset, 0, n); };
     for (const char* name : {"cam_origin", "cam_forward", "cam_right", "cam_up", "checker", "checker_bounds", "checker_phase", "trace_params"})
         for (const auto& m : kHeaderMembers)
             if (std::strcmp(m.name, name) == 0) clear(m.offset, 16);
     for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i) clear(at.lights + i * sizeof(GpuLight), 16);
-    clear(at.spheres, at.end - at.spheres);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(f.sphere_capacity); ++i) {
+        const std::size_t sphere = at.spheres + i * sizeof(GpuSphere);
+        clear(sphere + offsetof(GpuSphere, center), sizeof(GpuSphere::center) + sizeof(GpuSphere::radius));
+    }
 
     auto literal = [](float v) {
         char buf[32];

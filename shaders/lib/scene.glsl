@@ -85,7 +85,8 @@ Scene copy_scene() {
     // so do the spheres and the board's plane: folded into the careful
     // arithmetic of lib/sphere.glsl, constant radii broke the thin-shell and
     // TIR cases of the stress suite.
-    Scene s = SCENE_CONSTANTS;
+    const Scene baked = SCENE_CONSTANTS;
+    Scene s = baked;
     s.cam_origin = scene_block.cam_origin;
     s.cam_forward = scene_block.cam_forward;
     s.cam_right = scene_block.cam_right;
@@ -95,7 +96,15 @@ Scene copy_scene() {
     s.checker_phase = scene_block.checker_phase;
     s.trace_params = scene_block.trace_params;
     for (int i = 0; i < LIGHT_CAPACITY; ++i) s.lights[i].position = scene_block.lights[i].position;
-    for (int i = 0; i < SPHERE_CAPACITY; ++i) s.spheres[i] = scene_block.spheres[i];
+    for (int i = 0; i < SPHERE_CAPACITY; ++i) {
+        s.spheres[i] = scene_block.spheres[i];
+        // A sphere's material and whether it is hollow are compiled in too:
+        // the material's constants then fold into the shadow and shading
+        // code, and a solid sphere's inner surface is no code at all (4% of
+        // the seed frame).
+        s.spheres[i].material = baked.spheres[i].material;
+        if (baked.spheres[i].inner_radius == 0.0) s.spheres[i].inner_radius = 0.0;
+    }
 #else
     // Member by member: a copy of the whole struct at once leaves it in
     // memory, and the frame twice as slow.
