@@ -8,6 +8,8 @@
 #include <random>
 #include <span>
 
+#include "core/camera.hpp"
+#include "core/secondary_ray_cells.hpp"
 #include "gl/program_features.hpp"
 #include "gl/render_pass.hpp"
 #include "gl/scene_layout.hpp"
@@ -157,6 +159,32 @@ TEST(DepthZeroCells, RandomScenesGiveTheBitsOfOneProgram) {
         split += shallow > 0.0;
     }
     EXPECT_GT(split, 10) << "most scenes should have some depth-0 cells";
+}
+
+// Mirrors strewn over the picture would cut it into hundreds of draws: it
+// is drawn whole instead, and the same bits either way.
+TEST(DepthZeroCells, APictureInManyPiecesIsDrawnWhole) {
+    Scene s = scene_file("seed", 320, 240);
+    s.trace.max_depth = 2;
+    const int mirror = s.spheres[0].material;
+    s.spheres.clear();
+    // Small mirrors at the centres of every other cell, each in a cell of its own.
+    const CameraBasis b = camera_basis(s.camera, s.width, s.height);
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 7; ++j)
+            s.spheres.push_back({s.camera.position + 5.0 * primary_direction(b, s.width, s.height, 8 + 32 * i, 8 + 32 * j), 0.02, 0.0, mirror});
+    const SecondaryRayCells cells(s);
+    const PixelRect whole{0, 0, s.width, s.height};
+    ASSERT_GT(cells.rects(whole, true).size() + cells.rects(whole, false).size(), 64u);
+    double many = -1.0;
+    const Rendered a = render_with(s, true, true, true, 1024, &many);
+    const Rendered b2 = render_with(s, true, true, false);
+    EXPECT_EQ(channels_differing(a.image, b2.image), 0);
+    EXPECT_EQ(many, 0.0) << "70 pieces or more: drawn whole";
+    s.spheres.resize(2);
+    double few = -1.0;
+    render_with(s, true, true, true, 1024, &few);
+    EXPECT_GT(few, 0.9) << "two small mirrors: a few pieces";
 }
 
 // The viewer draws tiles under its own scissor: the cells' scissors must

@@ -116,6 +116,9 @@ void RenderPass::reload_shaders() {
 void RenderPass::draw(int x0, int y0, int w, int h) { draw(x0, y0, w, h, scene_.trace.aa, 0.5f, 0.5f); }
 
 namespace {
+// The most draws one tile is split into (depth-0 cells and the rest).
+constexpr std::size_t kMaxCellDraws = 64;
+
 // The program for the cells no reflective or transparent surface is seen
 // in: nothing below depth 0, so none of the secondary-ray code.
 ProgramFeatures shallow(ProgramFeatures f) {
@@ -130,7 +133,9 @@ bool RenderPass::splits(const ProgramFeatures& f) const {
            options_.fragment_shader.empty() && options_.extra_defines.empty() && options_.appended_shaders.empty();
 }
 
-double RenderPass::shallow_fraction() const { return splits(features_) ? 1.0 - cells_.marked_fraction() : 0.0; }
+double RenderPass::shallow_fraction() const {
+    return drawn_pixels_ ? static_cast<double>(shallow_pixels_) / static_cast<double>(drawn_pixels_) : 0.0;
+}
 
 void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, float offset_y) {
     // The program made for this many samples (the one-sample program has no aa loops).
@@ -141,6 +146,7 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
         locate_uniforms();
     }
     if (!splits(f)) {
+        drawn_pixels_ += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
         draw_with(*program_, x0, y0, w, h, aa, offset_x, offset_y);
         return;
     }
@@ -154,12 +160,16 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
                   std::min(region.x1, x0 + box[0] + box[2]), std::min(region.y1, y0 + box[1] + box[3])};
     }
     const std::vector<PixelRect> plain = cells_.rects(region, false);
-    if (plain.empty()) {
+    const std::vector<PixelRect> deep = plain.empty() ? plain : cells_.rects(region, true);
+    // A draw costs the driver some microseconds of set-up: a picture cut
+    // into many pieces (hundreds of spheres strewn over it) is drawn whole.
+    drawn_pixels_ += static_cast<std::uint64_t>(region.area());
+    if (plain.empty() || plain.size() + deep.size() > kMaxCellDraws) {
         draw_with(*program_, x0, y0, w, h, aa, offset_x, offset_y);
         return;
     }
+    for (const PixelRect& r : plain) shallow_pixels_ += static_cast<std::uint64_t>(r.area());
     Program& depth0 = program_for(shallow(f));
-    const std::vector<PixelRect> deep = cells_.rects(region, true);
     // Each rectangle by a scissor on the tile's own viewport, so that every
     // fragment sees the same gl_FragCoord (and pixel) as in one draw.
     glEnable(GL_SCISSOR_TEST);

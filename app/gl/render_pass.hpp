@@ -78,8 +78,8 @@ public:
     RayCounts ray_counts() const;
 
     const ProgramFeatures& features() const { return features_; }
-    // The fraction of the image drawn with the depth-0 program (0 when the
-    // image is drawn with one program).
+    // The share of the pixels drawn so far (by draw(), not warm_up()) that
+    // the depth-0 program drew.
     double shallow_fraction() const;
     const Scene& scene() const { return scene_; }
 
@@ -97,6 +97,7 @@ private:
     std::unique_ptr<SceneResources> resources_;
     std::vector<std::filesystem::path> shader_files_;
     SecondaryRayCells cells_;
+    std::uint64_t drawn_pixels_ = 0, shallow_pixels_ = 0;
     GLuint vao_ = 0, counters_ = 0;
     GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };
