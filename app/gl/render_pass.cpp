@@ -161,9 +161,9 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
     }
     const std::vector<PixelRect> plain = cells_.rects(region, false);
     const std::vector<PixelRect> deep = plain.empty() ? plain : cells_.rects(region, true);
+    drawn_pixels_ += static_cast<std::uint64_t>(region.area());
     // A draw costs the driver some microseconds of set-up: a picture cut
     // into many pieces (hundreds of spheres strewn over it) is drawn whole.
-    drawn_pixels_ += static_cast<std::uint64_t>(region.area());
     if (plain.empty() || plain.size() + deep.size() > kMaxCellDraws) {
         draw_with(*program_, x0, y0, w, h, aa, offset_x, offset_y);
         return;
