@@ -55,6 +55,13 @@ std::string solution(const std::string& id) {
 }
 std::string stub(const std::string& id) { return read_file(kExercises / (id + ".glsl")); }
 
+// A path as whitted prints it: relative to the working directory when that
+// is shorter (a checkout next to the temporary directory, as in /tmp).
+std::string shown(const fs::path& p) {
+    const std::string rel = fs::proximate(p).string();
+    return rel.size() < p.string().size() ? rel : p.string();
+}
+
 // Exercise 8's student file with a main() that never ends (its colour is
 // never negative; only the time limit stops it).
 std::string endless_loop() {
@@ -450,8 +457,8 @@ TEST(ExerciseCopy, CopiesTheFileSaysHowToViewAndCheckAndNeverReplaces) {
     const fs::path copy = dir / "03-shadows.glsl";
     EXPECT_EQ(read_file(copy), stub("03-shadows"));
     EXPECT_TRUE(contains(r.out, "whitted view ")) << r.out;
-    EXPECT_TRUE(contains(r.out, "scenes/exercises/shadows.json --shader " + copy.string())) << r.out;
-    EXPECT_TRUE(contains(r.out, "whitted check 3 " + copy.string())) << r.out;
+    EXPECT_TRUE(contains(r.out, "scenes/exercises/shadows.json --shader " + shown(copy))) << r.out;
+    EXPECT_TRUE(contains(r.out, "whitted check 3 " + shown(copy))) << r.out;
 
     // A second copy would replace the student's work: refused, file untouched.
     write(copy, "// my work\n");
