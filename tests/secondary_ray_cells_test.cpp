@@ -150,8 +150,13 @@ TEST(SecondaryRayCells, OnlyReflectiveAndTransparentSurfacesMarkCells) {
     s.checkerboard->materials[0] = 0;
     s.checkerboard->materials[1] = 0;
     EXPECT_LT(SecondaryRayCells(s).marked_fraction(), 1.0);
+    EXPECT_FALSE(SecondaryRayCells(s).all_marked());
+    Scene around = s;
+    around.spheres.push_back({around.camera.position, 0.5, 0.0, 2});
+    EXPECT_TRUE(SecondaryRayCells(around).all_marked()) << "glass around the eye is seen everywhere";
     s.checkerboard->materials[1] = 1;
     EXPECT_EQ(SecondaryRayCells(s).marked_fraction(), 1.0) << "a mirror board can be seen anywhere";
+    EXPECT_TRUE(SecondaryRayCells(s).all_marked());
 }
 
 // Marked and unmarked rectangles cover every pixel of the region once, and nothing outside it.

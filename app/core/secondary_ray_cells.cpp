@@ -36,17 +36,19 @@ int clamp_pixel(double p, int size, int margin) {
 
 }  // namespace
 
-PixelRect sphere_footprint(const Camera& camera, int width, int height, const glm::dvec3& center, double radius) {
+namespace {
+
+PixelRect footprint(const CameraBasis& b, const glm::dvec3& eye, int width, int height, const glm::dvec3& center,
+                    double radius) {
     const PixelRect whole{0, 0, width, height};
-    const CameraBasis b = camera_basis(camera, width, height);
-    const glm::dvec3 rel = center - camera.position;
+    const glm::dvec3 rel = center - eye;
     const double cx = glm::dot(rel, b.right), cy = glm::dot(rel, b.up), cz = glm::dot(rel, b.forward);
     const double r = radius * (1.0 + kRadiusMargin);
     if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(cz) || !std::isfinite(r)) return whole;
     // Primary rays leave the eye forwards (z > 0 in the camera's frame).
     if (cz + r < 0.0) return {};
     // Reaching the eye's plane: the image is unbounded (or the eye is inside).
-    if (cz - r <= 0.0 || cz * cz - r * r <= 0.0) return whole;
+    if (cz - r <= 0.0) return whole;
     double x_lo, x_hi, y_lo, y_hi;
     tangent_slopes(cx, cz, r, x_lo, x_hi);
     tangent_slopes(cy, cz, r, y_lo, y_hi);
@@ -57,10 +59,15 @@ PixelRect sphere_footprint(const Camera& camera, int width, int height, const gl
     const double px_lo = (x_lo / sx + 1.0) * 0.5 * width, px_hi = (x_hi / sx + 1.0) * 0.5 * width;
     const double py_lo = (1.0 - y_hi / sy) * 0.5 * height, py_hi = (1.0 - y_lo / sy) * 0.5 * height;
     // A sample at position p lies in pixel floor(p); one more pixel either side.
-    PixelRect rect{clamp_pixel(px_lo, width, -1), clamp_pixel(py_lo, height, -1), clamp_pixel(px_hi, width, 2),
-                   clamp_pixel(py_hi, height, 2)};
-    if (rect.empty()) return {};
-    return rect;
+    const PixelRect rect{clamp_pixel(px_lo, width, -1), clamp_pixel(py_lo, height, -1), clamp_pixel(px_hi, width, 2),
+                         clamp_pixel(py_hi, height, 2)};
+    return rect.empty() ? PixelRect{} : rect;
+}
+
+}  // namespace
+
+PixelRect sphere_footprint(const Camera& camera, int width, int height, const glm::dvec3& center, double radius) {
+    return footprint(camera_basis(camera, width, height), camera.position, width, height, center, radius);
 }
 
 SecondaryRayCells::SecondaryRayCells(const Scene& scene)
@@ -77,15 +84,24 @@ SecondaryRayCells::SecondaryRayCells(const Scene& scene)
         std::fill(marked_.begin(), marked_.end(), 1);
         return;
     }
+    const CameraBasis basis = camera_basis(scene.camera, width_, height_);
+    const PixelRect whole{0, 0, width_, height_};
     for (const Sphere& s : scene.spheres) {
         if (!spawns(s.material)) continue;
         // A shell's inner surface lies inside its outer one: the outer bound holds both.
-        const PixelRect r = sphere_footprint(scene.camera, width_, height_, s.center, s.radius);
+        const PixelRect r = footprint(basis, scene.camera.position, width_, height_, s.center, s.radius);
+        if (r == whole) {  // nothing left to mark
+            std::fill(marked_.begin(), marked_.end(), 1);
+            return;
+        }
         if (r.empty()) continue;
         for (int cy = r.y0 / kCell; cy <= (r.y1 - 1) / kCell; ++cy)
-            for (int cx = r.x0 / kCell; cx <= (r.x1 - 1) / kCell; ++cx)
-                marked_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(across_) + static_cast<std::size_t>(cx)] = 1;
+            std::fill_n(marked_.begin() + static_cast<std::ptrdiff_t>(cy) * across_ + r.x0 / kCell, (r.x1 - 1) / kCell - r.x0 / kCell + 1, 1);
     }
+}
+
+bool SecondaryRayCells::all_marked() const {
+    return std::all_of(marked_.begin(), marked_.end(), [](char m) { return m != 0; });
 }
 
 double SecondaryRayCells::marked_fraction() const {
@@ -103,6 +119,7 @@ std::vector<PixelRect> SecondaryRayCells::rects(const PixelRect& region, bool ma
     for (int cy = clip.y0 / kCell; cy <= (clip.y1 - 1) / kCell; ++cy) {
         const int y0 = std::max(cy * kCell, clip.y0), y1 = std::min((cy + 1) * kCell, clip.y1);
         std::vector<std::size_t> now;
+        std::size_t next = 0;  // the first of `open` that may continue the run at hand
         const int first = clip.x0 / kCell, last = (clip.x1 - 1) / kCell;
         for (int cx = first; cx <= last;) {
             const auto at = [&](int x) { return marked_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(across_) + static_cast<std::size_t>(x)] != 0; };
@@ -113,10 +130,11 @@ std::vector<PixelRect> SecondaryRayCells::rects(const PixelRect& region, bool ma
             int end = cx;
             while (end <= last && at(end) == marked) ++end;
             const int x0 = std::max(cx * kCell, clip.x0), x1 = std::min(end * kCell, clip.x1);
-            auto same = std::find_if(open.begin(), open.end(), [&](std::size_t i) { return out[i].x0 == x0 && out[i].x1 == x1; });
-            if (same != open.end()) {
-                out[*same].y1 = y1;
-                now.push_back(*same);
+            // The previous row's runs are in order of x, as these are.
+            while (next < open.size() && out[open[next]].x0 < x0) ++next;
+            if (next < open.size() && out[open[next]].x0 == x0 && out[open[next]].x1 == x1) {
+                out[open[next]].y1 = y1;
+                now.push_back(open[next]);
             } else {
                 out.push_back({x0, y0, x1, y1});
                 now.push_back(out.size() - 1);

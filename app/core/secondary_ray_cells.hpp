@@ -1,7 +1,7 @@
 // Which parts of the image need secondary rays: a pixel whose primary rays
 // can meet no reflective or transparent surface is finished by its first hit,
 // so the host draws it with the depth-0 program (lib/trace.glsl without its
-// secondary-ray code), which llvmpipe runs several times faster. This file
+// secondary-ray code), which llvmpipe runs about twice as fast. This file
 // holds the geometry: a conservative pixel rectangle around a sphere's image,
 // and a grid of cells that says where the full program is needed.
 #pragma once
@@ -41,6 +41,8 @@ public:
 
     // The fraction of the image's pixels in marked cells.
     double marked_fraction() const;
+    // Whether every cell is marked (then the depth-0 program draws nothing).
+    bool all_marked() const;
     // Rectangles that tile the part of `region` in marked (or unmarked)
     // cells, clipped to it: runs of cells along each row, with equal runs of
     // consecutive rows merged.

@@ -137,7 +137,7 @@ double RenderPass::shallow_fraction() const {
     return drawn_pixels_ ? static_cast<double>(shallow_pixels_) / static_cast<double>(drawn_pixels_) : 0.0;
 }
 
-void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, float offset_y) {
+const ProgramFeatures& RenderPass::use_samples(int aa) {
     // The program made for this many samples (the one-sample program has no aa loops).
     const ProgramFeatures f = with_samples(features_, aa);
     if (!(f == features_)) {
@@ -145,6 +145,11 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
         features_ = f;
         locate_uniforms();
     }
+    return features_;
+}
+
+void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, float offset_y) {
+    const ProgramFeatures& f = use_samples(aa);
     if (!splits(f)) {
         drawn_pixels_ += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
         draw_with(*program_, x0, y0, w, h, aa, offset_x, offset_y);
@@ -183,16 +188,11 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
 }
 
 void RenderPass::warm_up(int w, int h) {
-    const ProgramFeatures f = with_samples(features_, scene_.trace.aa);
-    if (!(f == features_)) {
-        program_ = &program_for(f);
-        features_ = f;
-        locate_uniforms();
-    }
+    const ProgramFeatures& f = use_samples(scene_.trace.aa);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, 1, 1);
     draw_with(*program_, 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
-    if (splits(f) && !cells_.rects({0, 0, scene_.width, scene_.height}, false).empty())
+    if (splits(f) && !cells_.all_marked())
         draw_with(program_for(shallow(f)), 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
     glDisable(GL_SCISSOR_TEST);
     glFinish();

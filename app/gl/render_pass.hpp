@@ -27,7 +27,7 @@ struct PassOptions {
     // Cells of the image whose primary rays can meet no reflective or
     // transparent surface drawn with the depth-0 program, which has no
     // secondary-ray code (core/secondary_ray_cells.hpp): the same bits,
-    // several times faster there on llvmpipe. Specialised programs of the
+    // about twice as fast there on llvmpipe. Specialised programs of the
     // tracer only: never for an exercise's or a probe's file.
     bool shallow_cells = true;
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
@@ -86,6 +86,8 @@ public:
 private:
     Program& program_for(const ProgramFeatures& features);
     void locate_uniforms();
+    // Switches to the program for aa x aa samples a pixel, and returns its features.
+    const ProgramFeatures& use_samples(int aa);
     bool splits(const ProgramFeatures& features) const;
     void draw_with(Program& program, int x0, int y0, int w, int h, int aa, float offset_x, float offset_y);
 
