@@ -90,7 +90,7 @@ frames 1
 window_shot $out/viewer.png" "$scenes/seed.json"
     shot "frames 1
 highlight on
-window_shot $out/viewer-cut-short.png" "$scenes/seed.json" --width 320 --height 240 --depth 16 --aa 2
+window_shot $out/viewer-cut-short.png" "$scenes/seed.json" --width 320 --height 240 --depth 20 --aa 2
     shot "course all on
 course tir off
 measure_course

@@ -109,10 +109,12 @@ TEST(Backends, FailedRendersLeaveNoFileAndKeepAnOldOne) {
 
 TEST(Backends, RayTreesCutShortByTheDriverAreAnErrorNotAPicture) {
     auto dir = temp_dir("cut");
-    // Depth 20 in a glass shell: about 2^20 rays for some pixels, far beyond
-    // llvmpipe's 65535 loop iterations per invocation. A GPU traces it all.
+    // Depth 22 in a glass shell: up to 2^23 rays for a pixel, and for some
+    // pixels more than llvmpipe's 65535 loop iterations per invocation (at
+    // depth 20 every pixel fits since the trace loop is the shader's only
+    // loop). A GPU traces it all.
     const auto out = dir / "deep.png";
-    CommandResult r = run("render scenes/stress/depth-sweep.json --depth 20 --json -o " + out.string());
+    CommandResult r = run("render scenes/stress/depth-sweep.json --depth 22 --json -o " + out.string());
     if (r.out.find("llvmpipe") != std::string::npos || r.status != 0) {
         EXPECT_EQ(r.status, 3) << r.out;
         EXPECT_NE(r.out.find("cut short"), std::string::npos) << r.out;
@@ -120,7 +122,7 @@ TEST(Backends, RayTreesCutShortByTheDriverAreAnErrorNotAPicture) {
         EXPECT_FALSE(std::filesystem::exists(out));
     }
     // POV-Ray's bailout prunes the tree to what matters: then it completes.
-    r = run("render scenes/stress/depth-sweep.json --depth 20 --min-weight 0.0039 -o " + out.string());
+    r = run("render scenes/stress/depth-sweep.json --depth 22 --min-weight 0.0039 -o " + out.string());
     EXPECT_EQ(r.status, 0) << r.out;
     EXPECT_TRUE(std::filesystem::exists(out));
     std::filesystem::remove_all(dir);

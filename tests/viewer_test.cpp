@@ -316,7 +316,7 @@ TEST(Viewer, MeasuresWhatTheCourseModelCosts) {
 // reports them, can highlight them, and refuses the screenshot the same way.
 TEST(Viewer, PixelsTheDriverCutShortAreReportedHighlightedAndTheScreenshotRefused) {
     TempDir dir;
-    const std::string size = " --width 160 --height 120 --depth 16 --aa 2";
+    const std::string size = " --width 160 --height 120 --depth 20 --aa 2";
     Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + size + " -o " + (dir / "r.png").string() + " 2>&1").c_str(), "r"));
     ASSERT_EQ(r.status, 3) << r.out;
     const auto of = r.out.find(" of 19200 pixels");

@@ -18,22 +18,27 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
     for (int i = 0; i < NUM_LIGHTS; ++i) {
         vec3 to_light = scene.lights[i].position - hit.position;
         float dist2 = dot(to_light, to_light);
-        if (dist2 <= 0.0) continue;  // the light sits on the surface: no direction to it
         vec3 L = to_light * inversesqrt(dist2);
         float n_dot_l = dot(N, L);
-        if (n_dot_l <= 0.0) continue;  // light behind the surface: both terms are 0
-        // The shadow ray leaves on the lit side; it ends at the light.
-        Ray shadow = Ray(offset_ray(hit.position, N, hit.error), L);
+        // Nothing from a light on the surface (dist2 = 0: no direction to it,
+        // and L is not used) or behind it (both terms are 0). An `if`, not a
+        // `continue`: the compiler then unrolls the loop, which made the seed
+        // frame 15% faster on llvmpipe (docs/benchmark.md).
+        if (dist2 > 0.0 && n_dot_l > 0.0) {
+            // The shadow ray leaves on the lit side; it ends at the light.
+            Ray shadow = Ray(offset_ray(hit.position, N, hit.error), L);
 #if HAS_SHADOWS
-        COUNT_RAY(RAYS_SHADOW);
-        vec3 S = shadow_factor(shadow, length(scene.lights[i].position - shadow.origin));
+            COUNT_RAY(RAYS_SHADOW);
+            vec3 S = shadow_factor(shadow, length(scene.lights[i].position - shadow.origin));
 #else
-        vec3 S = vec3(1.0);  // the viewer's shadows switch is off
+            vec3 S = vec3(1.0);  // the viewer's shadows switch is off
 #endif
-        if (!any_positive(S)) continue;
-        vec3 R_L = 2.0 * n_dot_l * N - L;
-        vec3 term = m.kd * n_dot_l + m.ks * phong_specular(dot(R_L, V), m.shininess);
-        color += S * scene.lights[i].color * term;
+            if (any_positive(S)) {
+                vec3 R_L = 2.0 * n_dot_l * N - L;
+                vec3 term = m.kd * n_dot_l + m.ks * phong_specular(dot(R_L, V), m.shininess);
+                color += S * scene.lights[i].color * term;
+            }
+        }
     }
     return color;
 }

@@ -41,15 +41,19 @@ bool bvh_shadow(Ray ray, float dist, inout vec3 s) {
 #endif
 
 // S_l of the model: 1, times the kt of every surface crossed on the way to the
-// light (shadow rays go straight, they are not refracted). Stops at the first
-// opaque occluder. The course model leaves 0.2 of the light after any crossing.
+// light (shadow rays go straight, they are not refracted). The course model
+// leaves 0.2 of the light after any crossing.
 vec3 shadow_factor(Ray ray, float dist) {
     vec3 s = vec3(1.0);
 #if USE_BVH
-    if (bvh_shadow(ray, dist, s)) return s;
+    if (bvh_shadow(ray, dist, s)) return s;  // stops at the first opaque occluder
 #else
-    for (int i = 0; i < NUM_SPHERES; ++i)
-        if (shadow_through(ray, scene.spheres[i], dist, s)) return s;
+    // Every sphere, even past an opaque occluder (s stays 0, the course
+    // model's 0.2 stays 0.2): with no exit but its count, the compiler
+    // unrolls this loop and reads each sphere at a constant index. A `return`
+    // inside it kept a real loop that llvmpipe indexed lane by lane: 30% of
+    // the seed frame (docs/benchmark.md).
+    for (int i = 0; i < NUM_SPHERES; ++i) shadow_through(ray, scene.spheres[i], dist, s);
 #endif
 #if HAS_CHECKER
     float t;
