@@ -247,6 +247,25 @@ TEST(SceneConstants, OnlyForSmallSpecialisedPrograms) {
     EXPECT_NE(defines.find("#define SINGLE_SAMPLE 1"), std::string::npos) << defines;
 }
 
+// One float of each stacked weight only when no kr or kt can tint one
+// (CompiledInConstantsGiveTheBitsOfTheBlock compares its bits, on the seed
+// scene, with the program that keeps all three).
+TEST(GreyWeights, OnlyWhenEveryKrAndKtIsGreyAndBaked) {
+    Scene s = scene_file("seed", 64, 48);
+    EXPECT_TRUE(gl::features_for(s, true).grey_weights);
+    EXPECT_NE(gl::features_for(s, true).defines().find("#define GREY_WEIGHTS 1"), std::string::npos);
+    EXPECT_FALSE(gl::features_for(s, false).grey_weights) << "the generic program";
+    EXPECT_FALSE(gl::features_for(s, true, false, {}, gl::BvhMode::Auto, false).grey_weights)
+        << "the viewer edits materials without a new program";
+    Scene tinted = s;
+    tinted.materials.back().kt.y = 0.5;  // a board material, with kt (0, 0.5, 0)
+    EXPECT_FALSE(gl::features_for(tinted, true).grey_weights);
+    tinted = s;
+    tinted.materials.front().kr.z = 0.25;
+    EXPECT_FALSE(gl::features_for(tinted, true).grey_weights);
+    EXPECT_NE(gl::features_for(tinted, true).defines().find("#define GREY_WEIGHTS 0"), std::string::npos);
+}
+
 // The viewer draws one jittered sample at a time in a scene of any aa: the
 // pass must switch to the one-sample program for it and back.
 TEST(SingleSample, EachDrawGetsTheProgramForItsSamples) {

@@ -65,7 +65,12 @@ ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, co
     if (f.bvh) f.sphere_capacity = 1;  // the block keeps one unused entry: GLSL has no empty arrays
     f.copy_scene = f.specialized && f.sphere_capacity <= kCopyMaxSpheres && f.light_capacity <= kCopyMaxLights &&
                    f.material_capacity <= kCopyMaxMaterials;
-    if (f.copy_scene && bake_scene) f.scene_constants = scene_constants_glsl(scene, f);
+    if (f.copy_scene && bake_scene) {
+        f.scene_constants = scene_constants_glsl(scene, f);
+        auto grey = [](const Color& c) { return c.x == c.y && c.y == c.z; };
+        f.grey_weights = std::all_of(scene.materials.begin(), scene.materials.end(),
+                                     [&](const Material& m) { return grey(m.kr) && grey(m.kt); });
+    }
     f = with_samples(f, scene.trace.aa);
     f.shadows = toggles.shadows;
     f.reflection = f.reflection && toggles.reflection;
@@ -96,6 +101,7 @@ std::string ProgramFeatures::defines() const {
     s += def("COPY_SCENE", int(copy_scene));
     if (!scene_constants.empty()) s += "#define SCENE_CONSTANTS " + scene_constants + "\n";
     s += def("SINGLE_SAMPLE", int(single_sample));
+    s += def("GREY_WEIGHTS", int(grey_weights));
     s += def("HAS_CHECKER", int(checker));
     s += def("HAS_PANORAMA", int(panorama));
     s += def("HAS_REFLECTION", int(reflection));

@@ -38,6 +38,9 @@ struct ProgramFeatures {
     // block. Headless frames bake; the viewer, whose sliders edit materials
     // and lights, does not.
     std::string scene_constants;
+    // Baked too: every material's kr and kt is grey, so every ray's weight
+    // (a product of them) is, and the stack keeps one float of it.
+    bool grey_weights = false;
 
     std::string defines() const;
     bool operator==(const ProgramFeatures&) const = default;

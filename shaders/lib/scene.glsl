@@ -12,6 +12,7 @@
 //   SCENE_CONSTANTS              (with the copy, headless) the block as a Scene constant, but for the
 //                                members that move with the camera (app/gl/scene_upload.cpp)
 //   SINGLE_SAMPLE                1: a program for one sample a pixel, without the aa loops (lib/main.glsl)
+//   GREY_WEIGHTS                 1: every kr and kt is grey, and so is every weight (lib/trace.glsl)
 //   COUNT_RAYS                   1 for ray statistics (lib/stats.glsl; needs GLSL 4.30)
 //   HAS_CHECKER, HAS_PANORAMA, HAS_REFLECTION, HAS_TRANSMISSION, HAS_SHELLS, HAS_SHADOWS
 //   MODEL_COURSE_SHADOW, MODEL_COURSE_INDEX, MODEL_COURSE_TIR

@@ -28,10 +28,20 @@ bool worth_tracing(vec3 coefficient, vec3 w) {
 // The pending rays, one array per field: entry i is the ray
 // (origins[i], dirs[i]) with its weight (the product of kr / kt from the
 // primary ray to it), the index mus[i] of the medium it travels in, and its
-// depth (0 for the primary ray).
+// depth (0 for the primary ray). When every kr and kt of the scene is grey
+// (GREY_WEIGHTS, set by the host), so is every weight, and one float of it
+// is kept: each field costs llvmpipe a store and a load per lane.
 vec3 origins[STACK_SIZE];
 vec3 dirs[STACK_SIZE];
+#if GREY_WEIGHTS
+float weights[STACK_SIZE];
+#define STACKED_WEIGHT(w) (w).x
+#define UNSTACKED_WEIGHT(w) vec3(w)
+#else
 vec3 weights[STACK_SIZE];
+#define STACKED_WEIGHT(w) (w)
+#define UNSTACKED_WEIGHT(w) (w)
+#endif
 float mus[STACK_SIZE];
 int depths[STACK_SIZE];
 int top = 0;
@@ -39,7 +49,7 @@ int top = 0;
 void push(Ray ray, vec3 weight, float mu, int depth) {
     origins[top] = ray.origin;
     dirs[top] = ray.dir;
-    weights[top] = weight;
+    weights[top] = STACKED_WEIGHT(weight);
     mus[top] = mu;
     depths[top] = depth;
     ++top;
@@ -70,7 +80,7 @@ vec3 trace(Ray primary, float mu) {
         if (!carried) {
             --top;
             ray = Ray(origins[top], dirs[top]);
-            weight = weights[top];
+            weight = UNSTACKED_WEIGHT(weights[top]);
             cur_mu = mus[top];
             depth = depths[top];
         }
