@@ -316,10 +316,10 @@ TEST(Viewer, MeasuresWhatTheCourseModelCosts) {
 // reports them, can highlight them, and refuses the screenshot the same way.
 TEST(Viewer, PixelsTheDriverCutShortAreReportedHighlightedAndTheScreenshotRefused) {
     TempDir dir;
-    const std::string size = " --width 160 --height 120 --depth 20 --aa 2";
+    const std::string size = " --width 80 --height 60 --depth 20 --aa 2";
     Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + size + " -o " + (dir / "r.png").string() + " 2>&1").c_str(), "r"));
     ASSERT_EQ(r.status, 3) << r.out;
-    const auto of = r.out.find(" of 19200 pixels");
+    const auto of = r.out.find(" of 4800 pixels");
     ASSERT_NE(of, std::string::npos) << r.out;
     const long cut = std::stol(r.out.substr(r.out.rfind(' ', of - 1) + 1));
     ASSERT_GT(cut, 0);
@@ -334,7 +334,7 @@ TEST(Viewer, PixelsTheDriverCutShortAreReportedHighlightedAndTheScreenshotRefuse
     auto j = summary(o.out);
     EXPECT_EQ(j["cut_short_pixels"].get<long>(), cut);
     bool reported = false;
-    for (const auto& e : j["errors"]) reported |= e.get<std::string>().find(std::to_string(cut) + " of 19200 pixels") != std::string::npos;
+    for (const auto& e : j["errors"]) reported |= e.get<std::string>().find(std::to_string(cut) + " of 4800 pixels") != std::string::npos;
     EXPECT_TRUE(reported) << j["errors"];
     // Highlighted: magenta where the picture has none of its own.
     const Image w = read_image(window);

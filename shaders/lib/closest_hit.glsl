@@ -1,58 +1,71 @@
 #ifndef WHITTED_OWN_CLOSEST_HIT  // an exercise's file may bring its own (whitted.frag.glsl)
-// The nearest outer sphere surface so far, kept as its root only: the rest
-// of its Hit (a normalisation, the re-projection, the error bound, the
-// material's index) is made once, for the surface that stays nearest, not
-// for every surface that was nearer than the ones before it. Per lane, not
-// by sphere index: an index that differs across pixels would be read back
-// lane by lane on llvmpipe.
-struct OuterRoot {
-    bool pending;  // the nearest surface is this outer one, not yet in `hit`
+// The nearest sphere surface so far, kept as its root only: the rest of its
+// Hit (a normalisation, the re-projection, the error bound, the indices) is
+// made once, for the surface that stays nearest, not for every surface that
+// was nearer than the ones before it. Per lane, not by sphere index: an
+// index that differs across pixels would be read back lane by lane on
+// llvmpipe.
+struct SurfaceRoot {
+    bool pending;  // the nearest surface is this one, not yet in `hit`
     vec3 center;
-    float radius;
+    float radius;  // of this surface: the outer radius, or the inner one
     int material;
     vec3 rel;      // centre -> hit point (sphere_surface_root)
+    bool inner;    // a hollow sphere's inner surface: material outside, air inside
 };
 
 // One sphere (and its inner surface) against the closest hit so far.
-void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout OuterRoot outer) {
+void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout SurfaceRoot nearest) {
     float t;
     vec3 rel;
     if (sphere_surface_root(ray, s.center, s.radius, hit.t, t, rel)) {
         hit.t = t;
-        outer = OuterRoot(true, s.center, s.radius, s.material, rel);
+        nearest = SurfaceRoot(true, s.center, s.radius, s.material, rel, false);
     }
 #if HAS_SHELLS
-    if (hit_inner_surface(ray, s, hit)) outer.pending = false;  // it wrote `hit` whole
+#ifdef WHITTED_OWN_SHELL
+    // A student's hit_inner_surface() (exercise 7) writes `hit` whole.
+    if (hit_inner_surface(ray, s, hit)) nearest.pending = false;
+#else
+    // What lib/shell.glsl's hit_inner_surface() does, but kept as a root
+    // like the outer surface: one Hit made a ray instead of two (3% of the
+    // seed frame).
+    if (s.inner_radius > 0.0 && sphere_surface_root(ray, s.center, s.inner_radius, hit.t, t, rel)) {
+        hit.t = t;
+        nearest = SurfaceRoot(true, s.center, s.inner_radius, s.material, rel, true);
+    }
+#endif
 #endif
 }
 
-// Makes the Hit of the outer surface that stayed nearest.
-void finish_outer_hit(Ray ray, OuterRoot outer, inout Hit hit) {
+// Makes the Hit of the surface that stayed nearest.
+void finish_sphere_hit(Ray ray, SurfaceRoot nearest, inout Hit hit) {
     vec3 p, n;
     float error;
-    sphere_surface_hit(ray, outer.center, outer.radius, hit.t, outer.rel, p, n, error);
-    hit = Hit(hit.t, p, n, outer.material, 1.0, material_at(outer.material).ior, error);
+    sphere_surface_hit(ray, nearest.center, nearest.radius, hit.t, nearest.rel, p, n, error);
+    float ior = material_at(nearest.material).ior;
+    hit = Hit(hit.t, p, n, nearest.material, nearest.inner ? ior : 1.0, nearest.inner ? 1.0 : ior, error);
 }
 
 #if USE_BVH
-void bvh_closest_hit(Ray ray, inout Hit hit, inout OuterRoot outer) {
+void bvh_closest_hit(Ray ray, inout Hit hit, inout SurfaceRoot nearest) {
     vec3 inv_dir = bvh_inverse_dir(ray.dir);
     int first, count;
     bvh_begin();
     while (bvh_next_leaf(ray, inv_dir, hit.t, first, count))  // hit.t shrinks as hits are found
-        for (int k = 0; k < count; ++k) closest_sphere_hit(ray, bvh_sphere(first + k), hit, outer);
+        for (int k = 0; k < count; ++k) closest_sphere_hit(ray, bvh_sphere(first + k), hit, nearest);
 }
 #endif
 
 // The closest surface along the ray, over every sphere, shell and the board.
 bool closest_hit(Ray ray, out Hit hit) {
     hit.t = 3.0e38;
-    OuterRoot outer;
-    outer.pending = false;
+    SurfaceRoot nearest;
+    nearest.pending = false;
 #if USE_BVH
-    bvh_closest_hit(ray, hit, outer);
+    bvh_closest_hit(ray, hit, nearest);
 #else
-    for (int i = 0; i < NUM_SPHERES; ++i) closest_sphere_hit(ray, scene.spheres[i], hit, outer);
+    for (int i = 0; i < NUM_SPHERES; ++i) closest_sphere_hit(ray, scene.spheres[i], hit, nearest);
 #endif
     bool found = hit.t < 3.0e38;
 #if HAS_CHECKER
@@ -65,11 +78,11 @@ bool closest_hit(Ray ray, out Hit hit) {
         p.y = scene.checker.x;
 #endif
         hit = Hit(t, p, vec3(0.0, 1.0, 0.0), checker_material(p), 1.0, 1.0, 0.0);
-        outer.pending = false;
+        nearest.pending = false;
         found = true;
     }
 #endif
-    if (outer.pending) finish_outer_hit(ray, outer, hit);
+    if (nearest.pending) finish_sphere_hit(ray, nearest, hit);
     return found;
 }
 #endif  // WHITTED_OWN_CLOSEST_HIT

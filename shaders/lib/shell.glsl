@@ -8,7 +8,10 @@
 // The inner surface of sphere s as a candidate closest hit: replaces `hit`
 // (and returns true) when it is nearer than hit.t. Its normal points away
 // from the centre, into the material, so the index on the side Ng points to
-// is the material's and the index inside is air's.
+// is the material's and the index inside is air's. (The tracer's own
+// closest_sphere_hit() does the same with the root alone and makes the Hit
+// once per ray, lib/closest_hit.glsl; it calls this stage when an
+// exercise's file brings it.)
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
     float inner = s.inner_radius;
     float t, error;
