@@ -214,23 +214,42 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     ASSERT_EQ(exercises.size(), 3u);
     EXPECT_EQ(exercises[1], json({{"exercise", 2}, {"name", "phong"}, {"passed", 0}, {"failed", 2}, {"errors", 0}, {"total", 2}}));
 
-    const std::string csv = read_file(out / "gradebook.csv");
-    EXPECT_EQ(csv.substr(0, csv.find('\n')), "student,exercise,file,result,failing,first_hint,seconds");
-    EXPECT_TRUE(contains(csv, "\nalice,01-ray-casting,alice/01-ray-casting.glsl,pass,,,")) << csv;
-    EXPECT_TRUE(contains(csv, "\nalice,02-phong,alice/ex2.glsl,fail,")) << csv;
-    EXPECT_TRUE(contains(csv, "\nbob,08-antialiasing,bob/lab/8.glsl,fail,")) << csv;
-    EXPECT_TRUE(contains(csv, "\nbob,,bob/notes.txt,skipped,,not a .glsl file,\n")) << csv;
-    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 + 3) << csv;
+    // The scores: views and probe functions passed over the exercise's total.
+    EXPECT_EQ((*pass)["passed"], (*pass)["total"]);
+    EXPECT_DOUBLE_EQ((*pass)["score"].get<double>(), 1.0);
+    EXPECT_EQ((*broken_row)["passed"], 0);
+    EXPECT_GT((*broken_row)["total"].get<int>(), 1);
+    EXPECT_DOUBLE_EQ((*broken_row)["score"].get<double>(), 0.0);
+    const json& counts = book["summary"]["counts"];
+    EXPECT_EQ(counts, json({{"students", 3}, {"students_graded", 2}, {"entries", 7}, {"graded", 4}, {"skipped", 3},
+                            {"passed", 1}, {"failed", 3}, {"errors", 0}}));
 
-    // Each check's images in the student's own directory.
-    EXPECT_TRUE(fs::exists(out / "alice" / "02-phong" / "spheres-yours.png"));
-    EXPECT_TRUE(fs::exists(out / "bob" / "08-antialiasing"));
+    const std::string csv = read_file(out / "gradebook.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds");
+    EXPECT_TRUE(std::regex_search(csv, std::regex("\nalice,01-ray-casting,pass,1.000,([0-9]+),\\1,,,alice/01-ray-casting.glsl,"
+                                                  "students/alice/01-ray-casting/report.txt,[0-9.]+\n")))
+        << csv;
+    EXPECT_TRUE(contains(csv, "\nalice,02-phong,fail,0.")) << csv;
+    EXPECT_TRUE(contains(csv, "\nbob,08-antialiasing,fail,0.000,0,")) << csv;
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4) << csv;
+    const std::string skipped_list = read_file(out / "skipped.csv");
+    EXPECT_TRUE(contains(skipped_list, "student,file,reason\n")) << skipped_list;
+    EXPECT_TRUE(contains(skipped_list, "\nbob,bob/notes.txt,not a .glsl file\n")) << skipped_list;
+    EXPECT_EQ(std::count(skipped_list.begin(), skipped_list.end(), '\n'), 1 + 3) << skipped_list;
+
+    // Each check's images and report in the student's own folder under students/.
+    EXPECT_TRUE(fs::exists(out / "students" / "alice" / "02-phong" / "spheres-yours.png"));
+    EXPECT_TRUE(contains(read_file(out / "students" / "alice" / "02-phong" / "report.txt"), "exercise 2"));
+    EXPECT_TRUE(contains(read_file(out / "students" / "bob" / "08-antialiasing" / "report.txt"), "stopped after 2 s"));
     EXPECT_TRUE(temp_files(out).empty());
-    // The tables on stdout.
-    EXPECT_TRUE(std::regex_search(r.out, std::regex("\nalice +01-ray-casting +PASS "))) << r.out;
+    // The tables on stdout: a failure's first line whole, and where its report is.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\nalice +01-ray-casting +PASS +1.00 "))) << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("\n02-phong +0/2\n"))) << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("\nbob +0/2\n"))) << r.out;
-    EXPECT_TRUE(contains(r.out, "not checked (3):")) << r.out;
+    EXPECT_TRUE(contains(r.out, "does not compile")) << r.out;
+    EXPECT_TRUE(contains(r.out, "report: " + (out / "students" / "bob" / "02-phong" / "report.txt").string())) << r.out;
+    EXPECT_TRUE(contains(r.out, "not graded (3):")) << r.out;
+    EXPECT_TRUE(contains(r.out, "3 students (2 with a graded row); 7 entries: 4 graded (1 passed, 3 failed, 0 errors), 3 skipped")) << r.out;
     EXPECT_TRUE(processes_mentioning(dir.string()).empty());
 }
 
@@ -263,8 +282,11 @@ TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
     EXPECT_EQ(slow["result"], "fail");
     EXPECT_EQ(slow["failing"], "time limit");
     EXPECT_TRUE(contains(slow["first_hint"].get<std::string>(), "did not finish within 15 s")) << slow.dump(2);
-    ASSERT_EQ(book["skipped"].size(), 1u);
+    // The manifest itself is a row too: every entry of the class is listed.
+    ASSERT_EQ(book["skipped"].size(), 2u) << book["skipped"].dump(2);
     EXPECT_TRUE(contains(book["skipped"][0]["reason"].get<std::string>(), "ignored by the grade manifest's files[0]"));
+    EXPECT_EQ(book["skipped"][1]["file"], "grade.json");
+    EXPECT_TRUE(contains(book["skipped"][1]["reason"].get<std::string>(), "the grade manifest of this run"));
     // The killed check's process group is gone, render process included.
     EXPECT_TRUE(processes_mentioning(dir.string()).empty());
     EXPECT_TRUE(temp_files(out).empty());
@@ -344,7 +366,10 @@ TEST(Grade, AChecksEnvironmentErrorIsNotTheStudentsFail) {
     EXPECT_TRUE(contains(fay["first_hint"].get<std::string>(), "WHITTED_SHADER_DIR")) << fay.dump(2);
     EXPECT_EQ(book["summary"]["students"][0]["errors"], 1);
     EXPECT_EQ(book["summary"]["students"][0]["failed"], 0);
-    EXPECT_TRUE(contains(read_file(out / "gradebook.csv"), "\nfay,02-phong,fay/ex2.glsl,error,environment,")) << read_file(out / "gradebook.csv");
+    // An error has no score: it says nothing of the student.
+    EXPECT_TRUE(std::regex_search(read_file(out / "gradebook.csv"), std::regex("\nfay,02-phong,error,,,[0-9]+,environment,")))
+        << read_file(out / "gradebook.csv");
+    EXPECT_TRUE(book["submissions"][0]["score"].is_null());
 }
 
 TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
@@ -412,7 +437,15 @@ TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
     fs::remove(tmp / "class" / "grade.json");
     r = whitted({"grade", (tmp / "class").string(), "--out", (tmp / "class").string()});
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "is the submissions directory itself")) << r.err;
+    EXPECT_TRUE(contains(r.err, "is inside the submissions folder")) << r.err;
+    // Inside it, or above it: students control every name there.
+    r = whitted({"grade", (tmp / "class").string(), "--out", (tmp / "class" / "ann" / "book").string()});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "is inside the submissions folder")) << r.err;
+    EXPECT_FALSE(fs::exists(tmp / "class" / "ann" / "book"));
+    r = whitted({"grade", (tmp / "class").string(), "--out", tmp.path().string()});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "holds the submissions folder")) << r.err;
 }
 
 // ---- check --json, what grade reads ----
@@ -443,8 +476,21 @@ TEST(CheckJson, ExitStatusesAreZeroPassOneFailTwoUsageThreeEnvironment) {
                                 {"check", "2", (kExercises / "02-phong.glsl").string(), "--json", "--exercises",
                                  (kExercises / "exercises.json").string(), "--out", (tmp / "out").string()});
     EXPECT_EQ(r.status, 3) << r.out << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_TRUE(contains(r.err, "WHITTED_SHADER_DIR")) << r.err;
+    // One JSON object on stdout for every status but 2: the machine's fault, said so.
+    report = json::parse(r.out);
+    EXPECT_FALSE(report["pass"].get<bool>());
+    EXPECT_EQ(report["status"], 3);
+    EXPECT_EQ(report["failing"], "environment");
+    EXPECT_TRUE(contains(report["first_hint"].get<std::string>(), "WHITTED_SHADER_DIR")) << r.out;
+
+    // A file refused before any report (1): the object says why.
+    r = whitted({"check", "2", (tmp / "none.glsl").string(), "--json", "--out", (tmp / "out").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    report = json::parse(r.out);
+    EXPECT_EQ(report["status"], 1);
+    EXPECT_EQ(report["failing"], "input");
+    EXPECT_TRUE(contains(report["first_hint"].get<std::string>(), "no such shader file")) << r.out;
 }
 
 // ---- a student's copy ----

@@ -11,6 +11,7 @@
 #include "core/image_io.hpp"
 #include "core/input_file.hpp"
 #include "core/output_file.hpp"
+#include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 #include "isolated_render.hpp"
 #include "pixel_regions.hpp"
@@ -147,6 +148,12 @@ std::string nan_box(const Image& image) {
 
 }  // namespace
 
+void make_valid_utf8(nlohmann::json& j) {
+    if (j.is_string()) j = valid_utf8(j.get<std::string>());
+    else if (j.is_structured())
+        for (auto& item : j) make_valid_utf8(item);
+}
+
 bool CheckReport::passed() const {
     return problem.empty() && !views.empty() && std::all_of(views.begin(), views.end(), [](const ViewReport& v) { return v.pass; }) &&
            first_probe_failure() == nullptr;
@@ -159,19 +166,23 @@ const ProbeFailure* CheckReport::first_probe_failure() const {
 }
 
 CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
+    // A directory, a pipe, a link loop or a huge file, named as such.
     std::error_code ec;
-    if (!std::filesystem::exists(student, ec))
+    if (!std::filesystem::exists(std::filesystem::symlink_status(student, ec)))
         throw InputError(gl::display_path(student) + ": no such shader file (start from " + gl::display_path(exercise.student) + ")");
-    check_input_file(student, "shader", kMaxTextBytes);  // a directory, a pipe or a huge file, named as such
-    // Before any rendering: the images' directory must exist and be writable
-    // (check_output_path takes a file name; any .png in it will do).
-    if (!options.out_dir.empty()) check_output_path(options.out_dir / "view.png");
+    check_input_file(student, "shader", kMaxTextBytes);
+    (void)gl::shader_dir();  // no library is the machine's fault (3), before any file of the student's is blamed
+
+    // The student's file with its #includes, read once here: a missing or
+    // refused include is the file's fault (status 1), named at its line,
+    // before any render.
+    gl::assemble_shader(student, "", "#version 330 core", {}, options.include_root);
+
     // Every image it will write, checked before the first: none may be an
     // input (the student's file), so none is written when one would be.
-    if (!options.out_dir.empty())
+    if (options.out)
         for (const auto& view : exercise.views)
-            for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"})
-                check_output_target(options.out_dir / (view.name + suffix), "image");
+            for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) options.out->check_target(view.name + suffix, "image");
 
     std::vector<Scene> scenes;
     for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));
@@ -182,13 +193,13 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     const std::filesystem::path probe_main = gl::shader_dir() / "exercises" / "probes" / "probe_main.glsl";
     for (const auto& f : exercise.probes) {
         const Scene scene = probe_scene(f);
-        solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}});
-        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}});
+        solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}});
+        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root});
     }
-    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, {}, {}});
+    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, {}, {}, {}});
     for (const auto& alternative : exercise.alternatives)
-        for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, {}, {}});
-    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, {}, {}});
+        for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, {}, {}, {}});
+    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, {}, {}, options.include_root});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
         if (k < n_probes) return "probe " + exercise.probes[k].name;
@@ -302,12 +313,12 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                 r.hint = "check the primary ray: ndc.x = 2 x / W - 1 along cam_right (x runs to the right)";
             }
         }
-        if (!options.out_dir.empty()) {
-            const std::filesystem::path base = options.out_dir / view.name;
-            r.images = {base.string() + "-yours.png", base.string() + "-solution.png", base.string() + "-diff.png"};
-            write_image(yours, r.images[0]);
-            write_image(solution, r.images[1]);
-            write_image(diff_heatmap(yours, solution), r.images[2]);
+        if (options.out) {
+            const std::string base = view.name;
+            write_image(yours, *options.out, base + "-yours.png");
+            write_image(solution, *options.out, base + "-solution.png");
+            write_image(diff_heatmap(yours, solution), *options.out, base + "-diff.png");
+            for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) r.images.push_back(options.out->path() / (base + suffix));
         }
         report.views.push_back(std::move(r));
     }
@@ -368,7 +379,7 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
                             {"wrong_share", v.wrong_share}, {"wrong_pixels", v.wrong_pixels}, {"nan_pixels", v.nan_pixels},
                             {"pixels", v.pixels},       {"where", v.where},       {"hint", v.pass ? "" : v.hint}};
         nlohmann::json images = nlohmann::json::array();
-        for (const auto& i : v.images) images.push_back(gl::display_path(i));
+        for (const auto& i : v.images) images.push_back(escaped_name(gl::display_path(i)));
         j["images"] = images;
         views.push_back(j);
         if (!v.pass && failing.empty()) {
@@ -392,9 +403,11 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
         failing = "problem";
         first_hint = report.problem;
     }
-    return {{"exercise", exercise.number}, {"name", exercise.name},      {"file", gl::display_path(student)},
+    nlohmann::json j = {{"exercise", exercise.number}, {"name", exercise.name},      {"file", escaped_name(gl::display_path(student))},
             {"pass", report.passed()},     {"problem", report.problem},   {"failing", failing},
             {"first_hint", first_hint},    {"probes", probes},            {"views", views}};
+    make_valid_utf8(j);
+    return j;
 }
 
 }  // namespace whitted::classroom

@@ -4,18 +4,25 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/output_tree.hpp"
 #include "exercise_manifest.hpp"
 #include "gl/context.hpp"
 
 namespace whitted::classroom {
 
 struct CheckOptions {
-    std::filesystem::path out_dir;  // yours / solution / diff images per view; empty: none
+    // Where each view's yours / solution / diff images go (and nothing else
+    // the check writes); null: none.
+    std::shared_ptr<const OutputTree> out;
+    // What the student's #include lines may reach besides the tracer's
+    // library: files under this folder (or this file alone). Empty: anything.
+    std::filesystem::path include_root;
     gl::Backend backend = gl::Backend::Auto;
     double timeout_seconds = 60.0;  // for all of the student's views together
     int level_tolerance = 2;        // a pixel is wrong when a channel is off by more (8-bit levels)
@@ -45,6 +52,9 @@ struct CheckReport {
 
     bool passed() const;
 };
+
+// Every string in `j` made valid UTF-8 (printable.hpp, valid_utf8).
+void make_valid_utf8(nlohmann::json& j);
 
 CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options);
 

@@ -4,7 +4,10 @@
 #include <array>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
+
+#include "core/printable.hpp"
 
 namespace whitted::classroom {
 
@@ -12,37 +15,35 @@ using nlohmann::json;
 
 namespace {
 
-std::string one_line(const std::string& text) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        if (text[i] == '\r') continue;
-        if (text[i] == '\n') {
-            while (!out.empty() && out.back() == ' ') out.pop_back();
-            if (!out.empty() && i + 1 < text.size()) out += " / ";
-            while (i + 1 < text.size() && (text[i + 1] == ' ' || text[i + 1] == '\n')) ++i;
-            continue;
-        }
-        out += text[i];
-    }
-    return out;
-}
-
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
-
 std::string seconds_text(double s) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.1f", s);
     return buf;
 }
 
-std::string cut(const std::string& s, std::size_t n) { return s.size() <= n ? s : s.substr(0, n - 3) + "..."; }
+std::string score_text(const GradedSubmission& g) {
+    if (g.result == GradedSubmission::Result::Error || g.total <= 0) return "";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(g.passed) / g.total);
+    return buf;
+}
 
 std::string pad(const std::string& s, std::size_t n) { return s.size() >= n ? s + " " : s + std::string(n - s.size(), ' '); }
+
+std::string verdict_word(GradedSubmission::Result r) {
+    return r == GradedSubmission::Result::Pass ? "PASS" : r == GradedSubmission::Result::Fail ? "FAIL" : "ERROR";
+}
+
+std::string count(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+bool ignored_by_manifest(const SkippedFile& k) { return k.reason.rfind("ignored by", 0) == 0; }
+
+// 64-bit FNV-1a: a short, stable tag for a name too long for a folder.
+std::uint64_t fnv1a(const std::string& s) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    return h;
+}
 
 }  // namespace
 
@@ -55,42 +56,101 @@ const char* result_name(GradedSubmission::Result r) {
     return "error";
 }
 
+std::string student_folder(const std::string& student) {
+    std::string out;
+    for (std::size_t i = 0; i < student.size(); ++i) {
+        const auto c = static_cast<unsigned char>(student[i]);
+        const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+                           (c == '.' && i > 0);
+        if (plain) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[4];
+            std::snprintf(buf, sizeof buf, "%%%02X", c);
+            out += buf;
+        }
+    }
+    if (out.empty()) out = "%";
+    if (out.size() > 200) {
+        char tag[24];
+        std::snprintf(tag, sizeof tag, "~%016llx", static_cast<unsigned long long>(fnv1a(student)));
+        out = out.substr(0, 180) + tag;
+    }
+    return out;
+}
+
+std::string first_line(const std::string& text) {
+    std::size_t begin = 0;
+    while (begin < text.size() && (text[begin] == '\n' || text[begin] == '\r' || text[begin] == ' ')) ++begin;
+    std::size_t end = text.find_first_of("\r\n", begin);
+    std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    return line;
+}
+
+std::string verdict_line(const GradedSubmission& g) {
+    return verdict_word(g.result) + "  " + escaped_name(g.failing) + (g.failing.empty() ? "" : ": ") +
+           printable(g.first_hint, /*keep_newlines=*/true);
+}
+
 std::string gradebook_csv(const Gradebook& book) {
     std::ostringstream s;
-    s << "student,exercise,file,result,failing,first_hint,seconds\n";
-    for (const auto& g : book.graded)
-        s << csv_field(g.submission.student) << ',' << g.submission.exercise->id() << ',' << csv_field(g.submission.relative) << ','
-          << result_name(g.result) << ',' << csv_field(one_line(g.failing)) << ',' << csv_field(one_line(g.first_hint)) << ','
-          << seconds_text(g.seconds) << '\n';
+    s << "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds\n";
+    for (const auto& g : book.graded) {
+        const bool error = g.result == GradedSubmission::Result::Error;
+        s << csv_cell(escaped_name(g.submission.student)) << ',' << g.submission.exercise->id() << ',' << result_name(g.result) << ','
+          << score_text(g) << ',' << (error ? "" : std::to_string(g.passed)) << ',' << g.total << ','
+          << csv_cell(escaped_name(g.failing)) << ',' << csv_cell(escaped_name(first_line(g.first_hint))) << ','
+          << csv_cell(escaped_name(g.submission.relative)) << ',' << csv_cell(escaped_name(g.report)) << ',' << seconds_text(g.seconds)
+          << '\n';
+    }
+    return s.str();
+}
+
+std::string skipped_csv(const Gradebook& book) {
+    std::ostringstream s;
+    s << "student,file,reason\n";
     for (const auto& k : book.skipped)
-        s << csv_field(k.student) << ",," << csv_field(k.relative) << ",skipped,," << csv_field(one_line(k.reason)) << ",\n";
+        s << csv_cell(escaped_name(k.student)) << ',' << csv_cell(escaped_name(k.relative)) << ',' << csv_cell(escaped_name(k.reason))
+          << '\n';
     return s.str();
 }
 
 json gradebook_json(const Gradebook& book) {
     json rows = json::array();
-    for (const auto& g : book.graded)
-        rows.push_back({{"student", g.submission.student},
+    for (const auto& g : book.graded) {
+        const bool error = g.result == GradedSubmission::Result::Error;
+        rows.push_back({{"student", escaped_name(g.submission.student)},
                         {"exercise", g.submission.exercise->number},
                         {"name", g.submission.exercise->name},
-                        {"file", g.submission.relative},
+                        {"file", escaped_name(g.submission.relative)},
                         {"result", result_name(g.result)},
                         {"pass", g.result == GradedSubmission::Result::Pass},
-                        {"failing", g.failing},
-                        {"first_hint", g.first_hint},
+                        {"score", error || g.total <= 0 ? json(nullptr) : json(static_cast<double>(g.passed) / g.total)},
+                        {"passed", error ? json(nullptr) : json(g.passed)},
+                        {"total", g.total},
+                        {"failing", escaped_name(g.failing)},
+                        {"first_hint", escaped_name(g.first_hint)},
+                        {"report", escaped_name(g.report)},
                         {"seconds", g.seconds},
                         {"check", g.check}});
+    }
     json skipped = json::array();
-    for (const auto& k : book.skipped) skipped.push_back({{"student", k.student}, {"file", k.relative}, {"reason", k.reason}});
+    for (const auto& k : book.skipped)
+        skipped.push_back({{"student", escaped_name(k.student)}, {"file", escaped_name(k.relative)}, {"reason", escaped_name(k.reason)}});
 
     std::map<int, std::pair<const Exercise*, std::array<int, 3>>> per_exercise;
     std::map<std::string, std::array<int, 3>> per_student;
     for (const auto& s : book.students) per_student[s] = {0, 0, 0};
+    std::array<std::size_t, 3> results{0, 0, 0};
+    std::set<std::string> with_row;
     for (const auto& g : book.graded) {
         auto& e = per_exercise[g.submission.exercise->number];
         e.first = g.submission.exercise;
         e.second[static_cast<int>(g.result)]++;
         per_student[g.submission.student][static_cast<int>(g.result)]++;
+        results[static_cast<std::size_t>(g.result)]++;
+        with_row.insert(g.submission.student);
     }
     const auto counts = [](const std::array<int, 3>& c) {
         return json{{"passed", c[0]}, {"failed", c[1]}, {"errors", c[2]}, {"total", c[0] + c[1] + c[2]}};
@@ -102,25 +162,43 @@ json gradebook_json(const Gradebook& book) {
         exercises.push_back(j);
     }
     for (const auto& [name, c] : per_student) {
-        json j = {{"student", name}};
+        json j = {{"student", escaped_name(name)}};
         j.update(counts(c));
         students.push_back(j);
     }
-    return {{"directory", book.directory}, {"jobs", book.jobs},     {"timeout", book.timeout},
-            {"limit", book.limit},         {"seconds", book.seconds}, {"submissions", rows},
-            {"skipped", skipped},          {"summary", {{"exercises", exercises}, {"students", students}}}};
+    const json totals = {{"students", per_student.size()},
+                         {"students_graded", with_row.size()},
+                         {"entries", book.graded.size() + book.skipped.size()},
+                         {"graded", book.graded.size()},
+                         {"skipped", book.skipped.size()},
+                         {"passed", results[0]},
+                         {"failed", results[1]},
+                         {"errors", results[2]}};
+    return {{"directory", escaped_name(book.directory)},
+            {"jobs", book.jobs},
+            {"timeout", book.timeout},
+            {"limit", book.limit},
+            {"seconds", book.seconds},
+            {"submissions", rows},
+            {"skipped", skipped},
+            {"summary", {{"counts", totals}, {"exercises", exercises}, {"students", students}}}};
 }
 
-std::string gradebook_text(const Gradebook& book) {
+std::string gradebook_text(const Gradebook& book, const std::string& out_shown) {
     std::size_t w = 9;
-    for (const auto& s : book.students) w = std::max(w, s.size() + 2);
+    for (const auto& s : book.students) w = std::max(w, escaped_name(s).size() + 2);
+    w = std::min<std::size_t>(w, 40);
     std::ostringstream s;
-    s << pad("student", w) << pad("exercise", 22) << "result  time    failing: first hint\n";
+    s << pad("student", w) << pad("exercise", 22) << "verdict  score  time    failing: first line\n";
+    const std::string indent(w + 22 + 9 + 7 + 8, ' ');
     for (const auto& g : book.graded) {
-        const char* r = g.result == GradedSubmission::Result::Pass ? "PASS" : g.result == GradedSubmission::Result::Fail ? "FAIL" : "ERROR";
-        s << pad(g.submission.student, w) << pad(g.submission.exercise->id(), 22) << pad(r, 8) << pad(seconds_text(g.seconds) + " s", 8);
-        if (g.result != GradedSubmission::Result::Pass)
-            s << cut(g.failing + (g.failing.empty() ? "" : ": ") + one_line(g.first_hint), 110);
+        const std::string score = score_text(g);
+        s << pad(escaped_name(g.submission.student), w) << pad(g.submission.exercise->id(), 22) << pad(verdict_word(g.result), 9)
+          << pad(score.empty() ? "-" : score.substr(0, 4), 7) << pad(seconds_text(g.seconds) + " s", 8);
+        if (g.result != GradedSubmission::Result::Pass) {
+            s << escaped_name(g.failing) << (g.failing.empty() ? "" : ": ") << escaped_name(first_line(g.first_hint));
+            if (!g.report.empty()) s << "\n" << indent << "report: " << printable(out_shown) << "/" << escaped_name(g.report);
+        }
         s << "\n";
     }
     const json j = gradebook_json(book);
@@ -136,18 +214,32 @@ std::string gradebook_text(const Gradebook& book) {
     for (const auto& st : j["summary"]["students"]) {
         s << pad(st["student"].get<std::string>(), w) << st["passed"].get<int>() << "/" << st["total"].get<int>();
         if (st["errors"].get<int>() > 0) s << "  (" << st["errors"].get<int>() << " not graded)";
+        if (st["total"].get<int>() == 0) s << "  (nothing graded: see skipped.csv)";
         s << "\n";
     }
     // Files a manifest rule ignores were named by the teacher: counted here,
-    // listed in the CSV and JSON; every other skipped file is listed.
+    // listed in skipped.csv; every other skipped entry is listed (the first
+    // 50: a prank of thousands stays readable).
     std::size_t ignored = 0, listed = 0;
-    for (const auto& k : book.skipped) (k.reason.rfind("ignored by", 0) == 0 ? ignored : listed)++;
+    for (const auto& k : book.skipped) (ignored_by_manifest(k) ? ignored : listed)++;
     if (listed > 0) {
-        s << "\nnot checked (" << listed << "):\n";
-        for (const auto& k : book.skipped)
-            if (k.reason.rfind("ignored by", 0) != 0) s << "  " << k.relative << ": " << k.reason << "\n";
+        s << "\nnot graded (" << listed << "):\n";
+        std::size_t shown = 0;
+        for (const auto& k : book.skipped) {
+            if (ignored_by_manifest(k)) continue;
+            if (++shown > 50) break;
+            s << "  " << escaped_name(k.relative) << ": " << escaped_name(k.reason) << "\n";
+        }
+        if (listed > 50) s << "  ... and " << listed - 50 << " more in skipped.csv\n";
     }
-    if (ignored > 0) s << "\n" << ignored << (ignored == 1 ? " file" : " files") << " ignored by the grade manifest (listed in the gradebook)\n";
+    if (ignored > 0) s << "\n" << count(ignored, "file", "files") << " ignored by the grade manifest (listed in skipped.csv)\n";
+    const json& c = j["summary"]["counts"];
+    s << "\n"
+      << count(c["students"].get<std::size_t>(), "student", "students") << " (" << c["students_graded"].get<std::size_t>()
+      << " with a graded row); " << count(c["entries"].get<std::size_t>(), "entry", "entries") << ": "
+      << c["graded"].get<std::size_t>() << " graded (" << c["passed"].get<std::size_t>() << " passed, " << c["failed"].get<std::size_t>()
+      << " failed, " << count(c["errors"].get<std::size_t>(), "error", "errors") << "), " << c["skipped"].get<std::size_t>()
+      << " skipped\n";
     return s.str();
 }
 

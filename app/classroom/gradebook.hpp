@@ -1,6 +1,8 @@
-// The gradebook `whitted grade` writes: one row per submission (student,
-// exercise, result, what failed first and its hint, time), as CSV, as JSON
-// (with each check's whole report), and as tables for the terminal.
+// The gradebook `whitted grade` writes (docs/teaching.md, "The gradebook"):
+// gradebook.csv, one row per student and exercise with a numeric score,
+// skipped.csv, every entry not graded with the reason, gradebook.json with
+// both and each check's whole report, and the tables for the terminal.
+// Every name in them is a student's bytes, escaped (printable.hpp).
 #pragma once
 
 #include <string>
@@ -20,11 +22,21 @@ struct GradedSubmission {
     Result result = Result::Error;
     std::string failing;     // the check's "failing" ("view low-light"), or what ended it ("time limit")
     std::string first_hint;  // the check's first hint, or the reason
+    // Views and probe functions passed, of all the exercise has; no score
+    // for an error.
+    int passed = 0, total = 0;
+    std::string report;      // the full report's path under the output folder ("students/ann/03-shadows/report.txt")
     double seconds = 0.0;
     nlohmann::json check;    // the check's JSON report (null when there is none)
 };
 
 const char* result_name(GradedSubmission::Result r);  // "pass", "fail", "error"
+
+// The folder under OUT/students/ that holds a student's checks: the name's
+// bytes, with everything but letters, digits, '.', '_' and '-' (and a
+// leading '.') written %HH, shortened with a hash past 200 bytes. Distinct
+// names give distinct folders.
+std::string student_folder(const std::string& student);
 
 struct Gradebook {
     std::string directory;  // as given
@@ -36,13 +48,22 @@ struct Gradebook {
     double timeout = 0.0, limit = 0.0;
 };
 
-// Columns: student,exercise,file,result,failing,first_hint,seconds (RFC 4180
-// quoting; a hint's line breaks become " / "). Skipped files are rows with
-// result "skipped" and the reason as first_hint.
+// student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds
 std::string gradebook_csv(const Gradebook& book);
+// student,file,reason
+std::string skipped_csv(const Gradebook& book);
 nlohmann::json gradebook_json(const Gradebook& book);
-// Every submission, then passed/total per exercise and per student, then
-// the skipped files.
-std::string gradebook_text(const Gradebook& book);
+// Every graded row (a failure's first line whole, and where its report is),
+// passed/total per exercise and per student, the skipped entries, and the
+// counts, which add up: entries = graded + skipped, graded = passed + failed
+// + errors.
+std::string gradebook_text(const Gradebook& book, const std::string& out_shown);
+
+// "FAIL  time limit: the check did not finish within 180 s ...": a row's
+// verdict and reason in full, for a report.txt grade writes itself.
+std::string verdict_line(const GradedSubmission& g);
+
+// The first line of a message, whole.
+std::string first_line(const std::string& text);
 
 }  // namespace whitted::classroom

@@ -24,6 +24,8 @@ struct RenderJob {
     // files assembled after the shader (the function's run_probe, the main).
     std::string extra_defines;
     std::vector<std::filesystem::path> appended;
+    // What the shader's #include lines may reach besides the library (empty: anything).
+    std::filesystem::path include_root;
 };
 
 struct IsolatedResult {

@@ -1,8 +1,14 @@
 #include "submissions.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <fnmatch.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <map>
 #include <regex>
 #include <set>
@@ -10,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 
 namespace whitted::classroom {
@@ -44,8 +51,6 @@ std::string numbers(const std::vector<Exercise>& exercises) {
 }
 
 bool is_glsl(const fs::path& p) { return lower(p.extension().string()) == ".glsl"; }
-
-bool hidden(const fs::path& p) { return !p.filename().empty() && p.filename().string()[0] == '.'; }
 
 }  // namespace
 
@@ -125,16 +130,130 @@ NameMatch exercise_from_name(const std::string& file_name, const std::vector<Exe
     return {nullptr, "its name says no exercise" + forms};
 }
 
+namespace {
+
+// How deep a student's folder may go, and how many entries a class may have:
+// past them one row says what was not read (a tree 1,500 folders deep, or a
+// million files, is a prank, not a submission).
+constexpr int kMaxDepth = 16;
+constexpr std::size_t kMaxEntries = 100000;
+// A check opens its file by path; PATH_MAX is 4096 with the NUL.
+constexpr std::size_t kMaxPathBytes = 4000;
+
+struct Found {
+    std::string relative;  // under DIR, '/'-separated
+    bool regular = false;  // a regular file to attribute; else `reason` says why not
+    std::string reason;
+};
+
+std::string error_text(int err) { return std::strerror(err); }
+
+// The kind of a non-regular entry, in words.
+std::string not_read(const struct stat& st) {
+    if (S_ISLNK(st.st_mode))
+        return "a symbolic link; grade follows no links (one can name another student's file or a file outside the class): "
+               "hand in the file itself";
+    if (S_ISFIFO(st.st_mode)) return "a named pipe, not a file";
+    if (S_ISSOCK(st.st_mode)) return "a socket, not a file";
+    if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "a device, not a file";
+    return "not a regular file";
+}
+
+struct Entry {
+    std::string name;
+    struct stat st {};
+    int err = 0;  // when fstatat failed
+};
+
+// The entries of the open folder `fd` (taken over and closed), sorted by
+// their bytes; `err` is set when the folder cannot be read (or not whole).
+std::vector<Entry> entries_of(int fd, int& err) {
+    err = 0;
+    std::vector<Entry> list;
+    DIR* d = ::fdopendir(fd);
+    if (!d) {
+        err = errno;
+        ::close(fd);
+        return list;
+    }
+    errno = 0;
+    while (const dirent* e = ::readdir(d)) {
+        const std::string name = e->d_name;
+        if (name != "." && name != "..") {
+            Entry entry;
+            entry.name = name;
+            if (::fstatat(::dirfd(d), name.c_str(), &entry.st, AT_SYMLINK_NOFOLLOW) != 0) entry.err = errno;
+            list.push_back(std::move(entry));
+        }
+        errno = 0;
+    }
+    err = errno;
+    ::closedir(d);
+    std::sort(list.begin(), list.end(), [](const Entry& a, const Entry& b) { return a.name < b.name; });
+    return list;
+}
+
+// The row of an entry that is neither a folder nor a regular file, or a
+// hidden one; empty when it is to be read.
+std::string reason_not_read(const Entry& e) {
+    if (e.err != 0) return "cannot read: " + error_text(e.err);
+    if (e.name[0] == '.')
+        return S_ISDIR(e.st.st_mode) ? "a hidden folder (its name starts with a dot); not read"
+                                      : "a hidden file (its name starts with a dot); not read";
+    if (S_ISDIR(e.st.st_mode) || S_ISREG(e.st.st_mode)) return {};
+    return not_read(e.st);
+}
+
+// Everything under the folder `name` of the open folder `parent` (its path
+// under DIR is `prefix`, ending in '/'), never following a link: regular
+// files to attribute, and a row with the reason for everything else.
+void walk(int parent, const std::string& name, const std::string& prefix, int depth, std::vector<Found>& out, std::size_t& entries) {
+    const int fd = ::openat(parent, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) {
+        out.push_back({prefix, false, "cannot read the folder: " + error_text(errno)});
+        return;
+    }
+    // Kept open for the sub-folders' openat: entries_of closes its own copy.
+    const int self = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);
+    int err = 0;
+    const std::vector<Entry> list = entries_of(fd, err);
+    if (err != 0) out.push_back({prefix, false, "cannot read the folder: " + error_text(err)});
+    for (const Entry& e : list) {
+        const std::string relative = prefix + e.name;
+        if (++entries > kMaxEntries) {
+            if (entries == kMaxEntries + 1)
+                out.push_back({relative, false, "more than " + std::to_string(kMaxEntries) +
+                                                    " entries under the submissions folder; this one and the rest were not read"});
+            continue;
+        }
+        const bool folder = e.err == 0 && S_ISDIR(e.st.st_mode);
+        if (const std::string why = reason_not_read(e); !why.empty()) {
+            out.push_back({relative + (folder ? "/" : ""), false, why});
+        } else if (folder) {
+            if (depth >= kMaxDepth || self < 0)
+                out.push_back({relative + "/", false, self < 0 ? "cannot read the folder: " + error_text(errno)
+                                                               : "a folder more than " + std::to_string(kMaxDepth) + " levels deep; not read"});
+            else
+                walk(self, e.name, relative + "/", depth + 1, out, entries);
+        } else {
+            out.push_back({relative, true, ""});
+        }
+    }
+    if (self >= 0) ::close(self);
+}
+
+}  // namespace
+
 SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>& exercises, const std::vector<GradeRule>& rules,
-                                const Exercise* every_file, const std::optional<fs::path>& exclude) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec))
-        throw InputError(gl::display_path(dir) + ": " + (fs::exists(dir, ec) ? "is not a directory" : "no such directory") +
+                                const Exercise* every_file, const std::optional<fs::path>& manifest) {
+    const int root = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (root < 0) {
+        const int err = errno;
+        std::error_code ec;
+        throw InputError(gl::display_path(dir) + ": " +
+                         (err == ENOENT ? "no such directory" : err == ENOTDIR ? "is not a directory" : "cannot read it: " + error_text(err)) +
                          "; give the directory of the submissions (one folder or .glsl file per student)");
-    const auto excluded = [&](const fs::path& p) {
-        std::error_code e;
-        return exclude && fs::equivalent(p, *exclude, e);
-    };
+    }
     SubmissionList list;
     // The exercise of one file, by the order the header gives; null with a reason.
     const auto attribute = [&](const std::string& relative, bool top_level, std::string& reason, bool* from_file = nullptr) -> const Exercise* {
@@ -158,75 +277,91 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
         reason = m.why_not;
         return m.exercise;
     };
+    const auto too_long = [&](const std::string& relative) {
+        return (fs::absolute(dir) / relative).native().size() > kMaxPathBytes;
+    };
 
-    std::vector<fs::path> entries;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) entries.push_back(it->path());
-    if (ec) throw InputError(gl::display_path(dir) + ": cannot read the directory: " + ec.message());
-    std::sort(entries.begin(), entries.end());
-    for (const fs::path& entry : entries) {
-        const std::string top = entry.filename().string();
-        if (hidden(entry) || excluded(entry) || (top == "grade.json" && fs::is_regular_file(entry, ec))) continue;
-        if (fs::is_directory(fs::symlink_status(entry, ec))) {
-            std::vector<fs::path> files;
-            fs::recursive_directory_iterator it(entry, ec), end;
-            if (ec) throw InputError(gl::display_path(entry) + ": cannot read the directory: " + ec.message());
-            for (; it != end; it.increment(ec)) {
-                if (ec) break;
-                if (hidden(it->path()) || excluded(it->path())) {
-                    if (it->is_directory(ec)) it.disable_recursion_pending();
+    // The top level: each folder is a student, each file a student or a row.
+    const int root_copy = ::fcntl(root, F_DUPFD_CLOEXEC, 0);
+    int top_err = 0;
+    const std::vector<Entry> top_entries = root_copy >= 0 ? entries_of(root_copy, top_err) : std::vector<Entry>{};
+    if (root_copy < 0 || top_err != 0) {
+        const int err = root_copy < 0 ? errno : top_err;
+        ::close(root);
+        throw InputError(gl::display_path(dir) + ": cannot read the directory: " + error_text(err));
+    }
+    std::size_t entries = top_entries.size();
+    for (const Entry& top_entry : top_entries) {
+        const std::string& top = top_entry.name;
+        const bool is_folder = top_entry.err == 0 && S_ISDIR(top_entry.st.st_mode);
+        if (const std::string why = reason_not_read(top_entry); !why.empty()) {
+            list.skipped.push_back({"", top + (is_folder ? "/" : ""), why});
+            continue;
+        }
+        if (!is_folder) {
+            const fs::path entry = dir / top;
+            if (manifest && top == "grade.json") {
+                std::error_code ec;
+                if (fs::equivalent(entry, *manifest, ec)) {
+                    list.skipped.push_back({"", top, "the grade manifest of this run (read, not graded)"});
                     continue;
                 }
-                files.push_back(it->path());
             }
-            if (ec) throw InputError(gl::display_path(entry) + ": cannot read the directory: " + ec.message());
-            std::sort(files.begin(), files.end());
-            std::size_t attributed = 0, ignored = 0, regular = 0;
-            for (const fs::path& f : files) {
-                const std::string relative = fs::relative(f, dir, ec).generic_string();
-                if (fs::is_directory(fs::symlink_status(f, ec))) continue;
-                if (!fs::is_regular_file(f, ec)) {
-                    list.skipped.push_back({top, relative, fs::is_directory(f, ec) ? "a link to a folder (links to folders are not followed)"
-                                                                                    : "not a regular file"});
-                    continue;
-                }
-                std::string reason;
-                bool from_file = false;
-                ++regular;
-                if (const Exercise* e = attribute(relative, false, reason, &from_file)) {
-                    list.submissions.push_back({from_file ? f.stem().string() : top, e, f, relative});
-                    ++attributed;
-                } else {
-                    ignored += reason.rfind("ignored by", 0) == 0;
-                    list.skipped.push_back({top, relative, reason});
-                }
-            }
-            // A folder the manifest leaves out on purpose is no student either.
-            if (attributed == 0 && !(regular > 0 && ignored == regular))
-                list.skipped.push_back({top, top + "/", "nothing to check: no file in this folder was attributed to an exercise"});
-            // A folder of one exercise whose files are the students is no student.
-            const bool own = std::any_of(list.submissions.begin(), list.submissions.end(), [&](const Submission& s) {
-                return s.student == top && s.relative.rfind(top + "/", 0) == 0;
-            });
-            const bool left_out = attributed == 0 && regular > 0 && ignored == regular;
-            if (own || (attributed == 0 && !left_out) || std::any_of(list.skipped.begin(), list.skipped.end(), [&](const SkippedFile& k) {
-                    return k.student == top && k.relative.rfind(top + "/", 0) == 0 && k.reason.rfind("ignored by", 0) != 0;
-                }))
-                list.students.push_back(top);
-        } else {
-            const bool shader = is_glsl(entry);
+            const bool shader = is_glsl(top);
             std::string reason;
-            if (!fs::is_regular_file(entry, ec)) {
-                list.skipped.push_back({"", top, "not a regular file or folder"});
+            if (too_long(top)) {
+                list.skipped.push_back({shader ? fs::path(top).stem().string() : "", top, "its path is longer than 4000 bytes; not read"});
             } else if (const Exercise* e = attribute(top, true, reason)) {
-                const std::string student = entry.stem().string();
+                const std::string student = fs::path(top).stem().string();
                 list.students.push_back(student);
-                list.submissions.push_back({student, e, entry, top});
+                list.submissions.push_back({student, e, entry, top, entry});
             } else {
-                if (shader) list.students.push_back(entry.stem().string());
-                list.skipped.push_back({shader ? entry.stem().string() : "", top, reason});
+                if (shader) list.students.push_back(fs::path(top).stem().string());
+                list.skipped.push_back({shader ? fs::path(top).stem().string() : "", top, reason});
+            }
+            continue;
+        }
+        std::vector<Found> found;
+        walk(root, top, top + "/", 1, found, entries);
+        std::size_t attributed = 0, ignored = 0, regular = 0;
+        for (const Found& f : found) {
+            if (!f.regular) {
+                list.skipped.push_back({top, f.relative, f.reason});
+                continue;
+            }
+            if (too_long(f.relative)) {
+                list.skipped.push_back({top, f.relative, "its path is longer than 4000 bytes; not read"});
+                continue;
+            }
+            std::string reason;
+            bool from_file = false;
+            ++regular;
+            const fs::path file = dir / f.relative;
+            if (const Exercise* e = attribute(f.relative, false, reason, &from_file)) {
+                // The folder an #include may reach: the student's own; a
+                // student named by the file owns nothing but the file.
+                list.submissions.push_back({from_file ? file.stem().string() : top, e, file, f.relative, from_file ? file : dir / top});
+                ++attributed;
+            } else {
+                ignored += reason.rfind("ignored by", 0) == 0;
+                list.skipped.push_back({top, f.relative, reason});
             }
         }
+        // A folder the manifest leaves out on purpose is no student either.
+        if (attributed == 0 && !(regular > 0 && ignored == regular))
+            list.skipped.push_back({top, top + "/", "nothing to check: no file in this folder was attributed to an exercise"});
+        // A folder of one exercise whose files are the students is no student.
+        const bool own = std::any_of(list.submissions.begin(), list.submissions.end(), [&](const Submission& s) {
+            return s.student == top && s.relative.rfind(top + "/", 0) == 0;
+        });
+        const bool left_out = attributed == 0 && regular > 0 && ignored == regular;
+        if (own || (attributed == 0 && !left_out) || std::any_of(list.skipped.begin(), list.skipped.end(), [&](const SkippedFile& k) {
+                return k.student == top && k.relative.rfind(top + "/", 0) == 0 && k.reason.rfind("ignored by", 0) != 0;
+            }))
+            list.students.push_back(top);
     }
+
+    ::close(root);
 
     // Two files of one student for one exercise: which to grade is the
     // teacher's choice, not a guess.
@@ -237,10 +372,10 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     for (const auto& [key, idx] : by_pair) {
         if (idx.size() < 2) continue;
         std::string names;
-        for (std::size_t i : idx) names += (names.empty() ? "" : ", ") + list.submissions[i].relative;
+        for (std::size_t i : idx) names += (names.empty() ? "" : ", ") + escaped_name(list.submissions[i].relative);
         for (std::size_t i : idx) {
             list.skipped.push_back({key.first, list.submissions[i].relative,
-                                    "more than one file of " + key.first + " for exercise " + std::to_string(key.second) + " (" + names +
+                                    "more than one file of " + escaped_name(key.first) + " for exercise " + std::to_string(key.second) + " (" + names +
                                         "); keep one, or attribute them with grade.json rules"});
             dropped.insert(i);
         }

@@ -21,6 +21,10 @@ struct Submission {
     const Exercise* exercise = nullptr;
     std::filesystem::path file;  // as found under DIR
     std::string relative;        // the path under DIR, '/'-separated
+    // What an #include of this file may reach besides the tracer's library:
+    // the student's folder, or the file alone when the student is named by
+    // the file (a top-level file, or a "student": "file" rule).
+    std::filesystem::path include_root;
 };
 
 struct SkippedFile {
@@ -64,11 +68,14 @@ struct NameMatch {
 };
 NameMatch exercise_from_name(const std::string& file_name, const std::vector<Exercise>& exercises);
 
-// Walks DIR. Hidden entries (".git", ".DS_Store") and `exclude` (the
-// gradebook's own directory, when it is inside DIR) are not looked at, nor
-// is DIR/grade.json. Throws InputError when DIR is not a readable directory.
+// Walks DIR with openat, never following a link. Every entry under it ends
+// up in `submissions` or in `skipped` with the reason: hidden entries (".git",
+// ".DS_Store") are one row each and are not read into, nor are links, pipes,
+// devices, folders that cannot be read or lie more than 16 levels deep, and
+// `manifest` (the grade manifest, when it is DIR/grade.json). Throws
+// InputError when DIR itself is not a readable directory.
 SubmissionList find_submissions(const std::filesystem::path& dir, const std::vector<Exercise>& exercises,
                                 const std::vector<GradeRule>& rules, const Exercise* every_file,
-                                const std::optional<std::filesystem::path>& exclude);
+                                const std::optional<std::filesystem::path>& manifest);
 
 }  // namespace whitted::classroom

@@ -13,7 +13,9 @@
 #include "commands.hpp"
 #include "core/child_processes.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/output_file.hpp"
+#include "core/output_tree.hpp"
 #include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 
@@ -44,6 +46,7 @@ GradedSubmission grade_outcome(const classroom::Submission& sub, const ChildOutc
     GradedSubmission g;
     g.submission = sub;
     g.seconds = o.seconds;
+    g.total = static_cast<int>(sub.exercise->probes.size() + sub.exercise->views.size());
     using R = GradedSubmission::Result;
     switch (o.end) {
         case ChildOutcome::End::NotStarted:
@@ -65,34 +68,46 @@ GradedSubmission grade_outcome(const classroom::Submission& sub, const ChildOutc
             return g;
         case ChildOutcome::End::Exited: break;
     }
-    if (o.exit_status == 0 || o.exit_status == 1) {
-        try {
-            g.check = nlohmann::json::parse(o.out);
-        } catch (const nlohmann::json::exception&) {
-            g.check = nullptr;
-        }
-        if (g.check.is_object() && g.check.contains("pass") && g.check["pass"].is_boolean()) {
-            const bool pass = g.check["pass"].get<bool>();
-            if (pass != (o.exit_status == 0)) {
-                g.result = R::Error;
-                g.failing = "check";
-                g.first_hint = "the check's report and its exit status disagree (whitted's bug; please report it)";
-                return g;
-            }
-            g.result = pass ? R::Pass : R::Fail;
-            if (g.check.contains("failing") && g.check["failing"].is_string()) g.failing = g.check["failing"].get<std::string>();
-            if (g.check.contains("first_hint") && g.check["first_hint"].is_string())
-                g.first_hint = g.check["first_hint"].get<std::string>();
+    // check --json prints one object for every status but 2: its verdict,
+    // or the reason it could not judge (status 1: the file; 3: the machine).
+    nlohmann::json report;
+    try {
+        report = nlohmann::json::parse(o.out);
+    } catch (const nlohmann::json::exception&) {
+        report = nullptr;
+    }
+    const bool has_report = report.is_object() && report.contains("pass") && report["pass"].is_boolean();
+    const auto text = [&](const char* key) {
+        return has_report && report.contains(key) && report[key].is_string() ? report[key].get<std::string>() : std::string();
+    };
+    if (has_report && (o.exit_status == 0 || o.exit_status == 1) && !report.contains("status")) {
+        g.check = report;
+        const bool pass = report["pass"].get<bool>();
+        if (pass != (o.exit_status == 0)) {
+            g.result = R::Error;
+            g.failing = "check";
+            g.first_hint = "the check's report and its exit status disagree (whitted's bug; please report it)";
             return g;
         }
-        if (o.exit_status == 1) {
-            // The check refused the file before any report: unreadable, too
-            // large, a missing #include... the student's to fix.
-            g.result = R::Fail;
-            g.failing = "input";
-            g.first_hint = o.err.empty() ? "the check failed without a message" : message_of(o.err);
-            return g;
-        }
+        g.result = pass ? R::Pass : R::Fail;
+        g.failing = text("failing");
+        g.first_hint = text("first_hint");
+        for (const char* part : {"probes", "views"})
+            if (report.contains(part) && report[part].is_array())
+                for (const auto& p : report[part])
+                    if (p.is_object() && p.contains("pass") && p["pass"].is_boolean() && p["pass"].get<bool>()) ++g.passed;
+        return g;
+    }
+    if (o.exit_status == 1) {
+        // The check refused the file before any report: unreadable, too
+        // large, an #include outside the student's folder... the student's to fix.
+        g.result = R::Fail;
+        g.failing = "input";
+        g.first_hint = has_report ? text("first_hint") : o.err.empty() ? "the check failed without a message" : message_of(o.err);
+        g.check = has_report ? report : nlohmann::json(nullptr);
+        return g;
+    }
+    if (o.exit_status == 0) {
         g.result = R::Error;
         g.failing = "check";
         g.first_hint = "the check printed no JSON report (whitted's bug; please report it)";
@@ -100,16 +115,35 @@ GradedSubmission grade_outcome(const classroom::Submission& sub, const ChildOutc
     }
     g.result = R::Error;
     g.failing = o.exit_status == 3 ? "environment" : "check";
-    g.first_hint = o.err.empty() ? "the check ended with status " + std::to_string(o.exit_status) : message_of(o.err);
+    g.first_hint = has_report && !text("first_hint").empty() ? text("first_hint")
+                   : o.err.empty()                           ? "the check ended with status " + std::to_string(o.exit_status)
+                                                             : message_of(o.err);
     if (o.exit_status == 2) g.first_hint = "the check refused its command line (whitted's bug; please report it): " + g.first_hint;
     return g;
+}
+
+// Whether `inner` is `outer` or lies inside it (both absolute and normal).
+bool within(const fs::path& inner, const fs::path& outer) {
+    auto i = inner.begin(), o = outer.begin();
+    for (; o != outer.end(); ++o, ++i) {
+        if (o->empty() && std::next(o) == outer.end()) break;  // a trailing '/'
+        if (i == inner.end() || *i != *o) return false;
+    }
+    return true;
+}
+
+// A path made absolute with every link that exists resolved.
+fs::path resolved(const fs::path& p) {
+    std::error_code ec;
+    fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal() : r;
 }
 
 }  // namespace
 
 Runner add_grade_command(CLI::App& app) {
     struct Options {
-        std::string dir, out = "whitted-grade", manifest, exercise, exercises, backend = "auto";
+        std::string dir, out, manifest, exercise, exercises, backend = "auto";
         int jobs = 0;
         double timeout = 60.0, limit = 0.0;
         ProgressFlags progress;
@@ -117,7 +151,8 @@ Runner add_grade_command(CLI::App& app) {
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("grade", "Check every submission of a class (one folder or .glsl file per student) into a gradebook");
     cmd->add_option("dir", opt->dir, "The submissions: one folder (or one .glsl file) per student")->required();
-    cmd->add_option("--out", opt->out, "Directory for gradebook.csv, gradebook.json and each check's images (default whitted-grade)");
+    cmd->add_option("--out", opt->out,
+                    "Folder for the gradebook and each check's images, outside DIR (default DIR-grade beside DIR)");
     cmd->add_option("--manifest", opt->manifest, "Grade manifest mapping file globs to exercises (default DIR/grade.json, if there)");
     cmd->add_option("--exercise", opt->exercise, "Every file no manifest rule matches is this exercise (the file names are not read)");
     cmd->add_option("--jobs", opt->jobs, "Checks at once (default: the number of cores)")->check(CLI::Range(1, 64));
@@ -136,46 +171,69 @@ Runner add_grade_command(CLI::App& app) {
         const fs::path dir = opt->dir;
         std::error_code ec;
         if (!fs::is_directory(dir, ec))
-            throw InputError(opt->dir + ": " + (fs::exists(dir, ec) ? "is not a directory" : "no such directory") +
+            throw InputError(printable(opt->dir) + ": " + (fs::exists(dir, ec) ? "is not a directory" : "no such directory") +
                              "; give the directory of the submissions (one folder or .glsl file per student)");
+        const fs::path class_dir = resolved(dir);
+        if (class_dir == class_dir.root_path())
+            throw Error(ExitCode::Usage, printable(opt->dir) + ": is the root of the file system; give the folder of the submissions");
+        // Students control every byte under DIR, links included: the output
+        // folder lies outside it, and DIR outside the output folder.
+        const fs::path out = opt->out.empty() ? class_dir.parent_path() / (class_dir.filename().string() + "-grade") : fs::path(opt->out);
+        const fs::path out_resolved = resolved(out);
+        if (within(out_resolved, class_dir))
+            throw Error(ExitCode::Usage, "--out " + gl::display_path(out) + ": is inside the submissions folder " + gl::display_path(dir) +
+                                             ", where students control every name and link (a planted link could send the gradebook "
+                                             "anywhere); give a folder outside it (the default is " +
+                                             gl::display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
+        if (within(class_dir, out_resolved))
+            throw Error(ExitCode::Usage, "--out " + gl::display_path(out) + ": holds the submissions folder " + gl::display_path(dir) +
+                                             "; give a folder beside it, not above it (the default is " +
+                                             gl::display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
         const classroom::Exercise* every = nullptr;
         if (!opt->exercise.empty()) every = &classroom::find_exercise(exercises, opt->exercise);
         fs::path manifest = opt->manifest;
-        if (manifest.empty() && fs::is_regular_file(dir / "grade.json", ec)) manifest = dir / "grade.json";
+        if (manifest.empty() && fs::is_regular_file(fs::symlink_status(dir / "grade.json", ec))) manifest = dir / "grade.json";
         const auto rules = manifest.empty() ? std::vector<classroom::GradeRule>{} : classroom::load_grade_rules(manifest, exercises);
 
-        const fs::path out = opt->out;
-        if (fs::exists(out, ec) && fs::equivalent(out, dir, ec))
-            throw Error(ExitCode::Usage, "--out " + opt->out + ": is the submissions directory itself; give another directory (default whitted-grade)");
-        const auto list = classroom::find_submissions(dir, exercises, rules, every, fs::absolute(out));
+        const auto list = classroom::find_submissions(dir, exercises, rules, every,
+                                                      manifest.empty() ? std::nullopt : std::optional<fs::path>(manifest));
         if (list.submissions.empty()) {
             std::string why;
             for (std::size_t i = 0; i < list.skipped.size() && i < 5; ++i)
-                why += "\n  " + list.skipped[i].relative + ": " + list.skipped[i].reason;
+                why += "\n  " + escaped_name(list.skipped[i].relative) + ": " + escaped_name(list.skipped[i].reason);
             if (list.skipped.size() > 5) why += "\n  ... (" + std::to_string(list.skipped.size() - 5) + " more)";
-            throw InputError(opt->dir + ": no submission to check; put each student's shaders in a folder named after the student, named "
+            throw InputError(gl::display_path(dir) + ": no submission to check; put each student's shaders in a folder named after the student, named "
                              "like 03-shadows.glsl or ex3.glsl (or map them with grade.json); nothing was written" +
                              (why.empty() ? std::string() : ":" + why));
         }
+        // Every submission is an input: no output may replace one.
+        for (const auto& s : list.submissions) note_input(s.file, "submission");
 
-        ensure_output_directory(out, "--out");
-        const fs::path csv = out / "gradebook.csv", json_file = out / "gradebook.json";
-        check_output_target(csv, "gradebook");
-        check_output_target(json_file, "gradebook");
+        const OutputTree out_tree = OutputTree::open(out, "--out");
+        const auto students_tree = std::make_shared<OutputTree>(out_tree.folder("students"));
+        const auto report_folder = [students_tree](const classroom::Submission& s) {
+            return students_tree->folder(classroom::student_folder(s.student)).folder(s.exercise->id());
+        };
+        const auto report_name = [](const classroom::Submission& s) {
+            return "students/" + classroom::student_folder(s.student) + "/" + s.exercise->id();
+        };
 
         const double limit = opt->limit > 0.0 ? opt->limit : 2.0 * opt->timeout + 60.0;
         int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::thread::hardware_concurrency());
         jobs = std::clamp(jobs, 1, 64);
         std::vector<ChildCommand> commands;
         for (const auto& s : list.submissions) {
-            const fs::path images = fs::absolute(out / s.student / s.exercise->id());
-            ensure_output_directory(images, "--out");
             ChildCommand c;
             c.program = "/proc/self/exe";
+            // The check writes into the folder grade opened for it (fd 3),
+            // and names it as the gradebook does.
             c.argv = {"whitted", "check", std::to_string(s.exercise->number), fs::absolute(s.file).string(), "--json",
-                      "--out", images.string(), "--timeout", number_text(opt->timeout), "--backend", opt->backend};
+                      "--out", (out / report_name(s)).string(), "--out-fd", "3",
+                      "--include-root", fs::absolute(s.include_root).string(),
+                      "--timeout", number_text(opt->timeout), "--backend", opt->backend};
             if (!opt->exercises.empty()) c.argv.insert(c.argv.end(), {"--exercises", fs::absolute(course).string()});
             c.limit_seconds = limit;
+            c.fd3 = [report_folder, s] { return report_folder(s).duplicate_for_child(); };
             commands.push_back(std::move(c));
         }
 
@@ -191,10 +249,25 @@ Runner add_grade_command(CLI::App& app) {
         // left, with the last submission and its result; the rows are on stdout.
         auto progress = make_progress(opt->progress, "grade", commands.size(), "submissions");
         run_child_commands(commands, jobs, [&](std::size_t i, const ChildOutcome& o) {
-            book.graded[i] = grade_outcome(list.submissions[i], o, limit);
-            const auto& g = book.graded[i];
+            const auto& s = list.submissions[i];
+            book.graded[i] = grade_outcome(s, o, limit);
+            auto& g = book.graded[i];
+            g.report = report_name(s) + "/report.txt";
+            // A check that ended without its report (stopped, crashed, not
+            // started, a refused file) gets one here, saying why.
+            if (o.end != ChildOutcome::End::Exited || !g.check.is_object()) {
+                try {
+                    report_folder(s).write_file("report.txt",
+                                                "exercise " + std::to_string(s.exercise->number) + ": " + s.exercise->title + "\nchecking " +
+                                                    escaped_name(s.relative) + "\n" + classroom::verdict_line(g) + "\n",
+                                                "report");
+                } catch (const Error& e) {
+                    g.report.clear();
+                    if (g.first_hint.empty()) g.first_hint = e.what();
+                }
+            }
             std::ostringstream last;
-            last << printable(g.submission.relative) << " " << classroom::result_name(g.result) << " in " << std::fixed
+            last << escaped_name(g.submission.relative) << " " << classroom::result_name(g.result) << " in " << std::fixed
                  << std::setprecision(1) << g.seconds << " s";
             progress->note(last.str());
             progress->advance();
@@ -202,15 +275,13 @@ Runner add_grade_command(CLI::App& app) {
         progress->finish();
         book.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-        write_text_file(csv, classroom::gradebook_csv(book), "gradebook");
-        write_text_file(json_file, classroom::gradebook_json(book).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
-                        "gradebook");
-        std::cout << printable(classroom::gradebook_text(book), /*keep_newlines=*/true);
-        const auto count = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
-        std::cout << "\ngradebook: " << gl::display_path(csv) << ", " << gl::display_path(json_file) << " ("
-                  << count(book.graded.size(), "submission", "submissions") << " of " << count(book.students.size(), "student", "students")
-                  << " in " << std::fixed << std::setprecision(1) << book.seconds << " s, " << count(static_cast<std::size_t>(jobs), "job", "jobs")
-                  << ")\n";
+        out_tree.write_file("gradebook.csv", classroom::gradebook_csv(book), "gradebook");
+        out_tree.write_file("skipped.csv", classroom::skipped_csv(book), "list of skipped entries");
+        out_tree.write_file("gradebook.json", classroom::gradebook_json(book).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "gradebook");
+        const std::string shown = gl::display_path(out);
+        std::cout << classroom::gradebook_text(book, shown);
+        std::cout << "gradebook: " << shown << "/gradebook.csv, " << shown << "/skipped.csv, " << shown << "/gradebook.json ("
+                  << std::fixed << std::setprecision(1) << book.seconds << " s, " << jobs << (jobs == 1 ? " job" : " jobs") << ")\n";
 
         // Nothing graded at all because every check failed for a reason of
         // the machine (no GL): that is the environment's status, not 0.

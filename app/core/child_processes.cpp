@@ -58,6 +58,21 @@ bool drain(int fd, std::string& into, std::size_t cap) {
 
 // Starts one command in its own process group, stdin from /dev/null.
 bool start(const ChildCommand& c, Running& r) {
+    int passed = -1;
+    if (c.fd3) {
+        try {
+            passed = c.fd3();
+        } catch (const std::exception& e) {
+            r.outcome.start_error = e.what();
+            return false;
+        }
+    }
+    struct Closer {
+        int& fd;
+        ~Closer() {
+            if (fd >= 0) ::close(fd);
+        }
+    } closer{passed};
     int out[2], err[2];
     if (::pipe2(out, O_CLOEXEC) != 0) {
         r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
@@ -74,6 +89,9 @@ bool start(const ChildCommand& c, Running& r) {
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, out[1], 1);
     posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+    // dup2 clears close-on-exec on fd 3 (and a descriptor already 3 is kept).
+    if (passed >= 0 && passed != 3) posix_spawn_file_actions_adddup2(&actions, passed, 3);
+    if (passed == 3) ::fcntl(3, F_SETFD, 0);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     // Its own group (so a time limit ends its children too), no signal

@@ -17,6 +17,11 @@ struct ChildCommand {
     std::string program;            // the file executed ("/proc/self/exe")
     std::vector<std::string> argv;  // argv[0] included
     double limit_seconds = 60.0;
+    // Called just before the command starts: a descriptor the child gets as
+    // its fd 3 (grade's output folder for one check), closed here once the
+    // child has it; -1 for none. What it throws is the command's
+    // start_error (it does not run).
+    std::function<int()> fd3;
 };
 
 struct ChildOutcome {

@@ -102,6 +102,17 @@ void write_image(const Image& image, OutputFile& out) {
     out.commit();
 }
 
+void write_image(const Image& image, const OutputTree& folder, const std::string& name) {
+    const Format format = format_for(name);
+    folder.write_with(name, "image", [&](const std::filesystem::path& tmp) {
+        std::string why = format == Format::Png ? encode_png(image, tmp) : encode_exr(image, tmp);
+        if (why.empty() && format == Format::Png && !ends_with_png_iend(tmp)) why = "the file was cut short";
+        if (!why.empty())
+            throw EnvironmentError((folder.path() / name).string() + ": cannot write the image: " + one_line(why) +
+                                   " (check free space and permissions); no file was written");
+    });
+}
+
 Image read_image(const std::filesystem::path& path) {
     check_input_file(path, "image", kMaxImageBytes);  // a regular file, not a pipe or device, of a sane size
     unsigned char head[8] = {};

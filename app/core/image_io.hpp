@@ -10,6 +10,7 @@
 
 #include "image.hpp"
 #include "output_file.hpp"
+#include "output_tree.hpp"
 
 namespace whitted {
 
@@ -36,6 +37,8 @@ void write_image(const Image& image, const std::filesystem::path& path);
 // The same into an output reserved before the work (render reserves it
 // before the frame, so an unwritable place is found first). Commits it.
 void write_image(const Image& image, OutputFile& out);
+// The same as the file `name` (.png or .exr) of an output folder.
+void write_image(const Image& image, const OutputTree& folder, const std::string& name);
 
 // Reads an image as linear RGB float (8- and 16-bit files are scaled to
 // [0, 1], grey is replicated, alpha is dropped). PNG and OpenEXR are

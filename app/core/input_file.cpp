@@ -134,6 +134,15 @@ bool is_input(const std::filesystem::path& file) { return !input_description(fil
 std::string input_description(const std::filesystem::path& file) {
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0) return {};
+    return input_description(st);
+}
+
+void note_input(const std::filesystem::path& file, std::string_view what) {
+    struct stat st {};
+    if (::stat(file.c_str(), &st) == 0) remember(st, file, what);
+}
+
+std::string input_description(const struct stat& st) {
     std::lock_guard lock(g_mutex);
     for (const Seen& s : seen())
         if (s.dev == st.st_dev && s.ino == st.st_ino) return s.description;

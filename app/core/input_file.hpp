@@ -4,6 +4,8 @@
 // can replace it (output_file.hpp asks is_input()).
 #pragma once
 
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -30,6 +32,14 @@ void check_input_file(const std::filesystem::path& file, std::string_view what, 
 bool is_input(const std::filesystem::path& file);
 // Which input it is, for messages ("the scene file scenes/seed.json"); empty if none.
 std::string input_description(const std::filesystem::path& file);
+
+// The same for what lstat or fstatat said of a name.
+std::string input_description(const struct stat& st);
+
+// Counts `file` (followed through links) as an input without reading it:
+// grade's submissions, which its checks read in processes of their own.
+// Nothing happens when it does not exist.
+void note_input(const std::filesystem::path& file, std::string_view what);
 
 // A size in words: "50.0 MB", "12 bytes".
 std::string size_in_words(std::uintmax_t bytes);

@@ -69,11 +69,19 @@ void Progress::note(std::string text) {
     note_ = std::move(text);
 }
 
+namespace {
+// "1 tile", "2 tiles": every unit whitted counts is a plural in -s.
+std::string count_of(std::uint64_t n, const std::string& plural) {
+    const bool one = n == 1 && plural.size() > 1 && plural.back() == 's';
+    return std::to_string(n) + " " + (one ? plural.substr(0, plural.size() - 1) : plural);
+}
+}  // namespace
+
 std::string Progress::status_text(double elapsed) const {
     const std::uint64_t done = std::min(done_.load(std::memory_order_relaxed), total_);
     std::ostringstream o;
     const double share = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
-    o << static_cast<int>(std::floor(100.0 * share)) << "% (" << done << " of " << total_ << " " << unit_ << "), "
+    o << static_cast<int>(std::floor(100.0 * share)) << "% (" << done << " of " << count_of(total_, unit_) << "), "
       << duration_text(elapsed) << " spent";
     // The time left from the mean time a unit has taken so far.
     if (done > 0 && done < total_)
@@ -100,7 +108,7 @@ void Progress::draw(double now, bool last) {
     const double elapsed = now - start_;
     std::string line = what_ + ": ";
     if (last)
-        line += "done, " + std::to_string(total_) + " " + unit_ + " in " + duration_text(elapsed);
+        line += "done, " + count_of(total_, unit_) + " in " + duration_text(elapsed);
     else
         line += status_text(elapsed);
     if (!last && !note_.empty()) line += "; " + note_;

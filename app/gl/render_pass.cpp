@@ -13,7 +13,8 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
     ShaderSource vs = assemble_shader(dir / "fullscreen.vert.glsl", "");
     // Storage buffers (the ray counters) need GLSL 4.30; everything else is 3.30.
     ShaderSource fs = assemble_shader(frag, features.defines() + options.extra_defines,
-                                      features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders);
+                                      features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders,
+                                      options.include_root);
     if (files) {
         *files = vs.files;
         files->insert(files->end(), fs.files.begin(), fs.files.end());

@@ -35,6 +35,8 @@ struct PassOptions {
     // the features' own, and files assembled after the fragment shader.
     std::string extra_defines;
     std::vector<std::filesystem::path> appended_shaders;
+    // Confines the fragment shader's #include lines (shader_source.hpp); empty: none.
+    std::filesystem::path include_root;
 };
 
 // Ray statistics of the frames drawn since reset_ray_counts() (as the

@@ -19,20 +19,28 @@ namespace {
 
 constexpr const char* kTracerFile = "whitted.frag.glsl";
 
-// An include names a file relative to the including file; failing that,
-// relative to the shader directory, so that a student's copy of an exercise
-// anywhere on disk still finds "lib/scene.glsl".
-std::filesystem::path resolve_include(const std::filesystem::path& from, const std::string& name) {
-    std::error_code ec;
-    std::filesystem::path local = from.parent_path() / name;
-    if (std::filesystem::exists(local, ec) || std::filesystem::path(name).is_absolute()) return local;
-    try {
-        std::filesystem::path shared = shader_dir() / name;
-        if (std::filesystem::exists(shared, ec)) return shared;
-    } catch (const Error&) {
-        // No shader directory: report the file as the student wrote it.
+// Whether `inner` is `outer` or lies inside it (both canonical).
+bool within(const std::filesystem::path& inner, const std::filesystem::path& outer) {
+    auto i = inner.begin();
+    for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+        if (o->empty() && std::next(o) == outer.end()) break;  // a trailing '/'
+        if (i == inner.end() || *i != *o) return false;
     }
-    return local;
+    return true;
+}
+
+std::filesystem::path canonical_or_empty(const std::filesystem::path& p) {
+    std::error_code ec;
+    std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
+    return ec ? std::filesystem::path() : c;
+}
+
+std::filesystem::path library_or_empty() {
+    try {
+        return canonical_or_empty(shader_dir());
+    } catch (const Error&) {
+        return {};  // no shader directory: report the file as the student wrote it
+    }
 }
 
 struct Assembler {
@@ -40,6 +48,50 @@ struct Assembler {
     std::vector<std::filesystem::path> open;  // include stack, for cycle detection
     static constexpr int kMaxIncludes = 1000;  // the tracer has about 20
     int includes = 0;
+    std::filesystem::path library = library_or_empty();  // canonical
+    std::filesystem::path root;  // canonical include root; empty: no confinement
+
+    bool in_library(const std::filesystem::path& canonical) const { return !library.empty() && within(canonical, library); }
+
+    // An include names a file relative to the including file; failing that,
+    // relative to the shader directory, so that a student's copy of an
+    // exercise anywhere on disk still finds "lib/scene.glsl". Under an
+    // include root, a file outside the library may name only files under the
+    // root or in the library: the one that names something else is refused
+    // before a byte of it is read.
+    std::filesystem::path resolve(const std::filesystem::path& from, const std::string& name, const std::string& where) const {
+        std::error_code ec;
+        const std::filesystem::path local = from.parent_path() / name;
+        const bool from_library = in_library(canonical_or_empty(from));
+        if (root.empty() || from_library) {
+            if (std::filesystem::exists(local, ec) || std::filesystem::path(name).is_absolute() || library.empty()) return local;
+            const std::filesystem::path shared = library / name;
+            if (std::filesystem::exists(shared, ec)) return shared;
+            // The tracer's own files include only each other: one missing is
+            // a broken installation, not the user's mistake.
+            const std::filesystem::path from_canonical = canonical_or_empty(from);
+            const bool from_tracer = !library.empty() && (within(from_canonical, library / "lib") ||
+                                                           from_canonical == library / kTracerFile);
+            if (from_tracer)
+                throw EnvironmentError(where + ": #include \"" + printable(name) + "\": the tracer's library misses " +
+                                       display_path(local) + " (the installation is incomplete: reinstall whitted, or set "
+                                       "WHITTED_SHADER_DIR to a whole shaders/ folder)");
+            return local;
+        }
+        const std::filesystem::path local_canonical = canonical_or_empty(local);
+        const bool local_allowed = !local_canonical.empty() && within(local_canonical, root);
+        if (local_allowed && std::filesystem::exists(local, ec)) return local;
+        const std::filesystem::path shared = library.empty() ? std::filesystem::path() : library / name;
+        const std::filesystem::path shared_canonical = shared.empty() ? shared : canonical_or_empty(shared);
+        if (!std::filesystem::path(name).is_absolute() && !shared_canonical.empty() && in_library(shared_canonical) &&
+            std::filesystem::exists(shared, ec))
+            return shared;
+        if (local_allowed) return local;  // missing: read_input_file names it
+        throw InputError(where + ": #include \"" + printable(name) +
+                         "\" names a file outside your folder and the tracer's library; a checked shader may include only "
+                         "files in its own folder (or below it) and the library's (\"lib/scene.glsl\"); copy what you need "
+                         "into your folder");
+    }
 
     void append(const std::string& line, int file, int number) {
         // An #include repeated at every level doubles the text each time.
@@ -91,7 +143,7 @@ struct Assembler {
                 if (++includes > kMaxIncludes)
                     throw InputError(where + ": more than " + std::to_string(kMaxIncludes) +
                                      " #includes in all (is a file included over and over?)");
-                add(resolve_include(file, q[1].str()), where);
+                add(resolve(file, q[1].str(), where), where);
             } else {
                 append(line, index, number);
             }
@@ -103,8 +155,9 @@ struct Assembler {
 // The prelude of the tracer `file` includes (lib/prelude.glsl beside that
 // whitted.frag.glsl), when it includes one and is not the tracer itself
 // (which includes its prelude first anyway).
-std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path& file) {
+std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path& file, const std::filesystem::path& root) {
     Assembler first;  // the program as written: which files it reads
+    first.root = root;
     first.out.names.push_back("<defines>");
     first.add(file, display_path(file));
     for (std::size_t k = 1; k < first.out.files.size(); ++k)
@@ -115,9 +168,14 @@ std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path&
 }  // namespace
 
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
-                             const std::string& version_line, const std::vector<std::filesystem::path>& after) {
-    const std::optional<std::filesystem::path> tracer = tracer_prelude(file);
+                             const std::string& version_line, const std::vector<std::filesystem::path>& after,
+                             const std::filesystem::path& include_root) {
+    const std::filesystem::path root = include_root.empty() ? include_root : canonical_or_empty(include_root);
+    if (!include_root.empty() && root.empty())
+        throw InputError(display_path(include_root) + ": cannot resolve the include root (check the path)");
+    const std::optional<std::filesystem::path> tracer = tracer_prelude(file, root);
     Assembler a;
+    a.root = root;
     a.out.names.push_back("<defines>");
     a.append(version_line, 0, 0);
     std::istringstream defines(prelude);
@@ -156,23 +214,30 @@ std::string map_info_log(const std::string& log, const ShaderSource& source) {
 }
 
 std::filesystem::path shader_dir() {
+    // The tracer and its library: a folder without lib/ is a broken
+    // installation, not a shader directory.
     auto ok = [](const std::filesystem::path& d) {
         std::error_code ec;
-        return std::filesystem::is_regular_file(d / "whitted.frag.glsl", ec);
+        return std::filesystem::is_regular_file(d / "whitted.frag.glsl", ec) && std::filesystem::is_regular_file(d / "lib" / "prelude.glsl", ec);
     };
     if (const char* env = std::getenv("WHITTED_SHADER_DIR"); env && *env) {
         if (ok(env)) return env;
-        throw EnvironmentError(std::string("WHITTED_SHADER_DIR=") + env + " holds no whitted.frag.glsl");
+        throw EnvironmentError(std::string("WHITTED_SHADER_DIR=") + printable(env) + " holds no whitted.frag.glsl with its lib/ folder");
     }
     std::error_code ec;
     auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         auto installed = exe.parent_path().parent_path() / "share" / "whitted" / "shaders";
         if (ok(installed)) return installed;
+        std::error_code e2;
+        if (std::filesystem::is_regular_file(installed / "whitted.frag.glsl", e2))
+            throw EnvironmentError(display_path(installed) + " holds whitted.frag.glsl without its lib/ folder: the installation is "
+                                   "incomplete; install whitted again (cmake --install) or set WHITTED_SHADER_DIR to a whole shaders/ folder");
     }
     std::filesystem::path source_tree = WHITTED_SOURCE_SHADER_DIR;
     if (ok(source_tree)) return source_tree;
-    throw EnvironmentError("cannot find the shaders (whitted.frag.glsl); set WHITTED_SHADER_DIR to the shaders/ directory");
+    throw EnvironmentError("cannot find the shaders (whitted.frag.glsl and its lib/ folder; the installation is incomplete?); "
+                           "reinstall whitted or set WHITTED_SHADER_DIR to the shaders/ directory");
 }
 
 std::filesystem::path data_file(const std::filesystem::path& relative) {

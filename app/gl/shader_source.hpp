@@ -35,9 +35,16 @@ struct ShaderSource {
 // being it, that tracer's lib/prelude.glsl comes first, after the defines:
 // an exercise's file holds its stage, then includes the tracer, and the
 // stage needs the types and the prototypes the prelude declares.
+// With an `include_root`, the #include lines of every file outside the
+// tracer's library may reach only the library and files under that folder
+// (or that one file): grading reads nothing else of a student's (docs/
+// exercises.md, "Includes"). Anything else is an InputError that names the
+// line and never reads a byte of the file it names. A file missing from the
+// library itself is an EnvironmentError (a broken installation).
 ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
                              const std::string& version_line = "#version 330 core",
-                             const std::vector<std::filesystem::path>& after = {});
+                             const std::vector<std::filesystem::path>& after = {},
+                             const std::filesystem::path& include_root = {});
 
 // Rewrites a driver's info log so each "0:12(5):" (Mesa) or "0(12) :" (NVIDIA)
 // reads "shaders/lib/trace.glsl:12:5:".

@@ -1,0 +1,183 @@
+#include "output_tree.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <random>
+
+#include "error.hpp"
+#include "input_file.hpp"
+#include "output_file.hpp"
+#include "printable.hpp"
+#include "signal_cleanup.hpp"
+
+namespace whitted {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shown(const fs::path& p) { return printable(p.string()); }
+
+[[noreturn]] void environment(const fs::path& where, const std::string& doing, int err) {
+    throw EnvironmentError(shown(where) + ": cannot " + doing + ": " + std::strerror(err) +
+                           (err == EACCES || err == EROFS ? " (check the folder's permissions)" : "") + "; nothing was written there");
+}
+
+std::string random_suffix() {
+    static thread_local std::mt19937_64 rng{std::random_device{}()};
+    static const char digits[] = "0123456789abcdef";
+    std::string s(12, '0');
+    for (char& c : s) c = digits[rng() % 16];
+    return s;
+}
+
+void require_component(const std::string& name, const fs::path& in) {
+    if (!is_path_component(name))
+        throw InputError(shown(in) + ": \"" + printable(name) + "\" is not a file name (whitted's bug; please report it)");
+}
+
+}  // namespace
+
+bool is_path_component(std::string_view name) {
+    return !name.empty() && name != "." && name != ".." && name.size() <= 255 && name.find('/') == std::string_view::npos &&
+           name.find('\0') == std::string_view::npos;
+}
+
+OutputTree OutputTree::open(const fs::path& root, std::string_view flag) {
+    ensure_output_directory(root, flag);
+    const int fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) environment(root, "open the folder", errno);
+    return OutputTree(fd, root);
+}
+
+OutputTree OutputTree::adopt(int fd, fs::path shown_as) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISDIR(st.st_mode))
+        throw Error(ExitCode::Usage, "descriptor " + std::to_string(fd) + " is not an open folder (an option for grade's own checks)");
+    (void)::fcntl(fd, F_SETFD, FD_CLOEXEC);
+    return OutputTree(fd, std::move(shown_as));
+}
+
+OutputTree::OutputTree(OutputTree&& other) noexcept : fd_(other.fd_), path_(std::move(other.path_)) { other.fd_ = -1; }
+
+OutputTree& OutputTree::operator=(OutputTree&& other) noexcept {
+    if (this != &other) {
+        if (fd_ >= 0) ::close(fd_);
+        fd_ = other.fd_;
+        path_ = std::move(other.path_);
+        other.fd_ = -1;
+    }
+    return *this;
+}
+
+OutputTree::~OutputTree() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+OutputTree OutputTree::folder(const std::string& name) const {
+    require_component(name, path_);
+    const fs::path where = path_ / name;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        if (::mkdirat(fd_, name.c_str(), 0777) != 0 && errno != EEXIST) environment(where, "create the folder", errno);
+        const int fd = ::openat(fd_, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd >= 0) return OutputTree(fd, where);
+        const int err = errno;
+        struct stat st {};
+        if (::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) environment(where, "open the folder", err);
+        if (S_ISLNK(st.st_mode)) {
+            // A link where this folder belongs was planted: it goes, the
+            // file it names is never touched.
+            if (::unlinkat(fd_, name.c_str(), 0) != 0) environment(where, "remove the link in the folder's place", errno);
+            continue;
+        }
+        if (!S_ISDIR(st.st_mode))
+            throw InputError(shown(where) + ": a file is where this output folder belongs; move it away or give another --out");
+        environment(where, "open the folder", err);
+    }
+    environment(where, "create the folder (it keeps turning into a link)", ELOOP);
+}
+
+void OutputTree::check_target(const std::string& name, std::string_view what) const {
+    require_component(name, path_);
+    const fs::path target = path_ / name;
+    struct stat st {};
+    if (::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) return;
+    if (S_ISDIR(st.st_mode))
+        throw InputError(shown(target) + ": a folder is where the " + std::string(what) +
+                         " belongs; move it away or write elsewhere; nothing was written");
+    if (const std::string in = input_description(st); !in.empty())
+        throw InputError(shown(target) + ": is " + in + ", an input of this command; write elsewhere; nothing was written");
+}
+
+void OutputTree::write_with(const std::string& name, std::string_view what,
+                            const std::function<void(const fs::path&)>& write) const {
+    require_component(name, path_);
+    const fs::path target = path_ / name;
+    const auto refuse_if_input = [&] { check_target(name, what); };
+    refuse_if_input();
+    // ".NAME.tmp-XXXXXXXXXXXX.EXT": hidden, with the extension (encoders
+    // pick the format by it), in the same folder so the rename is atomic.
+    const fs::path as_path(name);
+    const std::string ext = as_path.extension().string().substr(0, 16);
+    const std::string temp = "." + as_path.stem().string().substr(0, 120) + ".tmp-" + random_suffix() + ext;
+    int fd = -1, slot = -1;
+    {
+        const SignalsHeld held;  // created and registered, or neither
+        fd = ::openat(fd_, temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        if (fd >= 0) slot = remove_on_signal(fs::path("/proc/self/fd") / std::to_string(fd_) / temp);
+    }
+    if (fd < 0) environment(target, "create a file in " + shown(path_), errno);
+    const auto discard = [&] {
+        if (fd >= 0) ::close(fd);
+        fd = -1;
+        ::unlinkat(fd_, temp.c_str(), 0);
+        forget_on_signal(slot);
+    };
+    try {
+        // The writer opens the temporary file by its descriptor's name: the
+        // very file created above, wherever the folder is.
+        write(fs::path("/proc/self/fd") / std::to_string(fd));
+        if (::fsync(fd) != 0 && errno != EINVAL) environment(target, "write the " + std::string(what), errno);
+        const int rc = ::close(fd);
+        fd = -1;
+        if (rc != 0) environment(target, "write the " + std::string(what), errno);
+        refuse_if_input();
+        if (::renameat(fd_, temp.c_str(), fd_, name.c_str()) != 0) environment(target, "rename the temporary file into place", errno);
+    } catch (...) {
+        discard();
+        throw;
+    }
+    forget_on_signal(slot);
+}
+
+void OutputTree::write_file(const std::string& name, std::string_view bytes, std::string_view what) const {
+    write_with(name, what, [&](const fs::path& temp) {
+        const int fd = ::open(temp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+        if (fd < 0) environment(path_ / name, "write the " + std::string(what), errno);
+        const char* p = bytes.data();
+        std::size_t left = bytes.size();
+        while (left > 0) {
+            const ssize_t n = ::write(fd, p, left);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) {
+                const int err = errno;
+                ::close(fd);
+                environment(path_ / name, "write the " + std::string(what), err);
+            }
+            p += n;
+            left -= static_cast<std::size_t>(n);
+        }
+        if (::close(fd) != 0) environment(path_ / name, "write the " + std::string(what), errno);
+    });
+}
+
+int OutputTree::duplicate_for_child() const {
+    const int fd = ::fcntl(fd_, F_DUPFD, 3);
+    if (fd < 0) environment(path_, "pass the folder to a check", errno);
+    return fd;
+}
+
+}  // namespace whitted
