@@ -81,6 +81,9 @@ add_dependencies(course_mode_test whitted)
 # Issue 12: whitted grade (a class into a gradebook) and whitted exercise (a student's copy).
 whitted_test(grade_test grade_test.cpp LIBS whitted_classroom nlohmann_json::nlohmann_json PREFIX grade. GL)
 add_dependencies(grade_test whitted)
+# Issue 23: a submission touches nothing but its own row (no GL: the output
+# folder, names, includes, the walk; the whole class is hostile.class).
+whitted_test(grade_safety_test grade_safety_test.cpp LIBS whitted_classroom nlohmann_json::nlohmann_json PREFIX grade_safety.)
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
 whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench PREFIX bench_plot.)

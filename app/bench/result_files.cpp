@@ -11,6 +11,7 @@
 #include "bench/pareto.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "core/output_tree.hpp"
 
 namespace whitted::bench {
 
@@ -105,14 +106,9 @@ SweepResult from_json(const nlohmann::json& j, const std::string& file) {
 }
 
 void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-    ensure_output_directory(dir, "--out");
-    // Every file is staged before any is renamed: each is then either old or whole.
-    std::vector<std::unique_ptr<OutputFile>> staged;
-    for (const auto& [name, contents] : files) {
-        staged.push_back(std::make_unique<OutputFile>(dir / name, "bench file"));
-        staged.back()->write(contents);
-    }
-    for (auto& out : staged) out->commit();
+    // Every file is staged before any is renamed: each is then either old or
+    // whole; a link planted in the folder is replaced, never written through.
+    OutputTree::open(dir, "--out").write_files(files, "bench file");
 }
 
 }  // namespace whitted::bench

@@ -69,7 +69,9 @@ Runner add_check_command(CLI::App& app) {
             options.out->check_target("report.txt", "report");
             const auto report = classroom::check_exercise(exercise, opt->file, options);
             const std::string text = classroom::format_report(exercise, opt->file, report);
-            options.out->write_file("report.txt", text, "report");
+            // Beside the images, when there are images: a shader that could
+            // not be compared leaves nothing behind (grade writes its row's report).
+            if (report.problem.empty()) options.out->write_file("report.txt", text, "report");
             if (opt->json)
                 std::cout << classroom::report_json(exercise, opt->file, report).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
                           << "\n";

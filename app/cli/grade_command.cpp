@@ -253,18 +253,18 @@ Runner add_grade_command(CLI::App& app) {
             book.graded[i] = grade_outcome(s, o, limit);
             auto& g = book.graded[i];
             g.report = report_name(s) + "/report.txt";
-            // A check that ended without its report (stopped, crashed, not
-            // started, a refused file) gets one here, saying why.
-            if (o.end != ChildOutcome::End::Exited || !g.check.is_object()) {
-                try {
-                    report_folder(s).write_file("report.txt",
+            // A check that left no report (a compile error, a refused file,
+            // stopped, crashed, not started) gets one here, saying why in full.
+            try {
+                const OutputTree folder = report_folder(s);
+                if (!folder.has("report.txt"))
+                    folder.write_file("report.txt",
                                                 "exercise " + std::to_string(s.exercise->number) + ": " + s.exercise->title + "\nchecking " +
                                                     escaped_name(s.relative) + "\n" + classroom::verdict_line(g) + "\n",
-                                                "report");
-                } catch (const Error& e) {
-                    g.report.clear();
-                    if (g.first_hint.empty()) g.first_hint = e.what();
-                }
+                                      "report");
+            } catch (const Error& e) {
+                g.report.clear();
+                if (g.first_hint.empty()) g.first_hint = e.what();
             }
             std::ostringstream last;
             last << escaped_name(g.submission.relative) << " " << classroom::result_name(g.result) << " in " << std::fixed

@@ -174,6 +174,65 @@ void OutputTree::write_file(const std::string& name, std::string_view bytes, std
     });
 }
 
+void OutputTree::write_files(const std::vector<std::pair<std::string, std::string>>& files, std::string_view what) const {
+    struct Staged {
+        std::string name, temp;
+        int slot = -1;
+    };
+    std::vector<Staged> staged;
+    const auto discard_all = [&] {
+        for (auto& t : staged) {
+            ::unlinkat(fd_, t.temp.c_str(), 0);
+            forget_on_signal(t.slot);
+        }
+    };
+    try {
+        for (const auto& [name, bytes] : files) check_target(name, what);
+        for (const auto& [name, bytes] : files) {
+            Staged t{name, "." + fs::path(name).stem().string().substr(0, 120) + ".tmp-" + random_suffix() +
+                               fs::path(name).extension().string().substr(0, 16)};
+            int fd = -1;
+            {
+                const SignalsHeld held;
+                fd = ::openat(fd_, t.temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+                if (fd >= 0) t.slot = remove_on_signal(fs::path("/proc/self/fd") / std::to_string(fd_) / t.temp);
+            }
+            if (fd < 0) environment(path_ / name, "create a file in " + shown(path_), errno);
+            staged.push_back(t);
+            const char* p = bytes.data();
+            std::size_t left = bytes.size();
+            while (left > 0) {
+                const ssize_t n = ::write(fd, p, left);
+                if (n < 0 && errno == EINTR) continue;
+                if (n < 0) {
+                    const int err = errno;
+                    ::close(fd);
+                    environment(path_ / name, "write the " + std::string(what), err);
+                }
+                p += n;
+                left -= static_cast<std::size_t>(n);
+            }
+            if (::close(fd) != 0) environment(path_ / name, "write the " + std::string(what), errno);
+        }
+        for (const auto& [name, bytes] : files) check_target(name, what);
+        for (auto& t : staged) {
+            if (::renameat(fd_, t.temp.c_str(), fd_, t.name.c_str()) != 0)
+                environment(path_ / t.name, "rename the temporary file into place", errno);
+            forget_on_signal(t.slot);
+            t.slot = -1;
+            t.temp.clear();
+        }
+    } catch (...) {
+        discard_all();
+        throw;
+    }
+}
+
+bool OutputTree::has(const std::string& name) const {
+    struct stat st {};
+    return is_path_component(name) && ::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;
+}
+
 int OutputTree::duplicate_for_child() const {
     const int fd = ::fcntl(fd_, F_DUPFD, 3);
     if (fd < 0) environment(path_, "pass the folder to a check", errno);

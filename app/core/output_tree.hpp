@@ -12,6 +12,8 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace whitted {
 
@@ -44,6 +46,13 @@ public:
     // `name`.
     void write_with(const std::string& name, std::string_view what,
                     const std::function<void(const std::filesystem::path&)>& write) const;
+
+    // Several files, each whole: all are written before any is renamed into
+    // place, so a failure leaves every one as it was.
+    void write_files(const std::vector<std::pair<std::string, std::string>>& files, std::string_view what) const;
+
+    // Whether the folder holds an entry `name` (not followed).
+    bool has(const std::string& name) const;
 
     // The checks write_file makes of `name` before it writes: not a folder,
     // not one of the command's inputs. For a command that checks every output

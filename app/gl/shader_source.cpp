@@ -78,7 +78,10 @@ struct Assembler {
                                        "WHITTED_SHADER_DIR to a whole shaders/ folder)");
             return local;
         }
-        const std::filesystem::path local_canonical = canonical_or_empty(local);
+        std::error_code cec;
+        const std::filesystem::path local_canonical = std::filesystem::weakly_canonical(local, cec);
+        if (cec && cec != std::errc::no_such_file_or_directory)
+            throw InputError(where + ": #include \"" + printable(name) + "\": " + cec.message() + " (check the path)");
         const bool local_allowed = !local_canonical.empty() && within(local_canonical, root);
         if (local_allowed && std::filesystem::exists(local, ec)) return local;
         const std::filesystem::path shared = library.empty() ? std::filesystem::path() : library / name;

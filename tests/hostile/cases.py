@@ -345,11 +345,20 @@ def output_cases(sub, group, out_role, xvfb):
             lambda d: craft.write(os.path.join(d, "d.txt"), "x"), (1, 2, 3), names=("d.txt",))
         add("is-dev-null", "output-dir-is-file", {out_role: "/dev/null"}, "%s is /dev/null" % out_role,
             lambda d: None, (1, 2), names=("/dev/null",))
-        add("symlink-inside", "symlink-output", {out_role: "od"},
-            "%s/%s is a symlink to a regular file outside it" % (out_role, inside),
-            lambda d: (os.mkdir(os.path.join(d, "od")), craft.write(os.path.join(d, "precious"), b"precious"),
-                       os.symlink("../precious", os.path.join(d, "od", inside))),
-            (0, 1, 2), names=(inside,), outputs=("precious",), output_dirs=("od",), keep_links=(os.path.join("od", inside),))
+        if sub.name in ("check", "grade", "bench"):
+            # An output folder is walked with openat (core/output_tree): a
+            # link planted in it is replaced, and what it names is untouched.
+            add("symlink-inside", "symlink-output", {out_role: "od"},
+                "%s/%s is a symlink to a regular file outside it: replaced, never written through" % (out_role, inside),
+                lambda d: (os.mkdir(os.path.join(d, "od")), craft.write(os.path.join(d, "precious"), b"precious"),
+                           os.symlink("../precious", os.path.join(d, "od", inside))),
+                (0, 1, 2), names=(inside,), output_dirs=("od",))
+        else:
+            add("symlink-inside", "symlink-output", {out_role: "od"},
+                "%s/%s is a symlink to a regular file outside it" % (out_role, inside),
+                lambda d: (os.mkdir(os.path.join(d, "od")), craft.write(os.path.join(d, "precious"), b"precious"),
+                           os.symlink("../precious", os.path.join(d, "od", inside))),
+                (0, 1, 2), names=(inside,), outputs=("precious",), output_dirs=("od",), keep_links=(os.path.join("od", inside),))
         add("escape-in-name-under-file", "control-chars", {out_role: "d.txt/" + K.ESC + "sub"},
             "%s has an escape sequence and lies under a regular file" % out_role,
             lambda d: craft.write(os.path.join(d, "d.txt"), "x"), (1, 2, 3), names=("d.txt",), ctrl=True)

@@ -1,0 +1,487 @@
+// Issue 23: a submission touches nothing but its own row. The parts that
+// need no GL, each by the hundred: the output folder against links planted
+// at every path, names from a byte generator, includes of every kind, and
+// the walk of a class folder (the whole class end to end is
+// tests/hostile/, group "class").
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "classroom/gradebook.hpp"
+#include "classroom/submissions.hpp"
+#include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/output_tree.hpp"
+#include "core/printable.hpp"
+#include "gl/shader_source.hpp"
+#include "temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using whitted::test::TempDir;
+
+namespace {
+
+void write(const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// The inverse of escaped_name, for the round trip.
+std::string unescape(const std::string& s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] != '\\') {
+            out += s[i];
+            continue;
+        }
+        const char c = s.at(++i);
+        if (c == '\\') out += '\\';
+        else if (c == 'n') out += '\n';
+        else if (c == 't') out += '\t';
+        else if (c == 'r') out += '\r';
+        else if (c == 'x') {
+            out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else
+            ADD_FAILURE() << "unknown escape \\" << c << " in " << s;
+    }
+    return out;
+}
+
+bool valid_utf8(const std::string& s) {
+    try {
+        (void)nlohmann::json(s).dump();  // nlohmann refuses invalid UTF-8
+        return true;
+    } catch (const nlohmann::json::exception&) {
+        return false;
+    }
+}
+
+// Names a student might choose, from a seeded byte generator, with the
+// troublemakers every run should meet.
+std::vector<std::string> hostile_names(std::size_t count) {
+    std::vector<std::string> names = {"=1+1", "+1+1", "-2", "@SUM(A1)", "\tx", "\rx", "a,b", "a\"b", "a'b", "back\\slash",
+                                      "line\nbreak", "zed\nzed 01-ray-casting PASS", "caf\xe9", "\xff\xfe", "\xc0\x80", "\xed\xa0\x80",
+                                      "\xe2\x80\xae" "evil", "\xe2\x81\xa6x", "\xc2\x85", "\x1b[31mred", "--help", "-rf", "%41", "students",
+                                      "gradebook.csv", "gradebook.json", "skipped.csv", "a b", "\xe5\xad\xa6\xe7\x94\x9f"};
+    std::mt19937 rng(23);
+    std::uniform_int_distribution<int> len(1, 24), byte(1, 255);
+    while (names.size() < count) {
+        std::string n;
+        for (int k = len(rng); k > 0; --k) {
+            char c = static_cast<char>(byte(rng));
+            if (c == '/') c = '_';
+            n += c;
+        }
+        if (n == "." || n == ".." || n[0] == '.') n = "x" + n;
+        names.push_back(n);
+    }
+    return names;
+}
+
+}  // namespace
+
+// ---- names ----
+
+TEST(Names, EveryByteStringEscapesToValidUtf8AndBack) {
+    for (const std::string& name : hostile_names(2000)) {
+        const std::string e = whitted::escaped_name(name);
+        EXPECT_TRUE(valid_utf8(e)) << whitted::printable(e);
+        EXPECT_EQ(unescape(e), name) << whitted::printable(e);
+        // Nothing a terminal would obey, and no line break of any kind.
+        for (unsigned char c : e) EXPECT_TRUE(c >= 0x20 && c != 0x7f) << whitted::printable(e);
+        EXPECT_FALSE(contains(e, "\xe2\x80\xae") || contains(e, "\xe2\x80\xa8") || contains(e, "\xc2\x85")) << whitted::printable(e);
+    }
+    EXPECT_EQ(whitted::escaped_name("ann"), "ann");
+    EXPECT_EQ(whitted::escaped_name("caf\xc3\xa9"), "caf\xc3\xa9");  // valid UTF-8 stays
+    EXPECT_EQ(whitted::escaped_name("caf\xe9"), "caf\\xe9");
+    EXPECT_EQ(whitted::escaped_name("a\nb\\"), "a\\nb\\\\");
+}
+
+TEST(Names, CsvCellsAreQuotedAndNeverFormulas) {
+    for (const std::string& name : hostile_names(2000)) {
+        const std::string cell = whitted::csv_cell(whitted::escaped_name(name));
+        // A spreadsheet starts a formula at the first character of the
+        // cell's value: after an opening quote, or at the start.
+        const std::string value = !cell.empty() && cell[0] == '"' ? cell.substr(1) : cell;
+        ASSERT_FALSE(value.empty()) << cell;
+        EXPECT_TRUE(std::string("=+-@\t\r").find(value[0]) == std::string::npos) << cell;
+        // RFC 4180: a cell with a comma or a quote is quoted, and its quotes doubled.
+        if (cell.find_first_of(",\"") != std::string::npos) {
+            ASSERT_EQ(cell.front(), '"') << cell;
+            ASSERT_EQ(cell.back(), '"') << cell;
+            const std::string inner = cell.substr(1, cell.size() - 2);
+            for (std::size_t i = 0; i < inner.size(); ++i)
+                if (inner[i] == '"') {
+                    EXPECT_EQ(inner.at(++i), '"') << cell;
+                }
+        }
+    }
+    EXPECT_EQ(whitted::csv_cell("=1+1"), "\"'=1+1\"");
+    EXPECT_EQ(whitted::csv_cell("@SUM(A1)"), "\"'@SUM(A1)\"");
+    EXPECT_EQ(whitted::csv_cell("ann"), "ann");
+}
+
+TEST(Names, StudentFoldersAreOneComponentAndDistinct) {
+    std::map<std::string, std::string> seen;
+    const auto names = hostile_names(3000);
+    for (const std::string& name : names) {
+        const std::string f = whitted::classroom::student_folder(name);
+        EXPECT_TRUE(whitted::is_path_component(f)) << whitted::printable(f);
+        EXPECT_NE(f[0], '.') << f;
+        EXPECT_LE(f.size(), 200u);
+        for (unsigned char c : f) EXPECT_TRUE(std::isalnum(c) || c == '%' || c == '.' || c == '_' || c == '-' || c == '~') << f;
+        const auto [it, fresh] = seen.emplace(f, name);
+        EXPECT_TRUE(fresh || it->second == name) << f << " for two names";
+    }
+    // Long names are cut with a hash, still distinct.
+    const std::string a(250, 'a'), b = std::string(249, 'a') + "b";
+    EXPECT_NE(whitted::classroom::student_folder(a), whitted::classroom::student_folder(b));
+    EXPECT_EQ(whitted::classroom::student_folder("caf\xe9"), "caf%E9");
+    EXPECT_EQ(whitted::classroom::student_folder(".git"), "%2Egit");
+}
+
+// ---- the output folder ----
+
+namespace {
+
+// What a student could plant at a path of the output folder.
+enum class Plant { LinkToFile, LinkToFolder, Dangling, Loop, HardLink, Fifo, None };
+const Plant kPlants[] = {Plant::LinkToFile, Plant::LinkToFolder, Plant::Dangling, Plant::Loop, Plant::HardLink, Plant::Fifo, Plant::None};
+
+const char* plant_name(Plant p) {
+    switch (p) {
+        case Plant::LinkToFile: return "a link to a victim file";
+        case Plant::LinkToFolder: return "a link to a victim folder";
+        case Plant::Dangling: return "a dangling link";
+        case Plant::Loop: return "a link loop";
+        case Plant::HardLink: return "a hard link to a victim file";
+        case Plant::Fifo: return "a FIFO";
+        case Plant::None: return "nothing";
+    }
+    return "?";
+}
+
+void plant(Plant p, const fs::path& at, const fs::path& victim_file, const fs::path& victim_dir) {
+    fs::create_directories(at.parent_path());
+    switch (p) {
+        case Plant::LinkToFile: fs::create_symlink(victim_file, at); break;
+        case Plant::LinkToFolder: fs::create_directory_symlink(victim_dir, at); break;
+        case Plant::Dangling: fs::create_symlink(victim_dir / "not-there", at); break;
+        case Plant::Loop: fs::create_symlink(at.filename(), at); break;
+        case Plant::HardLink: fs::create_hard_link(victim_file, at); break;
+        case Plant::Fifo: ASSERT_EQ(::mkfifo(at.c_str(), 0644), 0); break;
+        case Plant::None: break;
+    }
+}
+
+// Every file under `dir`, with its bytes (links as "-> target").
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+        const auto st = it->symlink_status();
+        const std::string rel = fs::relative(it->path(), dir).string();
+        if (fs::is_symlink(st)) files[rel] = "-> " + fs::read_symlink(it->path()).string();
+        else if (fs::is_regular_file(st)) files[rel] = read(it->path());
+        else if (fs::is_directory(st)) files[rel + "/"] = "";
+    }
+    return files;
+}
+
+}  // namespace
+
+// grade's own writes: OUT/students/NAME/EXERCISE/FILE and OUT/FILE. A plant
+// at every one of those paths, of every kind: the victims never change, and
+// what is written is a real folder or file in the output folder.
+TEST(OutputTree, NothingPlantedInTheFolderSendsAWriteElsewhere) {
+    const std::vector<std::vector<std::string>> paths = {
+        {"gradebook.csv"}, {"skipped.csv"}, {"gradebook.json"}, {"students"}, {"students", "ann"},
+        {"students", "ann", "01-ray-casting"}, {"students", "ann", "01-ray-casting", "spheres-yours.png"},
+        {"students", "ann", "01-ray-casting", "report.txt"}, {"students", "ann", "01-ray-casting", ".report.tmp-x.txt"}};
+    int cases = 0;
+    for (const auto& path : paths)
+        for (Plant p : kPlants) {
+            SCOPED_TRACE(std::string(plant_name(p)) + " at " + path.back() + " (" + std::to_string(path.size()) + " deep)");
+            TempDir tmp;
+            const fs::path victims = tmp / "class", out = tmp / "out";
+            write(victims / "bob" / "01.glsl", "bob's submission\n");
+            write(victims / "bob" / "deep" / "keep.txt", "keep\n");
+            fs::create_directories(out);
+            fs::path at = out;
+            for (const auto& c : path) at /= c;
+            plant(p, at, victims / "bob" / "01.glsl", victims / "bob");
+            if (HasFatalFailure()) return;
+            const auto before = snapshot(victims);
+            // The victim is also an input of the run, as every submission is.
+            whitted::note_input(victims / "bob" / "01.glsl", "submission");
+
+            bool refused = false;
+            try {
+                const bool file_at_end = path.size() == 1 || path.back().find('.') != std::string::npos;
+                whitted::OutputTree folder = whitted::OutputTree::open(out, "--out");
+                for (std::size_t k = 0; k + (file_at_end ? 1 : 0) < path.size(); ++k) folder = folder.folder(path[k]);
+                const std::string name = file_at_end ? path.back() : "report.txt";
+                folder.write_file(name, "written\n", "output");
+                // What was written is where it was asked to be, as a real file.
+                fs::path written = out;
+                for (std::size_t k = 0; k + (file_at_end ? 1 : 0) < path.size(); ++k) written /= path[k];
+                written /= name;
+                EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(written))) << written;
+                EXPECT_EQ(read(written), "written\n");
+            } catch (const whitted::Error& e) {
+                // Refusing is allowed (an input in the way); writing elsewhere is not.
+                refused = true;
+                EXPECT_TRUE(p == Plant::HardLink || p == Plant::Fifo) << e.what();
+                EXPECT_TRUE(contains(e.what(), "an input of this command") || contains(e.what(), "where this output folder belongs"))
+                    << e.what();
+            }
+            EXPECT_EQ(snapshot(victims), before) << "a victim changed";
+            (void)refused;
+            ++cases;
+        }
+    EXPECT_EQ(cases, 63);
+}
+
+TEST(OutputTree, AFileWhereAFolderBelongsIsNamedAndNothingIsWritten) {
+    TempDir tmp;
+    write(tmp / "out" / "students", "a file\n");
+    const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out");
+    try {
+        (void)root.folder("students");
+        FAIL() << "no error";
+    } catch (const whitted::InputError& e) {
+        EXPECT_TRUE(contains(e.what(), "a file is where this output folder belongs")) << e.what();
+    }
+    EXPECT_EQ(read(tmp / "out" / "students"), "a file\n");
+    EXPECT_THROW(root.write_file("../escape", "x", "output"), whitted::Error);
+    EXPECT_THROW(root.write_file("", "x", "output"), whitted::Error);
+    EXPECT_FALSE(fs::exists(tmp / "escape"));
+}
+
+TEST(OutputTree, AWriterThatFailsLeavesNoTemporaryFile) {
+    TempDir tmp;
+    const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out");
+    write(tmp / "out" / "kept.txt", "old\n");
+    EXPECT_THROW(root.write_with("kept.txt", "output", [](const fs::path&) { throw whitted::EnvironmentError("disk full"); }),
+                 whitted::EnvironmentError);
+    EXPECT_EQ(read(tmp / "out" / "kept.txt"), "old\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(tmp / "out"), fs::directory_iterator()), 1);
+}
+
+// ---- includes ----
+
+namespace {
+
+constexpr const char* kSecret = "SECRET-8c1f marker words";
+
+// The refusal of `include` from a student's file under an include root, or
+// "" when it was allowed.
+std::string include_result(const fs::path& student_dir, const std::string& include, const fs::path& root) {
+    write(student_dir / "01.glsl", "#include \"" + include + "\"\nvoid main() {}\n");
+    try {
+        const auto src = whitted::gl::assemble_shader(student_dir / "01.glsl", "", "#version 330 core", {}, root);
+        EXPECT_FALSE(contains(src.text, "SECRET-8c1f")) << include;
+        return "";
+    } catch (const whitted::Error& e) {
+        return e.what();
+    }
+}
+
+}  // namespace
+
+TEST(Includes, ASubmissionReachesOnlyItsFolderAndTheLibrary) {
+    TempDir tmp;
+    const fs::path cls = tmp / "class", ann = cls / "ann";
+    write(tmp / "secret.txt", std::string(kSecret) + "\n");
+    write(cls / "secret.txt", std::string(kSecret) + "\n");
+    write(cls / "bob" / "01.glsl", std::string(kSecret) + "\n");
+    write(ann / "helpers" / "ok.glsl", "// ann's own helper\n");
+    write(ann / "helpers" / "chain.glsl", "#include \"../../bob/01.glsl\"\n");
+    fs::create_directories(ann / "links");
+    fs::create_symlink(tmp / "secret.txt", ann / "links" / "out.glsl");
+    fs::create_directory_symlink(cls / "bob", ann / "links" / "bob");
+    fs::create_symlink(ann / "links" / "loop.glsl", ann / "links" / "loop.glsl");
+
+    const std::vector<std::string> allowed = {"helpers/ok.glsl", "./helpers/ok.glsl", "helpers/../helpers/ok.glsl",
+                                              "lib/scene.glsl", "lib/prelude.glsl", "whitted.frag.glsl"};
+    for (const auto& inc : allowed) EXPECT_EQ(include_result(ann, inc, ann), "") << inc;
+
+    std::vector<std::string> refused = {"../secret.txt", "../../secret.txt", "../bob/01.glsl", (tmp / "secret.txt").string(),
+                                        "/etc/passwd", "lib/../../../secret.txt", "links/out.glsl", "links/bob/01.glsl",
+                                        "helpers/chain.glsl", "helpers/../../bob/01.glsl", "../ann/../bob/01.glsl",
+                                        "lib/../../../../../../../../etc/hostname"};
+    // Generated: every depth of "../" towards each secret, and through the library.
+    for (int up = 1; up <= 8; ++up) {
+        std::string dots;
+        for (int k = 0; k < up; ++k) dots += "../";
+        for (const char* target : {"secret.txt", "bob/01.glsl", "class/secret.txt", "class/bob/01.glsl"}) {
+            refused.push_back(dots + target);
+            refused.push_back("lib/" + dots + target);
+            refused.push_back("./" + dots + target);
+        }
+    }
+    int n = 0;
+    for (const auto& inc : refused) {
+        const std::string why = include_result(ann, inc, ann);
+        if (why.empty()) {
+            // Some "../" depths do not exist at all: allowed only when they name nothing outside.
+            std::error_code ec;
+            EXPECT_FALSE(fs::exists(ann / inc, ec)) << inc << " was allowed";
+            continue;
+        }
+        ++n;
+        EXPECT_FALSE(contains(why, "SECRET-8c1f")) << inc << ": " << why;
+        EXPECT_TRUE(contains(why, "01.glsl:1") || contains(why, "chain.glsl:1")) << inc << ": " << why;
+        const bool outside = contains(why, "outside your folder and the tracer's library");
+        const bool missing = contains(why, "no such shader");
+        EXPECT_TRUE(outside || missing) << inc << ": " << why;
+    }
+    EXPECT_GE(n, 60);
+    // A link loop inside the folder is named as one, not read.
+    EXPECT_TRUE(contains(include_result(ann, "links/loop.glsl", ann), "symbolic links")) << include_result(ann, "links/loop.glsl", ann);
+    // A student named by a file owns nothing but the file: even a sibling is out.
+    write(cls / "carol-helper.glsl", "// in the class folder\n");
+    EXPECT_TRUE(contains(include_result(cls / "tmpdir", "../carol-helper.glsl", cls / "tmpdir" / "01.glsl"), "outside your folder"));
+    // Without a root (render, view: the user's own files), anything goes.
+    write(ann / "free.glsl", "#include \"../secret.txt\"\n");
+    EXPECT_TRUE(contains(whitted::gl::assemble_shader(ann / "free.glsl", "").text, "SECRET-8c1f"));
+}
+
+// ---- the walk of a class folder ----
+
+TEST(Walk, EveryEntryIsGradedOrSkippedWithAReason) {
+    TempDir tmp;
+    const fs::path cls = tmp / "class";
+    const auto names = hostile_names(300);
+    for (const auto& name : names) write(cls / name / "01.glsl", "// " + name + "\n");
+    write(cls / "hid" / ".git" / "config", "x\n");
+    write(cls / "hid" / ".DS_Store", "x\n");
+    write(cls / "hid" / "01.glsl", "x\n");
+    write(cls / ".hidden-top" / "01.glsl", "x\n");
+    fs::create_directories(cls / "links");
+    fs::create_symlink(tmp / "elsewhere.glsl", cls / "links" / "01.glsl");
+    fs::create_directory_symlink(tmp.path(), cls / "links" / "up");
+    ASSERT_EQ(::mkfifo((cls / "links" / "pipe.glsl").c_str(), 0644), 0);
+    {
+        const int s = ::socket(AF_UNIX, SOCK_STREAM, 0);
+        sockaddr_un addr{};
+        addr.sun_family = AF_UNIX;
+        const std::string sp = (cls / "links" / "sock").string();
+        ASSERT_LT(sp.size(), sizeof addr.sun_path);
+        std::copy(sp.begin(), sp.end(), addr.sun_path);
+        ASSERT_EQ(::bind(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+        ::close(s);
+    }
+    fs::path deep = cls / "deep";
+    for (int k = 0; k < 200; ++k) deep /= "d";
+    write(deep / "01.glsl", "x\n");
+    fs::create_symlink(tmp / "elsewhere", cls / "toplink");
+
+    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
+    const auto list = whitted::classroom::find_submissions(cls, exercises, {}, nullptr, std::nullopt);
+
+    std::set<std::string> graded, skipped;
+    for (const auto& s : list.submissions) graded.insert(s.relative);
+    std::map<std::string, std::string> reason;
+    for (const auto& k : list.skipped) {
+        skipped.insert(k.relative);
+        reason[k.relative] = k.reason;
+        EXPECT_FALSE(k.reason.empty()) << k.relative;
+    }
+    // Each hostile name is a student with its row.
+    for (const auto& name : names) EXPECT_TRUE(graded.count(name + "/01.glsl")) << whitted::printable(name);
+    EXPECT_TRUE(graded.count("hid/01.glsl"));
+    EXPECT_TRUE(contains(reason["hid/.git/"], "hidden folder"));
+    EXPECT_TRUE(contains(reason["hid/.DS_Store"], "hidden file"));
+    EXPECT_TRUE(contains(reason[".hidden-top/"], "hidden folder"));
+    EXPECT_TRUE(contains(reason["links/01.glsl"], "symbolic link"));
+    EXPECT_TRUE(contains(reason["links/up"], "symbolic link"));
+    EXPECT_TRUE(contains(reason["links/pipe.glsl"], "named pipe"));
+    EXPECT_TRUE(contains(reason["links/sock"], "socket"));
+    EXPECT_TRUE(contains(reason["toplink"], "symbolic link"));
+    // The deep tree: one row, at the depth where reading stopped.
+    std::vector<std::string> deep_rows;
+    for (const auto& k : list.skipped)
+        if (k.relative.rfind("deep/", 0) == 0) deep_rows.push_back(k.relative + ": " + k.reason);
+    ASSERT_EQ(deep_rows.size(), 2u) << "the too-deep folder, and the student folder with nothing to check";
+    EXPECT_TRUE(contains(deep_rows[0], "deep/: nothing to check")) << deep_rows[0];
+    std::string sixteen = "deep/";
+    for (int k = 0; k < 16; ++k) sixteen += "d/";
+    EXPECT_EQ(deep_rows[1], sixteen + ": a folder more than 16 levels deep; not read");
+    // Nothing else: every regular file readable is in one of the two lists.
+    std::size_t regular = 0;
+    for (auto it = fs::recursive_directory_iterator(cls); it != fs::recursive_directory_iterator(); ++it) {
+        const std::string rel = fs::relative(it->path(), cls).string();
+        if (rel.find("/.") != std::string::npos || rel[0] == '.' || rel.rfind("deep/", 0) == 0) {
+            if (it->is_directory() && !it->is_symlink()) it.disable_recursion_pending();
+            continue;
+        }
+        if (!fs::is_regular_file(it->symlink_status())) continue;
+        ++regular;
+        EXPECT_TRUE(graded.count(rel) || skipped.count(rel)) << whitted::printable(rel);
+    }
+    EXPECT_EQ(regular, names.size() + 1);
+    std::set<std::string> students(list.students.begin(), list.students.end());
+    for (const auto& name : names) EXPECT_TRUE(students.count(name)) << whitted::printable(name);
+}
+
+TEST(Gradebook, RowsEscapeNamesAndTheCountsAddUp) {
+    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
+    whitted::classroom::Gradebook book;
+    const auto names = hostile_names(200);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        whitted::classroom::GradedSubmission g;
+        g.submission = {names[i], &exercises[0], "x", names[i] + "/01.glsl", "x"};
+        g.result = i % 3 == 0 ? whitted::classroom::GradedSubmission::Result::Pass
+                   : i % 3 == 1 ? whitted::classroom::GradedSubmission::Result::Fail
+                                : whitted::classroom::GradedSubmission::Result::Error;
+        g.total = 5;
+        g.passed = g.result == whitted::classroom::GradedSubmission::Result::Pass ? 5 : 2;
+        g.failing = "view " + names[i];
+        g.first_hint = "line one of " + names[i] + "\nline two";
+        book.graded.push_back(g);
+        book.students.push_back(names[i]);
+    }
+    book.skipped.push_back({"=evil", "=evil/notes.txt", "not a .glsl file"});
+    const std::string csv = whitted::classroom::gradebook_csv(book);
+    const std::string text = whitted::classroom::gradebook_text(book, "out");
+    const nlohmann::json j = whitted::classroom::gradebook_json(book);
+    EXPECT_TRUE(valid_utf8(csv));
+    EXPECT_TRUE(valid_utf8(text));
+    EXPECT_NO_THROW((void)j.dump());
+    // One line per row: no name breaks a line.
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(names.size() + 1));
+    for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(unescape(j["submissions"][i]["student"].get<std::string>()), names[i]);
+    EXPECT_FALSE(contains(text, "\x1b")) << "an escape sequence reached the terminal";
+    EXPECT_FALSE(contains(text, "\nzed 01-ray-casting PASS")) << "a forged row";
+    const auto& c = j["summary"]["counts"];
+    EXPECT_EQ(c["entries"], c["graded"].get<int>() + c["skipped"].get<int>());
+    EXPECT_EQ(c["graded"], c["passed"].get<int>() + c["failed"].get<int>() + c["errors"].get<int>());
+    EXPECT_EQ(c["graded"], 200);
+    EXPECT_TRUE(contains(whitted::classroom::skipped_csv(book), "\n\"'=evil\",\"'=evil/notes.txt\",not a .glsl file\n"));
+    // The score: passed over total; none for an error.
+    EXPECT_TRUE(contains(csv, ",pass,1.000,5,5,")) << csv.substr(0, 400);
+    EXPECT_TRUE(contains(csv, ",fail,0.400,2,5,")) << csv.substr(0, 400);
+    EXPECT_TRUE(contains(csv, ",error,,,5,")) << csv.substr(0, 400);
+}
