@@ -233,7 +233,10 @@ TEST_P(WrongSolution, FailsWithAHintAtTheMistake) {
     }
     dir.write("shaders/" + m.file, text);
 
-    const Result r = check(dir, {std::to_string(m.exercise), (shaders / "exercises" / "solutions" / m.solution).string()});
+    // The solution includes the edited tracer beside it ("../../whitted.frag.glsl"),
+    // outside its own folder: the include root is the copy's.
+    const Result r = check(dir, {std::to_string(m.exercise), (shaders / "exercises" / "solutions" / m.solution).string(),
+                                 "--include-root", shaders.string()});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_TRUE(contains(r.out, "FAIL  ")) << r.out;
     // The first hint names the mistake's function or quantity.

@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -219,14 +220,18 @@ TEST(OutputTree, NothingPlantedInTheFolderSendsAWriteElsewhere) {
         {"gradebook.csv"}, {"skipped.csv"}, {"gradebook.json"}, {"students"}, {"students", "ann"},
         {"students", "ann", "01-ray-casting"}, {"students", "ann", "01-ray-casting", "spheres-yours.png"},
         {"students", "ann", "01-ray-casting", "report.txt"}, {"students", "ann", "01-ray-casting", ".report.tmp-x.txt"}};
+    // The victims live through every case: the inputs are known by device
+    // and inode, which a deleted file would hand on to a new one.
+    TempDir shared;
+    const fs::path victims = shared / "class";
+    write(victims / "bob" / "01.glsl", "bob's submission\n");
+    write(victims / "bob" / "deep" / "keep.txt", "keep\n");
     int cases = 0;
     for (const auto& path : paths)
         for (Plant p : kPlants) {
             SCOPED_TRACE(std::string(plant_name(p)) + " at " + path.back() + " (" + std::to_string(path.size()) + " deep)");
             TempDir tmp;
-            const fs::path victims = tmp / "class", out = tmp / "out";
-            write(victims / "bob" / "01.glsl", "bob's submission\n");
-            write(victims / "bob" / "deep" / "keep.txt", "keep\n");
+            const fs::path out = tmp / "out";
             fs::create_directories(out);
             fs::path at = out;
             for (const auto& c : path) at /= c;
@@ -360,9 +365,20 @@ TEST(Includes, ASubmissionReachesOnlyItsFolderAndTheLibrary) {
     EXPECT_GE(n, 60);
     // A link loop inside the folder is named as one, not read.
     EXPECT_TRUE(contains(include_result(ann, "links/loop.glsl", ann), "symbolic links")) << include_result(ann, "links/loop.glsl", ann);
-    // A student named by a file owns nothing but the file: even a sibling is out.
+    // A student named by a file owns nothing but the file: even a sibling is
+    // out, and a prank sibling named like a library file is not read.
     write(cls / "carol-helper.glsl", "// in the class folder\n");
     EXPECT_TRUE(contains(include_result(cls / "tmpdir", "../carol-helper.glsl", cls / "tmpdir" / "01.glsl"), "outside your folder"));
+    write(cls / "files" / "whitted.frag.glsl", std::string(kSecret) + "\n");
+    write(cls / "files" / "lib" / "scene.glsl", std::string(kSecret) + "\n");
+    EXPECT_EQ(include_result(cls / "files", "whitted.frag.glsl", cls / "files" / "01.glsl"), "");
+    EXPECT_EQ(include_result(cls / "files", "lib/scene.glsl", cls / "files" / "01.glsl"), "");
+    // A folder's own file of a library name is the one meant; one outside
+    // the folder is refused, never swapped for the library's.
+    write(ann / "lib" / "noise.glsl", "// ann's\n");
+    EXPECT_EQ(include_result(ann, "lib/noise.glsl", ann), "");
+    write(cls / "whitted.frag.glsl", std::string(kSecret) + "\n");
+    EXPECT_TRUE(contains(include_result(ann, "../whitted.frag.glsl", ann), "outside your folder"));
     // Without a root (render, view: the user's own files), anything goes.
     write(ann / "free.glsl", "#include \"../secret.txt\"\n");
     EXPECT_TRUE(contains(whitted::gl::assemble_shader(ann / "free.glsl", "").text, "SECRET-8c1f"));
@@ -444,6 +460,51 @@ TEST(Walk, EveryEntryIsGradedOrSkippedWithAReason) {
     EXPECT_EQ(regular, names.size() + 1);
     std::set<std::string> students(list.students.begin(), list.students.end());
     for (const auto& name : names) EXPECT_TRUE(students.count(name)) << whitted::printable(name);
+}
+
+// An unreadable folder in one student's folder is that student's row, not
+// the end of the run. Root reads anything: the walk then runs in a child
+// process as nobody.
+TEST(Walk, AnUnreadableFolderIsARowAndTheOthersAreGraded) {
+    TempDir tmp;
+    const fs::path cls = tmp / "class";
+    write(cls / "ann" / "01.glsl", "x\n");
+    write(cls / "bob" / "01.glsl", "x\n");
+    write(cls / "bob" / "locked" / "02.glsl", "x\n");
+    for (const fs::path& p : {tmp.path(), cls, cls / "ann", cls / "bob"}) fs::permissions(p, fs::perms(0755));
+    for (const fs::path& p : {cls / "ann" / "01.glsl", cls / "bob" / "01.glsl"}) fs::permissions(p, fs::perms(0644));
+    fs::permissions(cls / "bob" / "locked", fs::perms::none);
+    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::close(fds[0]);
+        if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) _exit(3);
+        std::string out;
+        try {
+            const auto list = whitted::classroom::find_submissions(cls, exercises, {}, nullptr, std::nullopt);
+            for (const auto& sub : list.submissions) out += "graded " + sub.relative + "\n";
+            for (const auto& k : list.skipped) out += "skipped " + k.relative + ": " + k.reason + "\n";
+        } catch (const std::exception& e) {
+            out = std::string("threw ") + e.what();
+        }
+        (void)!::write(fds[1], out.data(), out.size());
+        _exit(0);
+    }
+    ::close(fds[1]);
+    std::string got;
+    char buf[4096];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    fs::permissions(cls / "bob" / "locked", fs::perms(0755));
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child could not drop to nobody";
+    EXPECT_TRUE(contains(got, "graded ann/01.glsl\n")) << got;
+    EXPECT_TRUE(contains(got, "graded bob/01.glsl\n")) << got;
+    EXPECT_TRUE(contains(got, "skipped bob/locked/: cannot read the folder: Permission denied\n")) << got;
 }
 
 TEST(Gradebook, RowsEscapeNamesAndTheCountsAddUp) {

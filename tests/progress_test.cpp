@@ -136,7 +136,7 @@ TEST(Progress, ForcedAndQuiet) {
         p.finish();
         q.finish();
     }
-    EXPECT_EQ(forced.str(), "sheet: 0% (0 of 1 frames), 30 s spent\nsheet: done, 1 frames in 30 s\n");
+    EXPECT_EQ(forced.str(), "sheet: 0% (0 of 1 frame), 30 s spent\nsheet: done, 1 frame in 30 s\n");
     EXPECT_EQ(quiet.str(), "");
 }
 
@@ -188,7 +188,7 @@ TEST(ProgressCli, StressAndBenchCountTheirCasesAndPoints) {
     whitted::test::TempDir dir;
     const auto stress = whitted::test::whitted({"stress", "--case", "scale-1", "--progress"});
     ASSERT_EQ(stress.status, 0) << stress.err;
-    EXPECT_TRUE(contains(stress.err, "stress: done, 1 cases in ")) << stress.err;
+    EXPECT_TRUE(contains(stress.err, "stress: done, 1 case in ")) << stress.err;
     EXPECT_TRUE(contains(stress.out, "scale-1")) << stress.out;
     const std::string seed = std::string(WHITTED_SOURCE_DIR) + "/scenes/seed.json";
     const auto bench = whitted::test::whitted({"bench", seed, "--depths", "0,1", "--aa", "1", "--min-weights", "0", "--specialize", "on",

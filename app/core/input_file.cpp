@@ -19,7 +19,15 @@ struct Seen {
     dev_t dev;
     ino_t ino;
     std::string description;
+    std::string path;  // absolute: an entry whose file is gone (its inode reused) is stale
 };
+
+// Whether the file remembered as `s` is still there: a deleted input's
+// inode may be handed on to a new file, which is no input.
+bool still_there(const Seen& s) {
+    struct stat now {};
+    return ::stat(s.path.c_str(), &now) == 0 && now.st_dev == s.dev && now.st_ino == s.ino;
+}
 
 // Inputs are few (a scene, its panorama, a shader and its includes, two
 // images): a vector is enough. Guarded: the reference tracer and the checker
@@ -32,9 +40,15 @@ std::vector<Seen>& seen() {
 
 void remember(const struct stat& st, const std::filesystem::path& file, std::string_view what) {
     std::lock_guard lock(g_mutex);
-    for (const Seen& s : seen())
-        if (s.dev == st.st_dev && s.ino == st.st_ino) return;
-    seen().push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + file.string()});
+    for (Seen& s : seen())
+        if (s.dev == st.st_dev && s.ino == st.st_ino) {
+            if (still_there(s)) return;
+            s.dev = 0, s.ino = 0;  // stale: replaced below
+        }
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
+    seen().push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + file.string(),
+                      ec ? file.string() : absolute.string()});
 }
 
 const char* kind_of(mode_t mode) {
@@ -145,7 +159,7 @@ void note_input(const std::filesystem::path& file, std::string_view what) {
 std::string input_description(const struct stat& st) {
     std::lock_guard lock(g_mutex);
     for (const Seen& s : seen())
-        if (s.dev == st.st_dev && s.ino == st.st_ino) return s.description;
+        if (s.dev == st.st_dev && s.ino == st.st_ino && still_there(s)) return s.description;
     return {};
 }
 

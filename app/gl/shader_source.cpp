@@ -83,13 +83,22 @@ struct Assembler {
         if (cec && cec != std::errc::no_such_file_or_directory)
             throw InputError(where + ": #include \"" + printable(name) + "\": " + cec.message() + " (check the path)");
         const bool local_allowed = !local_canonical.empty() && within(local_canonical, root);
-        if (local_allowed && std::filesystem::exists(local, ec)) return local;
-        const std::filesystem::path shared = library.empty() ? std::filesystem::path() : library / name;
-        const std::filesystem::path shared_canonical = shared.empty() ? shared : canonical_or_empty(shared);
-        if (!std::filesystem::path(name).is_absolute() && !shared_canonical.empty() && in_library(shared_canonical) &&
-            std::filesystem::exists(shared, ec))
-            return shared;
-        if (local_allowed) return local;  // missing: read_input_file names it
+        // A file beside the student's that exists is the one meant: inside
+        // the root it is read, outside it is refused (never silently swapped
+        // for the library's file of the same name). A root that is one file
+        // (a student named by the file) owns no neighbours: what lies beside
+        // it is another student's, and the library is meant.
+        const bool root_is_file = !std::filesystem::is_directory(root, ec);
+        if (!root_is_file && std::filesystem::exists(local, ec)) {
+            if (local_allowed) return local;
+        } else {
+            const std::filesystem::path shared = library.empty() ? std::filesystem::path() : library / name;
+            const std::filesystem::path shared_canonical = shared.empty() ? shared : canonical_or_empty(shared);
+            if (!std::filesystem::path(name).is_absolute() && !shared_canonical.empty() && in_library(shared_canonical) &&
+                std::filesystem::exists(shared, ec))
+                return shared;
+            if (local_allowed) return local;  // missing: read_input_file names it
+        }
         throw InputError(where + ": #include \"" + printable(name) +
                          "\" names a file outside your folder and the tracer's library; a checked shader may include only "
                          "files in its own folder (or below it) and the library's (\"lib/scene.glsl\"); copy what you need "

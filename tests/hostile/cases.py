@@ -16,8 +16,8 @@ from harness import Case
 from subcommands import all_subcommands, copy_shaders, student_text, write_scene
 
 GROUPS = ["cli", "render", "reference", "explain", "compare", "sheet", "stress", "check", "bench", "view",
-          "grade", "exercise", "scale", "signals"]
-GL_GROUPS = {"render", "sheet", "stress", "check", "bench", "view", "grade", "scale", "signals"}
+          "grade", "exercise", "scale", "signals", "class"]
+GL_GROUPS = {"render", "sheet", "stress", "check", "bench", "view", "grade", "scale", "signals", "class"}
 
 EXT = {"scene": ".json", "suite": ".json", "manifest": ".json", "bench": ".json", "shader": ".glsl",
        "student": ".glsl", "script": ".txt", "image": ".png"}
@@ -636,6 +636,9 @@ def build(group, ctx):
         return scale_cases(ctx, subs)
     if group == "signals":
         return signal_cases(ctx)
+    if group == "class":  # whole classes through `whitted grade` (class_cases.py)
+        import class_cases
+        return class_cases.build(ctx)
     cases = []
     names = [group] + (["bench-from"] if group == "bench" else [])
     for subname in names:
