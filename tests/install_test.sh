@@ -53,5 +53,17 @@ run "check" "$prefix/bin/whitted" check 1 "$solution" --out "$tmp/elsewhere/chec
 run "WHITTED_SHADER_DIR" env WHITTED_SHADER_DIR="$prefix/share/whitted/shaders" "$built" check --list &&
     grep -q "share/whitted/shaders/exercises" "$tmp/out" || fail "WHITTED_SHADER_DIR is not followed: $(cat "$tmp/out")"
 
+# An installation that lost its shader library is the machine's fault (3),
+# named as such, whatever the command: never the user's input (1).
+mv "$prefix/share/whitted/shaders/lib" "$prefix/share/whitted/shaders/lib.moved"
+for args in "render $prefix/share/whitted/scenes/seed.json -o broken.png" "check 1 $solution --json" "exercise 1 copy"; do
+    # shellcheck disable=SC2086
+    (cd "$tmp/elsewhere" && "$prefix/bin/whitted" $args) >"$tmp/out" 2>"$tmp/err"
+    status=$?
+    [ "$status" -eq 3 ] && grep -q "installation is incomplete" "$tmp/err" ||
+        fail "whitted $args without shaders/lib: status $status (want 3): $(head -c 600 "$tmp/err")"
+done
+mv "$prefix/share/whitted/shaders/lib.moved" "$prefix/share/whitted/shaders/lib"
+
 [ "$failures" -eq 0 ] && echo "install: every check passed"
 exit $((failures > 0))
