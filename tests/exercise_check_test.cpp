@@ -324,6 +324,39 @@ TEST(CheckProblems, ACompileErrorIsShownWithTheStudentsFileAndLine) {
     // prelude the host put in front of it.
     EXPECT_TRUE(contains(r.out, "mine.glsl: the shader does not compile")) << r.out;
     EXPECT_FALSE(contains(r.out, "prelude.glsl: the shader")) << r.out;
+    // An error in the student's own code is not blamed on the probe that
+    // happened to compile it first.
+    EXPECT_FALSE(contains(r.out, "your shader, probe")) << r.out;
+    EXPECT_FALSE(contains(r.out, "keep its name and arguments")) << r.out;
+}
+
+TEST(CheckProblems, AProbeThatCannotCallTheStudentsFunctionSaysSo) {
+    TempDir dir;
+    std::string text = read_file(kExercises / "03-shadows.glsl");
+    const std::string from = "vec3 shadow_factor(Ray ray, float dist) {";
+    ASSERT_NE(text.find(from), std::string::npos);
+    // Another argument list: the stage no longer fits the tracer's call.
+    text.replace(text.find(from), from.size(), "vec3 shadow_factor(Ray ray, float dist, int extra) {");
+    const Result r = check(dir, {"3", dir.write("mine.glsl", text).string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "unresolved reference to function `shadow_factor'")) << r.out;
+    EXPECT_TRUE(contains(r.out, "keep its name and arguments")) << r.out;
+}
+
+TEST(CheckProblems, AMissingOwnDefineIsNamedAsSuch) {
+    TempDir dir;
+    std::string text = read_file(kExercises / "03-shadows.glsl");
+    const std::string line = "#define WHITTED_OWN_SHADOW";
+    ASSERT_NE(text.find(line), std::string::npos);
+    text.replace(text.find(line), line.size(), "// (deleted)");
+    const Result r = check(dir, {"3", dir.write("mine.glsl", text).string(), "--json"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["failing"], "problem");
+    const std::string hint = j["first_hint"];
+    EXPECT_TRUE(contains(hint, "mine.glsl: the line `#define WHITTED_OWN_SHADOW` of the exercise's file is missing")) << hint;
+    EXPECT_FALSE(contains(hint, "your shader, probe")) << hint;
+    EXPECT_TRUE(contains(hint, "put it back above the #include line")) << hint;
 }
 
 TEST(CheckProblems, AnEndlessLoopIsStoppedAndNamed) {

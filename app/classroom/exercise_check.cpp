@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -148,6 +150,42 @@ std::string nan_box(const Image& image) {
 
 }  // namespace
 
+namespace {
+
+std::string first_line_of(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line))
+        if (line.find("error") != std::string::npos) return line;
+    return text.substr(0, text.find('\n'));
+}
+
+// The first `#define WHITTED_OWN_...` of the exercise's stub that the
+// student's file (as assembled, its own includes with it) does not have.
+std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource& student) {
+    static const std::regex define_re(R"(^\s*#\s*define\s+(WHITTED_OWN_[A-Z_]+)\b)");
+    std::string stub;
+    try {
+        stub = read_input_file(exercise.student, "exercise file", kMaxTextBytes);
+    } catch (const Error&) {
+        return {};  // no stub to compare with: the compiler will say what it says
+    }
+    std::set<std::string> have;
+    std::istringstream text(student.text);
+    for (std::string line; std::getline(text, line);) {
+        std::smatch m;
+        if (std::regex_search(line, m, define_re)) have.insert(m[1].str());
+    }
+    std::istringstream wanted(stub);
+    for (std::string line; std::getline(wanted, line);) {
+        std::smatch m;
+        if (std::regex_search(line, m, define_re) && !have.count(m[1].str())) return m[1].str();
+    }
+    return {};
+}
+
+}  // namespace
+
 void make_valid_utf8(nlohmann::json& j) {
     if (j.is_string()) j = valid_utf8(j.get<std::string>());
     else if (j.is_structured())
@@ -176,7 +214,14 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // The student's file with its #includes, read once here: a missing or
     // refused include is the file's fault (status 1), named at its line,
     // before any render.
-    gl::assemble_shader(student, "", "#version 330 core", {}, options.include_root);
+    const gl::ShaderSource assembled = gl::assemble_shader(student, "", "#version 330 core", {}, options.include_root);
+    // The stub's `#define WHITTED_OWN_...` lines tell the tracer to take
+    // those stages from the student's file; without one, the tracer's own
+    // stage is compiled beside the student's and the compiler's "redefined"
+    // points into the library. Named here as what it is.
+    // (Said only when the compiler does complain: a file that brings no
+    // stage of its own compiles, and its pictures are judged as they are.)
+    const std::string missing_define = missing_own_define(exercise, assembled);
 
     // Every image it will write, checked before the first: none may be an
     // input (the student's file), so none is written when one would be.
@@ -232,11 +277,28 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     switch (rendered.status) {
         case IsolatedResult::Status::Ok: break;
         case IsolatedResult::Status::Error:
-            report.problem = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < n_probes
-                                 ? on + " (it calls your " + exercise.probes[static_cast<std::size_t>(rendered.failed_job)].name +
-                                       " as the exercise declares it; keep its name and arguments): " + rendered.message
-                                 : rendered.message;
+        {
+            // The probe's own file in the message: its call does not fit the
+            // student's function (a renamed one, other arguments). Anywhere
+            // else the compiler's words stand alone, at the student's line.
+            const std::size_t job = static_cast<std::size_t>(std::max(0, rendered.failed_job));
+            const bool at_probe = rendered.failed_job >= 0 && job < n_probes &&
+                                  (rendered.message.find(exercise.probes[job].glsl.filename().string()) != std::string::npos ||
+                                   rendered.message.find(probe_main.filename().string()) != std::string::npos ||
+                                   rendered.message.find("unresolved reference to function") != std::string::npos);
+            if (!missing_define.empty() && rendered.message.find("redefin") != std::string::npos) {
+                report.problem = gl::display_path(student) + ": the line `#define " + missing_define +
+                                 "` of the exercise's file is missing: it tells the tracer to use your functions instead of its "
+                                 "own, which are now compiled beside yours (the compiler says: " +
+                                 first_line_of(rendered.message) + "); put it back above the #include line, as in " +
+                                 gl::display_path(exercise.student);
+                return report;
+            }
+            report.problem = at_probe ? on + " (it calls your " + exercise.probes[job].name +
+                                            " as the exercise declares it; keep its name and arguments): " + rendered.message
+                                      : rendered.message;
             return report;
+        }
         case IsolatedResult::Status::TimedOut: {
             std::ostringstream s;
             s << "stopped after " << options.timeout_seconds << " s on " << on
