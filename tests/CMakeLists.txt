@@ -104,14 +104,14 @@ if(WHITTED_SANITIZE)
   set(HOSTILE_TIME_SCALE 3)
   set(HOSTILE_MEMORY_MB 6144)
 endif()
-foreach(group cli render reference explain compare sheet stress check bench view grade exercise scale signals)
+foreach(group cli render reference explain compare sheet stress check bench view grade exercise scale signals class)
   add_test(NAME hostile.${group}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
                    --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --group ${group}
                    --time-scale ${HOSTILE_TIME_SCALE} --memory-mb ${HOSTILE_MEMORY_MB}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 1800)
-  if(group MATCHES "^(render|sheet|stress|check|bench|view|grade|scale|signals)$")
+  if(group MATCHES "^(render|sheet|stress|check|bench|view|grade|scale|signals|class)$")
     set_tests_properties(hostile.${group} PROPERTIES LABELS gl)
   endif()
 endforeach()

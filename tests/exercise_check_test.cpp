@@ -359,6 +359,41 @@ TEST(CheckProblems, AMissingOwnDefineIsNamedAsSuch) {
     EXPECT_TRUE(contains(hint, "put it back above the #include line")) << hint;
 }
 
+// A right shadow_factor() (the tracer's own) with a loop of 70,000 turns
+// left in it: llvmpipe stops a pixel's loops after 65535 turns in all, so
+// its values are not the code's. The check says so, never "wrong shadows".
+TEST(CheckProblems, ALoopTheDriverCutShortIsNamedNotJudged) {
+    TempDir dir;
+    const std::string lib = read_file(kSource / "shaders" / "lib" / "shadow.glsl");
+    const std::string open = "#ifndef WHITTED_OWN_SHADOW", close = "#endif  // WHITTED_OWN_SHADOW";
+    ASSERT_NE(lib.find(open), std::string::npos);
+    ASSERT_NE(lib.find(close), std::string::npos);
+    std::string own = lib.substr(lib.find('\n', lib.find(open)) + 1, lib.find(close) - lib.find('\n', lib.find(open)) - 1);
+    const std::string start = "vec3 shadow_factor(Ray ray, float dist) {\n    vec3 s = vec3(1.0);\n";
+    ASSERT_NE(own.find(start), std::string::npos);
+    own.insert(own.find(start) + start.size(),
+               "    float waste = 0.0;\n    for (int i = 0; i < 70000; ++i) waste += 1e-9;\n    if (waste < 0.0) s = vec3(0.0);\n");
+    std::string text = read_file(kExercises / "03-shadows.glsl");
+    const std::string stub_begin = "vec3 shadow_factor(Ray ray, float dist) {", stub_end = "    return s;\n}\n";
+    const auto a = text.find(stub_begin), b = text.find(stub_end, a);
+    ASSERT_NE(a, std::string::npos);
+    ASSERT_NE(b, std::string::npos);
+    text.replace(a, b + stub_end.size() - a, own);
+    const fs::path student = dir.write("mine.glsl", text);
+    Result r = check(dir, {"3", student.string(), "--json"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["failing"], "problem") << r.out;
+    const std::string hint = j["first_hint"];
+    EXPECT_TRUE(std::regex_search(hint, std::regex("the GL driver cut short the loops of [0-9]+ of [0-9]+ pixels in probe shadow_factor"))) << hint;
+    EXPECT_TRUE(contains(hint, "a loop of yours that runs far too long")) << hint;
+    // The same code without the loop passes: the check judged the loop, not the shadows.
+    std::string fine = text;
+    fine.replace(fine.find("for (int i = 0; i < 70000; ++i)"), 31, "for (int i = 0; i < 7; ++i)    ");
+    r = check(dir, {"3", dir.write("fine.glsl", fine).string()});
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+}
+
 TEST(CheckProblems, AnEndlessLoopIsStoppedAndNamed) {
     TempDir dir;
     // The colour is never negative: without the driver's own limit this never ends.

@@ -256,16 +256,41 @@ TEST(OutputTree, NothingPlantedInTheFolderSendsAWriteElsewhere) {
                 EXPECT_EQ(read(written), "written\n");
             } catch (const whitted::Error& e) {
                 // Refusing is allowed (an input in the way); writing elsewhere is not.
+                // Refusing is allowed only where a folder belongs and a file
+                // stands (never deleted: it is not the grader's); a hard link
+                // at a file's name is replaced, the input keeping its own name.
                 refused = true;
-                EXPECT_TRUE(p == Plant::HardLink || p == Plant::Fifo) << e.what();
-                EXPECT_TRUE(contains(e.what(), "an input of this command") || contains(e.what(), "where this output folder belongs"))
-                    << e.what();
+                const bool file_at_end = path.size() == 1 || path.back().find('.') != std::string::npos;
+                EXPECT_TRUE(!file_at_end && (p == Plant::HardLink || p == Plant::Fifo)) << e.what();
+                EXPECT_TRUE(contains(e.what(), "where this output folder belongs")) << e.what();
             }
             EXPECT_EQ(snapshot(victims), before) << "a victim changed";
             (void)refused;
             ++cases;
         }
     EXPECT_EQ(cases, 63);
+}
+
+// The name an input was read by is never renamed over, even when the file
+// has other names too: that input's path would then hold an output.
+TEST(OutputTree, TheNameAnInputWasReadByIsRefused) {
+    TempDir tmp;
+    write(tmp / "out" / "report.txt", "the student's shader\n");
+    fs::create_hard_link(tmp / "out" / "report.txt", tmp / "second-name.glsl");
+    (void)whitted::read_input_file(tmp / "out" / "report.txt", "shader", 1000);
+    const whitted::OutputTree out = whitted::OutputTree::open(tmp / "out", "--out");
+    try {
+        out.write_file("report.txt", "a report\n", "report");
+        FAIL() << "replaced the input";
+    } catch (const whitted::InputError& e) {
+        EXPECT_TRUE(contains(e.what(), "an input of this command")) << e.what();
+    }
+    EXPECT_EQ(read(tmp / "out" / "report.txt"), "the student's shader\n");
+    // Another name of the same file, in the folder: replaced, the input whole.
+    fs::create_hard_link(tmp / "out" / "report.txt", tmp / "out" / "copy.txt");
+    out.write_file("copy.txt", "a report\n", "report");
+    EXPECT_EQ(read(tmp / "out" / "copy.txt"), "a report\n");
+    EXPECT_EQ(read(tmp / "out" / "report.txt"), "the student's shader\n");
 }
 
 TEST(OutputTree, AFileWhereAFolderBelongsIsNamedAndNothingIsWritten) {

@@ -241,10 +241,13 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}});
         student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root});
     }
-    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, {}, {}, {}});
+    // The views' programs end with a loop that tells whether the driver cut
+    // any loop short (shaders/lib/main.glsl); the probes' always do.
+    const std::string sentinel = "#define WHITTED_LOOP_SENTINEL 1\n";
+    for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, sentinel, {}, {}});
     for (const auto& alternative : exercise.alternatives)
-        for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, {}, {}, {}});
-    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, {}, {}, options.include_root});
+        for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, sentinel, {}, {}});
+    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, sentinel, {}, options.include_root});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
         if (k < n_probes) return "probe " + exercise.probes[k].name;
@@ -313,6 +316,21 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             return report;
     }
 
+    // A loop the driver cut short gives values that are not the student's
+    // code's: never judged as wrong values, named as what it is.
+    for (std::size_t k = 0; k < student_jobs.size() && k < rendered.cut_short.size(); ++k) {
+        if (rendered.cut_short[k] == 0) continue;
+        const std::size_t pixels = static_cast<std::size_t>(rendered.images[k].width) * static_cast<std::size_t>(rendered.images[k].height);
+        std::ostringstream s;
+        s << "the GL driver cut short the loops of " << rendered.cut_short[k] << " of " << pixels << (pixels == 1 ? " pixel" : " pixels")
+          << " in " << job_name(static_cast<int>(k))
+          << (k < n_probes ? " (a call of your " + exercise.probes[k].name + ")" : std::string())
+          << ": it allows a pixel 65535 loop turns in all (llvmpipe) and then stops every loop, so those values are not your "
+             "code's; look for a loop of yours that runs far too long or never ends (a bound you forgot, a while whose condition "
+             "does not change, a stack that never empties)";
+        report.problem = s.str();
+        return report;
+    }
     for (std::size_t k = 0; k < n_probes; ++k)
         report.probes.push_back(judge_probe(exercise.probes[k], solutions.images[k], rendered.images[k]));
 

@@ -75,6 +75,7 @@ bool read_raw(const fs::path& file, Image& image) {
             }
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
             write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
+            write_text(dir / ("job_" + std::to_string(k) + ".cut"), std::to_string(frame.truncated_pixels));
         }
     } catch (const std::exception& e) {
         write_text(dir / "error.txt", e.what());
@@ -99,7 +100,8 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     // removed if a signal ends the check before the cleanup at the end.
     std::vector<int> slots;
     for (const char* name : {"progress", "timeout", "error.txt"}) slots.push_back(remove_on_signal(dir / name));
-    for (std::size_t k = 0; k < jobs.size(); ++k) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ".raw")));
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+        for (const char* ext : {".raw", ".cut"}) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ext)));
     slots.push_back(remove_on_signal(dir, /*directory=*/true));
     struct Forget {
         std::vector<int>& slots;
@@ -155,6 +157,8 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
             if (!read_raw(dir / ("job_" + std::to_string(k) + ".raw"), image))
                 throw EnvironmentError("the render process left no image for frame " + std::to_string(k));
             result.images.push_back(std::move(image));
+            const std::string cut = read_text(dir / ("job_" + std::to_string(k) + ".cut"));
+            result.cut_short.push_back(cut.empty() ? 0 : std::stoul(cut));
         }
     }
     std::error_code ec;

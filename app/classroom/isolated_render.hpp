@@ -32,6 +32,9 @@ struct IsolatedResult {
     enum class Status { Ok, Error, TimedOut, Crashed };
     Status status = Status::Ok;
     std::vector<Image> images;  // one per job, when Ok
+    // Per job, when Ok: the pixels whose loops the driver cut short (the
+    // shader marks them with alpha 0; WHITTED_LOOP_SENTINEL, shaders/lib/main.glsl).
+    std::vector<std::size_t> cut_short;
     int failed_job = -1;        // the job under way when it went wrong
     std::string message;        // the error (a compile log...) or what happened
 };

@@ -46,6 +46,7 @@ Runner add_check_command(CLI::App& app) {
         // With --json, stdout holds one JSON object whatever happens but a
         // wrong command line (2): a refused file (1) or a broken machine (3)
         // too, so that a program reading it never finds it empty.
+        int exercise_number = -1;  // for the JSON of a check that could not judge
         try {
             const auto exercises = classroom::load_exercises(manifest);
             if (opt->list) {
@@ -56,6 +57,7 @@ Runner add_check_command(CLI::App& app) {
                 return 0;
             }
             const auto& exercise = classroom::find_exercise(exercises, opt->exercise);
+            exercise_number = exercise.number;
             classroom::CheckOptions options;
             options.backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
             options.timeout_seconds = opt->timeout;
@@ -81,7 +83,7 @@ Runner add_check_command(CLI::App& app) {
         } catch (const Error& e) {
             if (opt->json && e.code() != ExitCode::Usage && !opt->list) {
                 const std::string message = e.what();
-                nlohmann::json j = {{"exercise", opt->exercise},
+                nlohmann::json j = {{"exercise", exercise_number >= 0 ? nlohmann::json(exercise_number) : nlohmann::json(opt->exercise)},
                                           {"file", escaped_name(gl::display_path(opt->file))},
                                           {"pass", false},
                                           {"status", static_cast<int>(e.code())},

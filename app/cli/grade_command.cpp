@@ -210,6 +210,9 @@ Runner add_grade_command(CLI::App& app) {
         for (const auto& s : list.submissions) note_input(s.file, "submission");
 
         const OutputTree out_tree = OutputTree::open(out, "--out");
+        // Before any check: the gradebook's own names must take it (a folder
+        // there, or an input read by that name, stops the run now, not after).
+        for (const char* name : {"gradebook.csv", "skipped.csv", "gradebook.json"}) out_tree.check_target(name, "gradebook");
         const auto students_tree = std::make_shared<OutputTree>(out_tree.folder("students"));
         const auto report_folder = [students_tree](const classroom::Submission& s) {
             return students_tree->folder(classroom::student_folder(s.student)).folder(s.exercise->id());

@@ -156,6 +156,23 @@ void note_input(const std::filesystem::path& file, std::string_view what) {
     if (::stat(file.c_str(), &st) == 0) remember(st, file, what);
 }
 
+std::string input_replaced_at(int dirfd, const std::string& name) {
+    struct stat st {}, dir {};
+    if (::fstatat(dirfd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || ::fstat(dirfd, &dir) != 0) return {};
+    std::lock_guard lock(g_mutex);
+    for (const Seen& s : seen()) {
+        if (s.dev != st.st_dev || s.ino != st.st_ino || !still_there(s)) continue;
+        if (st.st_nlink <= 1) return s.description;
+        // Read by this very name? Its folder and its last component.
+        const std::filesystem::path read_as(s.path);
+        struct stat parent {};
+        if (read_as.filename() == name && ::stat(read_as.parent_path().c_str(), &parent) == 0 && parent.st_dev == dir.st_dev &&
+            parent.st_ino == dir.st_ino)
+            return s.description;
+    }
+    return {};
+}
+
 std::string input_description(const struct stat& st) {
     std::lock_guard lock(g_mutex);
     for (const Seen& s : seen())

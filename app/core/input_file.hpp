@@ -36,6 +36,12 @@ std::string input_description(const std::filesystem::path& file);
 // The same for what lstat or fstatat said of a name.
 std::string input_description(const struct stat& st);
 
+// For a name `name` in the open folder `dirfd` that an output would be
+// renamed over (never written through): which input that would replace.
+// A hard link of an input is no loss when the input keeps its own name
+// elsewhere; the very name an input was read by, or its only name, is.
+std::string input_replaced_at(int dirfd, const std::string& name);
+
 // Counts `file` (followed through links) as an input without reading it:
 // grade's submissions, which its checks read in processes of their own.
 // Nothing happens when it does not exist.

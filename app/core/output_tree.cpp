@@ -108,7 +108,7 @@ void OutputTree::check_target(const std::string& name, std::string_view what) co
     if (S_ISDIR(st.st_mode))
         throw InputError(shown(target) + ": a folder is where the " + std::string(what) +
                          " belongs; move it away or write elsewhere; nothing was written");
-    if (const std::string in = input_description(st); !in.empty())
+    if (const std::string in = input_replaced_at(fd_, name); !in.empty())
         throw InputError(shown(target) + ": is " + in + ", an input of this command; write elsewhere; nothing was written");
 }
 

@@ -4,36 +4,6 @@
 
 namespace whitted {
 
-std::string printable(std::string_view text, bool keep_newlines) {
-    std::string out;
-    out.reserve(text.size());
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        char buf[8];
-        if (c == '\n' && keep_newlines) {
-            out += '\n';
-        } else if (c < 0x20 || c == 0x7f) {
-            switch (c) {
-                case '\n': out += "\\n"; break;
-                case '\t': out += "\\t"; break;
-                case '\r': out += "\\r"; break;
-                case 0x1b: out += "\\e"; break;
-                default:
-                    std::snprintf(buf, sizeof buf, "\\x%02x", c);
-                    out += buf;
-            }
-        } else if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
-                   static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
-            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(text[i + 1]));
-            out += buf;
-            ++i;
-        } else {
-            out += static_cast<char>(c);
-        }
-    }
-    return out;
-}
-
 namespace {
 
 // The length of the valid UTF-8 sequence at text[i] (1 to 4), or 0.
@@ -71,6 +41,54 @@ bool reorders(std::string_view text, std::size_t i, std::size_t n) {
 }
 
 }  // namespace
+
+std::string printable(std::string_view text, bool keep_newlines) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        char buf[8];
+        if (c == '\n' && keep_newlines) {
+            out += '\n';
+        } else if (c < 0x20 || c == 0x7f) {
+            switch (c) {
+                case '\n': out += "\\n"; break;
+                case '\t': out += "\\t"; break;
+                case '\r': out += "\\r"; break;
+                case 0x1b: out += "\\e"; break;
+                default:
+                    std::snprintf(buf, sizeof buf, "\\x%02x", c);
+                    out += buf;
+            }
+        } else if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+                   static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(text[i + 1]));
+            out += buf;
+            ++i;
+        } else if (c >= 0x80) {
+            // A byte that is not valid UTF-8 as \xNN (a terminal would show a
+            // replacement sign, a log would not be UTF-8); line separators and
+            // bidirectional controls as \uNNNN (they reorder what is shown).
+            const std::size_t n = utf8_length(text, i);
+            if (n == 0) {
+                std::snprintf(buf, sizeof buf, "\\x%02x", c);
+                out += buf;
+            } else if (reorders(text, i, n)) {
+                const unsigned cp = ((c & 0x0fu) << 12) | ((static_cast<unsigned char>(text[i + 1]) & 0x3fu) << 6) |
+                                    (static_cast<unsigned char>(text[i + 2]) & 0x3fu);
+                std::snprintf(buf, sizeof buf, "\\u%04x", cp);
+                out += buf;
+                i += n - 1;
+            } else {
+                out.append(text.substr(i, n));
+                i += n - 1;
+            }
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out;
+}
 
 std::string escaped_name(std::string_view bytes) {
     std::string out;

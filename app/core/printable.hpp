@@ -9,8 +9,10 @@
 namespace whitted {
 
 // Bytes below 0x20 and 0x7f become \n, \t, \r, \e or \xNN; the C1 controls
-// U+0080..U+009F (UTF-8 C2 80..C2 9F) become \u0080..\u009f. With
-// keep_newlines, '\n' is kept (a message of several lines).
+// U+0080..U+009F (UTF-8 C2 80..C2 9F), the line separators U+2028/9 and the
+// bidirectional controls U+202A..E, U+2066..9 become \uNNNN; a byte that is
+// not valid UTF-8 becomes \xNN. With keep_newlines, '\n' is kept (a message
+// of several lines).
 std::string printable(std::string_view text, bool keep_newlines = false);
 
 // Any byte string (a file name a student chose) as valid UTF-8 text that

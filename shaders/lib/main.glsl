@@ -51,6 +51,15 @@ void main() {
     }
     cut_short = cut_short || samples != u_aa * u_aa;
 #endif
+#ifdef WHITTED_LOOP_SENTINEL
+    // The checker's: a student's own loop that spent the budget leaves the
+    // tree looking whole, so a last loop of two turns (a bound the compiler
+    // cannot unroll) asks whether any budget is left: the driver stops it
+    // after its first turn when none is.
+    int turns = 0;
+    for (int k = 0; k < 2 + min(u_tile_origin.x, 0); ++k) ++turns;
+    cut_short = cut_short || turns < 2;
+#endif
     frag_color = vec4(sum / float(u_aa * u_aa), cut_short ? 0.0 : 1.0);
 }
 #endif

@@ -29,7 +29,7 @@ import hashlib
 import json
 import os
 import random
-import shutil
+import re
 import socket
 import stat
 import threading
@@ -517,10 +517,10 @@ def check_book(r, spec, pre):
         want = "students/%s/%s/" % (folder, EXERCISE_DIR)
         if row["verdict"] == "error" or row["report"].startswith(want):
             pass
-        elif len(folder) > 255:  # longer than a file name may be: a prefix and something to tell them apart
+        elif len(folder) > 200:  # past 200 bytes (cli.md): its first 180 and a hash that tells them apart
             got_folder = row["report"].split("/")[1] if row["report"].count("/") >= 3 else ""
             k = len(os.path.commonprefix([got_folder, folder]))
-            if not (row["report"].startswith("students/") and k >= 64 and len(got_folder.encode()) <= 255):
+            if not (row["report"].startswith("students/") and k >= 180 and re.fullmatch(r"~[0-9a-f]{16}", got_folder[180:])):
                 why.append("%s: report %r: its folder is neither %s nor a prefix of it" % (what, row["report"], folder))
         else:
             why.append("%s: report %r is not under %s" % (what, row["report"], want))
@@ -686,6 +686,24 @@ def link_cases(ctx):
                 links = [(pos, "dir" if folder else "file")]
             spec = Spec(rows=rows, markers=[SECRET + marker], links=links, pool_dirs=[pool],
                         absent=["gone"] if kind == "dangling" else [])
+            if pos == "students" and plain_file:
+                # A file in OUT where every check's folder belongs is the
+                # teacher's output folder, not a student: the run stops before
+                # any check (status 1), names it, and writes no gradebook.
+                c = grade_case(ctx, "class/links/students/%s" % kind, "planted-link",
+                               "OUT/students is %s: the run stops before any check" % kind, entries, spec)
+
+                def stops(r):
+                    why = []
+                    if b"a file is where this output folder belongs" not in r.stderr:
+                        why.append("stderr does not name the file in the way: %r" % r.stderr[-300:])
+                    for f in ("gradebook.csv", "skipped.csv", "gradebook.json"):
+                        if os.path.exists(os.path.join(r.directory, OUT, f)):
+                            why.append("wrote %s although the run stopped" % f)
+                    return why
+                c.expect, c.check, c.names, c.output_dirs = (1,), stops, (), []
+                cases.append(c)
+                continue
             cases.append(grade_case(ctx, "class/links/%s/%s" % (pos.replace("students/ann/%s/" % EXERCISE_DIR, "ex-dir/")
                                                                  if pos.startswith("students/ann/%s/" % EXERCISE_DIR)
                                                                  else pos, kind),
@@ -933,9 +951,8 @@ def special_cases(ctx):
     # Names whose %HH folder name is longer than a file name may be (255 bytes): still a row each.
     longs = [b"\xff" * 100, b"%" * 90, b"\xe2\x80\xae" * 40, b"a" * 255, b"a" * 200, b"\xe9" * 80]
     cases.append(grade_case(ctx, "class/special/long-names", "names",
-                            "students named 100 x \\xff, 90 x %, 40 x U+202E (%HH folder names past 255 bytes: any "
-                            "name that tells them apart), 255 x a, 200 x a, 80 x \\xe9 (folder names of 255, 200 and 240 "
-                            "bytes, which a file system allows: promised as they are)",
+                            "students named 100 x \\xff, 90 x %, 40 x U+202E, 255 x a, 200 x a, 80 x \\xe9: a folder "
+                            "name past 200 bytes is its first 180 and ~ and a 16-digit hash (cli.md), 200 x a as it is",
                             es + [("file", b"class/" + n + b"/01.glsl", sol) for n in longs],
                             Spec(rows=rows + [Row(n + b"/01.glsl", ("pass", "error"), student=n) for n in longs])))
     cases.append(Case(name="class/special/unreadable-folder", cls="special-file", argv=["grade", "class"],
@@ -1177,24 +1194,8 @@ def e2e_case(ctx):
                       timeout=180, timed=True)
 
 
-COUNTS = {}
-
-
 def build(ctx):
-    cases = []
-    cases += link_cases(ctx)
-    COUNTS["links"] = len(cases)
-    inc, outside, allowed = include_cases(ctx)
-    cases += inc
-    COUNTS["include forms"] = "%d outside + %d allowed, in %d runs" % (outside, allowed, len(inc))
-    nc, n_names = name_cases(ctx)
-    cases += nc
-    COUNTS["names"] = "%d names in %d runs" % (n_names, len(nc))
-    sc = special_cases(ctx)
-    cases += sc
-    lc = location_cases(ctx)
-    cases += lc
-    cj = check_json_cases(ctx)
-    cases += cj
-    cases.append(e2e_case(ctx))
-    return cases
+    inc, _, _ = include_cases(ctx)
+    names, _ = name_cases(ctx)
+    return (link_cases(ctx) + inc + names + special_cases(ctx) + location_cases(ctx) + check_json_cases(ctx)
+            + [e2e_case(ctx)])

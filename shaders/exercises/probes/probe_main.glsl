@@ -25,5 +25,11 @@ void main() {
     vec3 result[PROBE_ROWS];
     for (int k = 0; k < PROBE_ROWS; ++k) result[k] = vec3(0.0);
     run_probe(arg, result);
-    frag_color = vec4(result[ij.y], 1.0);
+    // Whether the driver cut a loop short (llvmpipe allows 65535 turns in
+    // all per invocation, then ends every loop after its current turn): a
+    // loop of two turns, whose bound the compiler cannot fold, then turns
+    // once. Alpha 0 tells the checker, which says so instead of judging.
+    int turns = 0;
+    for (int k = 0; k < 2 + min(u_tile_origin.x, 0); ++k) ++turns;
+    frag_color = vec4(result[ij.y], turns < 2 ? 0.0 : 1.0);
 }
