@@ -385,7 +385,7 @@ TEST(CheckProblems, ALoopTheDriverCutShortIsNamedNotJudged) {
     const json j = json::parse(r.out);
     EXPECT_EQ(j["failing"], "problem") << r.out;
     const std::string hint = j["first_hint"];
-    EXPECT_TRUE(std::regex_search(hint, std::regex("the GL driver cut short the loops of [0-9]+ of [0-9]+ pixels in probe shadow_factor"))) << hint;
+    EXPECT_TRUE(std::regex_search(hint, std::regex("the GL driver cut short the loops of your shadow_factor in [0-9]+ of its [0-9]+ probe cases"))) << hint;
     EXPECT_TRUE(contains(hint, "a loop of yours that runs far too long")) << hint;
     // The same code without the loop passes: the check judged the loop, not the shadows.
     std::string fine = text;

@@ -320,12 +320,17 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // code's: never judged as wrong values, named as what it is.
     for (std::size_t k = 0; k < student_jobs.size() && k < rendered.cut_short.size(); ++k) {
         if (rendered.cut_short[k] == 0) continue;
-        const std::size_t pixels = static_cast<std::size_t>(rendered.images[k].width) * static_cast<std::size_t>(rendered.images[k].height);
+        const auto w = static_cast<std::size_t>(rendered.images[k].width), h = static_cast<std::size_t>(rendered.images[k].height);
         std::ostringstream s;
-        s << "the GL driver cut short the loops of " << rendered.cut_short[k] << " of " << pixels << (pixels == 1 ? " pixel" : " pixels")
-          << " in " << job_name(static_cast<int>(k))
-          << (k < n_probes ? " (a call of your " + exercise.probes[k].name + ")" : std::string())
-          << ": it allows a pixel 65535 loop turns in all (llvmpipe) and then stops every loop, so those values are not your "
+        // A probe's frame is a column per case, a row per result: each of its
+        // pixels calls the function anew, so a case cut short is a column.
+        if (k < n_probes)
+            s << "the GL driver cut short the loops of your " << exercise.probes[k].name << " in " << (rendered.cut_short[k] + h - 1) / h
+              << " of its " << w << " probe cases";
+        else
+            s << "the GL driver cut short the loops of " << rendered.cut_short[k] << " of " << w * h << " pixels in "
+              << job_name(static_cast<int>(k));
+        s << ": it allows a pixel 65535 loop turns in all (llvmpipe) and then stops every loop, so those values are not your "
              "code's; look for a loop of yours that runs far too long or never ends (a bound you forgot, a while whose condition "
              "does not change, a stack that never empties)";
         report.problem = s.str();
