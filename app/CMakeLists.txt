@@ -3,6 +3,7 @@ add_library(whitted_core STATIC
   core/input_file.cpp
   core/output_file.cpp
   core/output_tree.cpp
+  core/paths.cpp
   core/signal_cleanup.cpp
   core/child_processes.cpp
   core/printable.cpp

@@ -253,6 +253,29 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     EXPECT_TRUE(processes_mentioning(dir.string()).empty());
 }
 
+// A second run into the same folder: what the first left (a report, the
+// images) never stands for the second's verdict.
+TEST(Grade, ASecondRunLeavesNothingStaleOfTheFirst) {
+    TempDir tmp;
+    const fs::path dir = tmp / "class", out = tmp / "book";
+    write(dir / "ann" / "01.glsl", solution("01-ray-casting"));
+    Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "1"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const fs::path folder = out / "students" / "ann" / "01-ray-casting";
+    ASSERT_TRUE(fs::exists(folder / "spheres-yours.png"));
+    EXPECT_TRUE(contains(read_file(folder / "report.txt"), "PASS")) << read_file(folder / "report.txt");
+    std::string broken = solution("01-ray-casting");
+    broken += "\nthis is not GLSL\n";
+    write(dir / "ann" / "01.glsl", broken);
+    r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "1"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_FALSE(fs::exists(folder / "spheres-yours.png")) << "an image of the first run";
+    const std::string report = read_file(folder / "report.txt");
+    EXPECT_TRUE(contains(report, "FAIL")) << report;
+    EXPECT_TRUE(contains(report, "does not compile")) << report;
+    EXPECT_EQ((*row(read_json(out / "gradebook.json"), "ann/01.glsl"))["result"], "fail");
+}
+
 TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";

@@ -16,6 +16,7 @@
 #include "core/input_file.hpp"
 #include "core/output_file.hpp"
 #include "core/output_tree.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 
@@ -122,23 +123,6 @@ GradedSubmission grade_outcome(const classroom::Submission& sub, const ChildOutc
     return g;
 }
 
-// Whether `inner` is `outer` or lies inside it (both absolute and normal).
-bool within(const fs::path& inner, const fs::path& outer) {
-    auto i = inner.begin(), o = outer.begin();
-    for (; o != outer.end(); ++o, ++i) {
-        if (o->empty() && std::next(o) == outer.end()) break;  // a trailing '/'
-        if (i == inner.end() || *i != *o) return false;
-    }
-    return true;
-}
-
-// A path made absolute with every link that exists resolved.
-fs::path resolved(const fs::path& p) {
-    std::error_code ec;
-    fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
-    return ec ? fs::absolute(p).lexically_normal() : r;
-}
-
 }  // namespace
 
 Runner add_grade_command(CLI::App& app) {
@@ -180,12 +164,12 @@ Runner add_grade_command(CLI::App& app) {
         // folder lies outside it, and DIR outside the output folder.
         const fs::path out = opt->out.empty() ? class_dir.parent_path() / (class_dir.filename().string() + "-grade") : fs::path(opt->out);
         const fs::path out_resolved = resolved(out);
-        if (within(out_resolved, class_dir))
+        if (is_within(out_resolved, class_dir))
             throw Error(ExitCode::Usage, "--out " + gl::display_path(out) + ": is inside the submissions folder " + gl::display_path(dir) +
                                              ", where students control every name and link (a planted link could send the gradebook "
                                              "anywhere); give a folder outside it (the default is " +
                                              gl::display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
-        if (within(class_dir, out_resolved))
+        if (is_within(class_dir, out_resolved))
             throw Error(ExitCode::Usage, "--out " + gl::display_path(out) + ": holds the submissions folder " + gl::display_path(dir) +
                                              "; give a folder beside it, not above it (the default is " +
                                              gl::display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
@@ -236,7 +220,15 @@ Runner add_grade_command(CLI::App& app) {
                       "--timeout", number_text(opt->timeout), "--backend", opt->backend};
             if (!opt->exercises.empty()) c.argv.insert(c.argv.end(), {"--exercises", fs::absolute(course).string()});
             c.limit_seconds = limit;
-            c.fd3 = [report_folder, s] { return report_folder(s).duplicate_for_child(); };
+            // The folder as this check leaves it: what an earlier run put
+            // there (a report, images) goes first, so nothing stale is read.
+            c.fd3 = [report_folder, s] {
+                const OutputTree folder = report_folder(s);
+                folder.remove_file("report.txt");
+                for (const auto& v : s.exercise->views)
+                    for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) folder.remove_file(v.name + suffix);
+                return folder.duplicate_for_child();
+            };
             commands.push_back(std::move(c));
         }
 
@@ -260,11 +252,11 @@ Runner add_grade_command(CLI::App& app) {
             // stopped, crashed, not started) gets one here, saying why in full.
             try {
                 const OutputTree folder = report_folder(s);
-                if (!folder.has("report.txt"))
-                    folder.write_file("report.txt",
-                                                "exercise " + std::to_string(s.exercise->number) + ": " + s.exercise->title + "\nchecking " +
-                                                    escaped_name(s.relative) + "\n" + classroom::verdict_line(g) + "\n",
-                                      "report");
+                if (!folder.has("report.txt")) {
+                    const std::string text = "exercise " + std::to_string(s.exercise->number) + ": " + s.exercise->title +
+                                             "\nchecking " + escaped_name(s.relative) + "\n" + classroom::verdict_line(g) + "\n";
+                    folder.write_file("report.txt", text, "report");
+                }
             } catch (const Error& e) {
                 g.report.clear();
                 if (g.first_hint.empty()) g.first_hint = e.what();

@@ -228,6 +228,13 @@ void OutputTree::write_files(const std::vector<std::pair<std::string, std::strin
     }
 }
 
+void OutputTree::remove_file(const std::string& name) const {
+    require_component(name, path_);
+    struct stat st {};
+    if (::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || S_ISDIR(st.st_mode)) return;
+    if (::unlinkat(fd_, name.c_str(), 0) != 0 && errno != ENOENT) environment(path_ / name, "remove the old file", errno);
+}
+
 bool OutputTree::has(const std::string& name) const {
     struct stat st {};
     return is_path_component(name) && ::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;

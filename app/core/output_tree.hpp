@@ -51,6 +51,10 @@ public:
     // place, so a failure leaves every one as it was.
     void write_files(const std::vector<std::pair<std::string, std::string>>& files, std::string_view what) const;
 
+    // Removes the file (or link) `name` when it is there; a folder there is
+    // left alone. For what an earlier run left that this one may not replace.
+    void remove_file(const std::string& name) const;
+
     // Whether the folder holds an entry `name` (not followed).
     bool has(const std::string& name) const;
 

@@ -12,22 +12,13 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 
 namespace whitted::gl {
 namespace {
 
 constexpr const char* kTracerFile = "whitted.frag.glsl";
-
-// Whether `inner` is `outer` or lies inside it (both canonical).
-bool within(const std::filesystem::path& inner, const std::filesystem::path& outer) {
-    auto i = inner.begin();
-    for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
-        if (o->empty() && std::next(o) == outer.end()) break;  // a trailing '/'
-        if (i == inner.end() || *i != *o) return false;
-    }
-    return true;
-}
 
 std::filesystem::path canonical_or_empty(const std::filesystem::path& p) {
     std::error_code ec;
@@ -51,7 +42,7 @@ struct Assembler {
     std::filesystem::path library = library_or_empty();  // canonical
     std::filesystem::path root;  // canonical include root; empty: no confinement
 
-    bool in_library(const std::filesystem::path& canonical) const { return !library.empty() && within(canonical, library); }
+    bool in_library(const std::filesystem::path& canonical) const { return !library.empty() && is_within(canonical, library); }
 
     // An include names a file relative to the including file; failing that,
     // relative to the shader directory, so that a student's copy of an
@@ -70,7 +61,7 @@ struct Assembler {
             // The tracer's own files include only each other: one missing is
             // a broken installation, not the user's mistake.
             const std::filesystem::path from_canonical = canonical_or_empty(from);
-            const bool from_tracer = !library.empty() && (within(from_canonical, library / "lib") ||
+            const bool from_tracer = !library.empty() && (is_within(from_canonical, library / "lib") ||
                                                            from_canonical == library / kTracerFile);
             if (from_tracer)
                 throw EnvironmentError(where + ": #include \"" + printable(name) + "\": the tracer's library misses " +
@@ -82,7 +73,7 @@ struct Assembler {
         const std::filesystem::path local_canonical = std::filesystem::weakly_canonical(local, cec);
         if (cec && cec != std::errc::no_such_file_or_directory)
             throw InputError(where + ": #include \"" + printable(name) + "\": " + cec.message() + " (check the path)");
-        const bool local_allowed = !local_canonical.empty() && within(local_canonical, root);
+        const bool local_allowed = !local_canonical.empty() && is_within(local_canonical, root);
         // A file beside the student's that exists is the one meant: inside
         // the root it is read, outside it is refused (never silently swapped
         // for the library's file of the same name). A root that is one file
