@@ -249,11 +249,14 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     const int root = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (root < 0) {
         const int err = errno;
-        std::error_code ec;
         throw InputError(gl::display_path(dir) + ": " +
                          (err == ENOENT ? "no such directory" : err == ENOTDIR ? "is not a directory" : "cannot read it: " + error_text(err)) +
                          "; give the directory of the submissions (one folder or .glsl file per student)");
     }
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{root};
     SubmissionList list;
     // The exercise of one file, by the order the header gives; null with a reason.
     const auto attribute = [&](const std::string& relative, bool top_level, std::string& reason, bool* from_file = nullptr) -> const Exercise* {
@@ -287,7 +290,6 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     const std::vector<Entry> top_entries = root_copy >= 0 ? entries_of(root_copy, top_err) : std::vector<Entry>{};
     if (root_copy < 0 || top_err != 0) {
         const int err = root_copy < 0 ? errno : top_err;
-        ::close(root);
         throw InputError(gl::display_path(dir) + ": cannot read the directory: " + error_text(err));
     }
     std::size_t entries = top_entries.size();
@@ -360,8 +362,6 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
             }))
             list.students.push_back(top);
     }
-
-    ::close(root);
 
     // Two files of one student for one exercise: which to grade is the
     // teacher's choice, not a guess.

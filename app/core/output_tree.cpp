@@ -34,6 +34,24 @@ std::string random_suffix() {
     return s;
 }
 
+// Writes all of `bytes` to `fd`, then closes it (also on an error).
+void write_and_close(int fd, std::string_view bytes, const fs::path& target, std::string_view what) {
+    const char* p = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int err = errno;
+            ::close(fd);
+            environment(target, "write the " + std::string(what), err);
+        }
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) environment(target, "write the " + std::string(what), errno);
+}
+
 void require_component(const std::string& name, const fs::path& in) {
     if (!is_path_component(name))
         throw InputError(shown(in) + ": \"" + printable(name) + "\" is not a file name (whitted's bug; please report it)");
@@ -157,20 +175,7 @@ void OutputTree::write_file(const std::string& name, std::string_view bytes, std
     write_with(name, what, [&](const fs::path& temp) {
         const int fd = ::open(temp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
         if (fd < 0) environment(path_ / name, "write the " + std::string(what), errno);
-        const char* p = bytes.data();
-        std::size_t left = bytes.size();
-        while (left > 0) {
-            const ssize_t n = ::write(fd, p, left);
-            if (n < 0 && errno == EINTR) continue;
-            if (n < 0) {
-                const int err = errno;
-                ::close(fd);
-                environment(path_ / name, "write the " + std::string(what), err);
-            }
-            p += n;
-            left -= static_cast<std::size_t>(n);
-        }
-        if (::close(fd) != 0) environment(path_ / name, "write the " + std::string(what), errno);
+        write_and_close(fd, bytes, path_ / name, what);
     });
 }
 
@@ -199,20 +204,7 @@ void OutputTree::write_files(const std::vector<std::pair<std::string, std::strin
             }
             if (fd < 0) environment(path_ / name, "create a file in " + shown(path_), errno);
             staged.push_back(t);
-            const char* p = bytes.data();
-            std::size_t left = bytes.size();
-            while (left > 0) {
-                const ssize_t n = ::write(fd, p, left);
-                if (n < 0 && errno == EINTR) continue;
-                if (n < 0) {
-                    const int err = errno;
-                    ::close(fd);
-                    environment(path_ / name, "write the " + std::string(what), err);
-                }
-                p += n;
-                left -= static_cast<std::size_t>(n);
-            }
-            if (::close(fd) != 0) environment(path_ / name, "write the " + std::string(what), errno);
+            write_and_close(fd, bytes, path_ / name, what);
         }
         for (const auto& [name, bytes] : files) check_target(name, what);
         for (auto& t : staged) {

@@ -53,12 +53,13 @@ void main() {
 #endif
 #ifdef WHITTED_LOOP_SENTINEL
     // The checker's: a student's own loop that spent the budget leaves the
-    // tree looking whole, so a last loop of two turns (a bound the compiler
-    // cannot unroll) asks whether any budget is left: the driver stops it
-    // after its first turn when none is.
+    // tree looking whole, and a student's trace() that leaves rays on its
+    // stack is a mistake to judge, not the driver's doing. So only this
+    // counts here: a last loop of two turns (a bound the compiler cannot
+    // unroll), which the driver stops after its first when no budget is left.
     int turns = 0;
     for (int k = 0; k < 2 + min(u_tile_origin.x, 0); ++k) ++turns;
-    cut_short = cut_short || turns < 2;
+    cut_short = turns < 2;
 #endif
     frag_color = vec4(sum / float(u_aa * u_aa), cut_short ? 0.0 : 1.0);
 }
