@@ -532,6 +532,15 @@ TEST(Walk, AnUnreadableFolderIsARowAndTheOthersAreGraded) {
     EXPECT_TRUE(contains(got, "skipped bob/locked/: cannot read the folder: Permission denied\n")) << got;
 }
 
+TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {
+    using whitted::classroom::first_line;
+    EXPECT_EQ(first_line("ann/01.glsl: the shader does not compile:\nann/01.glsl:3:1: error: syntax error\nmore\n"),
+              "ann/01.glsl: the shader does not compile: ann/01.glsl:3:1: error: syntax error");
+    EXPECT_EQ(first_line("\n  one line  \ntwo"), "one line");
+    EXPECT_EQ(first_line("a:\n\n b:\nc\nd"), "a: b: c");
+    EXPECT_EQ(first_line(""), "");
+}
+
 TEST(Gradebook, RowsEscapeNamesAndTheCountsAddUp) {
     const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
     whitted::classroom::Gradebook book;

@@ -80,11 +80,22 @@ std::string student_folder(const std::string& student) {
 }
 
 std::string first_line(const std::string& text) {
-    std::size_t begin = 0;
-    while (begin < text.size() && (text[begin] == '\n' || text[begin] == '\r' || text[begin] == ' ')) ++begin;
-    std::size_t end = text.find_first_of("\r\n", begin);
-    std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    while (!line.empty() && line.back() == ' ') line.pop_back();
+    // Line by line, without blank ones; a line that ends with ':' ("...:
+    // the shader does not compile:") announces the next, which joins it: the
+    // compiler's first message is the line that matters.
+    std::string line;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        std::size_t end = text.find_first_of("\r\n", at);
+        if (end == std::string::npos) end = text.size();
+        std::string part = text.substr(at, end - at);
+        at = end + 1;
+        while (!part.empty() && part.back() == ' ') part.pop_back();
+        while (!part.empty() && part.front() == ' ') part.erase(part.begin());
+        if (part.empty()) continue;
+        line += (line.empty() ? "" : " ") + part;
+        if (line.back() != ':') break;
+    }
     return line;
 }
 
