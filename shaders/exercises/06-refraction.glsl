@@ -9,7 +9,11 @@
 // The indices: every surface knows the index on both of its sides,
 // hit.ior_outside (on the side hit.normal points to) and hit.ior_inside.
 // A ray entering (dot(d, hit.normal) < 0) goes from outside to inside; a
-// ray leaving goes the other way. N must face the incoming ray.
+// ray leaving goes the other way. N must face the incoming ray. The
+// indices come from the surface alone: mu, the index the ray carries (the
+// slides' trace(ray, mu)), is passed along but is not used by this model,
+// and where it disagrees with the surface (a ray that starts inside glass)
+// the surface's indices are the right ones.
 //
 // Snell's law, for unit d and unit N facing it, eta = eta_i / eta_t:
 //
@@ -29,7 +33,8 @@
 
 // The indices at the hit: eta_i of the medium the ray is in, eta_t of the
 // one it enters, and Nt, the unit normal on the incoming side.
-// `entering` is dot(d, hit.normal) < 0; mu is the index the ray carries.
+// `entering` is dot(d, hit.normal) < 0; mu is the index the ray carries
+// (not used by this model: the indices are the surface's).
 void refraction_indices(Hit hit, bool entering, float mu, out float eta_i, out float eta_t, out vec3 Nt) {
     // TODO
     eta_i = 1.0;
