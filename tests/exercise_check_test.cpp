@@ -134,7 +134,7 @@ TEST(OneInclude, EveryExerciseAndSolutionIncludesOnlyTheTracerOnceAfterItsCode) 
                 EXPECT_GT(last_include, end_of_code) << entry.path();
             }
         }
-    EXPECT_EQ(files, 17u);  // 8 exercises, 9 solutions
+    EXPECT_EQ(files, 18u);  // 8 exercises, 10 solutions (exercise 4 has its acos and asin alternatives)
 }
 
 // The class's submissions, converted by scripts/one-include.py (only their

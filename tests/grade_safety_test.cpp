@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "classroom/exercise_check.hpp"
 #include "classroom/gradebook.hpp"
 #include "classroom/submissions.hpp"
 #include "core/error.hpp"
@@ -530,6 +531,17 @@ TEST(Walk, AnUnreadableFolderIsARowAndTheOthersAreGraded) {
     EXPECT_TRUE(contains(got, "graded ann/01.glsl\n")) << got;
     EXPECT_TRUE(contains(got, "graded bob/01.glsl\n")) << got;
     EXPECT_TRUE(contains(got, "skipped bob/locked/: cannot read the folder: Permission denied\n")) << got;
+}
+
+// Undefined behaviour that llvmpipe forgives is named, in code, never in
+// comments, at its line.
+TEST(Lint, EveryPercentInCodeIsNamedAtItsLine) {
+    const std::string text = "// a % in a comment\nint a = c % 2;\n/* and % here\n % */ int b = (x + y) %2;\nint c = 7;\n";
+    const auto w = whitted::classroom::undefined_behaviour_warnings("mine.glsl", text);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_EQ(w[0].rfind("mine.glsl:2: `%` is undefined in GLSL when an operand is negative", 0), 0u) << w[0];
+    EXPECT_EQ(w[1].rfind("mine.glsl:4: ", 0), 0u) << w[1];
+    EXPECT_TRUE(whitted::classroom::undefined_behaviour_warnings("mine.glsl", "int p = c & 1; // %\n").empty());
 }
 
 TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {

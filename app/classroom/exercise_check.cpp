@@ -192,6 +192,40 @@ void make_valid_utf8(nlohmann::json& j) {
         for (auto& item : j) make_valid_utf8(item);
 }
 
+std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
+    std::vector<std::string> out;
+    int line = 1;
+    bool block = false, in_line_comment = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i], next = i + 1 < text.size() ? text[i + 1] : '\0';
+        if (c == '\n') {
+            ++line;
+            in_line_comment = false;
+            continue;
+        }
+        if (in_line_comment) continue;
+        if (block) {
+            if (c == '*' && next == '/') block = false, ++i;
+            continue;
+        }
+        if (c == '/' && next == '/') {
+            in_line_comment = true;
+            continue;
+        }
+        if (c == '/' && next == '*') {
+            block = true;
+            ++i;
+            continue;
+        }
+        if (c == '%')
+            out.push_back(gl::display_path(file) + ":" + std::to_string(line) +
+                          ": `%` is undefined in GLSL when an operand is negative: this driver forgives it, another GPU "
+                          "may not. Where an operand can be negative (a board's cell at negative x or z), make both >= 0, "
+                          "or take the parity with `& 1` or mod() on floats");
+    }
+    return out;
+}
+
 bool CheckReport::passed() const {
     return problem.empty() && !views.empty() && std::all_of(views.begin(), views.end(), [](const ViewReport& v) { return v.pass; }) &&
            first_probe_failure() == nullptr;
@@ -222,6 +256,8 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // (Said only when the compiler does complain: a file that brings no
     // stage of its own compiles, and its pictures are judged as they are.)
     const std::string missing_define = missing_own_define(exercise, assembled);
+    const std::vector<std::string> warnings =
+        undefined_behaviour_warnings(student, read_input_file(student, "shader", kMaxTextBytes));
 
     // Every image it will write, checked before the first: none may be an
     // input (the student's file), so none is written when one would be.
@@ -273,6 +309,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     }
 
     CheckReport report;
+    report.warnings = warnings;
     const IsolatedResult rendered = render_isolated(student_jobs, options.backend, options.timeout_seconds);
     const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < student_jobs.size()
                                ? "your shader, " + job_name(rendered.failed_job)
@@ -414,8 +451,12 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     std::ostringstream s;
     s << "exercise " << exercise.number << ": " << exercise.title << "\n"
       << "checking " << gl::display_path(student) << " against the reference solution\n";
+    const auto warn = [&] {
+        for (const auto& w : report.warnings) s << "NOTE  " << w << "\n";
+    };
     if (!report.problem.empty()) {
         s << "FAIL  " << report.problem << "\n";
+        warn();
         return s.str();
     }
     // The probes first: a failing one names the function and the case.
@@ -453,6 +494,7 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     else s << failed << " of " << n << (n == 1 ? " view fails\n" : " views fail\n");
     if (const ProbeFailure* f = report.first_probe_failure())
         s << "hint: start with " << f->message.substr(0, f->message.find('(')) << ", the first function that differs: " << f->message << "\n";
+    warn();
     return s.str();
 }
 
@@ -490,7 +532,8 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
     }
     nlohmann::json j = {{"exercise", exercise.number}, {"name", exercise.name},      {"file", escaped_name(gl::display_path(student))},
             {"pass", report.passed()},     {"problem", report.problem},   {"failing", failing},
-            {"first_hint", first_hint},    {"probes", probes},            {"views", views}};
+            {"first_hint", first_hint},    {"probes", probes},            {"views", views},
+            {"warnings", report.warnings}};
     make_valid_utf8(j);
     return j;
 }

@@ -46,12 +46,20 @@ struct CheckReport {
     std::string problem;
     std::vector<ProbeOutcome> probes;  // first: a failing probe decides the hint
     std::vector<ViewReport> views;
+    // Undefined behaviour in the student's text that this driver may forgive
+    // and another not ("FILE:LINE: ..."): said, whatever the verdict.
+    std::vector<std::string> warnings;
 
     // The first failing probe's first failure, if any.
     const ProbeFailure* first_probe_failure() const;
 
     bool passed() const;
 };
+
+// What GLSL leaves undefined and llvmpipe forgives, found in the student's
+// own text (comments left out): each `%` (undefined when an operand is
+// negative, as a board's cell can be), as "FILE:LINE: ...".
+std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text);
 
 // Every string in `j` made valid UTF-8 (printable.hpp, valid_utf8).
 void make_valid_utf8(nlohmann::json& j);
