@@ -63,6 +63,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 whitted_test(stress_teeth_test stress_teeth_test.cpp LIBS nlohmann_json::nlohmann_json PREFIX stress_teeth. GL)
 add_dependencies(stress_teeth_test whitted)
 whitted_test(shader_vs_reference_test shader_vs_reference_test.cpp LIBS whitted_gl whitted_reference PREFIX accuracy. GL)
+# Issue 27: the situations where one rule of the shader decides the picture or the ray counts.
+whitted_test(shader_situations_test shader_situations_test.cpp LIBS whitted_gl whitted_reference PREFIX situations. GL)
 # The viewer needs an X server: each case starts its own Xvfb (xvfb-run -a).
 whitted_test(viewer_test viewer_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX viewer. GL)
 add_dependencies(viewer_test whitted)

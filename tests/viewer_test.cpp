@@ -2,6 +2,7 @@
 // depth slider and the camera, a screenshot equals the headless render, and
 // shader edits on disk are picked up, or reported while the viewer goes on.
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
@@ -113,6 +114,39 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
         Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/" + scene + ".json -o " + headless.string() + " 2>&1").c_str(), "r"));
         ASSERT_EQ(r.status, 0) << r.out;
         EXPECT_EQ(read_image(shot).rgb, read_image(headless).rgb) << scene;
+    }
+}
+
+// Issue 27: the progressive refinement converges to the picture of a finer
+// aa grid. After 64 passes (the scene's aa grid, then 63 jittered samples)
+// each pixel's mean is much closer to the aa-8 render than the first pass
+// is; a program that ignored the jitter would refine nothing (the same
+// picture as the first pass, aa 1's). aa 1 refines with the one-sample
+// program, aa 2 with the aa loops' program at u_aa = 1.
+TEST(Viewer, RefinementConvergesToTheRenderOfAFinerGrid) {
+    TempDir dir;
+    auto mean_error = [](const Image& a, const Image& b) {
+        double sum = 0;
+        for (std::size_t i = 0; i < a.rgb.size(); ++i) sum += std::abs(a.rgb[i] - b.rgb[i]);
+        return 255.0 * sum / static_cast<double>(a.rgb.size());
+    };
+    auto render = [&](const std::string& args, const std::filesystem::path& file) {
+        Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + args + " -o " + file.string() + " 2>&1").c_str(), "r"));
+        EXPECT_EQ(r.status, 0) << r.out;
+        return read_image(file);
+    };
+    const std::string size = " --width 64 --height 48 --depth 3";
+    const Image fine = render(size + " --aa 8", dir / "aa8.exr");
+    for (int aa : {1, 2}) {
+        const std::string grid = size + " --aa " + std::to_string(aa);
+        const auto shot = dir / ("refined-aa" + std::to_string(aa) + ".exr");
+        Outcome o = run("view scenes/seed.json" + grid + " --frames 64 --screenshot " + shot.string());
+        ASSERT_EQ(o.status, 0) << o.out;
+        const Image first = render(grid, dir / ("aa" + std::to_string(aa) + ".exr")), refined = read_image(shot);
+        const double before = mean_error(first, fine), after = mean_error(refined, fine);
+        std::printf("aa %d against aa 8: first pass %.3f levels, after 64 passes %.3f\n", aa, before, after);
+        EXPECT_GT(before, 0.5) << "aa " << aa << ": the grids are too alike to tell refinement";
+        EXPECT_LT(after, 0.4 * before) << "aa " << aa << ": the refinement did not converge";
     }
 }
 
