@@ -5,6 +5,7 @@
 // clear message; `whitted sheet` lays out the frames `render` makes.
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -31,7 +32,14 @@ using whitted::test::TempDir;
 using whitted::test::whitted;
 
 const fs::path kSource = WHITTED_SOURCE_DIR;
-const fs::path kExercises = kSource / "shaders" / "exercises";
+// The shaders under test: WHITTED_SHADER_DIR's when it is set, as `whitted`
+// finds them (scripts/mutate-shaders.py points it at a mutated copy, whose
+// exercises must include that copy's tracer), else the source tree's.
+const fs::path kShaders = [] {
+    const char* dir = std::getenv("WHITTED_SHADER_DIR");
+    return dir && *dir ? fs::path(dir) : kSource / "shaders";
+}();
+const fs::path kExercises = kShaders / "exercises";
 
 json read_json(const fs::path& p) { return json::parse(read_file(p), nullptr, true, /*ignore_comments=*/true); }
 
@@ -222,7 +230,7 @@ TEST_P(WrongSolution, FailsWithAHintAtTheMistake) {
     TempDir dir;
     // The tracer with the mistake: a copy of shaders/ with one file edited.
     const fs::path shaders = dir / "shaders";
-    fs::copy(kSource / "shaders", shaders, fs::copy_options::recursive);
+    fs::copy(kShaders, shaders, fs::copy_options::recursive);
     const fs::path file = shaders / m.file;
     std::string text = read_file(file);
     for (const auto& [from, to] : m.edits) {

@@ -81,9 +81,11 @@ Scene scene(const std::string& body, const std::filesystem::path& file = "situat
 // 1. The course's index model on a transparent board (kt > 0): the one
 //    place where the board's normal (+y) is used as it is, not turned to
 //    face the ray (refraction_indices: Nt = into ? Ng : -Ng). Seen from
-//    above and from below, with a sphere on each side.
+//    above and from below, with a sphere on each side; the index toggle
+//    alone, and the whole course model (the board's shadow is then 0.2).
 TEST(Situations, TransparentBoardUnderTheCourseIndexModel) {
-    for (const char* y : {"2.5", "-2.5"}) {
+    for (const char* y : {"2.5", "-2.5"})
+        for (bool all : {false, true}) {
         Scene s = scene(std::string(R"("camera": {"position": [0, )") + y + R"(, -4], "look_at": [0, 0, 2], "vfov": 50},
             "image": {"width": 96, "height": 72},
             "trace": {"max_depth": 4}, "background": [0.2, 0.3, 0.8], "ambient": 1,
@@ -92,9 +94,9 @@ TEST(Situations, TransparentBoardUnderTheCourseIndexModel) {
                         {"center": [-0.8, -1.2, 2.5], "radius": 1, "material": "blue"}],
             "checkerboard": {"height": 0, "size": 1, "materials": ["clear", "yellow"]})");
         s.trace.model = Model::Course;
-        s.trace.course = {.shadow = false, .index = true, .tir = false};
+        s.trace.course = {.shadow = all, .index = true, .tir = all};
         expect_like_reference(shader(s).image, reference::render(s).image, 0.0008,
-                              std::string("board, course index, camera y ") + y);
+                              std::string("board, course ") + (all ? "model" : "index") + ", camera y " + y);
     }
 }
 
@@ -144,7 +146,11 @@ TEST(Situations, SphereHierarchyAtSmallScales) {
     };
     for (Case c : {Case{"tiny-sphere", "tiny-sphere"}, Case{"scale-1e-3", "base"}}) {
         const std::string dir = WHITTED_SOURCE_DIR "/scenes/stress/";
-        const Scene s = load_scene(dir + c.scene + ".json"), truth = load_scene(dir + c.truth + ".json");
+        Scene s = load_scene(dir + c.scene + ".json"), truth = load_scene(dir + c.truth + ".json");
+        // The tiny spheres at an odd size: the centre column's rays have
+        // d.x = 0 exactly, parallel to the x slabs of every box.
+        if (std::string(c.scene) == "tiny-sphere")
+            for (Scene* x : {&s, &truth}) apply_overrides(*x, {.width = 161, .height = 121});
         const Image bvh = shader(s, gl::BvhMode::On).image;
         expect_like_reference(bvh, reference::render(truth).image, 0.0001, std::string(c.scene) + ", --bvh on");
         EXPECT_EQ(bvh.rgb, shader(s, gl::BvhMode::Off).image.rgb) << c.scene << ": the hierarchy changed bits";
