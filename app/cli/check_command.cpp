@@ -84,14 +84,15 @@ Runner add_check_command(CLI::App& app) {
             if (opt->json && e.code() != ExitCode::Usage && !opt->list) {
                 const std::string message = e.what();
                 nlohmann::json j = {{"exercise", exercise_number >= 0 ? nlohmann::json(exercise_number) : nlohmann::json(opt->exercise)},
-                                          {"file", escaped_name(gl::display_path(opt->file))},
-                                          {"pass", false},
-                                          {"status", static_cast<int>(e.code())},
-                                          {"problem", escaped_name(message)},
-                                          {"failing", e.code() == ExitCode::InvalidInput ? "input" : "environment"},
-                                          {"first_hint", escaped_name(message)},
-                                          {"probes", nlohmann::json::array()},
-                                          {"views", nlohmann::json::array()}};
+                                    {"file", escaped_name(gl::display_path(opt->file))},
+                                    {"pass", false},
+                                    {"status", static_cast<int>(e.code())},
+                                    {"problem", message},
+                                    {"failing", e.code() == ExitCode::InvalidInput ? "input" : "environment"},
+                                    {"first_hint", message},
+                                    {"probes", nlohmann::json::array()},
+                                    {"views", nlohmann::json::array()},
+                                    {"warnings", nlohmann::json::array()}};
                 classroom::make_valid_utf8(j);
                 std::cout << j.dump() << "\n";
             }
