@@ -96,6 +96,10 @@ def run(argv, env, log, timeout):
             r = subprocess.run(argv, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT, timeout=timeout)
         except subprocess.TimeoutExpired:
             return "timeout"
+    # A filter that matches nothing passes in gtest: the list is stale, not the mutant dead.
+    with open(log, encoding="utf-8", errors="replace") as f:
+        if "[==========] 0 tests from 0 test suites ran" in f.read():
+            raise SystemExit(f"ERROR {' '.join(argv[1:]) or argv[0]} runs no test: update the \"tests\" of the mutant list")
     return "pass" if r.returncode == 0 else "fail"
 
 

@@ -118,6 +118,15 @@ foreach(group cli render reference explain compare sheet stress check bench view
   endif()
 endforeach()
 
+# Issue 27: the mutation check of the shaders (docs/mutation.md). Every
+# build checks that each mutant's edit still applies exactly once (no GL);
+# the ten fast mutants must each be killed (about a minute). The whole run
+# (an hour) is not part of CTest: scripts/mutate-shaders.py.
+add_test(NAME mutants.apply COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate-shaders.py --check)
+add_test(NAME mutants.fast
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate-shaders.py --fast --no-baseline --build ${CMAKE_BINARY_DIR})
+set_tests_properties(mutants.fast PROPERTIES LABELS gl TIMEOUT 900)
+
 # Issue 15: cmake --install into a temporary prefix; the installed whitted
 # and build/bin/whitted run render, stress, check and bench from elsewhere.
 add_test(NAME install.from_anywhere

@@ -3,12 +3,14 @@
 // test puts the tracer in one of them and asserts against the CPU
 // reference or an exact value; tests/shader_mutants.json names the mutant
 // each one kills (scripts/mutate-shaders.py runs them all).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include <glm/geometric.hpp>
 
+#include "core/camera.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "gl_fixture.hpp"
@@ -71,7 +73,8 @@ const char* kMaterials = R"("materials": {
     "half": {"ka": 0.1, "kd": 0.3, "ks": 0.2, "shininess": 10, "kr": 0.5},
     "blue-half": {"ka": 0.1, "kd": 0.3, "ks": 0.2, "shininess": 10, "kr": [0, 0, 0.5]},
     "sheer": {"ka": 0.05, "kd": 0.4, "kt": 0.5},
-    "sheer-red": {"ka": 0.05, "kd": [0.5, 0.1, 0.1], "kt": 0.5}
+    "sheer-red": {"ka": 0.05, "kd": [0.5, 0.1, 0.1], "kt": 0.5},
+    "gloss": {"ks": 0.5, "shininess": 1e6}
 })";
 
 Scene scene(const std::string& body, const std::filesystem::path& file = "situation.json") {
@@ -228,7 +231,10 @@ TEST(Situations, CameraStraightUpAtAPanorama) {
     for (int j = 0; j < H; ++j)
         for (int i = 0; i < W; ++i) {
             float* p = pano.pixel(i, j);
-            p[0] = static_cast<float>(i) / W, p[1] = static_cast<float>((i * 5 + j) % 7) / 7.0f, p[2] = static_cast<float>(j) / H;
+            // Not linear in i: the pole's pair of texels (W/2 - 1, W/2) has
+            // another mean than the seam's (W - 1, 0).
+            p[0] = static_cast<float>(i * i % 17) / 17.0f, p[1] = static_cast<float>((i * 7 + j * 3) % 11) / 11.0f;
+            p[2] = static_cast<float>(j) / H;
         }
     write_image(pano, dir / "pano.exr");
     for (const char* look : {"[0, 1, 0]", "[0, -1, 0]"}) {
@@ -268,6 +274,75 @@ TEST(Situations, LightJustAboveTheBoard) {
         "lights": [{"position": [0, 0, 0], "color": 1}],
         "checkerboard": {"height": 0, "size": 1, "materials": ["white", "yellow"]})");
     expect_like_reference(shader(plane).image, reference::render(plane).image, 0.0, "light in the board's plane");
+}
+
+// R_L.V a rounding above 1 (a driver's normalisation can leave it there,
+// llvmpipe's happens not to) is clamped to 1 before the power: x^1e6 would
+// make 1 + 2.4e-7 into 1.27, a highlight brighter than ks I_l. The function
+// itself, called by a probe of our own (as `whitted check` calls a stage),
+// on values the compiler cannot fold (gl_FragCoord.x is 0.5); and a
+// highlight of that shininess in a picture, whose peak must not pass ks I_l.
+TEST(Situations, SpecularPowerOfAboveOneIsOne) {
+    TempDir dir;
+    const auto probe = dir.write("probe.glsl", R"(
+uniform ivec2 u_tile_origin;
+out vec4 frag_color;
+void main() {
+    float one = 2.0 * gl_FragCoord.x;  // 1.0, unknown to the compiler
+    frag_color = vec4(phong_specular(one + 2.4e-7, 1e6), phong_specular(one + 1e-6, 200.0), phong_specular(one, 1e6), 1.0);
+}
+)");
+    Scene s = scene(R"("camera": {"position": [0, 0, 0], "look_at": [0, 0, 5], "vfov": 0.5},
+        "image": {"width": 41, "height": 41}, "trace": {"max_depth": 0}, "background": [0, 0, 0], "ambient": 0,
+        "lights": [{"position": [0, 0, 0], "color": 1}],
+        "spheres": [{"center": [0, 0, 5], "radius": 1, "material": "gloss"}])");
+    {
+        Scene one = s;
+        one.width = one.height = 1;
+        gl_context();
+        gl::PassOptions options;
+        options.extra_defines = "#define WHITTED_PROBE 1\n";
+        options.appended_shaders = {probe};
+        gl::RenderPass pass(one, options);
+        const Image img = gl::render_offscreen(pass).image;
+        EXPECT_EQ(img.rgb[0], 1.0f) << "phong_specular(1 + 2.4e-7, 1e6)";
+        EXPECT_EQ(img.rgb[1], 1.0f) << "phong_specular(1 + 1e-6, 200)";
+        EXPECT_EQ(img.rgb[2], 1.0f) << "phong_specular(1, 1e6)";
+    }
+    const Image gl = shader(s).image;
+    float brightest = 0.0f;
+    for (float v : gl.rgb) brightest = std::max(brightest, v);
+    EXPECT_LE(brightest, 0.5f) << "a highlight brighter than ks I_l";
+    EXPECT_GT(brightest, 0.45f) << "the peak is in the picture";
+}
+
+// Exercise 1's given shading (WHITTED_HEADLIGHT, before Phong): a lamp on
+// the camera, kd max(0, N.V), exactly; N from the reference's closest hit.
+TEST(Situations, ExerciseOnesHeadlight) {
+    const Scene s = scene(R"("camera": {"position": [0, 0, 0], "look_at": [0, 0, 5], "vfov": 30},
+        "image": {"width": 9, "height": 9}, "trace": {"max_depth": 0}, "background": [0.2, 0.3, 0.8], "ambient": 1,
+        "lights": [{"position": [-4, 6, -3], "color": 1}],
+        "spheres": [{"center": [0, 0, 5], "radius": 1.2, "material": "blue"}])");
+    gl_context();
+    gl::PassOptions options;
+    options.extra_defines = "#define WHITTED_HEADLIGHT 1\n";
+    gl::RenderPass pass(s, options);
+    const Image gl = gl::render_offscreen(pass).image;
+    const reference::Tracer tracer(s);
+    const CameraBasis cam = camera_basis(s.camera, s.width, s.height);
+    int on_sphere = 0;
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const glm::dvec3 d = primary_direction(cam, s.width, s.height, x + 0.5, y + 0.5);
+            const auto hit = tracer.closest_hit({s.camera.position, d});
+            glm::dvec3 expected = s.background;
+            if (hit) {
+                expected = s.materials[static_cast<std::size_t>(hit->material)].kd * std::max(0.0, glm::dot(hit->normal, -d));
+                ++on_sphere;
+            }
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(gl.pixel(x, y)[c], expected[c], 1e-5) << "pixel " << x << "," << y;
+        }
+    EXPECT_GT(on_sphere, 20);
 }
 
 }  // namespace
