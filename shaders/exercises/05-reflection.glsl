@@ -9,8 +9,11 @@
 // (the primary ray has weight 1). Pop a ray, find its closest hit, add
 // weight * I_D (or weight * environment(d) if it hits nothing), and push its
 // reflected ray with weight * kr and depth + 1, unless the depth is already
-// MAX_DEPTH (the primary ray is depth 0) or kr is 0. The reflected ray
-// starts at offset_ray(hit.position, N, hit.error): just off the surface.
+// MAX_DEPTH (the primary ray is depth 0), or kr is 0, or weight * kr is
+// below min_weight() in every channel (the scene's min_weight: a ray that
+// weighs less is not worth tracing; 0, the default, traces every ray). The
+// reflected ray starts at offset_ray(hit.position, N, hit.error): just off
+// the surface.
 //
 // main() reads `top` after trace() returns (tree_cut_short(), below): it
 // must be 0 then (a tree the driver cut short leaves rays on the stack).

@@ -133,6 +133,10 @@ Scene scene = copy_scene();
 #define scene scene_block
 #endif
 
+// The scene's min_weight: a child ray whose weight is below it in every
+// channel is not traced (docs/model.md, "Weights and min_weight").
+float min_weight() { return scene.trace_params.x; }
+
 // Material i. With the copy, an index that differs from pixel to pixel
 // would make the driver gather the copy from memory as slowly as the block;
 // picking among the few materials with constant indices keeps them in
