@@ -15,8 +15,8 @@
 // surface; hit_checker(ray, dist, t, p) whether it meets the board, and
 // checker_material(p) the cell's material there. A sphere's material is
 // scene.materials[scene.spheres[i].material], and its kt is .kt.
-// The inner surfaces and the board exist only in scenes that have them: keep
-// their parts inside #if HAS_SHELLS ... #endif and #if HAS_CHECKER ... #endif.
+// In a scene without a board, hit_checker() never hits; a solid sphere's
+// inner_crossings() is 0.
 //
 // Run it:   whitted view scenes/exercises/shadows.json --shader THIS_FILE --depth 0
 // Check it: whitted check 3 THIS_FILE

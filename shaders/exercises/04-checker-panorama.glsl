@@ -1,16 +1,18 @@
 // Exercise 4: the checkerboard and the panorama.
 //
-// Goal 1, the board: the plane y = h (scene.checker.x) with square cells of
-// side `size` (scene.checker.y), two materials in a checker pattern:
+// Goal 1, the board: board() (shaders/lib/scene.glsl) names its fields. The
+// plane y = h (board().height) with square cells of side `size`
+// (board().cell_size), two materials in a checker pattern:
 //
 //   t = (h - o.y) / d.y, a hit when t > 0 (and d.y is not 0)
 //   cell = floor(x / size) + floor(z / size): even takes the first material
-//          (scene.checker_materials.x), odd the second (.y)
-//   with an extent E (scene.checker.z > 0.5): only |x| <= E and |z| <= E,
-//          stored as the bounds scene.checker_bounds = (xmin, xmax, zmin, zmax)
+//          (board().first_material), odd the second (board().second_material)
+//   with an extent (board().has_extent): only the points with x in
+//          board().x_range and z in board().z_range, ends included
+//          (x_range.x <= x <= x_range.y, the same for z)
 //
-// Positions are camera-relative: add scene.checker_phase.xz to p.xz before
-// taking the cells (it holds the camera's own position, modulo two cells).
+// Positions are camera-relative: add board().phase to p.xz before taking
+// the cells (it holds the camera's own position, modulo two cells).
 //
 // Goal 2, the panorama: an equirectangular image of everything around the
 // scene. A ray that hits nothing sees the panorama in its direction d:
@@ -19,7 +21,7 @@
 //   v = acos(d.y) / pi                   0 straight up, 1 straight down
 //
 // panorama_texels(vec2(u, v)) reads it (bilinear, u wraps). Scenes without a
-// panorama (HAS_PANORAMA 0) show scene.background.rgb instead.
+// panorama (has_panorama() false) show scene.background.rgb instead.
 //
 // Run it:   whitted view scenes/exercises/board.json --shader THIS_FILE --depth 0
 //           whitted view scenes/exercises/panorama.json --shader THIS_FILE --depth 0
@@ -34,7 +36,7 @@
 
 // The material index of the board's cell at p.
 int checker_material(vec3 p) {
-    return scene.checker_materials.x;  // TODO: alternate the cells
+    return board().first_material;  // TODO: alternate the cells
 }
 
 // The ray's hit with the board with 0 < t < t_max: t and the point p.
@@ -47,12 +49,9 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
 
 // What a ray of direction d that hits nothing sees.
 vec3 environment(vec3 d) {
-#if HAS_PANORAMA
+    if (!has_panorama()) return scene.background.rgb;
     // TODO: u and v from d.
     return panorama_texels(vec2(0.5, 0.5));
-#else
-    return scene.background.rgb;
-#endif
 }
 
 // ----------------------------------------------------- end of your code --

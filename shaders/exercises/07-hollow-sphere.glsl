@@ -7,7 +7,8 @@
 //
 // The inner surface's normal points away from the centre, into the
 // material: on the side it points to is the material (ior_outside = its
-// ior, scene.materials[m].ior), on the other side air (ior_inside = 1).
+// ior, scene.materials[s.material].ior), on the other side air
+// (ior_inside = 1).
 // It counts only when it is nearer than the closest hit so far (hit.t).
 // hit_sphere_surface(ray, center, radius, t_max, t, p, n, error) tests one
 // sphere surface; sphere_crossings(ray, center, radius, dist) counts the

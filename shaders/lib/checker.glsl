@@ -2,7 +2,6 @@
 
 #ifndef WHITTED_OWN_CHECKER  // an exercise's file may bring its own (whitted.frag.glsl)
 
-#if HAS_CHECKER
 // Material of the board at p (camera-relative): floor(x/size) + floor(z/size)
 // even takes materials[0]. checker_phase holds the camera's world position
 // modulo two cells, which leaves the parity of every cell unchanged.
@@ -14,7 +13,9 @@ int checker_material(vec3 p) {
 
 // The plane y = height, limited to the board's extent when it has one.
 bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
-#if !SPECIALIZED
+#if !HAS_CHECKER
+    return false;  // this scene has no board
+#elif !SPECIALIZED
     if (scene.checker.w < 0.5) return false;  // the generic program: is there a board?
 #endif
     float h = scene.checker.x;
@@ -32,5 +33,4 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
          p.z < scene.checker_bounds.z || p.z > scene.checker_bounds.w)) return false;
     return true;
 }
-#endif
 #endif  // WHITTED_OWN_CHECKER

@@ -28,8 +28,8 @@ void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout SurfaceRoot near
     if (hit_inner_surface(ray, s, hit)) nearest.pending = false;
 #else
     // What lib/shell.glsl's hit_inner_surface() does, but kept as a root
-    // like the outer surface: one Hit made a ray instead of two (3% of the
-    // seed frame).
+    // like the outer surface: one Hit made a ray instead of two
+    // (docs/benchmark.md, "What the shaders' fast paths cost").
     if (s.inner_radius > 0.0 && sphere_surface_root(ray, s.center, s.inner_radius, hit.t, t, rel)) {
         hit.t = t;
         nearest = SurfaceRoot(true, s.center, s.inner_radius, s.material, rel, true);

@@ -34,8 +34,8 @@ void main() {
 #if SINGLE_SAMPLE
     // The host's program for one sample a pixel (aa 1): the same sample as
     // the loops below would take, sample_position(ij, 0, 0, 1, u_sample_offset),
-    // without them. llvmpipe runs a loop around trace() 15-25% slower even
-    // when it turns once.
+    // without them: llvmpipe runs a loop around trace() slower even when it
+    // turns once (docs/benchmark.md, "What the shaders' fast paths cost").
     COUNT_RAY(RAYS_PRIMARY);
     sum = trace(primary_ray(vec2(ij) + u_sample_offset), 1.0);
     cut_short = tree_cut_short();

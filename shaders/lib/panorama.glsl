@@ -5,8 +5,10 @@
 
 #ifndef WHITTED_OWN_PANORAMA  // an exercise's file may bring its own (whitted.frag.glsl)
 
-#if HAS_PANORAMA
 vec3 panorama_texels(vec2 uv) {
+#if !HAS_PANORAMA
+    return scene.background.rgb;  // no panorama: what a ray that hits nothing sees
+#else
     ivec2 size = textureSize(u_panorama, 0);
     vec2 xy = uv * vec2(size) - 0.5;
     vec2 base = floor(xy);
@@ -21,6 +23,6 @@ vec3 panorama_texels(vec2 uv) {
     vec3 top = mix(texelFetch(u_panorama, ivec2(x0, y0), 0).rgb, texelFetch(u_panorama, ivec2(x1, y0), 0).rgb, f.x);
     vec3 bottom = mix(texelFetch(u_panorama, ivec2(x0, y1), 0).rgb, texelFetch(u_panorama, ivec2(x1, y1), 0).rgb, f.x);
     return mix(top, bottom, f.y);
-}
 #endif
+}
 #endif  // WHITTED_OWN_PANORAMA

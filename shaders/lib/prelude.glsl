@@ -10,7 +10,10 @@
 // no code calls it (Mesa refuses to link a call to an undefined function
 // even where it is never reached). A stage's own helpers (the closest hit's per-sphere step, say) get
 // no prototype: no other stage calls them.
-// Each prototype sits under the same feature test as its definition.
+// Each prototype sits under the same feature test as its definition. The
+// stages a student calls (the board, the inner surface, the panorama) are
+// defined in every program and answer "none" in a scene without the
+// feature, so an exercise's code needs no HAS_* test of its own.
 #ifndef WHITTED_PRELUDE
 #define WHITTED_PRELUDE 1
 
@@ -29,16 +32,12 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
 int sphere_crossings(Ray ray, vec3 center, float radius, float t_max);
 
 // lib/checker.glsl (exercise 4)
-#if HAS_CHECKER
 int checker_material(vec3 p);
 bool hit_checker(Ray ray, float t_max, out float t, out vec3 p);
-#endif
 
 // lib/shell.glsl (exercise 7)
-#if HAS_SHELLS
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit);
 int inner_crossings(Ray ray, Sphere s, float dist);
-#endif
 
 // lib/bvh.glsl
 #if USE_BVH
@@ -57,9 +56,7 @@ bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s);
 vec3 shadow_factor(Ray ray, float dist);
 
 // lib/panorama.glsl
-#if HAS_PANORAMA
 vec3 panorama_texels(vec2 uv);
-#endif
 
 // lib/environment.glsl (exercise 4)
 vec3 environment(vec3 d);

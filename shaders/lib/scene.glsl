@@ -75,14 +75,14 @@ layout(std140) uniform SceneBlock {
 // One copy per pixel, made before main() runs. Mesa's llvmpipe reads a
 // uniform lane by lane (a gather of 8 loads per float) at every use, and a
 // ray tree uses the spheres, lights and materials again and again; reading
-// them once is 25% faster on the seed frame (docs/benchmark.md). The host
+// them once is faster (docs/benchmark.md, "What the shaders' fast paths
+// cost"). The host
 // sets COPY_SCENE in specialised programs with small arrays only: copying
 // the generic program's 64 spheres per pixel would cost more than it saves.
 Scene copy_scene() {
 #ifdef SCENE_CONSTANTS
     // The host compiled in the materials, the lights' colours, the background
-    // and the board's cell materials: a further 20%, as the compiler folds
-    // them. The camera, the positions and min_weight come from the block, and
+    // and the board's cell materials, which the compiler then folds. The camera, the positions and min_weight come from the block, and
     // so do the spheres and the board's plane: folded into the careful
     // arithmetic of lib/sphere.glsl, constant radii broke the thin-shell and
     // TIR cases of the stress suite.
@@ -101,14 +101,13 @@ Scene copy_scene() {
         s.spheres[i] = scene_block.spheres[i];
         // A sphere's material and whether it is hollow are compiled in too:
         // the material's constants then fold into the shadow and shading
-        // code, and a solid sphere's inner surface is no code at all (4% of
-        // the seed frame).
+        // code, and a solid sphere's inner surface is no code at all.
         s.spheres[i].material = baked.spheres[i].material;
         if (baked.spheres[i].inner_radius == 0.0) s.spheres[i].inner_radius = 0.0;
     }
 #else
     // Member by member: a copy of the whole struct at once leaves it in
-    // memory, and the frame twice as slow.
+    // memory, where every read is slow.
     Scene s;
     s.cam_origin = scene_block.cam_origin;
     s.cam_forward = scene_block.cam_forward;
@@ -137,10 +136,42 @@ Scene scene = copy_scene();
 // channel is not traced (docs/model.md, "Weights and min_weight").
 float min_weight() { return scene.trace_params.x; }
 
+// Whether the scene has a panorama (else a ray that hits nothing sees
+// scene.background.rgb). A constant in a specialised program.
+bool has_panorama() {
+#if !HAS_PANORAMA
+    return false;
+#elif SPECIALIZED
+    return true;
+#else
+    return scene.background.w > 0.5;
+#endif
+}
+
+// The checkerboard floor by name: the block packs it into scene.checker,
+// checker_bounds, checker_phase and checker_materials (exercise 4 reads it
+// here; the tracer's own code reads the packed fields).
+struct Board {
+    float height;         // the plane y = height
+    float cell_size;      // the side of a square cell
+    bool has_extent;      // false: the plane goes on for ever
+    vec2 x_range;         // with an extent: x_range.x <= x <= x_range.y,
+    vec2 z_range;         //   and the same for z
+    vec2 phase;           // add to p.xz before taking the cells
+    int first_material;   // the even cells' material index
+    int second_material;  // the odd cells'
+};
+
+Board board() {
+    return Board(scene.checker.x, scene.checker.y, scene.checker.z > 0.5, scene.checker_bounds.xy,
+                 scene.checker_bounds.zw, scene.checker_phase.xz, scene.checker_materials.x,
+                 scene.checker_materials.y);
+}
+
 // Material i. With the copy, an index that differs from pixel to pixel
 // would make the driver gather the copy from memory as slowly as the block;
 // picking among the few materials with constant indices keeps them in
-// registers (17% of the seed frame in one A/B).
+// registers.
 Material material_at(int i) {
 #if COPY_SCENE
     Material m = scene.materials[0];

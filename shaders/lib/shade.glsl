@@ -22,8 +22,8 @@ vec3 direct_light(Hit hit, vec3 N, vec3 d, Material m) {
         float n_dot_l = dot(N, L);
         // Nothing from a light on the surface (dist2 = 0: no direction to it,
         // and L is not used) or behind it (both terms are 0). An `if`, not a
-        // `continue`: the compiler then unrolls the loop, which made the seed
-        // frame 15% faster on llvmpipe (docs/benchmark.md).
+        // `continue`: the compiler then unrolls the loop (docs/benchmark.md,
+        // "What the shaders' fast paths cost").
         if (dist2 > 0.0 && n_dot_l > 0.0) {
             // The shadow ray leaves on the lit side; it ends at the light.
             Ray shadow = Ray(offset_ray(hit.position, N, hit.error), L);

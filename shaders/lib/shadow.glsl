@@ -51,8 +51,8 @@ vec3 shadow_factor(Ray ray, float dist) {
     // Every sphere, even past an opaque occluder (s stays 0, the course
     // model's 0.2 stays 0.2): with no exit but its count, the compiler
     // unrolls this loop and reads each sphere at a constant index. A `return`
-    // inside it kept a real loop that llvmpipe indexed lane by lane: 30% of
-    // the seed frame (docs/benchmark.md).
+    // inside it kept a real loop that llvmpipe indexed lane by lane
+    // (docs/benchmark.md, "What the shaders' fast paths cost").
     for (int i = 0; i < NUM_SPHERES; ++i) shadow_through(ray, scene.spheres[i], dist, s);
 #endif
 #if HAS_CHECKER

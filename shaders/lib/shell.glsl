@@ -4,7 +4,6 @@
 
 #ifndef WHITTED_OWN_SHELL  // an exercise's file may bring its own (whitted.frag.glsl)
 
-#if HAS_SHELLS
 // The inner surface of sphere s as a candidate closest hit: replaces `hit`
 // (and returns true) when it is nearer than hit.t. Its normal points away
 // from the centre, into the material, so the index on the side Ng points to
@@ -13,6 +12,9 @@
 // once per ray, lib/closest_hit.glsl; it calls this stage when an
 // exercise's file brings it.)
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
+#if !HAS_SHELLS
+    return false;  // no sphere of this scene is hollow
+#endif
     float inner = s.inner_radius;
     float t, error;
     vec3 p, n;
@@ -27,5 +29,4 @@ int inner_crossings(Ray ray, Sphere s, float dist) {
     float inner = s.inner_radius;
     return inner > 0.0 ? sphere_crossings(ray, s.center, inner, dist) : 0;
 }
-#endif
 #endif  // WHITTED_OWN_SHELL

@@ -12,13 +12,10 @@
 // at up to 1% of a sky's pixels. A sky passes where it lies between the
 // solutions (exercises.json, "alternatives").
 vec3 environment(vec3 d) {
-#if HAS_PANORAMA
+    if (!has_panorama()) return scene.background.rgb;
     float u = (d.x == 0.0 && d.z == 0.0) ? 0.5 : 0.5 + atan(d.x, -d.z) / (2.0 * PI);
     float v = 0.5 - asin(d.y) / PI;
     return panorama_texels(vec2(u, v));
-#else
-    return scene.background.rgb;
-#endif
 }
 
 // ----------------------------------------------------- end of your code --
