@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -142,7 +143,7 @@ TEST(OneInclude, EveryExerciseAndSolutionIncludesOnlyTheTracerOnceAfterItsCode) 
                 EXPECT_GT(last_include, end_of_code) << entry.path();
             }
         }
-    EXPECT_EQ(files, 18u);  // 8 exercises, 10 solutions (exercise 4 has its acos and asin alternatives)
+    EXPECT_EQ(files, 19u);  // 8 exercises, 11 solutions (exercise 4's acos and asin alternatives, exercise 7's header-bound one)
 }
 
 // The class's submissions, converted by scripts/one-include.py (only their
@@ -163,6 +164,46 @@ TEST(OneInclude, EverySubmissionIncludesOnlyTheTracerOnce) {
         EXPECT_EQ(includes[0], "\"whitted.frag.glsl\"") << entry.path();
     }
     EXPECT_EQ(files, read_json(kSource / "tests" / "exercises" / "submissions.json")["submissions"].size());
+}
+
+// Every formula that exercises.md says passes has a right submission written
+// with it (tagged "alternative" in submissions.json, which the Submissions
+// tests require to PASS): a stated alternative that no file exercises could
+// fail a student unseen.
+TEST(StatedAlternatives, EachFormulaTheGuideAllowsHasARightSubmission) {
+    const auto squeeze = [](const std::string& text) {
+        std::string out;
+        for (char c : text) {
+            const bool space = std::isspace(static_cast<unsigned char>(c));
+            if (space && (out.empty() || out.back() == ' ')) continue;
+            out += space ? ' ' : c;
+        }
+        return out;
+    };
+    const std::string guide = squeeze(read_file(kSource / "docs" / "exercises.md"));
+    const std::vector<std::string> stated = {
+        "the algebraic or the geometric roots",
+        "`b² − c` as in the header",
+        "the stable form of the tracer",
+        "`reflect()` / `refract()` or by hand",
+        "`acos(d.y) / π` as in exercise 4's header",
+        "the tracer's `atan(|d.xz|, d.y) / π`",
+        "`0.5 − asin(d.y) / π`",
+        "`error = 1e-6 * length(p)`",
+    };
+    std::map<std::string, int> right;
+    const json list = read_json(kSource / "tests" / "exercises" / "submissions.json");
+    for (const auto& s : list["submissions"]) {
+        if (!s.contains("alternative")) continue;
+        const std::string phrase = s["alternative"];
+        EXPECT_EQ(s["verdict"], "pass") << s["file"] << " is tagged with a stated alternative but expected to fail";
+        EXPECT_NE(std::find(stated.begin(), stated.end(), phrase), stated.end()) << s["file"] << ": \"" << phrase << "\" is not in the list";
+        ++right[phrase];
+    }
+    for (const auto& phrase : stated) {
+        EXPECT_TRUE(contains(guide, phrase)) << "docs/exercises.md no longer says \"" << phrase << "\"";
+        EXPECT_GT(right[phrase], 0) << "no right submission is written with \"" << phrase << "\"";
+    }
 }
 
 // A file that defines a stage's WHITTED_OWN_ macro and the stage replaces
