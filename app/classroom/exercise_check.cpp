@@ -186,6 +186,42 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
 
 }  // namespace
 
+// Where the student's own files (not the tracer's library) call pow():
+// "file:line" for each, in the order they come.
+std::vector<std::string> pow_call_sites(const gl::ShaderSource& assembled) {
+    static const std::regex pow_re(R"((^|[^A-Za-z0-9_])pow\s*\()");
+    std::error_code ec;
+    const std::filesystem::path library = std::filesystem::weakly_canonical(gl::shader_dir(), ec);
+    std::vector<std::string> out;
+    std::istringstream text(assembled.text);
+    bool block = false;
+    std::size_t k = 0;
+    for (std::string line; std::getline(text, line); ++k) {
+        // Comments out, /* */ across lines included.
+        std::string code;
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            if (block) {
+                if (line.compare(i, 2, "*/") == 0) block = false, ++i;
+                continue;
+            }
+            if (line.compare(i, 2, "//") == 0) break;
+            if (line.compare(i, 2, "/*") == 0) {
+                block = true, ++i;
+                continue;
+            }
+            code += line[i];
+        }
+        if (k >= assembled.lines.size() || !std::regex_search(code, pow_re)) continue;
+        const gl::SourceLine& from = assembled.lines[k];
+        if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) continue;
+        const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
+        const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
+        const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
+        if (!ours) out.push_back(gl::display_path(name) + ":" + std::to_string(from.line));
+    }
+    return out;
+}
+
 void make_valid_utf8(nlohmann::json& j) {
     if (j.is_string()) j = valid_utf8(j.get<std::string>());
     else if (j.is_structured())
@@ -272,10 +308,13 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     const std::size_t n_probes = exercise.probes.size();
     std::vector<RenderJob> solution_jobs, student_jobs;
     const std::filesystem::path probe_main = gl::shader_dir() / "exercises" / "probes" / "probe_main.glsl";
+    // The student's programs also flag a pow() outside its domain (lib/prelude.glsl).
+    static const std::string kUndefinedChecks = "#define WHITTED_UB_CHECKS 1\n";
     for (const auto& f : exercise.probes) {
         const Scene scene = probe_scene(f);
         solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}});
-        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root});
+        student_jobs.push_back(
+            {scene, student, exercise.switches, false, probe_defines(f) + kUndefinedChecks, {f.glsl, probe_main}, options.include_root});
     }
     // The views' programs end with a loop that tells whether the driver cut
     // any loop short (shaders/lib/main.glsl); the probes' always do.
@@ -283,7 +322,8 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, sentinel, {}, {}});
     for (const auto& alternative : exercise.alternatives)
         for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, sentinel, {}, {}});
-    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, sentinel, {}, options.include_root});
+    for (const auto& scene : scenes)
+        student_jobs.push_back({scene, student, exercise.switches, false, sentinel + kUndefinedChecks, {}, options.include_root});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
         if (k < n_probes) return "probe " + exercise.probes[k].name;
@@ -370,6 +410,28 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         s << ": it allows a pixel 65535 loop turns in all (llvmpipe) and then stops every loop, so those values are not your "
              "code's; look for a loop of yours that runs far too long or never ends (a bound you forgot, a while whose condition "
              "does not change, a stack that never empties)";
+        report.problem = s.str();
+        return report;
+    }
+    // A pow() outside its domain gives what this driver happens to give:
+    // named, with the calls to look at, never judged as a value.
+    for (std::size_t k = 0; k < student_jobs.size() && k < rendered.undefined_pow.size(); ++k) {
+        if (rendered.undefined_pow[k] == 0) continue;
+        const auto w = static_cast<std::size_t>(rendered.images[k].width), h = static_cast<std::size_t>(rendered.images[k].height);
+        std::ostringstream s;
+        s << "your code calls pow(x, y) with x < 0, or with x = 0 and y <= 0, ";
+        if (k < n_probes)
+            s << "in " << (rendered.undefined_pow[k] + h - 1) / h << " of the " << w << " probe cases of " << exercise.probes[k].name;
+        else
+            s << "at " << rendered.undefined_pow[k] << " of " << w * h << " pixels in " << job_name(static_cast<int>(k));
+        s << ": GLSL leaves pow() undefined there, and GPUs differ (one returns a number, another NaN), so a picture right on "
+             "this machine can be wrong on yours";
+        const std::vector<std::string> sites = pow_call_sites(assembled);
+        if (!sites.empty()) {
+            s << "; your pow() calls: ";
+            for (std::size_t i = 0; i < sites.size(); ++i) s << (i ? ", " : "") << sites[i];
+        }
+        s << "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)";
         report.problem = s.str();
         return report;
     }

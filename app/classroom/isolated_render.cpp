@@ -76,6 +76,7 @@ bool read_raw(const fs::path& file, Image& image) {
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
             write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
             write_text(dir / ("job_" + std::to_string(k) + ".cut"), std::to_string(frame.truncated_pixels));
+            write_text(dir / ("job_" + std::to_string(k) + ".ub"), std::to_string(frame.flagged_pixels));
         }
     } catch (const std::exception& e) {
         write_text(dir / "error.txt", e.what());
@@ -101,7 +102,7 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     std::vector<int> slots;
     for (const char* name : {"progress", "timeout", "error.txt"}) slots.push_back(remove_on_signal(dir / name));
     for (std::size_t k = 0; k < jobs.size(); ++k)
-        for (const char* ext : {".raw", ".cut"}) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ext)));
+        for (const char* ext : {".raw", ".cut", ".ub"}) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ext)));
     slots.push_back(remove_on_signal(dir, /*directory=*/true));
     struct Forget {
         std::vector<int>& slots;
@@ -159,6 +160,8 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
             result.images.push_back(std::move(image));
             const std::string cut = read_text(dir / ("job_" + std::to_string(k) + ".cut"));
             result.cut_short.push_back(cut.empty() ? 0 : std::stoul(cut));
+            const std::string ub = read_text(dir / ("job_" + std::to_string(k) + ".ub"));
+            result.undefined_pow.push_back(ub.empty() ? 0 : std::stoul(ub));
         }
     }
     std::error_code ec;

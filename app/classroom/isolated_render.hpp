@@ -35,6 +35,9 @@ struct IsolatedResult {
     // Per job, when Ok: the pixels whose loops the driver cut short (the
     // shader marks them with alpha 0; WHITTED_LOOP_SENTINEL, shaders/lib/main.glsl).
     std::vector<std::size_t> cut_short;
+    // Per job: pixels that called pow() outside its domain (the student's
+    // programs are built with WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
+    std::vector<std::size_t> undefined_pow;
     int failed_job = -1;        // the job under way when it went wrong
     std::string message;        // the error (a compile log...) or what happened
 };

@@ -29,6 +29,9 @@ struct Frame {
     // Pixels the driver cut short (the shader marks them with alpha 0): their
     // ray tree exceeded its loop-iteration limit, so they are not the model's.
     std::size_t truncated_pixels = 0;
+    // Pixels that a checker's program flags (alpha 2): they called pow()
+    // outside its domain (WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
+    std::size_t flagged_pixels = 0;
     // Ray statistics of the frame (zero unless the pass counts rays).
     RayCounts rays;
 };

@@ -21,6 +21,24 @@
 #include "ray.glsl"          // Ray, Hit, offsets
 #include "stats.glsl"        // ray counters (render --stats)
 
+#ifdef WHITTED_UB_CHECKS
+// The checker's, in a student's programs only: pow(x, y) is undefined in
+// GLSL for x < 0, and for x = 0 with y <= 0. One driver returns a number
+// there, another NaN, so a file that passes here could break on the
+// student's GPU. Every pow() after this point goes through these, which
+// note a call outside the domain; main() tells the checker (alpha 2).
+bool whitted_pow_outside = false;
+bool whitted_pow_undefined(float x, float y) { return x < 0.0 || (x == 0.0 && y <= 0.0); }
+float whitted_pow(float x, float y) {
+    if (whitted_pow_undefined(x, y)) whitted_pow_outside = true;
+    return pow(x, y);
+}
+vec2 whitted_pow(vec2 x, vec2 y) { return vec2(whitted_pow(x.x, y.x), whitted_pow(x.y, y.y)); }
+vec3 whitted_pow(vec3 x, vec3 y) { return vec3(whitted_pow(x.xy, y.xy), whitted_pow(x.z, y.z)); }
+vec4 whitted_pow(vec4 x, vec4 y) { return vec4(whitted_pow(x.xy, y.xy), whitted_pow(x.zw, y.zw)); }
+#define pow whitted_pow
+#endif
+
 // lib/sphere.glsl (exercise 1)
 bool sphere_roots(Ray ray, vec3 center, float radius,
                   out float t_near, out float t_far, out vec3 l, out float sqrt_disc, out float t_err);

@@ -31,5 +31,9 @@ void main() {
     // once. Alpha 0 tells the checker, which says so instead of judging.
     int turns = 0;
     for (int k = 0; k < 2 + min(u_tile_origin.x, 0); ++k) ++turns;
-    frag_color = vec4(result[ij.y], turns < 2 ? 0.0 : 1.0);
+    float alpha = turns < 2 ? 0.0 : 1.0;
+#ifdef WHITTED_UB_CHECKS
+    if (alpha > 0.0 && whitted_pow_outside) alpha = 2.0;  // pow() outside its domain (lib/prelude.glsl)
+#endif
+    frag_color = vec4(result[ij.y], alpha);
 }
