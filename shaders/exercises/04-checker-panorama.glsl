@@ -19,6 +19,8 @@
 //
 //   u = 0.5 + atan(d.x, -d.z) / (2 pi)   around the horizon
 //   v = acos(d.y) / pi                   0 straight up, 1 straight down
+//   straight up or down (d.x = d.z = 0) atan(0, 0) is undefined in GLSL:
+//   there take u = 0.5
 //
 // panorama_texels(vec2(u, v)) reads it (bilinear, u wraps). Scenes without a
 // panorama (has_panorama() false) show scene.background.rgb instead.
