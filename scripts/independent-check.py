@@ -5,7 +5,7 @@ tests/exercises/independent/ (written from the student's text alone, each
 with the verdict its author meant in cases.json) and prints the wrong
 verdicts and the first hints that do not name the faulty function.
 
-    scripts/independent-check.py [--whitted build/bin/whitted] [--jobs 2]
+    scripts/independent-check.py [--whitted build/bin/whitted] [--jobs 2] [--set independent2]
 
 Exits 1 when any verdict is wrong. Takes about 5 minutes on 2 cores.
 """
@@ -25,8 +25,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--whitted", default=os.path.join(source, "build", "bin", "whitted"))
     ap.add_argument("--jobs", default="2")
+    ap.add_argument("--set", default="independent",
+                    help="the folder under tests/exercises: independent (the first set) or independent2 (the second)")
     args = ap.parse_args()
-    folder = os.path.join(source, "tests", "exercises", "independent")
+    folder = os.path.join(source, "tests", "exercises", args.set)
     with open(os.path.join(folder, "cases.json")) as f:
         cases = json.load(f)["cases"]
     with tempfile.TemporaryDirectory() as tmp:

@@ -225,7 +225,7 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
                             {"passed", 1}, {"failed", 3}, {"errors", 0}}));
 
     const std::string csv = read_file(out / "gradebook.csv");
-    EXPECT_EQ(csv.substr(0, csv.find('\n')), "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds,notes");
     EXPECT_TRUE(std::regex_search(csv, std::regex("\nalice,01-ray-casting,pass,1.000,([0-9]+),\\1,,,alice/01-ray-casting.glsl,"
                                                   "students/alice/01-ray-casting/report.txt,[0-9.]+\n")))
         << csv;

@@ -100,20 +100,29 @@ std::string first_line(const std::string& text) {
 }
 
 std::string verdict_line(const GradedSubmission& g) {
-    return verdict_word(g.result) + "  " + escaped_name(g.failing) + (g.failing.empty() ? "" : ": ") +
-           printable(g.first_hint, /*keep_newlines=*/true);
+    std::string line = verdict_word(g.result) + "  " + escaped_name(g.failing) + (g.failing.empty() ? "" : ": ") +
+                       printable(g.first_hint, /*keep_newlines=*/true);
+    for (const auto& note : g.notes) line += "\nNOTE  " + printable(note);
+    return line;
+}
+
+// A row's NOTEs in one cell, " | " between them.
+static std::string joined_notes(const std::vector<std::string>& notes) {
+    std::string out;
+    for (const auto& n : notes) out += (out.empty() ? "" : " | ") + n;
+    return out;
 }
 
 std::string gradebook_csv(const Gradebook& book) {
     std::ostringstream s;
-    s << "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds\n";
+    s << "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds,notes\n";
     for (const auto& g : book.graded) {
         const bool error = g.result == GradedSubmission::Result::Error;
         s << csv_cell(escaped_name(g.submission.student)) << ',' << g.submission.exercise->id() << ',' << result_name(g.result) << ','
           << score_text(g) << ',' << (error ? "" : std::to_string(g.passed)) << ',' << g.total << ','
           << csv_cell(escaped_name(g.failing)) << ',' << csv_cell(escaped_name(first_line(g.first_hint))) << ','
           << csv_cell(escaped_name(g.submission.relative)) << ',' << csv_cell(escaped_name(g.report)) << ',' << seconds_text(g.seconds)
-          << '\n';
+          << ',' << csv_cell(escaped_name(joined_notes(g.notes))) << '\n';
     }
     return s.str();
 }
@@ -144,6 +153,11 @@ json gradebook_json(const Gradebook& book) {
                         {"first_hint", escaped_name(g.first_hint)},
                         {"report", escaped_name(g.report)},
                         {"seconds", g.seconds},
+                        {"notes", [&] {
+                             json n = json::array();
+                             for (const auto& note : g.notes) n.push_back(escaped_name(note));
+                             return n;
+                         }()},
                         {"check", g.check}});
     }
     json skipped = json::array();

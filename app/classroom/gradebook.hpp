@@ -27,6 +27,9 @@ struct GradedSubmission {
     int passed = 0, total = 0;
     std::string report;      // the full report's path under the output folder ("students/ann/03-shadows/report.txt")
     double seconds = 0.0;
+    // The check's NOTEs: undefined behaviour this driver forgives (a `%` of
+    // a possibly negative int), which do not change the verdict.
+    std::vector<std::string> notes;
     nlohmann::json check;    // the check's JSON report (null when there is none)
 };
 
@@ -48,7 +51,7 @@ struct Gradebook {
     double timeout = 0.0, limit = 0.0;
 };
 
-// student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds
+// student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds,notes
 std::string gradebook_csv(const Gradebook& book);
 // student,file,reason
 std::string skipped_csv(const Gradebook& book);

@@ -93,6 +93,9 @@ GradedSubmission grade_outcome(const classroom::Submission& sub, const ChildOutc
         g.result = pass ? R::Pass : R::Fail;
         g.failing = text("failing");
         g.first_hint = text("first_hint");
+        if (report.contains("warnings") && report["warnings"].is_array())
+            for (const auto& w : report["warnings"])
+                if (w.is_string()) g.notes.push_back(w.get<std::string>());
         for (const char* part : {"probes", "views"})
             if (report.contains(part) && report[part].is_array())
                 for (const auto& p : report[part])
