@@ -143,7 +143,7 @@ TEST(OneInclude, EveryExerciseAndSolutionIncludesOnlyTheTracerOnceAfterItsCode) 
                 EXPECT_GT(last_include, end_of_code) << entry.path();
             }
         }
-    EXPECT_EQ(files, 19u);  // 8 exercises, 11 solutions (exercise 4's acos and asin alternatives, exercise 7's header-bound one)
+    EXPECT_EQ(files, 20u);  // 8 exercises, 12 solutions (exercise 4's three alternatives, exercise 7's header-bound one)
 }
 
 // The class's submissions, converted by scripts/one-include.py (only their

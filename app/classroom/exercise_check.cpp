@@ -186,10 +186,10 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
 
 }  // namespace
 
-// Where the student's own files (not the tracer's library) call pow():
+// Where the student's own files (not the tracer's library) call `function`:
 // "file:line" for each, in the order they come.
-std::vector<std::string> pow_call_sites(const gl::ShaderSource& assembled) {
-    static const std::regex pow_re(R"((^|[^A-Za-z0-9_])pow\s*\()");
+std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std::string& function) {
+    const std::regex call_re("(^|[^A-Za-z0-9_])" + function + "\\s*\\(");
     std::error_code ec;
     const std::filesystem::path library = std::filesystem::weakly_canonical(gl::shader_dir(), ec);
     std::vector<std::string> out;
@@ -211,7 +211,7 @@ std::vector<std::string> pow_call_sites(const gl::ShaderSource& assembled) {
             }
             code += line[i];
         }
-        if (k >= assembled.lines.size() || !std::regex_search(code, pow_re)) continue;
+        if (k >= assembled.lines.size() || !std::regex_search(code, call_re)) continue;
         const gl::SourceLine& from = assembled.lines[k];
         if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) continue;
         const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
@@ -413,30 +413,33 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         report.problem = s.str();
         return report;
     }
-    // A pow() outside its domain gives what this driver happens to give:
-    // named, with the calls to look at, never judged as a value.
-    for (std::size_t k = 0; k < student_jobs.size() && k < rendered.undefined_pow.size(); ++k) {
-        if (rendered.undefined_pow[k] == 0) continue;
-        const auto w = static_cast<std::size_t>(rendered.images[k].width), h = static_cast<std::size_t>(rendered.images[k].height);
+    // A pow() or atan() outside its domain: the student's programs give NaN
+    // there (lib/prelude.glsl), as some GPUs do, and note it. A result that
+    // the call does not reach passes; one it spoils gets this note first.
+    const auto undefined_note = [&](std::size_t k) -> std::string {
+        if (k >= rendered.undefined.size() || rendered.undefined[k].pixels == 0) return {};
+        const bool is_pow = (rendered.undefined[k].kinds & 1) != 0;
+        const std::string function = is_pow ? "pow" : "atan";
         std::ostringstream s;
-        s << "your code calls pow(x, y) with x < 0, or with x = 0 and y <= 0, ";
-        if (k < n_probes)
-            s << "in " << (rendered.undefined_pow[k] + h - 1) / h << " of the " << w << " probe cases of " << exercise.probes[k].name;
-        else
-            s << "at " << rendered.undefined_pow[k] << " of " << w * h << " pixels in " << job_name(static_cast<int>(k));
-        s << ": GLSL leaves pow() undefined there, and GPUs differ (one returns a number, another NaN), so a picture right on "
-             "this machine can be wrong on yours";
-        const std::vector<std::string> sites = pow_call_sites(assembled);
+        s << (is_pow ? "your code calls pow(x, y) with x < 0, or with x = 0 and y <= 0" : "your code calls atan(y, x) with x = y = 0")
+          << ", where GLSL leaves " << function
+          << "() undefined: GPUs differ there (one returns a number, another NaN), so the checker makes it NaN";
+        const std::vector<std::string> sites = call_sites(assembled, function);
         if (!sites.empty()) {
-            s << "; your pow() calls: ";
+            s << " (your " << function << "() calls: ";
             for (std::size_t i = 0; i < sites.size(); ++i) s << (i ? ", " : "") << sites[i];
+            s << ")";
         }
-        s << "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)";
-        report.problem = s.str();
-        return report;
-    }
-    for (std::size_t k = 0; k < n_probes; ++k)
+        s << (is_pow ? "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)"
+                     : "; test for that case first and give it its value yourself (straight up or down, u = 0.5)");
+        return s.str();
+    };
+    for (std::size_t k = 0; k < n_probes; ++k) {
         report.probes.push_back(judge_probe(exercise.probes[k], solutions.images[k], rendered.images[k]));
+        const std::string note = undefined_note(k);
+        if (!note.empty())
+            for (auto& f : report.probes.back().failures) f.message += " (" + note + ")";
+    }
 
     const std::size_t n_views = exercise.views.size();
     for (std::size_t v = 0; v < n_views; ++v) {
@@ -497,6 +500,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                 r.hint = "check the primary ray: ndc.x = 2 x / W - 1 along cam_right (x runs to the right)";
             }
         }
+        if (const std::string note = undefined_note(n_probes + v); !r.pass && !note.empty()) r.hint = note + "; " + r.hint;
         if (options.out) {
             const std::string base = view.name;
             write_image(yours, *options.out, base + "-yours.png");

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <sstream>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -76,7 +77,8 @@ bool read_raw(const fs::path& file, Image& image) {
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
             write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
             write_text(dir / ("job_" + std::to_string(k) + ".cut"), std::to_string(frame.truncated_pixels));
-            write_text(dir / ("job_" + std::to_string(k) + ".ub"), std::to_string(frame.flagged_pixels));
+            write_text(dir / ("job_" + std::to_string(k) + ".ub"),
+                       std::to_string(frame.undefined.pixels) + " " + std::to_string(frame.undefined.kinds));
         }
     } catch (const std::exception& e) {
         write_text(dir / "error.txt", e.what());
@@ -160,8 +162,10 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
             result.images.push_back(std::move(image));
             const std::string cut = read_text(dir / ("job_" + std::to_string(k) + ".cut"));
             result.cut_short.push_back(cut.empty() ? 0 : std::stoul(cut));
-            const std::string ub = read_text(dir / ("job_" + std::to_string(k) + ".ub"));
-            result.undefined_pow.push_back(ub.empty() ? 0 : std::stoul(ub));
+            std::istringstream ub(read_text(dir / ("job_" + std::to_string(k) + ".ub")));
+            gl::UndefinedFlags flags;
+            ub >> flags.pixels >> flags.kinds;
+            result.undefined.push_back(flags);
         }
     }
     std::error_code ec;

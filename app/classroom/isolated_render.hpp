@@ -11,6 +11,7 @@
 #include "core/image.hpp"
 #include "core/scene.hpp"
 #include "gl/context.hpp"
+#include "gl/offscreen.hpp"
 #include "gl/program_features.hpp"
 
 namespace whitted::classroom {
@@ -35,9 +36,9 @@ struct IsolatedResult {
     // Per job, when Ok: the pixels whose loops the driver cut short (the
     // shader marks them with alpha 0; WHITTED_LOOP_SENTINEL, shaders/lib/main.glsl).
     std::vector<std::size_t> cut_short;
-    // Per job: pixels that called pow() outside its domain (the student's
-    // programs are built with WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
-    std::vector<std::size_t> undefined_pow;
+    // Per job: pixels that called pow() or atan() outside its domain (the
+    // student's programs are built with WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
+    std::vector<gl::UndefinedFlags> undefined;
     int failed_job = -1;        // the job under way when it went wrong
     std::string message;        // the error (a compile log...) or what happened
 };

@@ -11,9 +11,9 @@ namespace whitted::gl {
 namespace {
 
 // A tile read back as RGBA into the image's RGB at (x0, y0); returns how
-// many of its pixels were cut short (alpha 0), and adds to `flagged` those
-// the checker's programs flag (alpha 2, lib/prelude.glsl's WHITTED_UB_CHECKS).
-std::size_t copy_tile(const std::vector<float>& rgba, int x0, int y0, int w, int h, Image& image, std::size_t& flagged) {
+// many of its pixels were cut short (alpha 0), and counts in `flags` those
+// the checker's programs flag (alpha 2 + bits, lib/prelude.glsl's WHITTED_UB_CHECKS).
+std::size_t copy_tile(const std::vector<float>& rgba, int x0, int y0, int w, int h, Image& image, UndefinedFlags& flags) {
     std::size_t cut = 0;
     for (int r = 0; r < h; ++r)
         for (int x = 0; x < w; ++x) {
@@ -21,7 +21,7 @@ std::size_t copy_tile(const std::vector<float>& rgba, int x0, int y0, int w, int
             float* dst = image.pixel(x0 + x, y0 + r);
             dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
             cut += src[3] < 0.5f;
-            flagged += src[3] > 1.5f;
+            flags.add(src[3]);
         }
     return cut;
 }
@@ -29,12 +29,12 @@ std::size_t copy_tile(const std::vector<float>& rgba, int x0, int y0, int w, int
 // The whole image in one tile: RGBA to RGB in the read-back buffer itself,
 // which becomes the image's. A fresh image would cost a page fault every
 // 4 KiB, some 8 ms for 640 x 480 on a VM.
-std::size_t take_whole_tile(std::vector<float>& rgba, Image& image, std::size_t& flagged) {
+std::size_t take_whole_tile(std::vector<float>& rgba, Image& image, UndefinedFlags& flags) {
     const std::size_t n = rgba.size() / 4;
     std::size_t cut = 0;
     for (std::size_t i = 0; i < n; ++i) {  // forwards: 3i + k <= 4i + k, read before it is overwritten
         cut += rgba[4 * i + 3] < 0.5f;
-        flagged += rgba[4 * i + 3] > 1.5f;
+        flags.add(rgba[4 * i + 3]);
         rgba[3 * i] = rgba[4 * i], rgba[3 * i + 1] = rgba[4 * i + 1], rgba[3 * i + 2] = rgba[4 * i + 2];
     }
     rgba.resize(n * 3);
@@ -113,8 +113,8 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const
             frame.wall_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
             // Framebuffer row r holds image row y0 + r (the shader counts rows from the top).
             glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, tile.data());
-            frame.truncated_pixels += one_tile ? take_whole_tile(tile, frame.image, frame.flagged_pixels)
-                                               : copy_tile(tile, x0, y0, w, h, frame.image, frame.flagged_pixels);
+            frame.truncated_pixels += one_tile ? take_whole_tile(tile, frame.image, frame.undefined)
+                                               : copy_tile(tile, x0, y0, w, h, frame.image, frame.undefined);
             ++frame.tiles;
             check_errors("rendering tile (" + std::to_string(x0) + ", " + std::to_string(y0) + ")");
             if (on_tile) on_tile(frame.tiles, frame.tiles_total);

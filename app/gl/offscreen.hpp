@@ -12,6 +12,19 @@
 
 namespace whitted::gl {
 
+// Pixels that a checker's program flags with alpha 2 + bits: they called
+// pow() (bit 1) or atan() (bit 2) outside its domain
+// (WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
+struct UndefinedFlags {
+    std::size_t pixels = 0;
+    int kinds = 0;  // the bits of every flagged pixel, OR-ed
+    void add(float alpha) {
+        if (!(alpha > 1.5f && alpha < 64.0f)) return;
+        ++pixels;
+        kinds |= static_cast<int>(alpha - 2.0f + 0.5f);
+    }
+};
+
 struct Frame {
     Image image;
     double gpu_timer_ms = 0.0;  // GL_TIME_ELAPSED over the tracing draws (no compile, no readback)
@@ -29,9 +42,8 @@ struct Frame {
     // Pixels the driver cut short (the shader marks them with alpha 0): their
     // ray tree exceeded its loop-iteration limit, so they are not the model's.
     std::size_t truncated_pixels = 0;
-    // Pixels that a checker's program flags (alpha 2): they called pow()
-    // outside its domain (WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
-    std::size_t flagged_pixels = 0;
+    // What a checker's programs flag (WHITTED_UB_CHECKS).
+    UndefinedFlags undefined;
     // Ray statistics of the frame (zero unless the pass counts rays).
     RayCounts rays;
 };

@@ -63,8 +63,9 @@ void main() {
 #endif
     frag_color = vec4(sum / float(u_aa * u_aa), cut_short ? 0.0 : 1.0);
 #ifdef WHITTED_UB_CHECKS
-    // The checker's: alpha 2 when this pixel called pow() outside its domain.
-    if (!cut_short && whitted_pow_outside) frag_color.a = 2.0;
+    // The checker's: alpha 2 + the bits of what this pixel called outside
+    // its domain (lib/prelude.glsl).
+    if (!cut_short && whitted_undefined != 0) frag_color.a = 2.0 + float(whitted_undefined);
 #endif
 }
 #endif

@@ -23,20 +23,38 @@
 
 #ifdef WHITTED_UB_CHECKS
 // The checker's, in a student's programs only: pow(x, y) is undefined in
-// GLSL for x < 0, and for x = 0 with y <= 0. One driver returns a number
-// there, another NaN, so a file that passes here could break on the
-// student's GPU. Every pow() after this point goes through these, which
-// note a call outside the domain; main() tells the checker (alpha 2).
-bool whitted_pow_outside = false;
-bool whitted_pow_undefined(float x, float y) { return x < 0.0 || (x == 0.0 && y <= 0.0); }
+// GLSL for x < 0, and for x = 0 with y <= 0; atan(y, x) for x = y = 0. One
+// driver returns a number there, another NaN, so a file that passes here
+// could break on the student's GPU. Every pow() and atan() after this point
+// goes through these, which give NaN there (as some GPUs do: a result that
+// never uses the value is unharmed) and note the call; main() tells the
+// checker (alpha 2 + the bits, lib/main.glsl), which names it in the hint.
+const int WHITTED_UNDEFINED_POW = 1;
+const int WHITTED_UNDEFINED_ATAN = 2;
+int whitted_undefined = 0;
+float whitted_nan() { return uintBitsToFloat(0x7fc00000u); }
 float whitted_pow(float x, float y) {
-    if (whitted_pow_undefined(x, y)) whitted_pow_outside = true;
-    return pow(x, y);
+    if (!(x < 0.0 || (x == 0.0 && y <= 0.0))) return pow(x, y);
+    whitted_undefined |= WHITTED_UNDEFINED_POW;
+    return whitted_nan();
 }
 vec2 whitted_pow(vec2 x, vec2 y) { return vec2(whitted_pow(x.x, y.x), whitted_pow(x.y, y.y)); }
 vec3 whitted_pow(vec3 x, vec3 y) { return vec3(whitted_pow(x.xy, y.xy), whitted_pow(x.z, y.z)); }
 vec4 whitted_pow(vec4 x, vec4 y) { return vec4(whitted_pow(x.xy, y.xy), whitted_pow(x.zw, y.zw)); }
+float whitted_atan(float y_over_x) { return atan(y_over_x); }
+float whitted_atan(float y, float x) {
+    if (!(x == 0.0 && y == 0.0)) return atan(y, x);
+    whitted_undefined |= WHITTED_UNDEFINED_ATAN;
+    return whitted_nan();
+}
+vec2 whitted_atan(vec2 y_over_x) { return atan(y_over_x); }
+vec3 whitted_atan(vec3 y_over_x) { return atan(y_over_x); }
+vec4 whitted_atan(vec4 y_over_x) { return atan(y_over_x); }
+vec2 whitted_atan(vec2 y, vec2 x) { return vec2(whitted_atan(y.x, x.x), whitted_atan(y.y, x.y)); }
+vec3 whitted_atan(vec3 y, vec3 x) { return vec3(whitted_atan(y.xy, x.xy), whitted_atan(y.z, x.z)); }
+vec4 whitted_atan(vec4 y, vec4 x) { return vec4(whitted_atan(y.xy, x.xy), whitted_atan(y.zw, x.zw)); }
 #define pow whitted_pow
+#define atan whitted_atan
 #endif
 
 // lib/sphere.glsl (exercise 1)

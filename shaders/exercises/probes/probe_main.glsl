@@ -33,7 +33,7 @@ void main() {
     for (int k = 0; k < 2 + min(u_tile_origin.x, 0); ++k) ++turns;
     float alpha = turns < 2 ? 0.0 : 1.0;
 #ifdef WHITTED_UB_CHECKS
-    if (alpha > 0.0 && whitted_pow_outside) alpha = 2.0;  // pow() outside its domain (lib/prelude.glsl)
+    if (alpha > 0.0 && whitted_undefined != 0) alpha = 2.0 + float(whitted_undefined);  // lib/prelude.glsl
 #endif
     frag_color = vec4(result[ij.y], alpha);
 }

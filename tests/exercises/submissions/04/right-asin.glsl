@@ -63,7 +63,8 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
 // and acos(d.y) = pi/2 - asin(d.y), so v = 0.5 - asin(d.y) / pi.
 vec3 environment(vec3 d) {
 #if HAS_PANORAMA
-    float u = 0.5 + atan(d.x, -d.z) / (2.0 * PI);
+    // Straight up or down atan(0, 0) is undefined: u = 0.5 there.
+    float u = (d.x == 0.0 && d.z == 0.0) ? 0.5 : 0.5 + atan(d.x, -d.z) / (2.0 * PI);
     float v = 0.5 - asin(d.y) / PI;
     return panorama_texels(vec2(u, v));
 #else
