@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -542,6 +543,58 @@ TEST(Lint, EveryPercentInCodeIsNamedAtItsLine) {
     EXPECT_EQ(w[0].rfind("mine.glsl:2: `%` is undefined in GLSL when an operand is negative", 0), 0u) << w[0];
     EXPECT_EQ(w[1].rfind("mine.glsl:4: ", 0), 0u) << w[1];
     EXPECT_TRUE(whitted::classroom::undefined_behaviour_warnings("mine.glsl", "int p = c & 1; // %\n").empty());
+}
+
+// A local read before it is given a value is named where it is read; a
+// write, a swizzle or an argument (an out parameter) first says nothing.
+TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
+    using whitted::classroom::undefined_behaviour_warnings;
+    const auto one = [](const std::string& body) { return undefined_behaviour_warnings("mine.glsl", "void f() {\n" + body + "}\n"); };
+    for (const char* read : {"    vec3 sum;\n    sum += c;\n", "    int n;\n    n++;\n", "    float x;\n    return x;\n",
+                             "    float x;\n    y = 2.0 * x;\n", "    int k;\n    ++k;\n"}) {
+        const auto w = one(read);
+        ASSERT_EQ(w.size(), 1u) << read;
+        EXPECT_EQ(w[0].rfind("mine.glsl:3: `", 0), 0u) << w[0];
+        EXPECT_TRUE(contains(w[0], "is read before it is given a value (declared at line 2")) << w[0];
+    }
+    for (const char* fine : {"    vec3 sum;\n    sum = vec3(0.0);\n    sum += c;\n", "    float t;\n    vec3 p;\n    hit(ray, 1.0, t, p);\n",
+                             "    vec3 v;\n    v.x = 1.0;\n", "    float a = 0.0;\n    a += 1.0;\n", "    // float x;\n    x += 1;\n",
+                             "    float t;\n    if (hit(ray, t)) return t;\n", "    float t;\n    if (a < hit.t) t = a;\n"})
+        EXPECT_TRUE(one(fine).empty()) << fine;
+    // Globals are not followed (the stubs declare their stacks there).
+    EXPECT_TRUE(undefined_behaviour_warnings("mine.glsl", "int top;\nvoid f() { top += 1; }\n").empty());
+}
+
+// No right solution of the project's three sets, nor a reference solution,
+// gets a NOTE for a read before a value: the lint names only certain reads.
+TEST(Lint, NoRightSolutionIsToldOfAnUninitialisedRead) {
+    const fs::path source = WHITTED_SOURCE_DIR;
+    std::vector<fs::path> files;
+    for (const char* set : {"submissions", "independent", "independent2"})
+        for (const auto& e : fs::recursive_directory_iterator(source / "tests" / "exercises" / set))
+            if (e.path().extension() == ".glsl" && e.path().filename().string().find("right-") != std::string::npos)
+                files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(source / "shaders" / "exercises" / "solutions")) files.push_back(e.path());
+    ASSERT_GT(files.size(), 60u);
+    for (const auto& f : files) {
+        std::ifstream in(f);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        for (const auto& w : whitted::classroom::undefined_behaviour_warnings(f.filename(), text))
+            EXPECT_FALSE(contains(w, "before it is given a value")) << f << ": " << w;
+    }
+}
+
+// A hostile file (a megabyte of declarations and `%`) is scanned in linear
+// time and gets a bounded list.
+TEST(Lint, AHugeFileGetsABoundedListQuickly) {
+    std::string text = "void f() {\n";
+    while (text.size() < (1u << 20)) text += "    float a; a += 1.0; int b = c % 2;\n";
+    text += "}\n";
+    const auto start = std::chrono::steady_clock::now();
+    const auto w = whitted::classroom::undefined_behaviour_warnings("big.glsl", text);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+    ASSERT_EQ(w.size(), 21u);
+    EXPECT_TRUE(contains(w.back(), "more like these")) << w.back();
 }
 
 TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <map>
 #include <regex>
@@ -228,36 +229,123 @@ void make_valid_utf8(nlohmann::json& j) {
         for (auto& item : j) make_valid_utf8(item);
 }
 
-std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
-    std::vector<std::string> out;
-    int line = 1;
-    bool block = false, in_line_comment = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
+namespace {
+
+// The text with its comments blanked out (newlines kept, so offsets and
+// line numbers stay those of the file).
+std::string without_comments(const std::string& text) {
+    std::string code = text;
+    bool block = false, line_comment = false;
+    for (std::size_t i = 0; i < code.size(); ++i) {
         const char c = text[i], next = i + 1 < text.size() ? text[i + 1] : '\0';
         if (c == '\n') {
-            ++line;
-            in_line_comment = false;
+            line_comment = false;
             continue;
         }
-        if (in_line_comment) continue;
+        if (line_comment) {
+            code[i] = ' ';
+            continue;
+        }
         if (block) {
-            if (c == '*' && next == '/') block = false, ++i;
+            if (c == '*' && next == '/') block = false, code[i + 1] = ' ';
+            code[i] = ' ';
+            if (!block) ++i;
             continue;
         }
-        if (c == '/' && next == '/') {
-            in_line_comment = true;
-            continue;
-        }
-        if (c == '/' && next == '*') {
-            block = true;
+        if (c == '/' && (next == '/' || next == '*')) {
+            (next == '/' ? line_comment : block) = true;
+            code[i] = code[i + 1] = ' ';
             ++i;
-            continue;
         }
-        if (c == '%')
-            out.push_back(gl::display_path(file) + ":" + std::to_string(line) +
+    }
+    return code;
+}
+
+// Per offset: its line (1-based) and how many `{` are still open there, so
+// that a hostile file of a megabyte is scanned in linear time.
+struct CodeIndex {
+    std::vector<int> line, open;
+    explicit CodeIndex(const std::string& code) : line(code.size() + 1), open(code.size() + 1) {
+        int l = 1, o = 0;
+        for (std::size_t i = 0; i < code.size(); ++i) {
+            line[i] = l, open[i] = o;
+            if (code[i] == '\n') ++l;
+            if (code[i] == '{') ++o;
+            if (code[i] == '}') --o;
+        }
+        line[code.size()] = l, open[code.size()] = o;
+    }
+};
+
+bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Local variables declared without a value whose first use reads them:
+// `vec3 sum;` then `sum += ...`. A first use that writes (`sum = `, a
+// swizzle written), or that hands it to a function (an out parameter,
+// perhaps), ends the search without a word: only certain reads are named.
+void uninitialised_reads(const std::filesystem::path& file, const std::string& code, const CodeIndex& index,
+                         std::vector<std::string>& out) {
+    static const std::regex decl_re(
+        R"((^|[;{}(\s])((?:float|int|uint|bool|[biu]?vec[234]|mat[234])\s+)([A-Za-z_][A-Za-z0-9_]*)\s*;)");
+    // Bounded, for a hostile file: the first 500 declarations, each followed
+    // for 64 KiB at most.
+    int declarations = 0;
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), decl_re); it != std::sregex_iterator() && declarations < 500;
+         ++it, ++declarations) {
+        const std::size_t at = static_cast<std::size_t>(it->position(3));
+        if (index.open[at] <= 0) continue;  // only inside a function
+        const std::string name = (*it)[3].str();
+        int depth = 0;
+        for (std::size_t i = at + name.size(); i < code.size() && i < at + 65536; ++i) {
+            const char c = code[i];
+            if (c == '{') ++depth;
+            if (c == '}' && --depth < 0) break;  // the end of the declaring block
+            if (code.compare(i, name.size(), name) != 0 || (i > 0 && word_char(code[i - 1])) ||
+                (i + name.size() < code.size() && word_char(code[i + name.size()])))
+                continue;
+            std::size_t j = i + name.size();
+            while (j < code.size() && std::isspace(static_cast<unsigned char>(code[j]))) ++j;
+            std::size_t b = i;
+            while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+            const char before = b > 0 ? code[b - 1] : '\0';
+            if (before == '.') continue;  // another variable's member of that name (hit.t)
+            const auto op = [&](const char* o) { return code.compare(j, std::strlen(o), o) == 0; };
+            bool reads = op("+=") || op("-=") || op("*=") || op("/=") || op("++") || op("--") ||
+                         (b >= 2 && (code.compare(b - 2, 2, "++") == 0 || code.compare(b - 2, 2, "--") == 0));
+            if (!reads) {
+                if (op("=") && !op("==")) break;           // written first
+                if (op(".") || op("[")) break;             // a part of it: too hard to follow
+                if (before == '(' || before == ',') break; // an argument: an out parameter, perhaps
+                reads = true;                              // in an expression
+            }
+            out.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name +
+                          "` is read before it is given a value (declared at line " + std::to_string(index.line[at]) +
+                          " without one): GLSL leaves its value undefined; this driver gives 0, another GPU may not. "
+                          "Give it a value where you declare it");
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
+    std::vector<std::string> out;
+    const std::string code = without_comments(text);
+    const CodeIndex index(code);
+    for (std::size_t i = 0; i < code.size(); ++i)
+        if (code[i] == '%')
+            out.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) +
                           ": `%` is undefined in GLSL when an operand is negative: this driver forgives it, another GPU "
                           "may not. Where an operand can be negative (a board's cell at negative x or z), make both >= 0, "
                           "or take the parity with `& 1` or mod() on floats");
+    uninitialised_reads(file, code, index, out);
+    // A file of a thousand `%` gets twenty NOTEs and a count, not a thousand.
+    constexpr std::size_t kMaxNotes = 20;
+    if (out.size() > kMaxNotes) {
+        const std::size_t more = out.size() - kMaxNotes;
+        out.resize(kMaxNotes);
+        out.push_back(gl::display_path(file) + ": and " + std::to_string(more) + " more like these");
     }
     return out;
 }
