@@ -512,10 +512,15 @@ fs::path exercise3_with_probes(const TempDir& dir, const std::string& from, cons
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) probes.replace(at, from.size(), to);
     // Its paths, made absolute: the copy lives elsewhere.
-    for (const std::string rel : {"\"shadow_factor.glsl\"", "\"../../../scenes/exercises/probes/shadows.json\""}) {
-        const std::string abs = "\"" + (kExercises / "probes" / rel.substr(1, rel.size() - 2)).lexically_normal().string() + "\"";
-        probes.replace(probes.find(rel), rel.size(), abs);
+    const std::regex path_re(R"re("(shadow_factor\.glsl|\.\./\.\./\.\./scenes/[^"]+)")re");
+    std::string absolute;
+    std::size_t last = 0;
+    for (auto it = std::sregex_iterator(probes.begin(), probes.end(), path_re); it != std::sregex_iterator(); ++it) {
+        absolute += probes.substr(last, static_cast<std::size_t>(it->position(0)) - last);
+        absolute += "\"" + (kExercises / "probes" / (*it)[1].str()).lexically_normal().string() + "\"";
+        last = static_cast<std::size_t>(it->position(0) + it->length(0));
     }
+    probes = absolute + probes.substr(last);
     dir.write("probes.json", probes);
     const std::string manifest = R"({ "exercises": [ { "number": 3, "name": "shadows", "title": "Shadow rays", "student": ")" +
                                  (kExercises / "03-shadows.glsl").string() + R"(", "solution": ")" +

@@ -227,7 +227,7 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     const std::string csv = read_file(out / "gradebook.csv");
     EXPECT_EQ(csv.substr(0, csv.find('\n')), "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds,notes");
     EXPECT_TRUE(std::regex_search(csv, std::regex("\nalice,01-ray-casting,pass,1.000,([0-9]+),\\1,,,alice/01-ray-casting.glsl,"
-                                                  "students/alice/01-ray-casting/report.txt,[0-9.]+\n")))
+                                                  "students/alice/01-ray-casting/report.txt,[0-9.]+,\n")))
         << csv;
     EXPECT_TRUE(contains(csv, "\nalice,02-phong,fail,0.")) << csv;
     EXPECT_TRUE(contains(csv, "\nbob,08-antialiasing,fail,0.000,0,")) << csv;
