@@ -5,7 +5,7 @@ tests/exercises/independent/ (written from the student's text alone, each
 with the verdict its author meant in cases.json) and prints the wrong
 verdicts and the first hints that do not name the faulty function.
 
-    scripts/independent-check.py [--whitted build/bin/whitted] [--jobs 2] [--set independent2]
+    scripts/independent-check.py [--whitted build/bin/whitted] [--jobs 2] [--set independent2] [--regression]
 
 Exits 1 when any verdict is wrong. Takes about 5 minutes on 2 cores.
 """
@@ -27,6 +27,9 @@ def main():
     ap.add_argument("--jobs", default="2")
     ap.add_argument("--set", default="independent",
                     help="the folder under tests/exercises: independent (the first set) or independent2 (the second)")
+    ap.add_argument("--regression", action="store_true",
+                    help="exit 1 only when a verdict differs from the one recorded: the meant one, or for a case "
+                         "marked \"known_miss\" the opposite (the checker's known misjudgement, which must stay known)")
     args = ap.parse_args()
     folder = os.path.join(source, "tests", "exercises", args.set)
     with open(os.path.join(folder, "cases.json")) as f:
@@ -63,7 +66,21 @@ def main():
     print("\ncaught mistakes whose first hint does not name the function (%d):" % len(vague))
     for v in vague:
         print("  " + v)
-    return 1 if wrong else 0
+    if not args.regression:
+        return 1 if wrong else 0
+    # The recorded outcome: the meant verdict, or its opposite for a known miss.
+    changed = []
+    for c in cases:
+        r = rows.get(c["file"])
+        got = r["result"] if r else "missing"
+        recorded = c["verdict"] if not c.get("known_miss") else ("fail" if c["verdict"] == "pass" else "pass")
+        if got != recorded:
+            changed.append("%s: recorded %s%s, got %s (%s)" % (c["file"], recorded, " (a known miss)" if c.get("known_miss") else "",
+                                                            got, r and r["failing"]))
+    print("\nverdicts that differ from the recorded ones (%d):" % len(changed))
+    for c in changed:
+        print("  " + c)
+    return 1 if changed else 0
 
 
 if __name__ == "__main__":
