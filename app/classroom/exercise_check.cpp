@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -355,10 +356,24 @@ bool CheckReport::passed() const {
            first_probe_failure() == nullptr;
 }
 
+// The first function (in the probe file's order: callees before callers)
+// that fails, and of its failing cases the one that the fewest recorded
+// mistakes fail (ProbeCase::shared_by): the most specific, whose rule is
+// the likeliest to name this student's mistake. Ties, and cases not
+// counted, go by file order.
 const ProbeFailure* CheckReport::first_probe_failure() const {
-    for (const auto& p : probes)
-        if (!p.failures.empty()) return &p.failures.front();
-    return nullptr;
+    const ProbeFailure* best = nullptr;
+    std::string function;
+    for (const auto& p : probes) {
+        if (p.failures.empty()) continue;
+        if (function.empty()) function = p.function;
+        if (p.function != function) continue;
+        for (const auto& f : p.failures) {
+            const auto rank = [](const ProbeFailure& x) { return x.shared_by < 0 ? std::numeric_limits<int>::max() : x.shared_by; };
+            if (!best || rank(f) < rank(*best)) best = &f;
+        }
+    }
+    return best;
 }
 
 CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
@@ -677,7 +692,7 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
     for (const auto& p : report.probes)
         if (!p.failures.empty()) {
             failing = "probe " + p.function;
-            first_hint = p.failures.front().message;
+            first_hint = report.first_probe_failure()->message;
             break;
         }
     if (!report.problem.empty()) {

@@ -106,6 +106,32 @@ std::string string_of(const json& j, const std::string& key, const std::string& 
 
 }  // namespace
 
+namespace {
+
+// case-counts.json beside the probe files: per probe file, per function
+// entry, the number of recorded mistakes failing each case. Optional (a
+// missing or stale count leaves file order deciding); the test
+// exercise.CaseCounts keeps it current.
+void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunction>& functions) {
+    const std::filesystem::path counts_file = file.parent_path() / "case-counts.json";
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(counts_file, ec)) return;
+    const json counts = read_json_file(counts_file, "case counts", kMaxTextBytes);
+    const json* entries = nullptr;
+    if (counts.is_object() && counts.contains("files") && counts["files"].is_object() &&
+        counts["files"].contains(file.filename().string()))
+        entries = &counts["files"][file.filename().string()];
+    if (!entries || !entries->is_array() || entries->size() != functions.size()) return;
+    for (std::size_t k = 0; k < functions.size(); ++k) {
+        const json& per_case = (*entries)[k];
+        if (!per_case.is_array() || per_case.size() != functions[k].cases.size()) continue;  // stale: file order decides
+        for (std::size_t c = 0; c < per_case.size(); ++c)
+            if (per_case[c].is_number_integer()) functions[k].cases[c].shared_by = per_case[c].get<int>();
+    }
+}
+
+}  // namespace
+
 std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
     const json root = read_json_file(file, "probe file", kMaxTextBytes);
     const std::string name = gl::display_path(file);
@@ -185,6 +211,7 @@ std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
         }
         out.push_back(std::move(f));
     }
+    apply_case_counts(file, out);
     return out;
 }
 
@@ -275,7 +302,7 @@ ProbeOutcome judge(const ProbeFunction& f, Expected expected, const Image& yours
             m << "): " << pc.what << "; " << res.name << ": expected " << value_text(res.type, e) << ", got "
               << value_text(res.type, y);
             if (!pc.rule.empty()) m << ": " << pc.rule;
-            out.failures.push_back({c, res.name, m.str()});
+            out.failures.push_back({c, f.cases[c].shared_by, res.name, m.str()});
             break;  // one result per case: the first that differs
         }
     }

@@ -41,6 +41,11 @@ struct ProbeCase {
     // What the model says, where the probe file states it (one per result;
     // empty: not stated): the solution must agree before it is the yardstick.
     std::vector<std::optional<std::array<double, 4>>> expect;
+    // How many of the recorded plausible mistakes fail this case
+    // (case-counts.json beside the probe files, scripts/rank-probe-cases.py);
+    // -1 where not counted. The hint comes from the failing case that the
+    // fewest mistakes fail: the most specific one.
+    int shared_by = -1;
 };
 
 struct ProbeFunction {
@@ -66,6 +71,7 @@ std::string probe_defines(const ProbeFunction& f);
 // How one case went wrong.
 struct ProbeFailure {
     std::size_t case_index = 0;
+    int shared_by = -1;  // the case's count of recorded mistakes (ProbeCase::shared_by)
     std::string result;  // the result that differs
     std::string message; // "shadow_factor(origin (0, 1, 0), ...): ...; expected (0, 0, 0), got (0.81, ...): RULE"
 };
