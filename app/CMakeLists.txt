@@ -107,6 +107,7 @@ whitted_warnings(whitted_viewer)
 add_library(whitted_classroom STATIC
   classroom/exercise_manifest.cpp
   classroom/probe_set.cpp
+  classroom/citations.cpp
   classroom/pixel_regions.cpp
   classroom/isolated_render.cpp
   classroom/exercise_check.cpp

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/edit_distance.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
@@ -47,6 +48,34 @@ struct Reader {
         if (!v->is_number_integer()) fail(key, "must be an integer");
         return v->get<int>();
     }
+    std::vector<std::string> told() const {
+        std::vector<std::string> ids;
+        const json* v = find("told");
+        if (!v) return ids;
+        if (!v->is_array()) fail("told", "must be a list of rule ids, like [\"segment\"]");
+        for (std::size_t k = 0; k < v->size(); ++k) {
+            if (!(*v)[k].is_string() || (*v)[k].get<std::string>().empty())
+                fail("told[" + std::to_string(k) + "]", "must be a rule id (a non-empty string)");
+            ids.push_back((*v)[k].get<std::string>());
+        }
+        return ids;
+    }
+    std::vector<ToldRule> told_rules() const {
+        std::vector<ToldRule> rules;
+        const json* v = find("told");
+        if (!v) return rules;
+        if (!v->is_object()) fail("told", "must be an object: rule id -> { \"en\": \"...\", \"ca\": \"...\" }");
+        for (const auto& [id, texts] : v->items()) {
+            if (!texts.is_object()) fail("told." + id, "must be { \"en\": \"...\", \"ca\": \"...\" }");
+            Reader t{file, where + ".told." + id, texts};
+            ToldRule rule{id, t.string("en"), t.string("ca")};
+            if (rule.en.empty() || rule.ca.empty()) t.fail(rule.en.empty() ? "en" : "ca", "must not be empty");
+            for (const auto& [k, unused] : texts.items())
+                if (k != "en" && k != "ca") t.fail(k, "unknown key; a rule holds \"en\" and \"ca\"");
+            rules.push_back(std::move(rule));
+        }
+        return rules;
+    }
     Hints hints() const {
         Hints h;
         const json* v = find("hints");
@@ -60,7 +89,32 @@ struct Reader {
     }
 };
 
+// A cited id that the exercise's "told" does not hold: what it is, the
+// nearest one, and the fix.
+[[noreturn]] void unknown_rule(const std::string& where, const std::string& id, const Exercise& ex, const std::string& manifest) {
+    std::string best, list;
+    std::size_t best_d = std::string::npos;
+    for (const auto& r : ex.told) {
+        list += (list.empty() ? "" : ", ") + r.id;
+        const std::size_t d = edit_distance(id, r.id);
+        if (d < best_d) best_d = d, best = r.id;
+    }
+    std::string msg = where + ": told: unknown rule \"" + id + "\"";
+    if (!best.empty() && best_d <= std::max<std::size_t>(2, id.size() / 3)) msg += " (did you mean \"" + best + "\"?)";
+    msg += list.empty() ? "; exercise " + std::to_string(ex.number) + " has no \"told\" rules in " + manifest
+                        : "; exercise " + std::to_string(ex.number) + "'s rules (\"told\" in " + manifest + ") are " + list;
+    msg += ". Cite one of them, or add the sentence that states the rule to the stub's header or docs/exercises.md (and "
+           "docs/exercises.ca.md) and give it an id in \"told\"";
+    throw InputError(msg);
+}
+
 }  // namespace
+
+const ToldRule* Exercise::told_rule(const std::string& rule) const {
+    for (const auto& r : told)
+        if (r.id == rule) return &r;
+    return nullptr;
+}
 
 std::string Exercise::id() const {
     char buf[8];
@@ -95,6 +149,7 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
             }
         }
         ex.hints = r.hints();
+        ex.told = r.told_rules();
         if (const json* s = r.find("switches")) {
             if (!s->is_object()) r.fail("switches", "must be an object");
             for (const auto& [k, v] : s->items()) {
@@ -130,10 +185,20 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
             view.overrides.max_depth = vr.integer("depth");
             view.overrides.aa = vr.integer("aa");
             view.hints = vr.hints();
+            view.told = vr.told();
+            for (const auto& id : view.told)
+                if (!ex.told_rule(id)) unknown_rule(file + ": " + vr.where + " (view " + view.name + ")", id, ex, file);
             ex.views.push_back(std::move(view));
         }
         // The probes live in a file of their own: long lists of cases.
         if (const std::string probes = r.string("probes", false); !probes.empty()) ex.probes = load_probes(base / probes);
+        for (std::size_t f = 0; f < ex.probes.size(); ++f)
+            for (std::size_t c = 0; c < ex.probes[f].cases.size(); ++c)
+                for (const auto& id : ex.probes[f].cases[c].told)
+                    if (!ex.told_rule(id))
+                        unknown_rule(gl::display_path(ex.probes[f].file) + ": functions[" + std::to_string(f) + "] (" + ex.probes[f].name +
+                                         ") cases[" + std::to_string(c) + "] (\"" + ex.probes[f].cases[c].what + "\")",
+                                     id, ex, file);
         out.push_back(std::move(ex));
     }
     return out;

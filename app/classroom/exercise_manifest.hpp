@@ -23,12 +23,24 @@ namespace whitted::classroom {
 // "background", "shadow", "edges", "everywhere", or "default".
 using Hints = std::map<std::string, std::string>;
 
+// A rule the checker applies, as the student was told it: a sentence (or a
+// clause) copied verbatim from the stub's header or from exercises.md's
+// section for the exercise, and its counterpart in exercises.ca.md. Every
+// view and probe case cites the rules it tests by id (`check --list N`;
+// tests/exercise_citations_test.cpp holds the texts to the documents).
+struct ToldRule {
+    std::string id;  // "segment"
+    std::string en;  // "only surfaces with 0 < t < dist count"
+    std::string ca;  // "només compten les superfícies amb 0 < t < dist"
+};
+
 struct ExerciseView {
     std::string name, why;
     std::filesystem::path scene;
     std::optional<nlohmann::json> camera;  // replaces the scene's camera object
     Overrides overrides;                   // width, height, depth, aa
     Hints hints;
+    std::vector<std::string> told;         // the ids of the rules it tests
 };
 
 struct Exercise {
@@ -43,14 +55,19 @@ struct Exercise {
     std::vector<ExerciseView> views;
     std::vector<ProbeFunction> probes;  // the stage functions check calls directly
     Hints hints;
+    std::vector<ToldRule> told;  // by id; every id a view or case cites is here
 
     std::string id() const;  // "03-shadows"
+    const ToldRule* told_rule(const std::string& id) const;  // nullptr if none
 };
 
 // shader_dir()/exercises/exercises.json
 std::filesystem::path default_manifest();
 
-// Throws InputError "FILE: exercises[i].key: reason" on a malformed manifest.
+// Throws InputError "FILE: exercises[i].key: reason" on a malformed manifest,
+// and on a view or probe case that cites a rule id its exercise's "told"
+// does not hold (naming the file, the case and the nearest id). A view or
+// case that cites nothing loads; the citation test fails on it.
 std::vector<Exercise> load_exercises(const std::filesystem::path& manifest);
 
 // By number ("3", "03"), name ("shadows") or id ("03-shadows"); a Usage

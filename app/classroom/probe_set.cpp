@@ -172,6 +172,14 @@ std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
                 pc.args.push_back(read_value(cj["args"][a], f.args[a].type, key + ".args[" + std::to_string(a) + "]", name));
             pc.what = string_of(cj, "what", key, name);
             pc.rule = string_of(cj, "rule", key, name, false);
+            if (const auto t = cj.find("told"); t != cj.end()) {
+                if (!t->is_array()) throw InputError(name + ": " + key + ".told: must be a list of rule ids, like [\"segment\"]");
+                for (std::size_t k = 0; k < t->size(); ++k) {
+                    if (!(*t)[k].is_string() || (*t)[k].get<std::string>().empty())
+                        throw InputError(name + ": " + key + ".told[" + std::to_string(k) + "]: must be a rule id (a non-empty string)");
+                    pc.told.push_back((*t)[k].get<std::string>());
+                }
+            }
             pc.expect.resize(f.results.size());
             if (cj.contains("expect")) {
                 if (!cj["expect"].is_array() || cj["expect"].size() != f.results.size())

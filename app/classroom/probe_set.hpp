@@ -38,6 +38,9 @@ struct ProbeCase {
     std::vector<std::array<double, 4>> args;  // one vec4 per argument (Unit3 normalised)
     std::string what;  // the situation: "the segment crosses the glass sphere 0, then the opaque sphere 2"
     std::string rule;  // the model's rule it tests: "an opaque surface blocks the light ..."
+    // The ids of the rules it tests, each a sentence the student was told:
+    // the exercise's "told" in exercises.json (load_exercises checks them).
+    std::vector<std::string> told;
     // What the model says, where the probe file states it (one per result;
     // empty: not stated): the solution must agree before it is the yardstick.
     std::vector<std::optional<std::array<double, 4>>> expect;

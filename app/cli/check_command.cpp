@@ -1,6 +1,7 @@
 // whitted check EXERCISE FILE: a student's shader against the reference
 // solution of a course exercise (docs/exercises.md).
 #include <iostream>
+#include <sstream>
 
 #include "classroom/exercise_check.hpp"
 #include "commands.hpp"
@@ -11,6 +12,58 @@
 #include "gl/shader_source.hpp"
 
 namespace whitted::cli {
+
+namespace {
+
+// "    told: SENTENCE" for each rule cited; the ids are the manifest's.
+void told_lines(std::ostream& s, const classroom::Exercise& e, const std::vector<std::string>& ids) {
+    if (ids.empty()) s << "      told: nothing (this case cites no rule the student was told)\n";
+    for (const auto& id : ids)
+        if (const auto* r = e.told_rule(id)) s << "      told (" << id << "): " << r->en << "\n";
+}
+
+// check --list N: the exercise's views and probe cases, each with the
+// sentences of the student's text that state the rules it tests.
+std::string list_text(const classroom::Exercise& e) {
+    std::ostringstream s;
+    s << e.number << "  " << e.name << ": " << e.title << "\n     " << gl::display_path(e.student) << "\n";
+    for (const auto& v : e.views) {
+        s << "  view " << v.name << ": " << v.why << "\n";
+        told_lines(s, e, v.told);
+    }
+    for (const auto& f : e.probes) {
+        s << "  probes of " << f.name << " (" << f.cases.size() << " cases, scene " << gl::display_path(f.scene) << ")\n";
+        for (std::size_t c = 0; c < f.cases.size(); ++c) {
+            s << "    " << f.name << " #" << c << ": " << f.cases[c].what << "\n";
+            told_lines(s, e, f.cases[c].told);
+        }
+    }
+    return s.str();
+}
+
+nlohmann::json told_json(const classroom::Exercise& e, const std::vector<std::string>& ids) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& id : ids)
+        if (const auto* r = e.told_rule(id)) out.push_back({{"rule", id}, {"en", r->en}, {"ca", r->ca}});
+    return out;
+}
+
+nlohmann::json list_json(const classroom::Exercise& e) {
+    nlohmann::json views = nlohmann::json::array(), probes = nlohmann::json::array();
+    for (const auto& v : e.views) views.push_back({{"name", v.name}, {"why", v.why}, {"told", told_json(e, v.told)}});
+    for (const auto& f : e.probes) {
+        nlohmann::json cases = nlohmann::json::array();
+        for (std::size_t c = 0; c < f.cases.size(); ++c)
+            cases.push_back({{"case", c}, {"what", f.cases[c].what}, {"rule", f.cases[c].rule}, {"told", told_json(e, f.cases[c].told)}});
+        probes.push_back({{"function", f.name}, {"scene", gl::display_path(f.scene)}, {"cases", cases}});
+    }
+    nlohmann::json j = {{"exercise", e.number}, {"name", e.name}, {"title", e.title}, {"student", gl::display_path(e.student)},
+                        {"views", views}, {"probes", probes}};
+    classroom::make_valid_utf8(j);
+    return j;
+}
+
+}  // namespace
 
 Runner add_check_command(CLI::App& app) {
     struct Options {
@@ -23,7 +76,9 @@ Runner add_check_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("check", "Check a student's shader for a course exercise against its reference solution");
     cmd->add_option("exercise", opt->exercise, "Exercise: its number (3), name (shadows) or both (03-shadows)");
     cmd->add_option("file", opt->file, "The student's shader (start from shaders/exercises/NN-name.glsl)");
-    cmd->add_flag("--list", opt->list, "List the exercises and their views");
+    cmd->add_flag("--list", opt->list,
+                  "List the exercises and their views; with an exercise, its views and probe cases with the sentences of the "
+                  "student's text that state the rules they test");
     cmd->add_option("--out", opt->out,
                     "Folder for each view's yours / solution / diff images and report.txt (default whitted-check/NN-name)");
     cmd->add_option("--timeout", opt->timeout, "Stop the student's shader after this many seconds (default 60)")->check(CLI::Range(0.1, 3600.0));
@@ -38,9 +93,9 @@ Runner add_check_command(CLI::App& app) {
 
     return [opt]() {
         const std::filesystem::path manifest = opt->manifest.empty() ? classroom::default_manifest() : std::filesystem::path(opt->manifest);
-        if (opt->list && (!opt->exercise.empty() || !opt->file.empty()))
-            throw Error(ExitCode::Usage, "check --list: lists every exercise and takes no exercise or file; give either --list or "
-                                         "an exercise and a shader file");
+        if (opt->list && !opt->file.empty())
+            throw Error(ExitCode::Usage, "check --list [EXERCISE]: lists the exercises, or one exercise's views and probe cases, and "
+                                         "takes no shader file; give either --list [EXERCISE] or an exercise and a shader file");
         if (!opt->list && (opt->exercise.empty() || opt->file.empty()))
             throw Error(ExitCode::Usage, "check: give an exercise and a shader file, e.g. whitted check 3 my-shadows.glsl (--list shows the exercises)");
         // With --json, stdout holds one JSON object whatever happens but a
@@ -49,6 +104,14 @@ Runner add_check_command(CLI::App& app) {
         int exercise_number = -1;  // for the JSON of a check that could not judge
         try {
             const auto exercises = classroom::load_exercises(manifest);
+            if (opt->list && !opt->exercise.empty()) {
+                const auto& exercise = classroom::find_exercise(exercises, opt->exercise);
+                if (opt->json)
+                    std::cout << list_json(exercise).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+                else
+                    std::cout << printable(list_text(exercise), /*keep_newlines=*/true);
+                return 0;
+            }
             if (opt->list) {
                 for (const auto& e : exercises) {
                     std::cout << e.number << "  " << e.name << ": " << e.title << "\n     " << gl::display_path(e.student) << "\n";
