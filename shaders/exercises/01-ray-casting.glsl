@@ -7,6 +7,8 @@
 //
 //   primary ray   o = camera position (0: positions are camera-relative)
 //                 ndc = (2 x / W - 1, 1 - 2 y / H)      (y down the image)
+//                 (x, y) = pixel, as given: the caller adds 0.5 for a
+//                 pixel's centre
 //                 d = normalize(f + ndc.x r + ndc.y u)
 //                 with f = scene.cam_forward, r = scene.cam_right and
 //                 u = scene.cam_up, already scaled: r by tan(vfov / 2) * W / H,
@@ -14,7 +16,10 @@
 //   ray-sphere    |o + t d - c|^2 = r^2  ->  t^2 + 2 b t + c' = 0 (|d| = 1)
 //                 b = d.(o - c), c' = |o - c|^2 - r^2, disc = b^2 - c'
 //                 t = -b -/+ sqrt(disc): keep the smallest t > 0
+//                 disc < 0: no hit; a hit counts only with 0 < t < t_max
 //   normal        n = (p - center) / radius, pointing out
+//   closest hit   closest_hit() tests every sphere and keeps the nearest
+//                 hit (t_max shrinks with each hit)
 //
 // Run it:   whitted view scenes/exercises/spheres.json --shader THIS_FILE --depth 0
 // Check it: whitted check 1 THIS_FILE

@@ -11,6 +11,8 @@
 //   R_L  2 (N.L) N - L, L reflected about N
 //   A light behind the surface (N.L <= 0) adds nothing, neither diffuse nor
 //   specular. x^0 = 1 (pow(0, 0) is undefined in GLSL).
+//   I_l does not fall off with distance, and nothing is clamped: I_D may
+//   exceed 1 (only the picture written to a file is clamped).
 //
 // The scene: scene.ambient.rgb (Ia); scene.lights[i].position and
 // .color (I_l), i < NUM_LIGHTS; the material m: m.ka (ka),

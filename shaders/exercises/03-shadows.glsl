@@ -16,7 +16,8 @@
 // checker_material(p) the cell's material there. A sphere's material is
 // scene.materials[scene.spheres[i].material], and its kt is .kt.
 // In a scene without a board, hit_checker() never hits; a solid sphere's
-// inner_crossings() is 0.
+// inner_crossings() is 0. The board is a surface like the others: it lets
+// through the kt of its cell's material.
 //
 // Run it:   whitted view scenes/exercises/shadows.json --shader THIS_FILE --depth 0
 // Check it: whitted check 3 THIS_FILE

@@ -13,6 +13,7 @@
 //
 // Positions are camera-relative: add board().phase to p.xz before taking
 // the cells (it holds the camera's own position, modulo two cells).
+// x_range and z_range are camera-relative too: compare p with them as it is.
 //
 // Goal 2, the panorama: an equirectangular image of everything around the
 // scene. A ray that hits nothing sees the panorama in its direction d:

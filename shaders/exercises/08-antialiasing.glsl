@@ -6,6 +6,9 @@
 //   sample (a, b), 0 <= a, b < aa, at pixel + ((a + 0.5) / aa, (b + 0.5) / aa)
 //   colour = the sum of trace(primary_ray(sample), 1.0) / (aa * aa)
 //
+// The samples are averaged as they are, values above 1 included (only the
+// picture written to a file is clamped).
+//
 // (u_sample_offset is 0.5, 0.5 here; the viewer moves it to refine the
 // picture progressively: pixel + (vec2(a, b) + u_sample_offset) / aa is the
 // sample.) The pixel (i, j) of this fragment is
