@@ -78,6 +78,8 @@ whitted_test(ray_stats_test ray_stats_test.cpp LIBS whitted_gl whitted_reference
 # Issue 6: the exercises' checker and the contact sheet.
 whitted_test(exercise_check_test exercise_check_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json PREFIX exercise. GL)
 add_dependencies(exercise_check_test whitted)
+# Issue 22: every view and probe case cites the sentences of the student's text that state its rules (no GL).
+whitted_test(exercise_citations_test exercise_citations_test.cpp LIBS whitted_classroom PREFIX exercise_cite.)
 whitted_test(course_mode_test course_mode_test.cpp LIBS whitted_gl whitted_reference PREFIX course_mode. GL)
 add_dependencies(course_mode_test whitted)
 # Issue 12: whitted grade (a class into a gradebook) and whitted exercise (a student's copy).

@@ -490,11 +490,40 @@ TEST(CheckCommand, AnUnknownExerciseIsAUsageErrorListingThem) {
     EXPECT_TRUE(contains(r.err, "shadows")) << r.err;
 }
 
-TEST(CheckCommand, ListWithAnExerciseIsRefusedNotIgnored) {
+TEST(CheckCommand, ListWithAShaderFileIsRefusedNotIgnored) {
     const Result r = whitted({"check", "--list", "3", (kExercises / "03-shadows.glsl").string()});
     EXPECT_EQ(r.status, 2);
-    EXPECT_TRUE(contains(r.err, "check --list: lists every exercise and takes no exercise or file")) << r.err;
+    EXPECT_TRUE(contains(r.err, "check --list [EXERCISE]: lists the exercises, or one exercise's views and probe cases, and takes no shader file"))
+        << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+// Issue 22: each view and probe case with the sentences it cites
+// (tests/exercise_citations_test.cpp holds them to the student's text).
+TEST(CheckCommand, ListOfAnExercisePrintsEachCaseWithTheSentencesItCites) {
+    const Result r = whitted({"check", "--list", "shadows"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "3  shadows: Shadow rays")) << r.out;
+    EXPECT_TRUE(contains(r.out, "  view glass-shadow: a glass sphere's shadow lets kt of the light through\n"
+                                "      told (product): S_l = product over the surfaces crossed of kt\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "    shadow_factor #0: nothing lies between the point and the light\n"
+                                "      told (product): S_l = product over the surfaces crossed of kt\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "told (segment): only surfaces with 0 < t < dist count")) << r.out;
+    EXPECT_FALSE(contains(r.out, "told: nothing")) << r.out;
+    EXPECT_FALSE(contains(r.out, "1  ray-casting")) << r.out;  // that exercise only
+
+    const Result j = whitted({"check", "--list", "3", "--json"});
+    ASSERT_EQ(j.status, 0) << j.err;
+    const json list = json::parse(j.out);
+    EXPECT_EQ(list["exercise"], 3);
+    EXPECT_EQ(list["views"][1]["told"][0]["rule"], "product");
+    EXPECT_EQ(list["views"][1]["told"][0]["ca"], "S_l = producte dels kt de les superfícies travessades");
+    EXPECT_EQ(list["probes"][0]["function"], "shadow_factor");
+    EXPECT_EQ(list["probes"][0]["cases"][0]["told"][0]["en"], "S_l = product over the surfaces crossed of kt");
+
+    const Result bad = whitted({"check", "--list", "9"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_TRUE(contains(bad.err, "no exercise \"9\"")) << bad.err;
 }
 
 TEST(CheckCommand, AMissingShaderNamesTheFileAndTheStart) {
@@ -503,6 +532,13 @@ TEST(CheckCommand, AMissingShaderNamesTheFileAndTheStart) {
     EXPECT_EQ(r.status, 1);
     EXPECT_TRUE(contains(r.err, "nope.glsl: no such shader file (start from")) << r.err;
     EXPECT_TRUE(contains(r.err, "03-shadows.glsl")) << r.err;
+}
+
+// Exercise 3's rules (the "told" its probe cases cite), from the real manifest.
+std::string exercise3_told() {
+    for (const auto& e : read_json(kExercises / "exercises.json")["exercises"])
+        if (e["number"] == 3) return e["told"].dump();
+    return "{}";
 }
 
 // Exercise 3 with its own probe file: the real one, with `edit` applied.
@@ -525,7 +561,7 @@ fs::path exercise3_with_probes(const TempDir& dir, const std::string& from, cons
     const std::string manifest = R"({ "exercises": [ { "number": 3, "name": "shadows", "title": "Shadow rays", "student": ")" +
                                  (kExercises / "03-shadows.glsl").string() + R"(", "solution": ")" +
                                  (kExercises / "solutions" / "03-shadows.glsl").string() +
-                                 R"(", "probes": "probes.json", "views": [ { "name": "v", "scene": ")" +
+                                 R"(", "probes": "probes.json", "told": )" + exercise3_told() + R"(, "views": [ { "name": "v", "scene": ")" +
                                  (kSource / "scenes" / "exercises" / "shadows.json").string() + R"(", "width": 16, "height": 12 } ] } ] })";
     return dir.write("exercises.json", manifest);
 }
