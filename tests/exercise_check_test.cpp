@@ -536,7 +536,8 @@ TEST(CheckCommand, AMissingShaderNamesTheFileAndTheStart) {
 
 // Exercise 3's rules (the "told" its probe cases cite), from the real manifest.
 std::string exercise3_told() {
-    for (const auto& e : read_json(kExercises / "exercises.json")["exercises"])
+    const json manifest = read_json(kExercises / "exercises.json");
+    for (const auto& e : manifest["exercises"])
         if (e["number"] == 3) return e["told"].dump();
     return "{}";
 }
@@ -578,8 +579,7 @@ TEST(CheckCommand, ABrokenProbeFileNamesTheKey) {
 // bug: status 3, and the student is not blamed.
 TEST(CheckCommand, ASolutionThatDisagreesWithItsProbeFileIsAnEnvironmentError) {
     TempDir dir;
-    const fs::path manifest = exercise3_with_probes(dir, R"x("rule": "an unobstructed light arrives whole: S = (1, 1, 1)", "expect": [[1, 1, 1]])x",
-                                                    R"x("rule": "an unobstructed light arrives whole: S = (1, 1, 1)", "expect": [[0.5, 1, 1]])x");
+    const fs::path manifest = exercise3_with_probes(dir, R"x("told": ["product"], "expect": [[1, 1, 1]])x", R"x("told": ["product"], "expect": [[0.5, 1, 1]])x");
     const Result r = whitted({"check", "--exercises", manifest.string(), "3", (kExercises / "solutions" / "03-shadows.glsl").string()});
     EXPECT_EQ(r.status, 3) << r.out << r.err;
     EXPECT_TRUE(contains(r.err, "the reference solution disagrees with")) << r.err;
