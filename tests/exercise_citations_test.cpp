@@ -135,8 +135,8 @@ TEST(Citations, ACaseOrViewThatCitesNothingIsReported) {
     c.edit("probes/03-shadows.json", R"("told": ["product"])", R"("told": [])");
     c.edit("exercises.json", R"(, "told": ["product"] })", " }");
     const std::string p = c.problems();
-    EXPECT_TRUE(contains(p, "exercise 3, shadow_factor #0 (nothing lies between the point and the light)")) << p;
-    EXPECT_TRUE(contains(p, "cites no rule")) << p;
+    EXPECT_TRUE(contains(p, "exercise 3, shadow_factor #0: nothing lies between the point and the light (")) << p;
+    EXPECT_TRUE(contains(p, "probes/shadows.json): cites no rule")) << p;
     EXPECT_TRUE(contains(p, "exercise 3, view glass-shadow: cites no rule")) << p;
 }
 

@@ -82,8 +82,9 @@ std::vector<std::string> citation_problems(const std::vector<Exercise>& exercise
         for (const auto& f : ex.probes)
             for (std::size_t c = 0; c < f.cases.size(); ++c)
                 if (f.cases[c].told.empty())
-                    problems.push_back(name + ", " + f.name + " #" + std::to_string(c) + " (" + f.cases[c].what + ") in " +
-                                       gl::display_path(f.file) + ": cites no rule (\"told\": [...])");
+                    problems.push_back(name + ", " + f.name + " #" + std::to_string(c) + ": " + f.cases[c].what + " (" +
+                                       gl::display_path(f.file) + ", the function with scene " + gl::display_path(f.scene) +
+                                       "): cites no rule (\"told\": [...])");
     }
     return problems;
 }
