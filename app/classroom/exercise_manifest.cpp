@@ -97,7 +97,10 @@ struct Reader {
     for (const auto& r : ex.told) {
         list += (list.empty() ? "" : ", ") + r.id;
         const std::size_t d = edit_distance(id, r.id);
-        if (d < best_d) best_d = d, best = r.id;
+        if (d < best_d) {
+            best_d = d;
+            best = r.id;
+        }
     }
     std::string msg = where + ": told: unknown rule \"" + id + "\"";
     if (!best.empty() && best_d <= std::max<std::size_t>(2, id.size() / 3)) msg += " (did you mean \"" + best + "\"?)";
