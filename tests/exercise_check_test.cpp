@@ -166,6 +166,52 @@ TEST(OneInclude, EverySubmissionIncludesOnlyTheTracerOnce) {
     EXPECT_EQ(files, read_json(kSource / "tests" / "exercises" / "submissions.json")["submissions"].size());
 }
 
+// The specificity counts (scripts/rank-probe-cases.py) match the probe files
+// case for case: a probe case added or removed without rerunning the script
+// leaves file order deciding its hints, and this test says so.
+TEST(CaseCounts, EveryProbeFileHasACountForEachOfItsCases) {
+    const json counts = read_json(kExercises / "probes" / "case-counts.json");
+    ASSERT_GT(counts["mistakes"].get<int>(), 100);
+    const json manifest = read_json(kExercises / "exercises.json");
+    std::size_t files = 0;
+    for (const auto& e : manifest["exercises"]) {
+        if (!e.contains("probes")) continue;
+        ++files;
+        const std::string name = fs::path(e["probes"].get<std::string>()).filename().string();
+        ASSERT_TRUE(counts["files"].contains(name)) << name << ": no counts; run scripts/rank-probe-cases.py";
+        const json probes = read_json(kExercises / e["probes"].get<std::string>());
+        const json& entries = counts["files"][name];
+        ASSERT_EQ(entries.size(), probes["functions"].size()) << name << ": run scripts/rank-probe-cases.py";
+        for (std::size_t k = 0; k < entries.size(); ++k)
+            EXPECT_EQ(entries[k].size(), probes["functions"][k]["cases"].size())
+                << name << " functions[" << k << "]: run scripts/rank-probe-cases.py";
+    }
+    EXPECT_EQ(files, counts["files"].size());
+}
+
+// Of a function's failing cases, the hint is the one the fewest recorded
+// mistakes fail: a board that ignores its cells' kt fails three cases of
+// the second shadow_factor entry, and its hint is the rarest of them.
+TEST(CaseCounts, TheHintIsTheMostSpecificFailingCase) {
+    TempDir dir;
+    const Result r = check(dir, {"3", (kSource / "tests" / "exercises" / "independent" / "03" / "wrong-board-first-material.glsl").string(), "--json"});
+    ASSERT_EQ(r.status, 1) << r.out << r.err;
+    const json report = json::parse(r.out);
+    const json counts = read_json(kExercises / "probes" / "case-counts.json")["files"]["03-shadows.json"];
+    int best = -1, best_count = 1 << 30;
+    for (std::size_t k = 0; k < report["probes"].size(); ++k)
+        for (const auto& f : report["probes"][k]["failures"]) {
+            const int n = counts[k][f["case"].get<std::size_t>()].get<int>();
+            if (n < best_count) best_count = n, best = static_cast<int>(k) * 1000 + f["case"].get<int>();
+        }
+    ASSERT_GE(best, 0) << r.out;
+    const json& chosen = report["probes"][static_cast<std::size_t>(best / 1000)]["failures"];
+    std::string expected;
+    for (const auto& f : chosen)
+        if (f["case"].get<int>() == best % 1000) expected = f["message"];
+    EXPECT_EQ(report["first_hint"], expected);
+}
+
 // Every formula that exercises.md says passes has a right submission written
 // with it (tagged "alternative" in submissions.json, which the Submissions
 // tests require to PASS): a stated alternative that no file exercises could
