@@ -116,6 +116,16 @@ add_library(whitted_classroom STATIC
 target_link_libraries(whitted_classroom PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_classroom)
 
+# whitted serve: the exercises in a browser (cpp-httplib), the page bundled
+# from app/web by esbuild at build time (npm ci from the lockfile).
+add_library(whitted_serve STATIC
+  serve/web_course.cpp
+  serve/class_roster.cpp
+  serve/server.cpp)
+target_link_libraries(whitted_serve PUBLIC whitted_classroom PRIVATE PkgConfig::HTTPLIB Threads::Threads)
+whitted_warnings(whitted_serve)
+add_subdirectory(web)
+
 # The front end: one executable with subcommands.
 add_executable(whitted
   cli/main.cpp
@@ -130,11 +140,12 @@ add_executable(whitted
   cli/sheet_command.cpp
   cli/bench_command.cpp
   cli/grade_command.cpp
-  cli/exercise_command.cpp)
-target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom whitted_bench CLI11::CLI11 Threads::Threads)
+  cli/exercise_command.cpp
+  cli/serve_command.cpp)
+target_link_libraries(whitted PRIVATE whitted_gl whitted_reference whitted_stress whitted_viewer whitted_classroom whitted_serve whitted_bench CLI11::CLI11 Threads::Threads)
 whitted_warnings(whitted)
 # Built with the executable, so that every build has its plugin beside it.
-add_dependencies(whitted whitted_oiio)
+add_dependencies(whitted whitted_oiio whitted_web)
 
 # cmake --install build --prefix P: P/bin/whitted, its plugin in P/lib
 # (where image_plugin.cpp looks: ../lib from the executable), and the data

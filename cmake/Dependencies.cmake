@@ -15,6 +15,11 @@ find_package(OpenImageIO REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# whitted serve's HTTP server (Debian's libcpp-httplib-dev, 0.11).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# The page of whitted serve: bundled by esbuild, installed by npm ci from app/web's lockfile.
+find_program(NODE_EXECUTABLE NAMES node nodejs REQUIRED)
+find_program(NPM_EXECUTABLE npm REQUIRED)
 
 # Debian's OpenImageIO target names /usr/include/opencv4, which does not exist
 # unless OpenCV's headers are installed; CMake refuses missing include dirs.

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/child_processes.hpp"
 #include "submissions.hpp"
 
 namespace whitted::classroom {
@@ -62,6 +63,11 @@ std::string gradebook_text(const Gradebook& book, const std::string& out_shown);
 // "FAIL  time limit: the check did not finish within 180 s ...": a row's
 // verdict and reason in full, for a report.txt grade writes itself.
 std::string verdict_line(const GradedSubmission& g);
+
+// What one `whitted check N FILE --json` process said, as a gradebook row
+// (`limit`: the whole check's time limit, for the message when it ran past it).
+// grade and serve judge a check's outcome by this one function.
+GradedSubmission grade_outcome(const Submission& submission, const ChildOutcome& outcome, double limit);
 
 // The first line of a message, whole.
 std::string first_line(const std::string& text);

@@ -62,5 +62,6 @@ Runner add_sheet_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_grade_command(CLI::App& app);
 Runner add_exercise_command(CLI::App& app);
+Runner add_serve_command(CLI::App& app);
 
 }  // namespace whitted::cli

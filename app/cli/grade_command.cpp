@@ -27,100 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 using classroom::GradedSubmission;
 
-// The message of a `whitted: ...` line on stderr, without the prefix.
-std::string message_of(const std::string& err) {
-    std::string text = err;
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    if (text.rfind("whitted: ", 0) == 0) text = text.substr(9);
-    if (text.size() > 4000) text = text.substr(0, 4000) + "...";
-    return text;
-}
-
 std::string number_text(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
-}
-
-// What one check's process said, as a gradebook row.
-GradedSubmission grade_outcome(const classroom::Submission& sub, const ChildOutcome& o, double limit) {
-    GradedSubmission g;
-    g.submission = sub;
-    g.seconds = o.seconds;
-    g.total = static_cast<int>(sub.exercise->probes.size() + sub.exercise->views.size());
-    using R = GradedSubmission::Result;
-    switch (o.end) {
-        case ChildOutcome::End::NotStarted:
-            g.result = R::Error;
-            g.failing = "not started";
-            g.first_hint = o.start_error;
-            return g;
-        case ChildOutcome::End::TimedOut:
-            g.result = R::Fail;
-            g.failing = "time limit";
-            g.first_hint = "the check did not finish within " + number_text(limit) +
-                           " s and was stopped (a loop that never ends, or a shader that takes too long to compile or run)";
-            return g;
-        case ChildOutcome::End::Signalled:
-            g.result = R::Fail;
-            g.failing = "crash";
-            g.first_hint = "the check died of signal " + std::to_string(o.signal) + " (" + strsignal(o.signal) + ")" +
-                           (o.err.empty() ? "" : ": " + message_of(o.err));
-            return g;
-        case ChildOutcome::End::Exited: break;
-    }
-    // check --json prints one object for every status but 2: its verdict,
-    // or the reason it could not judge (status 1: the file; 3: the machine).
-    nlohmann::json report;
-    try {
-        report = nlohmann::json::parse(o.out);
-    } catch (const nlohmann::json::exception&) {
-        report = nullptr;
-    }
-    const bool has_report = report.is_object() && report.contains("pass") && report["pass"].is_boolean();
-    const auto text = [&](const char* key) {
-        return has_report && report.contains(key) && report[key].is_string() ? report[key].get<std::string>() : std::string();
-    };
-    if (has_report && (o.exit_status == 0 || o.exit_status == 1) && !report.contains("status")) {
-        g.check = report;
-        const bool pass = report["pass"].get<bool>();
-        if (pass != (o.exit_status == 0)) {
-            g.result = R::Error;
-            g.failing = "check";
-            g.first_hint = "the check's report and its exit status disagree (whitted's bug; please report it)";
-            return g;
-        }
-        g.result = pass ? R::Pass : R::Fail;
-        g.failing = text("failing");
-        g.first_hint = text("first_hint");
-        for (const char* part : {"probes", "views"})
-            if (report.contains(part) && report[part].is_array())
-                for (const auto& p : report[part])
-                    if (p.is_object() && p.contains("pass") && p["pass"].is_boolean() && p["pass"].get<bool>()) ++g.passed;
-        return g;
-    }
-    if (o.exit_status == 1) {
-        // The check refused the file before any report: unreadable, too
-        // large, an #include outside the student's folder... the student's to fix.
-        g.result = R::Fail;
-        g.failing = "input";
-        g.first_hint = has_report ? text("first_hint") : o.err.empty() ? "the check failed without a message" : message_of(o.err);
-        g.check = has_report ? report : nlohmann::json(nullptr);
-        return g;
-    }
-    if (o.exit_status == 0) {
-        g.result = R::Error;
-        g.failing = "check";
-        g.first_hint = "the check printed no JSON report (whitted's bug; please report it)";
-        return g;
-    }
-    g.result = R::Error;
-    g.failing = o.exit_status == 3 ? "environment" : "check";
-    g.first_hint = has_report && !text("first_hint").empty() ? text("first_hint")
-                   : o.err.empty()                           ? "the check ended with status " + std::to_string(o.exit_status)
-                                                             : message_of(o.err);
-    if (o.exit_status == 2) g.first_hint = "the check refused its command line (whitted's bug; please report it): " + g.first_hint;
-    return g;
 }
 
 }  // namespace
@@ -245,7 +155,7 @@ Runner add_grade_command(CLI::App& app) {
         auto progress = make_progress(opt->progress, "grade", commands.size(), "submissions");
         run_child_commands(commands, jobs, [&](std::size_t i, const ChildOutcome& o) {
             const auto& s = list.submissions[i];
-            book.graded[i] = grade_outcome(s, o, limit);
+            book.graded[i] = classroom::grade_outcome(s, o, limit);
             auto& g = book.graded[i];
             g.report = report_name(s) + "/report.txt";
             // A check that left no report (a compile error, a refused file,

@@ -129,7 +129,7 @@ int run(int argc, char** argv) {
         {"view", cli::add_view_command},       {"explain", cli::add_explain_command},
         {"check", cli::add_check_command},     {"sheet", cli::add_sheet_command},
         {"bench", cli::add_bench_command},     {"grade", cli::add_grade_command},
-        {"exercise", cli::add_exercise_command},
+        {"exercise", cli::add_exercise_command}, {"serve", cli::add_serve_command},
     };
     std::vector<std::pair<CLI::App*, cli::Runner>> commands;
     std::vector<std::string> names;

@@ -137,6 +137,19 @@ bool start(const ChildCommand& c, Running& r) {
 
 void run_child_commands(const std::vector<ChildCommand>& commands, int jobs,
                         const std::function<void(std::size_t, const ChildOutcome&)>& done, std::size_t max_output_bytes) {
+    std::size_t fed = 0;
+    run_child_feed(
+        [&](ChildCommand& c, std::size_t& index, bool) {
+            if (fed >= commands.size()) return ChildFeed::Done;
+            c = commands[fed];
+            index = fed++;
+            return ChildFeed::Next;
+        },
+        jobs, done, max_output_bytes);
+}
+
+void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, bool)>& next, int jobs,
+                    const std::function<void(std::size_t, const ChildOutcome&)>& done, std::size_t max_output_bytes) {
     // Children whose parent (a `whitted check`) died come to this process,
     // which reaps them, instead of to init.
     ::prctl(PR_SET_CHILD_SUBREAPER, 1);
@@ -155,17 +168,21 @@ void run_child_commands(const std::vector<ChildCommand>& commands, int jobs,
             }
         }
     } end_all{running};
-    std::size_t next = 0;
-    while (next < commands.size() || !running.empty()) {
-        while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
+    bool feeding = true;
+    while (feeding || !running.empty()) {
+        while (feeding && static_cast<int>(running.size()) < jobs) {
+            ChildCommand command;
+            std::size_t index = 0;
+            const ChildFeed got = next(command, index, running.empty());
+            if (got == ChildFeed::Done) feeding = false;
+            if (got != ChildFeed::Next) break;
             Running r;
-            r.index = next;
-            if (!start(commands[next], r)) {
-                done(next++, r.outcome);
+            r.index = index;
+            if (!start(command, r)) {
+                done(index, r.outcome);
                 continue;
             }
             running.push_back(std::move(r));
-            ++next;
         }
         if (running.empty()) continue;
 

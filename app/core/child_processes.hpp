@@ -41,4 +41,16 @@ void run_child_commands(const std::vector<ChildCommand>& commands, int jobs,
                         const std::function<void(std::size_t, const ChildOutcome&)>& done,
                         std::size_t max_output_bytes = 16u << 20);
 
+// The same for commands that arrive while others run (serve's queue of
+// checks): `next(command, index, idle)` fills in the next command and the
+// index `done` gets for it (Next), says none is waiting yet (Wait), or that
+// no more will come (Done: the call returns once the running ones end).
+// With Wait, the loop asks again within 50 ms; when nothing runs (`idle`),
+// `next` should itself block for a while (a condition variable) rather than
+// return Wait at once.
+enum class ChildFeed { Next, Wait, Done };
+void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, bool idle)>& next, int jobs,
+                    const std::function<void(std::size_t, const ChildOutcome&)>& done,
+                    std::size_t max_output_bytes = 16u << 20);
+
 }  // namespace whitted

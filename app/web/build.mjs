@@ -1,0 +1,35 @@
+// Bundles the page of `whitted serve` (app/web/src) with esbuild:
+//   node build.mjs --out DIR --modules NODE_MODULES
+// writes DIR/index.html, DIR/app.js (one minified file, CodeMirror inside)
+// and DIR/app.css. Run by the build (app/web/CMakeLists.txt).
+import { copyFileSync, mkdirSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const args = process.argv.slice(2);
+const arg = (name) => {
+  const i = args.indexOf(name);
+  if (i < 0 || i + 1 >= args.length) {
+    console.error(`build.mjs: give ${name} DIR`);
+    process.exit(2);
+  }
+  return resolve(args[i + 1]);
+};
+const out = arg('--out');
+const modules = arg('--modules');
+const here = dirname(fileURLToPath(import.meta.url));
+const esbuild = await import(pathToFileURL(join(modules, 'esbuild', 'lib', 'main.js')).href);
+mkdirSync(out, { recursive: true });
+await esbuild.build({
+  entryPoints: [join(here, 'src', 'main.js')],
+  bundle: true,
+  minify: true,
+  format: 'iife',
+  target: ['chrome100', 'firefox100', 'safari16'],
+  nodePaths: [modules],
+  outfile: join(out, 'app.js'),
+  legalComments: 'none',
+  logLevel: 'warning',
+});
+copyFileSync(join(here, 'src', 'index.html'), join(out, 'index.html'));
+copyFileSync(join(here, 'src', 'app.css'), join(out, 'app.css'));
