@@ -1,7 +1,7 @@
 // Bundles the page of `whitted serve` (app/web/src) with esbuild:
 //   node build.mjs --out DIR --modules NODE_MODULES
-// writes DIR/index.html, DIR/app.js (one minified file, CodeMirror inside)
-// and DIR/app.css. Run by the build (app/web/CMakeLists.txt).
+// writes DIR/index.html, DIR/app.js (one minified file, CodeMirror inside),
+// DIR/preview-worker.js (the WebGL2 preview's worker) and DIR/app.css. Run by the build (app/web/CMakeLists.txt).
 import { copyFileSync, mkdirSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -20,14 +20,15 @@ const modules = arg('--modules');
 const here = dirname(fileURLToPath(import.meta.url));
 const esbuild = await import(pathToFileURL(join(modules, 'esbuild', 'lib', 'main.js')).href);
 mkdirSync(out, { recursive: true });
+for (const [entry, file] of [['main.js', 'app.js'], ['preview-worker.js', 'preview-worker.js']])
 await esbuild.build({
-  entryPoints: [join(here, 'src', 'main.js')],
+  entryPoints: [join(here, 'src', entry)],
   bundle: true,
   minify: true,
   format: 'iife',
   target: ['chrome100', 'firefox100', 'safari16'],
   nodePaths: [modules],
-  outfile: join(out, 'app.js'),
+  outfile: join(out, file),
   legalComments: 'none',
   logLevel: 'warning',
 });

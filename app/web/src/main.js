@@ -176,8 +176,10 @@ async function exercise(main, kind, key, me) {
   try {
     preview = new Preview(canvas, info.vertex_shader);
     hooks.preview = preview;
+    await preview.ready;
   } catch (e) {
-    status.textContent = e.message;
+    status.textContent = 'no preview: ' + e.message;
+    preview = null;
   }
   const editor = makeEditor(editorBox, source, (t) => {
     source = t;
@@ -235,6 +237,7 @@ async function exercise(main, kind, key, me) {
     }
     showMessages([]);
     const compileMs = performance.now() - t0;
+    hooks.compileMs = compiled.ms;
     const bytes = blockFor(v, state.bytes, state.camera);
     const original = JSON.stringify(state.camera) === JSON.stringify(v.camera);
     try {
@@ -250,7 +253,7 @@ async function exercise(main, kind, key, me) {
     };
     preview.onframe = (fr) => {
       hooks.frames++;
-      hooks.lastFrame = { ms: fr.ms, longestTileMs: fr.longest, width: fr.width, height: fr.height, pixels: fr.pixels, depth: state.depth, aa: state.aa };
+      hooks.lastFrame = { ms: fr.ms, longestBandMs: fr.longest, gpuMs: fr.gpuMs, width: fr.width, height: fr.height, pixels: fr.pixels, depth: state.depth, aa: state.aa };
       if (hooks.firstFrameAt === undefined) hooks.firstFrameAt = performance.now();
       status.textContent = `${fr.width}x${fr.height}, depth ${state.depth}, aa ${state.aa}: ${fr.ms.toFixed(0)} ms on ${preview.renderer} (your browser's picture; Check's verdict comes from the server)`;
     };
