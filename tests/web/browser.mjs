@@ -2,14 +2,14 @@
 // ANGLE) driven by puppeteer-core from the build's npm ci (its lockfile is
 // app/web/package-lock.json). Shared by the browser tests and the docs' screenshots.
 import { createRequire } from 'node:module';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 
 export function chromiumPath() {
   return process.env.WHITTED_CHROMIUM || '/usr/bin/chromium';
 }
 
 export async function launch(modules) {
-  const require = createRequire(join(modules, 'noop.js'));
+  const require = createRequire(join(resolve(modules), 'noop.js'));
   const puppeteer = require('puppeteer-core');
   return puppeteer.launch({
     executablePath: chromiumPath(),

@@ -138,6 +138,9 @@ async function exercise(main, kind, key, me) {
     state.aa = params.has('aa') ? Number(params.get('aa')) : v.aa;
     state.camera = structuredClone(v.camera);
     state.bytes = decode64(v.block);
+    // ?width=W&height=H: another size (the camera's basis follows its aspect).
+    state.width = params.has('width') ? Math.max(1, Math.min(4096, Number(params.get('width')) || v.width)) : v.width;
+    state.height = params.has('height') ? Math.max(1, Math.min(4096, Number(params.get('height')) || v.height)) : v.height;
   };
   resetView();
 
@@ -238,11 +241,12 @@ async function exercise(main, kind, key, me) {
     showMessages([]);
     const compileMs = performance.now() - t0;
     hooks.compileMs = compiled.ms;
-    const bytes = blockFor(v, state.bytes, state.camera);
-    const original = JSON.stringify(state.camera) === JSON.stringify(v.camera);
+    const sized = { ...v, width: state.width, height: state.height };
+    const bytes = blockFor(sized, state.bytes, state.camera);
+    const original = JSON.stringify(state.camera) === JSON.stringify(v.camera) && state.width * v.height === state.height * v.width;
     try {
-      // The server's bytes as they are for the view's own camera.
-      preview.start(compiled, original ? state.bytes : bytes, v.width, v.height, state.aa);
+      // The server's bytes as they are for the view's own camera and aspect.
+      preview.start(compiled, original ? state.bytes : bytes, state.width, state.height, state.aa);
     } catch (e) {
       status.textContent = e.message;
       return;
@@ -260,6 +264,7 @@ async function exercise(main, kind, key, me) {
   }
   hooks.refresh = refresh;
   hooks.blockFor = () => blockFor(views[state.view], state.bytes, views[state.view].camera);
+  hooks.state = state;
   hooks.serverBlock = () => state.bytes;
 
   depth.addEventListener('input', () => {
@@ -313,9 +318,10 @@ async function exercise(main, kind, key, me) {
         if (p.status !== 200) throw new Error(p.data.error || 'the check was lost');
         job = p.data;
       }
-      hooks.lastCheck = { ...job, roundTripMs: performance.now() - sent };
-      checkStatus.textContent = `checked in ${((performance.now() - sent) / 1000).toFixed(1)} s`;
+      const roundTripMs = performance.now() - sent;
+      checkStatus.textContent = `checked in ${(roundTripMs / 1000).toFixed(1)} s`;
       await showReport(job);
+      hooks.lastCheck = { ...job, roundTripMs };
     } catch (e) {
       checkStatus.textContent = e.message;
       checkStatus.className = 'error';
