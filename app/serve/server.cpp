@@ -721,6 +721,9 @@ int Server::run() {
         if (!w || *w != Roster::kTeacher) return refuse(res, 403, "the gradebook is the teacher's (sign in with the teacher's token)");
         t_who = "(teacher)";
         json book = classroom::gradebook_json(gradebook());
+        // The rows without each check's whole report (the teacher reads those in DIR-grade).
+        if (book.contains("submissions"))
+            for (auto& row : book["submissions"]) row.erase("check");
         json roster = json::array();
         for (const auto& s : roster_.students) roster.push_back(s.id);
         book["roster"] = roster;

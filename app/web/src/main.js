@@ -96,9 +96,13 @@ async function teacher(main) {
     return;
   }
   const book = r.data;
-  const rows = book.graded || book.rows || [];
+  hooks.gradebook = book;
+  const rows = book.submissions || [];
+  // One row a student of the roster, one column an exercise: the latest verdict.
+  const cell = new Map(rows.map((g) => [`${g.student}/${g.exercise}`, g]));
+  const s = (book.summary && book.summary.counts) || {};
   main.append(el('h2', {}, 'Gradebook'),
-    el('p', { id: 'book-summary' }, `${(book.roster || []).length} students in the roster, ${rows.length} submissions, ${book.waiting} checks waiting, ${book.checks_done} checked since the server started. `,
+    el('p', { id: 'book-summary' }, `${(book.roster || []).length} students in the roster; ${rows.length} submissions: ${s.passed ?? 0} pass, ${s.failed ?? 0} fail, ${s.errors ?? 0} not checked or errors; ${book.waiting} checks waiting, ${book.checks_done} checked since the server started. The same gradebook as whitted grade writes, in DIR-grade/: `,
       el('a', { href: '#', onclick: async (e) => {
         e.preventDefault();
         const c = await api('/api/gradebook.csv');
@@ -109,10 +113,12 @@ async function teacher(main) {
         a.remove();
       } }, 'gradebook.csv')),
     el('table', { id: 'gradebook' },
-      el('tr', {}, ['student', 'exercise', 'verdict', 'score', 'failing', 'first hint'].map((h) => el('th', {}, h))),
-      rows.map((g) => el('tr', { class: g.verdict || g.result },
-        el('td', {}, g.student), el('td', {}, g.exercise), el('td', {}, (g.verdict || g.result || '').toUpperCase()),
-        el('td', {}, g.score === null || g.score === undefined ? '' : String(g.score)), el('td', {}, g.failing || ''), el('td', {}, g.first_hint || g.first_line || '')))));
+      el('tr', {}, el('th', {}, 'student'), info.exercises.map((e) => el('th', { title: e.title }, `${e.number}. ${e.name}`))),
+      (book.roster || []).map((id) => el('tr', {}, el('td', {}, id), info.exercises.map((e) => {
+        const g = cell.get(`${id}/${e.number}`);
+        if (!g) return el('td', { class: 'none' }, '');
+        return el('td', { class: g.result, title: g.first_hint || '' }, g.result === 'error' ? (g.failing || 'error') : `${g.result.toUpperCase()} ${g.passed}/${g.total}`);
+      })))));
   setTimeout(() => location.hash === '#/teacher' && route(), 5000);
 }
 
