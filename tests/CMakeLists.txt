@@ -136,3 +136,21 @@ set_tests_properties(install.from_anywhere PROPERTIES LABELS gl TIMEOUT 600)
 # Issue 15: the pictures in docs/images are what scripts/docs-images.sh makes from the current code.
 add_test(NAME docs.images COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_images_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:whitted>)
 set_tests_properties(docs.images PROPERTIES LABELS gl TIMEOUT 900)
+
+# Issue 26: whitted serve. The page in a real browser (Debian's chromium,
+# headless, WebGL2 on SwiftShader) driven by puppeteer-core from the build's
+# npm ci; a class of 30 simulated students; the server's hostile cases. A
+# missing chromium fails these tests, never skips them.
+set(WEB_MODULES ${CMAKE_BINARY_DIR}/web-npm/node_modules)
+foreach(web student_session preview_vs_render class_of_30)
+  add_test(NAME web.${web}
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${web}.mjs --whitted $<TARGET_FILE:whitted>
+                   --modules ${WEB_MODULES} --source ${PROJECT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/web-${web}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(web.${web} PROPERTIES LABELS "gl;web" TIMEOUT 900)
+endforeach()
+add_test(NAME hostile.serve
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/serve_hostile.py
+                 --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --time-scale ${HOSTILE_TIME_SCALE}
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(hostile.serve PROPERTIES LABELS gl TIMEOUT 900)
