@@ -452,6 +452,7 @@ private:
     std::map<std::string, std::deque<Clock::time_point>> starts_;
     std::map<std::pair<int, int>, ChildOutcome> latest_;  // (student, exercise) -> the last check
     std::uint64_t sequence_ = 0, checks_done_ = 0;
+    std::size_t reserved_ = 0;  // places in the queue taken by requests still storing their file
     bool stopping_ = false, book_dirty_ = false;
     std::mutex storage_;  // writes under DIR and DIR-grade
 };
@@ -526,7 +527,7 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
     std::unique_lock lock(mutex_);
     if (pending_.count(owner))
         return refuse(res, 429, "your previous check is not finished yet; wait for its verdict");
-    if (static_cast<int>(waiting_.size()) >= opt_.queue) {
+    if (static_cast<int>(waiting_.size() + reserved_) >= opt_.queue) {
         res.set_header("Retry-After", "30");
         return refuse(res, 503, "the queue of checks is full (" + std::to_string(waiting_.size()) + " waiting); try again in a minute");
     }
@@ -535,6 +536,10 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
         res.set_header("Retry-After", std::to_string(retry));
         return refuse(res, 429, "at most " + std::to_string(opt_.per_minute) + " checks a minute; try again in " + std::to_string(retry) + " s");
     }
+    // The place in the queue and the student's one pending check are taken
+    // now, before the file is written: two requests at once cannot both pass.
+    ++reserved_;
+    pending_[owner] = "";
     lock.unlock();
     auto job = make_job(student, owner, *exercise);
     try {
@@ -558,9 +563,12 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
     } catch (const Error& e) {
         log(std::string("cannot store a submission: ") + e.what());
         std::lock_guard relock(mutex_);
+        --reserved_;
+        pending_.erase(owner);
         return refuse(res, 500, "the server could not store your submission; tell your teacher");
     }
     lock.lock();
+    --reserved_;
     enqueue(job);
     send_json(res, 202, job_json(*job));
 }
