@@ -459,6 +459,26 @@ private:
 
 thread_local std::string t_who;  // for the request's log line
 
+// cpp-httplib 0.11 listens with a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG,
+// fixed when Debian built the library): a class that presses Check at once
+// would see connections reset. Linux lets listen() be called again on the
+// listening socket with a longer backlog: find it among this process's
+// descriptors (the one listening on `port`) and do so.
+void widen_backlog(int port) {
+    for (int fd = 3; fd < 1024; ++fd) {
+        int listening = 0;
+        socklen_t len = sizeof listening;
+        if (::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &len) != 0 || !listening) continue;
+        sockaddr_storage addr{};
+        socklen_t alen = sizeof addr;
+        if (::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &alen) != 0) continue;
+        int p = -1;
+        if (addr.ss_family == AF_INET) p = ntohs(reinterpret_cast<sockaddr_in*>(&addr)->sin_port);
+        if (addr.ss_family == AF_INET6) p = ntohs(reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port);
+        if (p == port) ::listen(fd, SOMAXCONN);
+    }
+}
+
 json Server::job_json(const Job& job) const {
     json j = {{"job", job.id}, {"exercise", job.exercise->number}};
     switch (job.state) {
@@ -782,6 +802,7 @@ int Server::run() {
             throw EnvironmentError("cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) +
                                    " (is another server on that port? try --port with another number, or --port 0 for any)");
     }
+    widen_backlog(port_);
     const std::string host = opt_.bind.find(':') != std::string::npos ? "[" + opt_.bind + "]" : opt_.bind;
     std::cout << "whitted serve: http://" << (loopback_ ? "127.0.0.1" : host) << ":" << port_ << "/ ("
               << (class_mode() ? "class " + gl::display_path(opt_.class_dir) + ", " + std::to_string(roster_.students.size()) + " students"

@@ -345,7 +345,7 @@ def case_hundred(ctx, p):
         try:
             results[sid] = s.post("/api/check", {"exercise": 3, "source": src + "// %s\n" % sid}, ctx.tokens[sid])
         except OSError as e:
-            results[sid] = (0, str(e).encode(), {})
+            results[sid] = (0, ("%s: %s" % (type(e).__name__, e)).encode(), {})
 
     threads = [threading.Thread(target=one, args=(i,)) for i in range(100)]
     for t in threads:
@@ -355,7 +355,7 @@ def case_hundred(ctx, p):
     accepted = {k: json.loads(v[1])["job"] for k, v in results.items() if v[0] == 202}
     busy = [k for k, v in results.items() if v[0] == 503]
     other = {k: v[0] for k, v in results.items() if v[0] not in (202, 503)}
-    expect(not other, "100 students at once: statuses other than 202 and 503: %r" % other, p)
+    expect(not other, "100 students at once: statuses other than 202 and 503: %r" % {k: (v, results[k][1][:80]) for k, v in other.items()}, p)
     expect(20 <= len(accepted) <= 23, "100 students at once, a queue of 20: %d accepted" % len(accepted), p)
     expect(all(b"queue" in results[k][1] and "Retry-After" in results[k][2] for k in busy), "a 503 without the queue named or Retry-After", p)
     lost = [k for k, j in accepted.items() if not (s.wait_job(j, ctx.tokens[k], 300) or {}).get("verdict") == "fail"]
