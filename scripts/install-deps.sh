@@ -14,7 +14,15 @@ pkgs=(
   xvfb xauth
   fonts-dejavu-core
   clang-14 libclang-rt-14-dev
+  libcpp-httplib-dev chromium
 )
+# whitted serve's page is bundled at build time by esbuild (npm ci from
+# app/web/package-lock.json) and tested in headless Chromium: Node and npm
+# from Debian, unless a Node with its npm is already installed (NodeSource's
+# nodejs brings its own npm and conflicts with Debian's).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  pkgs+=(nodejs npm)
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
