@@ -3,7 +3,7 @@
 # command the docs give for it. tests/docs_images_test.sh runs it into a
 # temporary directory and compares the result with the committed pictures.
 #
-#   scripts/docs-images.sh [--out DIR] [--no-viewer] [--bench]
+#   scripts/docs-images.sh [--out DIR] [--no-viewer] [--bench] [--browser]
 #
 #   --out DIR     write there instead of docs/images (same layout)
 #   --no-viewer   leave out the viewer's window shots (they need Xvfb, and
@@ -11,6 +11,9 @@
 #   --bench       also measure the two benchmark plots (bench-seed.svg,
 #                 bench-scaling.svg): minutes of llvmpipe time, and the
 #                 times differ run to run, so they are not made by default
+#   --browser     also the screenshots of `whitted serve` (serve/*.png, for
+#                 docs/teaching.md): headless Chromium, whose fonts and
+#                 timings are its own, so they are not made by default either
 #
 # WHITTED (default build/bin/whitted) is the program. Run from anywhere.
 set -euo pipefail
@@ -18,12 +21,14 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/docs/images
 viewer=1
 bench=0
+browser=0
 while [ $# -gt 0 ]; do
     case $1 in
         --out) out=$2; shift 2 ;;
         --no-viewer) viewer=0; shift ;;
         --bench) bench=1; shift ;;
-        *) echo "docs-images.sh: unknown argument $1 (give --out DIR, --no-viewer or --bench)" >&2; exit 2 ;;
+        --browser) browser=1; shift ;;
+        *) echo "docs-images.sh: unknown argument $1 (give --out DIR, --no-viewer, --bench or --browser)" >&2; exit 2 ;;
     esac
 done
 whitted=${WHITTED:-$root/build/bin/whitted}
@@ -108,4 +113,12 @@ if [ "$bench" = 1 ]; then
         --min-weights 1/255 --specialize on --bvh on,off --frames 3 --warmup 1 --out "$work/scaling" >/dev/null
     cp "$work/scaling/scaling.svg" "$out/bench-scaling.svg"
 fi
+# docs/teaching.md, "A class in the browser": the page of whitted serve in
+# headless Chromium (puppeteer-core from the build's npm ci).
+if [ "$browser" = 1 ]; then
+    modules=${WHITTED_WEB_MODULES:-$(dirname "$(dirname "$whitted")")/web-npm/node_modules}
+    mkdir -p "$out/serve"
+    node "$root/tests/web/screenshots.mjs" --whitted "$whitted" --modules "$modules" --source "$root" --out "$out/serve"
+fi
 echo "docs-images.sh: wrote the pictures under $out"
+

@@ -6,12 +6,13 @@
 # llvmpipe's last bits, not for a change to the tracer (the error-bound
 # offset moved 0.3% of seed.png's pixels). The window shots (their panel
 # shows measured times) and the benchmark plots (measurements) are listed
-# and made by the script, but not compared. Usage: docs_images_test.sh SOURCE WHITTED
+# and made by the script, but not compared; nor are the browser's screenshots
+# (scripts/docs-images.sh --browser: Chromium's fonts and timings are its own). Usage: docs_images_test.sh SOURCE WHITTED
 set -u
 source=$1 whitted=$2
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/whitted-docs-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-not_compared="viewer.png viewer-cut-short.png course/viewer-course.png bench-seed.svg bench-scaling.svg"
+not_compared="viewer.png viewer-cut-short.png course/viewer-course.png bench-seed.svg bench-scaling.svg serve/exercise.png serve/check.png serve/gradebook.png"
 make() { WHITTED=$whitted "$source/scripts/docs-images.sh" --no-viewer --out "$tmp/made" >"$tmp/log" 2>&1; }
 # Once more when only LeakSanitizer's own tracer crashed at exit (asan preset, google/sanitizers#1353).
 make || { grep -q "LeakSanitizer has encountered a fatal error" "$tmp/log" && make; } || { cat "$tmp/log"; exit 1; }

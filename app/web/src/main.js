@@ -59,7 +59,7 @@ async function renderSignIn(bar) {
   }
   if (me) {
     bar.append(el('span', { id: 'who' }, me.role === 'teacher' ? 'signed in as the teacher' : `signed in as ${me.id}`),
-      me.role === 'teacher' ? el('a', { href: '#/teacher' }, 'gradebook') : null,
+      ...(me.role === 'teacher' ? [el('a', { href: '#/teacher' }, 'gradebook')] : []),
       el('button', { onclick: () => { sessionStorage.removeItem('whitted.token'); route(); } }, 'sign out'));
     return me;
   }
