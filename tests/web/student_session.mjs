@@ -23,7 +23,13 @@ try {
   await page.goto(`${server.url}/#/exercise/3`, { waitUntil: 'load' });
   // Stalls of the page while it compiles and draws: the longest gap between animation frames.
   await page.evaluate(() => {
-    window.__gaps = { worst: 0, last: performance.now() };
+    window.__gaps = { worst: 0, last: performance.now(), js: 0, jsLast: performance.now() };
+    // The page's own thread: a timer every 10 ms, late by how much.
+    setInterval(() => {
+      const t = performance.now();
+      window.__gaps.js = Math.max(window.__gaps.js, t - window.__gaps.jsLast);
+      window.__gaps.jsLast = t;
+    }, 10);
     const tick = () => {
       const t = performance.now();
       window.__gaps.worst = Math.max(window.__gaps.worst, t - window.__gaps.last);
@@ -39,8 +45,10 @@ try {
     compileMs: window.whitted.compileMs,
     frameMs: window.whitted.lastFrame.ms,
     longestBandMs: window.whitted.lastFrame.longestBandMs,
-    worstGapMs: window.__gaps.worst,
+    worstFrameGapMs: window.__gaps.worst,
+    worstTimerGapMs: window.__gaps.js,
     renderer: window.whitted.preview.renderer,
+    marks: window.whitted.marks, firstBand: window.whitted.firstBand,
   }));
   console.log('first frame:', JSON.stringify(first), 'wall', Date.now() - t0, 'ms');
   // The stub's picture: lit, varied, drawn by the browser.

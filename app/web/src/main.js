@@ -20,7 +20,7 @@ const el = (tag, attrs = {}, ...children) => {
 };
 
 // The test's and the curious user's window onto the page.
-const hooks = (window.whitted = { frames: 0, loadedAt: performance.now() });
+const hooks = (window.whitted = Object.assign(window.whitted || {}, { frames: 0, loadedAt: performance.now() }));
 
 let info = null;
 const token = () => sessionStorage.getItem('whitted.token') || '';
@@ -131,6 +131,7 @@ async function exercise(main, kind, key, me) {
   }
   const ex = r.data;
   hooks.exercise = ex;
+  hooks.marks.exercise = performance.now();
   const saved = localStorage.getItem(`whitted.source.${ex.id}`);
   const mine = me && me.submissions && me.submissions[String(ex.number)];
   let source = saved !== null ? saved : mine ? mine.source : ex.stub;
@@ -181,11 +182,15 @@ async function exercise(main, kind, key, me) {
     report);
   aa.value = state.aa;
 
+  // One preview (its worker and WebGL context) for the whole visit, started
+  // with the page: it gets ready while the exercise loads.
   let preview = null;
   try {
-    preview = new Preview(canvas, info.vertex_shader);
+    preview = sharedPreview();
     hooks.preview = preview;
     await preview.ready;
+    preview.attach(canvas);
+    hooks.marks.ready = performance.now();
   } catch (e) {
     status.textContent = 'no preview: ' + e.message;
     preview = null;
@@ -236,6 +241,7 @@ async function exercise(main, kind, key, me) {
     status.textContent = 'compiling...';
     const t0 = performance.now();
     const compiled = await preview.compile(program.text);
+    if (!hooks.marks.compiled) hooks.marks.compiled = performance.now();
     if (g !== generation) return;
     if (compiled.log) {
       const messages = mapLog(compiled.log, program.where);
@@ -395,9 +401,26 @@ async function route() {
   else home(main);
 }
 
+let preview = null;
+function sharedPreview() {
+  if (!preview) {
+    preview = new Preview();
+    preview.ready.catch(() => {});
+  }
+  return preview;
+}
+
 async function start() {
+  hooks.marks = { script: performance.now() };
+  try {
+    sharedPreview();  // its worker makes the WebGL context while the page loads
+  } catch (e) {
+    hooks.previewError = e.message;
+  }
   const r = await api('/api/info');
   info = r.data;
+  hooks.marks.info = performance.now();
+  if (preview) preview.init(info.vertex_shader);
   window.addEventListener('hashchange', route);
   await route();
 }

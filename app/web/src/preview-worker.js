@@ -1,13 +1,22 @@
 // The preview's worker: WebGL2 on an OffscreenCanvas (preview.js says why).
+// The context is made as soon as the worker starts, while the page still
+// loads its exercise; the vertex shader comes with 'init'.
 import { Renderer } from './preview.js';
 
-let renderer = null;
 const post = (m, transfer) => self.postMessage(m, transfer || []);
+let renderer = null;
+let failure = null;
+try {
+  renderer = new Renderer(post);
+} catch (err) {
+  failure = err.message || String(err);
+}
 self.onmessage = (e) => {
   const m = e.data;
   try {
     if (m.type === 'init') {
-      renderer = new Renderer(m.vertex, post);
+      if (failure) return post({ type: 'error', message: failure });
+      renderer.vertexSource = m.vertex;
       post({ type: 'ready', renderer: renderer.renderer });
     } else if (!renderer) {
       return;

@@ -11,6 +11,7 @@
 // a deep frame, and one long draw would trip the browser's GPU watchdog.
 
 const TARGET_MS = 30;
+const hooks = typeof window !== 'undefined' ? (window.whitted = window.whitted || {}) : {};
 
 // The host's to_8bit (app/core/image_io.cpp): lround(255 * min(c, 1)), 0 for c <= 0 or NaN.
 export function to8bit(c) {
@@ -20,14 +21,14 @@ export function to8bit(c) {
 
 // --- in the worker ------------------------------------------------------------------
 export class Renderer {
-  constructor(vertexSource, post) {
+  constructor(post) {
     this.post = post;
     const canvas = new OffscreenCanvas(1, 1);
     const gl = canvas.getContext('webgl2', { antialias: false, depth: false });
     if (!gl) throw new Error('this browser has no WebGL2: the preview needs it (Check still works)');
     this.gl = gl;
     if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('this browser cannot draw into float targets (EXT_color_buffer_float)');
-    this.vertexSource = vertexSource;
+    this.vertexSource = '';
     this.programs = new Map();  // id -> compiled
     this.vao = gl.createVertexArray();
     this.ubo = gl.createBuffer();
@@ -179,9 +180,10 @@ export class Renderer {
 
 // --- on the page ------------------------------------------------------------------------
 export class Preview {
-  constructor(canvas, vertexSource) {
-    this.canvas = canvas;
-    this.ctx2d = canvas.getContext('2d');
+  // The worker starts (and makes its context) at once; init() gives it the vertex shader.
+  constructor() {
+    this.canvas = null;
+    this.ctx2d = null;
     this.worker = new Worker('preview-worker.js');
     this.pending = new Map();
     this.nextId = 1;
@@ -207,7 +209,17 @@ export class Preview {
       };
       this.worker.onerror = (e) => reject(new Error(e.message || 'the preview worker failed'));
     });
+  }
+
+  init(vertexSource) {
     this.worker.postMessage({ type: 'init', vertex: vertexSource });
+  }
+
+  // The canvas the picture goes to (a page's own); the frame under way is dropped.
+  attach(canvas) {
+    this.canvas = canvas;
+    this.ctx2d = canvas.getContext('2d');
+    this.frame = null;
   }
 
   setPanorama(p) {
@@ -244,7 +256,8 @@ export class Preview {
 
   band(m) {
     const fr = this.frame;
-    if (!fr || m.frame !== fr.frame) return;
+    if (!fr || m.frame !== fr.frame || !this.ctx2d) return;
+    if (!hooks.firstBand) hooks.firstBand = performance.now();
     fr.pixels.set(m.pixels, m.y * fr.width * 4);
     const img = this.ctx2d.createImageData(fr.width, m.h);
     for (let i = 0, n = fr.width * m.h * 4; i < n; i += 4) {
