@@ -45,7 +45,7 @@ using Clock = std::chrono::steady_clock;
 // Limits of what a request may be (docs/cli.md, "whitted serve").
 constexpr std::size_t kMaxBody = 256u << 10;     // a request's body
 constexpr std::size_t kMaxSource = 128u << 10;   // a submitted shader
-constexpr std::size_t kMaxJobsKept = 512;        // finished checks remembered (open mode: with their images)
+constexpr std::size_t kMaxJobsKept = 256;        // finished checks remembered (open mode: with their images)
 constexpr int kHttpThreads = 48;                 // connections served at once
 constexpr time_t kReadTimeout = 5;               // seconds a request may take to arrive
 

@@ -4,6 +4,13 @@ import { spawn } from 'node:child_process';
 export function startServer(whitted, args = [], options = {}) {
   return new Promise((resolve, reject) => {
     const proc = spawn(whitted, ['serve', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'], ...options });
+    // A test that ends (or is ended by CTest's timeout) takes its server with it.
+    process.on('exit', () => proc.exitCode === null && proc.kill('SIGTERM'));
+    for (const sig of ['SIGINT', 'SIGTERM', 'SIGPIPE'])
+      process.on(sig, () => {
+        if (proc.exitCode === null) proc.kill('SIGTERM');
+        process.exit(1);
+      });
     let out = '';
     let err = '';
     const timer = setTimeout(() => reject(new Error('whitted serve did not start within 30 s:\n' + out + err)), 30000);
