@@ -366,7 +366,7 @@ async function exercise(main, kind, key, me) {
     }
     if (rep.probes && rep.probes.length)
       parts.push(el('h3', {}, 'Functions'), el('ul', { class: 'probes' }, rep.probes.map((p) => el('li', { class: p.pass ? 'pass' : 'fail' },
-        `${p.pass ? 'PASS' : 'FAIL'}  ${p.function}: ${p.cases - (p.failures || []).length} of ${p.cases} cases`,
+        `${p.pass ? 'PASS' : 'FAIL'}  ${p.function}: ` + (p.pass ? `all ${p.cases} cases right` : `${(p.failures || []).length} of ${p.cases} cases differ from the solution`),
         (p.failures || []).slice(0, 3).map((f) => el('div', { class: 'case' }, f.message))))));
     if (rep.views && rep.views.length) {
       parts.push(el('h3', {}, 'Views'));
