@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <netdb.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -459,6 +461,25 @@ private:
 
 thread_local std::string t_who;  // for the request's log line
 
+// Whether binding ADDR:PORT (without SO_REUSEPORT) fails because it is taken.
+bool port_in_use(const std::string& bind, int port) {
+    addrinfo hints{};
+    hints.ai_socktype = SOCK_STREAM;
+    hints.ai_flags = AI_NUMERICSERV | AI_PASSIVE;
+    addrinfo* found = nullptr;
+    if (::getaddrinfo(bind.c_str(), std::to_string(port).c_str(), &hints, &found) != 0 || !found) return false;
+    bool in_use = false;
+    const int fd = ::socket(found->ai_family, found->ai_socktype | SOCK_CLOEXEC, found->ai_protocol);
+    if (fd >= 0) {
+        const int yes = 1;
+        ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+        in_use = ::bind(fd, found->ai_addr, found->ai_addrlen) != 0 && errno == EADDRINUSE;
+        ::close(fd);
+    }
+    ::freeaddrinfo(found);
+    return in_use;
+}
+
 // cpp-httplib 0.11 listens with a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG,
 // fixed when Debian built the library): a class that presses Check at once
 // would see connections reset. Linux lets listen() be called again on the
@@ -798,6 +819,11 @@ int Server::run() {
         if (port_ <= 0) throw EnvironmentError("cannot listen on " + opt_.bind + " (is it this machine's address?)");
     } else {
         port_ = opt_.port;
+        // cpp-httplib binds with SO_REUSEPORT, so a second server on a port
+        // in use would share it without a word: ask the port first.
+        if (port_in_use(opt_.bind, opt_.port))
+            throw EnvironmentError("cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) +
+                                   ": the port is in use (another whitted serve?); try --port with another number, or --port 0 for any");
         if (!http.bind_to_port(opt_.bind, opt_.port))
             throw EnvironmentError("cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) +
                                    " (is another server on that port? try --port with another number, or --port 0 for any)");

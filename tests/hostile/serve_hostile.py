@@ -32,7 +32,8 @@ checks what the promises say:
   9. 100 students at once against a queue of 20: every answer is 202 or
      503 (Retry-After, the queue's size named); every accepted check ends
      with a verdict; the gradebook has exactly the accepted ones;
- 10. after all of it the server still answers and has not crashed.
+ 10. a second server on the same port is refused (status 3), not let share it;
+ 11. after all of it the server still answers and has not crashed.
 
 Exits 1 when a case fails, printing the case and what it broke.
 """
@@ -376,6 +377,11 @@ def case_log(ctx, p):
     expect(len(log) > 0, "the server logged nothing", p)
 
 
+def case_port_in_use(ctx, p):
+    r = subprocess.run([ctx.whitted, "serve", "--port", str(ctx.server.port)], capture_output=True, timeout=30)
+    expect(r.returncode == 3 and b"in use" in r.stderr, "a second server on the port: status %d %r, expected 3 and the port named in use" % (r.returncode, r.stderr[:120]), p)
+
+
 def case_alive(ctx, p):
     s = ctx.server
     st, data, _ = s.get("/api/info")
@@ -383,7 +389,7 @@ def case_alive(ctx, p):
 
 
 CASES = [case_traversal_paths, case_traversal_roster, case_include_outside, case_sizes, case_slow_bodies, case_malformed_json,
-         case_tokens, case_origins, case_rate, case_hundred, case_log, case_alive]
+         case_tokens, case_origins, case_rate, case_hundred, case_log, case_port_in_use, case_alive]
 
 
 def main():
