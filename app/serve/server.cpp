@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <netdb.h>
 
 #include <atomic>
@@ -836,17 +837,25 @@ int Server::run() {
               << ", " << opt_.jobs << (opt_.jobs == 1 ? " check" : " checks") << " at once, at most " << opt_.queue << " waiting)"
               << std::endl;
     std::thread checks([this] { dispatcher(); });
-    // SIGINT and SIGTERM: stop listening, let the running checks end.
-    static std::atomic<httplib::Server*> to_stop{nullptr};
-    to_stop = &http;
-    std::thread stopper([] {
-        sigset_t set;
-        sigemptyset(&set);
-        sigaddset(&set, SIGINT);
-        sigaddset(&set, SIGTERM);
-        int sig = 0;
-        sigwait(&set, &sig);
-        if (auto* s = to_stop.load()) s->stop();
+    // SIGINT and SIGTERM: stop listening, let the running checks end. The
+    // handler only writes a byte to a pipe (whatever thread the signal
+    // lands on: a sanitizer's runtime has threads of its own), and a thread
+    // that reads it stops the server.
+    static int stop_pipe[2] = {-1, -1};
+    if (::pipe2(stop_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot make a pipe for the signals");
+    struct sigaction sa {};
+    sa.sa_handler = [](int) {
+        const char c = 's';
+        [[maybe_unused]] const ssize_t n = ::write(stop_pipe[1], &c, 1);
+    };
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGTERM, &sa, nullptr);
+    std::thread stopper([&http] {
+        char c = 0;
+        while (::read(stop_pipe[0], &c, 1) < 0 && errno == EINTR) {
+        }
+        if (c == 's') http.stop();
     });
     const bool ok = http.listen_after_bind();
     {
@@ -855,7 +864,11 @@ int Server::run() {
         wake_.notify_all();
     }
     checks.join();
-    stopper.detach();
+    {
+        const char c = 'q';  // the stopper's read ends, if no signal came
+        [[maybe_unused]] const ssize_t n = ::write(stop_pipe[1], &c, 1);
+    }
+    stopper.join();
     if (class_mode()) write_gradebook();
     std::cout << "whitted serve: stopped (" << checks_done_ << " checks)" << std::endl;
     return ok ? 0 : static_cast<int>(ExitCode::Environment);
@@ -885,12 +898,6 @@ fs::path web_dir() {
 }
 
 int run_server(const ServeOptions& options) {
-    // The signals the stopper thread waits for, held in every thread.
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &set, nullptr);
     ::signal(SIGPIPE, SIG_IGN);
     Server server(options);
     return server.run();

@@ -33,7 +33,8 @@ checks what the promises say:
      503 (Retry-After, the queue's size named); every accepted check ends
      with a verdict; the gradebook has exactly the accepted ones;
  10. a second server on the same port is refused (status 3), not let share it;
- 11. after all of it the server still answers and has not crashed.
+ 11. after all of it the server still answers and has not crashed, and
+     SIGTERM stops it with status 0 (under ASan: with no report).
 
 Exits 1 when a case fails, printing the case and what it broke.
 """
@@ -441,6 +442,13 @@ def main():
                 print("ok   %s (%.1f s)" % (name, time.time() - t))
     finally:
         ctx.server.stop()
+        # SIGTERM stops it cleanly (status 0), with nothing a sanitizer would say.
+        log = open(ctx.server.log_path, "rb").read()
+        if ctx.server.proc.returncode != 0 or b"Sanitizer" in log or b"runtime error" in log:
+            failures += 1
+            print("FAIL stop: status %s after SIGTERM; the log's end:\n%s" % (ctx.server.proc.returncode, log[-2000:].decode(errors="replace")))
+        else:
+            print("ok   stop (status 0 after SIGTERM)")
         if not args.keep:
             shutil.rmtree(ctx.work, ignore_errors=True)
         else:
