@@ -66,6 +66,45 @@ try {
   check(stats.lit > 0.5, `the stub's picture is lit (${(stats.lit * 100).toFixed(1)}% of the pixels)`);
   await page.screenshot({ path: join(args.out, 'session-1-stub.png') });
 
+  // The viewer's controls: the depth slider, the aa grid, the orbit.
+  const frameAfter = async (action) => {
+    const n = await page.evaluate(() => window.whitted.frames);
+    await action();
+    await page.waitForFunction((n) => window.whitted.frames > n, { timeout: 120000 }, n);
+    return page.evaluate(() => {
+      const f = window.whitted.lastFrame;
+      let sum = 0;
+      for (let i = 0; i < f.pixels.length; i += 4) sum += f.pixels[i] + f.pixels[i + 1] + f.pixels[i + 2];
+      return { depth: f.depth, aa: f.aa, sum, camera: JSON.stringify(window.whitted.state.camera) };
+    });
+  };
+  const base = await frameAfter(() => page.evaluate(() => window.whitted.refresh()));
+  const deeper = await frameAfter(() => page.evaluate(() => {
+    const d = document.querySelector('#depth');
+    d.value = 2;
+    d.dispatchEvent(new Event('input'));
+  }));
+  check(deeper.depth === 2, `the depth slider redraws at depth 2 (${deeper.depth})`);
+  const smooth = await frameAfter(() => page.select('#aa', '2'));
+  check(smooth.aa === 2 && smooth.sum !== deeper.sum, `aa 2x2 redraws a different picture (${smooth.sum.toFixed(1)} against ${deeper.sum.toFixed(1)})`);
+  const box = await (await page.$('#picture')).boundingBox();
+  const turned = await frameAfter(async () => {
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 4 });
+    await page.mouse.up();
+  });
+  check(turned.camera !== smooth.camera && turned.sum !== smooth.sum, 'dragging the picture orbits the camera and redraws');
+  await page.click('#reset-camera');
+  await page.select('#aa', '1');
+  await frameAfter(() => page.evaluate(() => {
+    const d = document.querySelector('#depth');
+    d.value = 0;
+    d.dispatchEvent(new Event('input'));
+  }));
+  const back = await page.evaluate(() => JSON.stringify(window.whitted.state.camera));
+  check(back === base.camera, 'reset camera gives back the view\'s camera');
+
   // Type an error inside shadow_factor(): a name that does not exist.
   const lineOf = (text, needle) => text.split('\n').findIndex((l) => l.includes(needle)) + 1;
   const stub = await page.evaluate(() => window.whitted.editor.text());
