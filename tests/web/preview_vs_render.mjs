@@ -71,6 +71,16 @@ try {
     check(c.outside_neighbourhood <= 0.001, `depth ${depth}: ${(c.outside_neighbourhood * 100).toFixed(4)}% of the pixels outside the 3x3 window (at most 0.1%)`);
   }
   writeFileSync(join(args.out, 'preview-vs-render.json'), JSON.stringify(results, null, 1));
+  // Every exercise's stub, as shipped, compiles as GLSL ES and draws its first view.
+  const info = await (await fetch(`${server.url}/api/info`)).json();
+  for (const e of info.exercises) {
+    const p = await browser.newPage();
+    await p.goto(`${server.url}/#/exercise/${e.number}`, { waitUntil: 'load' });
+    await p.waitForFunction(() => window.whitted && (window.whitted.frames > 0 || window.whitted.compileFailed), { timeout: 180000 });
+    const r = await p.evaluate(() => ({ frames: window.whitted.frames, messages: window.whitted.messages || [] }));
+    check(r.frames > 0 && r.messages.length === 0, `exercise ${e.number}'s stub compiles in the browser and draws (${JSON.stringify(r.messages.slice(0, 2))})`);
+    await p.close();
+  }
 } catch (e) {
   console.error(e.message);
   status = 1;

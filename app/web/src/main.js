@@ -83,7 +83,7 @@ async function renderSignIn(bar) {
 // --- pages ----------------------------------------------------------------------
 function home(main) {
   main.append(el('h2', {}, 'Exercises'),
-    el('ol', { class: 'exercises' }, info.exercises.map((e) => el('li', {}, el('a', { href: `#/exercise/${e.number}` }, `${e.number}. ${e.title}`)))),
+    el("ul", { class: "exercises" }, info.exercises.map((e) => el("li", {}, el("a", { href: `#/exercise/${e.number}` }, `${e.number}. ${e.title}`)))),
     el('h2', {}, 'The tracer on the course\'s scenes'),
     el('ul', {}, info.scenes.map((s) => el('li', {}, el('a', { href: `#/scene/${s.name}` }, s.title)))),
     el('p', { class: 'muted' }, 'The picture is drawn by your browser (WebGL2) with the same shader library as whitted; Check runs the checker on the server, whose verdict counts.'));
