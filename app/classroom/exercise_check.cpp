@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <map>
 #include <regex>
@@ -186,42 +187,165 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
 
 }  // namespace
 
+// Where the student's own files (not the tracer's library) call `function`:
+// "file:line" for each, in the order they come.
+std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std::string& function) {
+    const std::regex call_re("(^|[^A-Za-z0-9_])" + function + "\\s*\\(");
+    std::error_code ec;
+    const std::filesystem::path library = std::filesystem::weakly_canonical(gl::shader_dir(), ec);
+    std::vector<std::string> out;
+    std::istringstream text(assembled.text);
+    bool block = false;
+    std::size_t k = 0;
+    for (std::string line; std::getline(text, line); ++k) {
+        // Comments out, /* */ across lines included.
+        std::string code;
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            if (block) {
+                if (line.compare(i, 2, "*/") == 0) block = false, ++i;
+                continue;
+            }
+            if (line.compare(i, 2, "//") == 0) break;
+            if (line.compare(i, 2, "/*") == 0) {
+                block = true, ++i;
+                continue;
+            }
+            code += line[i];
+        }
+        if (k >= assembled.lines.size() || !std::regex_search(code, call_re)) continue;
+        const gl::SourceLine& from = assembled.lines[k];
+        if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) continue;
+        const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
+        const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
+        const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
+        if (!ours) out.push_back(gl::display_path(name) + ":" + std::to_string(from.line));
+    }
+    return out;
+}
+
 void make_valid_utf8(nlohmann::json& j) {
     if (j.is_string()) j = valid_utf8(j.get<std::string>());
     else if (j.is_structured())
         for (auto& item : j) make_valid_utf8(item);
 }
 
-std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
-    std::vector<std::string> out;
-    int line = 1;
-    bool block = false, in_line_comment = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
+namespace {
+
+// The text with its comments blanked out (newlines kept, so offsets and
+// line numbers stay those of the file).
+std::string without_comments(const std::string& text) {
+    std::string code = text;
+    bool block = false, line_comment = false;
+    for (std::size_t i = 0; i < code.size(); ++i) {
         const char c = text[i], next = i + 1 < text.size() ? text[i + 1] : '\0';
         if (c == '\n') {
-            ++line;
-            in_line_comment = false;
+            line_comment = false;
             continue;
         }
-        if (in_line_comment) continue;
+        if (line_comment) {
+            code[i] = ' ';
+            continue;
+        }
         if (block) {
-            if (c == '*' && next == '/') block = false, ++i;
+            if (c == '*' && next == '/') block = false, code[i + 1] = ' ';
+            code[i] = ' ';
+            if (!block) ++i;
             continue;
         }
-        if (c == '/' && next == '/') {
-            in_line_comment = true;
-            continue;
-        }
-        if (c == '/' && next == '*') {
-            block = true;
+        if (c == '/' && (next == '/' || next == '*')) {
+            (next == '/' ? line_comment : block) = true;
+            code[i] = code[i + 1] = ' ';
             ++i;
-            continue;
         }
-        if (c == '%')
-            out.push_back(gl::display_path(file) + ":" + std::to_string(line) +
+    }
+    return code;
+}
+
+// Per offset: its line (1-based) and how many `{` are still open there, so
+// that a hostile file of a megabyte is scanned in linear time.
+struct CodeIndex {
+    std::vector<int> line, open;
+    explicit CodeIndex(const std::string& code) : line(code.size() + 1), open(code.size() + 1) {
+        int l = 1, o = 0;
+        for (std::size_t i = 0; i < code.size(); ++i) {
+            line[i] = l, open[i] = o;
+            if (code[i] == '\n') ++l;
+            if (code[i] == '{') ++o;
+            if (code[i] == '}') --o;
+        }
+        line[code.size()] = l, open[code.size()] = o;
+    }
+};
+
+bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Local variables declared without a value whose first use reads them:
+// `vec3 sum;` then `sum += ...`. A first use that writes (`sum = `, a
+// swizzle written), or that hands it to a function (an out parameter,
+// perhaps), ends the search without a word: only certain reads are named.
+void uninitialised_reads(const std::filesystem::path& file, const std::string& code, const CodeIndex& index,
+                         std::vector<std::string>& out) {
+    static const std::regex decl_re(
+        R"((^|[;{}(\s])((?:float|int|uint|bool|[biu]?vec[234]|mat[234])\s+)([A-Za-z_][A-Za-z0-9_]*)\s*;)");
+    // Bounded, for a hostile file: the first 500 declarations, each followed
+    // for 64 KiB at most.
+    int declarations = 0;
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), decl_re); it != std::sregex_iterator() && declarations < 500;
+         ++it, ++declarations) {
+        const std::size_t at = static_cast<std::size_t>(it->position(3));
+        if (index.open[at] <= 0) continue;  // only inside a function
+        const std::string name = (*it)[3].str();
+        int depth = 0;
+        for (std::size_t i = at + name.size(); i < code.size() && i < at + 65536; ++i) {
+            const char c = code[i];
+            if (c == '{') ++depth;
+            if (c == '}' && --depth < 0) break;  // the end of the declaring block
+            if (code.compare(i, name.size(), name) != 0 || (i > 0 && word_char(code[i - 1])) ||
+                (i + name.size() < code.size() && word_char(code[i + name.size()])))
+                continue;
+            std::size_t j = i + name.size();
+            while (j < code.size() && std::isspace(static_cast<unsigned char>(code[j]))) ++j;
+            std::size_t b = i;
+            while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+            const char before = b > 0 ? code[b - 1] : '\0';
+            if (before == '.') continue;  // another variable's member of that name (hit.t)
+            const auto op = [&](const char* o) { return code.compare(j, std::strlen(o), o) == 0; };
+            bool reads = op("+=") || op("-=") || op("*=") || op("/=") || op("++") || op("--") ||
+                         (b >= 2 && (code.compare(b - 2, 2, "++") == 0 || code.compare(b - 2, 2, "--") == 0));
+            if (!reads) {
+                if (op("=") && !op("==")) break;           // written first
+                if (op(".") || op("[")) break;             // a part of it: too hard to follow
+                if (before == '(' || before == ',') break; // an argument: an out parameter, perhaps
+                reads = true;                              // in an expression
+            }
+            out.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name +
+                          "` is read before it is given a value (declared at line " + std::to_string(index.line[at]) +
+                          " without one): GLSL leaves its value undefined; this driver gives 0, another GPU may not. "
+                          "Give it a value where you declare it");
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
+    std::vector<std::string> out;
+    const std::string code = without_comments(text);
+    const CodeIndex index(code);
+    for (std::size_t i = 0; i < code.size(); ++i)
+        if (code[i] == '%')
+            out.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) +
                           ": `%` is undefined in GLSL when an operand is negative: this driver forgives it, another GPU "
                           "may not. Where an operand can be negative (a board's cell at negative x or z), make both >= 0, "
                           "or take the parity with `& 1` or mod() on floats");
+    uninitialised_reads(file, code, index, out);
+    // A file of a thousand `%` gets twenty NOTEs and a count, not a thousand.
+    constexpr std::size_t kMaxNotes = 20;
+    if (out.size() > kMaxNotes) {
+        const std::size_t more = out.size() - kMaxNotes;
+        out.resize(kMaxNotes);
+        out.push_back(gl::display_path(file) + ": and " + std::to_string(more) + " more like these");
     }
     return out;
 }
@@ -272,10 +396,13 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     const std::size_t n_probes = exercise.probes.size();
     std::vector<RenderJob> solution_jobs, student_jobs;
     const std::filesystem::path probe_main = gl::shader_dir() / "exercises" / "probes" / "probe_main.glsl";
+    // The student's programs also flag a pow() outside its domain (lib/prelude.glsl).
+    static const std::string kUndefinedChecks = "#define WHITTED_UB_CHECKS 1\n";
     for (const auto& f : exercise.probes) {
         const Scene scene = probe_scene(f);
         solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}});
-        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root});
+        student_jobs.push_back(
+            {scene, student, exercise.switches, false, probe_defines(f) + kUndefinedChecks, {f.glsl, probe_main}, options.include_root});
     }
     // The views' programs end with a loop that tells whether the driver cut
     // any loop short (shaders/lib/main.glsl); the probes' always do.
@@ -283,7 +410,8 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, sentinel, {}, {}});
     for (const auto& alternative : exercise.alternatives)
         for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, sentinel, {}, {}});
-    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, sentinel, {}, options.include_root});
+    for (const auto& scene : scenes)
+        student_jobs.push_back({scene, student, exercise.switches, false, sentinel + kUndefinedChecks, {}, options.include_root});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
         if (k < n_probes) return "probe " + exercise.probes[k].name;
@@ -373,8 +501,33 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         report.problem = s.str();
         return report;
     }
-    for (std::size_t k = 0; k < n_probes; ++k)
+    // A pow() or atan() outside its domain: the student's programs give NaN
+    // there (lib/prelude.glsl), as some GPUs do, and note it. A result that
+    // the call does not reach passes; one it spoils gets this note first.
+    const auto undefined_note = [&](std::size_t k) -> std::string {
+        if (k >= rendered.undefined.size() || rendered.undefined[k].pixels == 0) return {};
+        const bool is_pow = (rendered.undefined[k].kinds & 1) != 0;
+        const std::string function = is_pow ? "pow" : "atan";
+        std::ostringstream s;
+        s << (is_pow ? "your code calls pow(x, y) with x < 0, or with x = 0 and y <= 0" : "your code calls atan(y, x) with x = y = 0")
+          << ", where GLSL leaves " << function
+          << "() undefined: GPUs differ there (one returns a number, another NaN), so the checker makes it NaN";
+        const std::vector<std::string> sites = call_sites(assembled, function);
+        if (!sites.empty()) {
+            s << " (your " << function << "() calls: ";
+            for (std::size_t i = 0; i < sites.size(); ++i) s << (i ? ", " : "") << sites[i];
+            s << ")";
+        }
+        s << (is_pow ? "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)"
+                     : "; test for that case first and give it its value yourself (straight up or down, u = 0.5)");
+        return s.str();
+    };
+    for (std::size_t k = 0; k < n_probes; ++k) {
         report.probes.push_back(judge_probe(exercise.probes[k], solutions.images[k], rendered.images[k]));
+        const std::string note = undefined_note(k);
+        if (!note.empty())
+            for (auto& f : report.probes.back().failures) f.message += " (" + note + ")";
+    }
 
     const std::size_t n_views = exercise.views.size();
     for (std::size_t v = 0; v < n_views; ++v) {
@@ -435,6 +588,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                 r.hint = "check the primary ray: ndc.x = 2 x / W - 1 along cam_right (x runs to the right)";
             }
         }
+        if (const std::string note = undefined_note(n_probes + v); !r.pass && !note.empty()) r.hint = note + "; " + r.hint;
         if (options.out) {
             const std::string base = view.name;
             write_image(yours, *options.out, base + "-yours.png");

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <sstream>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -76,6 +77,8 @@ bool read_raw(const fs::path& file, Image& image) {
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
             write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
             write_text(dir / ("job_" + std::to_string(k) + ".cut"), std::to_string(frame.truncated_pixels));
+            write_text(dir / ("job_" + std::to_string(k) + ".ub"),
+                       std::to_string(frame.undefined.pixels) + " " + std::to_string(frame.undefined.kinds));
         }
     } catch (const std::exception& e) {
         write_text(dir / "error.txt", e.what());
@@ -101,7 +104,7 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     std::vector<int> slots;
     for (const char* name : {"progress", "timeout", "error.txt"}) slots.push_back(remove_on_signal(dir / name));
     for (std::size_t k = 0; k < jobs.size(); ++k)
-        for (const char* ext : {".raw", ".cut"}) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ext)));
+        for (const char* ext : {".raw", ".cut", ".ub"}) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ext)));
     slots.push_back(remove_on_signal(dir, /*directory=*/true));
     struct Forget {
         std::vector<int>& slots;
@@ -159,6 +162,10 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
             result.images.push_back(std::move(image));
             const std::string cut = read_text(dir / ("job_" + std::to_string(k) + ".cut"));
             result.cut_short.push_back(cut.empty() ? 0 : std::stoul(cut));
+            std::istringstream ub(read_text(dir / ("job_" + std::to_string(k) + ".ub")));
+            gl::UndefinedFlags flags;
+            ub >> flags.pixels >> flags.kinds;
+            result.undefined.push_back(flags);
         }
     }
     std::error_code ec;

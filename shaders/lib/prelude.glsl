@@ -10,13 +10,52 @@
 // no code calls it (Mesa refuses to link a call to an undefined function
 // even where it is never reached). A stage's own helpers (the closest hit's per-sphere step, say) get
 // no prototype: no other stage calls them.
-// Each prototype sits under the same feature test as its definition.
+// Each prototype sits under the same feature test as its definition. The
+// stages a student calls (the board, the inner surface, the panorama) are
+// defined in every program and answer "none" in a scene without the
+// feature, so an exercise's code needs no HAS_* test of its own.
 #ifndef WHITTED_PRELUDE
 #define WHITTED_PRELUDE 1
 
 #include "scene.glsl"        // the scene's uniform block, Material, Sphere, Light
 #include "ray.glsl"          // Ray, Hit, offsets
 #include "stats.glsl"        // ray counters (render --stats)
+
+#ifdef WHITTED_UB_CHECKS
+// The checker's, in a student's programs only: pow(x, y) is undefined in
+// GLSL for x < 0, and for x = 0 with y <= 0; atan(y, x) for x = y = 0. One
+// driver returns a number there, another NaN, so a file that passes here
+// could break on the student's GPU. Every pow() and atan() after this point
+// goes through these, which give NaN there (as some GPUs do: a result that
+// never uses the value is unharmed) and note the call; main() tells the
+// checker (alpha 2 + the bits, lib/main.glsl), which names it in the hint.
+const int WHITTED_UNDEFINED_POW = 1;
+const int WHITTED_UNDEFINED_ATAN = 2;
+int whitted_undefined = 0;
+float whitted_nan() { return uintBitsToFloat(0x7fc00000u); }
+float whitted_pow(float x, float y) {
+    if (!(x < 0.0 || (x == 0.0 && y <= 0.0))) return pow(x, y);
+    whitted_undefined |= WHITTED_UNDEFINED_POW;
+    return whitted_nan();
+}
+vec2 whitted_pow(vec2 x, vec2 y) { return vec2(whitted_pow(x.x, y.x), whitted_pow(x.y, y.y)); }
+vec3 whitted_pow(vec3 x, vec3 y) { return vec3(whitted_pow(x.xy, y.xy), whitted_pow(x.z, y.z)); }
+vec4 whitted_pow(vec4 x, vec4 y) { return vec4(whitted_pow(x.xy, y.xy), whitted_pow(x.zw, y.zw)); }
+float whitted_atan(float y_over_x) { return atan(y_over_x); }
+float whitted_atan(float y, float x) {
+    if (!(x == 0.0 && y == 0.0)) return atan(y, x);
+    whitted_undefined |= WHITTED_UNDEFINED_ATAN;
+    return whitted_nan();
+}
+vec2 whitted_atan(vec2 y_over_x) { return atan(y_over_x); }
+vec3 whitted_atan(vec3 y_over_x) { return atan(y_over_x); }
+vec4 whitted_atan(vec4 y_over_x) { return atan(y_over_x); }
+vec2 whitted_atan(vec2 y, vec2 x) { return vec2(whitted_atan(y.x, x.x), whitted_atan(y.y, x.y)); }
+vec3 whitted_atan(vec3 y, vec3 x) { return vec3(whitted_atan(y.xy, x.xy), whitted_atan(y.z, x.z)); }
+vec4 whitted_atan(vec4 y, vec4 x) { return vec4(whitted_atan(y.xy, x.xy), whitted_atan(y.zw, x.zw)); }
+#define pow whitted_pow
+#define atan whitted_atan
+#endif
 
 // lib/sphere.glsl (exercise 1)
 bool sphere_roots(Ray ray, vec3 center, float radius,
@@ -29,16 +68,12 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
 int sphere_crossings(Ray ray, vec3 center, float radius, float t_max);
 
 // lib/checker.glsl (exercise 4)
-#if HAS_CHECKER
 int checker_material(vec3 p);
 bool hit_checker(Ray ray, float t_max, out float t, out vec3 p);
-#endif
 
 // lib/shell.glsl (exercise 7)
-#if HAS_SHELLS
 bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit);
 int inner_crossings(Ray ray, Sphere s, float dist);
-#endif
 
 // lib/bvh.glsl
 #if USE_BVH
@@ -57,9 +92,7 @@ bool shadow_through(Ray ray, Sphere sp, float dist, inout vec3 s);
 vec3 shadow_factor(Ray ray, float dist);
 
 // lib/panorama.glsl
-#if HAS_PANORAMA
 vec3 panorama_texels(vec2 uv);
-#endif
 
 // lib/environment.glsl (exercise 4)
 vec3 environment(vec3 d);
