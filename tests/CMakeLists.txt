@@ -136,7 +136,7 @@ foreach(set independent independent2)
   add_test(NAME exercise.${set}
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/independent-check.py --set ${set} --regression
                    --whitted $<TARGET_FILE:whitted> --jobs 2)
-  set_tests_properties(exercise.${set} PROPERTIES LABELS gl TIMEOUT 1500 PROCESSORS 2)
+  set_tests_properties(exercise.${set} PROPERTIES LABELS gl TIMEOUT 1500 COST 1000)
 endforeach()
 
 # Issue 15: cmake --install into a temporary prefix; the installed whitted
