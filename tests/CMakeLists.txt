@@ -159,7 +159,7 @@ foreach(web student_session preview_vs_render class_of_30)
            COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${web}.mjs --whitted $<TARGET_FILE:whitted>
                    --modules ${WEB_MODULES} --source ${PROJECT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/web-${web}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(web.${web} PROPERTIES LABELS "gl;web" TIMEOUT 900)
+  set_tests_properties(web.${web} PROPERTIES LABELS "gl;web" TIMEOUT 900 COST 800)
 endforeach()
 add_test(NAME hostile.serve
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/serve_hostile.py

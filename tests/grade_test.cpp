@@ -247,7 +247,7 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     EXPECT_TRUE(std::regex_search(r.out, std::regex("\n02-phong +0/2\n"))) << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("\nbob +0/2\n"))) << r.out;
     EXPECT_TRUE(contains(r.out, "does not compile")) << r.out;
-    EXPECT_TRUE(contains(r.out, "report: " + (out / "students" / "bob" / "02-phong" / "report.txt").string())) << r.out;
+    EXPECT_TRUE(contains(r.out, "report: " + shown(out / "students" / "bob" / "02-phong" / "report.txt"))) << r.out;
     EXPECT_TRUE(contains(r.out, "not graded (3):")) << r.out;
     EXPECT_TRUE(contains(r.out, "3 students (2 with a graded row); 7 entries: 4 graded (1 passed, 3 failed, 0 errors), 3 skipped")) << r.out;
     EXPECT_TRUE(processes_mentioning(dir.string()).empty());
