@@ -188,41 +188,6 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
 
 }  // namespace
 
-// Where the student's own files (not the tracer's library) call `function`:
-// "file:line" for each, in the order they come.
-std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std::string& function) {
-    const std::regex call_re("(^|[^A-Za-z0-9_])" + function + "\\s*\\(");
-    std::error_code ec;
-    const std::filesystem::path library = std::filesystem::weakly_canonical(gl::shader_dir(), ec);
-    std::vector<std::string> out;
-    std::istringstream text(assembled.text);
-    bool block = false;
-    std::size_t k = 0;
-    for (std::string line; std::getline(text, line); ++k) {
-        // Comments out, /* */ across lines included.
-        std::string code;
-        for (std::size_t i = 0; i < line.size(); ++i) {
-            if (block) {
-                if (line.compare(i, 2, "*/") == 0) block = false, ++i;
-                continue;
-            }
-            if (line.compare(i, 2, "//") == 0) break;
-            if (line.compare(i, 2, "/*") == 0) {
-                block = true, ++i;
-                continue;
-            }
-            code += line[i];
-        }
-        if (k >= assembled.lines.size() || !std::regex_search(code, call_re)) continue;
-        const gl::SourceLine& from = assembled.lines[k];
-        if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) continue;
-        const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
-        const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
-        const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
-        if (!ours) out.push_back(gl::display_path(name) + ":" + std::to_string(from.line));
-    }
-    return out;
-}
 
 void make_valid_utf8(nlohmann::json& j) {
     if (j.is_string()) j = valid_utf8(j.get<std::string>());
@@ -329,6 +294,27 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
 }
 
 }  // namespace
+
+// Where the student's own files (not the tracer's library) call `function`:
+// "file:line" for each, in the order they come.
+std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std::string& function) {
+    const std::regex call_re("(^|[^A-Za-z0-9_])" + function + "\\s*\\(");
+    std::error_code ec;
+    const std::filesystem::path library = std::filesystem::weakly_canonical(gl::shader_dir(), ec);
+    std::vector<std::string> out;
+    std::istringstream text(without_comments(assembled.text));
+    std::size_t k = 0;
+    for (std::string code; std::getline(text, code); ++k) {
+        if (k >= assembled.lines.size() || !std::regex_search(code, call_re)) continue;
+        const gl::SourceLine& from = assembled.lines[k];
+        if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) continue;
+        const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
+        const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
+        const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
+        if (!ours) out.push_back(gl::display_path(name) + ":" + std::to_string(from.line));
+    }
+    return out;
+}
 
 std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
     std::vector<std::string> out;
