@@ -212,10 +212,10 @@ TEST(CaseCounts, TheHintIsTheMostSpecificFailingCase) {
     EXPECT_EQ(report["first_hint"], expected);
 }
 
-// Every formula that exercises.md says passes has a right submission written
-// with it (tagged "alternative" in submissions.json, which the Submissions
-// tests require to PASS): a stated alternative that no file exercises could
-// fail a student unseen.
+// Every formula that exercises.md says passes has a right file written with
+// it (tagged "alternative" in submissions.json or an independent set's
+// cases.json, whose tests require it to PASS): a stated alternative that no
+// file exercises could fail a student unseen.
 TEST(StatedAlternatives, EachFormulaTheGuideAllowsHasARightSubmission) {
     const auto squeeze = [](const std::string& text) {
         std::string out;
@@ -237,9 +237,16 @@ TEST(StatedAlternatives, EachFormulaTheGuideAllowsHasARightSubmission) {
         "`0.5 − asin(d.y) / π`",
         "`error = 1e-6 * length(p)`",
     };
+    // The project's submissions (exercise.Submissions) and the two
+    // independent sets (exercise.independent, exercise.independent2) each
+    // require a right file's PASS.
     std::map<std::string, int> right;
-    const json list = read_json(kSource / "tests" / "exercises" / "submissions.json");
-    for (const auto& s : list["submissions"]) {
+    json files = read_json(kSource / "tests" / "exercises" / "submissions.json")["submissions"];
+    for (const char* set : {"independent", "independent2"}) {
+        const json cases = read_json(kSource / "tests" / "exercises" / set / "cases.json");
+        for (const auto& c : cases["cases"]) files.push_back(c);
+    }
+    for (const auto& s : files) {
         if (!s.contains("alternative")) continue;
         const std::string phrase = s["alternative"];
         EXPECT_EQ(s["verdict"], "pass") << s["file"] << " is tagged with a stated alternative but expected to fail";
