@@ -27,10 +27,9 @@ void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout SurfaceRoot near
     // A student's hit_inner_surface() (exercise 7) writes `hit` whole.
     if (hit_inner_surface(ray, s, hit)) nearest.pending = false;
 #else
-    // What lib/shell.glsl's hit_inner_surface() does, but kept as a root
-    // like the outer surface: one Hit made a ray instead of two
-    // (docs/benchmark.md, "What the shaders' fast paths cost").
-    if (s.inner_radius > 0.0 && sphere_surface_root(ray, s.center, s.inner_radius, hit.t, t, rel)) {
+    // lib/shell.glsl's inner_surface_root(), the first half of its
+    // hit_inner_surface(): the Hit waits, as the outer surface's does.
+    if (inner_surface_root(ray, s, hit.t, t, rel)) {
         hit.t = t;
         nearest = SurfaceRoot(true, s.center, s.inner_radius, s.material, rel, true);
     }
@@ -38,13 +37,10 @@ void closest_sphere_hit(Ray ray, Sphere s, inout Hit hit, inout SurfaceRoot near
 #endif
 }
 
-// Makes the Hit of the surface that stayed nearest.
+// Makes the Hit of the surface that stayed nearest (the second half of
+// hit_inner_surface() for an inner surface).
 void finish_sphere_hit(Ray ray, SurfaceRoot nearest, inout Hit hit) {
-    vec3 p, n;
-    float error;
-    sphere_surface_hit(ray, nearest.center, nearest.radius, hit.t, nearest.rel, p, n, error);
-    float ior = material_at(nearest.material).ior;
-    hit = Hit(hit.t, p, n, nearest.material, nearest.inner ? ior : 1.0, nearest.inner ? 1.0 : ior, error);
+    hit = sphere_root_hit(ray, nearest.center, nearest.radius, nearest.material, nearest.inner, hit.t, nearest.rel);
 }
 
 #if USE_BVH

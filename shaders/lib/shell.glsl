@@ -4,23 +4,27 @@
 
 #ifndef WHITTED_OWN_SHELL  // an exercise's file may bring its own (whitted.frag.glsl)
 
-// The inner surface of sphere s as a candidate closest hit: replaces `hit`
-// (and returns true) when it is nearer than hit.t. Its normal points away
-// from the centre, into the material, so the index on the side Ng points to
-// is the material's and the index inside is air's. (The tracer's own
-// closest_sphere_hit() does the same with the root alone and makes the Hit
-// once per ray, lib/closest_hit.glsl; it calls this stage when an
-// exercise's file brings it.)
-bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
+// The nearest root of the inner surface of s with t in (t_err, t_max), or
+// false (a solid sphere has none). closest_hit() keeps this root like an
+// outer surface's and makes the Hit once per ray, for the surface that
+// stays nearest; hit_inner_surface() is this root and its Hit together, so
+// the probes and the pictures run the same code.
+bool inner_surface_root(Ray ray, Sphere s, float t_max, out float t, out vec3 rel) {
 #if !HAS_SHELLS
     return false;  // no sphere of this scene is hollow
 #endif
-    float inner = s.inner_radius;
-    float t, error;
-    vec3 p, n;
-    if (inner <= 0.0 || !hit_sphere_surface(ray, s.center, inner, hit.t, t, p, n, error)) return false;
-    int m = s.material;
-    hit = Hit(t, p, n, m, material_at(m).ior, 1.0, error);
+    return s.inner_radius > 0.0 && sphere_surface_root(ray, s.center, s.inner_radius, t_max, t, rel);
+}
+
+// The inner surface of sphere s as a candidate closest hit: replaces `hit`
+// (and returns true) when it is nearer than hit.t. Its normal points away
+// from the centre, into the material, so the index on the side Ng points to
+// is the material's and the index inside is air's.
+bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
+    float t;
+    vec3 rel;
+    if (!inner_surface_root(ray, s, hit.t, t, rel)) return false;
+    hit = sphere_root_hit(ray, s.center, s.inner_radius, s.material, true, t, rel);
     return true;
 }
 

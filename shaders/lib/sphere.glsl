@@ -84,6 +84,18 @@ void sphere_surface_hit(Ray ray, vec3 center, float radius, float t, vec3 rel, o
 #endif
 }
 
+// The Hit of one sphere surface from its root: an outer surface has air
+// outside and the material inside; a hollow sphere's inner surface
+// (lib/shell.glsl) the material on the side its normal points to and air
+// inside.
+Hit sphere_root_hit(Ray ray, vec3 center, float radius, int material, bool inner, float t, vec3 rel) {
+    vec3 p, n;
+    float error;
+    sphere_surface_hit(ray, center, radius, t, rel, p, n, error);
+    float ior = material_at(material).ior;
+    return Hit(t, p, n, material, inner ? ior : 1.0, inner ? 1.0 : ior, error);
+}
+
 // WHITTED_OWN_SPHERE: an exercise's file brings its own hit_sphere_surface()
 // (exercise 1); sphere_roots(), the two functions above (the tracer's closest
 // hit uses them) and sphere_crossings(), which the shadows use, stay the
