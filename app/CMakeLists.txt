@@ -9,6 +9,7 @@ add_library(whitted_core STATIC
   core/printable.cpp
   core/edit_distance.cpp
   core/number_text.cpp
+  core/glsl_text.cpp
   core/progress.cpp
   core/json_file.cpp
   core/scene_loader.cpp
@@ -45,6 +46,7 @@ add_library(whitted_gl STATIC
   gl/context_egl.cpp
   gl/context_osmesa.cpp
   gl/shader_source.cpp
+  gl/index_checks.cpp
   gl/program.cpp
   gl/program_features.cpp
   gl/scene_upload.cpp

@@ -461,6 +461,36 @@ TEST(CheckProblems, AMissingOwnDefineIsNamedAsSuch) {
     EXPECT_TRUE(contains(hint, "put it back above the #include line")) << hint;
 }
 
+// Undefined behaviour that llvmpipe forgives, certain to be reached, fails
+// though every probe and view agrees: a stack indexed one past its end (the
+// checker's programs check the student's indices) and a sum read before it
+// has a value.
+TEST(CheckProblems, UndefinedBehaviourThatThisDriverForgivesFails) {
+    TempDir dir;
+    const fs::path sets = kSource / "tests" / "exercises" / "independent2";
+    Result r = check(dir, {"5", (sets / "05" / "wrong-one-based-stack.glsl").string(), "--json"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    json j = json::parse(r.out);
+    EXPECT_EQ(j["failing"], "undefined") << r.out;
+    ASSERT_EQ(j["undefined"].size(), 1u) << r.out;
+    std::string u = j["undefined"][0];
+    EXPECT_TRUE(contains(u, "wrong-one-based-stack.glsl: an index outside one of your arrays, in probe trace")) << u;
+    EXPECT_TRUE(contains(u, "your arrays: `origins` (line 40)")) << u;
+    r = check(dir, {"8", (sets / "08" / "wrong-uninitialised-sum.glsl").string(), "--json"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    j = json::parse(r.out);
+    EXPECT_EQ(j["failing"], "undefined") << r.out;
+    ASSERT_EQ(j["undefined"].size(), 1u) << r.out;
+    u = j["undefined"][0];
+    EXPECT_TRUE(contains(u, "wrong-uninitialised-sum.glsl:41: `sum` is read before it is given a value (declared at line 38")) << u;
+    for (const auto& p : j["probes"]) EXPECT_TRUE(p["pass"].get<bool>()) << r.out;
+    for (const auto& v : j["views"]) EXPECT_TRUE(v["pass"].get<bool>()) << r.out;
+    // The text report says it as a FAIL line and a hint.
+    r = check(dir, {"8", (sets / "08" / "wrong-uninitialised-sum.glsl").string()});
+    EXPECT_TRUE(contains(r.out, "FAIL  undefined        ")) << r.out;
+    EXPECT_TRUE(contains(r.out, "hint: every probe and view agrees on this driver, but your code does what GLSL leaves undefined")) << r.out;
+}
+
 // A right shadow_factor() (the tracer's own) with a loop of 70,000 turns
 // left in it: llvmpipe stops a pixel's loops after 65535 turns in all, so
 // its values are not the code's. The check says so, never "wrong shadows".

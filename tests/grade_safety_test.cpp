@@ -28,6 +28,7 @@
 #include "core/input_file.hpp"
 #include "core/output_tree.hpp"
 #include "core/printable.hpp"
+#include "gl/index_checks.hpp"
 #include "gl/shader_source.hpp"
 #include "temp_dir.hpp"
 
@@ -537,36 +538,61 @@ TEST(Walk, AnUnreadableFolderIsARowAndTheOthersAreGraded) {
 // Undefined behaviour that llvmpipe forgives is named, in code, never in
 // comments, at its line.
 TEST(Lint, EveryPercentInCodeIsNamedAtItsLine) {
+    using whitted::classroom::undefined_behaviour;
     const std::string text = "// a % in a comment\nint a = c % 2;\n/* and % here\n % */ int b = (x + y) %2;\nint c = 7;\n";
-    const auto w = whitted::classroom::undefined_behaviour_warnings("mine.glsl", text);
+    const auto w = undefined_behaviour("mine.glsl", text).notes;
     ASSERT_EQ(w.size(), 2u);
     EXPECT_EQ(w[0].rfind("mine.glsl:2: `%` is undefined in GLSL when an operand is negative", 0), 0u) << w[0];
     EXPECT_EQ(w[1].rfind("mine.glsl:4: ", 0), 0u) << w[1];
-    EXPECT_TRUE(whitted::classroom::undefined_behaviour_warnings("mine.glsl", "int p = c & 1; // %\n").empty());
+    EXPECT_TRUE(undefined_behaviour("mine.glsl", text).errors.empty());
+    EXPECT_TRUE(undefined_behaviour("mine.glsl", "int p = c & 1; // %\n").notes.empty());
 }
 
-// A local read before it is given a value is named where it is read; a
+// A local read before it is given a value on every path to the read fails
+// the check, named where it is read; a read under a condition is a NOTE; a
 // write, a swizzle or an argument (an out parameter) first says nothing.
 TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
-    using whitted::classroom::undefined_behaviour_warnings;
-    const auto one = [](const std::string& body) { return undefined_behaviour_warnings("mine.glsl", "void f() {\n" + body + "}\n"); };
+    using whitted::classroom::undefined_behaviour;
+    const auto one = [](const std::string& body) { return undefined_behaviour("mine.glsl", "void f() {\n" + body + "}\n"); };
     for (const char* read : {"    vec3 sum;\n    sum += c;\n", "    int n;\n    n++;\n", "    float x;\n    return x;\n",
-                             "    float x;\n    y = 2.0 * x;\n", "    int k;\n    ++k;\n"}) {
-        const auto w = one(read);
-        ASSERT_EQ(w.size(), 1u) << read;
-        EXPECT_EQ(w[0].rfind("mine.glsl:3: `", 0), 0u) << w[0];
-        EXPECT_TRUE(contains(w[0], "is read before it is given a value (declared at line 2")) << w[0];
+                             "    float x;\n    y = 2.0 * x;\n", "    int k;\n    ++k;\n",
+                             "    vec3 sum;\n    for (int a = 0; a < aa; ++a) {\n        sum += s(a);\n    }\n",
+                             "    vec3 sum;\n    for (int a = 0; a < aa; ++a) sum += s(a);\n",
+                             "    float p;\n    while (k < 4) { { q = p + 1.0; } p = q; }\n",
+                             "    vec3 sum;\n    if (ok) {\n        t = 1.0;\n    }\n    sum *= 2.0;\n"}) {
+        const auto u = one(read);
+        ASSERT_EQ(u.errors.size(), 1u) << read;
+        EXPECT_TRUE(u.notes.empty()) << read;
+        EXPECT_EQ(u.errors[0].rfind("mine.glsl:", 0), 0u) << u.errors[0];
+        EXPECT_TRUE(contains(u.errors[0], "is read before it is given a value (declared at line 2")) << u.errors[0];
+    }
+    EXPECT_EQ(one("    vec3 sum;\n    sum += c;\n").errors[0].rfind("mine.glsl:3: `sum` ", 0), 0u);
+    EXPECT_EQ(one("    vec3 sum;\n    if (ok) {\n        t = 1.0;\n    }\n    sum *= 2.0;\n").errors[0].rfind("mine.glsl:6: ", 0), 0u);
+    // Under a condition: it may run after a write (a loop's later turn), so a NOTE.
+    for (const char* maybe : {"    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i > 0) q += p;\n        p = q;\n    }\n",
+                              "    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i > 0) {\n            q += p;\n        }\n        p = q;\n    }\n",
+                              "    float p;\n    for (int i = 0; i < 4; ++i) {\n        q = i > 0 ? p : 0.0;\n        p = q;\n    }\n",
+                              "    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i > 0 && p > q) break;\n        p = q;\n    }\n",
+                              "    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i == 0) q = 1.0; else q += p;\n        p = q;\n    }\n",
+                              "    float p;\n    switch (i) {\n    case 1: q = p; break;\n    }\n"}) {
+        const auto u = one(maybe);
+        EXPECT_TRUE(u.errors.empty()) << maybe << (u.errors.empty() ? "" : u.errors[0]);
+        ASSERT_EQ(u.notes.size(), 1u) << maybe;
+        EXPECT_TRUE(contains(u.notes[0], "may be read before it is given a value")) << u.notes[0];
     }
     for (const char* fine : {"    vec3 sum;\n    sum = vec3(0.0);\n    sum += c;\n", "    float t;\n    vec3 p;\n    hit(ray, 1.0, t, p);\n",
                              "    vec3 v;\n    v.x = 1.0;\n", "    float a = 0.0;\n    a += 1.0;\n", "    // float x;\n    x += 1;\n",
-                             "    float t;\n    if (hit(ray, t)) return t;\n", "    float t;\n    if (a < hit.t) t = a;\n"})
-        EXPECT_TRUE(one(fine).empty()) << fine;
+                             "    float t;\n    if (hit(ray, t)) return t;\n", "    float t;\n    if (a < hit.t) t = a;\n"}) {
+        const auto u = one(fine);
+        EXPECT_TRUE(u.errors.empty() && u.notes.empty()) << fine;
+    }
     // Globals are not followed (the stubs declare their stacks there).
-    EXPECT_TRUE(undefined_behaviour_warnings("mine.glsl", "int top;\nvoid f() { top += 1; }\n").empty());
+    const auto global = undefined_behaviour("mine.glsl", "int top;\nvoid f() { top += 1; }\n");
+    EXPECT_TRUE(global.errors.empty() && global.notes.empty());
 }
 
 // No right solution of the project's three sets, nor a reference solution,
-// gets a NOTE for a read before a value: the lint names only certain reads.
+// is told of a read before a value: the lint names only reads.
 TEST(Lint, NoRightSolutionIsToldOfAnUninitialisedRead) {
     const fs::path source = WHITTED_SOURCE_DIR;
     std::vector<fs::path> files;
@@ -579,22 +605,71 @@ TEST(Lint, NoRightSolutionIsToldOfAnUninitialisedRead) {
     for (const auto& f : files) {
         std::ifstream in(f);
         const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        for (const auto& w : whitted::classroom::undefined_behaviour_warnings(f.filename(), text))
-            EXPECT_FALSE(contains(w, "before it is given a value")) << f << ": " << w;
+        const auto u = whitted::classroom::undefined_behaviour(f.filename(), text);
+        EXPECT_TRUE(u.errors.empty()) << f << ": " << u.errors.front();
+        for (const auto& w : u.notes) EXPECT_FALSE(contains(w, "before it is given a value")) << f << ": " << w;
     }
 }
 
 // A hostile file (a megabyte of declarations and `%`) is scanned in linear
-// time and gets a bounded list.
+// time and gets bounded lists.
 TEST(Lint, AHugeFileGetsABoundedListQuickly) {
     std::string text = "void f() {\n";
     while (text.size() < (1u << 20)) text += "    float a; a += 1.0; int b = c % 2;\n";
     text += "}\n";
     const auto start = std::chrono::steady_clock::now();
-    const auto w = whitted::classroom::undefined_behaviour_warnings("big.glsl", text);
+    const auto u = whitted::classroom::undefined_behaviour("big.glsl", text);
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
-    ASSERT_EQ(w.size(), 21u);
-    EXPECT_TRUE(contains(w.back(), "more like these")) << w.back();
+    ASSERT_EQ(u.notes.size(), 21u);
+    EXPECT_TRUE(contains(u.notes.back(), "more like these")) << u.notes.back();
+    ASSERT_EQ(u.errors.size(), 21u);
+    EXPECT_TRUE(contains(u.errors.back(), "more like these")) << u.errors.back();
+}
+
+// The checker's programs check every index into an array the student's
+// lines declare, on the line it was on; declarations, members, comments,
+// other arrays and the library's lines are left alone.
+TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
+    TempDir tmp;
+    const std::vector<std::string> in = {
+        "vec3 stack[4];",
+        "int idx[3], top = 0;",
+        "void f(float a[2]) {",
+        "    stack[top] = vec3(1.0);",
+        "    float w[2] = float[2](1.0, 2.0);",
+        "    x = w[i] + stack[idx[j]].x + other[1];",
+        "    // stack[99] in a comment",
+        "    hit.stack[3] = 1; /* stack[5] */ stack [ top-1 ] = a[0] * vec3(1.0);",
+        "    y = stack[top",
+        "        + 1];",
+        "    return stack[top];",
+        "}"};
+    std::string text;
+    for (const auto& l : in) text += l + "\n";
+    const fs::path file = tmp.path() / "mine.glsl";
+    std::ofstream(file) << text;
+    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
+    const std::string out = whitted::gl::with_checked_indices(source, whitted::gl::shader_dir());
+    std::vector<std::string> lines;
+    std::istringstream s(out);
+    for (std::string l; std::getline(s, l);) lines.push_back(l);
+    ASSERT_EQ(lines.size(), in.size() + 1) << out;  // the #version line first
+    EXPECT_EQ(lines[1], in[0]);
+    EXPECT_EQ(lines[2], in[1]);
+    EXPECT_EQ(lines[3], in[2]);
+    EXPECT_EQ(lines[4], "    stack[whitted_index(top, stack.length())] = vec3(1.0);");
+    EXPECT_EQ(lines[5], in[4]);
+    EXPECT_EQ(lines[6], "    x = w[whitted_index(i, w.length())] + stack[whitted_index(idx[whitted_index(j, idx.length())], stack.length())].x + other[1];");
+    EXPECT_EQ(lines[7], in[6]);
+    EXPECT_EQ(lines[8], "    hit.stack[3] = 1; /* stack[5] */ stack [whitted_index( top-1 , stack.length())] = a[whitted_index(0, a.length())] * vec3(1.0);");
+    EXPECT_EQ(lines[9], in[8]) << "an index whose ] is on another line is left alone";
+    EXPECT_EQ(lines[11], "    return stack[whitted_index(top, stack.length())];");
+    // A file with no arrays, and the library's own lines, come back as they were.
+    std::ofstream(file) << "void g() { scene.spheres[2]; }\n";
+    const whitted::gl::ShaderSource plain = whitted::gl::assemble_shader(file, "");
+    EXPECT_EQ(whitted::gl::with_checked_indices(plain, whitted::gl::shader_dir()), plain.text);
+    const whitted::gl::ShaderSource tracer = whitted::gl::assemble_shader(whitted::gl::shader_dir() / "whitted.frag.glsl", "");
+    EXPECT_EQ(whitted::gl::with_checked_indices(tracer, whitted::gl::shader_dir()), tracer.text);
 }
 
 TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {

@@ -11,11 +11,13 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/glsl_text.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/input_file.hpp"
 #include "core/output_file.hpp"
 #include "core/printable.hpp"
+#include "gl/index_checks.hpp"
 #include "gl/shader_source.hpp"
 #include "isolated_render.hpp"
 #include "pixel_regions.hpp"
@@ -197,36 +199,6 @@ void make_valid_utf8(nlohmann::json& j) {
 
 namespace {
 
-// The text with its comments blanked out (newlines kept, so offsets and
-// line numbers stay those of the file).
-std::string without_comments(const std::string& text) {
-    std::string code = text;
-    bool block = false, line_comment = false;
-    for (std::size_t i = 0; i < code.size(); ++i) {
-        const char c = text[i], next = i + 1 < text.size() ? text[i + 1] : '\0';
-        if (c == '\n') {
-            line_comment = false;
-            continue;
-        }
-        if (line_comment) {
-            code[i] = ' ';
-            continue;
-        }
-        if (block) {
-            if (c == '*' && next == '/') block = false, code[i + 1] = ' ';
-            code[i] = ' ';
-            if (!block) ++i;
-            continue;
-        }
-        if (c == '/' && (next == '/' || next == '*')) {
-            (next == '/' ? line_comment : block) = true;
-            code[i] = code[i + 1] = ' ';
-            ++i;
-        }
-    }
-    return code;
-}
-
 // Per offset: its line (1-based) and how many `{` are still open there, so
 // that a hostile file of a megabyte is scanned in linear time.
 struct CodeIndex {
@@ -245,12 +217,55 @@ struct CodeIndex {
 
 bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+// Whether the `{` at `at` opens a block that runs only on a condition: an
+// if's, an else's or a switch's (a loop's body runs on its first turn, and a
+// plain block always).
+bool conditional_block(const std::string& code, std::size_t at) {
+    std::size_t b = at;
+    while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+    const auto word_before = [&](std::size_t end) {
+        std::size_t w = end;
+        while (w > 0 && word_char(code[w - 1])) --w;
+        return code.substr(w, end - w);
+    };
+    if (b > 0 && code[b - 1] == ')') {
+        int depth = 0;
+        std::size_t k = b - 1;
+        for (; k > 0 && k + 256 > b; --k) {  // a header of 256 characters at most; longer: conditional, to be safe
+            if (code[k] == ')') ++depth;
+            if (code[k] == '(' && --depth == 0) break;
+        }
+        if (depth != 0) return true;
+        while (k > 0 && std::isspace(static_cast<unsigned char>(code[k - 1]))) --k;
+        const std::string w = word_before(k);
+        return w != "for" && w != "while";
+    }
+    const std::string w = word_before(b);
+    return w == "else" || w == "case" || w == "default";
+}
+
+// Whether the statement holding offset `at` may stop before reaching it:
+// its start (after the last `;`, `{` or `}`) up to `at` holds an if, an
+// else, a case label, `?`, `&&` or `||`.
+bool conditional_in_statement(const std::string& code, std::size_t at) {
+    std::size_t b = at;
+    while (b > 0 && code[b - 1] != ';' && code[b - 1] != '{' && code[b - 1] != '}' && at - b < 4096) --b;
+    const std::string prefix = code.substr(b, at - b);
+    if (prefix.find('?') != std::string::npos || prefix.find("&&") != std::string::npos || prefix.find("||") != std::string::npos)
+        return true;
+    static const std::regex branch_re(R"((^|[^A-Za-z0-9_])(if|else|case|default)([^A-Za-z0-9_]|$))");
+    return std::regex_search(prefix, branch_re);
+}
+
 // Local variables declared without a value whose first use reads them:
 // `vec3 sum;` then `sum += ...`. A first use that writes (`sum = `, a
 // swizzle written), or that hands it to a function (an out parameter,
-// perhaps), ends the search without a word: only certain reads are named.
+// perhaps), ends the search without a word: only reads are named. A read
+// that every path to it makes before a write (none of the blocks opened
+// since the declaration, nor its own statement, is conditional) is certain
+// and fails the check; one under a condition is a NOTE.
 void uninitialised_reads(const std::filesystem::path& file, const std::string& code, const CodeIndex& index,
-                         std::vector<std::string>& out) {
+                         UndefinedBehaviour& out) {
     static const std::regex decl_re(
         R"((^|[;{}(\s])((?:float|int|uint|bool|[biu]?vec[234]|mat[234])\s+)([A-Za-z_][A-Za-z0-9_]*)\s*;)");
     // Bounded, for a hostile file: the first 500 declarations, each followed
@@ -261,11 +276,14 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
         const std::size_t at = static_cast<std::size_t>(it->position(3));
         if (index.open[at] <= 0) continue;  // only inside a function
         const std::string name = (*it)[3].str();
-        int depth = 0;
+        std::vector<bool> blocks;  // opened since the declaration: whether each is conditional
         for (std::size_t i = at + name.size(); i < code.size() && i < at + 65536; ++i) {
             const char c = code[i];
-            if (c == '{') ++depth;
-            if (c == '}' && --depth < 0) break;  // the end of the declaring block
+            if (c == '{') blocks.push_back(conditional_block(code, i));
+            if (c == '}') {
+                if (blocks.empty()) break;  // the end of the declaring block
+                blocks.pop_back();
+            }
             if (code.compare(i, name.size(), name) != 0 || (i > 0 && word_char(code[i - 1])) ||
                 (i + name.size() < code.size() && word_char(code[i + name.size()])))
                 continue;
@@ -284,13 +302,37 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
                 if (before == '(' || before == ',') break; // an argument: an out parameter, perhaps
                 reads = true;                              // in an expression
             }
-            out.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name +
-                          "` is read before it is given a value (declared at line " + std::to_string(index.line[at]) +
-                          " without one): GLSL leaves its value undefined; this driver gives 0, another GPU may not. "
-                          "Give it a value where you declare it");
+            const bool certain =
+                std::none_of(blocks.begin(), blocks.end(), [](bool conditional) { return conditional; }) && !conditional_in_statement(code, i);
+            const std::string where = gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name + "` ";
+            const std::string declared = " (declared at line " + std::to_string(index.line[at]) + " without one): ";
+            if (certain)
+                out.errors.push_back(where + "is read before it is given a value" + declared +
+                                     "GLSL leaves its value undefined; this driver gives 0, another GPU may not, so the "
+                                     "check fails it. Give it a value where you declare it");
+            else
+                out.notes.push_back(where + "may be read before it is given a value" + declared +
+                                    "its first use is under a condition; if that can run first, GLSL leaves the value "
+                                    "undefined (this driver gives 0, another GPU may not). Give it a value where you declare it");
             break;
         }
     }
+}
+
+// The arrays a student's file declares, as "`name` (line N)": the ones
+// whose indices the checker's programs check (gl/index_checks.hpp).
+std::vector<std::string> array_declarations(const std::string& text) {
+    static const std::regex decl_re(R"(([A-Za-z_][A-Za-z0-9_]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*\[)");
+    const std::string code = without_comments(text);
+    const CodeIndex index(code);
+    std::vector<std::string> out;
+    std::set<std::string> seen;
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), decl_re); it != std::sregex_iterator() && out.size() < 20; ++it) {
+        const std::string type = (*it)[1].str(), name = (*it)[2].str();
+        if (type == "return" || type == "else" || type == "do" || type == "case" || !seen.insert(name).second) continue;
+        out.push_back("`" + name + "` (line " + std::to_string(index.line[static_cast<std::size_t>(it->position(2))]) + ")");
+    }
+    return out;
 }
 
 }  // namespace
@@ -316,30 +358,31 @@ std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std
     return out;
 }
 
-std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text) {
-    std::vector<std::string> out;
+UndefinedBehaviour undefined_behaviour(const std::filesystem::path& file, const std::string& text) {
+    UndefinedBehaviour out;
     const std::string code = without_comments(text);
     const CodeIndex index(code);
     for (std::size_t i = 0; i < code.size(); ++i)
         if (code[i] == '%')
-            out.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) +
-                          ": `%` is undefined in GLSL when an operand is negative: this driver forgives it, another GPU "
-                          "may not. Where an operand can be negative (a board's cell at negative x or z), make both >= 0, "
-                          "or take the parity with `& 1` or mod() on floats");
+            out.notes.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) +
+                                ": `%` is undefined in GLSL when an operand is negative: this driver forgives it, another GPU "
+                                "may not. Where an operand can be negative (a board's cell at negative x or z), make both >= 0, "
+                                "or take the parity with `& 1` or mod() on floats");
     uninitialised_reads(file, code, index, out);
-    // A file of a thousand `%` gets twenty NOTEs and a count, not a thousand.
-    constexpr std::size_t kMaxNotes = 20;
-    if (out.size() > kMaxNotes) {
-        const std::size_t more = out.size() - kMaxNotes;
-        out.resize(kMaxNotes);
-        out.push_back(gl::display_path(file) + ": and " + std::to_string(more) + " more like these");
-    }
+    // A file of a thousand `%` gets twenty lines and a count, not a thousand.
+    constexpr std::size_t kMax = 20;
+    for (auto* list : {&out.errors, &out.notes})
+        if (list->size() > kMax) {
+            const std::size_t more = list->size() - kMax;
+            list->resize(kMax);
+            list->push_back(gl::display_path(file) + ": and " + std::to_string(more) + " more like these");
+        }
     return out;
 }
 
 bool CheckReport::passed() const {
     return problem.empty() && !views.empty() && std::all_of(views.begin(), views.end(), [](const ViewReport& v) { return v.pass; }) &&
-           first_probe_failure() == nullptr;
+           first_probe_failure() == nullptr && undefined.empty();
 }
 
 // The first function (in the probe file's order: callees before callers)
@@ -381,8 +424,8 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // (Said only when the compiler does complain: a file that brings no
     // stage of its own compiles, and its pictures are judged as they are.)
     const std::string missing_define = missing_own_define(exercise, assembled);
-    const std::vector<std::string> warnings =
-        undefined_behaviour_warnings(student, read_input_file(student, "shader", kMaxTextBytes));
+    const std::string student_text = read_input_file(student, "shader", kMaxTextBytes);
+    const UndefinedBehaviour undefined = undefined_behaviour(student, student_text);
 
     // Every image it will write, checked before the first: none may be an
     // input (the student's file), so none is written when one would be.
@@ -397,13 +440,12 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     const std::size_t n_probes = exercise.probes.size();
     std::vector<RenderJob> solution_jobs, student_jobs;
     const std::filesystem::path probe_main = gl::shader_dir() / "exercises" / "probes" / "probe_main.glsl";
-    // The student's programs also flag a pow() outside its domain (lib/prelude.glsl).
-    static const std::string kUndefinedChecks = "#define WHITTED_UB_CHECKS 1\n";
+    // The student's programs also flag a pow() outside its domain and an
+    // index outside an array (gl::PassOptions::undefined_checks).
     for (const auto& f : exercise.probes) {
         const Scene scene = probe_scene(f);
-        solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}});
-        student_jobs.push_back(
-            {scene, student, exercise.switches, false, probe_defines(f) + kUndefinedChecks, {f.glsl, probe_main}, options.include_root});
+        solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}, false});
+        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root, true});
     }
     // The views' programs end with a loop that tells whether the driver cut
     // any loop short (shaders/lib/main.glsl); the probes' always do.
@@ -411,8 +453,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, sentinel, {}, {}});
     for (const auto& alternative : exercise.alternatives)
         for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, sentinel, {}, {}});
-    for (const auto& scene : scenes)
-        student_jobs.push_back({scene, student, exercise.switches, false, sentinel + kUndefinedChecks, {}, options.include_root});
+    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, sentinel, {}, options.include_root, true});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
         if (k < n_probes) return "probe " + exercise.probes[k].name;
@@ -438,7 +479,8 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     }
 
     CheckReport report;
-    report.warnings = warnings;
+    report.warnings = undefined.notes;
+    report.undefined = undefined.errors;
     const IsolatedResult rendered = render_isolated(student_jobs, options.backend, options.timeout_seconds);
     const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < student_jobs.size()
                                ? "your shader, " + job_name(rendered.failed_job)
@@ -506,7 +548,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // there (lib/prelude.glsl), as some GPUs do, and note it. A result that
     // the call does not reach passes; one it spoils gets this note first.
     const auto undefined_note = [&](std::size_t k) -> std::string {
-        if (k >= rendered.undefined.size() || rendered.undefined[k].pixels == 0) return {};
+        if (k >= rendered.undefined.size() || (rendered.undefined[k].kinds & 3) == 0) return {};
         const bool is_pow = (rendered.undefined[k].kinds & 1) != 0;
         const std::string function = is_pow ? "pow" : "atan";
         std::ostringstream s;
@@ -523,6 +565,32 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                      : "; test for that case first and give it its value yourself (straight up or down, u = 0.5)");
         return s.str();
     };
+    // An index outside one of the student's arrays: clamped into it there,
+    // so the values may agree, but undefined (index_checks.hpp): it fails.
+    {
+        std::vector<std::string> where;
+        std::size_t pixels = 0;
+        for (std::size_t k = 0; k < rendered.undefined.size(); ++k)
+            if (rendered.undefined[k].kinds & gl::kUndefinedIndexBit) {
+                where.push_back(job_name(static_cast<int>(k)));
+                pixels += rendered.undefined[k].pixels;
+            }
+        if (!where.empty()) {
+            std::ostringstream s;
+            s << gl::display_path(student) << ": an index outside one of your arrays, in " << where.front();
+            if (where.size() > 1) s << " and " << where.size() - 1 << " more";
+            s << " (" << pixels << (pixels == 1 ? " pixel" : " pixels")
+              << "): GLSL leaves that undefined; this driver reads 0 and drops the write, another GPU may read or "
+                 "overwrite anything, so the check fails it. Keep every index in 0 .. size - 1 (a stack of STACK_SIZE: "
+                 "push only while top < STACK_SIZE)";
+            const std::vector<std::string> arrays = array_declarations(student_text);
+            if (!arrays.empty()) {
+                s << "; your arrays: ";
+                for (std::size_t i = 0; i < arrays.size(); ++i) s << (i ? ", " : "") << arrays[i];
+            }
+            report.undefined.push_back(s.str());
+        }
+    }
     for (std::size_t k = 0; k < n_probes; ++k) {
         report.probes.push_back(judge_probe(exercise.probes[k], solutions.images[k], rendered.images[k]));
         const std::string note = undefined_note(k);
@@ -609,8 +677,12 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     const auto warn = [&] {
         for (const auto& w : report.warnings) s << "NOTE  " << w << "\n";
     };
+    const auto undefined = [&] {
+        for (const auto& u : report.undefined) s << "FAIL  undefined        " << u << "\n";
+    };
     if (!report.problem.empty()) {
         s << "FAIL  " << report.problem << "\n";
+        undefined();
         warn();
         return s.str();
     }
@@ -647,8 +719,12 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
     const std::size_t n = report.views.size();
     if (failed == 0) s << (n == 1 ? "the view passes\n" : "all " + std::to_string(n) + " views pass\n");
     else s << failed << " of " << n << (n == 1 ? " view fails\n" : " views fail\n");
+    undefined();
     if (const ProbeFailure* f = report.first_probe_failure())
         s << "hint: start with " << f->message.substr(0, f->message.find('(')) << ", the first function that differs: " << f->message << "\n";
+    else if (failed == 0 && !report.undefined.empty())
+        s << "hint: every probe and view agrees on this driver, but your code does what GLSL leaves undefined: "
+          << report.undefined.front() << "\n";
     warn();
     return s.str();
 }
@@ -681,6 +757,10 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
             first_hint = report.first_probe_failure()->message;
             break;
         }
+    if (failing.empty() && !report.undefined.empty()) {
+        failing = "undefined";
+        first_hint = report.undefined.front();
+    }
     if (!report.problem.empty()) {
         failing = "problem";
         first_hint = report.problem;
@@ -688,7 +768,7 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
     nlohmann::json j = {{"exercise", exercise.number}, {"name", exercise.name},      {"file", escaped_name(gl::display_path(student))},
             {"pass", report.passed()},     {"problem", report.problem},   {"failing", failing},
             {"first_hint", first_hint},    {"probes", probes},            {"views", views},
-            {"warnings", report.warnings}};
+            {"warnings", report.warnings}, {"undefined", report.undefined}};
     make_valid_utf8(j);
     return j;
 }

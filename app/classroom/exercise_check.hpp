@@ -49,6 +49,10 @@ struct CheckReport {
     // Undefined behaviour in the student's text that this driver may forgive
     // and another not ("FILE:LINE: ..."): said, whatever the verdict.
     std::vector<std::string> warnings;
+    // Undefined behaviour the text is certain to reach (a local read before
+    // any write on every path to the read): each fails the check, though
+    // this driver's pictures agree.
+    std::vector<std::string> undefined;
 
     // The first failing probe's first failure, if any.
     const ProbeFailure* first_probe_failure() const;
@@ -57,9 +61,15 @@ struct CheckReport {
 };
 
 // What GLSL leaves undefined and llvmpipe forgives, found in the student's
-// own text (comments left out): each `%` (undefined when an operand is
-// negative, as a board's cell can be), as "FILE:LINE: ...".
-std::vector<std::string> undefined_behaviour_warnings(const std::filesystem::path& file, const std::string& text);
+// own text (comments left out), as "FILE:LINE: ..." lines. `errors`: a
+// local variable read before it has a value on every path to the read
+// (`vec3 sum;` then `sum += c;`). `notes`: each `%` (undefined when an
+// operand is negative, as a board's cell can be), and a first read under a
+// condition.
+struct UndefinedBehaviour {
+    std::vector<std::string> errors, notes;
+};
+UndefinedBehaviour undefined_behaviour(const std::filesystem::path& file, const std::string& text);
 
 // Every string in `j` made valid UTF-8 (printable.hpp, valid_utf8).
 void make_valid_utf8(nlohmann::json& j);

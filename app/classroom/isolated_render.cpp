@@ -68,6 +68,7 @@ bool read_raw(const fs::path& file, Image& image) {
             options.extra_defines = jobs[k].extra_defines;
             options.appended_shaders = jobs[k].appended;
             options.include_root = jobs[k].include_root;
+            options.undefined_checks = jobs[k].undefined_checks;
             gl::RenderPass pass(jobs[k].scene, options);
             gl::Frame frame = gl::render_offscreen(pass, kTileSize, deadline);
             if (!frame.complete) {

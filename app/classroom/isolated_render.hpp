@@ -27,6 +27,8 @@ struct RenderJob {
     std::vector<std::filesystem::path> appended;
     // What the shader's #include lines may reach besides the library (empty: anything).
     std::filesystem::path include_root;
+    // A student's program: undefined behaviour flagged (gl::PassOptions::undefined_checks).
+    bool undefined_checks = false;
 };
 
 struct IsolatedResult {

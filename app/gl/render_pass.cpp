@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "index_checks.hpp"
 
 namespace whitted::gl {
 
@@ -12,12 +13,24 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
     const std::filesystem::path frag = options.fragment_shader.empty() ? dir / "whitted.frag.glsl" : options.fragment_shader;
     ShaderSource vs = assemble_shader(dir / "fullscreen.vert.glsl", "");
     // Storage buffers (the ray counters) need GLSL 4.30; everything else is 3.30.
-    ShaderSource fs = assemble_shader(frag, features.defines() + options.extra_defines,
+    ShaderSource fs = assemble_shader(frag, features.defines() + options.extra_defines + (options.undefined_checks ? "#define WHITTED_UB_CHECKS 1\n" : ""),
                                       features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders,
                                       options.include_root);
     if (files) {
         *files = vs.files;
         files->insert(files->end(), fs.files.begin(), fs.files.end());
+    }
+    if (options.undefined_checks) {
+        ShaderSource checked = fs;
+        checked.text = with_checked_indices(fs, dir);
+        // The rewrite reads the student's text without a parser: should it
+        // ever break a program that compiles, the program goes unchecked
+        // rather than failing a right file (the compile error is then the
+        // student's own, from the text as written).
+        try {
+            return std::make_unique<Program>(vs, checked);
+        } catch (const InputError&) {
+        }
     }
     return std::make_unique<Program>(vs, fs);
 }

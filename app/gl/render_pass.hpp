@@ -37,6 +37,10 @@ struct PassOptions {
     std::vector<std::filesystem::path> appended_shaders;
     // Confines the fragment shader's #include lines (shader_source.hpp); empty: none.
     std::filesystem::path include_root;
+    // The checker's, for a student's programs: WHITTED_UB_CHECKS (pow() and
+    // atan() outside their domain give NaN) and the student's array indices
+    // bounds-checked (index_checks.hpp). Each flags its pixels.
+    bool undefined_checks = false;
 };
 
 // Ray statistics of the frames drawn since reset_ray_counts() (as the

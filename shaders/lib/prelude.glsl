@@ -55,6 +55,16 @@ vec3 whitted_atan(vec3 y, vec3 x) { return vec3(whitted_atan(y.xy, x.xy), whitte
 vec4 whitted_atan(vec4 y, vec4 x) { return vec4(whitted_atan(y.xy, x.xy), whitted_atan(y.zw, x.zw)); }
 #define pow whitted_pow
 #define atan whitted_atan
+// An index outside an array is undefined too (llvmpipe reads 0 and drops
+// the write; another GPU may not): the host makes each of the student's
+// `a[i]` a[whitted_index(i, a.length())] (app/gl/index_checks.hpp).
+const int WHITTED_UNDEFINED_INDEX = 4;
+int whitted_index(int i, int n) {
+    if (i >= 0 && i < n) return i;
+    whitted_undefined |= WHITTED_UNDEFINED_INDEX;
+    return clamp(i, 0, n - 1);
+}
+int whitted_index(uint i, int n) { return whitted_index(i < uint(n) ? int(i) : n, n); }
 #endif
 
 // lib/sphere.glsl (exercise 1)

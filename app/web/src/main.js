@@ -381,6 +381,14 @@ async function exercise(main, kind, key, me) {
           el('div', { class: 'images' }, [['yours', yours], ['solution', solution], ['diff', diff]].map(([n, i]) => el('figure', {}, i, el('figcaption', {}, n))))));
       }
     }
+    if (rep.undefined && rep.undefined.length) {
+      // Undefined behaviour the server's driver forgives: it fails the check, so it is marked at its line too.
+      if (!rep.problem) {
+        const re = new RegExp(`${ex.file.replace(/[.]/g, '\\.')}:(\\d+):\\s*(.*)`);
+        showMessages(rep.undefined.map((u) => u.match(re)).filter(Boolean).map((m) => ({ line: Number(m[1]), message: m[2], severity: 'error' })));
+      }
+      parts.push(el('h3', {}, 'Undefined behaviour'), el('ul', { class: 'undefined' }, rep.undefined.map((u) => el('li', { class: 'fail' }, 'FAIL  ' + u))));
+    }
     if (rep.warnings && rep.warnings.length) parts.push(el('ul', { class: 'warnings' }, rep.warnings.map((w) => el('li', {}, w))));
     report.replaceChildren(...parts);
   }
