@@ -18,6 +18,8 @@
 //                 t = -b -/+ sqrt(disc): keep the smallest t > 0
 //                 disc < 0: no hit; a hit counts only with 0 < t < t_max
 //   normal        n = (p - center) / radius, pointing out
+//   error         error = 1e-6 * length(p): how far p may lie off the
+//                 surface, from p's distance to the camera (not from t)
 //   closest hit   closest_hit() tests every sphere and keeps the nearest
 //                 hit (t_max shrinks with each hit)
 //
