@@ -482,7 +482,7 @@ TEST(CheckProblems, UndefinedBehaviourThatThisDriverForgivesFails) {
     EXPECT_EQ(j["failing"], "undefined") << r.out;
     ASSERT_EQ(j["undefined"].size(), 1u) << r.out;
     u = j["undefined"][0];
-    EXPECT_TRUE(contains(u, "wrong-uninitialised-sum.glsl:41: `sum` is read before it is given a value (declared at line 38")) << u;
+    EXPECT_TRUE(contains(u, "wrong-uninitialised-sum.glsl:41: `sum` (in main()) is read before it is given a value (declared at line 38")) << u;
     for (const auto& p : j["probes"]) EXPECT_TRUE(p["pass"].get<bool>()) << r.out;
     for (const auto& v : j["views"]) EXPECT_TRUE(v["pass"].get<bool>()) << r.out;
     // The text report says it as a FAIL line and a hint.

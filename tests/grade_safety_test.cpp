@@ -566,7 +566,7 @@ TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
         EXPECT_EQ(u.errors[0].rfind("mine.glsl:", 0), 0u) << u.errors[0];
         EXPECT_TRUE(contains(u.errors[0], "is read before it is given a value (declared at line 2")) << u.errors[0];
     }
-    EXPECT_EQ(one("    vec3 sum;\n    sum += c;\n").errors[0].rfind("mine.glsl:3: `sum` ", 0), 0u);
+    EXPECT_EQ(one("    vec3 sum;\n    sum += c;\n").errors[0].rfind("mine.glsl:3: `sum` (in f()) is read", 0), 0u);
     EXPECT_EQ(one("    vec3 sum;\n    if (ok) {\n        t = 1.0;\n    }\n    sum *= 2.0;\n").errors[0].rfind("mine.glsl:6: ", 0), 0u);
     // Under a condition: it may run after a write (a loop's later turn), so a NOTE.
     for (const char* maybe : {"    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i > 0) q += p;\n        p = q;\n    }\n",

@@ -217,6 +217,20 @@ struct CodeIndex {
 
 bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+// The function whose body holds offset `at` ("main", "trace"), or "".
+std::string function_at(const std::string& code, const CodeIndex& index, std::size_t at) {
+    std::size_t b = at;
+    while (b > 0 && index.open[b] > 0) --b;  // back to the body's `{`
+    const std::size_t close = code.rfind(')', b);
+    if (close == std::string::npos || code.find_first_not_of(" \t\r\n", close + 1) != b) return {};
+    std::size_t open = code.rfind('(', close);
+    if (open == std::string::npos) return {};
+    while (open > 0 && std::isspace(static_cast<unsigned char>(code[open - 1]))) --open;
+    std::size_t w = open;
+    while (w > 0 && word_char(code[w - 1])) --w;
+    return code.substr(w, open - w);
+}
+
 // Whether the `{` at `at` opens a block that runs only on a condition: an
 // if's, an else's or a switch's (a loop's body runs on its first turn, and a
 // plain block always).
@@ -304,7 +318,9 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
             }
             const bool certain =
                 std::none_of(blocks.begin(), blocks.end(), [](bool conditional) { return conditional; }) && !conditional_in_statement(code, i);
-            const std::string where = gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name + "` ";
+            const std::string function = function_at(code, index, at);
+            const std::string where = gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name + "` " +
+                                      (function.empty() ? "" : "(in " + function + "()) ");
             const std::string declared = " (declared at line " + std::to_string(index.line[at]) + " without one): ";
             if (certain)
                 out.errors.push_back(where + "is read before it is given a value" + declared +
