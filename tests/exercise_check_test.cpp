@@ -491,6 +491,37 @@ TEST(CheckProblems, UndefinedBehaviourThatThisDriverForgivesFails) {
     EXPECT_TRUE(contains(r.out, "hint: every probe and view agrees on this driver, but your code does what GLSL leaves undefined")) << r.out;
 }
 
+// Each render process of a check has a memory limit (RLIMIT_DATA, 4 GiB,
+// isolated_render.hpp): with a tiny one even the reference solution cannot
+// run, which the check reports as whitted's environment (status 3) naming
+// the limit. (AddressSanitizer's shadow memory counts as data: those builds
+// have no limit, and the check passes.)
+TEST(CheckProblems, ARenderProcessHasAMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr bool sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    constexpr bool sanitized = true;
+#else
+    constexpr bool sanitized = false;
+#endif
+#else
+    constexpr bool sanitized = false;
+#endif
+    TempDir dir;
+    ASSERT_EQ(setenv("WHITTED_CHECK_MEMORY_MB", "30", 1), 0);
+    const Result r = check(dir, {"6", (kExercises / "solutions" / "06-refraction.glsl").string()});
+    unsetenv("WHITTED_CHECK_MEMORY_MB");
+    if (sanitized) {
+        EXPECT_EQ(r.status, 0) << r.out << r.err;
+    } else {
+        EXPECT_EQ(r.status, 3) << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, " 30 MiB of memory")) << r.err;  // a crash, or std::bad_alloc caught
+    }
+    // The default limit leaves a check room: the same file passes.
+    EXPECT_EQ(check(dir, {"6", (kExercises / "solutions" / "06-refraction.glsl").string()}).status, 0);
+}
+
 // A right shadow_factor() (the tracer's own) with a loop of 70,000 turns
 // left in it: llvmpipe stops a pixel's loops after 65535 turns in all, so
 // its values are not the code's. The check says so, never "wrong shadows".

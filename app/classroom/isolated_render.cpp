@@ -5,10 +5,12 @@
 #include <sstream>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <thread>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,11 +55,29 @@ bool read_raw(const fs::path& file, Image& image) {
     return static_cast<bool>(in.read(reinterpret_cast<char*>(image.rgb.data()), static_cast<std::streamsize>(image.rgb.size() * sizeof(float))));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // The child: render every job, leaving job_K.raw, or error.txt naming the
 // job in `progress` when one fails. Never returns.
 [[noreturn]] void child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs::path& dir,
                              std::chrono::steady_clock::time_point deadline) {
     int code = 0;
+    const std::size_t memory = render_memory_mib();
+    if (memory > 0) {
+        const rlim_t bytes = static_cast<rlim_t>(memory) << 20;
+        const rlimit limit{bytes, bytes};
+        setrlimit(RLIMIT_DATA, &limit);
+    }
     try {
         auto context = gl::create_headless_context(backend);
         for (std::size_t k = 0; k < jobs.size(); ++k) {
@@ -81,6 +101,11 @@ bool read_raw(const fs::path& file, Image& image) {
             write_text(dir / ("job_" + std::to_string(k) + ".ub"),
                        std::to_string(frame.undefined.pixels) + " " + std::to_string(frame.undefined.kinds));
         }
+    } catch (const std::bad_alloc&) {
+        write_text(dir / "error.txt", "the render process ran out of the " + std::to_string(memory) +
+                                          " MiB of memory a check may take (a shader far too big to compile, or a loop that "
+                                          "keeps allocating)");
+        code = 1;
     } catch (const std::exception& e) {
         write_text(dir / "error.txt", e.what());
         code = 1;
@@ -90,6 +115,16 @@ bool read_raw(const fs::path& file, Image& image) {
 }
 
 }  // namespace
+
+std::size_t render_memory_mib() {
+    if (kSanitized) return 0;
+    if (const char* env = std::getenv("WHITTED_CHECK_MEMORY_MB"); env && *env) {
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(env, &end, 10);
+        if (end && *end == '\0' && v >= 16 && v <= (1ull << 24)) return static_cast<std::size_t>(v);
+    }
+    return kRenderMemoryMiB;
+}
 
 IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend backend, double timeout_seconds) {
     // $TMPDIR when set (temp_directory_path), else /tmp.
@@ -150,6 +185,10 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
         result.status = IsolatedResult::Status::Crashed;
         result.message = std::string("the render process died of signal ") + std::to_string(WTERMSIG(status)) + " (" +
                          strsignal(WTERMSIG(status)) + ")";
+        // The driver does not survive an allocation the limit refuses.
+        if (const std::size_t memory = render_memory_mib(); memory > 0)
+            result.message += "; a render process may take " + std::to_string(memory) +
+                              " MiB of memory, and a shader that needs more to compile or draw ends it this way";
     } else if (WEXITSTATUS(status) != 0) {
         result.status = IsolatedResult::Status::Error;
         result.message = read_text(dir / "error.txt");

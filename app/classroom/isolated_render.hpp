@@ -45,6 +45,15 @@ struct IsolatedResult {
     std::string message;        // the error (a compile log...) or what happened
 };
 
+// The memory a render process may take (its private writable mappings,
+// RLIMIT_DATA): a shader whose compile or draw would need more fails instead
+// of taking the machine's memory from a class's other checks. A check takes
+// under 100 MiB on llvmpipe. $WHITTED_CHECK_MEMORY_MB sets another (the
+// tests' small one); builds with AddressSanitizer, whose shadow memory counts
+// as data, have no limit.
+inline constexpr std::size_t kRenderMemoryMiB = 4096;
+std::size_t render_memory_mib();
+
 IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend backend, double timeout_seconds);
 
 }  // namespace whitted::classroom

@@ -1,0 +1,93 @@
+// Exercise 1: ray casting, primary rays and the closest sphere.
+//
+// Goal: for each pixel, the ray from the camera through it, and the closest
+// sphere it hits. There are no lights yet: the given shading paints a hit
+// kd * max(0, N.V), as bright as the surface faces the camera (exercise 2
+// replaces it with Phong's model).
+//
+//   primary ray   o = camera position (0: positions are camera-relative)
+//                 ndc = (2 x / W - 1, 1 - 2 y / H)      (y down the image)
+//                 (x, y) = pixel, as given: the caller adds 0.5 for a
+//                 pixel's centre
+//                 d = normalize(f + ndc.x r + ndc.y u)
+//                 with f = scene.cam_forward, r = scene.cam_right and
+//                 u = scene.cam_up, already scaled: r by tan(vfov / 2) * W / H,
+//                 u by tan(vfov / 2)
+//   ray-sphere    |o + t d - c|^2 = r^2  ->  t^2 + 2 b t + c' = 0 (|d| = 1)
+//                 b = d.(o - c), c' = |o - c|^2 - r^2, disc = b^2 - c'
+//                 t = -b -/+ sqrt(disc): keep the smallest t > 0
+//                 disc < 0: no hit; a hit counts only with 0 < t < t_max
+//   normal        n = (p - center) / radius, pointing out
+//   error         error = 1e-6 * length(p): how far p may lie off the
+//                 surface, from p's distance to the camera (not from t)
+//   closest hit   closest_hit() tests every sphere and keeps the nearest
+//                 hit (t_max shrinks with each hit)
+//
+// Run it:   whitted view scenes/exercises/spheres.json --shader THIS_FILE --depth 0
+// Check it: whitted check 1 THIS_FILE
+
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_HEADLIGHT        // the given shading: a lamp on the camera
+#define WHITTED_OWN_CAMERA       // primary_ray(), below
+#define WHITTED_OWN_SPHERE       // hit_sphere_surface()
+#define WHITTED_OWN_CLOSEST_HIT  // closest_hit()
+
+// ------------------------------------------------------------ your code --
+
+// The primary ray through `pixel`: the camera's basis as a matrix.
+Ray primary_ray(vec2 pixel) {
+    vec2 ndc = vec2(2.0, -2.0) * pixel / vec2(u_image_size) + vec2(-1.0, 1.0);
+    mat3 basis = mat3(scene.cam_right.xyz, scene.cam_up.xyz, scene.cam_forward.xyz);
+    return Ray(scene.cam_origin.xyz, normalize(basis * vec3(ndc, 1.0)));
+}
+
+// The closest hit with 0 < t < t_max: the numerically stable roots
+// (q = -b - sign(b) sqrt(disc); t0 = q, t1 = c / q), and an error bound
+// that is the larger of the header's and a rounding bound of p.
+bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out float t, out vec3 p, out vec3 n,
+                        out float error) {
+    t = 0.0;
+    p = vec3(0.0);
+    n = vec3(0.0, 1.0, 0.0);
+    error = 0.0;
+    vec3 oc = ray.origin - center;
+    float b = dot(ray.dir, oc);
+    float c = dot(oc, oc) - radius * radius;
+    float disc = b * b - c;
+    if (disc < 0.0) return false;
+    float q = b > 0.0 ? -b - sqrt(disc) : -b + sqrt(disc);
+    if (q == 0.0) return false;  // b = 0 and disc = 0: tangent at the origin, t = 0 only
+    float t0 = min(q, c / q);
+    float t1 = max(q, c / q);
+    if (t0 > 0.0 && t0 < t_max) {
+        t = t0;
+    } else if (t1 > 0.0 && t1 < t_max) {
+        t = t1;
+    } else {
+        return false;
+    }
+    p = ray.origin + t * ray.dir;
+    n = normalize(p - center);
+    error = max(1e-6 * length(p), UNIT_ROUNDOFF * (8.0 * radius + dot(abs(n), abs(p))));
+    return true;
+}
+
+bool closest_hit(Ray ray, out Hit hit) {
+    hit.t = 3.0e38;
+    bool found = false;
+    for (int i = 0; i < NUM_SPHERES; ++i) {
+        Sphere s = scene.spheres[i];
+        float t, err;
+        vec3 p, n;
+        if (!hit_sphere_surface(ray, s.center, s.radius, hit.t, t, p, n, err)) continue;
+        hit = Hit(t, p, n, s.material, 1.0, scene.materials[s.material].ior, err);
+        found = true;
+    }
+    return found;
+}
+
+// ----------------------------------------------------- end of your code --
+
+// Everything else is the tracer's own code (shaders/whitted.frag.glsl).
+#include "whitted.frag.glsl"
