@@ -46,7 +46,7 @@ add_library(whitted_gl STATIC
   gl/context_egl.cpp
   gl/context_osmesa.cpp
   gl/shader_source.cpp
-  gl/index_checks.cpp
+  gl/undefined_checks.cpp
   gl/program.cpp
   gl/program_features.cpp
   gl/scene_upload.cpp

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """How specific each probe case is: grades the project's plausible mistakes
-(tests/exercises/submissions, independent and independent2, each file's
+(tests/exercises/submissions, independent, independent2 and independent3, each file's
 meant verdict from submissions.json or cases.json) and counts, for every
 probe case, how many of the wrong files fail it. Writes
 shaders/exercises/probes/case-counts.json, from which `whitted check` takes
@@ -37,7 +37,7 @@ def meant_verdicts():
     out = {}
     for s in read_commented_json(os.path.join(source, "tests", "exercises", "submissions.json"))["submissions"]:
         out["submissions", s["file"]] = s["verdict"]
-    for name in ("independent", "independent2"):
+    for name in ("independent", "independent2", "independent3"):
         for c in read_commented_json(os.path.join(source, "tests", "exercises", name, "cases.json"))["cases"]:
             out[name, c["file"]] = c["verdict"]
     return out
@@ -54,7 +54,7 @@ def main():
     counts = {}   # probe file -> [[count per case] per function entry]
     mistakes = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for name in ("submissions", "independent", "independent2"):
+        for name in ("submissions", "independent", "independent2", "independent3"):
             out = os.path.join(tmp, name)
             folder = os.path.join(source, "tests", "exercises", name)
             p = subprocess.run([args.whitted, "grade", folder, "--out", out, "--jobs", args.jobs, "--quiet"],

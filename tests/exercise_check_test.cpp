@@ -238,11 +238,12 @@ TEST(StatedAlternatives, EachFormulaTheGuideAllowsHasARightSubmission) {
         "`error = 1e-6 * length(p)`",
     };
     // The project's submissions (exercise.Submissions) and the two
-    // independent sets (exercise.independent, exercise.independent2) each
+    // independent sets (exercise.independent, exercise.independent2,
+    // exercise.independent3) each
     // require a right file's PASS.
     std::map<std::string, int> right;
     json files = read_json(kSource / "tests" / "exercises" / "submissions.json")["submissions"];
-    for (const char* set : {"independent", "independent2"}) {
+    for (const char* set : {"independent", "independent2", "independent3"}) {
         const json cases = read_json(kSource / "tests" / "exercises" / set / "cases.json");
         for (const auto& c : cases["cases"]) files.push_back(c);
     }

@@ -28,7 +28,7 @@
 #include "core/input_file.hpp"
 #include "core/output_tree.hpp"
 #include "core/printable.hpp"
-#include "gl/index_checks.hpp"
+#include "gl/undefined_checks.hpp"
 #include "gl/shader_source.hpp"
 #include "temp_dir.hpp"
 
@@ -559,7 +559,8 @@ TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
                              "    vec3 sum;\n    for (int a = 0; a < aa; ++a) {\n        sum += s(a);\n    }\n",
                              "    vec3 sum;\n    for (int a = 0; a < aa; ++a) sum += s(a);\n",
                              "    float p;\n    while (k < 4) { { q = p + 1.0; } p = q; }\n",
-                             "    vec3 sum;\n    if (ok) {\n        t = 1.0;\n    }\n    sum *= 2.0;\n"}) {
+                             "    vec3 sum;\n    if (ok) {\n        t = 1.0;\n    }\n    sum *= 2.0;\n",
+                             "    vec3 c;\n    while (k > 0) {\n        if (hit) c += a; else c += b;\n    }\n    return c;\n"}) {
         const auto u = one(read);
         ASSERT_EQ(u.errors.size(), 1u) << read;
         EXPECT_TRUE(u.notes.empty()) << read;
@@ -574,7 +575,7 @@ TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
                               "    float p;\n    for (int i = 0; i < 4; ++i) {\n        q = i > 0 ? p : 0.0;\n        p = q;\n    }\n",
                               "    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i > 0 && p > q) break;\n        p = q;\n    }\n",
                               "    float p;\n    for (int i = 0; i < 4; ++i) {\n        if (i == 0) q = 1.0; else q += p;\n        p = q;\n    }\n",
-                              "    float p;\n    switch (i) {\n    case 1: q = p; break;\n    }\n"}) {
+                              "    float p;\n    switch (i) {\n    case 1: q = p; break;\n    }\n    p = q;\n"}) {
         const auto u = one(maybe);
         EXPECT_TRUE(u.errors.empty()) << maybe << (u.errors.empty() ? "" : u.errors[0]);
         ASSERT_EQ(u.notes.size(), 1u) << maybe;
@@ -596,7 +597,7 @@ TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
 TEST(Lint, NoRightSolutionIsToldOfAnUninitialisedRead) {
     const fs::path source = WHITTED_SOURCE_DIR;
     std::vector<fs::path> files;
-    for (const char* set : {"submissions", "independent", "independent2"})
+    for (const char* set : {"submissions", "independent", "independent2", "independent3"})
         for (const auto& e : fs::recursive_directory_iterator(source / "tests" / "exercises" / set))
             if (e.path().extension() == ".glsl" && e.path().filename().string().find("right-") != std::string::npos)
                 files.push_back(e.path());
@@ -649,7 +650,7 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
     const fs::path file = tmp.path() / "mine.glsl";
     std::ofstream(file) << text;
     const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
-    const std::string out = whitted::gl::with_checked_indices(source, whitted::gl::shader_dir());
+    const std::string out = whitted::gl::with_undefined_checks(source, whitted::gl::shader_dir(), {true, false});
     std::vector<std::string> lines;
     std::istringstream s(out);
     for (std::string l; std::getline(s, l);) lines.push_back(l);
@@ -667,9 +668,39 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
     // A file with no arrays, and the library's own lines, come back as they were.
     std::ofstream(file) << "void g() { scene.spheres[2]; }\n";
     const whitted::gl::ShaderSource plain = whitted::gl::assemble_shader(file, "");
-    EXPECT_EQ(whitted::gl::with_checked_indices(plain, whitted::gl::shader_dir()), plain.text);
+    EXPECT_EQ(whitted::gl::with_undefined_checks(plain, whitted::gl::shader_dir()), plain.text);
     const whitted::gl::ShaderSource tracer = whitted::gl::assemble_shader(whitted::gl::shader_dir() / "whitted.frag.glsl", "");
-    EXPECT_EQ(whitted::gl::with_checked_indices(tracer, whitted::gl::shader_dir()), tracer.text);
+    EXPECT_EQ(whitted::gl::with_undefined_checks(tracer, whitted::gl::shader_dir()), tracer.text);
+}
+
+// Every `a % b` of the student's lines becomes whitted_mod(a, b) with its
+// operands as C binds them (the `%` itself becomes the comma); a `%=` and
+// comments are left alone.
+TEST(IndexChecks, EveryModuloOfTheStudentsIsCheckedAsCBindsIt) {
+    TempDir tmp;
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"int p = c % 2;", "int p = whitted_mod(c , 2);"},
+        {"int p = (cx + cz) % 2 == 1 ? a : b;", "int p = whitted_mod((cx + cz) , 2) == 1 ? a : b;"},
+        {"int p = a + b % c;", "int p = a + whitted_mod(b , c);"},
+        {"int p = a * b % c;", "int p = whitted_mod(a * b , c);"},
+        {"int p = a % b * c;", "int p = whitted_mod(a , b) * c;"},
+        {"int p = a % b % c;", "int p = whitted_mod(whitted_mod(a , b) , c);"},
+        {"int p = -a % -b;", "int p = whitted_mod(-a , -b);"},
+        {"int p = x - a % 2;", "int p = x - whitted_mod(a , 2);"},
+        {"int p = int(floor(v.x)) % 2 + s.cells[k].n % 3;", "int p = whitted_mod(int(floor(v.x)) , 2) + whitted_mod(s.cells[k].n , 3);"},
+        {"int p = ivec2(q) % 2u;", "int p = whitted_mod(ivec2(q) , 2u);"},
+        {"p %= 2; // a % in a comment", "p %= 2; // a % in a comment"},
+    };
+    std::string text;
+    for (const auto& c : cases) text += c.first + "\n";
+    const fs::path file = tmp.path() / "mine.glsl";
+    std::ofstream(file) << text;
+    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
+    std::istringstream s(whitted::gl::with_undefined_checks(source, whitted::gl::shader_dir()));
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(s, l);) lines.push_back(l);
+    ASSERT_EQ(lines.size(), cases.size() + 1);
+    for (std::size_t k = 0; k < cases.size(); ++k) EXPECT_EQ(lines[k + 1], cases[k].second) << cases[k].first;
 }
 
 TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {

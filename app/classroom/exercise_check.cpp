@@ -17,7 +17,7 @@
 #include "core/input_file.hpp"
 #include "core/output_file.hpp"
 #include "core/printable.hpp"
-#include "gl/index_checks.hpp"
+#include "gl/undefined_checks.hpp"
 #include "gl/shader_source.hpp"
 #include "isolated_render.hpp"
 #include "pixel_regions.hpp"
@@ -271,13 +271,38 @@ bool conditional_in_statement(const std::string& code, std::size_t at) {
     return std::regex_search(prefix, branch_re);
 }
 
+// Whether `name`, declared at `at`, is never given a value in the rest of
+// its block: no plain assignment, no part of it written or even indexed, and
+// never handed to a function (an out parameter, perhaps). Then every read
+// of it is undefined, wherever the first one sits.
+bool never_written(const std::string& code, std::size_t at, const std::string& name) {
+    int depth = 0;
+    for (std::size_t i = at + name.size(); i < code.size() && i < at + 65536; ++i) {
+        if (code[i] == '{') ++depth;
+        if (code[i] == '}' && --depth < 0) return true;  // the end of the declaring block
+        if (code.compare(i, name.size(), name) != 0 || (i > 0 && word_char(code[i - 1])) ||
+            (i + name.size() < code.size() && word_char(code[i + name.size()])))
+            continue;
+        std::size_t j = i + name.size(), b = i;
+        while (j < code.size() && std::isspace(static_cast<unsigned char>(code[j]))) ++j;
+        while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+        const char before = b > 0 ? code[b - 1] : '\0';
+        if (before == '.') continue;  // a member of that name of another variable
+        if (before == '(' || before == ',') return false;
+        if (j < code.size() && (code[j] == '.' || code[j] == '[')) return false;
+        if (j < code.size() && code[j] == '=' && (j + 1 >= code.size() || code[j + 1] != '=')) return false;
+    }
+    return false;  // followed no further than 64 KiB: not certain
+}
+
 // Local variables declared without a value whose first use reads them:
 // `vec3 sum;` then `sum += ...`. A first use that writes (`sum = `, a
 // swizzle written), or that hands it to a function (an out parameter,
 // perhaps), ends the search without a word: only reads are named. A read
 // that every path to it makes before a write (none of the blocks opened
-// since the declaration, nor its own statement, is conditional) is certain
-// and fails the check; one under a condition is a NOTE.
+// since the declaration, nor its own statement, is conditional), or of a
+// variable its block never writes at all, is certain and fails the check;
+// one under a condition is a NOTE.
 void uninitialised_reads(const std::filesystem::path& file, const std::string& code, const CodeIndex& index,
                          UndefinedBehaviour& out) {
     static const std::regex decl_re(
@@ -317,7 +342,8 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
                 reads = true;                              // in an expression
             }
             const bool certain =
-                std::none_of(blocks.begin(), blocks.end(), [](bool conditional) { return conditional; }) && !conditional_in_statement(code, i);
+                (std::none_of(blocks.begin(), blocks.end(), [](bool conditional) { return conditional; }) && !conditional_in_statement(code, i)) ||
+                never_written(code, at, name);
             const std::string function = function_at(code, index, at);
             const std::string where = gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name + "` " +
                                       (function.empty() ? "" : "(in " + function + "()) ");
@@ -336,7 +362,7 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
 }
 
 // The arrays a student's file declares, as "`name` (line N)": the ones
-// whose indices the checker's programs check (gl/index_checks.hpp).
+// whose indices the checker's programs check (gl/undefined_checks.hpp).
 std::vector<std::string> array_declarations(const std::string& text) {
     static const std::regex decl_re(R"(([A-Za-z_][A-Za-z0-9_]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*\[)");
     const std::string code = without_comments(text);
@@ -561,28 +587,40 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         return report;
     }
     // A pow() or atan() outside its domain: the student's programs give NaN
-    // there (lib/prelude.glsl), as some GPUs do, and note it. A result that
-    // the call does not reach passes; one it spoils gets this note first.
+    // there (lib/prelude.glsl), as some GPUs do, and note it; a `%` of a
+    // negative number gives what a truncating GPU gives. A result that the
+    // call does not reach passes; one it spoils gets this note first.
     const auto undefined_note = [&](std::size_t k) -> std::string {
-        if (k >= rendered.undefined.size() || (rendered.undefined[k].kinds & 3) == 0) return {};
-        const bool is_pow = (rendered.undefined[k].kinds & 1) != 0;
-        const std::string function = is_pow ? "pow" : "atan";
-        std::ostringstream s;
-        s << (is_pow ? "your code calls pow(x, y) with x < 0, or with x = 0 and y <= 0" : "your code calls atan(y, x) with x = y = 0")
-          << ", where GLSL leaves " << function
-          << "() undefined: GPUs differ there (one returns a number, another NaN), so the checker makes it NaN";
-        const std::vector<std::string> sites = call_sites(assembled, function);
-        if (!sites.empty()) {
-            s << " (your " << function << "() calls: ";
-            for (std::size_t i = 0; i < sites.size(); ++i) s << (i ? ", " : "") << sites[i];
-            s << ")";
+        if (k >= rendered.undefined.size()) return {};
+        const int kinds = rendered.undefined[k].kinds;
+        std::vector<std::string> notes;
+        for (const bool is_pow : {true, false}) {
+            if (!(kinds & (is_pow ? 1 : 2))) continue;
+            const std::string function = is_pow ? "pow" : "atan";
+            std::ostringstream s;
+            s << (is_pow ? "your code calls pow(x, y) with x < 0, or with x = 0 and y <= 0" : "your code calls atan(y, x) with x = y = 0")
+              << ", where GLSL leaves " << function
+              << "() undefined: GPUs differ there (one returns a number, another NaN), so the checker makes it NaN";
+            const std::vector<std::string> sites = call_sites(assembled, function);
+            if (!sites.empty()) {
+                s << " (your " << function << "() calls: ";
+                for (std::size_t i = 0; i < sites.size(); ++i) s << (i ? ", " : "") << sites[i];
+                s << ")";
+            }
+            s << (is_pow ? "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)"
+                         : "; test for that case first and give it its value yourself (straight up or down, u = 0.5)");
+            notes.push_back(s.str());
         }
-        s << (is_pow ? "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)"
-                     : "; test for that case first and give it its value yourself (straight up or down, u = 0.5)");
-        return s.str();
+        if (kinds & gl::kUndefinedModuloBit)
+            notes.push_back("your code takes `%` of a negative number, where GLSL leaves it undefined: Mesa floors it (-3 % 2 = 1), "
+                            "other GPUs truncate (-3 % 2 = -1), so the checker computes it as those do (the NOTEs name each `%`); "
+                            "make both operands >= 0 first, or take the parity with `& 1`");
+        std::string out;
+        for (const auto& n : notes) out += (out.empty() ? "" : "; ") + n;
+        return out;
     };
     // An index outside one of the student's arrays: clamped into it there,
-    // so the values may agree, but undefined (index_checks.hpp): it fails.
+    // so the values may agree, but undefined (undefined_checks.hpp): it fails.
     {
         std::vector<std::string> where;
         std::size_t pixels = 0;

@@ -14,7 +14,7 @@ namespace whitted::gl {
 
 // Pixels that a checker's program flags with alpha 2 + bits: they called
 // pow() (bit 1) or atan() (bit 2) outside its domain, or indexed an array
-// of the student's outside it (bit 4, index_checks.hpp)
+// of the student's outside it (bit 4, undefined_checks.hpp)
 // (WHITTED_UB_CHECKS, shaders/lib/prelude.glsl).
 struct UndefinedFlags {
     std::size_t pixels = 0;

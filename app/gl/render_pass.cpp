@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "index_checks.hpp"
+#include "undefined_checks.hpp"
 
 namespace whitted::gl {
 
@@ -21,15 +21,19 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
         files->insert(files->end(), fs.files.begin(), fs.files.end());
     }
     if (options.undefined_checks) {
-        ShaderSource checked = fs;
-        checked.text = with_checked_indices(fs, dir);
-        // The rewrite reads the student's text without a parser: should it
-        // ever break a program that compiles, the program goes unchecked
-        // rather than failing a right file (the compile error is then the
-        // student's own, from the text as written).
-        try {
-            return std::make_unique<Program>(vs, checked);
-        } catch (const InputError&) {
+        // The rewrites read the student's text without a parser: should one
+        // ever break a program that compiles (a `%` of types whitted_mod()
+        // does not take), the program goes with fewer checks rather than
+        // failing a right file; a compile error of the student's own comes
+        // from the text as written.
+        for (const UndefinedRewrites rewrites : {UndefinedRewrites{true, true}, UndefinedRewrites{true, false}}) {
+            ShaderSource checked = fs;
+            checked.text = with_undefined_checks(fs, dir, rewrites);
+            if (checked.text == fs.text) break;
+            try {
+                return std::make_unique<Program>(vs, checked);
+            } catch (const InputError&) {
+            }
         }
     }
     return std::make_unique<Program>(vs, fs);

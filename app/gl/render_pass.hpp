@@ -39,7 +39,7 @@ struct PassOptions {
     std::filesystem::path include_root;
     // The checker's, for a student's programs: WHITTED_UB_CHECKS (pow() and
     // atan() outside their domain give NaN) and the student's array indices
-    // bounds-checked (index_checks.hpp). Each flags its pixels.
+    // bounds-checked (undefined_checks.hpp). Each flags its pixels.
     bool undefined_checks = false;
 };
 

@@ -1,7 +1,7 @@
 // Exercise 8: antialiasing.
 //
 // Goal: one ray per pixel shows jagged edges. Trace an aa x aa grid of
-// samples per pixel (u_aa) and take their mean:
+// samples per pixel (u_aa, any aa from 1 to 16) and take their mean:
 //
 //   sample (a, b), 0 <= a, b < aa, at pixel + ((a + 0.5) / aa, (b + 0.5) / aa)
 //   colour = the sum of trace(primary_ray(sample), 1.0) / (aa * aa)

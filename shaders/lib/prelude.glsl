@@ -57,7 +57,7 @@ vec4 whitted_atan(vec4 y, vec4 x) { return vec4(whitted_atan(y.xy, x.xy), whitte
 #define atan whitted_atan
 // An index outside an array is undefined too (llvmpipe reads 0 and drops
 // the write; another GPU may not): the host makes each of the student's
-// `a[i]` a[whitted_index(i, a.length())] (app/gl/index_checks.hpp).
+// `a[i]` a[whitted_index(i, a.length())] (app/gl/undefined_checks.hpp).
 const int WHITTED_UNDEFINED_INDEX = 4;
 int whitted_index(int i, int n) {
     if (i >= 0 && i < n) return i;
@@ -65,6 +65,32 @@ int whitted_index(int i, int n) {
     return clamp(i, 0, n - 1);
 }
 int whitted_index(uint i, int n) { return whitted_index(i < uint(n) ? int(i) : n, n); }
+// And `%` with a negative operand (Mesa floors it, other GPUs truncate): the
+// host makes each of the student's `a % b` whitted_mod(a, b), which gives
+// what a truncating GPU gives (-3 % 2 = -1) and notes it.
+const int WHITTED_UNDEFINED_MOD = 8;
+int whitted_mod(int a, int b) {
+    if (a >= 0 && b >= 0) return a % b;
+    whitted_undefined |= WHITTED_UNDEFINED_MOD;
+    int r = abs(a) % abs(b);
+    return a < 0 ? -r : r;
+}
+uint whitted_mod(uint a, uint b) { return a % b; }
+ivec2 whitted_mod(ivec2 a, ivec2 b) { return ivec2(whitted_mod(a.x, b.x), whitted_mod(a.y, b.y)); }
+ivec3 whitted_mod(ivec3 a, ivec3 b) { return ivec3(whitted_mod(a.xy, b.xy), whitted_mod(a.z, b.z)); }
+ivec4 whitted_mod(ivec4 a, ivec4 b) { return ivec4(whitted_mod(a.xy, b.xy), whitted_mod(a.zw, b.zw)); }
+ivec2 whitted_mod(ivec2 a, int b) { return whitted_mod(a, ivec2(b)); }
+ivec3 whitted_mod(ivec3 a, int b) { return whitted_mod(a, ivec3(b)); }
+ivec4 whitted_mod(ivec4 a, int b) { return whitted_mod(a, ivec4(b)); }
+ivec2 whitted_mod(int a, ivec2 b) { return whitted_mod(ivec2(a), b); }
+ivec3 whitted_mod(int a, ivec3 b) { return whitted_mod(ivec3(a), b); }
+ivec4 whitted_mod(int a, ivec4 b) { return whitted_mod(ivec4(a), b); }
+uvec2 whitted_mod(uvec2 a, uvec2 b) { return a % b; }
+uvec3 whitted_mod(uvec3 a, uvec3 b) { return a % b; }
+uvec4 whitted_mod(uvec4 a, uvec4 b) { return a % b; }
+uvec2 whitted_mod(uvec2 a, uint b) { return a % b; }
+uvec3 whitted_mod(uvec3 a, uint b) { return a % b; }
+uvec4 whitted_mod(uvec4 a, uint b) { return a % b; }
 #endif
 
 // lib/sphere.glsl (exercise 1)

@@ -51,7 +51,7 @@ bool hit_inner_surface(Ray ray, Sphere s, inout Hit hit) {
     if (k == 2) return false;
     float t = roots[k];
     vec3 p = ray.origin + t * ray.dir;
-    vec3 n = normalize(p - s.center);
+    vec3 n = (p - s.center) / s.inner_radius;
     Material m = material_at(s.material);
     hit = Hit(t, p, n, s.material, m.ior, 1.0, 1e-6 * length(p));
     return true;
