@@ -58,7 +58,7 @@ ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive
 }  // namespace
 
 ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, const Toggles& toggles, BvhMode bvh,
-                             bool bake_scene) {
+                             bool bake_scene, bool live_materials) {
     ProgramFeatures f = all_features_for(scene, specialize, naive);
     const int n = f.num_spheres;
     f.bvh = n > 0 && (bvh == BvhMode::On || (bvh == BvhMode::Auto && n >= kBvhMinSpheres));
@@ -66,6 +66,7 @@ ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, co
     f.copy_scene = f.specialized && f.sphere_capacity <= kCopyMaxSpheres && f.light_capacity <= kCopyMaxLights &&
                    f.material_capacity <= kCopyMaxMaterials;
     if (f.copy_scene && bake_scene) {
+        f.live_materials = live_materials;
         f.scene_constants = scene_constants_glsl(scene, f);
         auto grey = [](const Color& c) { return c.x == c.y && c.y == c.z; };
         f.grey_weights = std::all_of(scene.materials.begin(), scene.materials.end(),
@@ -101,6 +102,7 @@ std::string ProgramFeatures::defines() const {
     s += def("COPY_SCENE", int(copy_scene));
     if (!scene_constants.empty()) s += "#define SCENE_CONSTANTS " + scene_constants + "\n";
     s += def("SINGLE_SAMPLE", int(single_sample));
+    s += def("LIVE_MATERIALS", int(live_materials));
     s += def("GREY_WEIGHTS", int(grey_weights));
     s += def("HAS_CHECKER", int(checker));
     s += def("HAS_PANORAMA", int(panorama));

@@ -38,6 +38,12 @@ struct ProgramFeatures {
     // block. Headless frames bake; the viewer, whose sliders edit materials
     // and lights, does not.
     std::string scene_constants;
+    // With the constants: only the scene's structure is compiled in (each
+    // sphere's material and hollowness, the board's cell materials); the
+    // materials, the lights' colours, the background and the ambient light
+    // stay in the block, so the viewer's sliders edit them without a new
+    // program (lib/scene.glsl).
+    bool live_materials = false;
     // Baked too: every material's kr and kt is grey, so every ray's weight
     // (a product of them) is, and the stack keeps one float of it.
     bool grey_weights = false;
@@ -50,7 +56,7 @@ struct ProgramFeatures {
 // counts read from the uniform block, arrays of a fixed capacity.
 // The program is made for the scene's aa; with_samples() gives the one for another.
 ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false, const Toggles& toggles = {},
-                             BvhMode bvh = BvhMode::Auto, bool bake_scene = true);
+                             BvhMode bvh = BvhMode::Auto, bool bake_scene = true, bool live_materials = false);
 
 // The same program for aa x aa samples a pixel (the viewer draws one jittered sample at a time).
 ProgramFeatures with_samples(ProgramFeatures features, int aa);

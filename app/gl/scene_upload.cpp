@@ -111,6 +111,16 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
         const std::size_t sphere = at.spheres + i * sizeof(GpuSphere);
         clear(sphere + offsetof(GpuSphere, center), sizeof(GpuSphere::center) + sizeof(GpuSphere::radius));
     }
+    // The viewer's program: the values its sliders edit stay in the block
+    // too, so that an edit never changes the program's text.
+    if (f.live_materials) {
+        for (const char* name : {"background", "ambient"})
+            for (const auto& m : kHeaderMembers)
+                if (std::strcmp(m.name, name) == 0) clear(m.offset, 16);
+        for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i)
+            clear(at.lights + i * sizeof(GpuLight) + offsetof(GpuLight, color), 12);
+        clear(at.materials, static_cast<std::size_t>(f.material_capacity) * sizeof(GpuMaterial));
+    }
 
     auto literal = [](float v) {
         char buf[32];

@@ -21,7 +21,9 @@ std::vector<std::byte> scene_block_bytes(const Scene& scene, const ProgramFeatur
 // every float printed so that it reads back to the same bits. The members the
 // shader's copy takes from the block (camera, light positions, spheres, the
 // board's plane, bounds and phase, min_weight) are 0 here, so the text does
-// not change with the camera.
+// not change with the camera; with features.live_materials, neither are the
+// materials, the lights' colours, the background and the ambient light, so
+// it does not change with the viewer's sliders either.
 std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& features);
 
 class SceneResources {

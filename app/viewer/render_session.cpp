@@ -85,6 +85,7 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
             ++completed;
             --passes_allowed;
             last_pass_ms_ = pass_ms_;
+            if (pass_times_.size() < 100000) pass_times_.push_back(pass_ms_);
         }
         if (std::chrono::duration<double, std::milli>(Clock::now() - start).count() >= budget_ms) break;
     }

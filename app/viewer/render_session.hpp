@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/image.hpp"
 #include "core/scene.hpp"
@@ -42,6 +43,8 @@ public:
     int samples_per_pixel() const { return samples_; }
     double pass_progress() const { return in_pass_ ? plan_.progress() : 0.0; }
     double last_pass_ms() const { return last_pass_ms_; }
+    // Every complete pass's tracing time, in order (all pictures; the summary's passes_ms).
+    const std::vector<double>& pass_times_ms() const { return pass_times_; }
     int tiles_drawn() const { return tiles_; }        // since the start, all pictures
     std::size_t cut_short() const { return accum_.cut_short(); }
     std::size_t pixel_count() const;
@@ -69,6 +72,7 @@ private:
     double ms_per_pixel_ = 0.0;  // running estimate, to size the next run of tiles
     long long last_run_pixels_ = 0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
+    std::vector<double> pass_times_;
 };
 
 // Halton (2, 3): well-spread jitter offsets for the progressive samples.

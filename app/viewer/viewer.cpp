@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -70,7 +71,10 @@ public:
         glfwSetWindowUserPointer(win, this);
         gl::PassOptions po;
         po.fragment_shader = options.shader;
-        po.bake_scene = false;  // the material and light sliders would recompile the program at every step
+        // Specialised on the scene's structure as `render` is, but with the
+        // materials and lights in the block: a slider step re-uploads the
+        // block and never compiles a program.
+        po.live_materials = true;
         session_ = std::make_unique<RenderSession>(scene_, po);
         inspector_ = std::make_unique<Inspector>();
         watch_files();
@@ -477,7 +481,7 @@ private:
             {"refreshes", stats_.count()},   {"refreshes_in_pass", stats_.in_pass()}, {"tiles", session_->tiles_drawn()},
             // The UI's refresh times while a pass was being drawn, and while none was.
             {"ui_ms", stats_.busy_json()}, {"idle_ui_ms", stats_.idle_json()},
-            {"last_pass_ms", session_->last_pass_ms()},
+            {"last_pass_ms", session_->last_pass_ms()}, {"passes_ms", session_->pass_times_ms()},
             {"input", {{"events", interpreter_.events()}, {"orbits", count(Action::Kind::Orbit)}, {"pans", count(Action::Kind::Pan)},
                        {"zooms", count(Action::Kind::Zoom)}, {"picks", count(Action::Kind::Pick)},
                        {"resets", count(Action::Kind::ResetCamera)}, {"highlight_toggles", count(Action::Kind::ToggleHighlight)},

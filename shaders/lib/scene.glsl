@@ -11,6 +11,8 @@
 //   COPY_SCENE                   1: the stages read a per-pixel copy of the block (below)
 //   SCENE_CONSTANTS              (with the copy, headless) the block as a Scene constant, but for the
 //                                members that move with the camera (app/gl/scene_upload.cpp)
+//   LIVE_MATERIALS               1 (with the constants, the viewer): the materials, light colours,
+//                                background and ambient from the block; only the structure compiled in
 //   SINGLE_SAMPLE                1: a program for one sample a pixel, without the aa loops (lib/main.glsl)
 //   GREY_WEIGHTS                 1: every kr and kt is grey, and so is every weight (lib/trace.glsl)
 //   COUNT_RAYS                   1 for ray statistics (lib/stats.glsl; needs GLSL 4.30)
@@ -105,6 +107,14 @@ Scene copy_scene() {
         s.spheres[i].material = baked.spheres[i].material;
         if (baked.spheres[i].inner_radius == 0.0) s.spheres[i].inner_radius = 0.0;
     }
+#if LIVE_MATERIALS
+    // The viewer's program: only the structure above is compiled in; what
+    // its sliders edit comes from the block, so an edit needs no new program.
+    s.background = scene_block.background;
+    s.ambient = scene_block.ambient;
+    for (int i = 0; i < LIGHT_CAPACITY; ++i) s.lights[i].color = scene_block.lights[i].color;
+    for (int i = 0; i < MATERIAL_CAPACITY; ++i) s.materials[i] = scene_block.materials[i];
+#endif
 #else
     // Member by member: a copy of the whole struct at once leaves it in
     // memory, where every read is slow.
