@@ -94,6 +94,7 @@ add_library(whitted_viewer STATIC
   viewer/layout.cpp
   viewer/input.cpp
   viewer/tile_plan.cpp
+  viewer/cost_map.cpp
   viewer/render_session.cpp
   viewer/inspector.cpp
   viewer/panel_text.cpp

@@ -19,6 +19,7 @@
 #include "viewer/inspector.hpp"
 #include "viewer/layout.hpp"
 #include "viewer/script_runner.hpp"
+#include "viewer/cost_map.hpp"
 #include "viewer/tile_plan.hpp"
 #include "viewer/viewer_script.hpp"
 
@@ -130,31 +131,94 @@ TEST(Input, ThePanelKeepsThePressesThatFallOnIt) {
 
 // ------------------------------------------------------------------ tiles
 
-TEST(TilePlan, APassCoversEveryPixelOnceWhateverTheRunLengths) {
-    for (long long pixels : {1LL, 50LL, 350LL, 400LL, 1300LL, 100000LL}) {
-        TilePlan plan;
-        plan.reset(100, 37);
-        std::vector<int> covered(100 * 37, 0);
-        int runs = 0;
-        while (!plan.done()) {
-            const auto r = plan.next(pixels);
-            ++runs;
-            ASSERT_GT(r.w, 0);
-            ASSERT_GT(r.h, 0);
-            // Never more than asked, but for the one column a run needs at the least.
-            EXPECT_LE(static_cast<long long>(r.w) * r.h, std::max(pixels, 4LL)) << pixels;
-            for (int y = r.y; y < r.y + r.h; ++y)
-                for (int x = r.x; x < r.x + r.w; ++x) ++covered[static_cast<std::size_t>(y * 100 + x)];
-        }
-        for (int c : covered) ASSERT_EQ(c, 1) << pixels;
-        EXPECT_DOUBLE_EQ(plan.progress(), 1.0);
-        if (pixels == 1) {
-            EXPECT_EQ(runs, 10 * 100);  // nine bands of 4 rows and one of 1, one column at a time
-        }
-        if (pixels == 100000) {
-            EXPECT_EQ(runs, 1);
-        }
-    }
+TEST(TilePlan, APassCoversEveryPixelOnceWhateverTheRunLengthsAndStrips) {
+    for (int strips : {1, 2, 3, 8})
+        for (int width : {100, 130, 640})
+            for (long long pixels : {1LL, 50LL, 350LL, 400LL, 1300LL, 100000LL}) {
+                TilePlan plan;
+                plan.reset(width, 37, strips);
+                std::vector<int> covered(static_cast<std::size_t>(width) * 37, 0);
+                int steps = 0;
+                while (!plan.done()) {
+                    const auto runs = plan.next(pixels);
+                    ++steps;
+                    ASSERT_FALSE(runs.empty());
+                    for (const auto& r : runs) {
+                        ASSERT_GT(r.w, 0);
+                        ASSERT_GT(r.h, 0);
+                        // Whole 4x4 blocks of llvmpipe's (but at the image's edges):
+                        EXPECT_EQ(r.y % TilePlan::kBand, 0);
+                        EXPECT_TRUE(r.x % TilePlan::kBlock == 0) << r.x;
+                        EXPECT_TRUE(r.w % TilePlan::kBlock == 0 || r.x + r.w == width || r.w >= width / strips - 64) << r.w;
+                        // Never more than asked, but for the block a run needs at the least and the sliver after it.
+                        EXPECT_LE(static_cast<long long>(r.w) * r.h, std::max(pixels, 8LL * TilePlan::kBand)) << pixels;
+                        for (int y = r.y; y < r.y + r.h; ++y)
+                            for (int x = r.x; x < r.x + r.w; ++x) ++covered[static_cast<std::size_t>(y * width + x)];
+                    }
+                }
+                for (int c : covered) ASSERT_EQ(c, 1) << pixels << " " << strips << " " << width;
+                EXPECT_DOUBLE_EQ(plan.progress(), 1.0);
+                if (pixels == 100000 && strips == 1) {
+                    EXPECT_EQ(steps, 1);
+                }
+            }
+}
+
+TEST(TilePlan, StripsStartAtBinsAndAFinishedStripTakesHalfOfAnother) {
+    TilePlan plan;
+    plan.reset(640, 64, 2);
+    EXPECT_EQ(plan.strips(), 2);
+    // The left strip one block, the right one its whole rest: it finishes.
+    auto runs = plan.next([](const TilePlan::Cursor& c) { return c.x0 == 320 ? 1000000LL : 16LL; });
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0].x, 0);
+    EXPECT_EQ(runs[0].w, 4);
+    EXPECT_EQ(runs[1].x, 320);  // five bins each
+    EXPECT_EQ(runs[1].h, 64);
+    // The left strip is mid-band: it goes on alone to the band's end...
+    runs = plan.next(316LL * 4);
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].x + runs[0].w, 320);
+    // ...then shares its bands still to come with the idle strip.
+    runs = plan.next(4);
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0].x, 0);
+    EXPECT_EQ(runs[0].y, 4);
+    EXPECT_EQ(runs[1].x, 128);  // of its five bins, two stay and three go
+    EXPECT_EQ(runs[1].y, 4);
+    // One bin is never split, and a tiny image is one strip.
+    plan.reset(60, 10, 4);
+    EXPECT_EQ(plan.strips(), 1);
+}
+
+TEST(CostMap, PredictsWhatItMeasuredAndScalesAnOlderPictureByTheNewOnesError) {
+    CostMap map;
+    map.resize(64, 8);
+    EXPECT_TRUE(map.empty());
+    long long unknown = 0;
+    EXPECT_DOUBLE_EQ(map.predict({0, 0, 8, 4}, 0.5, &unknown), 16.0);  // the fallback
+    EXPECT_EQ(unknown, 32);
+    // The glass (columns 8 to 15) costs a hundred times the sky.
+    map.learn({{0, 0, 8, 4}}, 0.32, 0.5);
+    map.learn({{8, 0, 8, 4}}, 32.0, 0.5);
+    EXPECT_FALSE(map.empty());
+    EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5, &unknown), 0.32, 1e-6);
+    EXPECT_EQ(unknown, 0);
+    EXPECT_NEAR(map.predict({4, 0, 8, 4}, 0.5), 0.16 + 16.0, 1e-5);
+    // Two runs drawn together take as long as the larger one: it gets the
+    // step's time, the other its share as predicted.
+    map.learn({{0, 0, 8, 4}, {8, 0, 8, 4}}, 64.0, 0.5);
+    EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5), 64.0, 1e-4);
+    EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5), 0.64, 1e-5);
+    // A new picture (say twice the depth): the old values scale by how far
+    // this picture's first run was off.
+    map.new_picture();
+    map.learn({{8, 0, 8, 4}}, 128.0, 0.5);
+    EXPECT_GT(map.scale(), 1.2);
+    EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5), 128.0, 1e-3) << "measured in this picture";
+    EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5), 0.64 * map.scale(), 1e-5) << "from the older picture";
+    map.resize(32, 8);
+    EXPECT_TRUE(map.empty());
 }
 
 // ------------------------------------------------------------------ script
@@ -265,17 +329,53 @@ TEST(ScriptRunner, FramesWaitForThePassesAndInputGoesThroughTheQueue) {
     EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // still waiting
     EXPECT_TRUE(v.events.empty());
     v.pending = 0;
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // the key pressed: its release waits a refresh
+    ASSERT_EQ(v.events.size(), 1u);
+    EXPECT_EQ(v.events[0].kind, InputEvent::Kind::Key);
+    EXPECT_EQ(v.events[0].action, GLFW_PRESS);
+    v.refresh_count = 1;
     EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // now at refreshes
     ASSERT_EQ(v.events.size(), 6u);                       // key press + release, move press move release
-    EXPECT_EQ(v.events[0].kind, InputEvent::Kind::Key);
     EXPECT_EQ(v.events[1].action, GLFW_RELEASE);
     EXPECT_EQ(v.events[2].x, 410);
     EXPECT_EQ(v.events[4].x, 430);
     EXPECT_EQ(v.pending, 1);  // passes does not wait
-    v.refresh_count = 2;
+    v.refresh_count = 3;
     EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // wait: the pass is pending
     v.pending = 0;
     EXPECT_EQ(r.step(v), ScriptRunner::Status::Done);
+}
+
+// A widget of the panel is pressed in one refresh and released in the next,
+// Ctrl held around both for a text entry; an unknown widget names the line.
+TEST(ScriptRunner, WidgetClicksHoldTheButtonForARefresh) {
+    struct Target : FakeViewer {
+        bool widget_centre(const std::string& label, double& x, double& y) const override {
+            if (label != "depth") return false;
+            x = 100, y = 50;
+            return true;
+        }
+    } v;
+    ScriptRunner r(parse_script("widget depth ctrl-click\ntype 3\nkey Enter\nquit\n", "s.txt"));
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);
+    ASSERT_EQ(v.events.size(), 3u);  // Ctrl down, the move, the press
+    EXPECT_EQ(v.events[0].code, GLFW_KEY_LEFT_CONTROL);
+    EXPECT_EQ(v.events[1].x, 100);
+    EXPECT_EQ(v.events[2].action, GLFW_PRESS);
+    EXPECT_EQ(v.events[2].mods, GLFW_MOD_CONTROL);
+    v.refresh_count = 1;
+    EXPECT_EQ(r.step(v), ScriptRunner::Status::Running);  // released, then Enter pressed
+    ASSERT_EQ(v.events.size(), 7u);
+    EXPECT_EQ(v.events[4].action, GLFW_RELEASE);
+    EXPECT_EQ(v.events[5].code, GLFW_KEY_LEFT_CONTROL);
+    EXPECT_EQ(v.events[6].code, GLFW_KEY_ENTER);
+    ScriptRunner bad(parse_script("widget nothing click\n", "s.txt"));
+    try {
+        bad.step(v);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "s.txt:1: widget nothing: the panel shows no such widget now");
+    }
 }
 
 TEST(ScriptRunner, RunTimeValuesTheSceneCannotTakeNameTheLine) {

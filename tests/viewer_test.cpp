@@ -391,7 +391,9 @@ TEST(Viewer, StaysResponsiveAndLosesNoInputDuringAHeavyFrame) {
     ASSERT_EQ(o.status, 0) << o.out;
     auto j = summary(o.out);
     const auto& in = j["input"];
-    EXPECT_EQ(in["events"], 15);  // 2 per key, 3 for the click, 4 for the drag, 2 for the wheel
+    // 2 per key, 3 for the click, 4 for the drag, 2 for the wheel, and any
+    // moves the window system reports for the click's pointer.
+    EXPECT_GE(in["events"], 15);
     EXPECT_EQ(in["highlight_toggles"], 1);
     EXPECT_EQ(in["picks"], 1);
     EXPECT_EQ(in["panel_toggles"], 2);
@@ -406,6 +408,18 @@ TEST(Viewer, StaysResponsiveAndLosesNoInputDuringAHeavyFrame) {
     // The UI loop went round many times while the pass progressed.
     EXPECT_GE(j["refreshes_in_pass"].get<long>(), 40) << j.dump();
     EXPECT_GT(j["tiles"].get<int>(), 40);
+    // The refresh numbers are honest: every refresh is counted once (the
+    // ones that built a program apart), each refresh in the pass traced, and
+    // none traced past the budget by more than its last draw of tiles.
+    EXPECT_EQ(j["ui_ms"]["count"].get<long>() + j["idle_ui_ms"]["count"].get<long>() + static_cast<long>(j["compile_ms"].size()),
+              j["refreshes"].get<long>());
+    EXPECT_EQ(j["trace_ms"]["count"].get<long>(), j["refreshes_in_pass"].get<long>());
+    EXPECT_EQ(j["budget_overruns"], 0);
+    EXPECT_GE(j["compile_ms"].size(), 1u) << "depth 16 with aa 4 is a new program";
+    for (const char* k : {"ui_ms", "trace_ms"}) {
+        EXPECT_LE(j[k]["median"].get<double>(), j[k]["p95"].get<double>()) << k;
+        EXPECT_LE(j[k]["p95"].get<double>(), j[k]["max"].get<double>()) << k;
+    }
     std::printf("heavy frame: pass %.0f ms in %ld refreshes, %d tiles; UI refresh median %.1f ms, p95 %.1f ms, max %.1f ms\n",
                 j["last_pass_ms"].get<double>(), j["refreshes_in_pass"].get<long>(), j["tiles"].get<int>(),
                 j["ui_ms"]["median"].get<double>(), j["ui_ms"]["p95"].get<double>(), j["ui_ms"]["max"].get<double>());
@@ -414,6 +428,39 @@ TEST(Viewer, StaysResponsiveAndLosesNoInputDuringAHeavyFrame) {
                     script(dir, "orbit -6 0\nzoom 0.9\nframes 1\nquit\n").string());
     ASSERT_EQ(s.status, 0) << s.out;
     EXPECT_EQ(summary(s.out)["camera"], j["camera"]);
+}
+
+// Issue 24: a user found Tab, R, S and H dead after using a panel widget
+// until a click on the picture. Two causes, each driven here through the
+// window system's path (ImGui's callbacks, then the viewer's): ImGui's own
+// tabbing, which Tab started once the panel had the focus, made the first
+// slider a text field that then took every key; and a text entry (a slider
+// ctrl-clicked) kept the keys after Enter for two refreshes, and for ever
+// when the user went on to the picture without Enter.
+TEST(Viewer, EveryKeyWorksAfterAnyWidget) {
+    TempDir dir;
+    const std::string text =
+        "frames 1\n"
+        "widget depth click\nkey Tab\nrefreshes 2\nkey Tab\nrefreshes 2\nkey H\nkey R\n"  // a drag-free slider click, then the keys
+        "widget shadows click\nkey Tab\nkey Tab\nkey H\n"                                    // a checkbox: shadows off
+        "widget depth ctrl-click\ntype 3\nkey Enter\nkey H\nkey R\n"                        // a text entry, ended by Enter
+        "widget aa ctrl-click\ntype 2\nrefreshes 2\nclick 80 60\nkey H\n"                   // one left for the picture
+        "widget min_weight ctrl-click\ntype 0.5\nkey Tab\nrefreshes 2\nkey Tab\n"           // one left with Tab
+        "frames 1\nquit\n";
+    Outcome o = run("view scenes/seed.json --width 160 --height 120 --json --script " + script(dir, text).string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    const auto& in = j["input"];
+    EXPECT_EQ(in["panel_toggles"], 6);
+    EXPECT_EQ(in["highlight_toggles"], 4);
+    EXPECT_EQ(in["resets"], 2);
+    EXPECT_EQ(in["picks"], 1);
+    EXPECT_EQ(j["panel"]["visible"], true);
+    EXPECT_EQ(j["highlight"], false);
+    // What was typed went to the sliders, and no key went to them after.
+    EXPECT_EQ(j["max_depth"], 3);
+    EXPECT_EQ(j["samples"].get<int>() % 4, 0) << "aa 2: the first pass's 4 samples, then refinements";
+    EXPECT_EQ(j["inspected"]["x"], 80);
 }
 
 // Issue 15: the first window fits a 1280x800 screen even for a 1280x960

@@ -95,13 +95,16 @@ void Accumulator::blit(GLuint texture, int x, int y, int w, int h, float scale, 
     glBindVertexArray(0);
 }
 
-std::size_t Accumulator::draw_tile(RenderPass& pass, const TileRect& r, bool first, int aa, float ox, float oy) {
+std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, bool first, int aa, float ox,
+                                    float oy) {
     // The pass covers the whole sample buffer; the scissor keeps all but the
     // tile's fragments from running. Texture row r is image row r.
     glEnable(GL_SCISSOR_TEST);
-    glScissor(r.x, r.y, r.w, r.h);
     glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
-    pass.draw(0, 0, width_, height_, aa, ox, oy);
+    for (const TileRect& r : rects) {
+        glScissor(r.x, r.y, r.w, r.h);
+        pass.draw(0, 0, width_, height_, aa, ox, oy);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
     if (first) {
         glDisable(GL_BLEND);  // the first pass replaces the old picture
@@ -109,29 +112,34 @@ std::size_t Accumulator::draw_tile(RenderPass& pass, const TileRect& r, bool fir
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE);
     }
-    blit(sample_tex_, 0, 0, width_, height_, first ? static_cast<float>(aa * aa) : 1.0f, 0);
+    for (const TileRect& r : rects) {
+        glScissor(r.x, r.y, r.w, r.h);
+        blit(sample_tex_, 0, 0, width_, height_, first ? static_cast<float>(aa * aa) : 1.0f, 0);
+    }
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
-    // Reading the tile back waits for it, and tells which pixels were cut short.
-    tile_ = read_rgba(sample_fbo_, r.x, r.y, r.w, r.h);
     std::size_t cut = 0;
-    bool new_cut = false;
-    for (int row = 0; row < r.h; ++row)
-        for (int col = 0; col < r.w; ++col) {
-            if (tile_[(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col)) * 4 + 3] >= 0.5f)
-                continue;
-            ++cut;
-            std::uint8_t& m = cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x + col)];
-            if (!m) m = 255, ++cut_count_, new_cut = true;
-        }
-    if (new_cut) {
-        std::vector<std::uint8_t> sub(static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h));
+    for (const TileRect& r : rects) {
+        // Reading the tile back waits for it, and tells which pixels were cut short.
+        tile_ = read_rgba(sample_fbo_, r.x, r.y, r.w, r.h);
+        bool new_cut = false;
         for (int row = 0; row < r.h; ++row)
-            std::copy_n(&cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x)],
-                        r.w, &sub[static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w)]);
-        glBindTexture(GL_TEXTURE_2D, mask_tex_);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.w, r.h, GL_RED, GL_UNSIGNED_BYTE, sub.data());
+            for (int col = 0; col < r.w; ++col) {
+                if (tile_[(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col)) * 4 + 3] >= 0.5f)
+                    continue;
+                ++cut;
+                std::uint8_t& m = cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x + col)];
+                if (!m) m = 255, ++cut_count_, new_cut = true;
+            }
+        if (new_cut) {
+            std::vector<std::uint8_t> sub(static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h));
+            for (int row = 0; row < r.h; ++row)
+                std::copy_n(&cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x)],
+                            r.w, &sub[static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w)]);
+            glBindTexture(GL_TEXTURE_2D, mask_tex_);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.w, r.h, GL_RED, GL_UNSIGNED_BYTE, sub.data());
+        }
     }
     check_errors("drawing a tile of the viewer's picture");
     return cut;

@@ -37,7 +37,12 @@ public:
     // Draws `r` of one pass and adds it in: first (the picture's first pass,
     // the aa grid at offset 0.5) replaces, a refinement adds. Waits for the
     // GL (it reads the tile back). Returns the tile's pixels cut short.
-    std::size_t draw_tile(RenderPass& pass, const TileRect& r, bool first, int aa, float ox, float oy);
+    std::size_t draw_tile(RenderPass& pass, const TileRect& r, bool first, int aa, float ox, float oy) {
+        return draw_tiles(pass, {r}, first, aa, ox, oy);
+    }
+    // The same for several rectangles at once: all are drawn before the one
+    // wait, so that the driver's threads can take them in parallel.
+    std::size_t draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, bool first, int aa, float ox, float oy);
     // Clears the window's framebuffer and draws each pixel's mean into the
     // window rectangle (x, y, w, h) (GL's, y up); with `highlight` the pixels
     // cut short are magenta.

@@ -75,6 +75,7 @@ Program& RenderPass::program_for(const ProgramFeatures& features) {
     auto it = std::find_if(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == features; });
     if (it == cache_.end()) {
         cache_.emplace_back(features, build_program(features, options_, &shader_files_));
+        ++built_;
         it = cache_.end() - 1;
     }
     return *it->second;
@@ -111,6 +112,7 @@ void RenderPass::reload_shaders() {
     auto fresh = build_program(features_, options_, &files);  // may throw: keep the old ones
     cache_.clear();
     cache_.emplace_back(features_, std::move(fresh));
+    ++built_;
     program_ = cache_.back().second.get();
     shader_files_ = files;
     locate_uniforms();
@@ -190,13 +192,13 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
     if (!scissored) glDisable(GL_SCISSOR_TEST);
 }
 
-void RenderPass::warm_up(int w, int h) {
-    const ProgramFeatures& f = use_samples(scene_.trace.aa);
+void RenderPass::warm_up(int w, int h, int aa) {
+    const ProgramFeatures& f = use_samples(aa);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, 1, 1);
-    draw_with(*program_, 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
+    draw_with(*program_, 0, 0, w, h, aa, 0.5f, 0.5f);
     if (splits(f) && !cells_.all_marked())
-        draw_with(program_for(shallow(f)), 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
+        draw_with(program_for(shallow(f)), 0, 0, w, h, aa, 0.5f, 0.5f);
     glDisable(GL_SCISSOR_TEST);
     glFinish();
 }

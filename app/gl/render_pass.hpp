@@ -64,7 +64,11 @@ public:
     // Draws pixel (0, 0) of a w x h tile with every program a frame of the
     // scene's aa uses, and waits: llvmpipe (and some GPU drivers) compile a
     // shader at its first draw, which a timed frame should not include.
-    void warm_up(int w, int h);
+    void warm_up(int w, int h) { warm_up(w, h, scene_.trace.aa); }
+    // The same for the programs of aa x aa samples (the viewer's refinements draw aa 1).
+    void warm_up(int w, int h, int aa);
+    // How many programs were built so far (the viewer counts its refreshes that compiled one apart).
+    int programs_built() const { return built_; }
 
     // Takes a changed scene or switches: re-uploads, and picks (or builds)
     // the program for the new features. On a compile error it throws and
@@ -103,6 +107,7 @@ private:
     std::vector<std::filesystem::path> shader_files_;
     SecondaryRayCells cells_;
     std::uint64_t drawn_pixels_ = 0, shallow_pixels_ = 0;
+    int built_ = 0;
     GLuint vao_ = 0, counters_ = 0;
     GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };

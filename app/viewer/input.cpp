@@ -59,7 +59,7 @@ std::vector<Action> InputInterpreter::feed(const InputEvent& e, const UiFocus& f
 
 int key_code(const std::string& name) {
     static const std::map<std::string, int> keys = {
-        {"R", GLFW_KEY_R}, {"S", GLFW_KEY_S}, {"H", GLFW_KEY_H}, {"Tab", GLFW_KEY_TAB}, {"Escape", GLFW_KEY_ESCAPE}};
+        {"R", GLFW_KEY_R}, {"S", GLFW_KEY_S}, {"H", GLFW_KEY_H}, {"Tab", GLFW_KEY_TAB}, {"Escape", GLFW_KEY_ESCAPE}, {"Enter", GLFW_KEY_ENTER}};
     auto it = keys.find(name);
     return it == keys.end() ? -1 : it->second;
 }

@@ -35,6 +35,8 @@ public:
         return out;
     }
     std::size_t pushed() const { return pushed_; }
+    // The events take() would give, left in the queue.
+    const std::vector<InputEvent>& peek() const { return events_; }
 
 private:
     std::vector<InputEvent> events_;

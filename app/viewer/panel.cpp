@@ -19,6 +19,13 @@ namespace {
 // scripts/install-deps.sh installs), else ImGui's bitmap font, scaled.
 constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
+// Tab is the viewer's key (hide the panel). ImGui's tabbing, which is on
+// whatever its flags once a window of it has the focus, would move the focus
+// to the first slider and make it a text field, which then takes every key:
+// a user found Tab, R, S and H dead after touching a widget, until a click
+// on the picture took the focus away.
+constexpr ImGuiWindowFlags kNoTabbing = ImGuiWindowFlags_NoNavInputs;
+
 std::string format(const char* fmt, double a, double b = 0, double c = 0) {
     char buf[160];
     std::snprintf(buf, sizeof buf, fmt, a, b, c);
@@ -50,6 +57,18 @@ void Panel::set_scale(float scale) {
     ImGui::GetStyle() = style;
 }
 
+void Panel::note(const std::string& label) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    widgets_[label] = {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+}
+
+bool Panel::widget_centre(const std::string& label, double& x, double& y) const {
+    const auto it = widgets_.find(label);
+    if (it == widgets_.end()) return false;
+    x = it->second.first, y = it->second.second;
+    return true;
+}
+
 void Panel::layout(double window_w) {
     width_ = user_width_ > 0 ? clamp_panel_width(user_width_, window_w, scale_) : default_panel_width(window_w, scale_);
 }
@@ -57,17 +76,19 @@ void Panel::layout(double window_w) {
 PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus& st, double height, double window_w) {
     PanelRequests rq;
     reset_overflows();
+    widgets_.clear();
     if (!visible_) {
         ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-        ImGui::Begin("##show", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+        ImGui::Begin("##show", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | kNoTabbing);
         rq.show = ImGui::Button("panel (Tab)");
+        note("panel");
         ImGui::End();
         return rq;
     }
     layout(window_w);
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width_), static_cast<float>(height)), ImGuiCond_Always);
-    ImGui::Begin("whitted", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
+    ImGui::Begin("whitted", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar | kNoTabbing);
     // The right edge is the resize handle; keep what the user dragged it to.
     if (std::abs(ImGui::GetWindowSize().x - width_) > 0.5) user_width_ = ImGui::GetWindowSize().x, layout(window_w);
     const float label_w = ImGui::CalcTextSize("min_weight").x + ImGui::GetStyle().ItemInnerSpacing.x;
@@ -95,21 +116,25 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
     }
     ImGui::Separator();
     if (ImGui::SliderInt("depth", &scene.trace.max_depth, 0, 16)) rq.changed = true;
+    note("depth");
     check_fits();
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     wrapped("the slides: 0 1 2 3 4 6 8");
     ImGui::PopStyleColor();
     if (ImGui::SliderInt("aa", &scene.trace.aa, 1, 4)) rq.changed = true;
+    note("aa");
     check_fits();
     float mw = static_cast<float>(scene.trace.min_weight);
     if (ImGui::SliderFloat("min_weight", &mw, 0.0f, 0.1f, "%.4f", ImGuiSliderFlags_Logarithmic))
         scene.trace.min_weight = mw, rq.changed = true;
+    note("min_weight");
     check_fits();
     bool first = true;
     auto toggle = [&](const char* label, bool& value) {
         if (!first) same_line_if_fits(checkbox_width(label));
         first = false;
         if (ImGui::Checkbox(label, &value)) rq.changed = true;
+        note(label);
         check_fits();
     };
     toggle("shadows", toggles.shadows);
@@ -118,6 +143,7 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
     if (scene.panorama) toggle("panorama", toggles.panorama);
     bool course = scene.trace.model == Model::Course;
     if (ImGui::Checkbox("course model", &course)) rq.course = {"all", course};
+    note("course");
     check_fits();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the slides' simplifications (docs/course-mode.md)");
     if (course) {
@@ -180,9 +206,12 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
     if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) {
         wrapped("left drag: orbit; right or middle drag: pan; wheel: zoom; R: reset; Tab: hide the panel");
         if (wide_button("reset (R)")) rq.reset_camera = true;
+        note("reset");
         if (wide_button("write the camera to the scene file")) rq.write_camera = true;
         if (wide_button("screenshot (S)")) rq.screenshot = true;
+        note("screenshot");
         if (wide_button("hide the panel (Tab)")) rq.hide = true;
+        note("hide");
     }
     if (ImGui::CollapsingHeader("ray inspector", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (st.tree) list_tree(*st.tree);

@@ -7,6 +7,7 @@
 // text wraps or is ellipsized with a tooltip, never clipped.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 
@@ -61,7 +62,15 @@ public:
     // left edge, `height` units tall; reads back a width the user dragged.
     PanelRequests draw(Scene& scene, gl::Toggles& toggles, const PanelStatus& status, double height, double window_w);
 
+    // Where the widget labelled `label` (depth, aa, min_weight, shadows,
+    // reflection, refraction, panorama, course, reset, screenshot, hide,
+    // panel) was drawn last, its centre in window units; false if it was not.
+    bool widget_centre(const std::string& label, double& x, double& y) const;
+
 private:
+    void note(const std::string& label);  // the last item is `label`'s
+
+    std::map<std::string, std::pair<double, double>> widgets_;
     float scale_ = 0.0f;
     double width_ = 0.0, user_width_ = 0.0;
     bool visible_ = true;

@@ -1,6 +1,12 @@
 // How long the viewer's refreshes take: while a pass is being drawn and
 // while none is (the summary's ui_ms and idle_ui_ms), and a running mean
-// for the panel.
+// for the panel. A refresh that built a program (a new depth or switch: a
+// second or more on llvmpipe) is counted apart (compile_ms), as `render`
+// keeps its program's warm-up out of the frame time. With each refresh in a
+// pass, its tracing time and its longest draw of tiles: the tracing stops
+// after the draw that reaches the budget, so a refresh traces for at most
+// the budget and that one draw (budget_overruns counts the refreshes that
+// did not).
 #pragma once
 
 #include <algorithm>
@@ -12,13 +18,21 @@ namespace whitted::viewer {
 
 class RefreshStats {
 public:
-    void add(double ms, bool in_pass) {
+    void add(double ms, bool in_pass, bool compiled = false) {
         mean_ = mean_ == 0 ? ms : 0.9 * mean_ + 0.1 * ms;
         ++count_;
         if (in_pass) ++in_pass_;
-        auto& t = in_pass ? busy_ : idle_;
+        auto& t = compiled ? compile_ : in_pass ? busy_ : idle_;
         if (t.size() < 100000) t.push_back(ms);
     }
+    // The tracing of a refresh in a pass: its time, its longest draw.
+    void add_trace(double ms, double longest_draw_ms, double budget_ms) {
+        if (trace_.size() < 100000) trace_.push_back(ms);
+        if (ms > budget_ms + longest_draw_ms) ++overruns_;
+    }
+    nlohmann::json compile_json() const { return compile_; }
+    nlohmann::json trace_json() const { return summary(trace_); }
+    long budget_overruns() const { return overruns_; }
     double mean_ms() const { return mean_; }
     long count() const { return count_; }
     long in_pass() const { return in_pass_; }
@@ -34,8 +48,8 @@ private:
         return {{"median", at(0.5)}, {"p95", at(0.95)}, {"max", t.empty() ? 0.0 : t.back()}, {"count", t.size()}};
     }
     double mean_ = 0.0;
-    long count_ = 0, in_pass_ = 0;
-    std::vector<double> busy_, idle_;
+    long count_ = 0, in_pass_ = 0, overruns_ = 0;
+    std::vector<double> busy_, idle_, compile_, trace_;
 };
 
 }  // namespace whitted::viewer

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace whitted::viewer {
 
@@ -17,16 +18,34 @@ float halton(int index, int base) {
 
 RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options)
     : pass_(std::make_unique<gl::RenderPass>(scene, options)) {
+    // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
+    strips_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    warm_up();
     restart();
 }
 
+void RenderSession::warm_up() {
+    // llvmpipe compiles a program at its first draw: done here, in the
+    // refresh that built it, and not in the first tiles of the pass.
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const Scene& s = pass_->scene();
+    if (s.trace.aa != 1) pass_->warm_up(s.width, s.height, 1);
+    pass_->warm_up(s.width, s.height, s.trace.aa);
+    compile_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
 void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
+    const int built = pass_->programs_built();
     pass_->update(scene, toggles);
+    compile_ms_ = 0.0;
+    if (pass_->programs_built() != built) warm_up();
     restart();
 }
 
 void RenderSession::reload_shaders() {
     pass_->reload_shaders();
+    warm_up();
     restart();
 }
 
@@ -34,9 +53,11 @@ void RenderSession::restart() {
     const Scene& s = pass_->scene();
     accum_.resize(s.width, s.height);
     accum_.clear_cut_short();
+    costs_.resize(s.width, s.height);
+    costs_.new_picture();
     in_pass_ = false;
     passes_ = samples_ = 0;
-    last_run_pixels_ = 0;  // start small: the new settings may cost far more a pixel
+    last_unknown_pixels_ = 0;  // start small: the new settings may cost far more a pixel
 }
 
 std::size_t RenderSession::pixel_count() const {
@@ -45,7 +66,9 @@ std::size_t RenderSession::pixel_count() const {
 
 void RenderSession::begin_pass() {
     const Scene& s = pass_->scene();
-    plan_.reset(s.width, s.height);
+    // In strips once the cost map can size each strip's runs; until then
+    // one run at a time, whose time is its own.
+    plan_.reset(s.width, s.height, costs_.empty() ? 1 : strips_);
     first_ = passes_ == 0;
     ox_ = first_ ? 0.5f : halton(passes_, 2);
     oy_ = first_ ? 0.5f : halton(passes_, 3);
@@ -53,30 +76,62 @@ void RenderSession::begin_pass() {
     pass_ms_ = 0.0;
 }
 
+long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) const {
+    const Scene& s = pass_->scene();
+    // Block by block along the band (and on into whole bands from a band's
+    // start) while the prediction fits; pixels never measured are trusted
+    // at most twice as many as the last run's.
+    const long long unknown_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_unknown_pixels_);
+    long long pixels = 0, unknown = 0;
+    double ms = 0.0;
+    int x = at.x, y = at.y;
+    for (;;) {
+        const int band = std::min(TilePlan::kBand, s.height - y);
+        const int w = std::min(TilePlan::kBlock, at.x1 - x);
+        long long u = 0;
+        const double c = costs_.predict({x, y, w, band}, ms_per_pixel_, &u);
+        if (pixels > 0 && (ms + c > room || unknown + u > unknown_cap)) break;
+        if (ms_per_pixel_ == 0 && u > 0 && pixels > 0) break;  // nothing measured yet: one block
+        ms += c, unknown += u, pixels += static_cast<long long>(w) * band;
+        x += w;
+        if (x >= at.x1) {
+            if (at.x != at.x0) break;  // a run mid-band ends at the band's end
+            x = at.x0, y += band;
+            if (y >= s.height) break;
+        }
+    }
+    return pixels;
+}
+
 int RenderSession::step(double budget_ms, int& passes_allowed) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     int completed = 0;
+    step_ms_ = step_longest_ms_ = 0.0;
     for (;;) {
         if (!in_pass_) {
             if (passes_allowed <= 0) break;
             begin_pass();
         }
         const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        // As many pixels as the rest of the budget holds at the last measured
-        // cost, but at most twice the last run: a run that moves from the sky
-        // onto the glass may cost a hundred times more a pixel.
         const double room = std::max(0.0, budget_ms - spent);
-        long long pixels = ms_per_pixel_ > 0 ? static_cast<long long>(room / ms_per_pixel_) : TilePlan::kBand;
-        pixels = std::clamp<long long>(pixels, 1, std::max<long long>(TilePlan::kBand, 2 * last_run_pixels_));
-        const gl::TileRect r = plan_.next(pixels);
-        last_run_pixels_ = static_cast<long long>(r.w) * r.h;
+        const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, room); });
+        long long pixels = 0, unknown = 0;
+        for (const auto& r : runs) {
+            long long u = 0;
+            costs_.predict(r, ms_per_pixel_, &u);
+            unknown += u, pixels += static_cast<long long>(r.w) * r.h;
+        }
         const auto t0 = Clock::now();
-        accum_.draw_tile(*pass_, r, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
+        accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        ++tiles_;
+        costs_.learn(runs, ms, ms_per_pixel_);
+        last_unknown_pixels_ = unknown;
+        tiles_ += static_cast<int>(runs.size());
         pass_ms_ += ms;
-        const double per_pixel = ms / std::max(1, r.w * r.h);
+        step_ms_ += ms;
+        step_longest_ms_ = std::max(step_longest_ms_, ms);
+        const double per_pixel = ms / static_cast<double>(std::max(1LL, pixels));
         ms_per_pixel_ = ms_per_pixel_ == 0 ? per_pixel : 0.5 * ms_per_pixel_ + 0.5 * per_pixel;
         if (plan_.done()) {
             in_pass_ = false;

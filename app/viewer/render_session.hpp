@@ -14,6 +14,7 @@
 #include "core/scene.hpp"
 #include "gl/accumulator.hpp"
 #include "gl/render_pass.hpp"
+#include "cost_map.hpp"
 #include "tile_plan.hpp"
 
 namespace whitted::viewer {
@@ -30,11 +31,19 @@ public:
     // Starts the picture over: its first pass next.
     void restart();
 
-    // Draws tiles until `budget_ms` have passed (at least one tile when
-    // there is work). A pass under way always goes on; a new one starts only
-    // while `passes_allowed` > 0, which each completed pass decrements.
-    // Returns the passes completed.
+    // Draws runs of tiles until `budget_ms` have passed (at least one run
+    // when there is work), each sized by what its pixels cost last time
+    // (CostMap) to the budget's rest. A pass under way always goes on; a new
+    // one starts only while `passes_allowed` > 0, which each completed pass
+    // decrements. Returns the passes completed.
     int step(double budget_ms, int& passes_allowed);
+    // The tracing time of the last step() and the longest of its draws
+    // (a draw is the runs of tiles drawn together; the step stops after the
+    // first draw that reaches the budget).
+    double last_step_ms() const { return step_ms_; }
+    double last_step_longest_draw_ms() const { return step_longest_ms_; }
+    // The ms spent building and warming up programs in the last update() or reload_shaders().
+    double last_compile_ms() const { return compile_ms_; }
 
     bool in_pass() const { return in_pass_; }
     // The picture's first pass is complete: it can be saved.
@@ -45,7 +54,8 @@ public:
     double last_pass_ms() const { return last_pass_ms_; }
     // Every complete pass's tracing time, in order (all pictures; the summary's passes_ms).
     const std::vector<double>& pass_times_ms() const { return pass_times_; }
-    int tiles_drawn() const { return tiles_; }        // since the start, all pictures
+    int tiles_drawn() const { return tiles_; }
+    int strips() const { return strips_; }  // of a pass once the cost map has values        // since the start, all pictures
     std::size_t cut_short() const { return accum_.cut_short(); }
     std::size_t pixel_count() const;
 
@@ -62,15 +72,21 @@ public:
 
 private:
     void begin_pass();
+    void warm_up();
+    // The pixels a run from `at` may cover in `room_ms`, at the cost map's prediction.
+    long long run_pixels(const TilePlan::Cursor& at, double room_ms) const;
 
     std::unique_ptr<gl::RenderPass> pass_;
     gl::Accumulator accum_;
     TilePlan plan_;
+    CostMap costs_;
+    int strips_ = 1;  // of a pass with a cost map (TilePlan); the driver's threads
     bool in_pass_ = false, first_ = true;
     int passes_ = 0, samples_ = 0, tiles_ = 0;
     float ox_ = 0.5f, oy_ = 0.5f;
-    double ms_per_pixel_ = 0.0;  // running estimate, to size the next run of tiles
-    long long last_run_pixels_ = 0;
+    double ms_per_pixel_ = 0.0;  // running mean, for pixels the cost map has not seen
+    long long last_unknown_pixels_ = 0;  // of the last run's pixels, those it had not seen
+    double step_ms_ = 0.0, step_longest_ms_ = 0.0, compile_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
     std::vector<double> pass_times_;
 };

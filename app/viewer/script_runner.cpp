@@ -1,5 +1,7 @@
 #include "script_runner.hpp"
 
+#include <utility>
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -43,6 +45,8 @@ bool ScriptRunner::waiting(ScriptTarget& t) {
 }
 
 ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
+    // Queued in an earlier refresh: the press has been seen.
+    for (auto& release : std::exchange(releases_, {})) release(t);
     if (waiting(t)) return Status::Running;
     if (exit_code_ != 0) return Status::Failed;
     while (pc_ < commands_.size()) {
@@ -101,9 +105,11 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
             } else {
                 double wx, wy;
                 t.pixel_to_window(x, y, wx, wy);
-                t.post({InputEvent::Kind::Move, 0, 0, 0, wx, wy});
-                t.post({InputEvent::Kind::Button, GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0, 0, 0});
-                t.post({InputEvent::Kind::Button, GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0, 0, 0});
+                t.mouse_event(wx, wy, GLFW_PRESS, 0);
+                releases_.push_back([wx, wy](ScriptTarget& target) { target.mouse_event(wx, wy, GLFW_RELEASE, 0); });
+                refresh_target_ = t.refreshes() + 1;
+                wait_ = Wait::Refreshes;
+                return Status::Running;
             }
         } else if (n == "highlight") {
             t.set_highlight(c.args[0] == "on");
@@ -119,8 +125,27 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
             return Status::Running;
         } else if (n == "key") {
             const int key = key_code(c.args[0]);
-            t.post({InputEvent::Kind::Key, key, GLFW_PRESS, 0, 0, 0});
-            t.post({InputEvent::Kind::Key, key, GLFW_RELEASE, 0, 0, 0});
+            t.key_event(key, GLFW_PRESS);
+            releases_.push_back([key](ScriptTarget& target) { target.key_event(key, GLFW_RELEASE); });
+            refresh_target_ = t.refreshes() + 1;
+            wait_ = Wait::Refreshes;
+            return Status::Running;
+        } else if (n == "type") {
+            for (unsigned char ch : c.args[0]) t.char_event(ch);
+        } else if (n == "widget") {
+            double x = 0, y = 0;
+            if (!t.widget_centre(c.args[0], x, y))
+                throw Error(ExitCode::Usage, c.where() + "widget " + c.args[0] + ": the panel shows no such widget now");
+            const bool ctrl = c.args[1] == "ctrl-click";
+            if (ctrl) t.key_event(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS);
+            t.mouse_event(x, y, GLFW_PRESS, ctrl ? GLFW_MOD_CONTROL : 0);
+            releases_.push_back([x, y, ctrl](ScriptTarget& target) {
+                target.mouse_event(x, y, GLFW_RELEASE, ctrl ? GLFW_MOD_CONTROL : 0);
+                if (ctrl) target.key_event(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE);
+            });
+            refresh_target_ = t.refreshes() + 1;
+            wait_ = Wait::Refreshes;
+            return Status::Running;
         } else if (n == "drag") {
             const int button = c.args[0] == "left" ? GLFW_MOUSE_BUTTON_LEFT
                                : c.args[0] == "right" ? GLFW_MOUSE_BUTTON_RIGHT

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,23 @@ public:
     virtual void set_panel_width(double w) = 0;
     virtual void set_window_size(int w, int h) = 0;
     virtual void report(const std::string& message) = 0;  // an error for the panel, stderr and the summary
+    // Input as GLFW delivers it from the window system: through the panel's
+    // ImGui callbacks, which pass it on to the input queue (the viewer; a
+    // fake posts to its queue alone). A key (GLFW code) pressed or released;
+    // a character typed; the left button pressed or released at window
+    // position (x, y), with GLFW modifier bits.
+    virtual void key_event(int key, int action) { post({InputEvent::Kind::Key, key, action, 0, 0, 0}); }
+    virtual void char_event(unsigned int) {}
+    virtual void mouse_event(double x, double y, int action, int mods) {
+        post({InputEvent::Kind::Move, 0, 0, 0, x, y});
+        post({InputEvent::Kind::Button, 0, action, mods, 0, 0});
+    }
+    // The window position of the centre of the panel's widget labelled
+    // `label`, as last drawn; false when there is none.
+    virtual bool widget_centre(const std::string& label, double& x, double& y) const {
+        (void)label, (void)x, (void)y;
+        return false;
+    }
 };
 
 class ScriptRunner {
@@ -85,6 +103,9 @@ private:
     long refresh_target_ = 0;
     std::chrono::steady_clock::time_point deadline_;
     const ScriptCommand* pending_screenshot_ = nullptr;
+    // Releases (of a key, a button) that come a refresh after their press,
+    // as a person's would: the panel's ImGui sees the press in one frame.
+    std::vector<std::function<void(ScriptTarget&)>> releases_;
     int exit_code_ = 0;
 };
 

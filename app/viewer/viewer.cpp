@@ -11,6 +11,7 @@
 #include <optional>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <nlohmann/json.hpp>
@@ -140,16 +141,24 @@ public:
                 }
             }
             poll_reload();
+            const int built = session_->pass().programs_built();
             handle_input();
+            // The panel before the tiles: what a widget changed in this
+            // refresh's input is traced in this refresh.
+            const PanelRequests rq = build_ui();
+            if (end_text_entry_) ImGui::ClearActiveID(), end_text_entry_ = false;
+            apply(rq);
             if (dirty_) flush();
             int allowed = runner_ ? pending_passes_ : wants_pass() ? 1 : 0;
             const bool was_in_pass = session_->in_pass() || allowed > 0;
             frames_ += session_->step(options_.tile_budget_ms, allowed);
+            if (was_in_pass) stats_.add_trace(session_->last_step_ms(), session_->last_step_longest_draw_ms(), options_.tile_budget_ms);
             if (runner_) pending_passes_ = allowed;
             check_cut_short();
             if (pending_screenshot_ && session_->has_picture()) screenshot(*pending_screenshot_), pending_screenshot_.reset();
             draw();
-            stats_.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), was_in_pass);
+            stats_.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), was_in_pass,
+                       session_->pass().programs_built() != built);
         }
         if (options_.json) print_summary();
         return status;
@@ -262,6 +271,23 @@ public:
     void set_panel_width(double w) override { panel_.set_width(w); }
     void set_window_size(int w, int h) override { glfwSetWindowSize(window_->handle(), w, h); }
     void report(const std::string& message) override { set_error("script", message); }
+    // The window system's path: ImGui's GLFW callbacks, which call ours.
+    void key_event(int key, int action) override {
+        ImGui_ImplGlfw_KeyCallback(window_->handle(), key, glfwGetKeyScancode(key), action, 0);
+    }
+    void char_event(unsigned int c) override { ImGui_ImplGlfw_CharCallback(window_->handle(), c); }
+    void mouse_event(double x, double y, int action, int mods) override {
+        GLFWwindow* win = window_->handle();
+        // The window system's pointer is at whole units; the motion it
+        // reports for the warp must not move the pointer from the press.
+        x = std::floor(x), y = std::floor(y);
+        // ImGui reads the pointer from the window system at its next frame.
+        glfwSetCursorPos(win, x, y);
+        ImGui_ImplGlfw_CursorEnterCallback(win, GLFW_TRUE);
+        queue_.push({InputEvent::Kind::Move, 0, 0, 0, x, y});
+        ImGui_ImplGlfw_MouseButtonCallback(win, GLFW_MOUSE_BUTTON_LEFT, action, mods);
+    }
+    bool widget_centre(const std::string& label, double& x, double& y) const override { return panel_.widget_centre(label, x, y); }
 
 private:
     static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
@@ -348,7 +374,22 @@ private:
     void handle_input() {
         const ImGuiIO& io = ImGui::GetIO();
         UiFocus focus;
-        focus.owns_keyboard = io.WantTextInput;
+        // A text field of the panel (a slider after ctrl-click) has the keys
+        // while it is active, as ImGui's last frame left it: io.WantTextInput
+        // lags two frames behind, and ate the keys pressed just after Enter.
+        // The field keeps them only while the pointer is over the panel, and
+        // Tab ends the entry: a user who typed a value (applied as typed) and
+        // went on to the picture found every key dead until a click there.
+        const ImGuiContext& g = *ImGui::GetCurrentContext();
+        if (g.ActiveId != 0 && g.ActiveId == g.InputTextState.ID) {
+            double cx = 0, cy = 0;
+            glfwGetCursorPos(window_->handle(), &cx, &cy);
+            const bool over_panel = panel_.visible() && cx >= 0 && cx < panel_.width() && cy >= 0;
+            bool tab = false;
+            for (const InputEvent& e : queue_.peek()) tab = tab || (e.kind == InputEvent::Kind::Key && e.code == GLFW_KEY_TAB && e.action == GLFW_PRESS);
+            if (over_panel && !tab) focus.owns_keyboard = true;
+            else end_text_entry_ = true;  // after this refresh's frame has taken what was typed
+        }
         focus.owns_mouse = [&](double x, double y) {
             if (panel_.visible() && x < panel_.width()) return true;
             // A popup of the panel (a colour picker) reaches over the image: ImGui says so for its own cursor.
@@ -376,22 +417,18 @@ private:
     }
 
     // ------------------------------------------------------------ drawing
-    void draw() {
+    // The window's layout and the panel's ImGui frame (drawn in draw()):
+    // what the user asked for in it.
+    PanelRequests build_ui() {
         GLFWwindow* win = window_->handle();
-        int fb_w, fb_h, win_w, win_h;
-        glfwGetFramebufferSize(win, &fb_w, &fb_h);
+        int win_w, win_h;
         glfwGetWindowSize(win, &win_w, &win_h);
         win_w = std::max(win_w, 1), win_h = std::max(win_h, 1);
-        const double sx = static_cast<double>(fb_w) / win_w, sy = static_cast<double>(fb_h) / win_h;
         panel_.layout(win_w);
         const double left = panel_.visible() ? panel_.width() : 0.0;
         Rect v = fit_image({left, 0, win_w - left, static_cast<double>(win_h)}, scene_.width, scene_.height);
         // Whole window units: scripted drags then move by exact amounts.
         view_ = {std::round(v.x), std::round(v.y), std::round(v.w), std::round(v.h)};
-        const int gx = static_cast<int>(view_.x * sx), gw = static_cast<int>(view_.w * sx), gh = static_cast<int>(view_.h * sy);
-        const int gy = fb_h - static_cast<int>((view_.y + view_.h) * sy);
-        session_->present(fb_w, fb_h, gx, gy, std::max(gw, 1), std::max(gh, 1), highlight_);
-        inspector_->draw(gx, gy, std::max(gw, 1), std::max(gh, 1));
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -421,8 +458,10 @@ private:
         if (layout == last_layout_) max_overflows_ = std::max(max_overflows_, overflows());
         last_layout_ = layout;
         ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        return rq;
+    }
 
+    void apply(const PanelRequests& rq) {
         if (rq.changed) changed();
         if (rq.course) set_course(rq.course->first, rq.course->second);
         if (rq.measure_course) measure_course();
@@ -438,7 +477,21 @@ private:
         if (rq.toggle_highlight) highlight_ = !highlight_;
         if (rq.hide) panel_.set_visible(false);
         if (rq.show) panel_.set_visible(true);
+    }
 
+    // The picture, the inspector's rays and the panel built in build_ui().
+    void draw() {
+        GLFWwindow* win = window_->handle();
+        int fb_w, fb_h, win_w, win_h;
+        glfwGetFramebufferSize(win, &fb_w, &fb_h);
+        glfwGetWindowSize(win, &win_w, &win_h);
+        win_w = std::max(win_w, 1), win_h = std::max(win_h, 1);
+        const double sx = static_cast<double>(fb_w) / win_w, sy = static_cast<double>(fb_h) / win_h;
+        const int gx = static_cast<int>(view_.x * sx), gw = static_cast<int>(view_.w * sx), gh = static_cast<int>(view_.h * sy);
+        const int gy = fb_h - static_cast<int>((view_.y + view_.h) * sy);
+        session_->present(fb_w, fb_h, gx, gy, std::max(gw, 1), std::max(gh, 1), highlight_);
+        inspector_->draw(gx, gy, std::max(gw, 1), std::max(gh, 1));
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!window_shot_.empty()) {
             save_window(window_shot_, fb_w, fb_h);
             window_shot_.clear();
@@ -481,7 +534,10 @@ private:
             {"refreshes", stats_.count()},   {"refreshes_in_pass", stats_.in_pass()}, {"tiles", session_->tiles_drawn()},
             // The UI's refresh times while a pass was being drawn, and while none was.
             {"ui_ms", stats_.busy_json()}, {"idle_ui_ms", stats_.idle_json()},
-            {"last_pass_ms", session_->last_pass_ms()}, {"passes_ms", session_->pass_times_ms()},
+            {"last_pass_ms", session_->last_pass_ms()},
+            // Refreshes that built a program, apart; each refresh's tracing in a pass, and those past the budget and their longest draw.
+            {"compile_ms", stats_.compile_json()}, {"trace_ms", stats_.trace_json()}, {"budget_overruns", stats_.budget_overruns()},
+            {"tile_budget_ms", options_.tile_budget_ms}, {"strips", session_->strips()}, {"passes_ms", session_->pass_times_ms()},
             {"input", {{"events", interpreter_.events()}, {"orbits", count(Action::Kind::Orbit)}, {"pans", count(Action::Kind::Pan)},
                        {"zooms", count(Action::Kind::Zoom)}, {"picks", count(Action::Kind::Pick)},
                        {"resets", count(Action::Kind::ResetCamera)}, {"highlight_toggles", count(Action::Kind::ToggleHighlight)},
@@ -515,7 +571,7 @@ private:
     InputInterpreter interpreter_;
     std::optional<ScriptRunner> runner_;
     FileWatch scene_watch_, shader_watch_;
-    bool dirty_ = true, quit_ = false, highlight_ = false, cut_reported_ = false;
+    bool dirty_ = true, quit_ = false, highlight_ = false, cut_reported_ = false, end_text_entry_ = false;
     float pending_scale_ = 0;
     ErrorLog errors_;
     RefreshStats stats_;

@@ -1,0 +1,77 @@
+#include "cost_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace whitted::viewer {
+
+void CostMap::resize(int w, int h) {
+    if (w == w_ && h == h_) return;
+    w_ = w, h_ = h;
+    cols_ = (w + kCell - 1) / kCell, rows_ = (h + kCell - 1) / kCell;
+    ms_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1.0f);
+    gen_.assign(ms_.size(), 0);
+    measured_ = 0;
+    scale_ = 1.0;
+}
+
+void CostMap::new_picture() {
+    ++picture_;
+    scale_ = 1.0;
+}
+
+double CostMap::cell_cost(std::size_t i) const {
+    if (ms_[i] < 0) return -1.0;
+    return gen_[i] == picture_ ? ms_[i] : ms_[i] * scale_;
+}
+
+double CostMap::predict(const gl::TileRect& r, double fallback, long long* unknown, double* older) const {
+    double ms = 0.0, old = 0.0;
+    long long missing = 0;
+    for (int y = r.y; y < r.y + r.h; y += kCell)
+        for (int x = r.x; x < r.x + r.w;) {
+            const int cx = x / kCell, cy = y / kCell;
+            const int x1 = std::min(r.x + r.w, (cx + 1) * kCell), y1 = std::min(r.y + r.h, (cy + 1) * kCell);
+            const double n = static_cast<double>(x1 - x) * (y1 - y);
+            const std::size_t i = cell(cx, cy);
+            const double c = cell_cost(i);
+            if (c < 0) {
+                missing += static_cast<long long>(n), ms += fallback * n;
+            } else {
+                ms += c * n;
+                if (gen_[i] != picture_) old += c * n;
+            }
+            x = x1;
+        }
+    if (unknown) *unknown = missing;
+    if (older) *older = old;
+    return ms;
+}
+
+void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fallback) {
+    if (runs.empty()) return;
+    std::vector<double> pred(runs.size());
+    std::size_t top = 0;
+    double top_old = 0.0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        double old = 0.0;
+        pred[k] = std::max(1e-9, predict(runs[k], fallback, nullptr, &old));
+        if (pred[k] > pred[top] || k == 0) top = k, top_old = old;
+    }
+    // The older values were off by what the step took against the
+    // prediction of its largest run, where that prediction was mostly theirs.
+    if (top_old > 0.5 * pred[top]) scale_ = std::clamp(scale_ * std::sqrt(ms / pred[top]), 1e-3, 1e3);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const auto& r = runs[k];
+        const double per_pixel = ms * pred[k] / pred[top] / std::max(1, r.w * r.h);
+        for (int y = r.y; y < r.y + r.h; y += kCell)
+            for (int x = r.x; x < r.x + r.w; x += kCell) {
+                const std::size_t i = cell(x / kCell, y / kCell);
+                if (ms_[i] < 0) ++measured_;
+                ms_[i] = static_cast<float>(per_pixel);
+                gen_[i] = picture_;
+            }
+    }
+}
+
+}  // namespace whitted::viewer

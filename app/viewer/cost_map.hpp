@@ -1,0 +1,51 @@
+// What each 4x4 block of the picture cost to trace, in ms a pixel, as the
+// viewer last measured it: the next run of tiles is sized by the cost of the
+// pixels it will cover, not of the pixels just drawn (a run that moves from
+// the sky onto the glass can cost a hundred times more a pixel). Values from
+// an earlier picture (before a change of depth or camera) are scaled by how
+// far the predictions of this picture's runs were off so far. Pure
+// arithmetic, tested without GL.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gl/accumulator.hpp"
+
+namespace whitted::viewer {
+
+class CostMap {
+public:
+    static constexpr int kCell = 4;
+
+    // A w x h picture; a new size forgets everything.
+    void resize(int w, int h);
+    // A new picture: what was measured stays, as an estimate.
+    void new_picture();
+    // The predicted ms of `r`; `unknown` receives its pixels never measured
+    // (predicted at `fallback_ms_per_pixel`), `older` the part predicted from
+    // an earlier picture's values.
+    double predict(const gl::TileRect& r, double fallback_ms_per_pixel, long long* unknown = nullptr,
+                   double* older = nullptr) const;
+    // One step drew `runs` in `ms` (wall time, the runs in parallel): each
+    // run is given a share as its prediction says, and the whole step as
+    // much as its largest run (the parallel case: a cheaper run finished
+    // earlier); the scale of older values follows.
+    void learn(const std::vector<gl::TileRect>& runs, double ms, double fallback_ms_per_pixel);
+    // Whether any block was ever measured.
+    bool empty() const { return measured_ == 0; }
+    double scale() const { return scale_; }
+
+private:
+    std::size_t cell(int cx, int cy) const { return static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(cx); }
+    double cell_cost(std::size_t i) const;  // ms a pixel, this picture's scale; < 0 unknown
+
+    int w_ = 0, h_ = 0, cols_ = 0, rows_ = 0;
+    std::vector<float> ms_;           // ms a pixel; < 0: never measured
+    std::vector<std::uint32_t> gen_;  // the picture it was measured in
+    std::uint32_t picture_ = 1;
+    std::size_t measured_ = 0;
+    double scale_ = 1.0;  // this picture's cost over the older values', as measured so far
+};
+
+}  // namespace whitted::viewer
