@@ -104,6 +104,11 @@ bool SecondaryRayCells::all_marked() const {
     return std::all_of(marked_.begin(), marked_.end(), [](char m) { return m != 0; });
 }
 
+bool SecondaryRayCells::marked_at(int x, int y) const {
+    if (marked_.empty() || x < 0 || y < 0 || x >= width_ || y >= height_) return true;
+    return marked_[static_cast<std::size_t>(y / kCell) * static_cast<std::size_t>(across_) + static_cast<std::size_t>(x / kCell)] != 0;
+}
+
 double SecondaryRayCells::marked_fraction() const {
     if (width_ <= 0 || height_ <= 0) return 0.0;
     long long pixels = 0;

@@ -43,6 +43,8 @@ public:
     double marked_fraction() const;
     // Whether every cell is marked (then the depth-0 program draws nothing).
     bool all_marked() const;
+    // Whether pixel (x, y)'s cell is marked (every pixel of an empty grid is).
+    bool marked_at(int x, int y) const;
     // Rectangles that tile the part of `region` in marked (or unmarked)
     // cells, clipped to it: runs of cells along each row, with equal runs of
     // consecutive rows merged.

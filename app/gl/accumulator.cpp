@@ -25,12 +25,20 @@ void make_target(GLuint& tex, GLuint& fbo, int w, int h) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
-    std::vector<float> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+// Into `px`, whose memory is kept from call to call: a fresh buffer of a
+// few MB costs a page fault every 4 KiB (about 8 ms for a 640x480 tile on
+// this VM, more than the depth-0 program takes to draw it).
+void read_rgba(GLuint fbo, int x, int y, int w, int h, std::vector<float>& px) {
+    px.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(x, y, w, h, GL_RGBA, GL_FLOAT, px.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
+    std::vector<float> px;
+    read_rgba(fbo, x, y, w, h, px);
     return px;
 }
 
@@ -121,7 +129,7 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
     std::size_t cut = 0;
     for (const TileRect& r : rects) {
         // Reading the tile back waits for it, and tells which pixels were cut short.
-        tile_ = read_rgba(sample_fbo_, r.x, r.y, r.w, r.h);
+        read_rgba(sample_fbo_, r.x, r.y, r.w, r.h, tile_);
         bool new_cut = false;
         for (int row = 0; row < r.h; ++row)
             for (int col = 0; col < r.w; ++col) {

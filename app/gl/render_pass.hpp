@@ -89,6 +89,9 @@ public:
     // the depth-0 program drew.
     double shallow_fraction() const;
     const Scene& scene() const { return scene_; }
+    // Whether pixel (x, y) may need secondary rays: in a marked cell of the
+    // depth-0 split, or anywhere when the program is not split.
+    bool may_branch_at(int x, int y) const { return !splits(features_) || cells_.marked_at(x, y); }
 
 private:
     Program& program_for(const ProgramFeatures& features);

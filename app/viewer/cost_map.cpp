@@ -21,7 +21,12 @@ void CostMap::new_picture() {
 }
 
 double CostMap::cell_cost(std::size_t i) const {
-    if (ms_[i] < 0) return -1.0;
+    if (ms_[i] < 0) {
+        // Never measured: the block above, where the pass has just been
+        // (a picture's cost changes little from one band to the next).
+        if (i < static_cast<std::size_t>(cols_) || ms_[i - static_cast<std::size_t>(cols_)] < 0) return -1.0;
+        i -= static_cast<std::size_t>(cols_);
+    }
     return gen_[i] == picture_ ? ms_[i] : ms_[i] * scale_;
 }
 
@@ -35,8 +40,11 @@ double CostMap::predict(const gl::TileRect& r, double fallback, long long* unkno
             const double n = static_cast<double>(x1 - x) * (y1 - y);
             const std::size_t i = cell(cx, cy);
             const double c = cell_cost(i);
+            // Blocks never measured count as unknown even when the block
+            // above gives their cost: the caller trusts only so many of them.
+            if (ms_[i] < 0) missing += static_cast<long long>(n);
             if (c < 0) {
-                missing += static_cast<long long>(n), ms += fallback * n;
+                ms += fallback * n;
             } else {
                 ms += c * n;
                 if (gen_[i] != picture_) old += c * n;

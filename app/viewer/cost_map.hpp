@@ -23,8 +23,8 @@ public:
     // A new picture: what was measured stays, as an estimate.
     void new_picture();
     // The predicted ms of `r`; `unknown` receives its pixels never measured
-    // (predicted at `fallback_ms_per_pixel`), `older` the part predicted from
-    // an earlier picture's values.
+    // (predicted as the block above, or else at `fallback_ms_per_pixel`),
+    // `older` the part predicted from an earlier picture's values.
     double predict(const gl::TileRect& r, double fallback_ms_per_pixel, long long* unknown = nullptr,
                    double* older = nullptr) const;
     // One step drew `runs` in `ms` (wall time, the runs in parallel): each
@@ -32,6 +32,8 @@ public:
     // much as its largest run (the parallel case: a cheaper run finished
     // earlier); the scale of older values follows.
     void learn(const std::vector<gl::TileRect>& runs, double ms, double fallback_ms_per_pixel);
+    // Whether pixel (x, y)'s block was never measured.
+    bool unknown_at(int x, int y) const { return ms_[cell(x / kCell, y / kCell)] < 0; }
     // Whether any block was ever measured.
     bool empty() const { return measured_ == 0; }
     double scale() const { return scale_; }

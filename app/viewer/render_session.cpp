@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <cstdio>
+#include <cstdlib>
 
 namespace whitted::viewer {
 
@@ -57,7 +59,7 @@ void RenderSession::restart() {
     costs_.new_picture();
     in_pass_ = false;
     passes_ = samples_ = 0;
-    last_unknown_pixels_ = 0;  // start small: the new settings may cost far more a pixel
+    last_unknown_pixels_ = last_deep_unknown_ = 0;  // start small: the new settings may cost far more a pixel
 }
 
 std::size_t RenderSession::pixel_count() const {
@@ -66,8 +68,9 @@ std::size_t RenderSession::pixel_count() const {
 
 void RenderSession::begin_pass() {
     const Scene& s = pass_->scene();
-    // In strips once the cost map can size each strip's runs; until then
-    // one run at a time, whose time is its own.
+    // In strips once the cost map can size each strip's runs (from the
+    // second pass on); until then one run at a time, whose time is its own
+    // (two runs at once gave the start-up pass longer refreshes).
     plan_.reset(s.width, s.height, costs_.empty() ? 1 : strips_);
     first_ = passes_ == 0;
     ox_ = first_ ? 0.5f : halton(passes_, 2);
@@ -82,7 +85,8 @@ long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) con
     // start) while the prediction fits; pixels never measured are trusted
     // at most twice as many as the last run's.
     const long long unknown_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_unknown_pixels_);
-    long long pixels = 0, unknown = 0;
+    const long long deep_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_deep_unknown_);
+    long long pixels = 0, unknown = 0, deep_unknown = 0;
     double ms = 0.0;
     int x = at.x, y = at.y;
     for (;;) {
@@ -91,6 +95,12 @@ long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) con
         long long u = 0;
         const double c = costs_.predict({x, y, w, band}, ms_per_pixel_, &u);
         if (pixels > 0 && (ms + c > room || unknown + u > unknown_cap)) break;
+        // Blocks never measured where secondary rays may begin: the block
+        // above (the sky over a glass sphere) says little of them, so a run
+        // takes at most twice as many of them as the last run measured.
+        const bool deep = u > 0 && pass_->may_branch_at(x, y);
+        if (deep && pixels > 0 && deep_unknown + u > deep_cap) break;
+        if (deep) deep_unknown += u;
         if (ms_per_pixel_ == 0 && u > 0 && pixels > 0) break;  // nothing measured yet: one block
         ms += c, unknown += u, pixels += static_cast<long long>(w) * band;
         x += w;
@@ -116,17 +126,27 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double room = std::max(0.0, budget_ms - spent);
         const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, room); });
-        long long pixels = 0, unknown = 0;
+        long long pixels = 0, unknown = 0, deep_unknown = 0;
         for (const auto& r : runs) {
             long long u = 0;
             costs_.predict(r, ms_per_pixel_, &u);
             unknown += u, pixels += static_cast<long long>(r.w) * r.h;
+            if (u > 0)
+                for (int y = r.y; y < r.y + r.h; y += TilePlan::kBand)
+                    for (int x = r.x; x < r.x + r.w; x += TilePlan::kBlock)
+                        if (pass_->may_branch_at(x, y) && costs_.unknown_at(x, y))
+                            deep_unknown += static_cast<long long>(std::min(TilePlan::kBlock, r.x + r.w - x)) * std::min(TilePlan::kBand, r.y + r.h - y);
         }
         const auto t0 = Clock::now();
         accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (std::getenv("V24DBG")) {  // EXPERIMENT
+            double top = 0; for (auto& r : runs) top = std::max(top, costs_.predict(r, ms_per_pixel_));
+            std::fprintf(stderr, "pass %d runs %zu px %lld unknown %lld room %.1f pred %.1f ms %.1f\n", passes_, runs.size(), pixels, unknown, room, top, ms);
+        }
         costs_.learn(runs, ms, ms_per_pixel_);
         last_unknown_pixels_ = unknown;
+        last_deep_unknown_ = deep_unknown;
         tiles_ += static_cast<int>(runs.size());
         pass_ms_ += ms;
         step_ms_ += ms;
