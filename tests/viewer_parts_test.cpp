@@ -20,6 +20,7 @@
 #include "viewer/layout.hpp"
 #include "viewer/script_runner.hpp"
 #include "viewer/cost_map.hpp"
+#include "viewer/panel_text.hpp"
 #include "viewer/tile_plan.hpp"
 #include "viewer/viewer_script.hpp"
 
@@ -42,6 +43,19 @@ TEST(Layout, ASmallImageGetsItsOwnSize) {
     const Size s = first_window_size(640, 480, 380, {1920, 1080});
     EXPECT_EQ(s.w, 380 + 640);
     EXPECT_EQ(s.h, 480);
+}
+
+// Issue 24: the window is as high as the panel needs (its image centred),
+// where the screen allows.
+TEST(Layout, TheFirstWindowIsAsHighAsThePanelNeeds) {
+    Size s = first_window_size(640, 480, 380, {1280, 800}, 720);
+    EXPECT_EQ(s.w, 380 + 640);
+    EXPECT_EQ(s.h, 720);
+    s = first_window_size(640, 480, 380, {1280, 600}, 720);
+    EXPECT_EQ(s.h, 600);
+    s = first_window_size(1280, 960, 380, {1280, 800}, 720);
+    EXPECT_EQ(s.w, 1280);
+    EXPECT_EQ(s.h, 720);
 }
 
 TEST(Layout, ThePanelScalesButLeavesRoomForTheImage) {
@@ -189,6 +203,27 @@ TEST(TilePlan, StripsStartAtBinsAndAFinishedStripTakesHalfOfAnother) {
     // One bin is never split, and a tiny image is one strip.
     plan.reset(60, 10, 4);
     EXPECT_EQ(plan.strips(), 1);
+}
+
+// Issue 24: the inspector broke "t = 3.743" after its point. Breaks fall
+// at spaces only, and a word wider than a line is cut only then.
+TEST(PanelText, WrapsAtSpacesOnlySoNumbersStayWhole) {
+    auto measure = [](const std::string& t) { return 7.0f * static_cast<float>(t.size()); };
+    const auto lines = wrap_lines("hits glass at (-1.234, 0.5678, 2.3456), t = 3.743", 7.0f * 20, measure);
+    ASSERT_EQ(lines.size(), 3u);
+    EXPECT_EQ(lines[0], "hits glass at");
+    EXPECT_EQ(lines[1], "(-1.234, 0.5678,");
+    EXPECT_EQ(lines[2], "2.3456), t = 3.743");
+    for (const auto& l : lines) EXPECT_LE(measure(l), 7.0f * 20);
+    EXPECT_EQ(wrap_lines("short", 7.0f * 20, measure), std::vector<std::string>{"short"});
+    EXPECT_EQ(wrap_lines("a/very/long/path/name", 7.0f * 8, measure),
+              (std::vector<std::string>{"a/very/l", "ong/path", "/name"}));
+    EXPECT_EQ(wrap_lines("one\ntwo", 7.0f * 20, measure), (std::vector<std::string>{"one", "two"}));
+    // No-break spaces hold a vector together, and give way before a number would.
+    auto bytes = [](const std::string& t) { return 7.0f * static_cast<float>(t.size()); };
+    const std::string nb = "\xc2\xa0";
+    EXPECT_EQ(wrap_lines("I_D (0.1," + nb + "0.2," + nb + "0.3)", 7.0f * 14, bytes),
+              (std::vector<std::string>{"I_D", "(0.1," + nb + "0.2,", "0.3)"}));
 }
 
 TEST(CostMap, PredictsWhatItMeasuredAndScalesAnOlderPictureByTheNewOnesError) {

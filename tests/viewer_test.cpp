@@ -478,6 +478,26 @@ TEST(Viewer, TheWindowFitsTheScreenAndThePanelItsText) {
     EXPECT_LE(j["work_area"][3].get<int>(), 800);
     EXPECT_LT(j["view"]["scale"].get<double>(), 1.0);
     EXPECT_EQ(j["panel"]["overflows"], 0);
+    // Issue 24: the ray inspector's tree starts in view, the panel needs no
+    // scrolling (the tree scrolls on its own below it), with room for the
+    // tree's first lines (five of about 19 units at scale 1).
+    EXPECT_EQ(j["panel"]["scroll_max"], 0.0) << j["panel"];
+    EXPECT_GT(j["panel"]["inspector_top"].get<double>(), 0.0);
+    EXPECT_LE(j["panel"]["inspector_top"].get<double>() + 5 * 19, j["window"][1].get<double>()) << j["panel"];
+    // The course's scene on the same screen: a window as high as the panel
+    // needs, and at 1280x800 itself.
+    for (const char* size : {"", "window_size 1280 800\nrefreshes 3\n"}) {
+        Outcome q = run("view scenes/seed.json --json --script " +
+                            script(dir, std::string("frames 1\ninspect 450 180\n") + size + "refreshes 2\nquit\n").string(),
+                        "xvfb-run -a -s '-screen 0 1280x800x24' ");
+        ASSERT_EQ(q.status, 0) << q.out;
+        auto k = summary(q.out);
+        EXPECT_GE(k["window"][1].get<int>(), 720) << size;
+        EXPECT_EQ(k["panel"]["scroll_max"], 0.0) << size << k["panel"];
+        EXPECT_LE(k["panel"]["inspector_top"].get<double>() + 5 * 19, k["window"][1].get<double>()) << size << k["panel"];
+        EXPECT_EQ(k["panel"]["overflows"], 0) << size;
+        EXPECT_GT(k["inspected"]["nodes"].size(), 20u) << "a glass pixel's tree, longer than the panel";
+    }
 
     std::string text = "course all on\nframes 1\ninspect 480 240\n";
     for (const char* step : {"ui_scale 2\n", "window_size 700 500\n", "ui_scale 1\n", "panel_width 200\n", "window_size 1200 900\n"})

@@ -102,7 +102,8 @@ void Inspector::inspect(const Scene& scene, int x, int y) {
 namespace {
 std::string vec_text(const glm::dvec3& v) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", v.x, v.y, v.z);
+    // No-break spaces: a vector moves to the next line whole (panel_text.hpp).
+    std::snprintf(buf, sizeof buf, "(%.4g,\u00a0%.4g,\u00a0%.4g)", v.x, v.y, v.z);
     return buf;
 }
 }  // namespace
@@ -125,7 +126,7 @@ void list_tree(const reference::RayTree& t) {
             std::snprintf(t_text, sizeof t_text, "%.4g", n.t);
             wrapped("hits " + n.material_name +
                     (n.hit == reference::HitKind::Checkerboard ? " (board)" : n.inner_surface ? " (inner surface)" : "") + " at " +
-                    vec_text(n.point) + ", t = " + t_text);
+                    vec_text(n.point) + ", t\u00a0=\u00a0" + t_text);  // no-break spaces: "t =" stays with its number
             char eta[96];
             std::snprintf(eta, sizeof eta, "%s, eta %.3g -> %.3g", n.entering ? "entering" : "leaving", n.eta_i, n.eta_t);
             wrapped(eta);

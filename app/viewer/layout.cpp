@@ -14,10 +14,10 @@ double clamp_panel_width(double wanted, double window_w, double ui_scale) {
     return std::clamp(wanted, lo, std::max(lo, 0.8 * window_w));
 }
 
-Size first_window_size(int image_w, int image_h, double panel_w, Size work) {
+Size first_window_size(int image_w, int image_h, double panel_w, Size work, double panel_h) {
     const double room_w = std::max(320.0, work.w - panel_w), room_h = std::max(480.0, static_cast<double>(work.h));
     const double scale = std::min({1.0, room_w / image_w, room_h / image_h});
-    const double w = panel_w + std::max(320.0, std::floor(image_w * scale)), h = std::max(480.0, std::floor(image_h * scale));
+    const double w = panel_w + std::max(320.0, std::floor(image_w * scale)), h = std::max({480.0, std::floor(image_h * scale), std::floor(panel_h)});
     return {static_cast<int>(std::min(w, static_cast<double>(std::max(work.w, 1)))),
             static_cast<int>(std::min(h, static_cast<double>(std::max(work.h, 1))))};
 }

@@ -27,8 +27,11 @@ double clamp_panel_width(double wanted, double window_w, double ui_scale);
 // The first window: the panel beside the image at its own size, shrunk (the
 // image scaled down, its aspect kept) until it fits `work` (the monitor's
 // work area less the window frame); at least 320 x 480 units for the image
-// (a small image is scaled up, so that the panel has room).
-Size first_window_size(int image_w, int image_h, double panel_w, Size work);
+// (a small image is scaled up, so that the panel has room), and at least
+// `panel_h` high where the work area allows (the panel's settings and the
+// ray inspector's first lines: a 640x480 image would leave the inspector
+// below the window's edge).
+Size first_window_size(int image_w, int image_h, double panel_w, Size work, double panel_h = 0.0);
 
 // The largest rectangle of the image's aspect inside `area`, centred.
 Rect fit_image(Rect area, int image_w, int image_h);

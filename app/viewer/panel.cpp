@@ -203,20 +203,37 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
             ImGui::TreePop();
         }
     }
-    if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) {
-        wrapped("left drag: orbit; right or middle drag: pan; wheel: zoom; R: reset; Tab: hide the panel");
-        if (wide_button("reset (R)")) rq.reset_camera = true;
+    // Compact, so that the ray inspector below starts high enough to be
+    // seen without scrolling: the mouse's help as the header's tooltip, the
+    // buttons two to a row.
+    const bool camera = ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("left drag: orbit; right or middle drag: pan; wheel: zoom; R: reset; Tab: hide the panel");
+    if (camera) {
+        if (half_button("reset (R)", false)) rq.reset_camera = true;
         note("reset");
-        if (wide_button("write the camera to the scene file")) rq.write_camera = true;
-        if (wide_button("screenshot (S)")) rq.screenshot = true;
+        if (half_button("screenshot (S)", true)) rq.screenshot = true;
         note("screenshot");
-        if (wide_button("hide the panel (Tab)")) rq.hide = true;
+        if (half_button("hide the panel (Tab)", false)) rq.hide = true;
         note("hide");
+        if (half_button("write the camera to the scene file", true)) rq.write_camera = true;
+        note("write_camera");
     }
+    inspector_top_ = -1.0;
     if (ImGui::CollapsingHeader("ray inspector", ImGuiTreeNodeFlags_DefaultOpen)) {
+        // The rest of the panel's height, scrolled on its own: however long
+        // the tree, its start is in view (the panel scrolls only when less
+        // than a few lines are left).
+        const float line = ImGui::GetTextLineHeightWithSpacing();
+        const float room = ImGui::GetContentRegionAvail().y;
+        inspector_top_ = ImGui::GetCursorScreenPos().y - ImGui::GetWindowPos().y + ImGui::GetScrollY();
+        // Its scrollbar always there: one that came and went with the tree's
+        // length would move the text's edge a frame after the text was laid out.
+        ImGui::BeginChild("##ray tree", ImVec2(0.0f, std::max(room, 6.0f * line)), false, ImGuiWindowFlags_AlwaysVerticalScrollbar);
         if (st.tree) list_tree(*st.tree);
         else wrapped("click a pixel of the picture: its ray tree shows here and over the picture");
+        ImGui::EndChild();
     }
+    scroll_max_ = ImGui::GetScrollMaxY();
     ImGui::PopItemWidth();
     ImGui::End();
     return rq;

@@ -66,13 +66,18 @@ public:
     // reflection, refraction, panorama, course, reset, screenshot, hide,
     // panel) was drawn last, its centre in window units; false if it was not.
     bool widget_centre(const std::string& label, double& x, double& y) const;
+    // Where the ray inspector's first line was drawn last, in window units
+    // from the panel's top (with the panel scrolled to its top), or -1 when
+    // its section was closed; and how far the panel could scroll.
+    double inspector_top() const { return inspector_top_; }
+    double scroll_max() const { return scroll_max_; }
 
 private:
     void note(const std::string& label);  // the last item is `label`'s
 
     std::map<std::string, std::pair<double, double>> widgets_;
     float scale_ = 0.0f;
-    double width_ = 0.0, user_width_ = 0.0;
+    double width_ = 0.0, user_width_ = 0.0, inspector_top_ = -1.0, scroll_max_ = 0.0;
     bool visible_ = true;
 };
 

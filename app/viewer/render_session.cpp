@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
-#include <cstdio>
-#include <cstdlib>
 
 namespace whitted::viewer {
 
@@ -140,10 +138,6 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         const auto t0 = Clock::now();
         accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        if (std::getenv("V24DBG")) {  // EXPERIMENT
-            double top = 0; for (auto& r : runs) top = std::max(top, costs_.predict(r, ms_per_pixel_));
-            std::fprintf(stderr, "pass %d runs %zu px %lld unknown %lld room %.1f pred %.1f ms %.1f\n", passes_, runs.size(), pixels, unknown, room, top, ms);
-        }
         costs_.learn(runs, ms, ms_per_pixel_);
         last_unknown_pixels_ = unknown;
         last_deep_unknown_ = deep_unknown;

@@ -41,6 +41,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The height the panel needs for its settings and the ray inspector's first
+// nodes, at content scale 1 (the first window is at least this high).
+constexpr double kPanelHeight = 720.0;
+
 // Resident memory of this process, in KiB (Linux /proc), for the soak test.
 long resident_kb() {
     std::ifstream status("/proc/self/status");
@@ -105,7 +109,7 @@ public:
         // The first window fits the monitor's work area; the image is scaled to fit.
         const WorkArea work = window_->work_area();
         work_area_ = work;
-        const Size size = first_window_size(scene_.width, scene_.height, 380.0 * panel_.scale(), {work.w, work.h});
+        const Size size = first_window_size(scene_.width, scene_.height, 380.0 * panel_.scale(), {work.w, work.h}, kPanelHeight * panel_.scale());
         window_->show(size.w, size.h);
         first_size_ = size;
     }
@@ -547,7 +551,8 @@ private:
             {"window", {win_w, win_h}},      {"first_window", {first_size_.w, first_size_.h}},
             {"work_area", {work_area_.x, work_area_.y, work_area_.w, work_area_.h}},
             {"view", {{"x", view_.x}, {"y", view_.y}, {"w", view_.w}, {"h", view_.h}, {"scale", view_.w / scene_.width}}},
-            {"panel", {{"visible", panel_.visible()}, {"width", panel_.width()}, {"scale", panel_.scale()}, {"overflows", max_overflows_}}},
+            {"panel", {{"visible", panel_.visible()}, {"width", panel_.width()}, {"scale", panel_.scale()}, {"overflows", max_overflows_},
+                       {"inspector_top", panel_.inspector_top()}, {"scroll_max", panel_.scroll_max()}}},
         };
         if (!course_cost_.empty()) j["course_cost"] = {{"mean_levels", course_mean_}, {"over_2", course_over_2_}};
         if (const auto* tree = inspector_->tree()) {
