@@ -32,10 +32,11 @@ struct Rendered {
 };
 
 Rendered render_with(const Scene& s, bool bake, bool specialize = true, bool shallow_cells = true, int tile = 1024,
-                     double* shallow = nullptr) {
+                     double* shallow = nullptr, bool live_materials = false) {
     gl_context();
     gl::PassOptions options;
     options.bake_scene = bake;
+    options.live_materials = live_materials;
     options.specialize = specialize;
     options.shallow_cells = shallow_cells;
     gl::RenderPass pass(s, options);
@@ -88,6 +89,19 @@ TEST_P(Scenes, CompiledInConstantsGiveTheBitsOfTheBlock) {
     EXPECT_FALSE(baked.features.scene_constants.empty());
     EXPECT_TRUE(read.features.scene_constants.empty());
     EXPECT_EQ(channels_differing(baked.image, read.image), 0);
+}
+
+// Issue 24: the viewer's program, the structure compiled in and the
+// materials, light colours, background and ambient from the block, gives
+// the bits of `render`'s, which compiles them all in.
+TEST_P(Scenes, TheViewersLiveMaterialsGiveTheBitsOfTheBakedProgram) {
+    Scene s = scene_file(GetParam(), 96, 72);
+    const Rendered baked = render_with(s, true), live = render_with(s, true, true, true, 1024, nullptr, true);
+    ASSERT_TRUE(live.features.copy_scene);
+    EXPECT_TRUE(live.features.live_materials);
+    EXPECT_NE(live.features.defines().find("#define LIVE_MATERIALS 1"), std::string::npos);
+    EXPECT_EQ(live.features.grey_weights, baked.features.grey_weights);
+    EXPECT_EQ(channels_differing(baked.image, live.image), 0);
 }
 
 // The copy and the one-sample program against the generic one, which has
@@ -234,6 +248,30 @@ TEST(SceneConstants, DoNotFollowTheCameraButDoFollowTheMaterials) {
     s.materials[0].kd.x += 0.125;
     EXPECT_NE(gl::scene_constants_glsl(s, f), text);
     EXPECT_NE(text.find("Material[]("), std::string::npos) << text;
+}
+
+// The viewer's constants hold the structure only: a slider's edit of a
+// material, a light's colour or the background leaves the program's text
+// as it is (no new program), a change of structure does not.
+TEST(SceneConstants, LiveMaterialsDoNotFollowTheSlidersButDoFollowTheStructure) {
+    Scene s = scene_file("seed", 64, 48);
+    auto features = [](const Scene& scene) { return gl::features_for(scene, true, false, {}, gl::BvhMode::Auto, true, true); };
+    const gl::ProgramFeatures f = features(s);
+    EXPECT_TRUE(f.live_materials);
+    EXPECT_FALSE(f.scene_constants.empty());
+    s.materials[0].kd.x += 0.125;
+    s.materials[1].ks = Color(0.25);
+    s.materials[1].shininess = 7;
+    s.lights[0].color = Color(0.5, 0.25, 1.0);
+    s.background = Color(0.1, 0.2, 0.3);
+    s.ambient = Color(0.5);
+    EXPECT_EQ(features(s), f) << "an edit would compile a program";
+    s.spheres[0].material = s.spheres[0].material == 2 ? 3 : 2;
+    EXPECT_NE(features(s).scene_constants, f.scene_constants) << "a sphere's material is structure";
+    // A kr made coloured changes what the weights are: a second program.
+    Scene c = scene_file("seed", 64, 48);
+    c.materials[0].kr = Color(0.8, 0.4, 0.2);
+    EXPECT_NE(features(c).grey_weights, f.grey_weights);
 }
 
 TEST(SceneConstants, OnlyForSmallSpecialisedPrograms) {
