@@ -153,6 +153,23 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
     return cut;
 }
 
+void Accumulator::warm_up(RenderPass& pass, int aa) {
+    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
+    pass.warm_up(width_, height_, aa);
+    // The accumulation's two blits too (replace and add).
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
+    blit(sample_tex_, 0, 0, width_, height_, 0.0f, 0);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    blit(sample_tex_, 0, 0, width_, height_, 0.0f, 0);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glFinish();
+}
+
 void Accumulator::present(int window_width, int window_height, int x, int y, int w, int h, bool highlight) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, window_width, window_height);

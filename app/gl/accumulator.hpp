@@ -43,6 +43,11 @@ public:
     // The same for several rectangles at once: all are drawn before the one
     // wait, so that the driver's threads can take them in parallel.
     std::size_t draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, bool first, int aa, float ox, float oy);
+    // Draws one pixel of each program `pass` uses for aa x aa samples into
+    // the sample buffer and waits: llvmpipe compiles a program for each
+    // framebuffer format at its first draw there, which the first tile
+    // should not pay (a warm-up into the window's framebuffer did not help).
+    void warm_up(RenderPass& pass, int aa);
     // Clears the window's framebuffer and draws each pixel's mean into the
     // window rectangle (x, y, w, h) (GL's, y up); with `highlight` the pixels
     // cut short are magenta.

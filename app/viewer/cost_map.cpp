@@ -56,22 +56,23 @@ double CostMap::predict(const gl::TileRect& r, double fallback, long long* unkno
     return ms;
 }
 
-void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fallback) {
+void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fallback, int threads) {
     if (runs.empty()) return;
     std::vector<double> pred(runs.size());
-    std::size_t top = 0;
-    double top_old = 0.0;
+    double top = 0.0, sum = 0.0, old_sum = 0.0;
     for (std::size_t k = 0; k < runs.size(); ++k) {
         double old = 0.0;
         pred[k] = std::max(1e-9, predict(runs[k], fallback, nullptr, &old));
-        if (pred[k] > pred[top] || k == 0) top = k, top_old = old;
+        top = std::max(top, pred[k]), sum += pred[k], old_sum += old;
     }
-    // The older values were off by what the step took against the
-    // prediction of its largest run, where that prediction was mostly theirs.
-    if (top_old > 0.5 * pred[top]) scale_ = std::clamp(scale_ * std::sqrt(ms / pred[top]), 1e-3, 1e3);
+    // What the step should have taken: its largest run, or its runs shared
+    // among the threads, whichever is more.
+    const double expected = std::max(top, sum / std::max(1, threads));
+    // The older values were off by as much, where the prediction was mostly theirs.
+    if (old_sum > 0.5 * sum) scale_ = std::clamp(scale_ * std::sqrt(ms / expected), 1e-3, 1e3);
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& r = runs[k];
-        const double per_pixel = ms * pred[k] / pred[top] / std::max(1, r.w * r.h);
+        const double per_pixel = ms * pred[k] / expected / std::max(1, r.w * r.h);
         for (int y = r.y; y < r.y + r.h; y += kCell)
             for (int x = r.x; x < r.x + r.w; x += kCell) {
                 const std::size_t i = cell(x / kCell, y / kCell);

@@ -27,11 +27,11 @@ public:
     // `older` the part predicted from an earlier picture's values.
     double predict(const gl::TileRect& r, double fallback_ms_per_pixel, long long* unknown = nullptr,
                    double* older = nullptr) const;
-    // One step drew `runs` in `ms` (wall time, the runs in parallel): each
-    // run is given a share as its prediction says, and the whole step as
-    // much as its largest run (the parallel case: a cheaper run finished
-    // earlier); the scale of older values follows.
-    void learn(const std::vector<gl::TileRect>& runs, double ms, double fallback_ms_per_pixel);
+    // One step drew `runs` in `ms` (wall time, on `threads` threads): each
+    // run is given a share as its prediction says, the step having taken
+    // as long as its largest run or its runs shared among the threads,
+    // whichever is more; the scale of older values follows.
+    void learn(const std::vector<gl::TileRect>& runs, double ms, double fallback_ms_per_pixel, int threads = 1);
     // Whether pixel (x, y)'s block was never measured.
     bool unknown_at(int x, int y) const { return ms_[cell(x / kCell, y / kCell)] < 0; }
     // Whether any block was ever measured.

@@ -19,7 +19,10 @@ float halton(int index, int base) {
 RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options)
     : pass_(std::make_unique<gl::RenderPass>(scene, options)) {
     // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
-    strips_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    // A strip a thread: four strips on two threads balanced no better here
+    // and gave longer refreshes (p95 75-96 ms against 50-59, load 6-7).
+    strips_ = threads_;
     warm_up();
     restart();
 }
@@ -30,8 +33,9 @@ void RenderSession::warm_up() {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const Scene& s = pass_->scene();
-    if (s.trace.aa != 1) pass_->warm_up(s.width, s.height, 1);
-    pass_->warm_up(s.width, s.height, s.trace.aa);
+    accum_.resize(s.width, s.height);
+    if (s.trace.aa != 1) accum_.warm_up(*pass_, 1);
+    accum_.warm_up(*pass_, s.trace.aa);
     compile_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
@@ -138,7 +142,7 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         const auto t0 = Clock::now();
         accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        costs_.learn(runs, ms, ms_per_pixel_);
+        costs_.learn(runs, ms, ms_per_pixel_, threads_);
         last_unknown_pixels_ = unknown;
         last_deep_unknown_ = deep_unknown;
         tiles_ += static_cast<int>(runs.size());

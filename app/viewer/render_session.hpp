@@ -80,7 +80,8 @@ private:
     gl::Accumulator accum_;
     TilePlan plan_;
     CostMap costs_;
-    int strips_ = 1;  // of a pass with a cost map (TilePlan); the driver's threads
+    int strips_ = 1;   // of a pass with a cost map (TilePlan)
+    int threads_ = 1;  // the driver's (llvmpipe runs one a core)
     bool in_pass_ = false, first_ = true;
     int passes_ = 0, samples_ = 0, tiles_ = 0;
     float ox_ = 0.5f, oy_ = 0.5f;
