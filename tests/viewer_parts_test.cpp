@@ -240,9 +240,14 @@ TEST(CostMap, PredictsWhatItMeasuredAndScalesAnOlderPictureByTheNewOnesError) {
     EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5, &unknown), 0.32, 1e-6);
     EXPECT_EQ(unknown, 0);
     EXPECT_NEAR(map.predict({4, 0, 8, 4}, 0.5), 0.16 + 16.0, 1e-5);
-    // Two runs drawn together take as long as the larger one: it gets the
-    // step's time, the other its share as predicted.
-    map.learn({{0, 0, 8, 4}, {8, 0, 8, 4}}, 64.0, 0.5);
+    // On one thread, two runs share the step's time as predicted.
+    CostMap one = map;
+    one.learn({{0, 0, 8, 4}, {8, 0, 8, 4}}, 32.32 * 2, 0.5, 1);
+    EXPECT_NEAR(one.predict({8, 0, 8, 4}, 0.5), 64.0, 1e-3);
+    EXPECT_NEAR(one.predict({0, 0, 8, 4}, 0.5), 0.64, 1e-4);
+    // On two threads, two runs drawn together take as long as the larger
+    // one: it gets the step's time, the other its share as predicted.
+    map.learn({{0, 0, 8, 4}, {8, 0, 8, 4}}, 64.0, 0.5, 2);
     EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5), 64.0, 1e-4);
     EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5), 0.64, 1e-5);
     // A new picture (say twice the depth): the old values scale by how far
