@@ -56,7 +56,7 @@ def view(kind, d):
         p = j.get("passes_ms") or [j["last_pass_ms"]] * 2
         first.append(p[0]); rest.append(med(p[1:])); ui.append(j["ui_ms"])
     return med(first), med(rest), ui
-print(f"{'depth':>5} {'render':>9} {'view 1st':>9} {'view 2nd+':>9} {'ratio':>6}  UI refresh in a pass: median / p95 / max (each round)")
+print(f"{'depth':>5} {'render':>9} {'view 1st':>9} {'view 2nd+':>9} {'1st/r':>6} {'2nd/r':>6}  UI refresh in a pass: median / p95 / max (each round)")
 for d in depths:
     render = med(json.load(open(f"{tmp}/render-{d}-{r}.json"))["frame_ms"] for r in range(1, rounds + 1))
     for kind in ["view"] + (["before"] if before else []):
@@ -65,7 +65,8 @@ for d in depths:
         first, rest, ui = v
         uis = ", ".join(f"{u['median']:.0f}/{u['p95']:.0f}/{u['max']:.0f}" for u in ui)
         label = "" if kind == "view" else " (before)"
-        print(f"{d:>5} {render:9.1f} {first:9.1f} {rest:9.1f} {rest / render:6.2f}  {uis}{label}")
-print("ms; render: frame_ms, median over rounds; view 1st: the start-up picture's pass, 2nd+: the median of the refinement passes;")
-print("ratio: view 2nd+ / render. The older viewer reports its last pass only (both columns).")
+        print(f"{d:>5} {render:9.1f} {first:9.1f} {rest:9.1f} {first / render:6.2f} {rest / render:6.2f}  {uis}{label}")
+print("ms; render: frame_ms, median over rounds; view 1st: the start-up picture's pass (the scene's aa grid, as render's frame),")
+print("2nd+: the median of the refinement passes (one sample a pixel: render's frame at aa 1); 1st/r, 2nd/r: over render's.")
+print("The older viewer reports its last pass only (both columns).")
 PY

@@ -71,10 +71,13 @@ std::vector<std::string> wrap_lines(const std::string& text, float width, const 
 
 void wrapped(const std::string& text) {
     const float width = ImGui::GetContentRegionAvail().x;
-    for (const std::string& line : wrap_lines(text, width, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; })) {
-        ImGui::TextUnformatted(line.c_str());
-        check_fits();
-    }
+    // One item of several lines, spaced as ImGui spaces a paragraph's.
+    std::string joined;
+    bool first = true;
+    for (const std::string& line : wrap_lines(text, width, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; }))
+        joined += (first ? "" : "\n") + line, first = false;
+    ImGui::TextUnformatted(joined.c_str());
+    check_fits();
 }
 
 std::string ellipsized(const std::string& text, float width) {

@@ -127,6 +127,9 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         }
         const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double room = std::max(0.0, budget_ms - spent);
+        // A step costs a wait and a read-back whatever its size: the last
+        // few ms of the budget are left to the next refresh.
+        if (step_ms_ > 0 && room < 0.2 * budget_ms) break;
         const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, room); });
         long long pixels = 0, unknown = 0, deep_unknown = 0;
         for (const auto& r : runs) {
