@@ -70,10 +70,7 @@ std::size_t RenderSession::pixel_count() const {
 
 void RenderSession::begin_pass() {
     const Scene& s = pass_->scene();
-    // In strips once the cost map can size each strip's runs (from the
-    // second pass on); until then one run at a time, whose time is its own
-    // (two runs at once gave the start-up pass longer refreshes).
-    plan_.reset(s.width, s.height, costs_.empty() ? 1 : strips_);
+    plan_.reset(s.width, s.height, strips_);
     first_ = passes_ == 0;
     ox_ = first_ ? 0.5f : halton(passes_, 2);
     oy_ = first_ ? 0.5f : halton(passes_, 3);
@@ -146,8 +143,10 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         costs_.learn(runs, ms, ms_per_pixel_, threads_);
-        last_unknown_pixels_ = unknown;
-        last_deep_unknown_ = deep_unknown;
+        // Per run: each of the next step's runs may take twice a run's share.
+        const auto n = static_cast<long long>(std::max<std::size_t>(1, runs.size()));
+        last_unknown_pixels_ = unknown / n;
+        last_deep_unknown_ = deep_unknown / n;
         tiles_ += static_cast<int>(runs.size());
         pass_ms_ += ms;
         step_ms_ += ms;

@@ -25,7 +25,10 @@ struct ViewerOptions {
     std::vector<ScriptCommand> script;   // run instead of waiting for the user
     bool json = false;                   // print a JSON summary on exit
     int max_samples = 1024;              // progressive refinement stops here
-    double tile_budget_ms = 20.0;        // tracing time per display refresh (at least one tile)
+    // Tracing time per display refresh (at least one draw of tiles): with
+    // the rest of a refresh (the panel, the picture, the swap: 10-30 ms on
+    // llvmpipe) it keeps refreshes near 30-50 ms.
+    double tile_budget_ms = 16.0;
 };
 
 // Runs until the window closes or the script quits; returns the exit status.
