@@ -4,7 +4,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -382,8 +381,8 @@ private:
         // while it is active, as ImGui's last frame left it: io.WantTextInput
         // lags two frames behind, and ate the keys pressed just after Enter.
         // The field keeps them only while the pointer is over the panel, and
-        // Tab ends the entry: a user who typed a value (applied as typed) and
-        // went on to the picture found every key dead until a click there.
+        // Tab ends the entry: otherwise a value typed (applied as typed) and
+        // a move to the picture left every key dead until a click there.
         const ImGuiContext& g = *ImGui::GetCurrentContext();
         if (g.ActiveId != 0 && g.ActiveId == g.InputTextState.ID) {
             double cx = 0, cy = 0;
