@@ -42,7 +42,8 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
 RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
     : scene_(scene),
       options_(options),
-      features_(features_for(scene, options.specialize, options.naive, options.toggles, options.bvh, options.bake_scene)) {
+      features_(features_for(scene, options.specialize, options.naive, options.toggles, options.bvh, options.bake_scene,
+                            options.live_materials)) {
     features_.count_rays = options.count_rays;
     if (options.count_rays) {
         GLint major = 0, minor = 0;
@@ -91,6 +92,7 @@ Program& RenderPass::program_for(const ProgramFeatures& features) {
     auto it = std::find_if(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == features; });
     if (it == cache_.end()) {
         cache_.emplace_back(features, build_program(features, options_, &shader_files_));
+        ++built_;
         it = cache_.end() - 1;
     }
     return *it->second;
@@ -104,7 +106,8 @@ void RenderPass::locate_uniforms() {
 }
 
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
-    ProgramFeatures f = features_for(scene, options_.specialize, options_.naive, toggles, options_.bvh, options_.bake_scene);
+    ProgramFeatures f = features_for(scene, options_.specialize, options_.naive, toggles, options_.bvh, options_.bake_scene,
+                                     options_.live_materials);
     f.count_rays = options_.count_rays;
     Program& program = program_for(f);  // may throw: nothing has changed yet
     const bool new_panorama = (scene.panorama.has_value() != scene_.panorama.has_value()) ||
@@ -126,6 +129,7 @@ void RenderPass::reload_shaders() {
     auto fresh = build_program(features_, options_, &files);  // may throw: keep the old ones
     cache_.clear();
     cache_.emplace_back(features_, std::move(fresh));
+    ++built_;
     program_ = cache_.back().second.get();
     shader_files_ = files;
     locate_uniforms();
@@ -205,13 +209,13 @@ void RenderPass::draw(int x0, int y0, int w, int h, int aa, float offset_x, floa
     if (!scissored) glDisable(GL_SCISSOR_TEST);
 }
 
-void RenderPass::warm_up(int w, int h) {
-    const ProgramFeatures& f = use_samples(scene_.trace.aa);
+void RenderPass::warm_up(int w, int h, int aa) {
+    const ProgramFeatures& f = use_samples(aa);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, 1, 1);
-    draw_with(*program_, 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
+    draw_with(*program_, 0, 0, w, h, aa, 0.5f, 0.5f);
     if (splits(f) && !cells_.all_marked())
-        draw_with(program_for(shallow(f)), 0, 0, w, h, scene_.trace.aa, 0.5f, 0.5f);
+        draw_with(program_for(shallow(f)), 0, 0, w, h, aa, 0.5f, 0.5f);
     glDisable(GL_SCISSOR_TEST);
     glFinish();
 }

@@ -24,6 +24,7 @@ struct PassOptions {
     bool count_rays = false;  // ray statistics (needs OpenGL 4.3)
     BvhMode bvh = BvhMode::Auto;  // the sphere hierarchy (sphere_bvh.hpp)
     bool bake_scene = true;       // what does not move with the camera compiled in (ProgramFeatures::scene_constants)
+    bool live_materials = false;  // of that, only the structure: the materials stay editable (ProgramFeatures::live_materials)
     // Cells of the image whose primary rays can meet no reflective or
     // transparent surface drawn with the depth-0 program, which has no
     // secondary-ray code (core/secondary_ray_cells.hpp): the same bits,
@@ -67,7 +68,11 @@ public:
     // Draws pixel (0, 0) of a w x h tile with every program a frame of the
     // scene's aa uses, and waits: llvmpipe (and some GPU drivers) compile a
     // shader at its first draw, which a timed frame should not include.
-    void warm_up(int w, int h);
+    void warm_up(int w, int h) { warm_up(w, h, scene_.trace.aa); }
+    // The same for the programs of aa x aa samples (the viewer's refinements draw aa 1).
+    void warm_up(int w, int h, int aa);
+    // How many programs were built so far (the viewer counts its refreshes that compiled one apart).
+    int programs_built() const { return built_; }
 
     // Takes a changed scene or switches: re-uploads, and picks (or builds)
     // the program for the new features. On a compile error it throws and
@@ -88,6 +93,9 @@ public:
     // the depth-0 program drew.
     double shallow_fraction() const;
     const Scene& scene() const { return scene_; }
+    // Whether pixel (x, y) may need secondary rays: in a marked cell of the
+    // depth-0 split, or anywhere when the program is not split.
+    bool may_branch_at(int x, int y) const { return !splits(features_) || cells_.marked_at(x, y); }
 
 private:
     Program& program_for(const ProgramFeatures& features);
@@ -106,6 +114,7 @@ private:
     std::vector<std::filesystem::path> shader_files_;
     SecondaryRayCells cells_;
     std::uint64_t drawn_pixels_ = 0, shallow_pixels_ = 0;
+    int built_ = 0;
     GLuint vao_ = 0, counters_ = 0;
     GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace whitted::viewer {
 
@@ -17,16 +18,38 @@ float halton(int index, int base) {
 
 RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options)
     : pass_(std::make_unique<gl::RenderPass>(scene, options)) {
+    // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
+    threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    // A strip a thread: four strips on two threads balanced no better here
+    // and gave longer refreshes (p95 75-96 ms against 50-59, load 6-7).
+    strips_ = threads_;
+    warm_up();
     restart();
 }
 
+void RenderSession::warm_up() {
+    // llvmpipe compiles a program at its first draw: done here, in the
+    // refresh that built it, and not in the first tiles of the pass.
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const Scene& s = pass_->scene();
+    accum_.resize(s.width, s.height);
+    if (s.trace.aa != 1) accum_.warm_up(*pass_, 1);
+    accum_.warm_up(*pass_, s.trace.aa);
+    compile_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
 void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
+    const int built = pass_->programs_built();
     pass_->update(scene, toggles);
+    compile_ms_ = 0.0;
+    if (pass_->programs_built() != built) warm_up();
     restart();
 }
 
 void RenderSession::reload_shaders() {
     pass_->reload_shaders();
+    warm_up();
     restart();
 }
 
@@ -34,9 +57,11 @@ void RenderSession::restart() {
     const Scene& s = pass_->scene();
     accum_.resize(s.width, s.height);
     accum_.clear_cut_short();
+    costs_.resize(s.width, s.height);
+    costs_.new_picture();
     in_pass_ = false;
     passes_ = samples_ = 0;
-    last_run_pixels_ = 0;  // start small: the new settings may cost far more a pixel
+    last_unknown_pixels_ = last_deep_unknown_ = 0;  // start small: the new settings may cost far more a pixel
 }
 
 std::size_t RenderSession::pixel_count() const {
@@ -45,7 +70,7 @@ std::size_t RenderSession::pixel_count() const {
 
 void RenderSession::begin_pass() {
     const Scene& s = pass_->scene();
-    plan_.reset(s.width, s.height);
+    plan_.reset(s.width, s.height, strips_);
     first_ = passes_ == 0;
     ox_ = first_ ? 0.5f : halton(passes_, 2);
     oy_ = first_ ? 0.5f : halton(passes_, 3);
@@ -53,30 +78,80 @@ void RenderSession::begin_pass() {
     pass_ms_ = 0.0;
 }
 
+long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) const {
+    const Scene& s = pass_->scene();
+    // Block by block along the band (and on into whole bands from a band's
+    // start) while the prediction fits; pixels never measured are trusted
+    // at most twice as many as the last run's.
+    const long long unknown_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_unknown_pixels_);
+    const long long deep_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_deep_unknown_);
+    long long pixels = 0, unknown = 0, deep_unknown = 0;
+    double ms = 0.0;
+    int x = at.x, y = at.y;
+    for (;;) {
+        const int band = std::min(TilePlan::kBand, s.height - y);
+        const int w = std::min(TilePlan::kBlock, at.x1 - x);
+        long long u = 0;
+        const double c = costs_.predict({x, y, w, band}, ms_per_pixel_, &u);
+        if (pixels > 0 && (ms + c > room || unknown + u > unknown_cap)) break;
+        // Blocks never measured where secondary rays may begin: the block
+        // above (the sky over a glass sphere) says little of them, so a run
+        // takes at most twice as many of them as the last run measured.
+        const bool deep = u > 0 && pass_->may_branch_at(x, y);
+        if (deep && pixels > 0 && deep_unknown + u > deep_cap) break;
+        if (deep) deep_unknown += u;
+        if (ms_per_pixel_ == 0 && u > 0 && pixels > 0) break;  // nothing measured yet: one block
+        ms += c, unknown += u, pixels += static_cast<long long>(w) * band;
+        x += w;
+        if (x >= at.x1) {
+            if (at.x != at.x0) break;  // a run mid-band ends at the band's end
+            x = at.x0, y += band;
+            if (y >= s.height) break;
+        }
+    }
+    return pixels;
+}
+
 int RenderSession::step(double budget_ms, int& passes_allowed) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     int completed = 0;
+    step_ms_ = step_longest_ms_ = 0.0;
     for (;;) {
         if (!in_pass_) {
             if (passes_allowed <= 0) break;
             begin_pass();
         }
         const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        // As many pixels as the rest of the budget holds at the last measured
-        // cost, but at most twice the last run: a run that moves from the sky
-        // onto the glass may cost a hundred times more a pixel.
         const double room = std::max(0.0, budget_ms - spent);
-        long long pixels = ms_per_pixel_ > 0 ? static_cast<long long>(room / ms_per_pixel_) : TilePlan::kBand;
-        pixels = std::clamp<long long>(pixels, 1, std::max<long long>(TilePlan::kBand, 2 * last_run_pixels_));
-        const gl::TileRect r = plan_.next(pixels);
-        last_run_pixels_ = static_cast<long long>(r.w) * r.h;
+        // A step costs a wait and a read-back whatever its size: the last
+        // few ms of the budget are left to the next refresh.
+        if (step_ms_ > 0 && room < 0.2 * budget_ms) break;
+        const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, room); });
+        long long pixels = 0, unknown = 0, deep_unknown = 0;
+        for (const auto& r : runs) {
+            long long u = 0;
+            costs_.predict(r, ms_per_pixel_, &u);
+            unknown += u, pixels += static_cast<long long>(r.w) * r.h;
+            if (u > 0)
+                for (int y = r.y; y < r.y + r.h; y += TilePlan::kBand)
+                    for (int x = r.x; x < r.x + r.w; x += TilePlan::kBlock)
+                        if (pass_->may_branch_at(x, y) && costs_.unknown_at(x, y))
+                            deep_unknown += static_cast<long long>(std::min(TilePlan::kBlock, r.x + r.w - x)) * std::min(TilePlan::kBand, r.y + r.h - y);
+        }
         const auto t0 = Clock::now();
-        accum_.draw_tile(*pass_, r, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
+        accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        ++tiles_;
+        costs_.learn(runs, ms, ms_per_pixel_, threads_);
+        // Per run: each of the next step's runs may take twice a run's share.
+        const auto n = static_cast<long long>(std::max<std::size_t>(1, runs.size()));
+        last_unknown_pixels_ = unknown / n;
+        last_deep_unknown_ = deep_unknown / n;
+        tiles_ += static_cast<int>(runs.size());
         pass_ms_ += ms;
-        const double per_pixel = ms / std::max(1, r.w * r.h);
+        step_ms_ += ms;
+        step_longest_ms_ = std::max(step_longest_ms_, ms);
+        const double per_pixel = ms / static_cast<double>(std::max(1LL, pixels));
         ms_per_pixel_ = ms_per_pixel_ == 0 ? per_pixel : 0.5 * ms_per_pixel_ + 0.5 * per_pixel;
         if (plan_.done()) {
             in_pass_ = false;
@@ -85,6 +160,7 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
             ++completed;
             --passes_allowed;
             last_pass_ms_ = pass_ms_;
+            if (pass_times_.size() < 100000) pass_times_.push_back(pass_ms_);
         }
         if (std::chrono::duration<double, std::milli>(Clock::now() - start).count() >= budget_ms) break;
     }

@@ -1,0 +1,86 @@
+#include "cost_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace whitted::viewer {
+
+void CostMap::resize(int w, int h) {
+    if (w == w_ && h == h_) return;
+    w_ = w, h_ = h;
+    cols_ = (w + kCell - 1) / kCell, rows_ = (h + kCell - 1) / kCell;
+    ms_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1.0f);
+    gen_.assign(ms_.size(), 0);
+    measured_ = 0;
+    scale_ = 1.0;
+}
+
+void CostMap::new_picture() {
+    ++picture_;
+    scale_ = 1.0;
+}
+
+double CostMap::cell_cost(std::size_t i) const {
+    if (ms_[i] < 0) {
+        // Never measured: the block above, where the pass has just been
+        // (a picture's cost changes little from one band to the next).
+        if (i < static_cast<std::size_t>(cols_) || ms_[i - static_cast<std::size_t>(cols_)] < 0) return -1.0;
+        i -= static_cast<std::size_t>(cols_);
+    }
+    return gen_[i] == picture_ ? ms_[i] : ms_[i] * scale_;
+}
+
+double CostMap::predict(const gl::TileRect& r, double fallback, long long* unknown, double* older) const {
+    double ms = 0.0, old = 0.0;
+    long long missing = 0;
+    for (int y = r.y; y < r.y + r.h; y += kCell)
+        for (int x = r.x; x < r.x + r.w;) {
+            const int cx = x / kCell, cy = y / kCell;
+            const int x1 = std::min(r.x + r.w, (cx + 1) * kCell), y1 = std::min(r.y + r.h, (cy + 1) * kCell);
+            const double n = static_cast<double>(x1 - x) * (y1 - y);
+            const std::size_t i = cell(cx, cy);
+            const double c = cell_cost(i);
+            // Blocks never measured count as unknown even when the block
+            // above gives their cost: the caller trusts only so many of them.
+            if (ms_[i] < 0) missing += static_cast<long long>(n);
+            if (c < 0) {
+                ms += fallback * n;
+            } else {
+                ms += c * n;
+                if (gen_[i] != picture_) old += c * n;
+            }
+            x = x1;
+        }
+    if (unknown) *unknown = missing;
+    if (older) *older = old;
+    return ms;
+}
+
+void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fallback, int threads) {
+    if (runs.empty()) return;
+    std::vector<double> pred(runs.size());
+    double top = 0.0, sum = 0.0, old_sum = 0.0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        double old = 0.0;
+        pred[k] = std::max(1e-9, predict(runs[k], fallback, nullptr, &old));
+        top = std::max(top, pred[k]), sum += pred[k], old_sum += old;
+    }
+    // What the step should have taken: its largest run, or its runs shared
+    // among the threads, whichever is more.
+    const double expected = std::max(top, sum / std::max(1, threads));
+    // The older values were off by as much, where the prediction was mostly theirs.
+    if (old_sum > 0.5 * sum) scale_ = std::clamp(scale_ * std::sqrt(ms / expected), 1e-3, 1e3);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const auto& r = runs[k];
+        const double per_pixel = ms * pred[k] / expected / std::max(1, r.w * r.h);
+        for (int y = r.y; y < r.y + r.h; y += kCell)
+            for (int x = r.x; x < r.x + r.w; x += kCell) {
+                const std::size_t i = cell(x / kCell, y / kCell);
+                if (ms_[i] < 0) ++measured_;
+                ms_[i] = static_cast<float>(per_pixel);
+                gen_[i] = picture_;
+            }
+    }
+}
+
+}  // namespace whitted::viewer
