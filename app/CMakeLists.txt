@@ -80,7 +80,8 @@ add_library(whitted_bench STATIC
   bench/pareto.cpp
   bench/format.cpp
   bench/result_files.cpp
-  bench/plots.cpp)
+  bench/plots.cpp
+  bench/time_model.cpp)
 target_link_libraries(whitted_bench PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_bench)
 
@@ -131,6 +132,7 @@ add_subdirectory(web)
 add_executable(whitted
   cli/main.cpp
   cli/scene_flags.cpp
+  cli/vocabulary.cpp
   cli/render_command.cpp
   cli/reference_command.cpp
   cli/compare_command.cpp

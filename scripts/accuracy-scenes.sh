@@ -4,10 +4,10 @@
 # with a channel more than 2 levels off, pixel by pixel ("strict"), and the
 # share outside the reference's 3x3 neighbourhood. With BASELINE set to
 # another shaders/ directory (e.g. one exported from an older commit with
-# `git archive OLD shaders | tar -x -C /tmp/old`) it renders with those
+# `git archive OLD shaders | tar -x -C ../old`) it renders with those
 # shaders too, against the same reference images, so the two columns differ
 # only by the shader (docs/accuracy.md). Run from the repository root:
-#   [BASELINE=/tmp/old/shaders] scripts/accuracy-scenes.sh
+#   [BASELINE=../old/shaders] scripts/accuracy-scenes.sh
 set -euo pipefail
 whitted="${WHITTED:-build/bin/whitted}"
 [ -x "$whitted" ] || { echo "accuracy-scenes: $whitted not found (build first, or set WHITTED)" >&2; exit 3; }

@@ -3,8 +3,8 @@
 #   scripts/bench-ab.sh A B [ROUNDS] [bench options...]
 # A and B are each a shaders/ directory (run by this build's whitted) or a
 # whitted executable (run with the shaders/ of the tree it was built in).
-# e.g. git archive HEAD~1 shaders | tar -x -C /tmp/old;
-#      scripts/bench-ab.sh /tmp/old/shaders shaders 20
+# e.g. mkdir ../old && git archive HEAD~1 shaders | tar -x -C ../old;
+#      scripts/bench-ab.sh ../old/shaders shaders 20
 #      scripts/bench-ab.sh ../old/build/bin/whitted build/bin/whitted 40   (an older checkout built beside this one)
 # Each round runs `whitted bench` once with each, in the order A B on odd
 # rounds and B A on even ones, so that a drift in the machine's speed falls

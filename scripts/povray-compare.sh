@@ -8,7 +8,7 @@
 # frame: loading, parsing, context, compilation, writing the PNG); then the
 # ratios and how far apart the two pictures are. Needs `apt-get install povray` (not a dependency of the build or the
 # tests). Run from the repository root, under the lock other heavy jobs use:
-#   flock /tmp/whitted-cpu.lock scripts/povray-compare.sh [RUNS]
+#   flock "$LOCK" scripts/povray-compare.sh [RUNS]   (LOCK: the lock file those jobs share)
 set -euo pipefail
 runs="${1:-5}"
 whitted="${WHITTED:-build/bin/whitted}"

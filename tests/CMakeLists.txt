@@ -166,3 +166,16 @@ add_test(NAME hostile.serve
                  --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --time-scale ${HOSTILE_TIME_SCALE}
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(hostile.serve PROPERTIES LABELS gl TIMEOUT 900)
+
+# Issue 24: the docs stay true. The marked command examples run in a scratch
+# directory (GL); the exercises' view tables, cli.md's generated options
+# section and the paths of one machine are checked without GL.
+add_test(NAME docs.examples
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py --only examples
+                 --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+set_tests_properties(docs.examples PROPERTIES LABELS gl TIMEOUT 600)
+foreach(check views reference paths)
+  add_test(NAME docs.${check}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py --only ${check}
+                   --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR})
+endforeach()

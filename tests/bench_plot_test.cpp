@@ -1,7 +1,12 @@
-// The Pareto plot's labels: none covers a point (of any scene) or another
-// label, and crowded fronts still get labels where there is room.
+// The Pareto plot's labels: none covers a point (of any scene), another
+// label or a front's line, and crowded fronts still get labels where there
+// is room; points the driver cut short are drawn apart and named; the title
+// says what was measured where and when. And the model of bench's time left
+// (issue 24), on made-up sweeps whose costs it does not know in advance.
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -69,6 +74,179 @@ TEST(BenchPlot, LabelsCoverNoPointAndNoOtherLabel) {
             EXPECT_FALSE(b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1) << "labels " << i << " and " << j << " overlap";
         }
     }
+}
+
+struct Segment {
+    double x0, y0, x1, y1;
+};
+
+// The staircases' segments, from the polylines' points.
+std::vector<Segment> front_segments(const std::string& svg) {
+    std::vector<Segment> out;
+    const std::regex line(R"(<polyline fill='none' stroke='[^']*' stroke-width='1.8' points='([^']*)'/>)");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator(); ++it) {
+        std::vector<std::array<double, 2>> pts;
+        const std::string text = (*it)[1];
+        const std::regex pair(R"(([-0-9.]+),([-0-9.]+))");
+        for (auto p = std::sregex_iterator(text.begin(), text.end(), pair); p != std::sregex_iterator(); ++p)
+            pts.push_back({std::stod((*p)[1]), std::stod((*p)[2])});
+        for (std::size_t i = 1; i < pts.size(); ++i) out.push_back({pts[i - 1][0], pts[i - 1][1], pts[i][0], pts[i][1]});
+    }
+    return out;
+}
+
+TEST(BenchPlot, LabelsCrossNoFrontLine) {
+    const std::string svg = whitted::bench::pareto_svg(crowded(), "crowded");
+    const auto segments = front_segments(svg);
+    ASSERT_GE(segments.size(), 4u);
+    const std::regex text(R"(<text x='([-0-9.]+)' y='([-0-9.]+)' font-size='10' fill='[^']*'>([^<]*)</text>)");
+    int labels = 0;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it, ++labels) {
+        const double x0 = std::stod((*it)[1]), y1 = std::stod((*it)[2]) + 2.0;
+        const double x1 = x0 + 5.5 * static_cast<double>((*it)[3].length()), y0 = y1 - 10.0;
+        for (const Segment& g : segments) {
+            // Horizontal or vertical: its bounding box is the segment.
+            const bool crosses = std::min(g.x0, g.x1) < x1 && x0 < std::max(g.x0, g.x1) && std::min(g.y0, g.y1) < y1 &&
+                                 y0 < std::max(g.y0, g.y1);
+            EXPECT_FALSE(crosses) << "label '" << (*it)[3] << "' crosses the front segment " << g.x0 << "," << g.y0 << " - " << g.x1
+                                  << "," << g.y1;
+        }
+    }
+    EXPECT_GE(labels, 4);
+}
+
+TEST(BenchPlot, CutShortPointsAreCrossesNamedInTheirTooltips) {
+    SweepResult r = crowded();
+    r.points[3].truncated_pixels = 8174;
+    r.points[7].truncated_pixels = 12;
+    const std::string svg = whitted::bench::pareto_svg(r, "cut");
+    const std::regex cross(R"(<path d='M[^']*' stroke='[^']*' stroke-width='[0-9.]+'><title>([^<]*)</title></path>)");
+    std::vector<std::string> titles;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), cross); it != std::sregex_iterator(); ++it) titles.push_back((*it)[1]);
+    ASSERT_EQ(titles.size(), 2u) << svg;
+    EXPECT_NE(titles[0].find("CUT SHORT by the driver in 8174 pixels"), std::string::npos) << titles[0];
+    EXPECT_NE(titles[1].find("CUT SHORT by the driver in 12 pixels"), std::string::npos) << titles[1];
+    EXPECT_NE(svg.find("cross: cut short by the"), std::string::npos) << "the legend says what a cross is";
+    // A front's own marker (a circle over the cross) names the cut too; no other circle does.
+    const std::regex circle_title(R"(<circle [^>]*><title>([^<]*)</title>)");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), circle_title); it != std::sregex_iterator(); ++it) {
+        const std::string t = (*it)[1];
+        if (t.find("CUT SHORT") == std::string::npos) continue;
+        EXPECT_TRUE(t == titles[0] || t == titles[1]) << t;
+    }
+}
+
+TEST(BenchPlot, TheTitleSaysTheResolutionTheRendererAndTheDate) {
+    SweepResult r = crowded();
+    r.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    r.date = "2026-12-23";
+    const std::string svg = whitted::bench::pareto_svg(r, "whitted bench: frame time against error");
+    EXPECT_NE(svg.find(">320x240; llvmpipe (LLVM 15.0.6, 256 bits); 2026-12-23</text>"), std::string::npos) << svg.substr(0, 800);
+}
+
+// ---- the time left ----
+
+using whitted::bench::Calibration;
+using whitted::bench::PlannedPoint;
+using whitted::bench::PointCost;
+using whitted::bench::TimeModel;
+
+// A made-up sweep in bench's order (scenes, aa, depth, min_weight,
+// program), the calibration's rays, and what each point "really" costs:
+// per ray a GPU cost the model does not know (other for one scene, lower
+// for deep trees without a bailout), set-ups and converged references
+// dearer than the calibration says.
+struct MadeUp {
+    std::vector<PlannedPoint> plan;
+    Calibration calibration;
+    std::vector<PointCost> truth;
+};
+
+double first_reference(const PlannedPoint& p, const Calibration& c) {
+    if (!p.first_of_group) return 0.0;
+    return c.scenes[static_cast<std::size_t>(p.scene)].reference_rays_per_sample * p.samples() * c.cpu_ms_per_ray;
+}
+
+MadeUp made_up_sweep(int scenes, const std::vector<int>& aas) {
+    MadeUp m;
+    const std::vector<double> weights = {0.0, 1.0 / 255, 1.0 / 64};
+    m.calibration.cpu_ms_per_ray = 4e-4;
+    for (int s = 0; s < scenes; ++s) {
+        whitted::bench::SceneHint h;
+        for (int d = 0; d <= 16; ++d)
+            for (double w : weights)
+                h.rays_per_sample[{d, w}] =
+                    (1.0 + 0.4 * s) * (w == 0.0 ? std::pow(1.5, std::min(d, 12)) + d : 2.0 + d * (w > 0.01 ? 0.5 : 1.0));
+        h.reference_rays_per_sample = 40.0 * (1.0 + 0.4 * s);
+        m.calibration.scenes.push_back(h);
+    }
+    for (int s = 0; s < scenes; ++s)
+        for (int aa : aas) {
+            bool first = true;
+            for (int d = 0; d <= 16; ++d)
+                for (double w : weights)
+                    for (bool spec : {true, false}) {
+                        PlannedPoint p;
+                        p.scene = s, p.width = 320, p.height = 240, p.depth = d, p.aa = aa, p.min_weight = w, p.specialize = spec;
+                        p.first_of_group = first;
+                        first = false;
+                        const double rays = m.calibration.scenes[static_cast<std::size_t>(s)].rays_per_sample.at({d, w});
+                        // The GPU's own view: 1.6 x dearer per ray in scene 1, and
+                        // cheaper per ray the deeper a tree without bailout goes
+                        // (the same share in every scene: an absolute cut that hits
+                        // one scene's points and not another's is not modelled).
+                        const double gpu_rays = rays * (s == 1 ? 1.6 : 1.0) * (w == 0.0 ? std::pow(0.93, d) : 1.0);
+                        PointCost c;
+                        c.frame_ms = 3e-5 * gpu_rays * p.samples() * (spec ? 1.0 : 1.45);
+                        c.setup_ms = spec ? 90.0 + 4.0 * d : 160.0;
+                        c.reference_ms = first_reference(p, m.calibration) * 1.3;
+                        c.wall_ms = 2.0 * c.setup_ms + 8.5 * c.frame_ms + c.reference_ms;
+                        m.plan.push_back(p);
+                        m.truth.push_back(c);
+                    }
+        }
+    return m;
+}
+
+// From 20% of the run's time on, the estimate of the time left is within
+// 25% of the time the rest really takes.
+void expect_within_a_quarter(const MadeUp& m) {
+    TimeModel model(m.plan, m.calibration, 6);
+    double total = 0.0;
+    for (const auto& c : m.truth) total += c.wall_ms;
+    double spent = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i + 1 < m.plan.size(); ++i) {
+        model.finished(i, m.truth[i]);
+        spent += m.truth[i].wall_ms;
+        if (spent < 0.2 * total) continue;
+        const double actual = total - spent, estimate = model.remaining_ms(i + 1);
+        worst = std::max(worst, std::abs(estimate - actual) / actual);
+        EXPECT_LE(std::abs(estimate - actual), 0.25 * actual) << "after point " << i << " of " << m.plan.size() << ": estimate "
+                                                               << estimate << " ms, actual " << actual << " ms";
+    }
+    std::cout << m.plan.size() << " points: worst relative error from 20% on " << worst << "\n";
+}
+
+TEST(BenchTimeLeft, WithinAQuarterFromAFifthOnOneScene) { expect_within_a_quarter(made_up_sweep(1, {1, 2})); }
+TEST(BenchTimeLeft, WithinAQuarterFromAFifthOnThreeScenesAndThreeGrids) { expect_within_a_quarter(made_up_sweep(3, {1, 2, 4})); }
+
+TEST(BenchTimeLeft, ThePlanFollowsTheSweepsOrder) {
+    whitted::bench::SweepOptions o;
+    o.scenes.push_back({"a", whitted::Scene{}});
+    o.scenes.back().scene.width = 64, o.scenes.back().scene.height = 48;
+    o.depths = {0, 4};
+    o.aas = {1, 2};
+    o.min_weights = {0.0};
+    o.specialize = {true, false};
+    const auto plan = whitted::bench::plan(o);
+    ASSERT_EQ(plan.size(), 8u);
+    EXPECT_TRUE(plan[0].first_of_group);
+    EXPECT_FALSE(plan[1].first_of_group);
+    EXPECT_TRUE(plan[4].first_of_group);  // aa 2 begins
+    EXPECT_EQ(plan[4].aa, 2);
+    EXPECT_EQ(plan[2].depth, 4);
+    EXPECT_FALSE(plan[3].specialize);
+    EXPECT_EQ(plan[0].samples(), 64.0 * 48.0);
 }
 
 }  // namespace

@@ -525,9 +525,13 @@ TEST(ExerciseCopy, CopiesTheFileSaysHowToViewAndCheckAndNeverReplaces) {
     ASSERT_EQ(r.status, 0) << r.err;
     const fs::path copy = dir / "03-shadows.glsl";
     EXPECT_EQ(read_file(copy), stub("03-shadows"));
-    EXPECT_TRUE(contains(r.out, "whitted view ")) << r.out;
-    EXPECT_TRUE(contains(r.out, "scenes/exercises/shadows.json --shader " + shown(copy))) << r.out;
-    EXPECT_TRUE(contains(r.out, "whitted check 3 " + shown(copy))) << r.out;
+    // Not on the PATH here: the commands name the running executable.
+    EXPECT_TRUE(contains(r.out, shown(WHITTED_BINARY) + " view ")) << r.out;
+    // The file's header's --depth 0, in every scene of the exercise.
+    EXPECT_TRUE(contains(r.out, "scenes/exercises/shadows.json --shader " + shown(copy) + " --depth 0\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "scenes/exercises/phong.json --shader " + shown(copy) + " --depth 0\n")) << r.out;
+    EXPECT_FALSE(contains(r.out, "../")) << "paths relative to the current directory, normalised: " << r.out;
+    EXPECT_TRUE(contains(r.out, shown(WHITTED_BINARY) + " check 3 " + shown(copy))) << r.out;
 
     // A second copy would replace the student's work: refused, file untouched.
     write(copy, "// my work\n");
@@ -539,6 +543,37 @@ TEST(ExerciseCopy, CopiesTheFileSaysHowToViewAndCheckAndNeverReplaces) {
 
     r = whitted({"exercise", "12", dir.string()});
     EXPECT_EQ(r.status, 2) << r.err;
+}
+
+// Issue 24: the printed commands run as printed, from where exercise ran:
+// the check line checks the copy; with whitted on the PATH they say whitted.
+TEST(ExerciseCopy, ThePrintedCommandsRunAsPrinted) {
+    TempDir tmp;
+    const std::string in_tmp = "cd " + whitted::test::quote(tmp.path().string()) + " && ";
+    Result r = whitted::test::run_shell(in_tmp + "PATH=/usr/bin:/bin " + whitted::test::quote(WHITTED_BINARY) + " exercise 5 mine");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto at = r.out.find("check it:\n  ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string check = r.out.substr(at + 12, r.out.find('\n', at + 12) - at - 12);
+    // Each path as the shorter of absolute and relative to that directory.
+    const auto from_tmp = [&](const fs::path& p) {
+        const std::string a = fs::weakly_canonical(p).string(), rel = fs::path(a).lexically_proximate(fs::weakly_canonical(tmp.path())).string();
+        return rel.size() < a.size() ? rel : a;
+    };
+    EXPECT_EQ(check, from_tmp(WHITTED_BINARY) + " check 5 mine/05-reflection.glsl");
+    EXPECT_TRUE(contains(r.out, from_tmp(WHITTED_BINARY) + " view " + from_tmp(fs::path(WHITTED_SOURCE_DIR) / "scenes/exercises/mirrors.json") +
+                                    " --shader mine/05-reflection.glsl --depth 1\n"))
+        << r.out;
+    const Result checked = whitted::test::run_shell(in_tmp + check + " --out out");
+    EXPECT_EQ(checked.status, 1) << checked.out << checked.err;  // the stub fails, and says where
+    EXPECT_TRUE(contains(checked.out, "exercise 5")) << checked.out;
+    EXPECT_TRUE(fs::exists(tmp / "out" / "report.txt"));
+
+    const std::string bin = fs::path(WHITTED_BINARY).parent_path().string();
+    r = whitted::test::run_shell(in_tmp + "PATH=" + whitted::test::quote(bin) + ":/usr/bin:/bin whitted exercise 5 theirs");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "\n  whitted check 5 theirs/05-reflection.glsl\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "\n  whitted view ")) << r.out;
 }
 
 TEST(ExerciseCopy, TheCopyFindsTheLibraryAndPassesWhenItIsTheSolution) {

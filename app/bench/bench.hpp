@@ -10,3 +10,4 @@
 #include "bench/result_files.hpp"
 #include "bench/scene_generator.hpp"
 #include "bench/sweep.hpp"
+#include "bench/time_model.hpp"

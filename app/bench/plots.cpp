@@ -67,7 +67,15 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
     std::ostringstream svg;
     svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' viewBox='0 0 " << W << ' ' << H
         << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-    svg << "<text x='" << L << "' y='24' font-size='15'>" << xml_escape(title) << "</text>\n";
+    // The title, and under it what was measured where and when.
+    std::set<std::string> sizes;
+    for (const Point& p : r.points) sizes.insert(std::to_string(p.width) + "x" + std::to_string(p.height));
+    std::string subtitle;
+    for (const auto& size : sizes) subtitle += (subtitle.empty() ? "" : ", ") + size;
+    if (!r.renderer.empty()) subtitle += (subtitle.empty() ? "" : "; ") + r.renderer.substr(0, 60);
+    if (!r.date.empty()) subtitle += (subtitle.empty() ? "" : "; ") + r.date;
+    svg << "<text x='" << L << "' y='22' font-size='15'>" << xml_escape(title) << "</text>\n"
+        << "<text x='" << L << "' y='40' font-size='11' fill='#444'>" << xml_escape(subtitle) << "</text>\n";
     if (ok.empty()) return svg.str() + "<text x='100' y='100'>no point rendered</text>\n</svg>\n";
 
     double tmin = 1e300, tmax = 0, emax = 0;
@@ -101,24 +109,55 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
     auto py = [&](const Point* p) { return y.map(symlog(p->mean_error_8bit)); };
     std::vector<std::array<double, 2>> dots;  // every point drawn, of every scene: labels keep off them
     for (const Point* p : ok) dots.push_back({px(p), py(p)});
+    // Every front of every scene and size, fastest first, and the segments
+    // of their staircases (horizontal and vertical): labels keep off them too.
+    std::vector<std::pair<std::size_t, std::vector<const Point*>>> fronts;  // scene index, front
+    for (std::size_t si = 0; si < scenes.size(); ++si) {
+        std::map<std::pair<int, int>, std::vector<const Point*>> by_size;
+        for (const Point* p : ok)
+            if (p->scene == scenes[si] && p->pareto) by_size[{p->width, p->height}].push_back(p);
+        for (auto& [size, front] : by_size) {
+            std::sort(front.begin(), front.end(), [](const Point* a, const Point* b) { return a->frame_ms < b->frame_ms; });
+            fronts.emplace_back(si, front);
+        }
+    }
+    std::vector<std::array<double, 4>> segments;  // x0, y0, x1, y1
+    for (const auto& [si, front] : fronts)
+        for (std::size_t i = 1; i < front.size(); ++i) {
+            segments.push_back({px(front[i - 1]), py(front[i - 1]), px(front[i]), py(front[i - 1])});
+            segments.push_back({px(front[i]), py(front[i - 1]), px(front[i]), py(front[i])});
+        }
+    auto tooltip = [](const Point* p) {
+        std::string t = p->scene + " " + std::to_string(p->width) + "x" + std::to_string(p->height) + " " + point_label(*p) + ": " +
+                        fmt(p->frame_ms, 2) + " ms, " + fmt(p->mean_error_8bit, 4) + " levels";
+        if (p->truncated_pixels)
+            t += "; CUT SHORT by the driver in " + std::to_string(p->truncated_pixels) +
+                 " pixels (its loop limit): neither its time nor its error is the whole ray tree's";
+        return t;
+    };
+    bool any_cut = false;
     for (std::size_t si = 0; si < scenes.size(); ++si) {
         const char* c = colour(si);
-        // Every point: filled for the specialised program, hollow for the generic one.
+        // Every point: filled for the specialised program, hollow for the
+        // generic one; a point the driver cut short is a cross.
         for (const Point* p : ok) {
             if (p->scene != scenes[si]) continue;
-            svg << "<circle cx='" << fmt(px(p)) << "' cy='" << fmt(py(p)) << "' r='3.5' "
+            const double cx = px(p), cy = py(p);
+            if (p->truncated_pixels) {
+                any_cut = true;
+                svg << "<path d='M" << fmt(cx - 4) << ',' << fmt(cy - 4) << " L" << fmt(cx + 4) << ',' << fmt(cy + 4) << " M"
+                    << fmt(cx - 4) << ',' << fmt(cy + 4) << " L" << fmt(cx + 4) << ',' << fmt(cy - 4) << "' stroke='" << c
+                    << "' stroke-width='" << (p->specialize ? "2.2" : "1.2") << "'><title>" << xml_escape(tooltip(p))
+                    << "</title></path>\n";
+                continue;
+            }
+            svg << "<circle cx='" << fmt(cx) << "' cy='" << fmt(cy) << "' r='3.5' "
                 << (p->specialize ? std::string("fill='") + c + "' fill-opacity='0.45'" : std::string("fill='none' stroke='") + c + "'")
-                << "><title>" << xml_escape(p->scene + " " + std::to_string(p->width) + "x" + std::to_string(p->height) + " " +
-                                            point_label(*p) + ": " + fmt(p->frame_ms, 2) + " ms, " +
-                                            fmt(p->mean_error_8bit, 4) + " levels")
-                << "</title></circle>\n";
+                << "><title>" << xml_escape(tooltip(p)) << "</title></circle>\n";
         }
         // The front of each resolution as a staircase, its points labelled.
-        std::map<std::pair<int, int>, std::vector<const Point*>> fronts;
-        for (const Point* p : ok)
-            if (p->scene == scenes[si] && p->pareto) fronts[{p->width, p->height}].push_back(p);
-        for (auto& [size, front] : fronts) {
-            std::sort(front.begin(), front.end(), [](const Point* a, const Point* b) { return a->frame_ms < b->frame_ms; });
+        for (const auto& [front_scene, front] : fronts) {
+            if (front_scene != si) continue;
             svg << "<polyline fill='none' stroke='" << c << "' stroke-width='1.8' points='";
             for (std::size_t i = 0; i < front.size(); ++i) {
                 if (i > 0) svg << fmt(px(front[i])) << ',' << fmt(py(front[i - 1])) << ' ';
@@ -127,12 +166,13 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
             svg << "'/>\n";
             for (const Point* p : front) {
                 svg << "<circle cx='" << fmt(px(p)) << "' cy='" << fmt(py(p)) << "' r='4.5' fill='" << c
-                    << "' stroke='black' stroke-width='0.8'/>\n";
+                    << "' stroke='black' stroke-width='0.8'><title>" << xml_escape(tooltip(p)) << "</title></circle>\n";
                 // The first of eight places around the point whose box (10 px
-                // text, 5.5 px a character) covers no other label, no point
-                // of any scene and stays inside the plot; else no label:
-                // a label over a point hides the point it is not about.
-                const std::string label = point_label(*p);
+                // text, 5.5 px a character, 1.5 px of margin) covers no other
+                // label, no point of any scene, no line of any front and
+                // stays inside the plot; else no label: a label over a point
+                // or a line hides what it is not about.
+                const std::string label = point_label(*p) + (p->truncated_pixels ? " cut" : "");
                 const double w = 5.5 * static_cast<double>(label.size());
                 const double cx = px(p), cy = py(p);
                 const std::array<std::array<double, 2>, 8> offsets = {{{7, -5}, {7, 13}, {-7 - w, -5}, {-7 - w, 13},
@@ -148,7 +188,12 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
                         const double nx = std::clamp(d[0], lx, lx + w), ny = std::clamp(d[1], top, bottom);
                         return (nx - d[0]) * (nx - d[0]) + (ny - d[1]) * (ny - d[1]) < 5.0 * 5.0;
                     });
-                    if (on_label || on_point) continue;
+                    const bool on_line = std::any_of(segments.begin(), segments.end(), [&](const auto& g) {
+                        const double x0 = std::min(g[0], g[2]) - 1.5, x1 = std::max(g[0], g[2]) + 1.5;
+                        const double y0 = std::min(g[1], g[3]) - 1.5, y1 = std::max(g[1], g[3]) + 1.5;
+                        return x0 < lx + w && lx < x1 && y0 < bottom && top < y1;
+                    });
+                    if (on_label || on_point || on_line) continue;
                     labels.push_back({lx, ly, w});
                     svg << "<text x='" << fmt(lx) << "' y='" << fmt(ly) << "' font-size='10' fill='" << c << "'>"
                         << xml_escape(label) << "</text>\n";
@@ -163,9 +208,12 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
     const double ly = T + 20 + 20.0 * static_cast<double>(scenes.size());
     svg << "<text x='" << (W - R + 14) << "' y='" << fmt(ly) << "'>filled: specialised</text>\n"
         << "<text x='" << (W - R + 14) << "' y='" << fmt(ly + 16) << "'>hollow: generic program</text>\n"
-        << "<text x='" << (W - R + 14) << "' y='" << fmt(ly + 32) << "'>line: Pareto front</text>\n"
-        << "<text x='" << (W - R + 14) << "' y='" << fmt(ly + 52) << "' font-size='10'>" << xml_escape(r.renderer.substr(0, 34))
-        << "</text>\n</svg>\n";
+        << "<text x='" << (W - R + 14) << "' y='" << fmt(ly + 32) << "'>line: Pareto front</text>\n";
+    if (any_cut)
+        svg << "<text x='" << (W - R + 14) << "' y='" << fmt(ly + 48) << "'>cross: cut short by the</text>\n<text x='"
+            << (W - R + 14) << "' y='" << fmt(ly + 62) << "'>driver (time, error not</text>\n<text x='" << (W - R + 14)
+            << "' y='" << fmt(ly + 76) << "'>the whole tree's)</text>\n";
+    svg << "</svg>\n";
     return svg.str();
 }
 

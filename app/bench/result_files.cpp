@@ -54,7 +54,7 @@ nlohmann::json to_json(const SweepResult& r) {
         if (!p.ok()) j["failure"] = p.failure;
         points.push_back(std::move(j));
     }
-    return {{"renderer", r.renderer}, {"backend", r.backend}, {"gl_version", r.gl_version}, {"timing", r.timing}, {"frames", r.frames},
+    return {{"renderer", r.renderer}, {"backend", r.backend}, {"date", r.date}, {"gl_version", r.gl_version}, {"timing", r.timing}, {"frames", r.frames},
             {"warmup", r.warmup}, {"startup_ms", r.startup_ms}, {"process_ms", r.process_ms}, {"converged", {{"max_depth", kConvergedDepth}, {"min_weight", kConvergedMinWeight}}},
             {"points", points}};
 }
@@ -65,6 +65,7 @@ SweepResult from_json(const nlohmann::json& j, const std::string& file) {
     try {
         r.renderer = j.value("renderer", "");
         r.backend = j.value("backend", "");
+        r.date = j.value("date", "");
         r.gl_version = j.value("gl_version", "");
         r.timing = j.value("timing", "");
         r.frames = j.value("frames", 0);

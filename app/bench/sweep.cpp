@@ -8,6 +8,7 @@
 
 #include "bench/format.hpp"
 #include "bench/pareto.hpp"
+#include "bench/time_model.hpp"
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
 #include "gl/gl.hpp"
@@ -16,7 +17,8 @@
 
 namespace whitted::bench {
 
-SweepResult sweep(const SweepOptions& o, const std::function<void(const std::string&)>& progress) {
+SweepResult sweep(const SweepOptions& o, const std::function<void(const std::string&)>& progress,
+                  const std::function<void(std::size_t, const PointCost&)>& on_cost) {
     SweepResult result;
     auto str = [](GLenum e) {
         const auto* s = reinterpret_cast<const char*>(glGetString(e));
@@ -39,6 +41,8 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                     for (double mw : o.min_weights)
                         for (bool spec : o.specialize)
                         for (gl::BvhMode bvh : o.bvh) {
+                            const auto point_start = std::chrono::steady_clock::now();
+                            PointCost cost;
                             Point p;
                             p.scene = source.name;
                             p.spheres = static_cast<int>(base.spheres.size());
@@ -84,13 +88,21 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                                     c.trace.aa = aa;
                                     c.trace.max_depth = kConvergedDepth;
                                     c.trace.min_weight = kConvergedMinWeight;
+                                    const auto r0 = std::chrono::steady_clock::now();
                                     converged = reference::render(c).image;
+                                    cost.reference_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
                                 }
                                 const CompareResult cr = compare_images(image, *converged);
                                 p.mean_error_8bit = cr.mean_abs_8bit;
                                 p.over_2 = cr.over_2;
                             } catch (const Error& e) {
                                 p.failure = e.what();
+                            }
+                            if (on_cost) {
+                                cost.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - point_start).count();
+                                cost.frame_ms = p.ok() ? p.frame_ms : 0.0;
+                                cost.setup_ms = p.setup_ms;
+                                on_cost(result.points.size(), cost);
                             }
                             if (progress) {
                                 std::ostringstream line;

@@ -60,6 +60,7 @@ struct Point {
 
 struct SweepResult {
     std::string renderer, backend, gl_version, timing;
+    std::string date;  // UTC, YYYY-MM-DD, when it was measured (set by the front end)
     int frames = 0, warmup = 0;
     double startup_ms = 0.0;  // process start to the GL context, scenes loaded (set by the front end)
     double process_ms = 0.0;  // process start to the end of the sweep (set by the front end)
@@ -71,7 +72,12 @@ struct SweepResult {
 inline constexpr int kConvergedDepth = 16;
 inline constexpr double kConvergedMinWeight = 1e-6;
 
-// Runs the sweep; `progress` (may be empty) hears one line per point.
-SweepResult sweep(const SweepOptions& options, const std::function<void(const std::string&)>& progress = {});
+// What one point cost, for the estimate of the time left (time_model.hpp).
+struct PointCost;
+
+// Runs the sweep; `progress` (may be empty) hears one line per point, and
+// `cost` (may be empty) each point's index and what it cost, before it.
+SweepResult sweep(const SweepOptions& options, const std::function<void(const std::string&)>& progress = {},
+                  const std::function<void(std::size_t, const PointCost&)>& cost = {});
 
 }  // namespace whitted::bench

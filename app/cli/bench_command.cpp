@@ -1,11 +1,13 @@
 // whitted bench [SCENES...]: the speed/accuracy sweep (app/bench/bench.hpp),
 // printed as a table and written as CSV, JSON and SVG.
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -14,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/progress.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/context.hpp"
 #include "gl/shader_source.hpp"
@@ -23,6 +26,9 @@ namespace whitted::cli {
 namespace {
 
 // Where whitted is installed or built (gl::data_file), so bench works from any directory.
+// A sweep of more points says its size and its estimated time before it starts.
+constexpr std::size_t kAnnouncedPoints = 100;
+
 const char* const kDefaultScenes[] = {"scenes/seed.json", "scenes/courtyard.json", "scenes/nested.json"};
 
 std::string weight_text(double w) {
@@ -201,15 +207,51 @@ Runner add_bench_command(CLI::App& app) {
 
         const std::size_t total = so.scenes.size() * so.sizes.size() * so.aas.size() * so.depths.size() *
                                   so.min_weights.size() * so.specialize.size() * so.bvh.size();
+        // The estimate of the time left: each point's cost from its scene's
+        // rays (a tiny CPU render of each), depth, aa, size and program,
+        // corrected as points finish (bench/time_model.hpp).
+        std::optional<bench::TimeModel> model;
+        if (!opt->progress.quiet) model.emplace(bench::plan(so), bench::calibrate(so), so.frames + so.warmup);
+        if (model && total > kAnnouncedPoints) {
+            std::ostringstream dims;
+            const std::pair<std::size_t, const char*> parts[] = {
+                {so.scenes.size(), "scenes"}, {so.sizes.size(), "sizes"},         {so.aas.size(), "aa"},
+                {so.depths.size(), "depths"}, {so.min_weights.size(), "min_weights"}, {so.specialize.size(), "programs"},
+                {so.bvh.size(), "bvh modes"}};
+            for (const auto& [n, what] : parts)
+                if (n > 1) dims << (dims.tellp() > 0 ? " x " : "") << n << " " << what;
+            std::cerr << "whitted: bench: " << total << " points (" << dims.str() << "), about "
+                      << duration_text(model->remaining_ms(0) / 1000.0)
+                      << " by a first estimate; fewer --depths, --aa, --min-weights or scenes make it shorter (^C stops it, "
+                         "writing nothing)"
+                      << std::endl;
+        }
         const double startup_ms = ms_since(started);
         auto progress = make_progress(opt->progress, "bench", total, "points");
-        bench::SweepResult result = bench::sweep(so, [&](const std::string& line) {
-            progress->note(line);
-            progress->advance();
-        });
+        if (model && total > 1) progress->set_time_left(model->remaining_ms(1) / 1000.0, model->predicted_ms(0) / 1000.0);
+        bench::SweepResult result = bench::sweep(
+            so,
+            [&](const std::string& line) {
+                progress->note(line);
+                progress->advance();
+            },
+            [&](std::size_t i, const bench::PointCost& cost) {
+                if (!model) return;
+                model->finished(i, cost);
+                if (i + 1 < total)
+                    progress->set_time_left(model->remaining_ms(i + 2) / 1000.0, model->predicted_ms(i + 1) / 1000.0);
+            });
         progress->finish();
         progress.reset();
         result.backend = info.backend;
+        {
+            const std::time_t now = std::time(nullptr);
+            std::tm utc{};
+            gmtime_r(&now, &utc);
+            char date[16];
+            std::strftime(date, sizeof date, "%Y-%m-%d", &utc);
+            result.date = date;
+        }
         result.startup_ms = startup_ms;
         result.process_ms = ms_since(started);
 

@@ -81,7 +81,7 @@ Runner add_check_command(CLI::App& app) {
                   "student's text that state the rules they test");
     cmd->add_option("--out", opt->out,
                     "Folder for each view's yours / solution / diff images and report.txt (default whitted-check/NN-name)");
-    cmd->add_option("--timeout", opt->timeout, "Stop the student's shader after this many seconds (default 60)")->check(CLI::Range(0.1, 3600.0));
+    add_timeout_option(*cmd, opt->timeout, "Stop the student's shader after this many seconds");
     cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     cmd->add_flag("--json", opt->json, "Print one JSON object (per view: pass, numbers, hint) instead of text");
     cmd->add_option("--exercises", opt->manifest, "Exercise manifest (default shaders/exercises/exercises.json)");
@@ -123,7 +123,7 @@ Runner add_check_command(CLI::App& app) {
             exercise_number = exercise.number;
             classroom::CheckOptions options;
             options.backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
-            options.timeout_seconds = opt->timeout;
+            options.timeout_seconds = seconds_or_unlimited(opt->timeout);
             const std::filesystem::path out = opt->out.empty() ? std::filesystem::path("whitted-check") / exercise.id() : std::filesystem::path(opt->out);
             options.out = std::make_shared<const OutputTree>(opt->out_fd >= 0 ? OutputTree::adopt(opt->out_fd, out)
                                                                                : OutputTree::open(out, "--out"));

@@ -33,8 +33,40 @@ void add_scene_flags(CLI::App& cmd, SceneFlags& flags, const Refusals& refused =
 // The scene options without the positional scene, and without `own`: the
 // flags the command defines itself (bench's --aa is a list of grids).
 void add_scene_options(CLI::App& cmd, SceneFlags& flags, const Refusals& refused, const std::vector<std::string>& own);
-// Refuses `flag` on `cmd` with `why` (a usage error naming the flag).
-void refuse_flag(CLI::App& cmd, const std::string& flag, const std::string& why);
+// Refuses `flag` on `cmd` with `why` (a usage error naming the flag); a
+// flag that takes no value elsewhere is refused as such. `shown`: listed in
+// --help under kRefusedGroup (else hidden there).
+void refuse_flag(CLI::App& cmd, const std::string& flag, const std::string& why, bool takes_no_value = false, bool shown = true);
+extern const char* const kRefusedGroup;
+inline const char* const kDeprecatedGroup = "Deprecated (the old names)";
+
+// Every option of the vocabulary (the union of the subcommands' options)
+// that one of `commands` does not take, refused there with the reason: a
+// sentence of its own (vocabulary.cpp) or the subcommands that take it.
+void refuse_the_rest(CLI::App& app, const std::vector<std::string>& commands);
+// The options of every subcommand as markdown tables: docs/cli.md's
+// generated section (`whitted cli-reference`, checked by docs.cli_reference).
+std::string options_markdown(const CLI::App& app, const std::vector<std::string>& commands);
+
+// An old spelling kept working: it says it is deprecated (main prints the
+// note once the command line parses) and names the new one.
+struct DeprecatedAlias {
+    std::string command, old_name, new_name;
+};
+std::vector<DeprecatedAlias>& deprecated_aliases();
+template <typename T>
+CLI::Option* add_deprecated_alias(CLI::App& cmd, const std::string& old_name, const std::string& new_name, T& variable) {
+    deprecated_aliases().push_back({cmd.get_name(), old_name, new_name});
+    CLI::Option* o = cmd.add_option(old_name, variable, "Deprecated: the old name of " + new_name)->group(kDeprecatedGroup);
+    if (CLI::Option* n = cmd.get_option_no_throw(new_name)) o->excludes(n);
+    return o;
+}
+
+// --timeout, the same everywhere: 0 to 1e9 seconds, 0 meaning no limit.
+void add_timeout_option(CLI::App& cmd, double& seconds, const std::string& what);
+constexpr double kUnlimitedSeconds = 1e9;
+// The limit to enforce: `seconds`, or kUnlimitedSeconds for 0.
+double seconds_or_unlimited(double seconds);
 // Loads the scene and applies the flags (the one way every command does it).
 Scene load_with_flags(const SceneFlags& flags);
 Scene load_with_flags(const std::string& file, const SceneFlags& flags);

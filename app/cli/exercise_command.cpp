@@ -7,6 +7,9 @@
 #include <cstring>
 #include <iostream>
 #include <algorithm>
+#include <cstdlib>
+#include <regex>
+#include <sstream>
 #include <vector>
 
 #include "classroom/exercise_manifest.hpp"
@@ -50,6 +53,58 @@ void create_new_file(const fs::path& target, const std::string& text) {
     out.discard();  // the temporary name; the new file keeps the bytes
 }
 
+// A path as the reader's shell should take it: relative to the current
+// directory when that is shorter than the absolute path, both normalised
+// (a manifest's "../../scenes" never shows).
+std::string shown_path(const fs::path& p) {
+    std::error_code ec;
+    const fs::path absolute = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    if (ec) return p.string();
+    const fs::path relative = absolute.lexically_proximate(fs::current_path(ec));
+    const std::string r = relative.string(), a = absolute.string();
+    return !relative.empty() && r.size() < a.size() ? r : a;
+}
+
+// How to start this very program: "whitted" when the PATH leads to it,
+// else the path of the running executable (a build tree's build/bin/whitted).
+std::string program_word() {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) return "whitted";
+    if (const char* path = std::getenv("PATH")) {
+        std::string dirs = path;
+        for (std::size_t start = 0; start <= dirs.size();) {
+            const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+            const fs::path candidate = fs::path(dirs.substr(start, end - start).empty() ? "." : dirs.substr(start, end - start)) / "whitted";
+            if (::access(candidate.c_str(), X_OK) == 0) {
+                // The first whitted on the PATH is the one a shell runs.
+                if (fs::equivalent(candidate, self, ec)) return "whitted";
+                break;
+            }
+            start = end + 1;
+        }
+    }
+    return shell_word(shown_path(self));
+}
+
+// The flags of the file's own "Run it:" lines (`--depth 0`), by scene
+// file name: what the exercise's text tells the student to view it with.
+std::vector<std::pair<std::string, std::vector<std::string>>> header_flags(const std::string& text) {
+    static const std::regex line(R"(^//.*\bwhitted view (\S+) --shader THIS_FILE((?: --[a-z-]+ \S+)*)\s*$)");
+    std::vector<std::pair<std::string, std::vector<std::string>>> out;
+    std::istringstream in(text);
+    std::string l;
+    while (std::getline(in, l)) {
+        std::smatch m;
+        if (!std::regex_match(l, m, line)) continue;
+        std::istringstream words(m[2].str());
+        std::vector<std::string> flags;
+        for (std::string w; words >> w;) flags.push_back(w);
+        out.emplace_back(fs::path(m[1].str()).filename().string(), flags);
+    }
+    return out;
+}
+
 }  // namespace
 
 Runner add_exercise_command(CLI::App& app) {
@@ -72,25 +127,38 @@ Runner add_exercise_command(CLI::App& app) {
         const fs::path target = dir / e.student.filename();
         create_new_file(target, text);
 
-        const std::string file = shell_word(gl::display_path(target));
-        std::cout << "copied exercise " << e.number << ", " << printable(e.title) << ", to " << printable(gl::display_path(target))
-                  << "\n(its #include line finds the tracer in " << printable(gl::display_path(gl::shader_dir()))
+        const std::string file = shell_word(shown_path(target));
+        const std::string whitted = program_word();
+        std::cout << "copied exercise " << e.number << ", " << printable(e.title) << ", to " << printable(shown_path(target))
+                  << "\n(its #include line finds the tracer in " << printable(shown_path(gl::shader_dir()))
                   << ", the program's shader directory)\n\nview it, in each scene the checker renders:\n";
+        const auto header = header_flags(text);
         // One command per scene and overrides; under it, the views it shows.
         std::vector<std::pair<std::string, std::string>> commands;
         for (const auto& v : e.views) {
-            std::string line = "  whitted view " + shell_word(gl::display_path(v.scene)) + " --shader " + file;
-            if (v.overrides.width) line += " --width " + std::to_string(*v.overrides.width);
-            if (v.overrides.height) line += " --height " + std::to_string(*v.overrides.height);
-            if (v.overrides.max_depth) line += " --depth " + std::to_string(*v.overrides.max_depth);
-            if (v.overrides.aa) line += " --aa " + std::to_string(*v.overrides.aa);
+            std::vector<std::pair<std::string, std::string>> flags;  // the view's own settings win over the header's
+            if (v.overrides.width) flags.emplace_back("--width", std::to_string(*v.overrides.width));
+            if (v.overrides.height) flags.emplace_back("--height", std::to_string(*v.overrides.height));
+            if (v.overrides.max_depth) flags.emplace_back("--depth", std::to_string(*v.overrides.max_depth));
+            if (v.overrides.aa) flags.emplace_back("--aa", std::to_string(*v.overrides.aa));
+            if (!header.empty()) {
+                // The header's line for this scene, else its first line (its
+                // --depth 0 holds for every scene of an exercise before reflection).
+                auto it = std::find_if(header.begin(), header.end(), [&](const auto& h) { return h.first == v.scene.filename().string(); });
+                const auto& words = (it == header.end() ? header.front() : *it).second;
+                for (std::size_t i = 0; i + 1 < words.size(); i += 2)
+                    if (std::none_of(flags.begin(), flags.end(), [&](const auto& f) { return f.first == words[i]; }))
+                        flags.emplace_back(words[i], words[i + 1]);
+            }
+            std::string line = "  " + whitted + " view " + shell_word(shown_path(v.scene)) + " --shader " + file;
+            for (const auto& [flag, value] : flags) line += " " + flag + " " + value;
             const std::string about = "      view " + v.name + (v.camera ? " (from another camera)" : "") + (v.why.empty() ? "" : ": " + v.why) + "\n";
             auto it = std::find_if(commands.begin(), commands.end(), [&](const auto& c) { return c.first == line; });
             if (it == commands.end()) commands.emplace_back(line, about);
             else it->second += about;
         }
         for (const auto& [line, about] : commands) std::cout << printable(line) << "\n" << printable(about, /*keep_newlines=*/true);
-        std::cout << "check it:\n  whitted check " << e.number << " " << printable(file) << "\n";
+        std::cout << "check it:\n  " << printable(whitted) << " check " << e.number << " " << printable(file) << "\n";
         return 0;
     };
 }

@@ -50,8 +50,7 @@ Runner add_grade_command(CLI::App& app) {
     cmd->add_option("--manifest", opt->manifest, "Grade manifest mapping file globs to exercises (default DIR/grade.json, if there)");
     cmd->add_option("--exercise", opt->exercise, "Every file no manifest rule matches is this exercise (the file names are not read)");
     cmd->add_option("--jobs", opt->jobs, "Checks at once (default: the number of cores)")->check(CLI::Range(1, 64));
-    cmd->add_option("--timeout", opt->timeout, "Stop a student's shader after this many seconds (check --timeout; default 60)")
-        ->check(CLI::Range(0.1, 3600.0));
+    add_timeout_option(*cmd, opt->timeout, "Stop a student's shader after this many seconds (check --timeout)");
     cmd->add_option("--limit", opt->limit, "Stop a whole check (and its processes) after this many seconds (default 2 x timeout + 60)")
         ->check(CLI::Range(0.1, 10000.0));
     cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
@@ -115,7 +114,8 @@ Runner add_grade_command(CLI::App& app) {
             return "students/" + classroom::student_folder(s.student) + "/" + s.exercise->id();
         };
 
-        const double limit = opt->limit > 0.0 ? opt->limit : 2.0 * opt->timeout + 60.0;
+        // --timeout 0 (no limit) leaves the whole check unlimited too, unless --limit says otherwise.
+        const double limit = opt->limit > 0.0 ? opt->limit : opt->timeout > 0.0 ? 2.0 * opt->timeout + 60.0 : kUnlimitedSeconds;
         int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::thread::hardware_concurrency());
         jobs = std::clamp(jobs, 1, 64);
         std::vector<ChildCommand> commands;

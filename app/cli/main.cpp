@@ -139,10 +139,14 @@ int run(int argc, char** argv) {
         names.emplace_back(name);
     }
     add_value_checks(app);
+    cli::refuse_the_rest(app, names);
+    // docs/cli.md's generated section: not in the help, not a user's command.
+    CLI::App* reference = app.add_subcommand("cli-reference", "")->group("");
 
     // The first word names the subcommand (the only top-level options are
     // --help and --version); CLI11 would call a misspelt one "not expected".
-    if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end() &&
+        std::string_view(argv[1]) != "cli-reference") {
         report(unknown_subcommand(argv[1], names));
         return static_cast<int>(ExitCode::Usage);
     }
@@ -176,6 +180,13 @@ int run(int argc, char** argv) {
             report(parser_message(e.what(), parsed) + " (" + where + " --help lists the options)");
         return static_cast<int>(ExitCode::Usage);
     }
+    if (reference->parsed()) {
+        std::cout << cli::options_markdown(app, names);
+        return 0;
+    }
+    for (const auto& a : cli::deprecated_aliases())
+        if (app.get_subcommand(a.command)->parsed() && app.get_subcommand(a.command)->count(a.old_name) > 0)
+            report("note: " + a.command + " " + a.old_name + " is deprecated; give " + a.new_name + " (the same meaning)");
     try {
         for (auto& [cmd, run] : commands)
             if (cmd->parsed()) return run();

@@ -31,9 +31,7 @@ Runner add_reference_command(CLI::App& app) {
     cmd->add_option("-o,--output", opt->output, "Output image: .png (8-bit) or .exr (float)")->required();
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
     cmd->add_option("--threads", opt->threads, "Worker threads, at most 1024 (default 0: every core)")->check(CLI::Range(0, 1024));
-    cmd->add_option("--timeout", opt->timeout,
-                    "Give up (status 3, no image) once this many seconds have passed, checked between rows (default 0: no limit)")
-        ->check(CLI::Range(0.0, 1e9));
+    add_timeout_option(*cmd, opt->timeout, "Give up (status 3, no image) after this many seconds, checked between rows");
     add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {

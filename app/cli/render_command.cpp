@@ -55,9 +55,7 @@ Runner add_render_command(CLI::App& app) {
     cmd->add_option("--bvh", opt->bvh,
                     "Sphere hierarchy: auto (from 8 spheres), on or off (a loop over every sphere, in the uniform block)")
         ->check(CLI::IsMember({"auto", "on", "off"}));
-    cmd->add_option("--timeout", opt->timeout,
-                    "Give up (status 3, no image) once this many seconds have passed, checked between tiles (default 0: no limit)")
-        ->check(CLI::Range(0.0, 1e9));
+    add_timeout_option(*cmd, opt->timeout, "Give up (status 3, no image) after this many seconds, checked between tiles");
     cmd->add_option("--tile", opt->tile,
                     "Tile size in pixels: the image is drawn in tiles of at most N x N (default 1024; 256 with --timeout)")
         ->check(CLI::Range(1, kMaxImageSide));

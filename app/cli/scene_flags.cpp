@@ -35,11 +35,17 @@ bool listed(const std::vector<std::string>& list, const std::string& flag) {
 
 }  // namespace
 
-void refuse_flag(CLI::App& cmd, const std::string& flag, const std::string& why) {
-    // Registered, so that the message can say why; --help lists it apart, with the reason.
-    cmd.add_option_function<std::string>(flag, [](const std::string&) {}, why)
-        ->check(CLI::Validator([why](std::string&) { return "not taken here: " + why; }, "", "refused"))
-        ->group("Not taken by this subcommand");
+void refuse_flag(CLI::App& cmd, const std::string& flag, const std::string& why, bool takes_no_value, bool shown) {
+    // Registered, so that the message can say why; --help lists the refusals
+    // a sentence explains apart, with the reason (the rest stay out of it).
+    CLI::Option* o = nullptr;
+    if (takes_no_value)
+        o = cmd.add_flag_function(
+            flag, [flag, why](std::int64_t) { throw CLI::ValidationError(flag, "not taken here: " + why); }, why);
+    else
+        o = cmd.add_option_function<std::string>(flag, [](const std::string&) {}, why)
+                ->check(CLI::Validator([why](std::string&) { return "not taken here: " + why; }, "", "refused"));
+    o->group(shown ? kRefusedGroup : "")->type_name("");
 }
 
 void add_scene_flags(CLI::App& cmd, SceneFlags& f, const Refusals& refused) {

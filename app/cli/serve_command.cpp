@@ -33,8 +33,7 @@ Runner add_serve_command(CLI::App& app) {
     cmd->add_option("--jobs", opt->jobs, "Checks at once (default: the number of cores)")->check(CLI::Range(1, 64));
     cmd->add_option("--queue", opt->serve.queue, "Checks waiting at most; more are refused with 503 (default 64)")->check(CLI::Range(1, 100000));
     cmd->add_option("--per-minute", opt->serve.per_minute, "Checks one student may start a minute (default 6)")->check(CLI::Range(1, 1000));
-    cmd->add_option("--timeout", opt->serve.timeout, "Stop a student's shader after this many seconds (check --timeout; default 60)")
-        ->check(CLI::Range(0.1, 3600.0));
+    add_timeout_option(*cmd, opt->serve.timeout, "Stop a student's shader after this many seconds (check --timeout)");
     cmd->add_option("--limit", opt->serve.limit, "Stop a whole check after this many seconds (default 2 x timeout + 60)")->check(CLI::Range(0.1, 10000.0));
     cmd->add_option("--origin", opt->serve.origins, "Another origin the page is reached by (https://ray.example.edu), allowed to POST");
     cmd->add_option("--backend", opt->serve.backend, "Headless GL of the checks: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
@@ -44,6 +43,7 @@ Runner add_serve_command(CLI::App& app) {
     return [opt, cmd]() {
         namespace fs = std::filesystem;
         serve::ServeOptions s = opt->serve;
+        s.timeout = seconds_or_unlimited(s.timeout);
         for (const auto& o : s.origins)
             if (!(o.rfind("http://", 0) == 0 || o.rfind("https://", 0) == 0) || o.back() == '/' || o.size() > 200)
                 throw Error(ExitCode::Usage, "--origin " + printable(o) + ": give a scheme and a host, e.g. https://ray.example.edu:8026 (no path)");

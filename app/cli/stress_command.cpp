@@ -26,7 +26,8 @@ Runner add_stress_command(CLI::App& app) {
     cmd->add_option("--case", opt->only, "Run only these cases (repeatable)");
     cmd->add_flag("--naive", opt->naive, "Run the textbook numerics (naive quadratic, fixed epsilon, world coordinates)");
     add_backend_flag(*cmd, opt->backend);
-    cmd->add_option("--images", opt->images, "Write each case's shader, reference and diff images to this directory");
+    cmd->add_option("--out", opt->images, "Folder for each case's shader, reference and diff images (created if missing)");
+    add_deprecated_alias(*cmd, "--images", "--out", opt->images);
     cmd->add_flag("--json", opt->json, "Print one JSON object instead of the table");
     add_progress_flags(*cmd, opt->progress);
 
@@ -51,7 +52,7 @@ Runner add_stress_command(CLI::App& app) {
         stress::RunOptions run_options;
         run_options.naive = opt->naive;
         if (!opt->images.empty()) {
-            ensure_output_directory(opt->images, "--images");
+            ensure_output_directory(opt->images, "--out");
             run_options.image_dir = opt->images;
         }
         nlohmann::json rows = nlohmann::json::array();

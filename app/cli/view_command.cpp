@@ -20,14 +20,16 @@ Runner add_view_command(CLI::App& app) {
                                                "--backend (render, sheet and bench take it)"}});
     cmd->add_option("--shader", opt->shader, "Fragment shader to run instead of shaders/whitted.frag.glsl (hot reloaded)");
     cmd->add_option("--script", opt->script, "Run the commands in this file instead of waiting for the user");
-    cmd->add_option("--screenshot", opt->screenshot, "Render --frames frames, write this image (.png or .exr) and quit");
-    cmd->add_option("--frames", opt->frames, "Frames before --screenshot (1: the scene's own aa grid; more refine it)")
+    cmd->add_option("--screenshot", opt->screenshot, "Render --passes passes, write this image (.png or .exr) and quit");
+    cmd->add_option("--passes", opt->frames, "Passes before --screenshot (1: the scene's own aa grid; more refine it)")
         ->check(CLI::Range(1, 100000));
+    add_deprecated_alias(*cmd, "--frames", "--passes", opt->frames)->check(CLI::Range(1, 100000));
     cmd->add_flag("--json", opt->json, "On exit, print a JSON summary (renderer, frames, samples, reloads, errors)");
     return [opt, cmd]() {
-        if (cmd->count("--frames") > 0 && opt->screenshot.empty())
-            throw Error(ExitCode::Usage, "--frames: counts the passes before --screenshot, and there is none; give --screenshot OUT "
-                                         "too (or a script's frames command)");
+        const char* given = cmd->count("--frames") > 0 ? "--frames" : "--passes";
+        if (cmd->count(given) > 0 && opt->screenshot.empty())
+            throw Error(ExitCode::Usage, std::string(given) + ": counts the passes before --screenshot, and there is none; give "
+                                         "--screenshot OUT too (or a script's frames command)");
         viewer::ViewerOptions o;
         o.scene = opt->scene.scene;
         o.overrides = opt->scene.overrides;

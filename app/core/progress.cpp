@@ -69,6 +69,14 @@ void Progress::note(std::string text) {
     note_ = std::move(text);
 }
 
+void Progress::set_time_left(double later_s, double current_s) {
+    std::lock_guard lock(mutex_);
+    has_estimate_ = true;
+    estimate_at_ = options_.clock() - start_;
+    later_s_ = later_s;
+    current_s_ = current_s;
+}
+
 namespace {
 // "1 tile", "2 tiles": every unit whitted counts is a plural in -s.
 std::string count_of(std::uint64_t n, const std::string& plural) {
@@ -83,8 +91,10 @@ std::string Progress::status_text(double elapsed) const {
     const double share = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
     o << static_cast<int>(std::floor(100.0 * share)) << "% (" << done << " of " << count_of(total_, unit_) << "), "
       << duration_text(elapsed) << " spent";
-    // The time left from the mean time a unit has taken so far.
-    if (done > 0 && done < total_)
+    // The caller's estimate, or the mean time a unit has taken so far times the units to come.
+    if (has_estimate_ && done < total_)
+        o << ", about " << duration_text(later_s_ + std::max(0.0, current_s_ - (elapsed - estimate_at_))) << " left";
+    else if (done > 0 && done < total_)
         o << ", about " << duration_text(elapsed / static_cast<double>(done) * static_cast<double>(total_ - done)) << " left";
     return o.str();
 }

@@ -52,6 +52,11 @@ public:
     void advance(std::uint64_t units = 1);
     // What is being done now (e.g. the point just measured), shown after the counts.
     void note(std::string text);
+    // The caller's own estimate of the time left, instead of the mean time
+    // a unit has taken times the units to come: `later_s` for the units
+    // after the current one, `current_s` for the current one (counted down
+    // from now, never below 0 while it runs).
+    void set_time_left(double later_s, double current_s);
     // Draws a line if one is due; the ticker calls it, tests call it directly.
     void tick();
     // The work is done: the last line (only if a line was shown, or with Always).
@@ -71,6 +76,8 @@ private:
     std::atomic<std::uint64_t> done_{0};
     mutable std::mutex mutex_;
     std::string note_;
+    bool has_estimate_ = false;
+    double estimate_at_ = 0.0, later_s_ = 0.0, current_s_ = 0.0;
     bool shown_ = false, live_open_ = false, finished_ = false, stop_ = false;
     double last_draw_ = -1e300;
     std::condition_variable wake_;

@@ -1,0 +1,88 @@
+// How long the rest of a sweep will take (the progress line's "left", and
+// the announcement of a large sweep): each point's cost modelled from its
+// scene, depth, min_weight, program, aa and size, and corrected by every
+// point that finishes. No GL; tests feed it made-up measurements.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace whitted::bench {
+
+// One point of the plan, in the sweep's order.
+struct PlannedPoint {
+    int scene = 0;  // index into the sweep's scenes
+    int width = 0, height = 0, depth = 0, aa = 1;
+    double min_weight = 0.0;
+    bool specialize = true;
+    int bvh = 0;             // the BvhMode's index
+    bool first_of_group = false;  // the first of its scene, size and aa: it computes the converged reference
+    double samples() const { return static_cast<double>(width) * height * aa * aa; }
+};
+
+// What a finished point cost, in milliseconds.
+struct PointCost {
+    double wall_ms = 0.0;       // the whole point, its converged reference included
+    double frame_ms = 0.0;      // the median frame (0: failed)
+    double setup_ms = 0.0;      // program and first draw, apart from the frame
+    double reference_ms = 0.0;  // the converged reference it computed (0: none)
+};
+
+// What a tiny CPU render (bench's calibration, calibrate()) says of each
+// scene before any frame: the rays a sample costs at each depth and
+// min_weight, and at the converged reference's settings, and the CPU's
+// time per ray. The GPU's time per ray and the rest are learnt.
+struct SceneHint {
+    std::map<std::pair<int, double>, double> rays_per_sample;  // by (depth, min_weight)
+    double reference_rays_per_sample = 0.0;
+};
+struct Calibration {
+    std::vector<SceneHint> scenes;
+    double cpu_ms_per_ray = 0.0;
+};
+
+struct SweepOptions;
+// The sweep's points in its order (sweep.cpp's loops), and the calibration:
+// each scene at 16 x 12 pixels, aa 1, on the CPU (a fraction of a second).
+std::vector<PlannedPoint> plan(const SweepOptions& options);
+Calibration calibrate(const SweepOptions& options);
+
+class TimeModel {
+public:
+    TimeModel(std::vector<PlannedPoint> plan, Calibration calibration, int frames_per_point);
+
+    void finished(std::size_t index, const PointCost& cost);
+    // The predicted wall time of point `i` (ms), as the model stands.
+    double predicted_ms(std::size_t i) const;
+    // The predicted time of the points from `first` to the end (ms).
+    double remaining_ms(std::size_t first) const;
+
+private:
+    using Key = std::tuple<int, double, bool, int>;  // scene, min_weight, program, bvh
+    static Key key(const PlannedPoint& p) { return {p.scene, p.min_weight, p.specialize, p.bvh}; }
+    double per_sample_ms(const PlannedPoint& p) const;  // the frame's time per sample
+    double rays(const PlannedPoint& p) const;
+    double scene_log_correction(int scene, int other) const;           // the calibration's rays per sample (1 without one)
+    double overhead_ms(const PlannedPoint& p, double frame_ms) const;
+
+    std::vector<PlannedPoint> plan_;
+    Calibration calibration_;
+    int frames_ = 5;
+    std::map<Key, std::map<int, double>> measured_;  // per-sample frame time by depth, the latest
+    // The GPU's time per calibrated ray, by program: log sums and counts (a geometric mean).
+    double log_ratio_[2] = {0.0, 0.0};
+    int ratio_count_[2] = {0, 0};
+    double setup_sum_[2] = {0.0, 0.0};
+    int setup_count_[2] = {0, 0};
+    // wall - reference = a * setup + m * frame, fitted by least squares
+    // pulled towards the prior (a = 2: the timed and the counted program).
+    double sxx_ = 0, sxy_ = 0, syy_ = 0, sxo_ = 0, syo_ = 0;
+    int fitted_ = 0;
+    double ref_measured_ = 0.0, ref_hinted_ = 0.0;  // the references' times against the calibration's
+};
+
+}  // namespace whitted::bench
