@@ -90,12 +90,12 @@ TEST(Cli, FractionMeansTheSameInRenderReferenceAndExplain) {
 TEST(Cli, ViewTakesEverySceneOption) {
     // Parsed (the error is about --frames, checked after parsing) without a window.
     const Result r = whitted({"view", kSeed, "--min-weight", "1/255", "--model", "course", "--depth", "3", "--aa", "2", "--width", "8",
-                              "--height", "6", "--frames", "3"});
+                              "--height", "6", "--passes", "3"});
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "--frames: ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--passes: ")) << r.err;
     EXPECT_TRUE(contains(r.err, "--screenshot")) << r.err;
-    const Result only = whitted({"view", kSeed, "--course-only", "tir", "--frames", "2"});
-    EXPECT_TRUE(contains(only.err, "--frames: ")) << only.err;
+    const Result only = whitted({"view", kSeed, "--course-only", "tir", "--passes", "2"});
+    EXPECT_TRUE(contains(only.err, "--passes: ")) << only.err;
 }
 
 struct Refusal {
@@ -123,7 +123,18 @@ TEST_P(Refused, WithItsReason) {
 INSTANTIATE_TEST_SUITE_P(
     Cli, Refused,
     ::testing::Values(Refusal{"sheet_depth", {"sheet", "SEED", "-o", "OUT", "--depth", "3"}, "--depth", "--depths"},
-                      Refusal{"view_frames_alone", {"view", "SEED", "--frames", "3"}, "--frames", "--screenshot"},
+                      Refusal{"view_passes_alone", {"view", "SEED", "--passes", "3"}, "--passes", "--screenshot"},
+                      // Issue 24: every option of the vocabulary a subcommand does not take, refused with the reason.
+                      Refusal{"check_depth", {"check", "3", "SEED", "--depth", "2"}, "--depth", "the exercise fixes"},
+                      Refusal{"grade_aa", {"grade", "SEED", "--aa", "2"}, "--aa", "the exercise fixes"},
+                      Refusal{"stress_width", {"stress", "--width", "8"}, "--width", "each stress case fixes"},
+                      Refusal{"check_output", {"check", "3", "SEED", "-o", "OUT"}, "-o", "give --out DIR"},
+                      Refusal{"bench_output", {"bench", "SEED", "--output", "OUT"}, "--output", "give --out DIR"},
+                      Refusal{"render_out", {"render", "SEED", "--out", "OUT"}, "--out", "give -o FILE"},
+                      Refusal{"render_frames", {"render", "SEED", "-o", "OUT", "--frames", "3"}, "--frames", "view --passes"},
+                      Refusal{"exercise_json", {"exercise", "3", "OUT", "--json"}, "--json", "it is an option of render"},
+                      Refusal{"compare_timeout", {"compare", "SEED", "SEED", "--timeout", "3"}, "--timeout", "only render, reference"},
+                      Refusal{"stress_class", {"stress", "--class", "x"}, "--class", "it is an option of serve, not of stress"},
                       Refusal{"view_backend", {"view", "SEED", "--backend", "egl"}, "--backend", "window"},
                       Refusal{"reference_backend", {"reference", "SEED", "-o", "OUT", "--backend", "egl"}, "--backend", "no GL"},
                       Refusal{"explain_backend", {"explain", "SEED", "--pixel", "1,1", "--backend", "osmesa"}, "--backend", "no GL"},
@@ -154,6 +165,59 @@ TEST(Cli, CourseOnlyMeansTheSameInReferenceAndExplain) {
     const Result ex = whitted({"explain", kSeed, "--width", "8", "--height", "6", "--course-only", "index,tir", "--pixel", "4,3"});
     ASSERT_EQ(ex.status, 0) << ex.err;
     EXPECT_TRUE(contains(ex.out, "model course (index, tir)")) << ex.out;
+}
+
+// Issue 24: the old spellings work, and say once that they are deprecated.
+TEST(Cli, OldSpellingsWorkAndSayTheyAreDeprecated) {
+    TempDir dir;
+    const Result r = whitted({"stress", "--case", "nonexistent-case", "--images", (dir / "imgs").string()});
+    EXPECT_EQ(r.status, 2) << r.err;  // the case is unknown: the alias itself was taken
+    EXPECT_EQ(r.err.rfind("whitted: note: stress --images is deprecated; give --out (the same meaning)\n", 0), 0u) << r.err;
+    const Result v = whitted({"view", kSeed, "--frames", "3"});
+    EXPECT_EQ(v.status, 2) << v.err;
+    EXPECT_TRUE(contains(v.err, "whitted: note: view --frames is deprecated; give --passes")) << v.err;
+    EXPECT_TRUE(contains(v.err, "whitted: --frames: counts the passes before --screenshot")) << v.err;
+    const Result both = whitted({"stress", "--images", "a", "--out", "b"});
+    EXPECT_EQ(both.status, 2) << both.err;
+    EXPECT_TRUE(contains(both.err, "excludes")) << both.err;
+}
+
+// Issue 24: --timeout has one range and one meaning of 0 in every subcommand that takes it.
+TEST(Cli, TimeoutHasOneRangeAndZeroMeansNoLimit) {
+    TempDir dir;
+    for (const auto& cmd : std::vector<std::vector<std::string>>{{"render", kSeed, "-o", (dir / "r.png").string()},
+                                                                {"reference", kSeed, "-o", (dir / "f.png").string()},
+                                                                {"check", "3", kSeed},
+                                                                {"grade", dir.path().string()},
+                                                                {"serve"}}) {
+        for (const char* bad : {"-1", "1e10", "nan"}) {
+            auto args = cmd;
+            args.insert(args.end(), {"--timeout", bad});
+            const Result r = whitted(args);
+            EXPECT_EQ(r.status, 2) << cmd[0] << " --timeout " << bad << ": " << r.err;
+            EXPECT_TRUE(contains(r.err, "--timeout")) << r.err;
+        }
+        const Result help = whitted({cmd[0], "--help"});
+        EXPECT_TRUE(contains(help.out, "(0 to 1e9 seconds, 0: no limit; default ")) << cmd[0] << ": " << help.out;
+    }
+    // 0 is no limit: a render finishes.
+    const Result r = whitted({"render", kSeed, "--width", "8", "--height", "6", "--timeout", "0", "-o", (dir / "r.png").string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// Issue 24: the help and docs/cli.md's generated section come from the same registrations.
+TEST(Cli, TheReferenceListsEveryOptionOfTheHelp) {
+    const Result ref = whitted({"cli-reference"});
+    ASSERT_EQ(ref.status, 0) << ref.err;
+    const Result help = whitted({"check", "--help"});
+    for (const char* option : {"--out", "--timeout", "--include-root", "--list"}) {
+        EXPECT_TRUE(contains(help.out, option)) << help.out;
+        EXPECT_TRUE(contains(ref.out, std::string("| `") + option + "` |")) << option;
+    }
+    EXPECT_TRUE(contains(ref.out, "- `--depth`: the checker renders each view")) << ref.out;
+    EXPECT_TRUE(contains(ref.out, "| `--images` | | deprecated: the old name of `--out` |")) << ref.out;
+    // Not a user's subcommand: not in the help.
+    EXPECT_FALSE(contains(whitted({"--help"}).out, "cli-reference"));
 }
 
 }  // namespace

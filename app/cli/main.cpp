@@ -70,6 +70,7 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
     if (std::regex_match(what, m, missing)) return m[1].str() + ": needs a value";
     if (std::regex_match(what, m, excludes)) return m[1].str() + ": excludes " + m[2].str() + "; give one of them";
     std::string text = what;
+    if (text.rfind(": ", 0) == 0) text.erase(0, 2);  // a hidden option's message, which names it itself
     if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z' && (text.size() < 2 || !(text[1] >= 'A' && text[1] <= 'Z')))
         text[0] = static_cast<char>(text[0] - 'A' + 'a');
     return text;

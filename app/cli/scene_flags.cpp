@@ -43,8 +43,10 @@ void refuse_flag(CLI::App& cmd, const std::string& flag, const std::string& why,
         o = cmd.add_flag_function(
             flag, [flag, why](std::int64_t) { throw CLI::ValidationError(flag, "not taken here: " + why); }, why);
     else
+        // CLI11 names no hidden option in its messages: the hidden ones name themselves (main drops the empty name).
         o = cmd.add_option_function<std::string>(flag, [](const std::string&) {}, why)
-                ->check(CLI::Validator([why](std::string&) { return "not taken here: " + why; }, "", "refused"));
+                ->check(CLI::Validator([why, prefix = shown ? std::string() : flag + ": "](std::string&) { return prefix + "not taken here: " + why; },
+                                       "", "refused"));
     o->group(shown ? kRefusedGroup : "")->type_name("");
 }
 

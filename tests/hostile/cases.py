@@ -373,7 +373,7 @@ def output_cases(sub, group, out_role, xvfb):
                 lambda d: make_valid(sub.ctx, d, "student", "od/spheres-yours.png"), (1, 2), names=("spheres-yours.png",))
         elif sub.name == "stress":
             add("scene-named-like-output", "output-names-input", {"suite-scene": "od/tiny-gl.png", out_role: "od"},
-                "the suite's scene is od/tiny-gl.png and --images is od",
+                "the suite's scene is od/tiny-gl.png and --out is od",
                 lambda d: make_valid(sub.ctx, d, "scene", "od/tiny-gl.png"), (1, 2), names=("tiny-gl.png",))
     return cases
 
@@ -389,7 +389,7 @@ NUMERIC = {
     "sheet": ["--width", "--height", "--min-weight", "--final-aa", "--columns", "--depths"],
     "bench": ["--depths", "--aa", "--min-weights", "--width", "--height", "--spheres", "--frames", "--warmup"],
     "check": ["--timeout"],
-    "view": ["--width", "--height", "--depth", "--aa", "--frames"],
+    "view": ["--width", "--height", "--depth", "--aa", "--passes"],
     "grade": ["--jobs", "--timeout", "--limit"],
 }
 # strtod spells them many ways; these four cover NaN, infinity and overflow to infinity.
@@ -569,7 +569,7 @@ def signal_cases(ctx):
             craft.write(os.path.join(d, "suite.json"), json.dumps({"cases": [
                 {"name": "big", "scene": "scene.json", "bound": 0.01, "why": "slow"}]}))
             write_scene(d, "scene.json", image={"width": 2048, "height": 2048}, trace={"max_depth": 8})
-        add("stress", ["stress", "--suite", "suite.json", "--images", "imgs"], stress_setup, sig, "after 4 s",
+        add("stress", ["stress", "--suite", "suite.json", "--out", "imgs"], stress_setup, sig, "after 4 s",
             "stress suite of one 2048 x 2048 case")
 
         def check_setup(d):

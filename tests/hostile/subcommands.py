@@ -165,7 +165,7 @@ class Stress(Sub):
     name = "stress"
     inputs = [Role("--suite", "suite", "suite.json"), Role("suite-scene", "scene", "tiny.json", nested=True),
               Role("suite-truth", "scene", "truth.json", nested=True)]
-    outputs = [Role("--images", "dir", "imgs")]
+    outputs = [Role("--out", "dir", "imgs")]
 
     def setup(self, d, paths):
         if "--suite" not in paths and d is not None:
@@ -174,8 +174,8 @@ class Stress(Sub):
         if "suite-scene" not in paths:
             write_scene(d, "tiny.json")
         argv = ["stress", "--suite", paths.get("--suite", "suite.json")]
-        if "--images" in paths:
-            argv += ["--images", paths["--images"]]
+        if "--out" in paths:
+            argv += ["--out", paths["--out"]]
         return argv
 
 
@@ -259,7 +259,7 @@ class View(Sub):
         if "--script" in paths:
             argv += ["--script", paths["--script"]]
         else:
-            argv += ["--screenshot", paths.get("--screenshot", "shot.png"), "--frames", "1"]
+            argv += ["--screenshot", paths.get("--screenshot", "shot.png"), "--passes", "1"]
         return argv
 
 
