@@ -90,7 +90,7 @@ add_dependencies(grade_test whitted)
 whitted_test(grade_safety_test grade_safety_test.cpp LIBS whitted_classroom nlohmann_json::nlohmann_json PREFIX grade_safety.)
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
-whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench PREFIX bench_plot.)
+whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench_plot.)
 add_dependencies(bench_test whitted)
 whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)
 # The speed-only program variants (the scene copy, its constants, the one-sample program) keep the bits.

@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <regex>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
 
@@ -247,6 +250,32 @@ TEST(BenchTimeLeft, ThePlanFollowsTheSweepsOrder) {
     EXPECT_EQ(plan[2].depth, 4);
     EXPECT_FALSE(plan[3].specialize);
     EXPECT_EQ(plan[0].samples(), 64.0 * 48.0);
+}
+
+// A real sweep (bench.json of the three default scenes at 160x120, 252
+// points, on llvmpipe with two busy cores, with each point's whole cost and
+// the calibration), replayed: from 20% of its time on, the estimate is
+// within 25% of the time the rest took, while more than 10 s are left (the
+// last seconds, a few small points, are shown to the second anyway).
+// WHITTED_BENCH_REPLAY=FILE replays another and prints every step.
+TEST(BenchTimeLeft, WithinAQuarterFromAFifthOnARealSweep) {
+    const char* other = std::getenv("WHITTED_BENCH_REPLAY");
+    const std::string file = other ? other : std::string(WHITTED_SOURCE_DIR) + "/tests/data/bench-three-scenes.json";
+    std::ifstream in(file);
+    ASSERT_TRUE(in) << file;
+    const SweepResult r = whitted::bench::from_json(nlohmann::json::parse(in), file);
+    ASSERT_FALSE(r.calibration.is_null()) << "the sweep's calibration is in its bench.json";
+    const auto trace = whitted::bench::replay(r);
+    ASSERT_GT(trace.size(), 100u);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+        const auto& t = trace[i];
+        if (other) std::cout << i + 1 << " " << t.done << " " << t.estimate_ms << " " << t.actual_ms << "\n";
+        if (t.done < 0.2 || t.actual_ms < 10000.0) continue;
+        worst = std::max(worst, std::abs(t.estimate_ms / t.actual_ms - 1.0));
+        EXPECT_NEAR(t.estimate_ms / t.actual_ms, 1.0, 0.25) << "after point " << i + 1 << " (" << 100 * t.done << "% of the time)";
+    }
+    std::cout << "worst |estimate / actual - 1| from 20% on: " << worst << "\n";
 }
 
 }  // namespace

@@ -200,4 +200,25 @@ TEST(ProgressCli, StressAndBenchCountTheirCasesAndPoints) {
     EXPECT_EQ(quiet.err, "");
 }
 
+// Issue 24: a sweep of more than 100 points says its size and estimated time
+// before its first frame (the test stops it with SIGINT after a few seconds); a
+// smaller one says nothing of the kind; --quiet says nothing.
+TEST(ProgressCli, BenchAnnouncesALargeSweepBeforeItStarts) {
+    whitted::test::TempDir dir;
+    const std::string seed = std::string(WHITTED_SOURCE_DIR) + "/scenes/seed.json";
+    const std::string bench = whitted::test::quote(WHITTED_BINARY) + " bench " + whitted::test::quote(seed) +
+                              " --depths 0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16 --aa 1,2,3 --min-weights 1/255 --width 8 --height 6 --out " +
+                              whitted::test::quote((dir / "b").string());
+    const auto big = whitted::test::run_shell("timeout -s INT 8 " + bench);
+    // 17 x 3 x 2 = 102 points: announced, then stopped by the signal (or done).
+    EXPECT_TRUE(contains(big.err, "whitted: bench: 102 points (3 aa x 17 depths x 2 programs), about ")) << big.err;
+    EXPECT_TRUE(contains(big.err, " by a first estimate; fewer --depths, --aa, --min-weights or scenes make it shorter")) << big.err;
+    const auto quiet = whitted::test::run_shell("timeout -s INT 3 " + bench + " --quiet");
+    EXPECT_FALSE(contains(quiet.err, "points (")) << quiet.err;
+    const auto small = whitted::test::whitted({"bench", seed, "--depths", "0,1", "--aa", "1", "--min-weights", "0", "--specialize", "on",
+                                               "--width", "8", "--height", "6", "--frames", "1", "--warmup", "0"});
+    ASSERT_EQ(small.status, 0) << small.err;
+    EXPECT_FALSE(contains(small.err, "points (")) << small.err;
+}
+
 }  // namespace

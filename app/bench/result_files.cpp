@@ -50,13 +50,14 @@ nlohmann::json to_json(const SweepResult& r) {
                             {"frames_ms", p.frames_ms}, {"frame_ms", p.frame_ms}, {"rays", p.rays},
                             {"rays_per_second", p.rays_per_second}, {"mean_error_8bit", p.mean_error_8bit},
                             {"over_2", p.over_2}, {"truncated_pixels", p.truncated_pixels}, {"pareto", p.pareto},
-                            {"bvh", p.bvh}, {"setup_ms", p.setup_ms}};
+                            {"bvh", p.bvh}, {"setup_ms", p.setup_ms},
+                            {"wall_ms", p.wall_ms}, {"reference_ms", p.reference_ms}};
         if (!p.ok()) j["failure"] = p.failure;
         points.push_back(std::move(j));
     }
     return {{"renderer", r.renderer}, {"backend", r.backend}, {"date", r.date}, {"gl_version", r.gl_version}, {"timing", r.timing}, {"frames", r.frames},
             {"warmup", r.warmup}, {"startup_ms", r.startup_ms}, {"process_ms", r.process_ms}, {"converged", {{"max_depth", kConvergedDepth}, {"min_weight", kConvergedMinWeight}}},
-            {"points", points}};
+            {"points", points}, {"calibration", r.calibration}};
 }
 
 SweepResult from_json(const nlohmann::json& j, const std::string& file) {
@@ -72,6 +73,7 @@ SweepResult from_json(const nlohmann::json& j, const std::string& file) {
         r.warmup = j.value("warmup", 0);
         r.startup_ms = j.value("startup_ms", 0.0);
         r.process_ms = j.value("process_ms", 0.0);
+        if (j.contains("calibration")) r.calibration = j.at("calibration");
         where = "points";
         for (const auto& q : j.at("points")) {
             where = "points[" + std::to_string(r.points.size()) + "]";
@@ -88,6 +90,8 @@ SweepResult from_json(const nlohmann::json& j, const std::string& file) {
             p.frames_ms = q.value("frames_ms", std::vector<double>{});
             p.frame_ms = q.at("frame_ms").get<double>();
             p.setup_ms = q.value("setup_ms", 0.0);
+            p.wall_ms = q.value("wall_ms", 0.0);
+            p.reference_ms = q.value("reference_ms", 0.0);
             p.rays = q.value("rays", std::uint64_t{0});
             p.rays_per_second = q.value("rays_per_second", 0.0);
             p.mean_error_8bit = q.at("mean_error_8bit").get<double>();

@@ -102,6 +102,9 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                                 cost.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - point_start).count();
                                 cost.frame_ms = p.ok() ? p.frame_ms : 0.0;
                                 cost.setup_ms = p.setup_ms;
+                                cost.truncated_pixels = p.truncated_pixels;
+                                p.wall_ms = cost.wall_ms;
+                                p.reference_ms = cost.reference_ms;
                                 on_cost(result.points.size(), cost);
                             }
                             if (progress) {

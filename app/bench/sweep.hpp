@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/scene.hpp"
 #include "gl/program_features.hpp"
 
@@ -53,6 +55,8 @@ struct Point {
     double over_2 = 0.0;            // share of pixels off by more than 2 levels
     std::size_t truncated_pixels = 0;
     bool pareto = false;
+    double wall_ms = 0.0;       // the whole point: set-up, every frame, the rays' frame, its share of the reference
+    double reference_ms = 0.0;  // the converged reference it computed (the first of its scene, size and aa), else 0
     std::string failure;  // non-empty: the point could not be rendered (why)
 
     bool ok() const { return failure.empty(); }
@@ -65,6 +69,9 @@ struct SweepResult {
     double startup_ms = 0.0;  // process start to the GL context, scenes loaded (set by the front end)
     double process_ms = 0.0;  // process start to the end of the sweep (set by the front end)
     std::vector<Point> points;
+    // What the estimate of the time left started from (time_model.hpp);
+    // kept so that a sweep's costs can be replayed against the model.
+    nlohmann::json calibration;
 };
 
 // The converged image the error is measured against: the CPU reference at

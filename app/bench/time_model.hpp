@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <map>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -30,6 +32,7 @@ struct PointCost {
     double frame_ms = 0.0;      // the median frame (0: failed)
     double setup_ms = 0.0;      // program and first draw, apart from the frame
     double reference_ms = 0.0;  // the converged reference it computed (0: none)
+    std::size_t truncated_pixels = 0;  // pixels the driver cut short
 };
 
 // What a tiny CPU render (bench's calibration, calibrate()) says of each
@@ -39,6 +42,8 @@ struct PointCost {
 struct SceneHint {
     std::map<std::pair<int, double>, double> rays_per_sample;  // by (depth, min_weight)
     double reference_rays_per_sample = 0.0;
+    double cpu_ms_per_ray = 0.0;  // this scene's (0: unknown, the sweep's mean)
+    double gpu_ms_per_ray = 0.0;  // from a few small GPU frames (0: none)
 };
 struct Calibration {
     std::vector<SceneHint> scenes;
@@ -46,8 +51,19 @@ struct Calibration {
 };
 
 struct SweepOptions;
+struct SweepResult;
+nlohmann::json calibration_json(const Calibration& c);
+Calibration calibration_from_json(const nlohmann::json& j);
+// Replays a finished sweep (bench.json with its calibration) through the
+// model: after each point, the share of the run's time done, the estimate
+// of the time left and the time the rest took (ms).
+struct ReplayStep {
+    double done = 0.0, estimate_ms = 0.0, actual_ms = 0.0;
+};
+std::vector<ReplayStep> replay(const SweepResult& result);
 // The sweep's points in its order (sweep.cpp's loops), and the calibration:
-// each scene at 16 x 12 pixels, aa 1, on the CPU (a fraction of a second).
+// each scene at 16 x 12 pixels, aa 1, on the CPU, and a few frames of
+// 128 x 96 on the GPU (the GL context must be current).
 std::vector<PlannedPoint> plan(const SweepOptions& options);
 Calibration calibrate(const SweepOptions& options);
 
@@ -66,16 +82,23 @@ private:
     static Key key(const PlannedPoint& p) { return {p.scene, p.min_weight, p.specialize, p.bvh}; }
     double per_sample_ms(const PlannedPoint& p) const;  // the frame's time per sample
     double rays(const PlannedPoint& p) const;
-    double scene_log_correction(int scene, int other) const;           // the calibration's rays per sample (1 without one)
+    double scene_log_correction(int scene, int other) const;
+    double scene_fit_correction(int scene) const;
+    double affine(const PlannedPoint& p, double rays_per_sample) const;  // the program's fitted time per sample           // the calibration's rays per sample (1 without one)
     double overhead_ms(const PlannedPoint& p, double frame_ms) const;
 
     std::vector<PlannedPoint> plan_;
     Calibration calibration_;
     int frames_ = 5;
     std::map<Key, std::map<int, double>> measured_;  // per-sample frame time by depth, the latest
-    // The GPU's time per calibrated ray, by program: log sums and counts (a geometric mean).
-    double log_ratio_[2] = {0.0, 0.0};
-    int ratio_count_[2] = {0, 0};
+    // By program: the weighted sums of the fit q = alpha + beta * rays (weights 1/q^2).
+    struct Fit {
+        double w = 0, wr = 0, wrr = 0, wq = 0, wrq = 0;
+        int n = 0;
+    };
+    Fit fit_[2];
+    double cut_pixel_ms_[2] = {0.0, 0.0};
+    double gpu_mean_ms_per_ray_ = 0.0;  // the scenes' geometric mean (0: not every scene has one)  // by program: the dearest per-pixel time of a point cut short
     double setup_sum_[2] = {0.0, 0.0};
     int setup_count_[2] = {0, 0};
     // wall - reference = a * setup + m * frame, fitted by least squares

@@ -211,7 +211,12 @@ Runner add_bench_command(CLI::App& app) {
         // rays (a tiny CPU render of each), depth, aa, size and program,
         // corrected as points finish (bench/time_model.hpp).
         std::optional<bench::TimeModel> model;
-        if (!opt->progress.quiet) model.emplace(bench::plan(so), bench::calibrate(so), so.frames + so.warmup);
+        nlohmann::json calibration;
+        if (!opt->progress.quiet) {
+            const bench::Calibration c = bench::calibrate(so);
+            calibration = bench::calibration_json(c);
+            model.emplace(bench::plan(so), c, so.frames + so.warmup);
+        }
         if (model && total > kAnnouncedPoints) {
             std::ostringstream dims;
             const std::pair<std::size_t, const char*> parts[] = {
@@ -244,6 +249,7 @@ Runner add_bench_command(CLI::App& app) {
         progress->finish();
         progress.reset();
         result.backend = info.backend;
+        result.calibration = calibration;
         {
             const std::time_t now = std::time(nullptr);
             std::tm utc{};
