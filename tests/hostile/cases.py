@@ -419,7 +419,7 @@ ODD_VALUES = [
     (("bench",), "--frames", "1e9", (2,), "counts", "a billion frames"),
     (("compare",), "--max-nan", "-1", (2,), "option-value", "a negative count"),
     (("compare",), "--tolerance", "256", (2,), "option-value", "above 255"),
-    (("check",), "--timeout", "1e-400", (2,), "float-range", "underflows to 0"),
+    (("check",), "--timeout", "1e-400", (0, 1), "float-range", "underflows to 0: no limit (issue 24: one --timeout, 0 = none)"),
     (("render", "sheet", "reference", "explain"), "--model", K.ESC + "course", (2,), "control-chars", "an escape sequence"),
     (("render", "sheet", "bench", "stress", "check"), "--backend", "\x1b[2Jegl", (2,), "control-chars", "an escape sequence"),
     (("stress",), "--case", K.ESC + "tiny", (2,), "control-chars", "an escape sequence"),
