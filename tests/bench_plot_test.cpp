@@ -262,7 +262,7 @@ TEST(BenchTimeLeft, ThePlanFollowsTheSweepsOrder) {
 // and a scene not measured yet is priced from the calibration only. What
 // holds, and is kept: from 20% of the time on (while more than 10 s are
 // left), two steps in three are within 25% and every one within a factor
-// of 3.5, where the mean time a point took times the points left (the
+// of 2.5, where the mean time a point took times the points left (the
 // estimate before) was beyond 25% at 168 steps of 169.
 // WHITTED_BENCH_REPLAY=FILE replays another and prints every step.
 TEST(BenchTimeLeft, OnARealSweepMostStepsAreWithinAQuarter) {
@@ -284,7 +284,7 @@ TEST(BenchTimeLeft, OnARealSweepMostStepsAreWithinAQuarter) {
         ++steps;
         within += std::abs(ratio - 1.0) <= 0.25;
         worst = std::max({worst, ratio, 1.0 / ratio});
-        EXPECT_LT(std::max(ratio, 1.0 / ratio), 3.5) << "after point " << i + 1 << " (" << 100 * t.done << "% of the time)";
+        EXPECT_LT(std::max(ratio, 1.0 / ratio), 2.5) << "after point " << i + 1 << " (" << 100 * t.done << "% of the time)";
     }
     std::cout << within << " of " << steps << " steps within 25%; the worst a factor " << worst << "\n";
     EXPECT_GE(3 * within, 2 * steps) << within << " of " << steps;

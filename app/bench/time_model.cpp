@@ -19,6 +19,9 @@ namespace {
 constexpr double kPriorGpuMsPerRay = 2.5e-5;
 constexpr double kPriorSetupMs = 150.0;
 constexpr double kPriorGenericOverSpecialised = 4.0;
+// A pixel's time once the driver cuts its loops (65535 turns), before a
+// point cut short has been measured (llvmpipe, two cores: 0.1 to 0.4 ms).
+constexpr double kPriorCutPixelMs = 0.5;
 // How strongly the fit of the overhead is pulled towards its prior, in points.
 constexpr double kPriorWeight = 3.0;
 
@@ -238,7 +241,8 @@ double TimeModel::predicted_ms(std::size_t i) const {
     // more than the dearest pixel of a point it cut short (with a margin).
     double frame = per_sample_ms(p) * p.samples();
     const double pixels = static_cast<double>(p.width) * p.height;
-    if (const double cap = cut_pixel_ms_[program(p.specialize)]; cap > 0) frame = std::min(frame, 1.25 * cap * pixels);
+    const double cap = cut_pixel_ms_[program(p.specialize)];
+    frame = std::min(frame, (cap > 0 ? 1.25 * cap : kPriorCutPixelMs) * pixels);
     double ms = overhead_ms(p, frame);
     if (p.first_of_group && static_cast<std::size_t>(p.scene) < calibration_.scenes.size()) {
         const SceneHint& h = calibration_.scenes[static_cast<std::size_t>(p.scene)];
