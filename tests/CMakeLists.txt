@@ -90,7 +90,7 @@ add_dependencies(grade_test whitted)
 whitted_test(grade_safety_test grade_safety_test.cpp LIBS whitted_classroom nlohmann_json::nlohmann_json PREFIX grade_safety.)
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
-whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench PREFIX bench_plot.)
+whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench_plot.)
 add_dependencies(bench_test whitted)
 whitted_test(sphere_bvh_test sphere_bvh_test.cpp LIBS whitted_bench PREFIX bvh. GL)
 # The speed-only program variants (the scene copy, its constants, the one-sample program) keep the bits.
@@ -166,3 +166,16 @@ add_test(NAME hostile.serve
                  --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --time-scale ${HOSTILE_TIME_SCALE}
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(hostile.serve PROPERTIES LABELS gl TIMEOUT 900)
+
+# Issue 24: the docs stay true. The marked command examples run in a scratch
+# directory (GL); the exercises' view tables, cli.md's generated options
+# section and the paths of one machine are checked without GL.
+add_test(NAME docs.examples
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py --only examples
+                 --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+set_tests_properties(docs.examples PROPERTIES LABELS gl TIMEOUT 600)
+foreach(check views reference paths)
+  add_test(NAME docs.${check}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py --only ${check}
+                   --whitted $<TARGET_FILE:whitted> --source ${PROJECT_SOURCE_DIR})
+endforeach()

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/scene.hpp"
 #include "gl/program_features.hpp"
 
@@ -53,6 +55,8 @@ struct Point {
     double over_2 = 0.0;            // share of pixels off by more than 2 levels
     std::size_t truncated_pixels = 0;
     bool pareto = false;
+    double wall_ms = 0.0;       // the whole point: set-up, every frame, the rays' frame, its share of the reference
+    double reference_ms = 0.0;  // the converged reference it computed (the first of its scene, size and aa), else 0
     std::string failure;  // non-empty: the point could not be rendered (why)
 
     bool ok() const { return failure.empty(); }
@@ -60,10 +64,14 @@ struct Point {
 
 struct SweepResult {
     std::string renderer, backend, gl_version, timing;
+    std::string date;  // UTC, YYYY-MM-DD, when it was measured (set by the front end)
     int frames = 0, warmup = 0;
     double startup_ms = 0.0;  // process start to the GL context, scenes loaded (set by the front end)
     double process_ms = 0.0;  // process start to the end of the sweep (set by the front end)
     std::vector<Point> points;
+    // What the estimate of the time left started from (time_model.hpp);
+    // kept so that a sweep's costs can be replayed against the model.
+    nlohmann::json calibration;
 };
 
 // The converged image the error is measured against: the CPU reference at
@@ -71,7 +79,12 @@ struct SweepResult {
 inline constexpr int kConvergedDepth = 16;
 inline constexpr double kConvergedMinWeight = 1e-6;
 
-// Runs the sweep; `progress` (may be empty) hears one line per point.
-SweepResult sweep(const SweepOptions& options, const std::function<void(const std::string&)>& progress = {});
+// What one point cost, for the estimate of the time left (time_model.hpp).
+struct PointCost;
+
+// Runs the sweep; `progress` (may be empty) hears one line per point, and
+// `cost` (may be empty) each point's index and what it cost, before it.
+SweepResult sweep(const SweepOptions& options, const std::function<void(const std::string&)>& progress = {},
+                  const std::function<void(std::size_t, const PointCost&)>& cost = {});
 
 }  // namespace whitted::bench

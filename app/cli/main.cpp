@@ -70,6 +70,7 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
     if (std::regex_match(what, m, missing)) return m[1].str() + ": needs a value";
     if (std::regex_match(what, m, excludes)) return m[1].str() + ": excludes " + m[2].str() + "; give one of them";
     std::string text = what;
+    if (text.rfind(": ", 0) == 0) text.erase(0, 2);  // a hidden option's message, which names it itself
     if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z' && (text.size() < 2 || !(text[1] >= 'A' && text[1] <= 'Z')))
         text[0] = static_cast<char>(text[0] - 'A' + 'a');
     return text;
@@ -139,10 +140,14 @@ int run(int argc, char** argv) {
         names.emplace_back(name);
     }
     add_value_checks(app);
+    cli::refuse_the_rest(app, names);
+    // docs/cli.md's generated section: not in the help, not a user's command.
+    CLI::App* reference = app.add_subcommand("cli-reference", "")->group("");
 
     // The first word names the subcommand (the only top-level options are
     // --help and --version); CLI11 would call a misspelt one "not expected".
-    if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end() &&
+        std::string_view(argv[1]) != "cli-reference") {
         report(unknown_subcommand(argv[1], names));
         return static_cast<int>(ExitCode::Usage);
     }
@@ -176,6 +181,13 @@ int run(int argc, char** argv) {
             report(parser_message(e.what(), parsed) + " (" + where + " --help lists the options)");
         return static_cast<int>(ExitCode::Usage);
     }
+    if (reference->parsed()) {
+        std::cout << cli::options_markdown(app, names);
+        return 0;
+    }
+    for (const auto& a : cli::deprecated_aliases())
+        if (app.get_subcommand(a.command)->parsed() && app.get_subcommand(a.command)->count(a.old_name) > 0)
+            report("note: " + a.command + " " + a.old_name + " is deprecated; give " + a.new_name + " (the same meaning)");
     try {
         for (auto& [cmd, run] : commands)
             if (cmd->parsed()) return run();
