@@ -517,7 +517,9 @@ TEST(CheckProblems, ARenderProcessHasAMemoryLimit) {
         EXPECT_EQ(r.status, 0) << r.out << r.err;
     } else {
         EXPECT_EQ(r.status, 3) << r.out << r.err;
-        EXPECT_TRUE(contains(r.err, " 30 MiB of memory")) << r.err;  // a crash, or std::bad_alloc caught
+        // A crash, std::bad_alloc, or the driver's own words for a refused
+        // allocation (EGL_BAD_ALLOC): each names the limit.
+        EXPECT_TRUE(contains(r.err, " 30 MiB of memory")) << r.err;
     }
     // The default limit leaves a check room: the same file passes.
     EXPECT_EQ(check(dir, {"6", (kExercises / "solutions" / "06-refraction.glsl").string()}).status, 0);

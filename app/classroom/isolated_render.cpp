@@ -107,7 +107,15 @@ constexpr bool kSanitized = false;
                                           "keeps allocating)");
         code = 1;
     } catch (const std::exception& e) {
-        write_text(dir / "error.txt", e.what());
+        std::string message = e.what();
+        // An allocation the limit refused, as the driver words it.
+        if (memory > 0)
+            for (const char* sign : {"BAD_ALLOC", "cannot map", "Cannot allocate memory", "out of memory", "OUT_OF_MEMORY"})
+                if (message.find(sign) != std::string::npos) {
+                    message += " (a render process may take " + std::to_string(memory) + " MiB of memory: did the shader need more?)";
+                    break;
+                }
+        write_text(dir / "error.txt", message);
         code = 1;
     }
     // _exit: the parent's atexit handlers and buffers are not the child's to run.
