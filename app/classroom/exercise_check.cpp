@@ -215,7 +215,7 @@ struct CodeIndex {
     }
 };
 
-bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool word_char(char c) { return identifier_char(c); }
 
 // The function whose body holds offset `at` ("main", "trace"), or "".
 std::string function_at(const std::string& code, const CodeIndex& index, std::size_t at) {
@@ -363,16 +363,14 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
 
 // The arrays a student's file declares, as "`name` (line N)": the ones
 // whose indices the checker's programs check (gl/undefined_checks.hpp).
-std::vector<std::string> array_declarations(const std::string& text) {
-    static const std::regex decl_re(R"(([A-Za-z_][A-Za-z0-9_]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*\[)");
+std::vector<std::string> declared_arrays(const std::string& text) {
     const std::string code = without_comments(text);
     const CodeIndex index(code);
     std::vector<std::string> out;
     std::set<std::string> seen;
-    for (auto it = std::sregex_iterator(code.begin(), code.end(), decl_re); it != std::sregex_iterator() && out.size() < 20; ++it) {
-        const std::string type = (*it)[1].str(), name = (*it)[2].str();
-        if (type == "return" || type == "else" || type == "do" || type == "case" || !seen.insert(name).second) continue;
-        out.push_back("`" + name + "` (line " + std::to_string(index.line[static_cast<std::size_t>(it->position(2))]) + ")");
+    for (const auto& [name, at] : array_declarations(code)) {
+        if (out.size() >= 20) break;
+        if (seen.insert(name).second) out.push_back("`" + name + "` (line " + std::to_string(index.line[at]) + ")");
     }
     return out;
 }
@@ -637,7 +635,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
               << "): GLSL leaves that undefined; this driver reads 0 and drops the write, another GPU may read or "
                  "overwrite anything, so the check fails it. Keep every index in 0 .. size - 1 (a stack of STACK_SIZE: "
                  "push only while top < STACK_SIZE)";
-            const std::vector<std::string> arrays = array_declarations(student_text);
+            const std::vector<std::string> arrays = declared_arrays(student_text);
             if (!arrays.empty()) {
                 s << "; your arrays: ";
                 for (std::size_t i = 0; i < arrays.size(); ++i) s << (i ? ", " : "") << arrays[i];

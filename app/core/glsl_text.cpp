@@ -1,5 +1,7 @@
 #include "glsl_text.hpp"
 
+#include <regex>
+
 namespace whitted {
 
 std::string without_comments(const std::string& text) {
@@ -28,6 +30,16 @@ std::string without_comments(const std::string& text) {
         }
     }
     return code;
+}
+
+bool statement_word(const std::string& word) { return word == "return" || word == "else" || word == "do" || word == "case"; }
+
+std::vector<std::pair<std::string, std::size_t>> array_declarations(const std::string& code) {
+    static const std::regex decl_re(R"(([A-Za-z_][A-Za-z0-9_]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*\[)");
+    std::vector<std::pair<std::string, std::size_t>> out;
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), decl_re); it != std::sregex_iterator(); ++it)
+        if (!statement_word((*it)[1].str())) out.emplace_back((*it)[2].str(), static_cast<std::size_t>(it->position(2)));
+    return out;
 }
 
 }  // namespace whitted

@@ -2,11 +2,24 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace whitted {
 
 // The text with its comments blanked out (newlines kept, so offsets and
 // line numbers stay those of the file).
 std::string without_comments(const std::string& text);
+
+// A character of an identifier or a number.
+inline bool identifier_char(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
+
+// Whether `word` begins a statement (return, else, do, case) rather than
+// naming a type: `return a[i]` indexes, `vec3 a[4]` declares.
+bool statement_word(const std::string& word);
+
+// Each array `code` (comments blanked) declares, `TYPE name[`, as its name
+// and the offset of the name, in order.
+std::vector<std::pair<std::string, std::size_t>> array_declarations(const std::string& code);
 
 }  // namespace whitted

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -12,11 +11,7 @@
 namespace whitted::gl {
 namespace {
 
-bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
-// Words after which `name[` declares an array rather than indexing one are
-// types; these few are not.
-bool statement_word(const std::string& w) { return w == "return" || w == "else" || w == "do" || w == "case"; }
+bool word_char(char c) { return identifier_char(c); }
 
 // The word that ends right before offset `end` of `line` (spaces skipped),
 // or "" when a non-word character comes first.
@@ -185,13 +180,10 @@ std::string with_undefined_checks(const ShaderSource& source, const std::filesys
         students[k] = students_line(source, k, library) && code[k].find_first_not_of(" \t") != std::string::npos &&
                       code[k][code[k].find_first_not_of(" \t")] != '#';
     // The arrays the student's lines declare: `TYPE name[`.
-    static const std::regex decl_re(R"(([A-Za-z_][A-Za-z0-9_]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*\[)");
     std::set<std::string> arrays;
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-        if (!students[k]) continue;
-        for (auto it = std::sregex_iterator(code[k].begin(), code[k].end(), decl_re); it != std::sregex_iterator(); ++it)
-            if (!statement_word((*it)[1].str())) arrays.insert((*it)[2].str());
-    }
+    for (std::size_t k = 0; k < lines.size(); ++k)
+        if (students[k])
+            for (const auto& [name, at] : array_declarations(code[k])) arrays.insert(name);
     if (!rewrites.indices) arrays.clear();
     std::string out;
     out.reserve(source.text.size() + source.text.size() / 4);
