@@ -703,6 +703,26 @@ TEST(IndexChecks, EveryModuloOfTheStudentsIsCheckedAsCBindsIt) {
     for (std::size_t k = 0; k < cases.size(); ++k) EXPECT_EQ(lines[k + 1], cases[k].second) << cases[k].first;
 }
 
+// A hostile file, a megabyte line of indices and `%`, is rewritten in
+// bounded time: at most 256 of each a line.
+TEST(IndexChecks, AHugeLineIsRewrittenQuickly) {
+    TempDir tmp;
+    std::string line = "float a[2]; void f() { x = ";
+    while (line.size() < (1u << 20)) line += "a[0] % 2 + ";
+    line += "0; }\n";
+    const fs::path file = tmp.path() / "big.glsl";
+    std::ofstream(file) << line;
+    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
+    const auto start = std::chrono::steady_clock::now();
+    const std::string out = whitted::gl::with_undefined_checks(source, whitted::gl::shader_dir());
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+    std::size_t indices = 0, mods = 0;
+    for (std::size_t at = out.find("whitted_index("); at != std::string::npos; at = out.find("whitted_index(", at + 1)) ++indices;
+    for (std::size_t at = out.find("whitted_mod("); at != std::string::npos; at = out.find("whitted_mod(", at + 1)) ++mods;
+    EXPECT_EQ(indices, 256u);
+    EXPECT_EQ(mods, 256u);
+}
+
 TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {
     using whitted::classroom::first_line;
     EXPECT_EQ(first_line("ann/01.glsl: the shader does not compile:\nann/01.glsl:3:1: error: syntax error\nmore\n"),

@@ -208,6 +208,9 @@ std::string with_undefined_checks(const ShaderSource& source, const std::filesys
                 if (b < c.size() && c[b] == '[' && arrays.count(name) && !member && !declaration) uses.emplace_back(b, name);
                 i = e - 1;
             }
+            // Each rewrite copies the line's tail: a hostile line of a
+            // megabyte of indices gets its last 256 checked, not a hang.
+            if (uses.size() > 256) uses.erase(uses.begin(), uses.end() - 256);
             for (auto u = uses.rbegin(); u != uses.rend(); ++u) {
                 const std::size_t open = u->first;
                 int depth = 0;
