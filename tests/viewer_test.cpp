@@ -26,8 +26,12 @@ struct Outcome {
     std::string out;  // stdout and stderr
 };
 
+// The viewer's own exit status is echoed inside the X session: xvfb-run replaces
+// it with 5 when its own clean-up fails, which CI saw once under load.
+const std::string kStatusMark = "@@whitted-exit ";
+
 FILE* start(const std::string& args, const std::string& xvfb = kXvfb) {
-    return ::popen((xvfb + WHITTED_BINARY + " " + args + " 2>&1").c_str(), "r");
+    return ::popen((xvfb + "sh -c '\"$@\" 2>&1; echo \"" + kStatusMark + "$?\"' sh " + WHITTED_BINARY + " " + args + " 2>&1").c_str(), "r");
 }
 
 Outcome finish(FILE* p) {
@@ -36,6 +40,11 @@ Outcome finish(FILE* p) {
     while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) o.out.append(buf, n);
     const int st = ::pclose(p);
     o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    if (const auto mark = o.out.rfind(kStatusMark); mark != std::string::npos) {
+        const auto end = o.out.find('\n', mark);
+        o.status = std::stoi(o.out.substr(mark + kStatusMark.size(), end - mark - kStatusMark.size()));
+        o.out.erase(mark, end == std::string::npos ? std::string::npos : end - mark + 1);
+    }
     return o;
 }
 
