@@ -117,6 +117,7 @@ add_library(whitted_classroom STATIC
   classroom/exercise_check.cpp
   classroom/contact_sheet.cpp
   classroom/submissions.cpp
+  classroom/check_process.cpp
   classroom/gradebook.cpp)
 target_link_libraries(whitted_classroom PUBLIC whitted_gl whitted_reference)
 whitted_warnings(whitted_classroom)

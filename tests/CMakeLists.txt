@@ -88,6 +88,8 @@ add_dependencies(grade_test whitted)
 # Issue 23: a submission touches nothing but its own row (no GL: the output
 # folder, names, includes, the walk; the whole class is hostile.class).
 whitted_test(grade_safety_test grade_safety_test.cpp LIBS whitted_classroom nlohmann_json::nlohmann_json PREFIX grade_safety.)
+# Issue 25: one supervisor of child processes, and a check's typed result.
+whitted_test(child_processes_test child_processes_test.cpp LIBS whitted_classroom PREFIX supervisor.)
 # Issue 5: `whitted bench`, its Pareto front and its error handling.
 whitted_test(bench_test bench_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench. GL)
 whitted_test(bench_plot_test bench_plot_test.cpp LIBS whitted_bench nlohmann_json::nlohmann_json PREFIX bench_plot.)

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "check_process.hpp"
 #include "core/printable.hpp"
 
 namespace whitted::classroom {
@@ -271,12 +272,12 @@ std::string gradebook_text(const Gradebook& book, const std::string& out_shown) 
 
 namespace {
 
-// The message of a `whitted: ...` line on stderr, without the prefix.
-std::string message_of(const std::string& err) {
+// What a check that left no result wrote last on stderr (a sanitizer's
+// report, a driver's abort), cut to a length a gradebook row can hold.
+std::string last_words(const std::string& err) {
     std::string text = err;
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    if (text.rfind("whitted: ", 0) == 0) text = text.substr(9);
-    if (text.size() > 4000) text = text.substr(0, 4000) + "...";
+    if (text.size() > 4000) text = "..." + text.substr(text.size() - 4000);
     return text;
 }
 
@@ -310,42 +311,27 @@ GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, dou
         case ChildOutcome::End::Signalled:
             g.result = R::Fail;
             g.failing = "crash";
-            g.first_hint = "the check died of signal " + std::to_string(o.signal) + " (" + strsignal(o.signal) + ")" +
-                           (o.err.empty() ? "" : ": " + message_of(o.err));
+            g.first_hint = "the check " + how_it_ended(o, limit) + (o.err.empty() ? "" : ": " + last_words(o.err));
             return g;
         case ChildOutcome::End::Exited: break;
     }
-    // check --json prints one object for every status but 2: its verdict,
-    // or the reason it could not judge (status 1: the file; 3: the machine).
-    nlohmann::json report;
-    try {
-        report = nlohmann::json::parse(o.out);
-    } catch (const nlohmann::json::exception&) {
-        report = nullptr;
-    }
-    const bool has_report = report.is_object() && report.contains("pass") && report["pass"].is_boolean();
-    const auto text = [&](const char* key) {
-        return has_report && report.contains(key) && report[key].is_string() ? report[key].get<std::string>() : std::string();
-    };
-    if (has_report && (o.exit_status == 0 || o.exit_status == 1) && !report.contains("status")) {
-        g.check = report;
-        const bool pass = report["pass"].get<bool>();
-        if (pass != (o.exit_status == 0)) {
+    // The check's result: its verdict, or why it could not judge (status 1:
+    // the file; 3: the machine). None: it refused its command line (2).
+    const std::optional<CheckResult> result = check_result(o);
+    const std::string said = result ? result->first_hint : o.err.empty() ? std::string() : last_words(o.err);
+    if (result && !result->refused_with && (o.exit_status == 0 || o.exit_status == 1)) {
+        g.check = result->report;
+        if (result->pass != (o.exit_status == 0)) {
             g.result = R::Error;
             g.failing = "check";
             g.first_hint = "the check's report and its exit status disagree (whitted's bug; please report it)";
             return g;
         }
-        g.result = pass ? R::Pass : R::Fail;
-        g.failing = text("failing");
-        g.first_hint = text("first_hint");
-        if (report.contains("warnings") && report["warnings"].is_array())
-            for (const auto& w : report["warnings"])
-                if (w.is_string()) g.notes.push_back(w.get<std::string>());
-        for (const char* part : {"probes", "views"})
-            if (report.contains(part) && report[part].is_array())
-                for (const auto& p : report[part])
-                    if (p.is_object() && p.contains("pass") && p["pass"].is_boolean() && p["pass"].get<bool>()) ++g.passed;
+        g.result = result->pass ? R::Pass : R::Fail;
+        g.failing = result->failing;
+        g.first_hint = result->first_hint;
+        g.notes = result->warnings;
+        g.passed = result->parts_passed;
         return g;
     }
     if (o.exit_status == 1) {
@@ -353,21 +339,19 @@ GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, dou
         // large, an #include outside the student's folder... the student's to fix.
         g.result = R::Fail;
         g.failing = "input";
-        g.first_hint = has_report ? text("first_hint") : o.err.empty() ? "the check failed without a message" : message_of(o.err);
-        g.check = has_report ? report : nlohmann::json(nullptr);
+        g.first_hint = said.empty() ? "the check failed without a message" : said;
+        g.check = result ? result->report : nlohmann::json(nullptr);
         return g;
     }
     if (o.exit_status == 0) {
         g.result = R::Error;
         g.failing = "check";
-        g.first_hint = "the check printed no JSON report (whitted's bug; please report it)";
+        g.first_hint = "the check left no result (whitted's bug; please report it)";
         return g;
     }
     g.result = R::Error;
     g.failing = o.exit_status == 3 ? "environment" : "check";
-    g.first_hint = has_report && !text("first_hint").empty() ? text("first_hint")
-                   : o.err.empty()                           ? "the check ended with status " + std::to_string(o.exit_status)
-                                                             : message_of(o.err);
+    g.first_hint = said.empty() ? "the check " + how_it_ended(o, limit) : said;
     if (o.exit_status == 2) g.first_hint = "the check refused its command line (whitted's bug; please report it): " + g.first_hint;
     return g;
 }

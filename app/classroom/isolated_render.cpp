@@ -3,17 +3,15 @@
 #include <cerrno>
 #include <chrono>
 #include <sstream>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <thread>
 
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "core/child_processes.hpp"
 #include "core/error.hpp"
 #include "core/signal_cleanup.hpp"
 #include "gl/offscreen.hpp"
@@ -68,8 +66,8 @@ constexpr bool kSanitized = false;
 #endif
 
 // The child: render every job, leaving job_K.raw, or error.txt naming the
-// job in `progress` when one fails. Never returns.
-[[noreturn]] void child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs::path& dir,
+// job in `progress` when one fails. Returns its exit status.
+int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs::path& dir,
                              std::chrono::steady_clock::time_point deadline) {
     int code = 0;
     const std::size_t memory = render_memory_mib();
@@ -93,7 +91,7 @@ constexpr bool kSanitized = false;
             gl::Frame frame = gl::render_offscreen(pass, kTileSize, deadline);
             if (!frame.complete) {
                 write_text(dir / "timeout", "1");
-                _exit(4);
+                return 4;
             }
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
             write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
@@ -118,8 +116,7 @@ constexpr bool kSanitized = false;
         write_text(dir / "error.txt", message);
         code = 1;
     }
-    // _exit: the parent's atexit handlers and buffers are not the child's to run.
-    _exit(code);
+    return code;
 }
 
 }  // namespace
@@ -156,51 +153,37 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
             for (int s : slots) forget_on_signal(s);
         }
     } forget{slots};
-    const auto start = std::chrono::steady_clock::now();
-    const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) throw EnvironmentError(std::string("cannot start a render process: ") + std::strerror(errno));
-    if (pid == 0) child_main(jobs, backend, dir, start + limit);
-    kill_on_signal(pid);
-
     // The child stops itself at the deadline between tiles; a draw the driver
     // cannot interrupt (an endless loop on a real GPU) gets a few seconds more,
     // then the kill.
-    const auto hard_limit = start + limit + std::chrono::seconds(5);
-    int status = 0;
-    bool killed = false;
-    for (;;) {
-        const pid_t r = waitpid(pid, &status, WNOHANG);
-        if (r == pid) {
-            forget_child(pid);
-            break;
-        }
-        if (r < 0 && errno != EINTR) throw EnvironmentError(std::string("lost the render process: ") + std::strerror(errno));
-        if (!killed && std::chrono::steady_clock::now() > hard_limit) {
-            kill(pid, SIGKILL);
-            killed = true;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
+    ChildCommand command;
+    command.run = [&] { return child_main(jobs, backend, dir, deadline); };
+    command.limit_seconds = timeout_seconds + 5.0;
+    command.grace_seconds = 0.0;
+    command.capture = false;  // the driver's own warnings reach the terminal as they would in render
+    ChildOutcome ended;
+    run_child_commands({command}, 1, [&](std::size_t, const ChildOutcome& o) { ended = o; });
 
     IsolatedResult result;
     std::string progress = read_text(dir / "progress");
     result.failed_job = progress.empty() ? 0 : std::stoi(progress);
-    if (killed || fs::exists(dir / "timeout")) {
+    if (ended.end == ChildOutcome::End::NotStarted) {
+        throw EnvironmentError("cannot start a render process: " + ended.start_error);
+    } else if (ended.end == ChildOutcome::End::TimedOut || fs::exists(dir / "timeout")) {
         result.status = IsolatedResult::Status::TimedOut;
-    } else if (WIFSIGNALED(status)) {
+    } else if (ended.end == ChildOutcome::End::Signalled) {
         result.status = IsolatedResult::Status::Crashed;
-        result.message = std::string("the render process died of signal ") + std::to_string(WTERMSIG(status)) + " (" +
-                         strsignal(WTERMSIG(status)) + ")";
+        result.message = "the render process " + how_it_ended(ended, command.limit_seconds);
         // The driver does not survive an allocation the limit refuses.
         if (const std::size_t memory = render_memory_mib(); memory > 0)
             result.message += "; a render process may take " + std::to_string(memory) +
                               " MiB of memory, and a shader that needs more to compile or draw ends it this way";
-    } else if (WEXITSTATUS(status) != 0) {
+    } else if (ended.exit_status != 0) {
         result.status = IsolatedResult::Status::Error;
         result.message = read_text(dir / "error.txt");
-        if (result.message.empty()) result.message = "the render process failed (status " + std::to_string(WEXITSTATUS(status)) + ")";
+        if (result.message.empty()) result.message = "the render process " + how_it_ended(ended, command.limit_seconds);
     } else {
         result.failed_job = -1;
         for (std::size_t k = 0; k < jobs.size(); ++k) {

@@ -1,5 +1,6 @@
 // whitted check EXERCISE FILE: a student's shader against the reference
 // solution of a course exercise (docs/exercises.md).
+#include <cstring>
 #include <iostream>
 #include <sstream>
 
@@ -69,7 +70,7 @@ Runner add_check_command(CLI::App& app) {
     struct Options {
         std::string exercise, file, out, manifest, backend = "auto", include_root;
         double timeout = 60.0;
-        int out_fd = -1;
+        int out_fd = -1, result_fd = -1;
         bool list = false, json = false;
     };
     auto opt = std::make_shared<Options>();
@@ -90,8 +91,18 @@ Runner add_check_command(CLI::App& app) {
     // grade's own: the output folder it opened for this check, as fd N
     // (then --out only names it in messages). Not in the help.
     cmd->add_option("--out-fd", opt->out_fd, "")->group("")->check(CLI::Range(3, 1 << 20));
+    // grade's and serve's: the --json object, on fd N alone (classroom/check_process.hpp).
+    cmd->add_option("--result-fd", opt->result_fd, "")->group("")->check(CLI::Range(3, 1 << 20));
 
     return [opt]() {
+        // The JSON report: on stdout with --json, and whole on --result-fd.
+        const auto emit = [&](const nlohmann::json& j) {
+            const std::string line = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+            if (opt->json) std::cout << line << std::flush;
+            if (opt->result_fd >= 0)
+                if (const int err = write_all(opt->result_fd, line))
+                    throw EnvironmentError(std::string("check: cannot write the result to --result-fd: ") + std::strerror(err));
+        };
         const std::filesystem::path manifest = opt->manifest.empty() ? classroom::default_manifest() : std::filesystem::path(opt->manifest);
         if (opt->list && !opt->file.empty())
             throw Error(ExitCode::Usage, "check --list [EXERCISE]: lists the exercises, or one exercise's views and probe cases, and "
@@ -137,14 +148,11 @@ Runner add_check_command(CLI::App& app) {
             // Beside the images, when there are images: a shader that could
             // not be compared leaves nothing behind (grade writes its row's report).
             if (report.problem.empty()) options.out->write_file("report.txt", text, "report");
-            if (opt->json)
-                std::cout << classroom::report_json(exercise, opt->file, report).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
-                          << "\n";
-            else
-                std::cout << printable(text, /*keep_newlines=*/true);
+            if (opt->json || opt->result_fd >= 0) emit(classroom::report_json(exercise, opt->file, report));
+            if (!opt->json) std::cout << printable(text, /*keep_newlines=*/true);
             return report.passed() ? 0 : static_cast<int>(ExitCode::InvalidInput);
         } catch (const Error& e) {
-            if (opt->json && e.code() != ExitCode::Usage && !opt->list) {
+            if ((opt->json || opt->result_fd >= 0) && e.code() != ExitCode::Usage && !opt->list) {
                 const std::string message = e.what();
                 nlohmann::json j = {{"exercise", exercise_number >= 0 ? nlohmann::json(exercise_number) : nlohmann::json(opt->exercise)},
                                     {"file", escaped_name(gl::display_path(opt->file))},
@@ -157,7 +165,7 @@ Runner add_check_command(CLI::App& app) {
                                     {"views", nlohmann::json::array()},
                                     {"warnings", nlohmann::json::array()}};
                 classroom::make_valid_utf8(j);
-                std::cout << j.dump() << "\n";
+                emit(j);
             }
             throw;
         }

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "classroom/check_process.hpp"
 #include "classroom/gradebook.hpp"
 #include "classroom/submissions.hpp"
 #include "commands.hpp"
@@ -27,11 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 using classroom::GradedSubmission;
 
-std::string number_text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
 
 }  // namespace
 
@@ -120,16 +116,18 @@ Runner add_grade_command(CLI::App& app) {
         jobs = std::clamp(jobs, 1, 64);
         std::vector<ChildCommand> commands;
         for (const auto& s : list.submissions) {
-            ChildCommand c;
-            c.program = "/proc/self/exe";
             // The check writes into the folder grade opened for it (fd 3),
             // and names it as the gradebook does.
-            c.argv = {"whitted", "check", std::to_string(s.exercise->number), fs::absolute(s.file).string(), "--json",
-                      "--out", (out / report_name(s)).string(), "--out-fd", "3",
-                      "--include-root", fs::absolute(s.include_root).string(),
-                      "--timeout", number_text(opt->timeout), "--backend", opt->backend};
-            if (!opt->exercises.empty()) c.argv.insert(c.argv.end(), {"--exercises", fs::absolute(course).string()});
-            c.limit_seconds = limit;
+            classroom::CheckRequest request;
+            request.exercise = s.exercise;
+            request.file = s.file;
+            request.out = out / report_name(s);
+            request.include_root = s.include_root;
+            if (!opt->exercises.empty()) request.manifest = course;
+            request.timeout = opt->timeout;
+            request.backend = opt->backend;
+            request.limit = limit;
+            ChildCommand c = classroom::check_command(request);
             // The folder as this check leaves it: what an earlier run put
             // there (a report, images) goes first, so nothing stale is read.
             c.fd3 = [report_folder, s] {

@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "error.hpp"
 #include "signal_cleanup.hpp"
@@ -27,15 +29,22 @@ using Clock = std::chrono::steady_clock;
 // finished command's children may keep its pipes open.
 constexpr auto kGrace = std::chrono::seconds(2);
 
+// The pipes a child writes to: stdout, stderr and its result descriptor.
+constexpr int kStreams = 3;
+
 struct Running {
     std::size_t index = 0;
     pid_t pid = -1;  // also the process group
-    int out_fd = -1, err_fd = -1;
+    int fds[kStreams] = {-1, -1, -1};
     Clock::time_point start, deadline;
+    Clock::duration grace{};
     Clock::time_point terminated{};  // when SIGTERM was sent (epoch: not yet)
     Clock::time_point leader_ended{};
     bool killed = false, reaped = false, timed_out = false;
     ChildOutcome outcome;
+
+    std::string& stream(int k) { return k == 0 ? outcome.out : k == 1 ? outcome.err : outcome.result; }
+    bool pipes_open() const { return fds[0] >= 0 || fds[1] >= 0 || fds[2] >= 0; }
 };
 
 void close_fd(int& fd) {
@@ -73,63 +82,95 @@ bool start(const ChildCommand& c, Running& r) {
             if (fd >= 0) ::close(fd);
         }
     } closer{passed};
-    int out[2], err[2];
-    if (::pipe2(out, O_CLOEXEC) != 0) {
-        r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
-        return false;
+    // Read ends here, write ends for the child; closed on every way out.
+    struct Pipes {
+        int ends[kStreams][2] = {{-1, -1}, {-1, -1}, {-1, -1}};
+        ~Pipes() {
+            for (auto& e : ends) close_fd(e[0]), close_fd(e[1]);
+        }
+    } pipes;
+    for (int k = 0; k < kStreams; ++k) {
+        if (k < 2 ? !c.capture : c.result_fd < 0) continue;
+        if (::pipe2(pipes.ends[k], O_CLOEXEC) != 0) {
+            r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
+            return false;
+        }
     }
-    if (::pipe2(err, O_CLOEXEC) != 0) {
-        r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
-        ::close(out[0]);
-        ::close(out[1]);
-        return false;
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-    posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-    // dup2 clears close-on-exec on fd 3 (and a descriptor already 3 is kept).
-    if (passed >= 0 && passed != 3) posix_spawn_file_actions_adddup2(&actions, passed, 3);
-    if (passed == 3) ::fcntl(3, F_SETFD, 0);
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    // Its own group (so a time limit ends its children too), no signal
-    // held, and SIGINT and SIGTERM at their defaults even where this process
-    // was started with them ignored (then the child's own handler takes over).
-    sigset_t none, defaults;
-    sigemptyset(&none);
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-    posix_spawnattr_setpgroup(&attr, 0);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    std::vector<char*> argv;
-    for (const auto& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
+    const int targets[kStreams] = {1, 2, c.result_fd};
     int rc = 0;
-    {
-        // Started and registered for the signal handler, or neither.
+    if (c.run) {
+        std::fflush(nullptr);  // what is buffered here is not the child's to print again
         const SignalsHeld held;
-        rc = ::posix_spawn(&r.pid, c.program.c_str(), &actions, &attr, argv.data(), environ);
-        if (rc == 0) terminate_group_on_signal(r.pid);
+        const pid_t parent = ::getpid();
+        r.pid = ::fork();
+        if (r.pid == 0) {
+            // Its own group, as a program's; and it ends with this process,
+            // which a group's kill (grade stopping a check) no longer reaches.
+            ::setpgid(0, 0);
+            ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+            if (::getppid() != parent) ::_exit(70);
+            for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::signal(sig, SIG_DFL);
+            sigset_t none;
+            sigemptyset(&none);
+            ::sigprocmask(SIG_SETMASK, &none, nullptr);
+            if (passed >= 0 && passed != 3) ::dup2(passed, 3);
+            for (int k = 0; k < kStreams; ++k)
+                if (pipes.ends[k][1] >= 0) ::dup2(pipes.ends[k][1], targets[k]);
+            int code = 70;
+            try {
+                code = c.run();
+            } catch (...) {
+            }
+            // _exit: the parent's atexit handlers and buffers are not the child's to run.
+            std::fflush(nullptr);
+            ::_exit(code);
+        }
+        if (r.pid < 0) rc = errno;
+        else ::setpgid(r.pid, r.pid), terminate_group_on_signal(r.pid);
+    } else {
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        if (c.capture) posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+        for (int k = 0; k < kStreams; ++k)
+            if (pipes.ends[k][1] >= 0) posix_spawn_file_actions_adddup2(&actions, pipes.ends[k][1], targets[k]);
+        // dup2 clears close-on-exec on fd 3 (and a descriptor already 3 is kept).
+        if (passed >= 0 && passed != 3) posix_spawn_file_actions_adddup2(&actions, passed, 3);
+        if (passed == 3) ::fcntl(3, F_SETFD, 0);
+        posix_spawnattr_t attr;
+        posix_spawnattr_init(&attr);
+        // Its own group (so a time limit ends its children too), no signal
+        // held, and SIGINT and SIGTERM at their defaults even where this process
+        // was started with them ignored (then the child's own handler takes over).
+        sigset_t none, defaults;
+        sigemptyset(&none);
+        sigemptyset(&defaults);
+        sigaddset(&defaults, SIGINT);
+        sigaddset(&defaults, SIGTERM);
+        posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+        posix_spawnattr_setpgroup(&attr, 0);
+        posix_spawnattr_setsigmask(&attr, &none);
+        posix_spawnattr_setsigdefault(&attr, &defaults);
+        std::vector<char*> argv;
+        for (const auto& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        {
+            // Started and registered for the signal handler, or neither.
+            const SignalsHeld held;
+            rc = ::posix_spawn(&r.pid, c.program.c_str(), &actions, &attr, argv.data(), environ);
+            if (rc == 0) terminate_group_on_signal(r.pid);
+        }
+        posix_spawn_file_actions_destroy(&actions);
+        posix_spawnattr_destroy(&attr);
     }
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    ::close(out[1]);
-    ::close(err[1]);
+    for (auto& e : pipes.ends) close_fd(e[1]);
     if (rc != 0) {
-        ::close(out[0]);
-        ::close(err[0]);
-        r.outcome.start_error = "cannot start " + c.program + ": " + std::strerror(rc);
+        r.outcome.start_error = "cannot start " + (c.run ? std::string("a process") : c.program) + ": " + std::strerror(rc);
         return false;
     }
-    r.out_fd = out[0];
-    r.err_fd = err[0];
+    for (int k = 0; k < kStreams; ++k) std::swap(r.fds[k], pipes.ends[k][0]);
     r.start = Clock::now();
     r.deadline = r.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c.limit_seconds));
+    r.grace = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c.grace_seconds));
     return true;
 }
 
@@ -163,8 +204,7 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
             for (auto& r : running) {
                 if (!r.reaped) ::kill(-r.pid, SIGTERM);
                 forget_group(r.pid);
-                close_fd(r.out_fd);
-                close_fd(r.err_fd);
+                for (int& fd : r.fds) close_fd(fd);
             }
         }
     } end_all{running};
@@ -188,7 +228,7 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
 
         std::vector<pollfd> fds;
         for (const auto& r : running)
-            for (int fd : {r.out_fd, r.err_fd})
+            for (int fd : r.fds)
                 if (fd >= 0) fds.push_back({fd, POLLIN, 0});
         if (!fds.empty()) {
             if (::poll(fds.data(), fds.size(), 50) < 0 && errno != EINTR)
@@ -199,8 +239,8 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
         for (auto& r : running) {
             for (const auto& p : fds) {
                 if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
-                if (p.fd == r.out_fd && !drain(r.out_fd, r.outcome.out, max_output_bytes)) close_fd(r.out_fd);
-                if (p.fd == r.err_fd && !drain(r.err_fd, r.outcome.err, max_output_bytes)) close_fd(r.err_fd);
+                for (int k = 0; k < kStreams; ++k)
+                    if (p.fd == r.fds[k] && !drain(r.fds[k], r.stream(k), max_output_bytes)) close_fd(r.fds[k]);
             }
         }
         // Reap: the leaders, and any orphaned grandchild that came to us.
@@ -224,22 +264,22 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
         }
         const auto now = Clock::now();
         for (auto& r : running) {
-            const bool pipes_open = r.out_fd >= 0 || r.err_fd >= 0;
+            const bool pipes_open = r.pipes_open();
             // Over the limit, or ended but its children still hold the pipes.
             const bool overdue = (!r.reaped && now > r.deadline) || (r.reaped && pipes_open && now > r.leader_ended + kGrace);
             if (overdue && r.terminated == Clock::time_point{}) {
                 r.timed_out = !r.reaped;
                 r.terminated = now;
-                ::kill(-r.pid, SIGTERM);
-            } else if (r.terminated != Clock::time_point{} && !r.killed && now > r.terminated + kGrace) {
+                r.killed = r.grace <= Clock::duration::zero();
+                ::kill(-r.pid, r.killed ? SIGKILL : SIGTERM);
+            } else if (r.terminated != Clock::time_point{} && !r.killed && now > r.terminated + r.grace) {
                 r.killed = true;
                 ::kill(-r.pid, SIGKILL);
-            } else if (r.killed && now > r.terminated + 3 * kGrace) {
+            } else if (r.killed && now > r.terminated + r.grace + 2 * kGrace) {
                 // Still there after SIGKILL: a process that left the group
                 // holds the pipes, or the leader is stuck in the kernel. Stop
                 // waiting for it (waitpid(-1) reaps it if it ever ends).
-                close_fd(r.out_fd);
-                close_fd(r.err_fd);
+                for (int& fd : r.fds) close_fd(fd);
                 if (!r.reaped) {
                     r.reaped = true;
                     r.outcome.end = ChildOutcome::End::Signalled;
@@ -250,7 +290,7 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
         }
         // A command is over when its leader is reaped and its pipes closed.
         for (auto it = running.begin(); it != running.end();) {
-            if (it->reaped && it->out_fd < 0 && it->err_fd < 0) {
+            if (it->reaped && !it->pipes_open()) {
                 if (it->timed_out) it->outcome.end = ChildOutcome::End::TimedOut;
                 forget_group(it->pid);
                 const std::size_t index = it->index;
@@ -262,6 +302,21 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
             }
         }
     }
+}
+
+std::string how_it_ended(const ChildOutcome& o, double limit_seconds) {
+    switch (o.end) {
+        case ChildOutcome::End::NotStarted: return "could not start: " + o.start_error;
+        case ChildOutcome::End::TimedOut: {
+            std::ostringstream s;
+            s << "ran past its limit of " << limit_seconds << " s and was stopped";
+            return s.str();
+        }
+        case ChildOutcome::End::Signalled:
+            return "died of signal " + std::to_string(o.signal) + " (" + (o.signal > 0 ? strsignal(o.signal) : "unknown") + ")";
+        case ChildOutcome::End::Exited: break;
+    }
+    return "ended with status " + std::to_string(o.exit_status);
 }
 
 }  // namespace whitted

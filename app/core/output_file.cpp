@@ -112,20 +112,21 @@ OutputFile::OutputFile(fs::path target, std::string_view what, Input input)
 
 OutputFile::~OutputFile() { discard(); }
 
+int write_all(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return n < 0 ? errno : EIO;
+        bytes.remove_prefix(static_cast<std::size_t>(n));
+    }
+    return 0;
+}
+
 void OutputFile::write(std::string_view bytes) {
-    const char* p = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t n = ::write(fd_, p, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            const int err = errno;
-            discard();
-            throw EnvironmentError(target_.string() + ": cannot write the " + what_ + ": " + std::strerror(err) +
-                                   " (check free space and permissions); nothing was written");
-        }
-        p += n;
-        left -= static_cast<std::size_t>(n);
+    if (const int err = write_all(fd_, bytes)) {
+        discard();
+        throw EnvironmentError(target_.string() + ": cannot write the " + what_ + ": " + std::strerror(err) +
+                               " (check free space and permissions); nothing was written");
     }
 }
 

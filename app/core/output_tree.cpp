@@ -36,18 +36,9 @@ std::string random_suffix() {
 
 // Writes all of `bytes` to `fd`, then closes it (also on an error).
 void write_and_close(int fd, std::string_view bytes, const fs::path& target, std::string_view what) {
-    const char* p = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t n = ::write(fd, p, left);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            const int err = errno;
-            ::close(fd);
-            environment(target, "write the " + std::string(what), err);
-        }
-        p += n;
-        left -= static_cast<std::size_t>(n);
+    if (const int err = write_all(fd, bytes)) {
+        ::close(fd);
+        environment(target, "write the " + std::string(what), err);
     }
     if (::close(fd) != 0) environment(target, "write the " + std::string(what), errno);
 }

@@ -20,7 +20,6 @@ std::array<std::atomic<int>, kSlots> g_state{};
 std::array<std::array<char, kPathBytes>, kSlots> g_path{};
 
 constexpr std::size_t kChildren = 64;
-std::array<std::atomic<pid_t>, kChildren> g_child{};
 std::array<std::atomic<pid_t>, kChildren> g_group{};
 
 static_assert(std::atomic<int>::is_always_lock_free && std::atomic<pid_t>::is_always_lock_free,
@@ -35,10 +34,6 @@ std::atomic<bool> g_cleaning{false};
 void on_signal(int sig) {
     if (g_cleaning.exchange(true)) return;
     const int saved_errno = errno;
-    for (auto& c : g_child) {
-        const pid_t pid = c.load(std::memory_order_acquire);
-        if (pid > 0) ::kill(pid, SIGKILL);
-    }
     for (auto& g : g_group) {
         const pid_t group = g.load(std::memory_order_acquire);
         if (group > 0) ::kill(-group, SIGTERM);
@@ -102,20 +97,6 @@ int remove_on_signal(const std::filesystem::path& path, bool directory) {
 void forget_on_signal(int slot) {
     if (slot < 0 || static_cast<std::size_t>(slot) >= kSlots) return;
     g_state[static_cast<std::size_t>(slot)].store(static_cast<int>(SlotState::Free), std::memory_order_release);
-}
-
-void kill_on_signal(pid_t child) {
-    for (auto& c : g_child) {
-        pid_t expected = 0;
-        if (c.compare_exchange_strong(expected, child, std::memory_order_acq_rel)) return;
-    }
-}
-
-void forget_child(pid_t child) {
-    for (auto& c : g_child) {
-        pid_t expected = child;
-        if (c.compare_exchange_strong(expected, 0, std::memory_order_acq_rel)) return;
-    }
 }
 
 void terminate_group_on_signal(pid_t group) {

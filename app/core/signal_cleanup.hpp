@@ -35,10 +35,6 @@ private:
     sigset_t old_;
 };
 
-// A child the handler kills (with SIGKILL) before the process ends.
-void kill_on_signal(pid_t child);
-void forget_child(pid_t child);
-
 // A process group (a child started in its own group, with its own children)
 // the handler sends SIGTERM, so that each of its processes runs its own
 // cleanup (a `whitted check` removes its temporary files) before it ends.

@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/output_file.hpp"
 #include "core/printable.hpp"
 
 namespace whitted::serve {
@@ -156,17 +157,10 @@ void write_tokens(const std::filesystem::path& file, const Roster& r) {
     std::string name = tmp;
     const int fd = ::mkstemp(name.data());  // O_EXCL, mode 0600
     if (fd < 0) throw EnvironmentError("cannot write " + printable(file.string()) + ": " + std::strerror(errno));
-    std::size_t off = 0;
-    while (off < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + off, text.size() - off);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const int e = errno;
-            ::close(fd);
-            ::unlink(name.c_str());
-            throw EnvironmentError("cannot write " + printable(file.string()) + ": " + std::strerror(e));
-        }
-        off += static_cast<std::size_t>(n);
+    if (const int e = write_all(fd, text)) {
+        ::close(fd);
+        ::unlink(name.c_str());
+        throw EnvironmentError("cannot write " + printable(file.string()) + ": " + std::strerror(e));
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0 || ::rename(name.c_str(), file.c_str()) != 0) {
         const int e = errno;

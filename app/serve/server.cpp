@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "class_roster.hpp"
+#include "classroom/check_process.hpp"
 #include "classroom/exercise_check.hpp"
 #include "classroom/gradebook.hpp"
 #include "classroom/submissions.hpp"
@@ -148,7 +149,7 @@ private:
     }
 
     static json outcome_json(const ChildOutcome& o) {
-        return {{"end", static_cast<int>(o.end)}, {"exit_status", o.exit_status}, {"signal", o.signal}, {"out", o.out},
+        return {{"end", static_cast<int>(o.end)}, {"exit_status", o.exit_status}, {"signal", o.signal}, {"result", o.result},
                 {"err", o.err.substr(0, 8000)}, {"seconds", o.seconds}, {"start_error", o.start_error}};
     }
     static ChildOutcome outcome_from_json(const json& j) {
@@ -158,7 +159,8 @@ private:
         o.end = static_cast<ChildOutcome::End>(std::clamp(static_cast<int>(num("end")), 0, 3));
         o.exit_status = static_cast<int>(num("exit_status"));
         o.signal = static_cast<int>(num("signal"));
-        o.out = str("out");
+        // Stored by an earlier whitted, whose check printed its result on stdout.
+        o.result = j.contains("result") ? str("result") : str("out");
         o.err = str("err");
         o.seconds = num("seconds");
         o.start_error = str("start_error");
@@ -202,13 +204,16 @@ private:
     }
 
     ChildCommand command_for(const std::shared_ptr<Job>& job) {
-        ChildCommand c;
-        c.program = "/proc/self/exe";
-        c.argv = {"whitted", "check", std::to_string(job->exercise->number), fs::absolute(job->file).string(), "--json",
-                  "--out", job->out.string(), "--out-fd", "3", "--include-root", fs::absolute(job->include_root).string(),
-                  "--timeout", std::to_string(opt_.timeout), "--backend", opt_.backend};
-        if (!opt_.manifest.empty()) c.argv.insert(c.argv.end(), {"--exercises", fs::absolute(opt_.manifest).string()});
-        c.limit_seconds = limit_;
+        classroom::CheckRequest request;
+        request.exercise = job->exercise;
+        request.file = job->file;
+        request.out = job->out;
+        request.include_root = job->include_root;
+        request.manifest = opt_.manifest;
+        request.timeout = opt_.timeout;
+        request.backend = opt_.backend;
+        request.limit = limit_;
+        ChildCommand c = classroom::check_command(request);
         c.fd3 = [this, job]() -> int {
             // As grade does: what an earlier check left goes first.
             std::lock_guard lock(storage_);
