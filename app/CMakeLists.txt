@@ -4,6 +4,7 @@ add_library(whitted_core STATIC
   core/output_file.cpp
   core/output_tree.cpp
   core/paths.cpp
+  core/data_files.cpp
   core/signal_cleanup.cpp
   core/child_processes.cpp
   core/printable.cpp
@@ -24,6 +25,7 @@ add_library(whitted_core STATIC
   core/image_compare.cpp
   core/panorama_io.cpp)
 target_include_directories(whitted_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(whitted_core PRIVATE WHITTED_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(whitted_core PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE PNG::PNG OpenEXR::OpenEXR
                       OpenEXR::OpenEXRCore ${CMAKE_DL_LIBS})
 whitted_warnings(whitted_core)
@@ -57,7 +59,7 @@ add_library(whitted_gl STATIC
 # OSMesa: its headers only; the library is opened with dlopen (context_osmesa.cpp).
 target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(whitted_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_compile_definitions(whitted_gl PRIVATE WHITTED_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+
 whitted_warnings(whitted_gl)
 
 # The CPU reference tracer: the spec's model in double precision, no GL.
@@ -156,7 +158,7 @@ add_dependencies(whitted whitted_oiio whitted_web)
 
 # cmake --install build --prefix P: P/bin/whitted, its plugin in P/lib
 # (where image_plugin.cpp looks: ../lib from the executable), and the data
-# in P/share/whitted, where the executable finds it (gl::shader_dir,
-# gl::data_file) from any working directory.
+# in P/share/whitted, where the executable finds it (shader_dir,
+# data_file) from any working directory.
 install(TARGETS whitted RUNTIME DESTINATION bin)
 install(TARGETS whitted_oiio LIBRARY DESTINATION lib)

@@ -24,6 +24,7 @@
 #include "classroom/exercise_check.hpp"
 #include "classroom/gradebook.hpp"
 #include "classroom/submissions.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/output_tree.hpp"
@@ -650,7 +651,7 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
     const fs::path file = tmp.path() / "mine.glsl";
     std::ofstream(file) << text;
     const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
-    const std::string out = whitted::gl::with_undefined_checks(source, whitted::gl::shader_dir(), {true, false});
+    const std::string out = whitted::gl::with_undefined_checks(source, whitted::shader_dir(), {true, false});
     std::vector<std::string> lines;
     std::istringstream s(out);
     for (std::string l; std::getline(s, l);) lines.push_back(l);
@@ -668,9 +669,9 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
     // A file with no arrays, and the library's own lines, come back as they were.
     std::ofstream(file) << "void g() { scene.spheres[2]; }\n";
     const whitted::gl::ShaderSource plain = whitted::gl::assemble_shader(file, "");
-    EXPECT_EQ(whitted::gl::with_undefined_checks(plain, whitted::gl::shader_dir()), plain.text);
-    const whitted::gl::ShaderSource tracer = whitted::gl::assemble_shader(whitted::gl::shader_dir() / "whitted.frag.glsl", "");
-    EXPECT_EQ(whitted::gl::with_undefined_checks(tracer, whitted::gl::shader_dir()), tracer.text);
+    EXPECT_EQ(whitted::gl::with_undefined_checks(plain, whitted::shader_dir()), plain.text);
+    const whitted::gl::ShaderSource tracer = whitted::gl::assemble_shader(whitted::shader_dir() / "whitted.frag.glsl", "");
+    EXPECT_EQ(whitted::gl::with_undefined_checks(tracer, whitted::shader_dir()), tracer.text);
 }
 
 // Every `a % b` of the student's lines becomes whitted_mod(a, b) with its
@@ -696,7 +697,7 @@ TEST(IndexChecks, EveryModuloOfTheStudentsIsCheckedAsCBindsIt) {
     const fs::path file = tmp.path() / "mine.glsl";
     std::ofstream(file) << text;
     const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
-    std::istringstream s(whitted::gl::with_undefined_checks(source, whitted::gl::shader_dir()));
+    std::istringstream s(whitted::gl::with_undefined_checks(source, whitted::shader_dir()));
     std::vector<std::string> lines;
     for (std::string l; std::getline(s, l);) lines.push_back(l);
     ASSERT_EQ(lines.size(), cases.size() + 1);
@@ -714,7 +715,7 @@ TEST(IndexChecks, AHugeLineIsRewrittenQuickly) {
     std::ofstream(file) << line;
     const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
     const auto start = std::chrono::steady_clock::now();
-    const std::string out = whitted::gl::with_undefined_checks(source, whitted::gl::shader_dir());
+    const std::string out = whitted::gl::with_undefined_checks(source, whitted::shader_dir());
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
     std::size_t indices = 0, mods = 0;
     for (std::size_t at = out.find("whitted_index("); at != std::string::npos; at = out.find("whitted_index(", at + 1)) ++indices;

@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/paths.hpp"
 #include "gl/shader_source.hpp"
 
 namespace whitted::classroom {
@@ -33,7 +34,7 @@ std::string stub_header(const std::filesystem::path& stub) {
         if (line.find("your code") != std::string::npos) return header;
         header += line.substr(first + 2) + "\n";
     }
-    throw InputError(gl::display_path(stub) + ": no \"your code\" marker: the header is the comment before it");
+    throw InputError(display_path(stub) + ": no \"your code\" marker: the header is the comment before it");
 }
 
 std::string guide_section(const std::filesystem::path& guide, int number) {
@@ -48,7 +49,7 @@ std::string guide_section(const std::filesystem::path& guide, int number) {
         }
         if (inside) section += line + "\n";
     }
-    if (section.empty()) throw InputError(gl::display_path(guide) + ": no section \"" + heading + "...\"");
+    if (section.empty()) throw InputError(display_path(guide) + ": no section \"" + heading + "...\"");
     return section;
 }
 
@@ -71,11 +72,11 @@ std::vector<std::string> citation_problems(const std::vector<Exercise>& exercise
             const std::string en = normalise_citation(rule.en), ca = normalise_citation(rule.ca);
             if (header.find(en) == std::string::npos && section.find(en) == std::string::npos)
                 problems.push_back(name + ", rule " + rule.id + ": its \"en\" text \"" + rule.en + "\" is in neither the header of " +
-                                   gl::display_path(ex.student) + " nor section " + std::to_string(ex.number) + " of " +
-                                   gl::display_path(guide));
+                                   display_path(ex.student) + " nor section " + std::to_string(ex.number) + " of " +
+                                   display_path(guide));
             if (catalan.find(ca) == std::string::npos)
                 problems.push_back(name + ", rule " + rule.id + ": its \"ca\" text \"" + rule.ca + "\" is not in section " +
-                                   std::to_string(ex.number) + " of " + gl::display_path(catalan_guide));
+                                   std::to_string(ex.number) + " of " + display_path(catalan_guide));
         }
         for (const auto& v : ex.views)
             if (v.told.empty()) problems.push_back(name + ", view " + v.name + ": cites no rule (\"told\": [...] in the manifest)");
@@ -83,7 +84,7 @@ std::vector<std::string> citation_problems(const std::vector<Exercise>& exercise
             for (std::size_t c = 0; c < f.cases.size(); ++c)
                 if (f.cases[c].told.empty())
                     problems.push_back(name + ", " + f.name + " #" + std::to_string(c) + ": " + f.cases[c].what + " (" +
-                                       gl::display_path(f.file) + ", the function with scene " + gl::display_path(f.scene) +
+                                       display_path(f.file) + ", the function with scene " + display_path(f.scene) +
                                        "): cites no rule (\"told\": [...])");
     }
     return problems;

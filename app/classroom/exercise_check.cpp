@@ -10,12 +10,14 @@
 #include <set>
 #include <sstream>
 
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/glsl_text.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/input_file.hpp"
 #include "core/output_file.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 #include "gl/undefined_checks.hpp"
 #include "gl/shader_source.hpp"
@@ -345,7 +347,7 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
                 (std::none_of(blocks.begin(), blocks.end(), [](bool conditional) { return conditional; }) && !conditional_in_statement(code, i)) ||
                 never_written(code, at, name);
             const std::string function = function_at(code, index, at);
-            const std::string where = gl::display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name + "` " +
+            const std::string where = display_path(file) + ":" + std::to_string(index.line[i]) + ": `" + name + "` " +
                                       (function.empty() ? "" : "(in " + function + "()) ");
             const std::string declared = " (declared at line " + std::to_string(index.line[at]) + " without one): ";
             if (certain)
@@ -382,7 +384,7 @@ std::vector<std::string> declared_arrays(const std::string& text) {
 std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std::string& function) {
     const std::regex call_re("(^|[^A-Za-z0-9_])" + function + "\\s*\\(");
     std::error_code ec;
-    const std::filesystem::path library = std::filesystem::weakly_canonical(gl::shader_dir(), ec);
+    const std::filesystem::path library = std::filesystem::weakly_canonical(shader_dir(), ec);
     std::vector<std::string> out;
     std::istringstream text(without_comments(assembled.text));
     std::size_t k = 0;
@@ -393,7 +395,7 @@ std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std
         const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
         const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
         const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
-        if (!ours) out.push_back(gl::display_path(name) + ":" + std::to_string(from.line));
+        if (!ours) out.push_back(display_path(name) + ":" + std::to_string(from.line));
     }
     return out;
 }
@@ -404,7 +406,7 @@ UndefinedBehaviour undefined_behaviour(const std::filesystem::path& file, const 
     const CodeIndex index(code);
     for (std::size_t i = 0; i < code.size(); ++i)
         if (code[i] == '%')
-            out.notes.push_back(gl::display_path(file) + ":" + std::to_string(index.line[i]) +
+            out.notes.push_back(display_path(file) + ":" + std::to_string(index.line[i]) +
                                 ": `%` is undefined in GLSL when an operand is negative: this driver forgives it, another GPU "
                                 "may not. Where an operand can be negative (a board's cell at negative x or z), make both >= 0, "
                                 "or take the parity with `& 1` or mod() on floats");
@@ -415,7 +417,7 @@ UndefinedBehaviour undefined_behaviour(const std::filesystem::path& file, const 
         if (list->size() > kMax) {
             const std::size_t more = list->size() - kMax;
             list->resize(kMax);
-            list->push_back(gl::display_path(file) + ": and " + std::to_string(more) + " more like these");
+            list->push_back(display_path(file) + ": and " + std::to_string(more) + " more like these");
         }
     return out;
 }
@@ -449,9 +451,9 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // A directory, a pipe, a link loop or a huge file, named as such.
     std::error_code ec;
     if (!std::filesystem::exists(std::filesystem::symlink_status(student, ec)))
-        throw InputError(gl::display_path(student) + ": no such shader file (start from " + gl::display_path(exercise.student) + ")");
+        throw InputError(display_path(student) + ": no such shader file (start from " + display_path(exercise.student) + ")");
     check_input_file(student, "shader", kMaxTextBytes);
-    (void)gl::shader_dir();  // no library is the machine's fault (3), before any file of the student's is blamed
+    (void)shader_dir();  // no library is the machine's fault (3), before any file of the student's is blamed
 
     // The student's file with its #includes, read once here: a missing or
     // refused include is the file's fault (status 1), named at its line,
@@ -479,7 +481,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // The jobs: the probes first (a few pixels each), then the views.
     const std::size_t n_probes = exercise.probes.size();
     std::vector<RenderJob> solution_jobs, student_jobs;
-    const std::filesystem::path probe_main = gl::shader_dir() / "exercises" / "probes" / "probe_main.glsl";
+    const std::filesystem::path probe_main = shader_dir() / "exercises" / "probes" / "probe_main.glsl";
     // The student's programs also flag a pow() outside its domain and an
     // index outside an array (gl::PassOptions::undefined_checks).
     for (const auto& f : exercise.probes) {
@@ -513,7 +515,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (std::size_t k = 0; k < n_probes; ++k) {
         const ProbeOutcome own = judge_expectations(exercise.probes[k], solutions.images[k]);
         if (!own.failures.empty())
-            throw EnvironmentError("the reference solution disagrees with " + gl::display_path(exercise.probes[k].file) +
+            throw EnvironmentError("the reference solution disagrees with " + display_path(exercise.probes[k].file) +
                                    ", which states the model's result: " + own.failures.front().message +
                                    " (a bug in whitted or in the probe file, not in your shader)");
     }
@@ -538,11 +540,11 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                                    rendered.message.find(probe_main.filename().string()) != std::string::npos ||
                                    rendered.message.find("unresolved reference to function") != std::string::npos);
             if (!missing_define.empty() && rendered.message.find("redefin") != std::string::npos) {
-                report.problem = gl::display_path(student) + ": the line `#define " + missing_define +
+                report.problem = display_path(student) + ": the line `#define " + missing_define +
                                  "` of the exercise's file is missing: it tells the tracer to use your functions instead of its "
                                  "own, which are now compiled beside yours (the compiler says: " +
                                  first_line_of(rendered.message) + "); put it back above the #include line, as in " +
-                                 gl::display_path(exercise.student);
+                                 display_path(exercise.student);
                 return report;
             }
             report.problem = at_probe ? on + " (it calls your " + exercise.probes[job].name +
@@ -629,7 +631,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             }
         if (!where.empty()) {
             std::ostringstream s;
-            s << gl::display_path(student) << ": an index outside one of your arrays, in " << where.front();
+            s << display_path(student) << ": an index outside one of your arrays, in " << where.front();
             if (where.size() > 1) s << " and " << where.size() - 1 << " more";
             s << " (" << pixels << (pixels == 1 ? " pixel" : " pixels")
               << "): GLSL leaves that undefined; this driver reads 0 and drops the write, another GPU may read or "
@@ -725,7 +727,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
 std::string format_report(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report) {
     std::ostringstream s;
     s << "exercise " << exercise.number << ": " << exercise.title << "\n"
-      << "checking " << gl::display_path(student) << " against the reference solution\n";
+      << "checking " << display_path(student) << " against the reference solution\n";
     const auto warn = [&] {
         for (const auto& w : report.warnings) s << "NOTE  " << w << "\n";
     };
@@ -765,7 +767,7 @@ std::string format_report(const Exercise& exercise, const std::filesystem::path&
         if (v.wrong_pixels > 0) s << "      wrong pixels: " << v.where << "\n";
         if (!v.pass && !v.hint.empty() && !probe_failed) s << "      hint: " << v.hint << "\n";
         if (!v.pass && !v.images.empty())
-            s << "      images: " << gl::display_path(v.images[0]) << ", -solution.png, -diff.png\n";
+            s << "      images: " << display_path(v.images[0]) << ", -solution.png, -diff.png\n";
         failed += !v.pass;
     }
     const std::size_t n = report.views.size();
@@ -789,7 +791,7 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
                             {"wrong_share", v.wrong_share}, {"wrong_pixels", v.wrong_pixels}, {"nan_pixels", v.nan_pixels},
                             {"pixels", v.pixels},       {"where", v.where},       {"hint", v.pass ? "" : v.hint}};
         nlohmann::json images = nlohmann::json::array();
-        for (const auto& i : v.images) images.push_back(escaped_name(gl::display_path(i)));
+        for (const auto& i : v.images) images.push_back(escaped_name(display_path(i)));
         j["images"] = images;
         views.push_back(j);
         if (!v.pass && failing.empty()) {
@@ -817,7 +819,7 @@ nlohmann::json report_json(const Exercise& exercise, const std::filesystem::path
         failing = "problem";
         first_hint = report.problem;
     }
-    nlohmann::json j = {{"exercise", exercise.number}, {"name", exercise.name},      {"file", escaped_name(gl::display_path(student))},
+    nlohmann::json j = {{"exercise", exercise.number}, {"name", exercise.name},      {"file", escaped_name(display_path(student))},
             {"pass", report.passed()},     {"problem", report.problem},   {"failing", failing},
             {"first_hint", first_hint},    {"probes", probes},            {"views", views},
             {"warnings", report.warnings}, {"undefined", report.undefined}};

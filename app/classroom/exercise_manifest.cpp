@@ -5,10 +5,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/data_files.hpp"
 #include "core/edit_distance.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/paths.hpp"
 #include "gl/shader_source.hpp"
 
 namespace whitted::classroom {
@@ -125,11 +127,11 @@ std::string Exercise::id() const {
     return buf + name;
 }
 
-std::filesystem::path default_manifest() { return gl::shader_dir() / "exercises" / "exercises.json"; }
+std::filesystem::path default_manifest() { return shader_dir() / "exercises" / "exercises.json"; }
 
 std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
     const json root = parse_json(manifest, "exercise manifest");
-    const std::string file = gl::display_path(manifest);
+    const std::string file = display_path(manifest);
     const std::filesystem::path base = manifest.parent_path();
     if (!root.is_object() || !root.contains("exercises") || !root["exercises"].is_array())
         throw InputError(file + ": exercises: missing; the manifest is { \"exercises\": [ ... ] }");
@@ -199,7 +201,7 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
             for (std::size_t c = 0; c < ex.probes[f].cases.size(); ++c)
                 for (const auto& id : ex.probes[f].cases[c].told)
                     if (!ex.told_rule(id))
-                        unknown_rule(gl::display_path(ex.probes[f].file) + ": functions[" + std::to_string(f) + "] (" + ex.probes[f].name +
+                        unknown_rule(display_path(ex.probes[f].file) + ": functions[" + std::to_string(f) + "] (" + ex.probes[f].name +
                                          ") cases[" + std::to_string(c) + "] (\"" + ex.probes[f].cases[c].what + "\")",
                                      id, ex, file);
         out.push_back(std::move(ex));

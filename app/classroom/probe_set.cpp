@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/paths.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/shader_source.hpp"
 
@@ -134,7 +135,7 @@ void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunct
 
 std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
     const json root = read_json_file(file, "probe file", kMaxTextBytes);
-    const std::string name = gl::display_path(file);
+    const std::string name = display_path(file);
     const std::filesystem::path base = file.parent_path();
     if (!root.is_object() || !root.contains("functions") || !root["functions"].is_array())
         throw InputError(name + ": functions: missing; a probe file is { \"functions\": [ ... ] }");

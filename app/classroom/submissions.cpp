@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 
@@ -56,7 +57,7 @@ bool is_glsl(const fs::path& p) { return lower(p.extension().string()) == ".glsl
 
 std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises) {
     const json root = read_json_file(file, "grade manifest", kMaxTextBytes);
-    const std::string name = gl::display_path(file);
+    const std::string name = display_path(file);
     const std::string shape = "; the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }";
     if (!root.is_object()) throw InputError(name + ": must be an object" + shape);
     for (const auto& [k, v] : root.items())
@@ -249,7 +250,7 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     const int root = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (root < 0) {
         const int err = errno;
-        throw InputError(gl::display_path(dir) + ": " +
+        throw InputError(display_path(dir) + ": " +
                          (err == ENOENT ? "no such directory" : err == ENOTDIR ? "is not a directory" : "cannot read it: " + error_text(err)) +
                          "; give the directory of the submissions (one folder or .glsl file per student)");
     }
@@ -290,7 +291,7 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     const std::vector<Entry> top_entries = root_copy >= 0 ? entries_of(root_copy, top_err) : std::vector<Entry>{};
     if (root_copy < 0 || top_err != 0) {
         const int err = root_copy < 0 ? errno : top_err;
-        throw InputError(gl::display_path(dir) + ": cannot read the directory: " + error_text(err));
+        throw InputError(display_path(dir) + ": cannot read the directory: " + error_text(err));
     }
     std::size_t entries = top_entries.size();
     for (const Entry& top_entry : top_entries) {

@@ -13,9 +13,11 @@
 
 #include "bench/bench.hpp"
 #include "commands.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/context.hpp"
@@ -25,7 +27,7 @@ namespace whitted::cli {
 
 namespace {
 
-// Where whitted is installed or built (gl::data_file), so bench works from any directory.
+// Where whitted is installed or built (data_file), so bench works from any directory.
 // A sweep of more points says its size and its estimated time before it starts.
 constexpr std::size_t kAnnouncedPoints = 100;
 
@@ -183,7 +185,7 @@ Runner add_bench_command(CLI::App& app) {
 
         std::vector<std::string> files = opt->scenes;
         if (files.empty() && spheres.empty())
-            for (const char* f : kDefaultScenes) files.push_back(gl::data_file(f).string());
+            for (const char* f : kDefaultScenes) files.push_back(data_file(f).string());
         // The size is the sweep's (--width, --height, --sizes); the model applies to every scene.
         SceneFlags model_only;
         model_only.overrides.model = opt->scene.overrides.model;
@@ -191,7 +193,7 @@ Runner add_bench_command(CLI::App& app) {
         for (const std::string& f : files) {
             std::error_code ec;
             if (!std::filesystem::exists(f, ec))
-                throw InputError(gl::display_path(f) + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
+                throw InputError(display_path(f) + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
                                      "or use --spheres N)");
             so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(f, model_only)});
         }

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/output_tree.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 
@@ -27,13 +28,13 @@ void told_lines(std::ostream& s, const classroom::Exercise& e, const std::vector
 // sentences of the student's text that state the rules it tests.
 std::string list_text(const classroom::Exercise& e) {
     std::ostringstream s;
-    s << e.number << "  " << e.name << ": " << e.title << "\n     " << gl::display_path(e.student) << "\n";
+    s << e.number << "  " << e.name << ": " << e.title << "\n     " << display_path(e.student) << "\n";
     for (const auto& v : e.views) {
         s << "  view " << v.name << ": " << v.why << "\n";
         told_lines(s, e, v.told);
     }
     for (const auto& f : e.probes) {
-        s << "  probes of " << f.name << " (" << f.cases.size() << " cases, scene " << gl::display_path(f.scene) << ")\n";
+        s << "  probes of " << f.name << " (" << f.cases.size() << " cases, scene " << display_path(f.scene) << ")\n";
         for (std::size_t c = 0; c < f.cases.size(); ++c) {
             s << "    " << f.name << " #" << c << ": " << f.cases[c].what << "\n";
             told_lines(s, e, f.cases[c].told);
@@ -56,9 +57,9 @@ nlohmann::json list_json(const classroom::Exercise& e) {
         nlohmann::json cases = nlohmann::json::array();
         for (std::size_t c = 0; c < f.cases.size(); ++c)
             cases.push_back({{"case", c}, {"what", f.cases[c].what}, {"rule", f.cases[c].rule}, {"told", told_json(e, f.cases[c].told)}});
-        probes.push_back({{"function", f.name}, {"scene", gl::display_path(f.scene)}, {"cases", cases}});
+        probes.push_back({{"function", f.name}, {"scene", display_path(f.scene)}, {"cases", cases}});
     }
-    nlohmann::json j = {{"exercise", e.number}, {"name", e.name}, {"title", e.title}, {"student", gl::display_path(e.student)},
+    nlohmann::json j = {{"exercise", e.number}, {"name", e.name}, {"title", e.title}, {"student", display_path(e.student)},
                         {"views", views}, {"probes", probes}};
     classroom::make_valid_utf8(j);
     return j;
@@ -125,7 +126,7 @@ Runner add_check_command(CLI::App& app) {
             }
             if (opt->list) {
                 for (const auto& e : exercises) {
-                    std::cout << e.number << "  " << e.name << ": " << e.title << "\n     " << gl::display_path(e.student) << "\n";
+                    std::cout << e.number << "  " << e.name << ": " << e.title << "\n     " << display_path(e.student) << "\n";
                     for (const auto& v : e.views) std::cout << "     view " << v.name << ": " << v.why << "\n";
                 }
                 return 0;
@@ -155,7 +156,7 @@ Runner add_check_command(CLI::App& app) {
             if ((opt->json || opt->result_fd >= 0) && e.code() != ExitCode::Usage && !opt->list) {
                 const std::string message = e.what();
                 nlohmann::json j = {{"exercise", exercise_number >= 0 ? nlohmann::json(exercise_number) : nlohmann::json(opt->exercise)},
-                                    {"file", escaped_name(gl::display_path(opt->file))},
+                                    {"file", escaped_name(display_path(opt->file))},
                                     {"pass", false},
                                     {"status", static_cast<int>(e.code())},
                                     {"problem", message},

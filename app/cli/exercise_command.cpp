@@ -14,6 +14,7 @@
 
 #include "classroom/exercise_manifest.hpp"
 #include "commands.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/output_file.hpp"
@@ -130,7 +131,7 @@ Runner add_exercise_command(CLI::App& app) {
         const std::string file = shell_word(shown_path(target));
         const std::string whitted = program_word();
         std::cout << "copied exercise " << e.number << ", " << printable(e.title) << ", to " << printable(shown_path(target))
-                  << "\n(its #include line finds the tracer in " << printable(shown_path(gl::shader_dir()))
+                  << "\n(its #include line finds the tracer in " << printable(shown_path(shader_dir()))
                   << ", the program's shader directory)\n\nview it, in each scene the checker renders:\n";
         const auto header = header_flags(text);
         // One command per scene and overrides; under it, the views it shows.

@@ -70,14 +70,14 @@ Runner add_grade_command(CLI::App& app) {
         const fs::path out = opt->out.empty() ? class_dir.parent_path() / (class_dir.filename().string() + "-grade") : fs::path(opt->out);
         const fs::path out_resolved = resolved(out);
         if (is_within(out_resolved, class_dir))
-            throw Error(ExitCode::Usage, "--out " + gl::display_path(out) + ": is inside the submissions folder " + gl::display_path(dir) +
+            throw Error(ExitCode::Usage, "--out " + display_path(out) + ": is inside the submissions folder " + display_path(dir) +
                                              ", where students control every name and link (a planted link could send the gradebook "
                                              "anywhere); give a folder outside it (the default is " +
-                                             gl::display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
+                                             display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
         if (is_within(class_dir, out_resolved))
-            throw Error(ExitCode::Usage, "--out " + gl::display_path(out) + ": holds the submissions folder " + gl::display_path(dir) +
+            throw Error(ExitCode::Usage, "--out " + display_path(out) + ": holds the submissions folder " + display_path(dir) +
                                              "; give a folder beside it, not above it (the default is " +
-                                             gl::display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
+                                             display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
         const classroom::Exercise* every = nullptr;
         if (!opt->exercise.empty()) every = &classroom::find_exercise(exercises, opt->exercise);
         fs::path manifest = opt->manifest;
@@ -91,7 +91,7 @@ Runner add_grade_command(CLI::App& app) {
             for (std::size_t i = 0; i < list.skipped.size() && i < 5; ++i)
                 why += "\n  " + escaped_name(list.skipped[i].relative) + ": " + escaped_name(list.skipped[i].reason);
             if (list.skipped.size() > 5) why += "\n  ... (" + std::to_string(list.skipped.size() - 5) + " more)";
-            throw InputError(gl::display_path(dir) + ": no submission to check; put each student's shaders in a folder named after the student, named "
+            throw InputError(display_path(dir) + ": no submission to check; put each student's shaders in a folder named after the student, named "
                              "like 03-shadows.glsl or ex3.glsl (or map them with grade.json); nothing was written" +
                              (why.empty() ? std::string() : ":" + why));
         }
@@ -181,7 +181,7 @@ Runner add_grade_command(CLI::App& app) {
         out_tree.write_file("gradebook.csv", classroom::gradebook_csv(book), "gradebook");
         out_tree.write_file("skipped.csv", classroom::skipped_csv(book), "list of skipped entries");
         out_tree.write_file("gradebook.json", classroom::gradebook_json(book).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "gradebook");
-        const std::string shown = gl::display_path(out);
+        const std::string shown = display_path(out);
         std::cout << classroom::gradebook_text(book, shown);
         std::cout << "gradebook: " << shown << "/gradebook.csv, " << shown << "/skipped.csv, " << shown << "/gradebook.json ("
                   << std::fixed << std::setprecision(1) << book.seconds << " s, " << jobs << (jobs == 1 ? " job" : " jobs") << ")\n";

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/paths.hpp"
 #include "gl/context.hpp"
 #include "gl/offscreen.hpp"
 #include "gl/shader_source.hpp"
@@ -132,7 +133,7 @@ Runner add_render_command(CLI::App& app) {
                           << rays_per_second(r, frame.frame_ms) / 1e6 << " million per second (with counters on)\n";
             }
             std::cout
-                      << "wrote:    " << gl::display_path(opt->output) << "\n";
+                      << "wrote:    " << display_path(opt->output) << "\n";
         }
         return 0;
     };

@@ -60,7 +60,7 @@ Runner add_serve_command(CLI::App& app) {
             s.tokens = opt->tokens.empty() ? fs::path(abs.string() + "-tokens.csv") : fs::path(opt->tokens);
             s.grade_dir = fs::path(abs.string() + "-grade");
             if (is_within(resolved(s.tokens), abs))
-                throw Error(ExitCode::Usage, "--tokens " + gl::display_path(s.tokens) + ": is inside the class folder; keep it outside");
+                throw Error(ExitCode::Usage, "--tokens " + display_path(s.tokens) + ": is inside the class folder; keep it outside");
             std::error_code ec;
             if (!opt->roster.empty()) {
                 const auto ids = serve::read_roster(opt->roster);
@@ -68,12 +68,12 @@ Runner add_serve_command(CLI::App& app) {
                 if (fs::exists(s.tokens, ec)) r = serve::read_tokens(s.tokens);
                 const int added = serve::merge_roster(r, ids);
                 serve::write_tokens(s.tokens, r);
-                std::cout << "whitted serve: " << gl::display_path(s.tokens) << ": " << r.students.size() << " students, "
+                std::cout << "whitted serve: " << display_path(s.tokens) << ": " << r.students.size() << " students, "
                           << added << " new tokens (give each student the token on their line; the (teacher) line is yours)"
                           << std::endl;
                 if (opt->roster_only) return 0;
             } else if (!fs::exists(s.tokens, ec)) {
-                throw InputError(gl::display_path(s.tokens) + ": no tokens file; make one with whitted serve --class " +
+                throw InputError(display_path(s.tokens) + ": no tokens file; make one with whitted serve --class " +
                                  printable(opt->class_dir) + " --roster roster.csv (one student id a line)");
             }
             fs::create_directories(abs, ec);

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/paths.hpp"
 #include "gl/context.hpp"
 #include "gl/offscreen.hpp"
 #include "gl/shader_source.hpp"
@@ -69,7 +70,7 @@ Runner add_sheet_command(CLI::App& app) {
               << ", model " << scene.trace.model_label();
         if (scene.trace.min_weight > 0) title << ", min_weight " << scene.trace.min_weight;
         write_image(classroom::contact_sheet(frames, opt->columns, title.str()), output);
-        std::cout << "wrote:    " << gl::display_path(opt->output) << "\n";
+        std::cout << "wrote:    " << display_path(opt->output) << "\n";
         return 0;
     };
 }

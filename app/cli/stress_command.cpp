@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "core/paths.hpp"
 #include "gl/shader_source.hpp"
 #include "stress/stress_suite.hpp"
 
@@ -32,7 +34,7 @@ Runner add_stress_command(CLI::App& app) {
     add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
-        const std::string suite = opt->suite.empty() ? gl::data_file("scenes/stress/suite.json").string() : opt->suite;
+        const std::string suite = opt->suite.empty() ? data_file("scenes/stress/suite.json").string() : opt->suite;
         auto cases = stress::load_suite(suite);
         if (!opt->only.empty()) {
             std::vector<stress::Case> picked;
@@ -41,7 +43,7 @@ Runner add_stress_command(CLI::App& app) {
                 if (it == cases.end()) {
                     std::string names;
                     for (const auto& c : cases) names += (names.empty() ? "" : ", ") + c.name;
-                    throw whitted::Error(ExitCode::Usage, "--case: no case named \"" + name + "\" in " + gl::display_path(suite) +
+                    throw whitted::Error(ExitCode::Usage, "--case: no case named \"" + name + "\" in " + display_path(suite) +
                                                               " (its cases: " + names + ")");
                 }
                 picked.push_back(*it);

@@ -1,5 +1,7 @@
 #include "paths.hpp"
 
+#include "printable.hpp"
+
 namespace whitted {
 
 bool is_within(const std::filesystem::path& inner, const std::filesystem::path& outer) {
@@ -17,6 +19,14 @@ std::filesystem::path resolved(const std::filesystem::path& p) {
     if (ec) return p.lexically_normal();
     std::filesystem::path r = std::filesystem::weakly_canonical(absolute, ec);
     return ec ? absolute.lexically_normal() : r;
+}
+
+std::string display_path(const std::filesystem::path& p) {
+    std::error_code ec;
+    auto rel = std::filesystem::proximate(p, ec);
+    if (ec || rel.empty()) return printable(p.string());
+    std::string r = rel.string();
+    return printable(r.size() < p.string().size() ? r : p.string());
 }
 
 }  // namespace whitted

@@ -1,9 +1,16 @@
-// Path relations that the checks of inputs and outputs share.
+// Paths: how every message prints one, and the relations that the checks
+// of inputs and outputs share.
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace whitted {
+
+// A path as every message prints it: relative to the working directory when
+// that is shorter, control characters escaped (printable.hpp).
+std::string display_path(const std::filesystem::path& p);
+
 
 // Whether `inner` is `outer` or lies inside it, component by component
 // (both absolute and normal: canonical, or lexically_normal()).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "shader_source.hpp"
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "undefined_checks.hpp"
 

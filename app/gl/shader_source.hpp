@@ -50,19 +50,4 @@ ShaderSource assemble_shader(const std::filesystem::path& file, const std::strin
 // reads "shaders/lib/trace.glsl:12:5:".
 std::string map_info_log(const std::string& log, const ShaderSource& source);
 
-// The directory holding whitted.frag.glsl: $WHITTED_SHADER_DIR, else the
-// installed share/whitted/shaders next to the executable, else the source
-// tree's shaders/. Throws EnvironmentError when none exists.
-std::filesystem::path shader_dir();
-
-// A data file that ships with whitted (e.g. "scenes/stress/suite.json"), so
-// that the defaults work from any directory: beside shader_dir() (the
-// installed share/whitted/, or the source tree), else in the installed
-// share/whitted/ or the source tree. When none holds it, the first of them
-// (for the message).
-std::filesystem::path data_file(const std::filesystem::path& relative);
-
-// A path for messages: relative to the working directory when that is shorter.
-std::string display_path(const std::filesystem::path& p);
-
 }  // namespace whitted::gl

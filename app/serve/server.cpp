@@ -32,6 +32,7 @@
 #include "classroom/gradebook.hpp"
 #include "classroom/submissions.hpp"
 #include "core/child_processes.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/output_tree.hpp"
 #include "core/paths.hpp"
@@ -102,11 +103,11 @@ public:
             const fs::path p = opt_.web_dir / name;
             std::error_code ec;
             if (!fs::is_regular_file(p, ec))
-                throw EnvironmentError(gl::display_path(p) + ": the page is missing (build whitted with its page: cmake --build; or set "
+                throw EnvironmentError(display_path(p) + ": the page is missing (build whitted with its page: cmake --build; or set "
                                        "WHITTED_WEB_DIR to the folder holding index.html, app.js, preview-worker.js and app.css)");
             pages_[name] = read_whole(p);
         }
-        library_paths_ = {{gl::shader_dir().string() + "/", ""}, {resolved(gl::shader_dir()).string() + "/", ""}};
+        library_paths_ = {{shader_dir().string() + "/", ""}, {resolved(shader_dir()).string() + "/", ""}};
         limit_ = opt_.limit > 0.0 ? opt_.limit : 2.0 * opt_.timeout + 60.0;
         if (!opt_.class_dir.empty()) open_class();
     }
@@ -243,10 +244,10 @@ private:
         report["verdict"] = classroom::result_name(g.result);
         std::vector<std::pair<std::string, std::string>> paths = {
             {fs::absolute(job->file).string(), job->exercise->id() + ".glsl"},
-            {gl::display_path(job->file), job->exercise->id() + ".glsl"},
+            {display_path(job->file), job->exercise->id() + ".glsl"},
             {fs::absolute(job->out).string(), "images"},
             {job->out.string(), "images"},
-            {gl::display_path(job->out), "images"}};
+            {display_path(job->out), "images"}};
         for (const auto& p : library_paths_) paths.push_back(p);
         if (!job->work.empty()) paths.push_back({job->work.string() + "/", ""});
         scrub(report, paths);
@@ -837,7 +838,7 @@ int Server::run() {
     widen_backlog(port_);
     const std::string host = opt_.bind.find(':') != std::string::npos ? "[" + opt_.bind + "]" : opt_.bind;
     std::cout << "whitted serve: http://" << (loopback_ ? "127.0.0.1" : host) << ":" << port_ << "/ ("
-              << (class_mode() ? "class " + gl::display_path(opt_.class_dir) + ", " + std::to_string(roster_.students.size()) + " students"
+              << (class_mode() ? "class " + display_path(opt_.class_dir) + ", " + std::to_string(roster_.students.size()) + " students"
                                : std::string("open: no class"))
               << ", " << opt_.jobs << (opt_.jobs == 1 ? " check" : " checks") << " at once, at most " << opt_.queue << " waiting)"
               << std::endl;

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/camera.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/scene_loader.hpp"
@@ -42,7 +43,7 @@ json flattened(const fs::path& file, const std::string& shown_as) {
     // Line 1 is the empty version line assemble_shader always writes.
     for (std::size_t k = 1; k < s.lines.size(); ++k) lines.push_back(json::array({s.lines[k].file - 1, s.lines[k].line}));
     json names = json::array();
-    const fs::path dir = gl::shader_dir();
+    const fs::path dir = shader_dir();
     for (std::size_t k = 1; k < s.names.size(); ++k) {
         // Named as the library names them ("lib/shade.glsl"), never by where the server keeps them.
         std::error_code ec;
@@ -61,7 +62,7 @@ gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& 
 }
 
 json web_library() {
-    const fs::path dir = gl::shader_dir();
+    const fs::path dir = shader_dir();
     json files = json::object();
     files["whitted.frag.glsl"] = flattened(dir / "whitted.frag.glsl", "whitted.frag.glsl");
     std::vector<fs::path> lib;
@@ -118,7 +119,7 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises) {
     WebCourse course;
     course.index = json::array();
     const json library = web_library();
-    const fs::path dir = gl::shader_dir();
+    const fs::path dir = shader_dir();
     course.vertex_shader = std::string(kEsHeader) + "\n" + flattened(dir / "fullscreen.vert.glsl", "fullscreen.vert.glsl")["text"].get<std::string>();
     for (const auto& e : exercises) {
         WebExercise w;
@@ -139,7 +140,7 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises) {
     // what its preview is compared with `whitted render` on.
     course.scene_index = json::array();
     for (const char* name : {"seed", "nested", "courtyard"}) {
-        const fs::path file = gl::data_file(fs::path("scenes") / (std::string(name) + ".json"));
+        const fs::path file = data_file(fs::path("scenes") / (std::string(name) + ".json"));
         std::error_code ec;
         if (!fs::is_regular_file(file, ec)) continue;
         const Scene scene = load_scene(file);

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "core/camera.hpp"
+#include "core/data_files.hpp"
 #include "gl/shader_source.hpp"
 #include "panel_text.hpp"
 
@@ -57,7 +58,7 @@ std::vector<OverlaySegment> project_tree(const reference::RayTree& tree, const S
 }
 
 RayOverlay::RayOverlay() {
-    const auto dir = gl::shader_dir();
+    const auto dir = shader_dir();
     program_ = std::make_unique<gl::Program>(gl::assemble_shader(dir / "overlay.vert.glsl", ""),
                                              gl::assemble_shader(dir / "overlay.frag.glsl", ""));
     glGenVertexArrays(1, &vao_);
