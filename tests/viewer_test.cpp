@@ -118,7 +118,7 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
     TempDir dir;
     for (const char* scene : {"seed", "courtyard"}) {
         const auto shot = dir / (std::string(scene) + "-view.png"), headless = dir / (std::string(scene) + "-render.png");
-        Outcome o = run(std::string("view scenes/") + scene + ".json --frames 1 --screenshot " + shot.string());
+        Outcome o = run(std::string("view scenes/") + scene + ".json --passes 1 --screenshot " + shot.string());
         ASSERT_EQ(o.status, 0) << o.out;
         Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/" + scene + ".json -o " + headless.string() + " 2>&1").c_str(), "r"));
         ASSERT_EQ(r.status, 0) << r.out;
@@ -149,7 +149,7 @@ TEST(Viewer, RefinementConvergesToTheRenderOfAFinerGrid) {
     for (int aa : {1, 2}) {
         const std::string grid = size + " --aa " + std::to_string(aa);
         const auto shot = dir / ("refined-aa" + std::to_string(aa) + ".exr");
-        Outcome o = run("view scenes/seed.json" + grid + " --frames 64 --screenshot " + shot.string());
+        Outcome o = run("view scenes/seed.json" + grid + " --passes 64 --screenshot " + shot.string());
         ASSERT_EQ(o.status, 0) << o.out;
         const Image first = render(grid, dir / ("aa" + std::to_string(aa) + ".exr")), refined = read_image(shot);
         const double before = mean_error(first, fine), after = mean_error(refined, fine);
