@@ -61,11 +61,11 @@ std::filesystem::path check_output_target(const std::filesystem::path& target, s
 // file is in the way, EnvironmentError when it cannot be created.
 void ensure_output_directory(const std::filesystem::path& dir, std::string_view flag);
 
-// Writes a whole text file through an OutputFile.
 // Writes every byte to `fd` (short writes and EINTR go on): 0, or the errno
 // that stopped it.
 int write_all(int fd, std::string_view bytes);
 
+// Writes a whole text file through an OutputFile.
 void write_text_file(const std::filesystem::path& target, std::string_view bytes, std::string_view what);
 
 }  // namespace whitted
