@@ -62,6 +62,7 @@ whitted_warnings(whitted_gl)
 
 # The CPU reference tracer: the spec's model in double precision, no GL.
 add_library(whitted_reference STATIC
+  reference/optics.cpp
   reference/reference_tracer.cpp
   reference/ray_tree.cpp)
 target_link_libraries(whitted_reference PUBLIC whitted_core Threads::Threads)

@@ -1,7 +1,5 @@
 #include "ray_tree.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,23 +15,9 @@ namespace {
 
 using glm::dvec3;
 
-// The same small helpers as reference_tracer.cpp (kept private there).
-bool any_positive(const dvec3& c) { return c.x > 0.0 || c.y > 0.0 || c.z > 0.0; }
-double max3(const dvec3& c) { return std::max({c.x, c.y, c.z}); }
-double phong_specular(double r_dot_v, double shininess) {
-    return shininess == 0.0 ? 1.0 : std::pow(std::max(r_dot_v, 0.0), shininess);
-}
-
-// What the transmitted ray of a hit is, computed as Tracer::trace does.
-struct Transmission {
-    double eta_i = 1.0, eta_t = 1.0;
-    bool tir = false;
-    dvec3 T{0.0};       // the refracted direction (when !tir)
-    dvec3 origin{0.0};  // its start, off the surface on the side T leaves to
-};
-
 constexpr std::size_t kMaxTreeRays = 1'000'000;
 
+// Tracer::trace, recording each ray it traces and each it leaves out.
 class Explainer {
 public:
     Explainer(const Scene& scene, RayTree& tree) : scene_(scene), tracer_(scene), tree_(tree) {}
@@ -64,7 +48,7 @@ public:
         const Material& m = scene_.materials[static_cast<std::size_t>(hit->material)];
         const bool entering = glm::dot(d, hit->normal) < 0.0;
         const dvec3 N = entering ? hit->normal : -hit->normal;
-        const Transmission tr = transmission(*hit, N, d, mu, m);
+        const Transmission tr = transmission(*hit, d, mu, m, scene_.trace);
         {
             RayNode& n = node(id);
             identify_surface(ray, *hit, n);
@@ -77,53 +61,41 @@ public:
             n.entering = entering;
             n.eta_i = tr.eta_i;
             n.eta_t = tr.eta_t;
-            n.direct = direct_light(*hit, N, d, m, n);
+            n.ambient = m.ka * scene_.ambient;
+            RayStats stats;
+            n.direct = direct_light(tracer_, *hit, N, d, m, stats, &n.lights);
+            for (LightTerm& lt : n.lights)
+                if (lt.shadow_ray) lt.surfaces_crossed = tracer_.surfaces_crossed(lt.shadow_from, lt.shadow_to);
             n.contribution = weight * n.direct;
         }
         dvec3 color = node(id).direct;
-        const dvec3 R = d - 2.0 * glm::dot(d, N) * N;
-        const dvec3 R_origin = offset_point(hit->position, N, hit->scale);
+        const Ray R = reflected_ray(*hit, N, d);
+        // T, or R in its place when it is totally reflected (in the same medium).
+        const RayKind t_kind = tr.tir ? RayKind::Tir : RayKind::Transmitted;
+        const Ray& T = tr.tir ? R : tr.ray;
+        const double t_mu = tr.tir ? mu : tr.eta_t;
 
         if (depth >= scene_.trace.max_depth) {
-            if (any_positive(m.kt))
-                skip(tr.tir ? RayKind::Tir : RayKind::Transmitted, tr.tir ? R_origin : tr.origin, tr.tir ? R : tr.T,
-                     m.kt, weight, depth + 1, tr.tir ? mu : tr.eta_t, "max_depth", id);
-            if (any_positive(m.kr)) skip(RayKind::Reflected, R_origin, R, m.kr, weight, depth + 1, mu, "max_depth", id);
+            if (any_positive(m.kt)) skip(t_kind, T, m.kt, weight, depth + 1, t_mu, "max_depth", id);
+            if (any_positive(m.kr)) skip(RayKind::Reflected, R, m.kr, weight, depth + 1, mu, "max_depth", id);
             node(id).radiance = color;
             return id;
         }
-
-        // From here on, Tracer::trace step by step.
-        const double min_weight = scene_.trace.min_weight;
-        auto worth_tracing = [&](const dvec3& k) { return any_positive(k) && max3(weight * k) >= min_weight; };
-        dvec3 reflect_k(0.0);
-        bool reflect = false, reflect_kr = false, merged_tir = false;
-        if (worth_tracing(m.kr)) {
-            reflect_k = m.kr;
-            reflect = reflect_kr = true;
+        const Secondaries next = secondaries(m, weight, scene_.trace, tr.tir);
+        if (next.transmitted) {
+            const int child = trace(tr.ray, m.kt, weight * m.kt, depth + 1, tr.eta_t, RayKind::Transmitted, id);
+            color += m.kt * node(child).radiance;
+        } else if (next.tir_dropped) {
+            skip(RayKind::Tir, R, m.kt, weight, depth + 1, mu, "course model drops TIR", id);
+        } else if (!next.tir_merged && any_positive(m.kt)) {
+            skip(t_kind, T, m.kt, weight, depth + 1, t_mu, "min_weight", id);
         }
-        if (worth_tracing(m.kt)) {
-            if (!tr.tir) {
-                const int child = trace(Ray{tr.origin, tr.T}, m.kt, weight * m.kt, depth + 1, tr.eta_t,
-                                        RayKind::Transmitted, id);
-                color += m.kt * node(child).radiance;
-            } else if (!scene_.trace.course_drops_tir()) {
-                reflect_k += m.kt;
-                reflect = merged_tir = true;
-            } else {
-                skip(RayKind::Tir, R_origin, R, m.kt, weight, depth + 1, mu, "course model drops TIR", id);
-            }
-        } else if (any_positive(m.kt)) {
-            skip(tr.tir ? RayKind::Tir : RayKind::Transmitted, tr.tir ? R_origin : tr.origin, tr.tir ? R : tr.T, m.kt,
-                 weight, depth + 1, tr.tir ? mu : tr.eta_t, "min_weight", id);
+        if (next.reflected()) {
+            const RayKind k = !next.tir_merged ? RayKind::Reflected : next.reflected_kr ? RayKind::ReflectedAndTir : RayKind::Tir;
+            const int child = trace(R, next.reflect_k, weight * next.reflect_k, depth + 1, mu, k, id);
+            color += next.reflect_k * node(child).radiance;
         }
-        if (reflect) {
-            const RayKind k = !merged_tir ? RayKind::Reflected : reflect_kr ? RayKind::ReflectedAndTir : RayKind::Tir;
-            const int child = trace(Ray{R_origin, R}, reflect_k, weight * reflect_k, depth + 1, mu, k, id);
-            color += reflect_k * node(child).radiance;
-        }
-        if (!reflect_kr && any_positive(m.kr))
-            skip(RayKind::Reflected, R_origin, R, m.kr, weight, depth + 1, mu, "min_weight", id);
+        if (!next.reflected_kr && any_positive(m.kr)) skip(RayKind::Reflected, R, m.kr, weight, depth + 1, mu, "min_weight", id);
         node(id).radiance = color;
         return id;
     }
@@ -144,49 +116,20 @@ private:
         return id;
     }
 
-    void skip(RayKind kind, const dvec3& origin, const dvec3& dir, const dvec3& k, const dvec3& parent_weight, int depth,
-              double mu, const char* reason, int parent) {
+    void skip(RayKind kind, const Ray& ray, const dvec3& k, const dvec3& parent_weight, int depth, double mu,
+              const char* reason, int parent) {
         RayNode n;
         n.parent = parent;
         n.kind = kind;
         n.depth = depth;
-        n.origin = origin;
-        n.direction = dir;
+        n.origin = ray.origin;
+        n.direction = ray.dir;
         n.coefficient = k;
         n.weight = parent_weight * k;
         n.mu = mu;
         n.skipped = true;
         n.skip_reason = reason;
         add(std::move(n));
-    }
-
-    Transmission transmission(const Hit& hit, const dvec3& N, const dvec3& d, double mu, const Material& m) const {
-        Transmission tr;
-        dvec3 Nt;
-        if (scene_.trace.course_index()) {
-            const bool into = mu == 1.0;
-            tr.eta_i = mu;
-            tr.eta_t = into ? m.ior : 1.0;
-            Nt = into ? hit.normal : -hit.normal;
-        } else {
-            const bool entering = glm::dot(d, hit.normal) < 0.0;
-            tr.eta_i = entering ? hit.ior_outside : hit.ior_inside;
-            tr.eta_t = entering ? hit.ior_inside : hit.ior_outside;
-            Nt = N;
-        }
-        const double eta = tr.eta_i / tr.eta_t;
-        const double cos_i = glm::dot(Nt, d);
-        const double k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
-        tr.tir = k < 0.0;
-        if (!tr.tir) {
-            dvec3 T = eta * d - (eta * cos_i + std::sqrt(k)) * Nt;
-            const double len = glm::length(T);
-            T = len > 0.0 ? T / len : d;
-            const dvec3 side = glm::dot(T, hit.normal) >= 0.0 ? hit.normal : -hit.normal;
-            tr.T = T;
-            tr.origin = offset_point(hit.position, side, hit.scale);
-        }
-        return tr;
     }
 
     // Which surface closest_hit found: the first one (in its order) whose
@@ -211,87 +154,8 @@ private:
         }
         if (scene_.checkerboard) {
             n.hit = HitKind::Checkerboard;
-            const Checkerboard& c = *scene_.checkerboard;
-            const double cells = std::floor(hit.position.x / c.size) + std::floor(hit.position.z / c.size);
-            n.cell = std::fmod(std::abs(cells), 2.0) < 0.5 ? 0 : 1;
+            n.cell = checker_cell(*scene_.checkerboard, hit.position);
         }
-    }
-
-    // Surfaces strictly between `from` and `light` (what shadow_factor
-    // multiplies kt for), all of them, without its early exits.
-    int surfaces_crossed(const dvec3& from, const dvec3& light) const {
-        const dvec3 to_light = light - from;
-        const double dist = glm::length(to_light);
-        if (!(dist > 0.0)) return 0;
-        const Ray ray{from, to_light / dist};
-        auto crossings = [&](const dvec3& center, double radius) {
-            auto roots = sphere_roots(ray, center, radius);
-            if (!roots) return 0;
-            return int(roots->t_near > 0.0 && roots->t_near < dist) + int(roots->t_far > 0.0 && roots->t_far < dist);
-        };
-        int n = 0;
-        for (const Sphere& sp : scene_.spheres) {
-            n += crossings(sp.center, sp.radius);
-            if (sp.hollow()) n += crossings(sp.center, sp.inner_radius());
-        }
-        if (scene_.checkerboard) {
-            const Checkerboard& c = *scene_.checkerboard;
-            if (ray.dir.y != 0.0 && (c.height - ray.origin.y) * ray.dir.y > 0.0) {
-                const double t = (c.height - ray.origin.y) / ray.dir.y;
-                if (t > 0.0 && t < dist) {
-                    const dvec3 p = ray.origin + t * ray.dir;
-                    if (!c.extent || (std::abs(p.x) <= *c.extent && std::abs(p.z) <= *c.extent)) ++n;
-                }
-            }
-        }
-        return n;
-    }
-
-    // I_D as Tracer::direct_light computes it, light by light.
-    dvec3 direct_light(const Hit& hit, const dvec3& N, const dvec3& d, const Material& m, RayNode& n) const {
-        dvec3 color = m.ka * scene_.ambient;
-        n.ambient = color;
-        const dvec3 V = -d;
-        for (std::size_t l = 0; l < scene_.lights.size(); ++l) {
-            const Light& light = scene_.lights[l];
-            LightTerm lt;
-            lt.light = static_cast<int>(l);
-            const dvec3 to_light = light.position - hit.position;
-            const double dist = glm::length(to_light);
-            lt.distance = dist;
-            if (!(dist > 0.0)) {
-                lt.on_point = true;
-                n.lights.push_back(lt);
-                continue;
-            }
-            const dvec3 L = to_light / dist;
-            const double n_dot_l = glm::dot(N, L);
-            lt.L = L;
-            lt.n_dot_l = n_dot_l;
-            if (n_dot_l <= 0.0) {
-                lt.behind = true;
-                n.lights.push_back(lt);
-                continue;
-            }
-            lt.shadow_ray = true;
-            lt.shadow_from = offset_point(hit.position, N, hit.scale);
-            lt.shadow_to = light.position;
-            const dvec3 S = tracer_.shadow_factor(lt.shadow_from, light.position);
-            lt.S = S;
-            lt.surfaces_crossed = surfaces_crossed(lt.shadow_from, light.position);
-            const dvec3 R_L = 2.0 * n_dot_l * N - L;
-            lt.r_dot_v = glm::dot(R_L, V);
-            if (any_positive(S)) {
-                const double spec = phong_specular(lt.r_dot_v, m.shininess);
-                const dvec3 term = m.kd * n_dot_l + m.ks * spec;
-                lt.term = S * light.color * term;
-                lt.diffuse = S * light.color * (m.kd * n_dot_l);
-                lt.specular = S * light.color * (m.ks * spec);
-                color += S * light.color * term;
-            }
-            n.lights.push_back(lt);
-        }
-        return color;
     }
 
     const Scene& scene_;

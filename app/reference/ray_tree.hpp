@@ -1,9 +1,8 @@
 // The ray tree of one pixel sample, node by node: the data of the ray
 // inspector and of `whitted explain` (the course's "Raig 1..7" story of a
-// single pixel). It is traced with exactly the reference's model
-// (reference_tracer.hpp, docs/model.md), from the
-// Tracer's public pieces, so that the pixel total it reports is the colour
-// the reference computes for that sample.
+// single pixel). It is traced with the reference's own optics (optics.hpp)
+// and geometry (reference_tracer.hpp), so that the pixel total it reports is
+// the colour the reference computes for that sample.
 #pragma once
 
 #include <string>
@@ -12,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/scene.hpp"
+#include "optics.hpp"
 
 namespace whitted::reference {
 
@@ -25,27 +25,6 @@ enum class RayKind {
 const char* to_string(RayKind kind);
 
 enum class HitKind { Nothing, Sphere, Checkerboard };
-
-// One light's share of I_D at a hit point.
-struct LightTerm {
-    int light = 0;              // index into Scene::lights
-    glm::dvec3 L{0.0};          // unit, from the hit point towards the light
-    double distance = 0.0;      // |light - P|
-    double n_dot_l = 0.0;       // N.L (N faces the ray)
-    double r_dot_v = 0.0;       // R_L.V (only where N.L > 0)
-    // Why the light adds nothing without a shadow ray: it sits on the point,
-    // or it is behind the surface (N.L <= 0).
-    bool on_point = false;
-    bool behind = false;
-    bool shadow_ray = false;          // a shadow ray was cast (N.L > 0)
-    glm::dvec3 shadow_from{0.0};      // its segment: the offset hit point ...
-    glm::dvec3 shadow_to{0.0};        // ... to the light
-    glm::dvec3 S{1.0};                // S_l: the product of kt of the surfaces crossed (course: 0.2 if any)
-    int surfaces_crossed = 0;         // surfaces strictly between the point and the light
-    glm::dvec3 diffuse{0.0};          // S_l I_l kd max(0, N.L)
-    glm::dvec3 specular{0.0};         // S_l I_l ks max(0, R_L.V)^shininess
-    glm::dvec3 term{0.0};             // what the light adds to I_D (diffuse + specular, as the reference sums it)
-};
 
 // One ray of the tree. Skipped rays (not traced because of max_depth,
 // min_weight or the course model's dropped TIR) are nodes too, with

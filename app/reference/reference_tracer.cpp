@@ -11,18 +11,24 @@
 
 #include <glm/geometric.hpp>
 
+#include "optics.hpp"
+
 namespace whitted::reference {
 namespace {
 
 using glm::dvec3;
 
-bool any_positive(const dvec3& c) { return c.x > 0.0 || c.y > 0.0 || c.z > 0.0; }
-double max3(const dvec3& c) { return std::max({c.x, c.y, c.z}); }
 double max_abs(const dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
-// max(0, x)^shininess with x^0 = 1 (std::pow(0, 0) is 1 too, but say so).
-double phong_specular(double r_dot_v, double shininess) {
-    return shininess == 0.0 ? 1.0 : std::pow(std::max(r_dot_v, 0.0), shininess);
+// How many of a sphere's surfaces (two for a shell) lie strictly inside the
+// segment of length dist along the ray.
+int crossings(const Ray& ray, double dist, const Sphere& sphere) {
+    auto count = [&](double radius) {
+        auto roots = sphere_roots(ray, sphere.center, radius);
+        if (!roots) return 0;
+        return int(roots->t_near > 0.0 && roots->t_near < dist) + int(roots->t_far > 0.0 && roots->t_far < dist);
+    };
+    return count(sphere.radius) + (sphere.hollow() ? count(sphere.inner_radius()) : 0);
 }
 
 }  // namespace
@@ -82,10 +88,7 @@ glm::dvec3 panorama_lookup(const Panorama& pano, const dvec3& d) {
 Tracer::Tracer(const Scene& scene) : scene_(scene), basis_(camera_basis(scene.camera, scene.width, scene.height)) {}
 
 int Tracer::checker_material(const dvec3& p) const {
-    const Checkerboard& c = *scene_.checkerboard;
-    const double cells = std::floor(p.x / c.size) + std::floor(p.z / c.size);
-    const bool even = std::fmod(std::abs(cells), 2.0) < 0.5;  // exact for integers below 2^53
-    return even ? c.materials[0] : c.materials[1];
+    return scene_.checkerboard->materials[checker_cell(*scene_.checkerboard, p)];
 }
 
 bool Tracer::hit_checker(const Ray& ray, double t_max, double& t, dvec3& p) const {
@@ -141,14 +144,8 @@ dvec3 Tracer::shadow_factor(const dvec3& from, const dvec3& light) const {
     const Ray ray{from, to_light / dist};
     const bool course = scene_.trace.course_shadow();
     dvec3 s(1.0);
-    auto crossings = [&](const glm::dvec3& center, double radius) {
-        auto roots = sphere_roots(ray, center, radius);
-        if (!roots) return 0;
-        return int(roots->t_near > 0.0 && roots->t_near < dist) + int(roots->t_far > 0.0 && roots->t_far < dist);
-    };
     for (const Sphere& sp : scene_.spheres) {
-        int n = crossings(sp.center, sp.radius);
-        if (sp.hollow()) n += crossings(sp.center, sp.inner_radius());
+        const int n = crossings(ray, dist, sp);
         if (n == 0) continue;
         if (course) return dvec3(0.2);  // the slides: a shadowed light keeps 0.2 of its term
         const dvec3 kt = scene_.materials[static_cast<std::size_t>(sp.material)].kt;
@@ -164,28 +161,20 @@ dvec3 Tracer::shadow_factor(const dvec3& from, const dvec3& light) const {
     return s;
 }
 
-dvec3 Tracer::environment(const dvec3& dir) const {
-    return scene_.panorama ? panorama_lookup(*scene_.panorama, dir) : scene_.background;
+int Tracer::surfaces_crossed(const dvec3& from, const dvec3& light) const {
+    const dvec3 to_light = light - from;
+    const double dist = glm::length(to_light);
+    if (!(dist > 0.0)) return 0;
+    const Ray ray{from, to_light / dist};
+    int n = 0;
+    for (const Sphere& sp : scene_.spheres) n += crossings(ray, dist, sp);
+    double t;
+    dvec3 p;
+    return n + int(hit_checker(ray, dist, t, p));
 }
 
-dvec3 Tracer::direct_light(const Hit& hit, const dvec3& N, const dvec3& d, const Material& m, RayStats& stats) const {
-    dvec3 color = m.ka * scene_.ambient;
-    const dvec3 V = -d;
-    for (const Light& light : scene_.lights) {
-        const dvec3 to_light = light.position - hit.position;
-        const double dist = glm::length(to_light);
-        if (!(dist > 0.0)) continue;  // the light sits on the hit point: no direction to it
-        const dvec3 L = to_light / dist;
-        const double n_dot_l = glm::dot(N, L);
-        if (n_dot_l <= 0.0) continue;  // behind the surface: both terms are 0, no shadow ray needed
-        ++stats.shadow;
-        const dvec3 S = shadow_factor(offset_point(hit.position, N, hit.scale), light.position);
-        if (!any_positive(S)) continue;
-        const dvec3 R_L = 2.0 * n_dot_l * N - L;
-        const dvec3 term = m.kd * n_dot_l + m.ks * phong_specular(glm::dot(R_L, V), m.shininess);
-        color += S * light.color * term;
-    }
-    return color;
+dvec3 Tracer::environment(const dvec3& dir) const {
+    return scene_.panorama ? panorama_lookup(*scene_.panorama, dir) : scene_.background;
 }
 
 dvec3 Tracer::trace(const Ray& ray, RayStats& stats) const {
@@ -202,58 +191,21 @@ dvec3 Tracer::trace(const Ray& ray, const dvec3& weight, int depth, double mu, R
     const std::optional<Hit> hit = closest_hit(ray);
     if (!hit) return environment(d);
     const Material& m = scene_.materials[static_cast<std::size_t>(hit->material)];
-    const bool entering = glm::dot(d, hit->normal) < 0.0;
-    const dvec3 N = entering ? hit->normal : -hit->normal;  // faces the ray
-    dvec3 color = direct_light(*hit, N, d, m, stats);
+    const dvec3 N = glm::dot(d, hit->normal) < 0.0 ? hit->normal : -hit->normal;  // faces the ray
+    dvec3 color = direct_light(*this, *hit, N, d, m, stats);
     if (depth >= scene_.trace.max_depth) return color;
 
-    const double min_weight = scene_.trace.min_weight;
-    auto worth_tracing = [&](const dvec3& k) { return any_positive(k) && max3(weight * k) >= min_weight; };
-
-    // The ray along R carries kr, plus kt when the transmission is totally reflected.
-    dvec3 reflect_k(0.0);
-    bool reflect = false;
-    if (worth_tracing(m.kr)) {
-        reflect_k = m.kr;
-        reflect = true;
+    // Only a material that transmits needs T (or learns that it is totally reflected).
+    const Transmission tr = any_positive(m.kt) ? transmission(*hit, d, mu, m, scene_.trace) : Transmission{};
+    const Secondaries next = secondaries(m, weight, scene_.trace, tr.tir);
+    if (next.transmitted) {
+        ++stats.transmitted;
+        color += m.kt * trace(tr.ray, weight * m.kt, depth + 1, tr.eta_t, stats);
     }
-    if (worth_tracing(m.kt)) {
-        double eta_i, eta_t;
-        dvec3 Nt;
-        if (scene_.trace.course_index()) {
-            // The slides' toggle: from air into the material, from anything
-            // else back to air with the normal flipped, whatever side was hit.
-            const bool into = mu == 1.0;
-            eta_i = mu;
-            eta_t = into ? m.ior : 1.0;
-            Nt = into ? hit->normal : -hit->normal;
-        } else {
-            eta_i = entering ? hit->ior_outside : hit->ior_inside;
-            eta_t = entering ? hit->ior_inside : hit->ior_outside;
-            Nt = N;
-        }
-        const double eta = eta_i / eta_t;
-        const double cos_i = glm::dot(Nt, d);
-        const double k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
-        if (k >= 0.0) {
-            dvec3 T = eta * d - (eta * cos_i + std::sqrt(k)) * Nt;
-            const double len = glm::length(T);
-            T = len > 0.0 ? T / len : d;
-            const dvec3 side = glm::dot(T, hit->normal) >= 0.0 ? hit->normal : -hit->normal;  // leave where T goes
-            ++stats.transmitted;
-            color += m.kt * trace(Ray{offset_point(hit->position, side, hit->scale), T}, weight * m.kt, depth + 1, eta_t, stats);
-        } else if (!scene_.trace.course_drops_tir()) {
-            // Total internal reflection: the transmitted ray is the reflected
-            // ray, in the same medium; trace it once with both weights.
-            ++stats.tir;
-            reflect_k += m.kt;
-            reflect = true;
-        }  // the course model drops it
-    }
-    if (reflect) {
-        const dvec3 R = d - 2.0 * glm::dot(d, N) * N;
+    if (next.tir_merged) ++stats.tir;
+    if (next.reflected()) {
         ++stats.reflected;
-        color += reflect_k * trace(Ray{offset_point(hit->position, N, hit->scale), R}, weight * reflect_k, depth + 1, mu, stats);
+        color += next.reflect_k * trace(reflected_ray(*hit, N, d), weight * next.reflect_k, depth + 1, mu, stats);
     }
     return color;
 }

@@ -54,6 +54,7 @@ struct RayStats {
 class Tracer {
 public:
     explicit Tracer(const Scene& scene);
+    const Scene& scene() const { return scene_; }
 
     // The colour seen along a primary ray (depth 0, in air, weight 1).
     glm::dvec3 trace(const Ray& ray, RayStats& stats) const;
@@ -63,6 +64,9 @@ public:
 
     // S_l of the spec for the straight segment from `from` to `light`.
     glm::dvec3 shadow_factor(const glm::dvec3& from, const glm::dvec3& light) const;
+    // The surfaces strictly inside that segment, all of them (shadow_factor
+    // stops at the first opaque one).
+    int surfaces_crossed(const glm::dvec3& from, const glm::dvec3& light) const;
 
     // What a ray that hits nothing sees: the panorama, else the background.
     glm::dvec3 environment(const glm::dvec3& dir) const;
@@ -77,8 +81,6 @@ public:
 
 private:
     glm::dvec3 trace(const Ray& ray, const glm::dvec3& weight, int depth, double mu, RayStats& stats) const;
-    glm::dvec3 direct_light(const Hit& hit, const glm::dvec3& N, const glm::dvec3& d, const Material& m,
-                            RayStats& stats) const;
     int checker_material(const glm::dvec3& p) const;
     bool hit_checker(const Ray& ray, double t_max, double& t, glm::dvec3& p) const;
 
