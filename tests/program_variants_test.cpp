@@ -239,7 +239,7 @@ TEST(DepthZeroCells, KeepTheCallersScissor) {
 
 TEST(SceneConstants, DoNotFollowTheCameraButDoFollowTheMaterials) {
     Scene s = scene_file("seed", 64, 48);
-    const gl::ProgramFeatures f = gl::features_for(s, true);
+    const gl::ProgramFeatures f = gl::features_for(s);
     const std::string text = gl::scene_constants_glsl(s, f);
     s.camera.position += glm::dvec3(0.5, 0.25, -1.0);
     s.lights[0].position += glm::dvec3(1.0, 0.0, 0.0);
@@ -255,7 +255,7 @@ TEST(SceneConstants, DoNotFollowTheCameraButDoFollowTheMaterials) {
 // as it is (no new program), a change of structure does not.
 TEST(SceneConstants, LiveMaterialsDoNotFollowTheSlidersButDoFollowTheStructure) {
     Scene s = scene_file("seed", 64, 48);
-    auto features = [](const Scene& scene) { return gl::features_for(scene, true, false, {}, gl::BvhMode::Auto, true, true); };
+    auto features = [](const Scene& scene) { return gl::features_for(scene, {.live_materials = true}); };
     const gl::ProgramFeatures f = features(s);
     EXPECT_TRUE(f.live_materials);
     EXPECT_FALSE(f.scene_constants.empty());
@@ -276,10 +276,10 @@ TEST(SceneConstants, LiveMaterialsDoNotFollowTheSlidersButDoFollowTheStructure) 
 
 TEST(SceneConstants, OnlyForSmallSpecialisedPrograms) {
     const Scene s = scene_file("seed", 64, 48);
-    EXPECT_TRUE(gl::features_for(s, true).copy_scene);
-    EXPECT_FALSE(gl::features_for(s, false).copy_scene) << "the generic program's 64 spheres would cost more than they save";
-    EXPECT_TRUE(gl::features_for(s, true, false, {}, gl::BvhMode::Auto, false).scene_constants.empty());
-    const std::string defines = gl::features_for(s, true).defines();
+    EXPECT_TRUE(gl::features_for(s).copy_scene);
+    EXPECT_FALSE(gl::features_for(s, {.specialize = false}).copy_scene) << "the generic program's 64 spheres would cost more than they save";
+    EXPECT_TRUE(gl::features_for(s, {.bake_scene = false}).scene_constants.empty());
+    const std::string defines = gl::features_for(s).defines();
     EXPECT_NE(defines.find("#define COPY_SCENE 1"), std::string::npos) << defines;
     EXPECT_NE(defines.find("#define SCENE_CONSTANTS Scene("), std::string::npos) << defines;
     EXPECT_NE(defines.find("#define SINGLE_SAMPLE 1"), std::string::npos) << defines;
@@ -290,18 +290,18 @@ TEST(SceneConstants, OnlyForSmallSpecialisedPrograms) {
 // scene, with the program that keeps all three).
 TEST(GreyWeights, OnlyWhenEveryKrAndKtIsGreyAndBaked) {
     Scene s = scene_file("seed", 64, 48);
-    EXPECT_TRUE(gl::features_for(s, true).grey_weights);
-    EXPECT_NE(gl::features_for(s, true).defines().find("#define GREY_WEIGHTS 1"), std::string::npos);
-    EXPECT_FALSE(gl::features_for(s, false).grey_weights) << "the generic program";
-    EXPECT_FALSE(gl::features_for(s, true, false, {}, gl::BvhMode::Auto, false).grey_weights)
+    EXPECT_TRUE(gl::features_for(s).grey_weights);
+    EXPECT_NE(gl::features_for(s).defines().find("#define GREY_WEIGHTS 1"), std::string::npos);
+    EXPECT_FALSE(gl::features_for(s, {.specialize = false}).grey_weights) << "the generic program";
+    EXPECT_FALSE(gl::features_for(s, {.bake_scene = false}).grey_weights)
         << "the viewer edits materials without a new program";
     Scene tinted = s;
     tinted.materials.back().kt.y = 0.5;  // a board material, with kt (0, 0.5, 0)
-    EXPECT_FALSE(gl::features_for(tinted, true).grey_weights);
+    EXPECT_FALSE(gl::features_for(tinted).grey_weights);
     tinted = s;
     tinted.materials.front().kr.z = 0.25;
-    EXPECT_FALSE(gl::features_for(tinted, true).grey_weights);
-    EXPECT_NE(gl::features_for(tinted, true).defines().find("#define GREY_WEIGHTS 0"), std::string::npos);
+    EXPECT_FALSE(gl::features_for(tinted).grey_weights);
+    EXPECT_NE(gl::features_for(tinted).defines().find("#define GREY_WEIGHTS 0"), std::string::npos);
 }
 
 // The viewer draws one jittered sample at a time in a scene of any aa: the
@@ -327,7 +327,7 @@ TEST(SingleSample, EachDrawGetsTheProgramForItsSamples) {
 TEST(SceneLayout, EveryMemberSitsWhereTheGlPutsIt) {
     gl_context();
     const Scene s = scene_file("seed", 32, 24);
-    const gl::ProgramFeatures f = gl::features_for(s, /*specialize=*/false);
+    const gl::ProgramFeatures f = gl::features_for(s, {.specialize = false});
     gl::PassOptions options;
     options.specialize = false;
     const auto program = gl::build_program(f, options);

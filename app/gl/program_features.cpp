@@ -57,22 +57,24 @@ ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive
 
 }  // namespace
 
-ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive, const Toggles& toggles, BvhMode bvh,
-                             bool bake_scene, bool live_materials) {
-    ProgramFeatures f = all_features_for(scene, specialize, naive);
+ProgramFeatures features_for(const Scene& scene, const ProgramOptions& options) {
+    ProgramFeatures f = all_features_for(scene, options.specialize, options.naive);
+    f.count_rays = options.count_rays;
     const int n = f.num_spheres;
+    const BvhMode bvh = options.bvh;
     f.bvh = n > 0 && (bvh == BvhMode::On || (bvh == BvhMode::Auto && n >= kBvhMinSpheres));
     if (f.bvh) f.sphere_capacity = 1;  // the block keeps one unused entry: GLSL has no empty arrays
     f.copy_scene = f.specialized && f.sphere_capacity <= kCopyMaxSpheres && f.light_capacity <= kCopyMaxLights &&
                    f.material_capacity <= kCopyMaxMaterials;
-    if (f.copy_scene && bake_scene) {
-        f.live_materials = live_materials;
+    if (f.copy_scene && options.bake_scene) {
+        f.live_materials = options.live_materials;
         f.scene_constants = scene_constants_glsl(scene, f);
         auto grey = [](const Color& c) { return c.x == c.y && c.y == c.z; };
         f.grey_weights = std::all_of(scene.materials.begin(), scene.materials.end(),
                                      [&](const Material& m) { return grey(m.kr) && grey(m.kt); });
     }
     f = with_samples(f, scene.trace.aa);
+    const Toggles& toggles = options.toggles;
     f.shadows = toggles.shadows;
     f.reflection = f.reflection && toggles.reflection;
     f.transmission = f.transmission && toggles.refraction;

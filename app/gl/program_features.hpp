@@ -52,11 +52,22 @@ struct ProgramFeatures {
     bool operator==(const ProgramFeatures&) const = default;
 };
 
-// specialize = false gives the generic program: every feature compiled in,
-// counts read from the uniform block, arrays of a fixed capacity.
+// How a program is made beyond what the scene says, each choice named:
+// features_for(scene, {.specialize = false, .bvh = BvhMode::Off}).
+struct ProgramOptions {
+    // false: the generic program: every feature compiled in, counts read
+    // from the uniform block, arrays of a fixed capacity.
+    bool specialize = true;
+    bool naive = false;           // textbook numerics (ProgramFeatures::naive)
+    Toggles toggles{};            // the viewer's switches
+    bool count_rays = false;      // ray statistics (needs OpenGL 4.3)
+    BvhMode bvh = BvhMode::Auto;  // the sphere hierarchy (sphere_bvh.hpp)
+    bool bake_scene = true;       // what does not move with the camera compiled in (ProgramFeatures::scene_constants)
+    bool live_materials = false;  // of that, only the structure: the materials stay editable (ProgramFeatures::live_materials)
+};
+
 // The program is made for the scene's aa; with_samples() gives the one for another.
-ProgramFeatures features_for(const Scene& scene, bool specialize, bool naive = false, const Toggles& toggles = {},
-                             BvhMode bvh = BvhMode::Auto, bool bake_scene = true, bool live_materials = false);
+ProgramFeatures features_for(const Scene& scene, const ProgramOptions& options = {});
 
 // The same program for aa x aa samples a pixel (the viewer draws one jittered sample at a time).
 ProgramFeatures with_samples(ProgramFeatures features, int aa);

@@ -42,9 +42,7 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
 RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
     : scene_(scene),
       options_(options),
-      features_(features_for(scene, options.specialize, options.naive, options.toggles, options.bvh, options.bake_scene,
-                            options.live_materials)) {
-    features_.count_rays = options.count_rays;
+      features_(features_for(scene, options)) {
     if (options.count_rays) {
         GLint major = 0, minor = 0;
         glGetIntegerv(GL_MAJOR_VERSION, &major);
@@ -106,9 +104,9 @@ void RenderPass::locate_uniforms() {
 }
 
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
-    ProgramFeatures f = features_for(scene, options_.specialize, options_.naive, toggles, options_.bvh, options_.bake_scene,
-                                     options_.live_materials);
-    f.count_rays = options_.count_rays;
+    ProgramOptions switched = options_;
+    switched.toggles = toggles;
+    const ProgramFeatures f = features_for(scene, switched);
     Program& program = program_for(f);  // may throw: nothing has changed yet
     const bool new_panorama = (scene.panorama.has_value() != scene_.panorama.has_value()) ||
                               (scene.panorama && scene.panorama->path != scene_.panorama->path);

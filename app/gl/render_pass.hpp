@@ -17,14 +17,8 @@
 
 namespace whitted::gl {
 
-struct PassOptions {
-    bool specialize = true;
-    bool naive = false;  // textbook numerics (see ProgramFeatures::naive)
-    Toggles toggles;     // the viewer's switches
-    bool count_rays = false;  // ray statistics (needs OpenGL 4.3)
-    BvhMode bvh = BvhMode::Auto;  // the sphere hierarchy (sphere_bvh.hpp)
-    bool bake_scene = true;       // what does not move with the camera compiled in (ProgramFeatures::scene_constants)
-    bool live_materials = false;  // of that, only the structure: the materials stay editable (ProgramFeatures::live_materials)
+// The program's options (the base), then how the pass draws and assembles it.
+struct PassOptions : ProgramOptions {
     // Cells of the image whose primary rays can meet no reflective or
     // transparent surface drawn with the depth-0 program, which has no
     // secondary-ray code (core/secondary_ray_cells.hpp): the same bits,

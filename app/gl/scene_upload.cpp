@@ -103,9 +103,10 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
     // whether it is hollow (its inner radius, which the shader only compares
     // with 0: the value it computes with is the block's).
     auto clear = [&](std::size_t offset, std::size_t n) { std::memset(bytes.data() + offset, 0, n); };
-    for (const char* name : {"cam_origin", "cam_forward", "cam_right", "cam_up", "checker", "checker_bounds", "checker_phase", "trace_params"})
-        for (const auto& m : kHeaderMembers)
-            if (std::strcmp(m.name, name) == 0) clear(m.offset, 16);
+    for (std::size_t offset : {offsetof(GpuHeader, cam_origin), offsetof(GpuHeader, cam_forward), offsetof(GpuHeader, cam_right),
+                               offsetof(GpuHeader, cam_up), offsetof(GpuHeader, checker), offsetof(GpuHeader, checker_bounds),
+                               offsetof(GpuHeader, checker_phase), offsetof(GpuHeader, trace_params)})
+        clear(offset, sizeof(Vec4));
     for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i) clear(at.lights + i * sizeof(GpuLight), 16);
     for (std::size_t i = 0; i < static_cast<std::size_t>(f.sphere_capacity); ++i) {
         const std::size_t sphere = at.spheres + i * sizeof(GpuSphere);
@@ -114,9 +115,8 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
     // The viewer's program: the values its sliders edit stay in the block
     // too, so that an edit never changes the program's text.
     if (f.live_materials) {
-        for (const char* name : {"background", "ambient"})
-            for (const auto& m : kHeaderMembers)
-                if (std::strcmp(m.name, name) == 0) clear(m.offset, 16);
+        clear(offsetof(GpuHeader, background), sizeof(Vec4));
+        clear(offsetof(GpuHeader, ambient), sizeof(Vec4));
         for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i)
             clear(at.lights + i * sizeof(GpuLight) + offsetof(GpuLight, color), 12);
         clear(at.materials, static_cast<std::size_t>(f.material_capacity) * sizeof(GpuMaterial));

@@ -57,7 +57,7 @@ json flattened(const fs::path& file, const std::string& shown_as) {
 }  // namespace
 
 gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& exercise) {
-    return gl::features_for(scene, /*specialize=*/false, /*naive=*/false, exercise.switches, gl::BvhMode::Off, /*bake_scene=*/false);
+    return gl::features_for(scene, {.specialize = false, .toggles = exercise.switches, .bvh = gl::BvhMode::Off, .bake_scene = false});
 }
 
 json web_library() {
@@ -145,7 +145,7 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises) {
         const Scene scene = load_scene(file);
         WebExercise w;
         std::string texels;
-        const gl::ProgramFeatures f = gl::features_for(scene, false, false, {}, gl::BvhMode::Off, false);
+        const gl::ProgramFeatures f = gl::features_for(scene, {.specialize = false, .bvh = gl::BvhMode::Off, .bake_scene = false});
         json views = json::array({view_json(name, "scenes/" + std::string(name) + ".json", scene, f, texels)});
         w.panoramas.push_back(std::move(texels));
         w.page = {{"number", 0}, {"name", name}, {"title", "scenes/" + std::string(name) + ".json"}, {"id", name},
