@@ -23,19 +23,10 @@ public:
     Explainer(const Scene& scene, RayTree& tree) : scene_(scene), tracer_(scene), tree_(tree) {}
 
     // Traces one ray and its subtree; returns its id.
-    int trace(const Ray& ray, const dvec3& coefficient, const dvec3& weight, int depth, double mu, RayKind kind,
+    int trace(RayKind kind, const Ray& ray, const dvec3& coefficient, const dvec3& parent_weight, int depth, double mu,
               int parent) {
-        RayNode fresh;
-        fresh.parent = parent;
-        fresh.kind = kind;
-        fresh.depth = depth;
-        fresh.origin = ray.origin;
-        fresh.direction = ray.dir;
-        fresh.coefficient = coefficient;
-        fresh.weight = weight;
-        fresh.mu = mu;
-        const int id = add(std::move(fresh));
-
+        const int id = add(kind, ray, coefficient, parent_weight, depth, mu, parent);
+        const dvec3 weight = node(id).weight;
         const dvec3 d = ray.dir;
         const std::optional<Hit> hit = tracer_.closest_hit(ray);
         if (!hit) {
@@ -83,7 +74,7 @@ public:
         }
         const Secondaries next = secondaries(m, weight, scene_.trace, tr.tir);
         if (next.transmitted) {
-            const int child = trace(tr.ray, m.kt, weight * m.kt, depth + 1, tr.eta_t, RayKind::Transmitted, id);
+            const int child = trace(RayKind::Transmitted, tr.ray, m.kt, weight, depth + 1, tr.eta_t, id);
             color += m.kt * node(child).radiance;
         } else if (next.tir_dropped) {
             skip(RayKind::Tir, R, m.kt, weight, depth + 1, mu, "course model drops TIR", id);
@@ -91,8 +82,8 @@ public:
             skip(t_kind, T, m.kt, weight, depth + 1, t_mu, "min_weight", id);
         }
         if (next.reflected()) {
-            const RayKind k = !next.tir_merged ? RayKind::Reflected : next.reflected_kr ? RayKind::ReflectedAndTir : RayKind::Tir;
-            const int child = trace(R, next.reflect_k, weight * next.reflect_k, depth + 1, mu, k, id);
+            const RayKind kind_r = !next.tir_merged ? RayKind::Reflected : next.reflected_kr ? RayKind::ReflectedAndTir : RayKind::Tir;
+            const int child = trace(kind_r, R, next.reflect_k, weight, depth + 1, mu, id);
             color += next.reflect_k * node(child).radiance;
         }
         if (!next.reflected_kr && any_positive(m.kr)) skip(RayKind::Reflected, R, m.kr, weight, depth + 1, mu, "min_weight", id);
@@ -103,22 +94,15 @@ public:
 private:
     RayNode& node(int id) { return tree_.nodes[static_cast<std::size_t>(id - 1)]; }
 
-    int add(RayNode n) {
+    // A node for a ray carrying k, a child of `parent` (0: none).
+    int add(RayKind kind, const Ray& ray, const dvec3& k, const dvec3& parent_weight, int depth, double mu, int parent) {
         // A tree may hold 2^(depth+1) rays: refuse one too large to show
         // before it fills the memory.
         if (tree_.nodes.size() >= kMaxTreeRays)
             throw InputError("this pixel's ray tree has more than " + std::to_string(kMaxTreeRays) +
                              " rays; lower --depth or raise --min-weight (1/255 prunes what cannot change the pixel)");
-        const int id = static_cast<int>(tree_.nodes.size()) + 1;
-        n.id = id;
-        if (n.parent > 0) node(n.parent).children.push_back(id);
-        tree_.nodes.push_back(std::move(n));
-        return id;
-    }
-
-    void skip(RayKind kind, const Ray& ray, const dvec3& k, const dvec3& parent_weight, int depth, double mu,
-              const char* reason, int parent) {
         RayNode n;
+        n.id = static_cast<int>(tree_.nodes.size()) + 1;
         n.parent = parent;
         n.kind = kind;
         n.depth = depth;
@@ -127,9 +111,17 @@ private:
         n.coefficient = k;
         n.weight = parent_weight * k;
         n.mu = mu;
+        if (parent > 0) node(parent).children.push_back(n.id);
+        tree_.nodes.push_back(std::move(n));
+        return tree_.nodes.back().id;
+    }
+
+    // A ray not traced, and why.
+    void skip(RayKind kind, const Ray& ray, const dvec3& k, const dvec3& parent_weight, int depth, double mu,
+              const char* reason, int parent) {
+        RayNode& n = node(add(kind, ray, k, parent_weight, depth, mu, parent));
         n.skipped = true;
         n.skip_reason = reason;
-        add(std::move(n));
     }
 
     // Which surface closest_hit found: the first one (in its order) whose
@@ -197,7 +189,7 @@ RayTree explain_pixel(const Scene& scene, int x, int y, double sx, double sy) {
     const CameraBasis basis = camera_basis(scene.camera, scene.width, scene.height);
     const dvec3 dir = primary_direction(basis, scene.width, scene.height, x + sx, y + sy);
     Explainer explainer(scene, tree);
-    explainer.trace(Ray{scene.camera.position, dir}, dvec3(1.0), dvec3(1.0), 0, 1.0, RayKind::Primary, 0);
+    explainer.trace(RayKind::Primary, Ray{scene.camera.position, dir}, dvec3(1.0), dvec3(1.0), 0, 1.0, 0);
     tree.pixel = tree.nodes.front().radiance;
     for (const RayNode& n : tree.nodes) tree.contribution_sum += n.contribution;
     return tree;
