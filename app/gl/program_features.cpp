@@ -61,8 +61,7 @@ ProgramFeatures features_for(const Scene& scene, const ProgramOptions& options) 
     ProgramFeatures f = all_features_for(scene, options.specialize, options.naive);
     f.count_rays = options.count_rays;
     const int n = f.num_spheres;
-    const BvhMode bvh = options.bvh;
-    f.bvh = n > 0 && (bvh == BvhMode::On || (bvh == BvhMode::Auto && n >= kBvhMinSpheres));
+    f.bvh = n > 0 && (options.bvh == BvhMode::On || (options.bvh == BvhMode::Auto && n >= kBvhMinSpheres));
     if (f.bvh) f.sphere_capacity = 1;  // the block keeps one unused entry: GLSL has no empty arrays
     f.copy_scene = f.specialized && f.sphere_capacity <= kCopyMaxSpheres && f.light_capacity <= kCopyMaxLights &&
                    f.material_capacity <= kCopyMaxMaterials;
