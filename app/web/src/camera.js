@@ -57,6 +57,8 @@ export function blockFor(view, bytes, camera) {
   const f = new Float32Array(out.buffer, out.byteOffset, out.byteLength / 4);
   const L = view.layout;
   const at = (offset, v, w = 0) => {
+    // A member the layout does not name (a misspelt key) must not be a silent no-op.
+    if (!Number.isInteger(offset)) throw new Error(`blockFor: the layout has no such member (offset ${offset})`);
     f[offset / 4] = v[0];
     f[offset / 4 + 1] = v[1];
     f[offset / 4 + 2] = v[2];
