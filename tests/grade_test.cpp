@@ -399,8 +399,8 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";
     for (const char* s : {"a", "b", "c"}) write(dir / s / "08-antialiasing.glsl", endless_loop());
-    // The checks make their private directories in $TMPDIR: this run's own,
-    // so no other program's come and go in it.
+    // Anything the checks made in $TMPDIR would be in this run's own (their
+    // render processes send their images through a pipe and make none).
     const fs::path scratch = tmp / "scratch";
     fs::create_directories(scratch);
     ASSERT_EQ(setenv("TMPDIR", scratch.c_str(), 1), 0);
@@ -414,7 +414,7 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_GE(processes_mentioning(dir.string()).size(), 5u) << "grade, two checks and their render processes";
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    EXPECT_FALSE(fs::is_empty(scratch)) << "the running checks' private directories are in $TMPDIR";
+    EXPECT_TRUE(fs::is_empty(scratch)) << "a running check made " << fs::directory_iterator(scratch)->path();
     ASSERT_EQ(kill(grade, SIGINT), 0);
     int status = 0;
     ASSERT_EQ(waitpid(grade, &status, 0), grade);
@@ -428,7 +428,7 @@ TEST(Grade, SigintKillsTheChecksAndLeavesNoTemporaryFiles) {
     EXPECT_TRUE(temp_files(out).empty());
     EXPECT_FALSE(fs::exists(out / "gradebook.csv"));
     EXPECT_FALSE(fs::exists(out / "gradebook.json"));
-    // No check's private directory is left; the checks made some.
+    // Nothing of the checks' is left in $TMPDIR.
     EXPECT_TRUE(fs::is_empty(scratch)) << fs::directory_iterator(scratch)->path();
 }
 

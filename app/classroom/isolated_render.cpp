@@ -1,19 +1,15 @@
 #include "isolated_render.hpp"
 
-#include <cerrno>
 #include <chrono>
-#include <sstream>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
+#include <string_view>
 
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include "core/child_processes.hpp"
 #include "core/error.hpp"
-#include "core/signal_cleanup.hpp"
+#include "core/output_file.hpp"
 #include "gl/offscreen.hpp"
 #include "gl/render_pass.hpp"
 
@@ -27,31 +23,27 @@ namespace fs = std::filesystem;
 // (with a message) close to the limit whenever the driver lets it.
 constexpr int kTileSize = 64;
 
-void write_text(const fs::path& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
+// The child's result descriptor, and what it says there: records of a tag
+// byte and fixed-size fields, in the order they happen, so that a child that
+// dies still leaves the job it was on. No file: nothing to leave behind.
+constexpr int kResultFd = 4;
+constexpr int kTimedOut = 4;  // the child's status when its deadline passed
+enum : char { kStarted = 'J', kImage = 'I', kFailed = 'E' };
+
+template <class T>
+void put(std::string& out, const T& v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
+template <class T>
+bool take(std::string_view& in, T& v) {
+    if (in.size() < sizeof v) return false;
+    std::memcpy(&v, in.data(), sizeof v);
+    in.remove_prefix(sizeof v);
+    return true;
 }
 
-void write_raw(const fs::path& file, const Image& image) {
-    std::ofstream out(file, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(&image.width), sizeof image.width);
-    out.write(reinterpret_cast<const char*>(&image.height), sizeof image.height);
-    out.write(reinterpret_cast<const char*>(image.rgb.data()), static_cast<std::streamsize>(image.rgb.size() * sizeof(float)));
-}
-
-bool read_raw(const fs::path& file, Image& image) {
-    std::ifstream in(file, std::ios::binary);
-    int w = 0, h = 0;
-    if (!in.read(reinterpret_cast<char*>(&w), sizeof w) || !in.read(reinterpret_cast<char*>(&h), sizeof h)) return false;
-    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) return false;
-    image = Image(w, h);
-    return static_cast<bool>(in.read(reinterpret_cast<char*>(image.rgb.data()), static_cast<std::streamsize>(image.rgb.size() * sizeof(float))));
-}
+void send(std::string record) { write_all(kResultFd, record); }
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
@@ -65,21 +57,22 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-// The child: render every job, leaving job_K.raw, or error.txt naming the
-// job in `progress` when one fails. Returns its exit status.
-int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs::path& dir,
-                             std::chrono::steady_clock::time_point deadline) {
-    int code = 0;
+// The child: renders every job, saying on its result descriptor which one
+// it starts, then its image; or why it failed. Returns its exit status.
+int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chrono::steady_clock::time_point deadline) {
     const std::size_t memory = render_memory_mib();
     if (memory > 0) {
         const rlim_t bytes = static_cast<rlim_t>(memory) << 20;
         const rlimit limit{bytes, bytes};
         setrlimit(RLIMIT_DATA, &limit);
     }
+    std::string message;
     try {
         auto context = gl::create_headless_context(backend);
         for (std::size_t k = 0; k < jobs.size(); ++k) {
-            write_text(dir / "progress", std::to_string(k));
+            std::string started(1, kStarted);
+            put(started, static_cast<std::uint32_t>(k));
+            send(std::move(started));
             gl::PassOptions options;
             options.fragment_shader = jobs[k].shader;
             options.toggles = jobs[k].toggles;
@@ -89,23 +82,22 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs
             options.undefined_checks = jobs[k].undefined_checks;
             gl::RenderPass pass(jobs[k].scene, options);
             gl::Frame frame = gl::render_offscreen(pass, kTileSize, deadline);
-            if (!frame.complete) {
-                write_text(dir / "timeout", "1");
-                return 4;
-            }
+            if (!frame.complete) return kTimedOut;
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);
-            write_raw(dir / ("job_" + std::to_string(k) + ".raw"), frame.image);
-            write_text(dir / ("job_" + std::to_string(k) + ".cut"), std::to_string(frame.truncated_pixels));
-            write_text(dir / ("job_" + std::to_string(k) + ".ub"),
-                       std::to_string(frame.undefined.pixels) + " " + std::to_string(frame.undefined.kinds));
+            std::string image(1, kImage);
+            for (const std::uint64_t v : {std::uint64_t(frame.image.width), std::uint64_t(frame.image.height),
+                                          std::uint64_t(frame.truncated_pixels), std::uint64_t(frame.undefined.pixels),
+                                          std::uint64_t(frame.undefined.kinds)})
+                put(image, v);
+            image.append(reinterpret_cast<const char*>(frame.image.rgb.data()), frame.image.rgb.size() * sizeof(float));
+            send(std::move(image));
         }
+        return 0;
     } catch (const std::bad_alloc&) {
-        write_text(dir / "error.txt", "the render process ran out of the " + std::to_string(memory) +
-                                          " MiB of memory a check may take (a shader far too big to compile, or a loop that "
-                                          "keeps allocating)");
-        code = 1;
+        message = "the render process ran out of the " + std::to_string(memory) +
+                  " MiB of memory a check may take (a shader far too big to compile, or a loop that keeps allocating)";
     } catch (const std::exception& e) {
-        std::string message = e.what();
+        message = e.what();
         // An allocation the limit refused, as the driver words it.
         if (memory > 0)
             for (const char* sign : {"BAD_ALLOC", "cannot map", "Cannot allocate memory", "out of memory", "OUT_OF_MEMORY"})
@@ -113,10 +105,9 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, const fs
                     message += " (a render process may take " + std::to_string(memory) + " MiB of memory: did the shader need more?)";
                     break;
                 }
-        write_text(dir / "error.txt", message);
-        code = 1;
     }
-    return code;
+    send(std::string(1, kFailed) + message);
+    return 1;
 }
 
 }  // namespace
@@ -132,46 +123,49 @@ std::size_t render_memory_mib() {
 }
 
 IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend backend, double timeout_seconds) {
-    // $TMPDIR when set (temp_directory_path), else /tmp.
-    std::error_code tmp_ec;
-    fs::path tmp = fs::temp_directory_path(tmp_ec);
-    if (tmp_ec) tmp = "/tmp";
-    std::string pattern = (tmp / "whitted-check-XXXXXX").string();
-    if (!mkdtemp(pattern.data()))
-        throw EnvironmentError("cannot create a temporary directory in " + tmp.string() + ": " + std::strerror(errno));
-    const fs::path dir = pattern;
-    // Everything the child may leave in the directory, and the directory:
-    // removed if a signal ends the check before the cleanup at the end.
-    std::vector<int> slots;
-    for (const char* name : {"progress", "timeout", "error.txt"}) slots.push_back(remove_on_signal(dir / name));
-    for (std::size_t k = 0; k < jobs.size(); ++k)
-        for (const char* ext : {".raw", ".cut", ".ub"}) slots.push_back(remove_on_signal(dir / ("job_" + std::to_string(k) + ext)));
-    slots.push_back(remove_on_signal(dir, /*directory=*/true));
-    struct Forget {
-        std::vector<int>& slots;
-        ~Forget() {
-            for (int s : slots) forget_on_signal(s);
-        }
-    } forget{slots};
     // The child stops itself at the deadline between tiles; a draw the driver
     // cannot interrupt (an endless loop on a real GPU) gets a few seconds more,
     // then the kill.
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
     ChildCommand command;
-    command.run = [&] { return child_main(jobs, backend, dir, deadline); };
+    command.run = [&] { return child_main(jobs, backend, deadline); };
     command.limit_seconds = timeout_seconds + 5.0;
     command.grace_seconds = 0.0;
     command.capture = false;  // the driver's own warnings reach the terminal as they would in render
+    command.result_fd = kResultFd;
     ChildOutcome ended;
-    run_child_commands({command}, 1, [&](std::size_t, const ChildOutcome& o) { ended = o; });
+    std::size_t bytes = 0;  // what the images may take on the pipe, with room for the records
+    for (const RenderJob& j : jobs) bytes += static_cast<std::size_t>(j.scene.width) * j.scene.height * 3 * sizeof(float) + 64;
+    run_child_commands({command}, 1, [&](std::size_t, const ChildOutcome& o) { ended = o; }, bytes + 65536);
+    if (ended.end == ChildOutcome::End::NotStarted) throw EnvironmentError("cannot start a render process: " + ended.start_error);
 
     IsolatedResult result;
-    std::string progress = read_text(dir / "progress");
-    result.failed_job = progress.empty() ? 0 : std::stoi(progress);
-    if (ended.end == ChildOutcome::End::NotStarted) {
-        throw EnvironmentError("cannot start a render process: " + ended.start_error);
-    } else if (ended.end == ChildOutcome::End::TimedOut || fs::exists(dir / "timeout")) {
+    std::string_view in = ended.result;
+    while (!in.empty()) {
+        const char tag = in.front();
+        in.remove_prefix(1);
+        std::uint32_t k = 0;
+        std::uint64_t f[5] = {};
+        if (tag == kStarted && take(in, k)) {
+            result.failed_job = static_cast<int>(k);
+        } else if (tag == kImage && take(in, f[0]) && take(in, f[1]) && take(in, f[2]) && take(in, f[3]) && take(in, f[4]) &&
+                   f[0] > 0 && f[1] > 0 && f[0] <= kMaxImageSide && f[1] <= kMaxImageSide &&
+                   in.size() >= f[0] * f[1] * 3 * sizeof(float)) {
+            Image image(static_cast<int>(f[0]), static_cast<int>(f[1]));
+            std::memcpy(image.rgb.data(), in.data(), image.rgb.size() * sizeof(float));
+            in.remove_prefix(image.rgb.size() * sizeof(float));
+            result.images.push_back(std::move(image));
+            result.cut_short.push_back(static_cast<std::size_t>(f[2]));
+            result.undefined.push_back({static_cast<std::size_t>(f[3]), static_cast<int>(f[4])});
+        } else if (tag == kFailed) {
+            result.message = std::string(in);
+            in = {};
+        } else {
+            break;  // cut short: the process died while it wrote
+        }
+    }
+    if (ended.end == ChildOutcome::End::TimedOut || (ended.end == ChildOutcome::End::Exited && ended.exit_status == kTimedOut)) {
         result.status = IsolatedResult::Status::TimedOut;
     } else if (ended.end == ChildOutcome::End::Signalled) {
         result.status = IsolatedResult::Status::Crashed;
@@ -182,25 +176,16 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
                               " MiB of memory, and a shader that needs more to compile or draw ends it this way";
     } else if (ended.exit_status != 0) {
         result.status = IsolatedResult::Status::Error;
-        result.message = read_text(dir / "error.txt");
         if (result.message.empty()) result.message = "the render process " + how_it_ended(ended, command.limit_seconds);
+    } else if (result.images.size() != jobs.size()) {
+        throw EnvironmentError("the render process left no image for frame " + std::to_string(result.images.size()));
     } else {
         result.failed_job = -1;
-        for (std::size_t k = 0; k < jobs.size(); ++k) {
-            Image image;
-            if (!read_raw(dir / ("job_" + std::to_string(k) + ".raw"), image))
-                throw EnvironmentError("the render process left no image for frame " + std::to_string(k));
-            result.images.push_back(std::move(image));
-            const std::string cut = read_text(dir / ("job_" + std::to_string(k) + ".cut"));
-            result.cut_short.push_back(cut.empty() ? 0 : std::stoul(cut));
-            std::istringstream ub(read_text(dir / ("job_" + std::to_string(k) + ".ub")));
-            gl::UndefinedFlags flags;
-            ub >> flags.pixels >> flags.kinds;
-            result.undefined.push_back(flags);
-        }
     }
-    std::error_code ec;
-    fs::remove_all(dir, ec);
+    if (result.status != IsolatedResult::Status::Ok) {
+        result.images.clear(), result.cut_short.clear(), result.undefined.clear();
+        result.failed_job = std::max(result.failed_job, 0);
+    }
     return result;
 }
 
