@@ -32,6 +32,13 @@ ChildCommand check_command(const CheckRequest& r) {
     return c;
 }
 
+int fresh_report_folder(const OutputTree& folder, const Exercise& exercise) {
+    folder.remove_file("report.txt");
+    for (const auto& v : exercise.views)
+        for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) folder.remove_file(v.name + suffix);
+    return folder.duplicate_for_child();
+}
+
 std::optional<CheckResult> check_result(const ChildOutcome& outcome) {
     if (outcome.end != ChildOutcome::End::Exited || outcome.result.empty()) return std::nullopt;
     nlohmann::json j = nlohmann::json::parse(outcome.result, nullptr, /*allow_exceptions=*/false);

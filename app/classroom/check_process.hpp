@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/child_processes.hpp"
+#include "core/output_tree.hpp"
 #include "exercise_manifest.hpp"
 
 namespace whitted::classroom {
@@ -30,6 +31,10 @@ struct CheckRequest {
 
 // The command for run_child_commands; the caller sets its fd3 (the report folder).
 ChildCommand check_command(const CheckRequest& request);
+
+// The report folder for a new check, as its fd3: what an earlier check left
+// there (its report, its images) removed first, so that nothing stale is read.
+int fresh_report_folder(const OutputTree& folder, const Exercise& exercise);
 
 // What a check process said on its result descriptor: the object `check
 // --json` prints (docs/exercises.md, "The JSON report"), read into fields.

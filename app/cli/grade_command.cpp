@@ -128,15 +128,7 @@ Runner add_grade_command(CLI::App& app) {
             request.backend = opt->backend;
             request.limit = limit;
             ChildCommand c = classroom::check_command(request);
-            // The folder as this check leaves it: what an earlier run put
-            // there (a report, images) goes first, so nothing stale is read.
-            c.fd3 = [report_folder, s] {
-                const OutputTree folder = report_folder(s);
-                folder.remove_file("report.txt");
-                for (const auto& v : s.exercise->views)
-                    for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) folder.remove_file(v.name + suffix);
-                return folder.duplicate_for_child();
-            };
+            c.fd3 = [report_folder, s] { return classroom::fresh_report_folder(report_folder(s), *s.exercise); };
             commands.push_back(std::move(c));
         }
 

@@ -220,10 +220,8 @@ private:
             std::lock_guard lock(storage_);
             if (job->student >= 0) {
                 const OutputTree folder = students_tree_->folder(job->owner).folder(job->exercise->id());
-                for (const char* f : {"report.txt", "outcome.json"}) folder.remove_file(f);
-                for (const auto& v : job->exercise->views)
-                    for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) folder.remove_file(v.name + suffix);
-                return folder.duplicate_for_child();
+                folder.remove_file("outcome.json");
+                return classroom::fresh_report_folder(folder, *job->exercise);
             }
             return OutputTree::open(job->out, "the check's folder").duplicate_for_child();
         };
