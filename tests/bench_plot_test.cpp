@@ -17,6 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
+#include "core/input_file.hpp"
+#include "core/json_file.hpp"
 
 namespace {
 
@@ -268,9 +270,7 @@ TEST(BenchTimeLeft, ThePlanFollowsTheSweepsOrder) {
 TEST(BenchTimeLeft, OnARealSweepMostStepsAreWithinAQuarter) {
     const char* other = std::getenv("WHITTED_BENCH_REPLAY");
     const std::string file = other ? other : std::string(WHITTED_SOURCE_DIR) + "/tests/data/bench-three-scenes.json";
-    std::ifstream in(file);
-    ASSERT_TRUE(in) << file;
-    const SweepResult r = whitted::bench::from_json(nlohmann::json::parse(in), file);
+    const SweepResult r = whitted::bench::from_json(whitted::JsonFile::read(file, "bench.json", whitted::kMaxTextBytes));
     ASSERT_FALSE(r.calibration.is_null()) << "the sweep's calibration is in its bench.json";
     const auto trace = whitted::bench::replay(r);
     ASSERT_GT(trace.size(), 100u);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -229,27 +230,65 @@ TEST(SignalCleanup, SigintSigtermAndSighupRemoveTheTemporaryFile) {
 
 // ------------------------------------------------------------ JSON
 
-std::string json_error(const std::string& text) {
-    return error_of([&] { parse_json_text(text, "f.json"); });
+// The parts of the InputError that reading `text` as "f.json" throws.
+ErrorDetail json_error(const std::string& text, const std::function<void(const JsonValue&)>& read = {}) {
+    try {
+        const JsonFile file(text, "f.json");
+        if (read) read(file.root());
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.what(), describe(e.detail()));
+        return e.detail();
+    }
+    ADD_FAILURE() << "accepted: " << text;
+    return {};
+}
+
+// file, line, column, key path, reason (a prefix of it), fix
+void expect_detail(const ErrorDetail& d, std::size_t line, std::size_t column, const std::string& key, const std::string& reason,
+                   const std::string& fix = {}) {
+    EXPECT_EQ(d.subject, "f.json");
+    EXPECT_EQ(d.line, line) << d.reason;
+    EXPECT_EQ(d.column, column) << d.reason;
+    EXPECT_EQ(d.key, key);
+    EXPECT_EQ(d.reason.substr(0, reason.size()), reason) << d.reason;
+    EXPECT_EQ(d.fix, fix);
 }
 
 TEST(JsonFile, StrictWhereNlohmannIsNot) {
-    EXPECT_NE(json_error(std::string("{\"a\": 1}\0garbage", 16)).find("NUL byte"), std::string::npos);
-    EXPECT_NE(json_error("{\"a\": 1} x").find("malformed JSON"), std::string::npos);
-    EXPECT_NE(json_error("{\"a\": [1, 1e-400]}").find("f.json: a[1]: is too small to represent (1e-400 underflows to 0)"),
-              std::string::npos);
-    EXPECT_NE(json_error("{\"a\": {\"b\": 1e999}}").find("f.json: a.b: must be finite"), std::string::npos);
-    EXPECT_NE(json_error("{\"a\": {\"b\": 1, \"b\": 2}}").find("f.json: a.b: duplicate key"), std::string::npos);
-    EXPECT_NE(json_error(std::string(100000, '[')).find("nested deeper than 32 levels"), std::string::npos);
-    EXPECT_NE(json_error("{\"panorama\": \"sky.exr\\u0000junk\"}").find("f.json: panorama: holds a NUL character"),
-              std::string::npos);
-    EXPECT_EQ(parse_json_text("// comment\n{\"a\": [0, 0.0, 1e-300, -0e5]} // end\n", "f.json")["a"].size(), 4u);
+    expect_detail(json_error(std::string("{\"a\": 1}\n\0garbage", 17)), 2, 1, "", "holds a NUL byte (offset 9)",
+                  "JSON is UTF-8 text (is it the right file?)");
+    expect_detail(json_error("{\"a\": 1} x"), 1, 10, "", "malformed JSON: syntax error");
+    expect_detail(json_error("{\"a\": [1, 1e-400]}"), 1, 11, "a[1]", "is too small to represent (1e-400 underflows to 0)",
+                  "write 0 if 0 is meant");
+    expect_detail(json_error("{\"a\": {\"b\": 1e999}}"), 1, 13, "a.b", "must be finite");
+    expect_detail(json_error("{\"a\": {\n  \"b\": 1,\n  \"b\": 2}}"), 3, 3, "a.b", "duplicate key");
+    EXPECT_EQ(json_error(std::string(100000, '[')).reason.rfind("nested deeper than 32 levels", 0), 0u);
+    expect_detail(json_error("{\"panorama\": \"sky.exr\\u0000junk\"}"), 1, 14, "panorama", "holds a NUL character", "remove it");
+    EXPECT_EQ(JsonFile(std::string("// comment\n{\"a\": [0, 0.0, 1e-300, -0e5]} // end\n"), "f.json").json()["a"].size(), 4u);
 }
 
 TEST(JsonFile, KeysAreEscapedInMessages) {
-    const std::string e = json_error("{\"\\u001b[31mred\": {\"k\": 1, \"k\": 2}}");
-    EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
-    EXPECT_NE(e.find("\\e[31mred.k: duplicate key"), std::string::npos) << e;
+    const ErrorDetail e = json_error("{\"\\u001b[31mred\": {\"k\": 1, \"k\": 2}}");
+    EXPECT_EQ(e.key, "\\e[31mred.k");
+    EXPECT_EQ(e.reason, "duplicate key (each key may appear once)");
+}
+
+// Each error of a read is placed at the value it is about, past comments,
+// a byte-order mark and numbers that end the text.
+TEST(JsonFile, ReadsNameTheKeyPathAndThePosition) {
+    const std::string text = "\xEF\xBB\xBF// c\n{ \"n\": 7, /* c */ \"list\": [1,\n  \"two\"],\n  \"o\": {\"colour\": 3}, \"x\": 1.5}";
+    expect_detail(json_error(text, [](const JsonValue& r) { r.at("list").items()[1].number(); }), 3, 3, "list[1]",
+                  "must be a number, not a string");
+    expect_detail(json_error(text, [](const JsonValue& r) { r.at("n").integer(0, 5); }), 2, 8, "n", "must be between 0 and 5");
+    expect_detail(json_error(text, [](const JsonValue& r) { r.at("x").integer(); }), 4, 28, "x", "must be an integer, not a fraction");
+    expect_detail(json_error(text, [](const JsonValue& r) { r.at("o").object({"color"}); }), 4, 9, "o.colour",
+                  "unknown key (did you mean \"color\"?)", "allowed here: color");
+    expect_detail(json_error(text, [](const JsonValue& r) { r.at("o").at("size"); }), 4, 8, "o.size", "missing required key");
+    expect_detail(json_error(text, [](const JsonValue& r) { r.at("list").object(); }), 2, 27, "list", "must be an object, not an array");
+    expect_detail(json_error("[1, 2]", [](const JsonValue& r) { r.object(); }), 1, 1, "(top level)", "must be an object");
+    expect_detail(json_error("{\"a\": 12}", [](const JsonValue& r) { r.at("a").string(); }), 1, 7, "a", "must be a string, not a number");
+    EXPECT_EQ(describe(json_error("{\"a\":\n 12}", [](const JsonValue& r) { r.at("a").fail("is wrong", "write 13"); })),
+              "f.json:2:2: a: is wrong; write 13");
 }
 
 TEST(Printable, EscapesEveryControlCharacter) {

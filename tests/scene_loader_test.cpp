@@ -94,15 +94,29 @@ std::string file_error(const fs::path& file) {
     return {};
 }
 
-// Checks the contract's shape "FILE: KEY.PATH: reason": the message starts
-// with the file and exactly this key path, and the reason mentions `why`.
+// The parts of the InputError that parse_scene throws for `text`.
+ErrorDetail input_error_detail(std::string_view text) {
+    try {
+        parse_scene(text, kInlineFile);
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.what(), describe(e.detail()));
+        return e.detail();
+    }
+    ADD_FAILURE() << "expected an InputError, the scene was accepted:\n" << text;
+    return {};
+}
+
+// Checks the contract: the error names the file, a position in it, exactly
+// this key path, and a reason (or fix) that mentions `why`, on one line.
 void expect_invalid(std::string_view text, const std::string& key_path, const std::string& why) {
     SCOPED_TRACE("key path " + key_path);
-    const std::string msg = input_error(text);
-    const std::string prefix = kInlineFile.string() + ": " + key_path + ": ";
-    EXPECT_EQ(msg.substr(0, prefix.size()), prefix) << "message: " << msg;
-    EXPECT_NE(msg.find(why), std::string::npos) << "message lacks \"" << why << "\": " << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "message is not one line: " << msg;
+    const ErrorDetail d = input_error_detail(text);
+    EXPECT_EQ(d.subject, kInlineFile.string());
+    EXPECT_GT(d.line, 0u);
+    EXPECT_GT(d.column, 0u);
+    EXPECT_EQ(d.key, key_path) << describe(d);
+    EXPECT_NE((d.reason + "; " + d.fix).find(why), std::string::npos) << "message lacks \"" << why << "\": " << describe(d);
+    EXPECT_EQ(describe(d).find('\n'), std::string::npos) << "message is not one line: " << describe(d);
 }
 
 void expect_invalid(const std::function<void(json&)>& edit, const std::string& key_path, const std::string& why) {

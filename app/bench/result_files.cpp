@@ -10,6 +10,8 @@
 
 #include "bench/pareto.hpp"
 #include "core/error.hpp"
+#include "core/json_file.hpp"
+#include "core/scene.hpp"
 #include "core/output_file.hpp"
 #include "core/output_tree.hpp"
 
@@ -60,51 +62,49 @@ nlohmann::json to_json(const SweepResult& r) {
             {"points", points}, {"calibration", r.calibration}};
 }
 
-SweepResult from_json(const nlohmann::json& j, const std::string& file) {
+SweepResult from_json(JsonFile file) {
+    file.set_fix("give a bench.json that whitted bench --out wrote");
+    const JsonValue j = file.root().object();
+    // Fields a file lacks take their defaults.
+    const auto text = [](const JsonValue& o, const char* key) { return o.string(key, ""); };
+    const auto number = [](const JsonValue& o, const char* key) { return o.has(key) ? o.at(key).number() : 0.0; };
+    const auto count = [](const JsonValue& o, const char* key) { return o.has(key) ? o.at(key).integer(0, 1LL << 62) : 0; };
     SweepResult r;
-    std::string where = "(top level)";
-    try {
-        r.renderer = j.value("renderer", "");
-        r.backend = j.value("backend", "");
-        r.date = j.value("date", "");
-        r.gl_version = j.value("gl_version", "");
-        r.timing = j.value("timing", "");
-        r.frames = j.value("frames", 0);
-        r.warmup = j.value("warmup", 0);
-        r.startup_ms = j.value("startup_ms", 0.0);
-        r.process_ms = j.value("process_ms", 0.0);
-        if (j.contains("calibration")) r.calibration = j.at("calibration");
-        where = "points";
-        for (const auto& q : j.at("points")) {
-            where = "points[" + std::to_string(r.points.size()) + "]";
-            Point p;
-            p.scene = q.at("scene").get<std::string>();
-            p.spheres = q.value("spheres", 0);
-            p.width = q.at("width").get<int>();
-            p.height = q.at("height").get<int>();
-            p.depth = q.at("depth").get<int>();
-            p.aa = q.at("aa").get<int>();
-            p.min_weight = q.at("min_weight").get<double>();
-            p.specialize = q.at("specialize").get<bool>();
-            p.bvh = q.value("bvh", false);
-            p.frames_ms = q.value("frames_ms", std::vector<double>{});
-            p.frame_ms = q.at("frame_ms").get<double>();
-            p.setup_ms = q.value("setup_ms", 0.0);
-            p.wall_ms = q.value("wall_ms", 0.0);
-            p.reference_ms = q.value("reference_ms", 0.0);
-            p.rays = q.value("rays", std::uint64_t{0});
-            p.rays_per_second = q.value("rays_per_second", 0.0);
-            p.mean_error_8bit = q.at("mean_error_8bit").get<double>();
-            p.over_2 = q.value("over_2", 0.0);
-            p.truncated_pixels = q.value("truncated_pixels", std::size_t{0});
-            p.failure = q.value("failure", "");
-            r.points.push_back(std::move(p));
-        }
-    } catch (const nlohmann::json::exception& e) {
-        // nlohmann's text after its "[json.exception.type_error.302] " tag.
-        std::string why = e.what();
-        if (const auto tag = why.find("] "); tag != std::string::npos) why = why.substr(tag + 2);
-        throw InputError(file + ": " + where + ": " + why + " (give a bench.json that whitted bench --out wrote)");
+    r.renderer = text(j, "renderer");
+    r.backend = text(j, "backend");
+    r.date = text(j, "date");
+    r.gl_version = text(j, "gl_version");
+    r.timing = text(j, "timing");
+    r.frames = static_cast<int>(count(j, "frames"));
+    r.warmup = static_cast<int>(count(j, "warmup"));
+    r.startup_ms = number(j, "startup_ms");
+    r.process_ms = number(j, "process_ms");
+    if (j.has("calibration")) r.calibration = j.at("calibration").json();
+    for (const JsonValue& q : j.at("points").items()) {
+        q.object();
+        Point p;
+        p.scene = q.at("scene").string();
+        p.spheres = static_cast<int>(count(q, "spheres"));
+        p.width = static_cast<int>(q.at("width").integer(1, kMaxImageSide));
+        p.height = static_cast<int>(q.at("height").integer(1, kMaxImageSide));
+        p.depth = static_cast<int>(q.at("depth").integer(0, kMaxDepth));
+        p.aa = static_cast<int>(q.at("aa").integer(1, kMaxAA));
+        p.min_weight = q.at("min_weight").number();
+        p.specialize = q.at("specialize").boolean();
+        p.bvh = q.has("bvh") && q.at("bvh").boolean();
+        if (q.has("frames_ms"))
+            for (const JsonValue& ms : q.at("frames_ms").items()) p.frames_ms.push_back(ms.number());
+        p.frame_ms = q.at("frame_ms").number();
+        p.setup_ms = number(q, "setup_ms");
+        p.wall_ms = number(q, "wall_ms");
+        p.reference_ms = number(q, "reference_ms");
+        p.rays = static_cast<std::uint64_t>(count(q, "rays"));
+        p.rays_per_second = number(q, "rays_per_second");
+        p.mean_error_8bit = q.at("mean_error_8bit").number();
+        p.over_2 = number(q, "over_2");
+        p.truncated_pixels = static_cast<std::size_t>(count(q, "truncated_pixels"));
+        p.failure = text(q, "failure");
+        r.points.push_back(std::move(p));
     }
     mark_pareto(r.points);
     return r;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/sweep.hpp"
+#include "core/json_file.hpp"
 
 namespace whitted::bench {
 
@@ -16,7 +17,7 @@ std::string to_csv(const SweepResult& result);
 nlohmann::json to_json(const SweepResult& result);
 // Reads what to_json wrote (fields it lacks take their defaults), so plots
 // can be redrawn without measuring again. Throws InputError naming the key.
-SweepResult from_json(const nlohmann::json& json, const std::string& file);
+SweepResult from_json(JsonFile file);
 // The files appear together or not at all: each is written to a temporary
 // name in `dir` (created if needed) and then renamed. Throws
 // EnvironmentError when a write fails, removing the temporaries.

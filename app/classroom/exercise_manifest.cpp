@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "core/edit_distance.hpp"
 #include "core/error.hpp"
@@ -13,81 +11,34 @@
 
 namespace whitted::classroom {
 
-using nlohmann::json;
-
 namespace {
 
-json parse_json(const std::filesystem::path& file, std::string_view what) {
-    return read_json_file(file, what, kMaxTextBytes);
+// "told": [ids] in a view or probe case.
+std::vector<std::string> told_ids(const JsonValue& j) {
+    std::vector<std::string> ids;
+    if (auto v = j.find("told"))
+        for (const JsonValue& id : v->items("a list of rule ids, like [\"segment\"]")) {
+            if (!id.json().is_string() || id.json().get<std::string>().empty()) id.fail("must be a rule id (a non-empty string)");
+            ids.push_back(id.string());
+        }
+    return ids;
 }
 
-// Typed reads that name the key on error.
-struct Reader {
-    std::string file, where;
-    const json& j;
+Hints read_hints(const JsonValue& j) {
+    Hints h;
+    if (auto v = j.find("hints"))
+        for (const auto& [k, text] : v->expect(v->json().is_object(), "an object of strings").members()) h[k] = text.string();
+    return h;
+}
 
-    [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-        throw InputError(file + ": " + where + (key.empty() ? "" : "." + key) + ": " + why);
-    }
-    const json* find(const std::string& key) const {
-        auto it = j.find(key);
-        return it == j.end() ? nullptr : &*it;
-    }
-    std::string string(const std::string& key, bool required = true) const {
-        const json* v = find(key);
-        if (!v) {
-            if (required) fail(key, "missing");
-            return {};
-        }
-        if (!v->is_string()) fail(key, "must be a string");
-        return v->get<std::string>();
-    }
-    std::optional<int> integer(const std::string& key) const {
-        const json* v = find(key);
-        if (!v) return std::nullopt;
-        if (!v->is_number_integer()) fail(key, "must be an integer");
-        return v->get<int>();
-    }
-    std::vector<std::string> told() const {
-        std::vector<std::string> ids;
-        const json* v = find("told");
-        if (!v) return ids;
-        if (!v->is_array()) fail("told", "must be a list of rule ids, like [\"segment\"]");
-        for (std::size_t k = 0; k < v->size(); ++k) {
-            if (!(*v)[k].is_string() || (*v)[k].get<std::string>().empty())
-                fail("told[" + std::to_string(k) + "]", "must be a rule id (a non-empty string)");
-            ids.push_back((*v)[k].get<std::string>());
-        }
-        return ids;
-    }
-    std::vector<ToldRule> told_rules() const {
-        std::vector<ToldRule> rules;
-        const json* v = find("told");
-        if (!v) return rules;
-        if (!v->is_object()) fail("told", "must be an object: rule id -> { \"en\": \"...\", \"ca\": \"...\" }");
-        for (const auto& [id, texts] : v->items()) {
-            if (!texts.is_object()) fail("told." + id, "must be { \"en\": \"...\", \"ca\": \"...\" }");
-            Reader t{file, where + ".told." + id, texts};
-            ToldRule rule{id, t.string("en"), t.string("ca")};
-            if (rule.en.empty() || rule.ca.empty()) t.fail(rule.en.empty() ? "en" : "ca", "must not be empty");
-            for (const auto& [k, unused] : texts.items())
-                if (k != "en" && k != "ca") t.fail(k, "unknown key; a rule holds \"en\" and \"ca\"");
-            rules.push_back(std::move(rule));
-        }
-        return rules;
-    }
-    Hints hints() const {
-        Hints h;
-        const json* v = find("hints");
-        if (!v) return h;
-        if (!v->is_object()) fail("hints", "must be an object of strings");
-        for (const auto& [k, text] : v->items()) {
-            if (!text.is_string()) fail("hints." + k, "must be a string");
-            h[k] = text.get<std::string>();
-        }
-        return h;
-    }
-};
+// The name becomes image file names under --out: no path in it.
+std::string file_name_part(const JsonValue& v) {
+    const std::string name = v.string();
+    if (name.empty() || name[0] == '.' ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
+        v.fail("must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
+    return name;
+}
 
 // A cited id that the exercise's "told" does not hold: what it is, the
 // nearest one, and the fix.
@@ -128,73 +79,61 @@ std::string Exercise::id() const {
 std::filesystem::path default_manifest() { return gl::shader_dir() / "exercises" / "exercises.json"; }
 
 std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
-    const json root = parse_json(manifest, "exercise manifest");
     const std::string file = gl::display_path(manifest);
+    const JsonFile doc = JsonFile::read(manifest, "exercise manifest", kMaxTextBytes, file);
     const std::filesystem::path base = manifest.parent_path();
-    if (!root.is_object() || !root.contains("exercises") || !root["exercises"].is_array())
-        throw InputError(file + ": exercises: missing; the manifest is { \"exercises\": [ ... ] }");
+    if (!doc.json().is_object() || !doc.json().contains("exercises"))
+        doc.fail("exercises", "missing", "the manifest is { \"exercises\": [ ... ] }");
     std::vector<Exercise> out;
-    for (std::size_t i = 0; i < root["exercises"].size(); ++i) {
-        const json& e = root["exercises"][i];
-        Reader r{file, "exercises[" + std::to_string(i) + "]", e};
-        if (!e.is_object()) r.fail("", "must be an object");
+    for (const JsonValue& e : doc.root().at("exercises").items()) {
+        e.object();
         Exercise ex;
-        ex.number = r.integer("number").value_or(static_cast<int>(i) + 1);
-        ex.name = r.string("name");
-        ex.title = r.string("title");
-        ex.student = base / r.string("student");
-        ex.solution = base / r.string("solution");
-        if (const json* alts = r.find("alternatives")) {
-            if (!alts->is_array()) r.fail("alternatives", "must be a list of shader files");
-            for (std::size_t k = 0; k < alts->size(); ++k) {
-                if (!(*alts)[k].is_string()) r.fail("alternatives[" + std::to_string(k) + "]", "must be a shader file name");
-                ex.alternatives.push_back(base / (*alts)[k].get<std::string>());
+        ex.number = static_cast<int>(e.integer("number").value_or(static_cast<long long>(out.size()) + 1));
+        ex.name = e.at("name").string();
+        ex.title = e.at("title").string();
+        ex.student = base / e.at("student").string();
+        ex.solution = base / e.at("solution").string();
+        if (auto alts = e.find("alternatives"))
+            for (const JsonValue& alt : alts->items("a list of shader files")) ex.alternatives.push_back(base / alt.string());
+        ex.hints = read_hints(e);
+        if (auto told = e.find("told"))
+            for (const auto& [id, texts] : told->expect(told->json().is_object(), "an object: rule id -> { \"en\": \"...\", \"ca\": \"...\" }").members()) {
+                texts.object({"en", "ca"});
+                ex.told.push_back({id, texts.at("en").nonempty_string(), texts.at("ca").nonempty_string()});
             }
-        }
-        ex.hints = r.hints();
-        ex.told = r.told_rules();
-        if (const json* s = r.find("switches")) {
-            if (!s->is_object()) r.fail("switches", "must be an object");
-            for (const auto& [k, v] : s->items()) {
-                if (!v.is_boolean()) r.fail("switches." + k, "must be true or false");
-                bool b = v.get<bool>();
-                if (k == "shadows") ex.switches.shadows = b;
-                else if (k == "reflection") ex.switches.reflection = b;
-                else if (k == "refraction") ex.switches.refraction = b;
-                else if (k == "panorama") ex.switches.panorama = b;
-                else r.fail("switches." + k, "unknown switch; use shadows, reflection, refraction or panorama");
+        if (auto switches = e.find("switches"))
+            for (const auto& [k, v] : switches->members()) {
+                bool* target = k == "shadows" ? &ex.switches.shadows : k == "reflection" ? &ex.switches.reflection
+                             : k == "refraction" ? &ex.switches.refraction : k == "panorama" ? &ex.switches.panorama : nullptr;
+                if (!target) v.fail("unknown switch", "use shadows, reflection, refraction or panorama");
+                *target = v.boolean();
             }
-        }
-        const json* views = r.find("views");
-        if (!views || !views->is_array() || views->empty()) r.fail("views", "must be a non-empty array");
-        for (std::size_t k = 0; k < views->size(); ++k) {
-            const json& v = (*views)[k];
-            Reader vr{file, r.where + ".views[" + std::to_string(k) + "]", v};
-            if (!v.is_object()) vr.fail("", "must be an object");
+        const JsonValue views = e.at("views");
+        if (views.items("a non-empty array").empty()) views.fail("must be a non-empty array");
+        for (const JsonValue& v : views.items()) {
+            v.object();
             ExerciseView view;
-            view.name = vr.string("name");
-            // The name becomes image file names under --out: no path in it.
-            if (view.name.empty() || view.name[0] == '.' ||
-                view.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
-                vr.fail("name", "must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
-            view.why = vr.string("why", false);
-            view.scene = base / vr.string("scene");
-            if (const json* c = vr.find("camera")) {
-                if (!c->is_object()) vr.fail("camera", "must be a camera object");
-                view.camera = *c;
+            view.name = file_name_part(v.at("name"));
+            view.why = v.string("why", "");
+            view.scene = base / v.at("scene").string();
+            if (auto c = v.find("camera")) {
+                c->object();
+                view.camera = c->json();
+                view.manifest = manifest;
+                view.camera_key = c->path();
             }
-            view.overrides.width = vr.integer("width");
-            view.overrides.height = vr.integer("height");
-            view.overrides.max_depth = vr.integer("depth");
-            view.overrides.aa = vr.integer("aa");
-            view.hints = vr.hints();
-            view.told = vr.told();
+            view.overrides.width = v.integer("width");
+            view.overrides.height = v.integer("height");
+            view.overrides.max_depth = v.integer("depth");
+            view.overrides.aa = v.integer("aa");
+            view.hints = read_hints(v);
+            view.told = told_ids(v);
             for (const auto& id : view.told)
-                if (!ex.told_rule(id)) unknown_rule(file + ": " + vr.where + " (view " + view.name + ")", id, ex, file);
+                if (!ex.told_rule(id)) unknown_rule(file + ": " + v.path() + " (view " + view.name + ")", id, ex, file);
             ex.views.push_back(std::move(view));
         }
         // The probes live in a file of their own: long lists of cases.
-        if (const std::string probes = r.string("probes", false); !probes.empty()) ex.probes = load_probes(base / probes);
+        if (const std::string probes = e.string("probes", ""); !probes.empty()) ex.probes = load_probes(base / probes);
         for (std::size_t f = 0; f < ex.probes.size(); ++f)
             for (std::size_t c = 0; c < ex.probes[f].cases.size(); ++c)
                 for (const auto& id : ex.probes[f].cases[c].told)
@@ -220,9 +159,9 @@ const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std:
 Scene load_view_scene(const ExerciseView& view) {
     Scene scene;
     if (view.camera) {
-        json j = read_json_file(view.scene, "scene file", kMaxSceneBytes);
-        j["camera"] = *view.camera;
-        scene = parse_scene(j.dump(), view.scene);
+        // The camera's errors name the manifest it is written in.
+        const JsonFile camera(*view.camera, view.manifest, gl::display_path(view.manifest));
+        scene = load_scene(view.scene, JsonValue(camera, camera.json(), view.camera_key));
     } else {
         scene = load_scene(view.scene);
     }

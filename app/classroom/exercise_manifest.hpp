@@ -38,6 +38,8 @@ struct ExerciseView {
     std::string name, why;
     std::filesystem::path scene;
     std::optional<nlohmann::json> camera;  // replaces the scene's camera object
+    std::filesystem::path manifest;        // where the camera is written,
+    std::string camera_key;                // and at which key path
     Overrides overrides;                   // width, height, depth, aa
     Hints hints;
     std::vector<std::string> told;         // the ids of the rules it tests
@@ -64,7 +66,7 @@ struct Exercise {
 // shader_dir()/exercises/exercises.json
 std::filesystem::path default_manifest();
 
-// Throws InputError "FILE: exercises[i].key: reason" on a malformed manifest,
+// Throws InputError (file, position, exercises[i].key, reason) on a malformed manifest,
 // and on a view or probe case that cites a rule id its exercise's "told"
 // does not hold (naming the file, the case and the nearest id). A view or
 // case that cites nothing loads; the citation test fails on it.

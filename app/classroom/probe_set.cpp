@@ -1,6 +1,8 @@
 #include "probe_set.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -11,8 +13,6 @@
 #include "gl/shader_source.hpp"
 
 namespace whitted::classroom {
-
-using nlohmann::json;
 
 namespace {
 
@@ -64,44 +64,38 @@ std::string value_text(ProbeType type, const float* v) {
 }
 
 // How a value for `type` is written in the probe file: a number or an array.
-std::array<double, 4> read_value(const json& v, ProbeType type, const std::string& where, const std::string& file) {
+std::array<double, 4> read_value(const JsonValue& v, ProbeType type) {
     std::array<double, 4> out{0, 0, 0, 0};
     const int n = components(type);
-    auto fail = [&](const std::string& why) { throw InputError(file + ": " + where + ": " + why); };
     if (type == ProbeType::Bool) {
-        if (!v.is_boolean()) fail("must be true or false");
-        out[0] = v.get<bool>() ? 1.0 : 0.0;
+        out[0] = v.boolean() ? 1.0 : 0.0;
         return out;
     }
     if (n == 1) {
-        if (!v.is_number()) fail("must be a number");
-        out[0] = v.get<double>();
-        if (type == ProbeType::Int && out[0] != std::floor(out[0])) fail("must be a whole number");
+        out[0] = v.number();
+        if (type == ProbeType::Int && out[0] != std::floor(out[0])) v.fail("must be a whole number");
     } else {
-        if (!v.is_array() || v.size() != static_cast<std::size_t>(n)) fail("must be an array of " + std::to_string(n) + " numbers");
-        for (int c = 0; c < n; ++c) {
-            if (!v[static_cast<std::size_t>(c)].is_number()) fail("must be an array of " + std::to_string(n) + " numbers");
-            out[static_cast<std::size_t>(c)] = v[static_cast<std::size_t>(c)].get<double>();
-        }
+        const std::string shape = "an array of " + std::to_string(n) + " numbers";
+        const auto items = v.items(shape);
+        if (items.size() != static_cast<std::size_t>(n)) v.fail("must be " + shape);
+        for (std::size_t c = 0; c < items.size(); ++c) out[c] = items[c].number();
     }
     for (double x : out)
-        if (!std::isfinite(x) || std::abs(x) > 1e30) fail("must be a finite number within float range");
+        if (std::abs(x) > 1e30) v.fail("must be a finite number within float range");
     if (type == ProbeType::Unit3) {
         const double len = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
-        if (len == 0.0) fail("a direction must not be (0, 0, 0)");
+        if (len == 0.0) v.fail("a direction must not be (0, 0, 0)");
         for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(c)] /= len;  // in double, then to float once
     }
     return out;
 }
 
-std::string string_of(const json& j, const std::string& key, const std::string& where, const std::string& file, bool required = true) {
-    auto it = j.find(key);
-    if (it == j.end()) {
-        if (required) throw InputError(file + ": " + where + "." + key + ": missing");
-        return {};
-    }
-    if (!it->is_string()) throw InputError(file + ": " + where + "." + key + ": must be a string");
-    return it->get<std::string>();
+// A list of `lo` to `hi` entries, or the failure naming the shape.
+std::vector<JsonValue> list(const JsonValue& j, const std::string& key, std::size_t lo, std::size_t hi, const std::string& shape) {
+    const auto v = j.find(key);
+    if (!v || !v->json().is_array() || v->json().size() < lo || v->json().size() > hi)
+        j.file().fail(json_key_path(j.path(), key), "must be " + shape);
+    return v->items();
 }
 
 }  // namespace
@@ -116,14 +110,15 @@ void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunct
     const std::filesystem::path counts_file = file.parent_path() / "case-counts.json";
     std::error_code ec;
     if (!std::filesystem::is_regular_file(counts_file, ec)) return;
-    const json counts = read_json_file(counts_file, "case counts", kMaxTextBytes);
-    const json* entries = nullptr;
+    const JsonFile doc = JsonFile::read(counts_file, "case counts", kMaxTextBytes);
+    const nlohmann::json& counts = doc.json();
+    const nlohmann::json* entries = nullptr;
     if (counts.is_object() && counts.contains("files") && counts["files"].is_object() &&
         counts["files"].contains(file.filename().string()))
         entries = &counts["files"][file.filename().string()];
     if (!entries || !entries->is_array() || entries->size() != functions.size()) return;
     for (std::size_t k = 0; k < functions.size(); ++k) {
-        const json& per_case = (*entries)[k];
+        const nlohmann::json& per_case = (*entries)[k];
         if (!per_case.is_array() || per_case.size() != functions[k].cases.size()) continue;  // stale: file order decides
         for (std::size_t c = 0; c < per_case.size(); ++c)
             if (per_case[c].is_number_integer()) functions[k].cases[c].shared_by = per_case[c].get<int>();
@@ -133,87 +128,61 @@ void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunct
 }  // namespace
 
 std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
-    const json root = read_json_file(file, "probe file", kMaxTextBytes);
-    const std::string name = gl::display_path(file);
+    const JsonFile doc = JsonFile::read(file, "probe file", kMaxTextBytes, gl::display_path(file));
     const std::filesystem::path base = file.parent_path();
-    if (!root.is_object() || !root.contains("functions") || !root["functions"].is_array())
-        throw InputError(name + ": functions: missing; a probe file is { \"functions\": [ ... ] }");
+    if (!doc.json().is_object() || !doc.json().contains("functions"))
+        doc.fail("functions", "missing", "a probe file is { \"functions\": [ ... ] }");
     std::vector<ProbeFunction> out;
-    for (std::size_t i = 0; i < root["functions"].size(); ++i) {
-        const json& j = root["functions"][i];
-        const std::string where = "functions[" + std::to_string(i) + "]";
-        if (!j.is_object()) throw InputError(name + ": " + where + ": must be an object");
+    for (const JsonValue& j : doc.root().at("functions").items()) {
+        j.object();
         ProbeFunction f;
-        f.name = string_of(j, "name", where, name);
+        f.name = j.at("name").string();
         f.file = file;
-        f.glsl = base / string_of(j, "glsl", where, name);
-        f.scene = base / string_of(j, "scene", where, name);
-        if (!j.contains("args") || !j["args"].is_array() || j["args"].empty())
-            throw InputError(name + ": " + where + ".args: must be a list like [\"origin vec3\", \"dist float\"]");
-        for (std::size_t a = 0; a < j["args"].size(); ++a) {
-            const std::string key = where + ".args[" + std::to_string(a) + "]";
-            const json& arg = j["args"][a];
-            std::string text = arg.is_string() ? arg.get<std::string>() : "";
+        f.glsl = base / j.at("glsl").string();
+        f.scene = base / j.at("scene").string();
+        for (const JsonValue& arg : list(j, "args", 1, SIZE_MAX, "a list like [\"origin vec3\", \"dist float\"]")) {
+            const std::string text = arg.json().is_string() ? arg.string() : "";
             const auto space = text.find(' ');
             ProbeArg pa;
             if (space == std::string::npos || !parse_type(text.substr(space + 1), pa.type))
-                throw InputError(name + ": " + key + ": must be \"NAME TYPE\" with TYPE float, int, bool, vec2, vec3 or unit3");
+                arg.fail("must be \"NAME TYPE\" with TYPE float, int, bool, vec2, vec3 or unit3");
             pa.name = text.substr(0, space);
             f.args.push_back(pa);
         }
-        if (!j.contains("results") || !j["results"].is_array() || j["results"].empty() || j["results"].size() > kMaxRows)
-            throw InputError(name + ": " + where + ".results: must be a list of 1 to " + std::to_string(kMaxRows) + " results");
-        for (std::size_t r = 0; r < j["results"].size(); ++r) {
-            const std::string key = where + ".results[" + std::to_string(r) + "]";
-            const json& res = j["results"][r];
-            if (!res.is_object()) throw InputError(name + ": " + key + ": must be an object");
+        for (const JsonValue& res : list(j, "results", 1, kMaxRows, "a list of 1 to " + std::to_string(kMaxRows) + " results")) {
+            res.object();
             ProbeResult pr;
-            pr.name = string_of(res, "name", key, name);
-            const std::string type = string_of(res, "type", key, name);
-            if (!parse_type(type, pr.type) || pr.type == ProbeType::Unit3)
-                throw InputError(name + ": " + key + ".type: must be float, int, bool, vec2 or vec3");
+            pr.name = res.at("name").string();
+            const JsonValue type = res.at("type");
+            if (!parse_type(type.string(), pr.type) || pr.type == ProbeType::Unit3) type.fail("must be float, int, bool, vec2 or vec3");
             for (const auto& [k, target] : {std::pair<const char*, double*>{"abs", &pr.abs_tolerance}, {"rel", &pr.rel_tolerance}})
-                if (res.contains(k)) {
-                    if (!res[k].is_number() || res[k].get<double>() < 0.0)
-                        throw InputError(name + ": " + key + "." + k + ": must be a number >= 0");
-                    *target = res[k].get<double>();
-                }
-            pr.when = string_of(res, "when", key, name, false);
-            if (!pr.when.empty()) {
-                bool found = false;
-                for (const auto& earlier : f.results) found = found || (earlier.name == pr.when && earlier.type == ProbeType::Bool);
-                if (!found) throw InputError(name + ": " + key + ".when: must name an earlier bool result");
+                if (auto v = res.find(k); v && (*target = v->number()) < 0.0) v->fail("must be a number >= 0");
+            if (auto when = res.find("when")) {
+                pr.when = when->string();
+                if (std::none_of(f.results.begin(), f.results.end(),
+                                 [&](const ProbeResult& e) { return e.name == pr.when && e.type == ProbeType::Bool; }))
+                    when->fail("must name an earlier bool result");
             }
             f.results.push_back(pr);
         }
-        if (!j.contains("cases") || !j["cases"].is_array() || j["cases"].empty() || j["cases"].size() > kMaxCases)
-            throw InputError(name + ": " + where + ".cases: must be a list of 1 to " + std::to_string(kMaxCases) + " cases");
-        for (std::size_t c = 0; c < j["cases"].size(); ++c) {
-            const std::string key = where + ".cases[" + std::to_string(c) + "]";
-            const json& cj = j["cases"][c];
-            if (!cj.is_object() || !cj.contains("args") || !cj["args"].is_array() || cj["args"].size() != f.args.size())
-                throw InputError(name + ": " + key + ".args: must hold " + std::to_string(f.args.size()) + " values");
+        for (const JsonValue& cj : list(j, "cases", 1, kMaxCases, "a list of 1 to " + std::to_string(kMaxCases) + " cases")) {
+            cj.object();
+            const auto args = list(cj, "args", f.args.size(), f.args.size(), "a list of " + std::to_string(f.args.size()) + " values");
             ProbeCase pc;
-            for (std::size_t a = 0; a < f.args.size(); ++a)
-                pc.args.push_back(read_value(cj["args"][a], f.args[a].type, key + ".args[" + std::to_string(a) + "]", name));
-            pc.what = string_of(cj, "what", key, name);
-            pc.rule = string_of(cj, "rule", key, name, false);
-            if (const auto t = cj.find("told"); t != cj.end()) {
-                if (!t->is_array()) throw InputError(name + ": " + key + ".told: must be a list of rule ids, like [\"segment\"]");
-                for (std::size_t k = 0; k < t->size(); ++k) {
-                    if (!(*t)[k].is_string() || (*t)[k].get<std::string>().empty())
-                        throw InputError(name + ": " + key + ".told[" + std::to_string(k) + "]: must be a rule id (a non-empty string)");
-                    pc.told.push_back((*t)[k].get<std::string>());
+            for (std::size_t a = 0; a < f.args.size(); ++a) pc.args.push_back(read_value(args[a], f.args[a].type));
+            pc.what = cj.at("what").string();
+            pc.rule = cj.string("rule", "");
+            if (auto t = cj.find("told"))
+                for (const JsonValue& id : t->items("a list of rule ids, like [\"segment\"]")) {
+                    if (!id.json().is_string() || id.string().empty()) id.fail("must be a rule id (a non-empty string)");
+                    pc.told.push_back(id.string());
                 }
-            }
             pc.expect.resize(f.results.size());
-            if (cj.contains("expect")) {
-                if (!cj["expect"].is_array() || cj["expect"].size() != f.results.size())
-                    throw InputError(name + ": " + key + ".expect: must hold " + std::to_string(f.results.size()) +
-                                     " values (null for one not stated)");
+            if (cj.has("expect")) {
+                const auto expect = list(cj, "expect", f.results.size(), f.results.size(),
+                                         "a list of " + std::to_string(f.results.size()) + " values (null for one not stated)");
                 for (std::size_t r = 0; r < f.results.size(); ++r)
-                    if (!cj["expect"][r].is_null())
-                        pc.expect[r] = read_value(cj["expect"][r], f.results[r].type, key + ".expect[" + std::to_string(r) + "]", name);
+                    if (!expect[r].json().is_null()) pc.expect[r] = read_value(expect[r], f.results[r].type);
             }
             f.cases.push_back(std::move(pc));
         }

@@ -22,7 +22,6 @@
 namespace whitted::classroom {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -55,49 +54,34 @@ bool is_glsl(const fs::path& p) { return lower(p.extension().string()) == ".glsl
 }  // namespace
 
 std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises) {
-    const json root = read_json_file(file, "grade manifest", kMaxTextBytes);
-    const std::string name = gl::display_path(file);
-    const std::string shape = "; the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }";
-    if (!root.is_object()) throw InputError(name + ": must be an object" + shape);
-    for (const auto& [k, v] : root.items())
-        if (k != "files") throw InputError(name + ": " + k + ": unknown key; the only key is \"files\"" + shape);
-    if (!root.contains("files") || !root["files"].is_array()) throw InputError(name + ": files: missing or not an array" + shape);
+    JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, gl::display_path(file));
+    doc.set_fix("the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }");
     std::vector<GradeRule> rules;
-    for (std::size_t i = 0; i < root["files"].size(); ++i) {
-        const json& r = root["files"][i];
-        const std::string at = name + ": files[" + std::to_string(i) + "]";
-        if (!r.is_object()) throw InputError(at + ": must be an object { \"glob\": ..., \"exercise\": ... }");
-        for (const auto& [k, v] : r.items())
-            if (k != "glob" && k != "exercise" && k != "ignore" && k != "student")
-                throw InputError(at + "." + k + ": unknown key; a rule has \"glob\" and \"exercise\" (or \"ignore\": true), and may have \"student\"");
+    for (const JsonValue& r : doc.root().object({"files"}).at("files").items()) {
+        if (!r.json().is_object()) r.fail("must be an object { \"glob\": ..., \"exercise\": ... }");
+        r.object({"glob", "exercise", "ignore", "student"});
         GradeRule rule;
-        if (!r.contains("glob") || !r["glob"].is_string() || r["glob"].get<std::string>().empty())
-            throw InputError(at + ".glob: missing; give a pattern for paths under the submissions directory, e.g. \"*/lab3.glsl\"");
-        rule.glob = r["glob"].get<std::string>();
-        if (r.contains("ignore")) {
-            if (!r["ignore"].is_boolean()) throw InputError(at + ".ignore: must be true or false");
-            rule.ignore = r["ignore"].get<bool>();
-        }
-        if (r.contains("exercise")) {
-            const json& e = r["exercise"];
-            if (!e.is_string() && !e.is_number_integer())
-                throw InputError(at + ".exercise: must be an exercise number or name (3, \"shadows\", \"03-shadows\")");
-            const std::string which = e.is_string() ? e.get<std::string>() : std::to_string(e.get<long long>());
+        const auto glob = r.find("glob");
+        if (!glob || !glob->json().is_string() || glob->string().empty())
+            doc.fail(json_key_path(r.path(), "glob"), "missing", "give a pattern for paths under the submissions directory, e.g. \"*/lab3.glsl\"");
+        rule.glob = glob->string();
+        if (auto v = r.find("ignore")) rule.ignore = v->boolean();
+        if (auto e = r.find("exercise")) {
+            if (!e->json().is_string() && !e->json().is_number_integer()) e->fail("must be an exercise number or name (3, \"shadows\", \"03-shadows\")");
+            const std::string which = e->json().is_string() ? e->string() : std::to_string(e->integer());
             try {
                 rule.exercise = &find_exercise(exercises, which);
             } catch (const Error&) {
-                throw InputError(at + ".exercise: no exercise \"" + which + "\" in the course (its numbers: " + numbers(exercises) +
-                                 "; whitted check --list names them)");
+                e->fail("no exercise \"" + printable(which) + "\" in the course (its numbers: " + numbers(exercises) + ")",
+                        "whitted check --list names them");
             }
         }
-        if (r.contains("student")) {
-            const json& st = r["student"];
-            if (!st.is_string() || (st.get<std::string>() != "folder" && st.get<std::string>() != "file"))
-                throw InputError(at + ".student: must be \"folder\" (the student is the top folder, the default) or \"file\" (the file's name)");
-            rule.student_from_file = st.get<std::string>() == "file";
+        if (auto st = r.find("student")) {
+            if (!st->json().is_string() || (st->string() != "folder" && st->string() != "file"))
+                st->fail("must be \"folder\" (the student is the top folder, the default) or \"file\" (the file's name)");
+            rule.student_from_file = st->string() == "file";
         }
-        if (rule.ignore == (rule.exercise != nullptr))
-            throw InputError(at + ": give either \"exercise\" or \"ignore\": true");
+        if (rule.ignore == (rule.exercise != nullptr)) r.fail("give either \"exercise\" or \"ignore\": true");
         rules.push_back(rule);
     }
     return rules;

@@ -173,8 +173,7 @@ Runner add_bench_command(CLI::App& app) {
         }
 
         if (!opt->from.empty()) {
-            const nlohmann::json j = read_json_file(opt->from, "bench.json", kMaxTextBytes);
-            bench::SweepResult result = bench::from_json(j, opt->from);
+            bench::SweepResult result = bench::from_json(JsonFile::read(opt->from, "bench.json", kMaxTextBytes));
             std::set<std::string> names;
             for (const auto& p : result.points) names.insert(p.scene);
             finish(result, names.size() == 1 ? *names.begin() : "");

@@ -1,7 +1,9 @@
 // Errors that reach the user. Each carries the exit status the CLI returns,
-// so a front end never has to guess how bad a failure was.
+// so a front end never has to guess how bad a failure was, and its parts as
+// fields, so a test asserts on the key path rather than on a sentence.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -14,23 +16,55 @@ enum class ExitCode : int {
     Environment = 3,   // no GL context, GL failure, disk full...
 };
 
+// What is wrong and where. `subject` is the file (input), the option
+// (usage) or the resource (environment); line and column count from 1, 0
+// when unknown; `key` is the key path inside the file.
+struct ErrorDetail {
+    std::string subject{};
+    std::size_t line = 0, column = 0;
+    std::string key{};
+    std::string reason{};
+    std::string fix{};
+};
+
+// The one shape of every message: "SUBJECT:LINE:COL: KEY: reason; fix", each
+// part left out when empty (the compilers' shape, which editors can follow).
+inline std::string describe(const ErrorDetail& d) {
+    std::string s = d.subject;
+    if (d.line > 0) s += ":" + std::to_string(d.line) + ":" + std::to_string(d.column);
+    for (const std::string* part : {&d.key, &d.reason})
+        if (!part->empty()) s += (s.empty() ? "" : ": ") + *part;
+    return d.fix.empty() ? s : s + "; " + d.fix;
+}
+
 class Error : public std::runtime_error {
 public:
-    Error(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+    Error(ExitCode code, ErrorDetail detail) : std::runtime_error(describe(detail)), code_(code), detail_(std::move(detail)) {}
+    // A message already whole: it is the reason.
+    Error(ExitCode code, const std::string& message) : Error(code, ErrorDetail{.reason = message}) {}
     ExitCode code() const { return code_; }
+    const ErrorDetail& detail() const { return detail_; }
 
 private:
     ExitCode code_;
+    ErrorDetail detail_;
 };
 
-// "file: key.path: reason" — the one-line shape of every input error.
 class InputError : public Error {
 public:
+    explicit InputError(ErrorDetail detail) : Error(ExitCode::InvalidInput, std::move(detail)) {}
     explicit InputError(const std::string& message) : Error(ExitCode::InvalidInput, message) {}
+};
+
+class UsageError : public Error {
+public:
+    UsageError(std::string option, std::string reason, std::string fix = {})
+        : Error(ExitCode::Usage, ErrorDetail{.subject = std::move(option), .reason = std::move(reason), .fix = std::move(fix)}) {}
 };
 
 class EnvironmentError : public Error {
 public:
+    explicit EnvironmentError(ErrorDetail detail) : Error(ExitCode::Environment, std::move(detail)) {}
     explicit EnvironmentError(const std::string& message) : Error(ExitCode::Environment, message) {}
 };
 

@@ -1,5 +1,6 @@
 // Reading and validating scene files (docs/scene-format.md). Every problem is
-// an InputError of the form "FILE: KEY.PATH: reason (fix)".
+// an InputError naming the file, the line and column, the key path, the
+// reason and, where there is one, the fix.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +12,9 @@ namespace whitted {
 
 // Reads, parses and validates a scene file, and loads its panorama.
 Scene load_scene(const std::filesystem::path& file);
+// The same with another file's `camera` (an exercise view's) in place of its own.
+class JsonValue;
+Scene load_scene(const std::filesystem::path& file, const JsonValue& camera);
 
 // Parses scene text as if read from `file` (relative paths resolve against
 // its directory). Used by load_scene and by tests.

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
@@ -92,45 +90,24 @@ Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
 }  // namespace
 
 std::vector<Case> load_suite(const std::filesystem::path& manifest) {
-    const nlohmann::json j = read_json_file(manifest, "stress suite", kMaxTextBytes);
-    const std::string file = manifest.string();
-    auto fail = [&](const std::string& where, const std::string& why) -> void {
-        throw InputError(file + ": " + where + ": " + why + " (see scenes/stress/suite.json for the shape)");
-    };
-    if (!j.is_object()) fail("(top level)", "must be an object { \"cases\": [ ... ] }");
-    const auto it = j.find("cases");
-    if (it == j.end() || !it->is_array()) fail("cases", "must be an array of cases");
+    JsonFile doc = JsonFile::read(manifest, "stress suite", kMaxTextBytes);
+    doc.set_fix("see scenes/stress/suite.json for the shape");
     std::vector<Case> cases;
     const auto dir = manifest.parent_path();
-    for (std::size_t i = 0; i < it->size(); ++i) {
-        const auto& e = (*it)[i];
-        const std::string where = json_index_path("cases", i);
-        if (!e.is_object()) fail(where, "must be an object with name, scene and bound");
-        auto text = [&](const char* key, bool required) -> std::string {
-            const auto v = e.find(key);
-            if (v == e.end()) {
-                if (required) fail(where + "." + key, "missing required key");
-                return {};
-            }
-            if (!v->is_string() || v->get<std::string>().empty()) fail(where + "." + key, "must be a non-empty string");
-            return v->get<std::string>();
-        };
+    for (const JsonValue& e : doc.root().expect(doc.json().is_object(), "an object { \"cases\": [ ... ] }").at("cases").items("an array of cases")) {
+        e.expect(e.json().is_object(), "an object with name, scene and bound").object({"name", "kind", "scene", "truth", "bound", "why"});
         Case c;
-        c.name = text("name", true);
+        const JsonValue name = e.at("name");
+        c.name = name.nonempty_string();
         // The name becomes image file names under --images: no path in it.
-        if (c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos ||
-            c.name[0] == '.')
-            fail(where + ".name", "must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
-        c.kind = e.contains("kind") ? text("kind", true) : "compare";
-        c.scene = dir / text("scene", true);
-        c.truth = e.contains("truth") ? dir / text("truth", true) : c.scene;
-        const auto bound = e.find("bound");
-        if (bound == e.end()) fail(where + ".bound", "missing required key");
-        if (!bound->is_number() || !std::isfinite(bound->get<double>()) || bound->get<double>() < 0.0)
-            fail(where + ".bound", "must be a number, 0 or more");
-        c.bound = bound->get<double>();
-        if (e.contains("why")) c.why = text("why", false);
-        if (c.kind != "compare" && c.kind != "depth-sweep") fail(where + ".kind", "must be compare or depth-sweep");
+        if (c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos || c.name[0] == '.')
+            name.fail("must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
+        c.kind = e.has("kind") ? e.at("kind").nonempty_string() : "compare";
+        c.scene = dir / e.at("scene").nonempty_string();
+        c.truth = e.has("truth") ? dir / e.at("truth").nonempty_string() : c.scene;
+        c.bound = e.at("bound").number(0.0, std::numeric_limits<double>::max());
+        if (e.has("why")) c.why = e.at("why").nonempty_string();
+        if (c.kind != "compare" && c.kind != "depth-sweep") e.at("kind").fail("must be compare or depth-sweep");
         cases.push_back(c);
     }
     return cases;
