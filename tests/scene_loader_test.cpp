@@ -65,22 +65,6 @@ std::string mutated(const std::function<void(json&)>& edit) {
     return j.dump(2);
 }
 
-// The message of the InputError that parse_scene throws for `text`, or a test
-// failure when it does not throw one.
-std::string input_error(std::string_view text, const fs::path& file = kInlineFile) {
-    try {
-        parse_scene(text, file);
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.code(), ExitCode::InvalidInput);
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "expected an InputError, got another exception: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "expected an InputError, the scene was accepted:\n" << text;
-    return {};
-}
-
 // The message of the InputError that load_scene throws for `file`, or a
 // test failure (and "") when it throws none.
 std::string file_error(const fs::path& file) {
@@ -103,6 +87,17 @@ ErrorDetail input_error_detail(std::string_view text) {
         return e.detail();
     }
     ADD_FAILURE() << "expected an InputError, the scene was accepted:\n" << text;
+    return {};
+}
+
+// The parts of the InputError that load_scene throws for `file`.
+ErrorDetail file_error_detail(const fs::path& file) {
+    try {
+        load_scene(file);
+    } catch (const InputError& e) {
+        return e.detail();
+    }
+    ADD_FAILURE() << "expected an InputError, " << file << " was accepted";
     return {};
 }
 
@@ -376,9 +371,12 @@ TEST(SceneLoaderInvalid, MalformedJsonNamesLineAndColumn) {
         "    \"vfov\": 45\n"
         "  }\n"
         "}\n";
-    const std::string msg = input_error(text);
-    EXPECT_EQ(msg.rfind(kInlineFile.string() + ": malformed JSON", 0), 0u) << msg;
-    EXPECT_NE(msg.find("line 3, column 36"), std::string::npos) << msg;
+    const ErrorDetail d = input_error_detail(text);
+    EXPECT_EQ(d.subject, kInlineFile.string());
+    EXPECT_EQ(d.line, 3u);
+    EXPECT_EQ(d.column, 36u);
+    EXPECT_EQ(d.reason.rfind("malformed JSON: syntax error while parsing object", 0), 0u) << d.reason;
+    const std::string msg = describe(d);
     EXPECT_EQ(msg.find("[json.exception"), std::string::npos) << "library prefix leaked: " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
@@ -388,9 +386,11 @@ TEST(SceneLoaderInvalid, MalformedJsonVariants) {
                                    std::string("{ \"camera\": [1, 2,] }"), std::string("{ /* unterminated"),
                                    std::string("{ 'camera': {} }"), std::string("{ \"ambient\": NaN }")}) {
         SCOPED_TRACE(text);
-        const std::string msg = input_error(text);
-        EXPECT_EQ(msg.rfind(kInlineFile.string() + ": malformed JSON", 0), 0u) << msg;
-        EXPECT_NE(msg.find("line 1, column "), std::string::npos) << msg;
+        const ErrorDetail d = input_error_detail(text);
+        EXPECT_EQ(d.subject, kInlineFile.string());
+        EXPECT_EQ(d.line, 1u);
+        EXPECT_GT(d.column, 0u);
+        EXPECT_EQ(d.reason.rfind("malformed JSON: ", 0), 0u) << d.reason;
     }
 }
 
@@ -572,8 +572,11 @@ TEST(SceneLoaderInvalid, NegativeColours) {
 
 TEST(SceneLoaderInvalid, UnknownMaterialName) {
     {
-        const std::string msg = input_error(mutated([](json& j) { j["spheres"][1]["material"] = "gold"; }));
-        EXPECT_EQ(msg.rfind(kInlineFile.string() + ": spheres[1].material: ", 0), 0u) << msg;
+        const ErrorDetail d = input_error_detail(mutated([](json& j) { j["spheres"][1]["material"] = "gold"; }));
+        EXPECT_EQ(d.subject, kInlineFile.string());
+        EXPECT_EQ(d.key, "spheres[1].material");
+        EXPECT_EQ(d.reason.rfind("", 0), 0u) << d.reason;
+        const std::string msg = describe(d);
         EXPECT_NE(msg.find("unknown material \"gold\""), std::string::npos) << msg;
         EXPECT_NE(msg.find("glass, mirror, red, yellow"), std::string::npos) << "lists the known names: " << msg;
     }
@@ -591,14 +594,17 @@ TEST(SceneLoaderInvalid, ImageSize) {
     expect_invalid([](json& j) { j["image"]["width"] = -64; }, "image.width", why);
     expect_invalid([](json& j) { j["image"]["width"] = kMaxImageSide + 1; }, "image.width", why);
     expect_invalid([](json& j) { j["image"]["height"] = 100000; }, "image.height", why);
-    expect_invalid([](json& j) { j["image"]["height"] = 1LL << 40; }, "image.height", "out of range");
+    expect_invalid([](json& j) { j["image"]["height"] = 1LL << 40; }, "image.height", "must be between 1 and 16384 pixels");
 }
 
 TEST(SceneLoaderInvalid, MissingPanoramaFile) {
     TempDir dir;
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "nope.exr"; }));
-    const std::string msg = file_error(file);
-    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    const ErrorDetail d = file_error_detail(file);
+    EXPECT_EQ(d.subject, file.string());
+    EXPECT_EQ(d.key, "panorama");
+    EXPECT_GT(d.line, 0u);
+    const std::string msg = describe(d);
     EXPECT_NE(msg.find((dir.path() / "nope.exr").string()), std::string::npos) << "names the resolved path: " << msg;
     EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
@@ -608,8 +614,11 @@ TEST(SceneLoaderInvalid, PanoramaThatIsADirectory) {
     TempDir dir;
     fs::create_directories(dir.path() / "sky.exr");
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "sky.exr"; }));
-    const std::string msg = file_error(file);
-    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    const ErrorDetail d = file_error_detail(file);
+    EXPECT_EQ(d.subject, file.string());
+    EXPECT_EQ(d.key, "panorama");
+    EXPECT_GT(d.line, 0u);
+    const std::string msg = describe(d);
     EXPECT_NE(msg.find("sky.exr"), std::string::npos) << msg;
 }
 
@@ -617,8 +626,11 @@ TEST(SceneLoaderInvalid, UnreadablePanorama) {
     TempDir dir;
     dir.write("x.exr", "this is a text file, not an OpenEXR image\n");
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "x.exr"; }));
-    const std::string msg = file_error(file);
-    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    const ErrorDetail d = file_error_detail(file);
+    EXPECT_EQ(d.subject, file.string());
+    EXPECT_EQ(d.key, "panorama");
+    EXPECT_GT(d.line, 0u);
+    const std::string msg = describe(d);
     EXPECT_NE(msg.find((dir.path() / "x.exr").string()), std::string::npos) << msg;
     EXPECT_NE(msg.find("cannot read"), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "message is not one line: " << msg;
@@ -630,8 +642,11 @@ TEST(SceneLoaderInvalid, PanoramaWithInfiniteTexels) {
     pano.pixel(1, 0)[1] = std::numeric_limits<float>::infinity();
     write_image(pano, dir.path() / "inf.exr");
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "inf.exr"; }));
-    const std::string msg = file_error(file);
-    EXPECT_EQ(msg.rfind(file.string() + ": panorama: ", 0), 0u) << msg;
+    const ErrorDetail d = file_error_detail(file);
+    EXPECT_EQ(d.subject, file.string());
+    EXPECT_EQ(d.key, "panorama");
+    EXPECT_GT(d.line, 0u);
+    const std::string msg = describe(d);
     EXPECT_NE(msg.find("infinite"), std::string::npos) << msg;
     EXPECT_NE(msg.find("inf.exr"), std::string::npos) << msg;
 }
@@ -642,8 +657,11 @@ TEST(SceneLoaderInvalid, UnknownKeys) {
             j["spheres"][1].erase("thickness");
             j["spheres"][1]["thikness"] = 0.1;
         });
-        const std::string msg = input_error(text);
-        EXPECT_EQ(msg.rfind(kInlineFile.string() + ": spheres[1].thikness: unknown key", 0), 0u) << msg;
+        const ErrorDetail d = input_error_detail(text);
+        EXPECT_EQ(d.subject, kInlineFile.string());
+        EXPECT_EQ(d.key, "spheres[1].thikness");
+        EXPECT_EQ(d.reason.rfind("unknown key", 0), 0u) << d.reason;
+        const std::string msg = describe(d);
         EXPECT_NE(msg.find("did you mean \"thickness\"?"), std::string::npos) << msg;
     }
     expect_invalid([](json& j) { j["lihgts"] = json::array(); }, "lihgts", "did you mean \"lights\"?");
@@ -654,8 +672,11 @@ TEST(SceneLoaderInvalid, UnknownKeys) {
     expect_invalid([](json& j) { j["lights"][0]["colour"] = 1; }, "lights[0].colour", "did you mean \"color\"?");
     expect_invalid([](json& j) { j["checkerboard"]["extend"] = 3; }, "checkerboard.extend", "did you mean \"extent\"?");
     {
-        const std::string msg = input_error(mutated([](json& j) { j["completely_unrelated"] = 1; }));
-        EXPECT_EQ(msg.rfind(kInlineFile.string() + ": completely_unrelated: unknown key", 0), 0u) << msg;
+        const ErrorDetail d = input_error_detail(mutated([](json& j) { j["completely_unrelated"] = 1; }));
+        EXPECT_EQ(d.subject, kInlineFile.string());
+        EXPECT_EQ(d.key, "completely_unrelated");
+        EXPECT_EQ(d.reason.rfind("unknown key", 0), 0u) << d.reason;
+        const std::string msg = describe(d);
         EXPECT_EQ(msg.find("did you mean"), std::string::npos) << "no close match, no hint: " << msg;
         EXPECT_NE(msg.find("allowed here: "), std::string::npos) << msg;
     }
@@ -803,11 +824,14 @@ TEST(SceneLoaderInvalid, SceneFileIsADirectory) {
 
 TEST(SceneLoaderInvalid, ErrorsFromFilesNameTheFile) {
     TempDir dir;
-    const fs::path file = dir.write("broken scene.json", mutated([](json& j) { j["spheres"][0]["radius"] = -1; }));
-    EXPECT_EQ(file_error(file), file.string() + ": spheres[0].radius: must be greater than 0");
+    const fs::path file = dir.write("broken scene.json",
+                                    "{\n  \"camera\": {\"position\": [0, 0, -5], \"look_at\": [0, 0, 0], \"vfov\": 45},\n"
+                                    "  \"materials\": {\"m\": {}},\n"
+                                    "  \"spheres\": [{\"center\": [0, 0, 0], \"radius\": -1, \"material\": \"m\"}]\n}\n");
+    EXPECT_EQ(file_error(file), file.string() + ":4:47: spheres[0].radius: must be greater than 0");
     const fs::path bad_json = dir.write("bad.json", "{\n  \"camera\": ,\n}\n");
-    const std::string msg = file_error(bad_json);
-    EXPECT_EQ(msg.rfind(bad_json.string() + ": malformed JSON line 2, column 13", 0), 0u) << msg;
+    EXPECT_EQ(file_error(bad_json), bad_json.string() +
+                                        ":2:13: malformed JSON: syntax error while parsing value - unexpected ','; expected '[', '{', or a literal");
 }
 
 // ------------------------------------------------------------ apply_overrides
