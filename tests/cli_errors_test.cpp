@@ -68,7 +68,7 @@ struct BadScene {
     const char* name;
     const char* from;  // text of seed.json to replace
     const char* to;
-    const char* key_path;  // what the message must name after the file
+    const char* key_path;  // what the message must name after "FILE:": line, column, key path
 };
 
 void PrintTo(const BadScene& c, std::ostream* os) { *os << c.name; }
@@ -86,7 +86,7 @@ TEST_P(InvalidScene, ExitsOneWithOneLineNamingFileAndKeyAndWritesNothing) {
     const Result r = whitted({"render", scene.string(), "--width", "8", "--height", "6", "-o", output.string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1u) << "not one line: " << r.err;
-    EXPECT_EQ(r.err.rfind("whitted: " + scene.string() + ": " + c.key_path, 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("whitted: " + scene.string() + ":" + c.key_path, 0), 0u) << r.err;
     EXPECT_FALSE(fs::exists(output));
     EXPECT_TRUE(entries(out_dir).empty()) << "left something in the output directory: " << entries(out_dir).front();
     EXPECT_TRUE(r.out.empty()) << r.out;
@@ -95,19 +95,19 @@ TEST_P(InvalidScene, ExitsOneWithOneLineNamingFileAndKeyAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Cli, InvalidScene,
     ::testing::Values(
-        BadScene{"radius_zero", "\"radius\": 1, \"thickness\"", "\"radius\": 0, \"thickness\"", "spheres[1].radius: "},
-        BadScene{"thickness_typo", "\"thickness\": 0.1", "\"thikness\": 0.1", "spheres[1].thikness: unknown key (did you mean \"thickness\"?)"},
-        BadScene{"negative_colour", "\"kd\": [0.8, 0, 0]", "\"kd\": [0.8, -1, 0]", "materials.red.kd[1]: "},
-        BadScene{"unknown_material", "\"material\": \"glass\"", "\"material\": \"gold\"", "spheres[1].material: "},
-        BadScene{"missing_vfov", ", \"vfov\": 45", "", "camera.vfov: missing required key"},
-        BadScene{"infinite_vfov", "\"vfov\": 45", "\"vfov\": 1e999", "camera.vfov: must be finite"},
-        BadScene{"image_too_wide", "\"width\": 640", "\"width\": 16385", "image.width: "},
+        BadScene{"radius_zero", "\"radius\": 1, \"thickness\"", "\"radius\": 0, \"thickness\"", "18:44: spheres[1].radius: "},
+        BadScene{"thickness_typo", "\"thickness\": 0.1", "\"thikness\": 0.1", "18:47: spheres[1].thikness: unknown key (did you mean \"thickness\"?)"},
+        BadScene{"negative_colour", "\"kd\": [0.8, 0, 0]", "\"kd\": [0.8, -1, 0]", "13:48: materials.red.kd[1]: "},
+        BadScene{"unknown_material", "\"material\": \"glass\"", "\"material\": \"gold\"", "18:77: spheres[1].material: "},
+        BadScene{"missing_vfov", ", \"vfov\": 45", "", "4:13: camera.vfov: missing required key"},
+        BadScene{"infinite_vfov", "\"vfov\": 45", "\"vfov\": 1e999", "4:73: camera.vfov: must be finite"},
+        BadScene{"image_too_wide", "\"width\": 640", "\"width\": 16385", "5:24: image.width: "},
         // Line 8 loses its comma; nlohmann stops at the end of the next token,
-        // "lights" on line 9 (columns 3 to 10).
-        BadScene{"malformed_json", "\"ambient\": [1, 1, 1],", "\"ambient\": [1, 1, 1]", "malformed JSON line 9, column 10"},
-        BadScene{"duplicate_key", "\"vfov\": 45", "\"vfov\": 45, \"vfov\": 50", "camera.vfov: duplicate key"},
-        BadScene{"missing_panorama", "\"ambient\"", "\"panorama\": \"no-such-sky.exr\", \"ambient\"", "panorama: "},
-        BadScene{"bad_model", "\"min_weight\": 0", "\"min_weight\": 0, \"model\": \"phong\"", "trace.model: "}),
+        // "lights" on line 9 (columns 3 to 10). The others name where the value starts.
+        BadScene{"malformed_json", "\"ambient\": [1, 1, 1],", "\"ambient\": [1, 1, 1]", "9:10: malformed JSON: syntax error while parsing object"},
+        BadScene{"duplicate_key", "\"vfov\": 45", "\"vfov\": 45, \"vfov\": 50", "4:77: camera.vfov: duplicate key"},
+        BadScene{"missing_panorama", "\"ambient\"", "\"panorama\": \"no-such-sky.exr\", \"ambient\"", "8:15: panorama: "},
+        BadScene{"bad_model", "\"min_weight\": 0", "\"min_weight\": 0, \"model\": \"phong\"", "6:66: trace.model: "}),
     [](const ::testing::TestParamInfo<BadScene>& p) { return std::string(p.param.name); });
 
 TEST(Cli, UnreadablePanoramaExitsOne) {
@@ -118,7 +118,7 @@ TEST(Cli, UnreadablePanoramaExitsOne) {
     const Result r = whitted({"render", scene.string(), "--width", "8", "--height", "6", "-o", output.string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1u) << "not one line: " << r.err;
-    EXPECT_EQ(r.err.rfind("whitted: " + scene.string() + ": panorama: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("whitted: " + scene.string() + ":8:15: panorama: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find((dir / "x.exr").string()), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(output));
     EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"scene.json", "x.exr"}));

@@ -689,7 +689,8 @@ TEST(CheckCommand, ABrokenProbeFileNamesTheKey) {
     const fs::path manifest = exercise3_with_probes(dir, R"("type": "vec3", "abs": 1e-4)", R"("type": "vec5", "abs": 1e-4)");
     const Result r = whitted({"check", "--exercises", manifest.string(), "3", (kExercises / "solutions" / "03-shadows.glsl").string()});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
-    EXPECT_TRUE(contains(r.err, "probes.json: functions[0].results[0].type: must be float, int, bool, vec2 or vec3")) << r.err;
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(probes\.json:[0-9]+:[0-9]+: functions\[0\]\.results\[0\]\.type: must be float, int, bool, vec2 or vec3)")))
+        << r.err;
 }
 
 // A probe file whose stated value the solution does not give is whitted's

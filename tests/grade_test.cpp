@@ -449,11 +449,11 @@ TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
     write(tmp / "class" / "grade.json", R"({ "files": [ { "glob": "*", "exercise": 12 } ] })");
     r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});
     EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_TRUE(contains(r.err, "grade.json: files[0].exercise: no exercise \"12\"")) << r.err;
+    EXPECT_TRUE(contains(r.err, "grade.json:1:41: files[0].exercise: no exercise \"12\"")) << r.err;
     write(tmp / "class" / "grade.json", R"({ "files": [ { "glob": "*", "exercise": 2, "student": "name" } ] })");
     r = whitted({"grade", (tmp / "class").string(), "--out", out.string()});
     EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_TRUE(contains(r.err, "grade.json: files[0].student: must be \"folder\"")) << r.err;
+    EXPECT_TRUE(contains(r.err, "grade.json:1:55: files[0].student: must be \"folder\"")) << r.err;
 
     r = whitted({"grade", (tmp / "class").string(), "--jobs", "0"});
     EXPECT_EQ(r.status, 2) << r.err;

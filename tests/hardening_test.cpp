@@ -279,7 +279,7 @@ TEST(Errors, MissingPanoramaNamesTheFileAndWhereItIsLookedFor) {
     const fs::path scene = dir.write("scene.json", seed_with("\"ambient\"", "\"panorama\": \"sky/none.exr\", \"ambient\""));
     const Result r = whitted({"render", scene.string(), "--width", "8", "--height", "6", "-o", (dir / "f.png").string()});
     EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_EQ(r.err, "whitted: " + scene.string() + ": panorama: the panorama file " + (dir / "sky" / "none.exr").string() +
+    EXPECT_EQ(r.err, "whitted: " + scene.string() + ":8:15: panorama: the panorama file " + (dir / "sky" / "none.exr").string() +
                          " does not exist (paths are relative to the scene file)\n");
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"scene.json"});
 }

@@ -54,8 +54,11 @@ bool is_glsl(const fs::path& p) { return lower(p.extension().string()) == ".glsl
 }  // namespace
 
 std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises) {
-    JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, gl::display_path(file));
-    doc.set_fix("the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }");
+    const JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, gl::display_path(file));
+    const nlohmann::json& root = doc.json();
+    if (!root.is_object() || !root.contains("files") || !root["files"].is_array())
+        doc.fail(root.is_object() ? "files" : "", root.is_object() ? "missing or not an array" : "must be an object",
+                 "the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }");
     std::vector<GradeRule> rules;
     for (const JsonValue& r : doc.root().object({"files"}).at("files").items()) {
         if (!r.json().is_object()) r.fail("must be an object { \"glob\": ..., \"exercise\": ... }");
