@@ -51,10 +51,13 @@ add_dependencies(image_io_test whitted whitted_oiio)
 
 # The numerical stress suite (scenes/stress/suite.json): one CTest per case,
 # each asserting its bound; then the negative control.
+# CMake's JSON parser takes no comments: the file's own lines of // go first.
 file(READ ${PROJECT_SOURCE_DIR}/scenes/stress/suite.json STRESS_SUITE)
-string(REGEX MATCHALL "\"name\": \"[^\"]+\"" STRESS_NAMES "${STRESS_SUITE}")
-foreach(entry ${STRESS_NAMES})
-  string(REGEX REPLACE "\"name\": \"([^\"]+)\"" "\\1" case_name "${entry}")
+string(REGEX REPLACE "(^|\n)[ \t]*//[^\n]*" "\\1" STRESS_SUITE "${STRESS_SUITE}")
+string(JSON STRESS_CASES LENGTH "${STRESS_SUITE}" cases)
+math(EXPR STRESS_LAST "${STRESS_CASES} - 1")
+foreach(i RANGE ${STRESS_LAST})
+  string(JSON case_name GET "${STRESS_SUITE}" cases ${i} name)
   add_test(NAME stress.${case_name} COMMAND whitted stress --case ${case_name}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(stress.${case_name} PROPERTIES LABELS gl)

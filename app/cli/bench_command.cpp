@@ -95,9 +95,10 @@ Runner add_bench_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("bench", "Sweep depth, aa, min_weight and specialisation: frame time against error");
     cmd->add_option("scenes", opt->scenes,
                     "Scene files (default: the seed, courtyard and nested scenes that ship with whitted, unless --spheres)");
-    cmd->add_option("--depths", opt->depths, "Comma-separated max depths, 0 to 64 (default 0,1,...,16)");
-    cmd->add_option("--aa", opt->aa, "Comma-separated aa grid sizes, 1 to 16 (default 1,2,4)");
-    cmd->add_option("--min-weights", opt->min_weights, "Comma-separated min_weight values or fractions, 0 to 1 (default 0,1/255,1/64)");
+    cmd->add_option("--depths", opt->depths, "Comma-separated max depths, " + kDepthRange.text() + " (default 0,1,...,16)");
+    cmd->add_option("--aa", opt->aa, "Comma-separated aa grid sizes, " + kAARange.text() + " (default 1,2,4)");
+    cmd->add_option("--min-weights", opt->min_weights,
+                    "Comma-separated min_weight values or fractions, " + kMinWeightRange.text() + " (default 0,1/255,1/64)");
     cmd->add_option("--specialize", opt->specialize, "on, off or on,off: the specialised and/or generic program (default on,off)");
     cmd->add_option("--bvh", opt->bvh, "auto, on, off or several: the sphere hierarchy (auto: from 8 spheres; default auto)");
     add_scene_options(*cmd, opt->scene,
@@ -123,9 +124,9 @@ Runner add_bench_command(CLI::App& app) {
                                                      " has no effect with it; drop it (only --out and --json go with --from)");
         // Every argument is checked before any frame, so a typo costs nothing and writes nothing.
         bench::SweepOptions so;
-        so.depths = bench::parse_int_list("--depths", opt->depths, 0, kMaxDepth);
-        so.aas = bench::parse_int_list("--aa", opt->aa, 1, kMaxAA);
-        so.min_weights = bench::parse_number_list("--min-weights", opt->min_weights, 0.0, 1.0);
+        so.depths = bench::parse_int_list("--depths", opt->depths, kDepthRange.lo, kDepthRange.hi);
+        so.aas = bench::parse_int_list("--aa", opt->aa, kAARange.lo, kAARange.hi);
+        so.min_weights = bench::parse_number_list("--min-weights", opt->min_weights, kMinWeightRange.lo, kMinWeightRange.hi);
         so.specialize = bench::parse_on_off_list("--specialize", opt->specialize);
         so.bvh = bench::parse_bvh_list("--bvh", opt->bvh);
         so.frames = opt->frames;
@@ -136,8 +137,7 @@ Runner add_bench_command(CLI::App& app) {
             so.sizes = bench::parse_size_list("--sizes", opt->sizes);
         } else {
             for (auto [name, v] : {std::pair{"--width", opt->scene.overrides.width}, std::pair{"--height", opt->scene.overrides.height}})
-                if (v && (*v < 1 || *v > kMaxImageSide))
-                    throw Error(ExitCode::Usage, std::string(name) + ": must be between 1 and " + std::to_string(kMaxImageSide));
+                if (v && !kImageSide.contains(*v)) throw UsageError(name, "must be " + kImageSide.between());
             so.sizes = {bench::Size{opt->scene.overrides.width.value_or(0), opt->scene.overrides.height.value_or(0)}};
         }
         // Writes the files and prints the table: the end of a sweep or of --from.

@@ -64,16 +64,19 @@ void add_scene_options(CLI::App& cmd, SceneFlags& f, const Refusals& refused, co
             }
         return listed(own, flag);
     };
-    if (!skip("--width")) cmd.add_option("--width", f.overrides.width, "Image width in pixels, 1 to 16384 (overrides image.width)");
-    if (!skip("--height")) cmd.add_option("--height", f.overrides.height, "Image height in pixels, 1 to 16384 (overrides image.height)");
+    if (!skip("--width")) cmd.add_option("--width", f.overrides.width, "Image width in pixels, " + kImageSide.text() + " (overrides image.width)");
+    if (!skip("--height"))
+        cmd.add_option("--height", f.overrides.height, "Image height in pixels, " + kImageSide.text() + " (overrides image.height)");
     if (!skip("--depth"))
-        cmd.add_option("--depth", f.overrides.max_depth, "Maximum ray depth, 0 to 64; 0 = direct light only (overrides trace.max_depth)");
+        cmd.add_option("--depth", f.overrides.max_depth,
+                       "Maximum ray depth, " + kDepthRange.text() + "; 0 = direct light only (overrides trace.max_depth)");
     if (!skip("--aa"))
-        cmd.add_option("--aa", f.overrides.aa, "Antialiasing: an aa x aa grid of samples per pixel, 1 to 16 (overrides trace.aa)");
+        cmd.add_option("--aa", f.overrides.aa,
+                       "Antialiasing: an aa x aa grid of samples per pixel, " + kAARange.text() + " (overrides trace.aa)");
     if (!skip("--min-weight"))
         cmd.add_option("--min-weight", f.overrides.min_weight,
-                       "Skip secondary rays whose weight is below this in every channel: 0 to 1, or a fraction such as 1/255 "
-                       "(overrides trace.min_weight)")
+                       "Skip secondary rays whose weight is below this in every channel: " + kMinWeightRange.text() +
+                           ", or a fraction such as 1/255 (overrides trace.min_weight)")
             ->transform(number_or_fraction());
     CLI::Option* model = nullptr;
     if (!skip("--model"))

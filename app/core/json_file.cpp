@@ -9,6 +9,7 @@
 #include "edit_distance.hpp"
 #include "input_file.hpp"
 #include "printable.hpp"
+#include "scene.hpp"
 
 namespace whitted {
 
@@ -37,11 +38,6 @@ struct TrackedIterator {
     TrackedIterator& operator++() {
         *at = ++p;
         return *this;
-    }
-    TrackedIterator operator++(int) {
-        TrackedIterator old = *this;
-        ++*this;
-        return old;
     }
     bool operator==(const TrackedIterator& o) const { return p == o.p; }
     bool operator!=(const TrackedIterator& o) const { return p != o.p; }
@@ -103,7 +99,7 @@ public:
     bool end_object() override { return close(); }
     bool start_array(std::size_t) override { return open(true); }
     bool end_array() override { return close(); }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
         if (e.id == 406) {
             // A literal beyond the range of a double (1e999) is JSON's only way
             // to spell infinity; the value it was meant for is the next one.
@@ -114,15 +110,11 @@ public:
         // nlohmann's message reads "[json.exception.parse_error.101] parse error at line L, column C: why".
         const std::string msg = e.what();
         ErrorDetail d{.subject = display_};
+        const auto at = msg.find("at line "), tag = msg.find("] ");
         int used = 0;
-        if (const auto at = msg.find("at line "); at == std::string::npos ||
-            std::sscanf(msg.c_str() + at, "at line %zu, column %zu: %n", &d.line, &d.column, &used) != 2 || used == 0) {
-            locate(std::min(position, text_.size()), d);
-            used = static_cast<int>(msg.size() - (msg.find("] ") == std::string::npos ? msg.size() : msg.find("] ") + 2));
-            d.reason = "malformed JSON: " + printable(msg.substr(msg.size() - static_cast<std::size_t>(used)));
-        } else {
-            d.reason = "malformed JSON: " + printable(msg.substr(at + static_cast<std::size_t>(used)));
-        }
+        if (at != std::string::npos) std::sscanf(msg.c_str() + at, "at line %zu, column %zu: %n", &d.line, &d.column, &used);
+        if (used == 0) d.line = d.column = 0;
+        d.reason = "malformed JSON: " + printable(used > 0 ? msg.substr(at + static_cast<std::size_t>(used)) : msg.substr(tag == std::string::npos ? 0 : tag + 2));
         throw InputError(d);
     }
 
@@ -321,7 +313,7 @@ double JsonValue::number() const {
 
 double JsonValue::number(double lo, double hi) const {
     const double v = number();
-    if (!(v >= lo && v <= hi)) fail("must be between " + nlohmann::json(lo).dump() + " and " + nlohmann::json(hi).dump());
+    if (!(v >= lo && v <= hi)) fail("must be " + Range<double>{lo, hi}.between());
     return v;
 }
 
@@ -333,7 +325,7 @@ long long JsonValue::integer() const {
 
 long long JsonValue::integer(long long lo, long long hi, const std::string& unit) const {
     const long long v = integer();
-    if (v < lo || v > hi) fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + (unit.empty() ? "" : " " + unit));
+    if (v < lo || v > hi) fail("must be " + Range<long long>{lo, hi}.between() + (unit.empty() ? "" : " " + unit));
     return v;
 }
 

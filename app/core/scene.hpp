@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -111,10 +112,30 @@ struct Scene {
     std::optional<Checkerboard> checkerboard;
 };
 
-// Hard limits of the program (independent of any GL): larger images are
-// rendered in tiles, so this bound is about memory, not the GL viewport.
-inline constexpr int kMaxImageSide = 16384;
-inline constexpr int kMaxDepth = 64;
-inline constexpr int kMaxAA = 16;
+// The range of a setting that a scene file, a command-line flag and a viewer
+// script command can each set: all three check against this one table, and
+// their help texts are made from it.
+template <class T>
+struct Range {
+    T lo, hi;
+    bool contains(T v) const { return v >= lo && v <= hi; }
+    std::string text() const { return number(lo) + " to " + number(hi); }             // "0 to 64"
+    std::string between() const { return "between " + number(lo) + " and " + number(hi); }  // for "must be ..."
+    static std::string number(T v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
+        return buf;
+    }
+};
+
+// Larger images are rendered in tiles, so the side's bound is about memory,
+// not the GL viewport.
+inline constexpr Range<int> kImageSide{1, 16384};
+inline constexpr Range<int> kDepthRange{0, 64};
+inline constexpr Range<int> kAARange{1, 16};
+inline constexpr Range<double> kMinWeightRange{0.0, 1.0};
+inline constexpr int kMaxImageSide = kImageSide.hi;
+inline constexpr int kMaxDepth = kDepthRange.hi;
+inline constexpr int kMaxAA = kAARange.hi;
 
 }  // namespace whitted

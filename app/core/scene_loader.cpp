@@ -75,11 +75,11 @@ void read_camera(const JsonValue& j, Camera& c) {
 
 void read_trace(const JsonValue& j, TraceSettings& t) {
     j.object({"max_depth", "aa", "min_weight", "model"});
-    if (auto v = j.find("max_depth")) t.max_depth = static_cast<int>(v->integer(0, kMaxDepth));
-    if (auto v = j.find("aa")) t.aa = static_cast<int>(v->integer(1, kMaxAA));
+    if (auto v = j.find("max_depth")) t.max_depth = static_cast<int>(v->integer(kDepthRange.lo, kDepthRange.hi));
+    if (auto v = j.find("aa")) t.aa = static_cast<int>(v->integer(kAARange.lo, kAARange.hi));
     if (auto v = j.find("min_weight")) {
         t.min_weight = shader_number(*v);
-        if (t.min_weight < 0.0 || t.min_weight > 1.0) v->fail("must be between 0 and 1");
+        if (!kMinWeightRange.contains(t.min_weight)) v->fail("must be " + kMinWeightRange.between());
     }
     if (auto v = j.find("model")) {
         const std::string m = v->string();
@@ -147,8 +147,8 @@ Scene read_scene(const JsonFile& file, const std::optional<JsonValue>& camera = 
     read_camera(camera ? *camera : root.at("camera"), s.camera);
     if (auto image = root.find("image")) {
         image->object({"width", "height"});
-        if (auto v = image->find("width")) s.width = static_cast<int>(v->integer(1, kMaxImageSide, "pixels"));
-        if (auto v = image->find("height")) s.height = static_cast<int>(v->integer(1, kMaxImageSide, "pixels"));
+        if (auto v = image->find("width")) s.width = static_cast<int>(v->integer(kImageSide.lo, kImageSide.hi, "pixels"));
+        if (auto v = image->find("height")) s.height = static_cast<int>(v->integer(kImageSide.lo, kImageSide.hi, "pixels"));
     }
     if (auto v = root.find("trace")) read_trace(*v, s.trace);
     if (auto v = root.find("background")) s.background = color(*v);
@@ -193,27 +193,16 @@ Scene load_scene(const std::filesystem::path& file, const JsonValue& camera) {
 }
 
 void apply_overrides(Scene& scene, const Overrides& o) {
-    auto usage = [](const std::string& flag, const std::string& why) { throw Error(ExitCode::Usage, flag + ": " + why); };
-    if (o.width) {
-        if (*o.width < 1 || *o.width > kMaxImageSide) usage("--width", "must be between 1 and " + std::to_string(kMaxImageSide));
-        scene.width = *o.width;
-    }
-    if (o.height) {
-        if (*o.height < 1 || *o.height > kMaxImageSide) usage("--height", "must be between 1 and " + std::to_string(kMaxImageSide));
-        scene.height = *o.height;
-    }
-    if (o.max_depth) {
-        if (*o.max_depth < 0 || *o.max_depth > kMaxDepth) usage("--depth", "must be between 0 and " + std::to_string(kMaxDepth));
-        scene.trace.max_depth = *o.max_depth;
-    }
-    if (o.aa) {
-        if (*o.aa < 1 || *o.aa > kMaxAA) usage("--aa", "must be between 1 and " + std::to_string(kMaxAA));
-        scene.trace.aa = *o.aa;
-    }
-    if (o.min_weight) {
-        if (!(*o.min_weight >= 0.0 && *o.min_weight <= 1.0)) usage("--min-weight", "must be between 0 and 1");
-        scene.trace.min_weight = *o.min_weight;
-    }
+    const auto set = [](auto& field, const auto& value, const auto& range, const char* flag) {
+        if (!value) return;
+        if (!range.contains(*value)) throw UsageError(flag, "must be " + range.between());
+        field = *value;
+    };
+    set(scene.width, o.width, kImageSide, "--width");
+    set(scene.height, o.height, kImageSide, "--height");
+    set(scene.trace.max_depth, o.max_depth, kDepthRange, "--depth");
+    set(scene.trace.aa, o.aa, kAARange, "--aa");
+    set(scene.trace.min_weight, o.min_weight, kMinWeightRange, "--min-weight");
     if (o.model) scene.trace.model = *o.model;
     if (o.course) {
         scene.trace.model = Model::Course;

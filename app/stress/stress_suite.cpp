@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -105,7 +104,7 @@ std::vector<Case> load_suite(const std::filesystem::path& manifest) {
         c.kind = e.has("kind") ? e.at("kind").nonempty_string() : "compare";
         c.scene = dir / e.at("scene").nonempty_string();
         c.truth = e.has("truth") ? dir / e.at("truth").nonempty_string() : c.scene;
-        c.bound = e.at("bound").number(0.0, std::numeric_limits<double>::max());
+        if ((c.bound = e.at("bound").number()) < 0.0) e.at("bound").fail("must be a number, 0 or more");
         if (e.has("why")) c.why = e.at("why").nonempty_string();
         if (c.kind != "compare" && c.kind != "depth-sweep") e.at("kind").fail("must be compare or depth-sweep");
         cases.push_back(c);

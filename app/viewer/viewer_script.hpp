@@ -26,7 +26,7 @@ struct ScriptCommand {
 struct ScriptCommandSpec {
     const char* name;
     const char* args;  // the arguments, for errors and the docs
-    const char* what;  // what it does
+    std::string what;  // what it does
 };
 // Every command, in the order docs/viewer.md lists them.
 const std::vector<ScriptCommandSpec>& script_commands();
