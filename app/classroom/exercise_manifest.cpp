@@ -13,31 +13,11 @@ namespace whitted::classroom {
 
 namespace {
 
-// "told": [ids] in a view or probe case.
-std::vector<std::string> told_ids(const JsonValue& j) {
-    std::vector<std::string> ids;
-    if (auto v = j.find("told"))
-        for (const JsonValue& id : v->items("a list of rule ids, like [\"segment\"]")) {
-            if (!id.json().is_string() || id.json().get<std::string>().empty()) id.fail("must be a rule id (a non-empty string)");
-            ids.push_back(id.string());
-        }
-    return ids;
-}
-
 Hints read_hints(const JsonValue& j) {
     Hints h;
     if (auto v = j.find("hints"))
         for (const auto& [k, text] : v->expect(v->json().is_object(), "an object of strings").members()) h[k] = text.string();
     return h;
-}
-
-// The name becomes image file names under --out: no path in it.
-std::string file_name_part(const JsonValue& v) {
-    const std::string name = v.string();
-    if (name.empty() || name[0] == '.' ||
-        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
-        v.fail("must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
-    return name;
 }
 
 // A cited id that the exercise's "told" does not hold: what it is, the
@@ -113,7 +93,7 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
         for (const JsonValue& v : views.items()) {
             v.object();
             ExerciseView view;
-            view.name = file_name_part(v.at("name"));
+            view.name = v.at("name").file_name_part();  // it names image files under --out
             view.why = v.string("why", "");
             view.scene = base / v.at("scene").string();
             if (auto c = v.find("camera")) {

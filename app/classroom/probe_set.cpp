@@ -127,6 +127,16 @@ void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunct
 
 }  // namespace
 
+std::vector<std::string> told_ids(const JsonValue& j) {
+    std::vector<std::string> ids;
+    if (auto v = j.find("told"))
+        for (const JsonValue& id : v->items("a list of rule ids, like [\"segment\"]")) {
+            if (!id.json().is_string() || id.string().empty()) id.fail("must be a rule id (a non-empty string)");
+            ids.push_back(id.string());
+        }
+    return ids;
+}
+
 std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
     const JsonFile doc = JsonFile::read(file, "probe file", kMaxTextBytes, gl::display_path(file));
     const std::filesystem::path base = file.parent_path();
@@ -172,11 +182,7 @@ std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
             for (std::size_t a = 0; a < f.args.size(); ++a) pc.args.push_back(read_value(args[a], f.args[a].type));
             pc.what = cj.at("what").string();
             pc.rule = cj.string("rule", "");
-            if (auto t = cj.find("told"))
-                for (const JsonValue& id : t->items("a list of rule ids, like [\"segment\"]")) {
-                    if (!id.json().is_string() || id.string().empty()) id.fail("must be a rule id (a non-empty string)");
-                    pc.told.push_back(id.string());
-                }
+            pc.told = told_ids(cj);
             pc.expect.resize(f.results.size());
             if (cj.has("expect")) {
                 const auto expect = list(cj, "expect", f.results.size(), f.results.size(),

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "core/json_file.hpp"
 #include "core/scene.hpp"
 
 namespace whitted::classroom {
@@ -61,8 +62,10 @@ struct ProbeFunction {
     std::vector<ProbeCase> cases;
 };
 
-// Throws InputError "FILE: functions[i].key: reason".
+// Throws InputError naming the file, the position and functions[i].key.
 std::vector<ProbeFunction> load_probes(const std::filesystem::path& file);
+// The rule ids a view or a probe case cites: "told": ["segment", ...].
+std::vector<std::string> told_ids(const JsonValue& j);
 
 // The scene a function's probe runs in: its scene file, one pixel column
 // per case and one row per result.

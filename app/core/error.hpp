@@ -64,7 +64,6 @@ public:
 
 class EnvironmentError : public Error {
 public:
-    explicit EnvironmentError(ErrorDetail detail) : Error(ExitCode::Environment, std::move(detail)) {}
     explicit EnvironmentError(const std::string& message) : Error(ExitCode::Environment, message) {}
 };
 

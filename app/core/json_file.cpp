@@ -40,7 +40,6 @@ struct TrackedIterator {
         return *this;
     }
     bool operator==(const TrackedIterator& o) const { return p == o.p; }
-    bool operator!=(const TrackedIterator& o) const { return p != o.p; }
 };
 
 // One linear SAX pass over the text. Check mode makes the checks nlohmann's
@@ -70,13 +69,9 @@ public:
         if (!value(true)) return false;
         // A literal with a non-zero digit before its exponent that came out as
         // zero has underflowed.
-        if (v == 0.0) {
-            for (char c : text) {
-                if (c == 'e' || c == 'E') break;
-                if (c >= '1' && c <= '9')
-                    fail("is too small to represent (" + printable(text) + " underflows to 0)", "write 0 if 0 is meant");
-            }
-        }
+        const auto mantissa_end = std::find_if(text.begin(), text.end(), [](char c) { return c == 'e' || c == 'E'; });
+        if (v == 0.0 && std::any_of(text.begin(), mantissa_end, [](char c) { return c >= '1' && c <= '9'; }))
+            fail("is too small to represent (" + printable(text) + " underflows to 0)", "write 0 if 0 is meant");
         return true;
     }
     bool string(string_t& s) override {
@@ -311,12 +306,6 @@ double JsonValue::number() const {
     return v;
 }
 
-double JsonValue::number(double lo, double hi) const {
-    const double v = number();
-    if (!(v >= lo && v <= hi)) fail("must be " + Range<double>{lo, hi}.between());
-    return v;
-}
-
 long long JsonValue::integer() const {
     if (!j_->is_number_integer()) fail(std::string("must be an integer, not ") + (j_->is_number() ? "a fraction" : type_name()));
     if (j_->is_number_unsigned() && j_->get<unsigned long long>() > static_cast<unsigned long long>(1LL << 62)) fail("is out of range");
@@ -337,6 +326,13 @@ std::string JsonValue::string() const {
 std::string JsonValue::nonempty_string() const {
     std::string s = string();
     if (s.empty()) fail("must be a non-empty string");
+    return s;
+}
+
+std::string JsonValue::file_name_part() const {
+    std::string s = string();
+    if (s.empty() || s[0] == '.' || s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
+        fail("must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
     return s;
 }
 

@@ -76,11 +76,12 @@ public:
 
     // Scalars; numbers must be finite.
     double number() const;
-    double number(double lo, double hi) const;  // "must be between LO and HI"
     long long integer() const;
     long long integer(long long lo, long long hi, const std::string& unit = {}) const;
     std::string string() const;
     std::string nonempty_string() const;
+    // A name that becomes part of file names: letters, digits, '.', '_', '-'.
+    std::string file_name_part() const;
     bool boolean() const;
 
     // Optional members, `fallback` when absent.

@@ -96,11 +96,7 @@ std::vector<Case> load_suite(const std::filesystem::path& manifest) {
     for (const JsonValue& e : doc.root().expect(doc.json().is_object(), "an object { \"cases\": [ ... ] }").at("cases").items("an array of cases")) {
         e.expect(e.json().is_object(), "an object with name, scene and bound").object({"name", "kind", "scene", "truth", "bound", "why"});
         Case c;
-        const JsonValue name = e.at("name");
-        c.name = name.nonempty_string();
-        // The name becomes image file names under --images: no path in it.
-        if (c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos || c.name[0] == '.')
-            name.fail("must be letters, digits, '.', '_' or '-', not starting with '.' (it names image files)");
+        c.name = e.at("name").file_name_part();  // it names image files under --images
         c.kind = e.has("kind") ? e.at("kind").nonempty_string() : "compare";
         c.scene = dir / e.at("scene").nonempty_string();
         c.truth = e.has("truth") ? dir / e.at("truth").nonempty_string() : c.scene;
