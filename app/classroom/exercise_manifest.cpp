@@ -102,10 +102,15 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
                 view.manifest = manifest;
                 view.camera_key = c->path();
             }
-            view.overrides.width = v.integer("width");
-            view.overrides.height = v.integer("height");
-            view.overrides.max_depth = v.integer("depth");
-            view.overrides.aa = v.integer("aa");
+            // Checked here, against the table of ranges, so that the error names the manifest.
+            const auto setting = [&](const char* key, const Range<int>& range) -> std::optional<int> {
+                if (auto x = v.find(key)) return static_cast<int>(x->integer(range.lo, range.hi));
+                return std::nullopt;
+            };
+            view.overrides.width = setting("width", kImageSide);
+            view.overrides.height = setting("height", kImageSide);
+            view.overrides.max_depth = setting("depth", kDepthRange);
+            view.overrides.aa = setting("aa", kAARange);
             view.hints = read_hints(v);
             view.told = told_ids(v);
             for (const auto& id : view.told)
