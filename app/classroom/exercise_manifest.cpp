@@ -78,8 +78,9 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
         ex.hints = read_hints(e);
         if (auto told = e.find("told"))
             for (const auto& [id, texts] : told->expect(told->json().is_object(), "an object: rule id -> { \"en\": \"...\", \"ca\": \"...\" }").members()) {
-                texts.object({"en", "ca"});
+                // Both texts first: a misspelt "ca" is above all a missing one.
                 ex.told.push_back({id, texts.at("en").nonempty_string(), texts.at("ca").nonempty_string()});
+                texts.object({"en", "ca"});
             }
         if (auto switches = e.find("switches"))
             for (const auto& [k, v] : switches->members()) {
