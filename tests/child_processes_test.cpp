@@ -3,6 +3,7 @@
 // of how they ended; and a check's result is read from its own descriptor
 // into a typed value (classroom/check_process.hpp), never from its stdout.
 #include <signal.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -48,6 +49,36 @@ TEST(Supervisor, AProgramsStatusAndOutputComeBack) {
     EXPECT_EQ(o.err, "err\n");
     EXPECT_EQ(o.result, "result\n");
     EXPECT_EQ(how_it_ended(o, 20), "ended with status 3");
+}
+
+// fd3 and the result pipe never overwrite each other, whatever numbers
+// they had here: the descriptor passed as fd 3 is this process's fd 9, the
+// result descriptor 9 too.
+TEST(Supervisor, TheDescriptorPassedAsThreeAndTheResultsAreKeptApart) {
+    char name[] = "/tmp/whitted-supervisor-XXXXXX";
+    const int file = ::mkstemp(name);
+    ASSERT_GE(file, 0);
+    ::unlink(name);
+    for (const bool fork : {false, true}) {
+        ASSERT_EQ(::ftruncate(file, 0), 0);
+        ASSERT_EQ(::lseek(file, 0, SEEK_SET), 0);
+        ChildCommand c;
+        if (fork) {
+            c.run = [] { return write_all(3, "three\n") == 0 && write_all(9, "result\n") == 0 ? 0 : 1; };
+        } else {
+            c.program = "/bin/sh";
+            c.argv = {"sh", "-c", "echo three >&3; echo result >&9"};
+        }
+        c.result_fd = 9;
+        c.fd3 = [file] { return ::dup2(file, 9); };
+        const ChildOutcome o = run_one(c);
+        EXPECT_EQ(o.exit_status, 0) << fork << o.err;
+        EXPECT_EQ(o.result, "result\n") << fork;
+        char got[16] = {};
+        EXPECT_EQ(::pread(file, got, sizeof got - 1, 0), 6) << fork;
+        EXPECT_STREQ(got, "three\n") << fork;
+    }
+    ::close(file);
 }
 
 TEST(Supervisor, AForkRunsItsBodyAndWritesItsResultApartFromStdout) {

@@ -65,7 +65,17 @@ bool drain(int fd, std::string& into, std::size_t cap) {
     }
 }
 
-// Starts one command in its own process group, stdin from /dev/null.
+// A descriptor moved above every target of the dup2s below (1, 2, 3 and a
+// result descriptor under 10), so that none of them overwrites another's source.
+void lift(int& fd) {
+    if (fd < 0 || fd >= 10) return;
+    const int high = ::fcntl(fd, F_DUPFD_CLOEXEC, 10);
+    if (high < 0) return;
+    ::close(fd);
+    fd = high;
+}
+
+// Starts one command in its own process group (a program's stdin from /dev/null).
 bool start(const ChildCommand& c, Running& r) {
     int passed = -1;
     if (c.fd3) {
@@ -82,6 +92,11 @@ bool start(const ChildCommand& c, Running& r) {
             if (fd >= 0) ::close(fd);
         }
     } closer{passed};
+    lift(passed);
+    if (c.result_fd >= 0 && (c.result_fd < 4 || c.result_fd > 9)) {
+        r.outcome.start_error = "a result descriptor is 4 to 9, not " + std::to_string(c.result_fd) + " (whitted's bug)";
+        return false;
+    }
     // Read ends here, write ends for the child; closed on every way out.
     struct Pipes {
         int ends[kStreams][2] = {{-1, -1}, {-1, -1}, {-1, -1}};
@@ -95,6 +110,7 @@ bool start(const ChildCommand& c, Running& r) {
             r.outcome.start_error = std::string("cannot create a pipe: ") + std::strerror(errno);
             return false;
         }
+        lift(pipes.ends[k][1]);
     }
     const int targets[kStreams] = {1, 2, c.result_fd};
     int rc = 0;
@@ -113,7 +129,7 @@ bool start(const ChildCommand& c, Running& r) {
             sigset_t none;
             sigemptyset(&none);
             ::sigprocmask(SIG_SETMASK, &none, nullptr);
-            if (passed >= 0 && passed != 3) ::dup2(passed, 3);
+            if (passed >= 0) ::dup2(passed, 3);
             for (int k = 0; k < kStreams; ++k)
                 if (pipes.ends[k][1] >= 0) ::dup2(pipes.ends[k][1], targets[k]);
             int code = 70;
@@ -133,9 +149,8 @@ bool start(const ChildCommand& c, Running& r) {
         if (c.capture) posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
         for (int k = 0; k < kStreams; ++k)
             if (pipes.ends[k][1] >= 0) posix_spawn_file_actions_adddup2(&actions, pipes.ends[k][1], targets[k]);
-        // dup2 clears close-on-exec on fd 3 (and a descriptor already 3 is kept).
-        if (passed >= 0 && passed != 3) posix_spawn_file_actions_adddup2(&actions, passed, 3);
-        if (passed == 3) ::fcntl(3, F_SETFD, 0);
+        // dup2 clears close-on-exec on fd 3.
+        if (passed >= 0) posix_spawn_file_actions_adddup2(&actions, passed, 3);
         posix_spawnattr_t attr;
         posix_spawnattr_init(&attr);
         // Its own group (so a time limit ends its children too), no signal

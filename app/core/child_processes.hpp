@@ -30,8 +30,9 @@ struct ChildCommand {
     double grace_seconds = 2.0;
     // false: the child writes to this process's stdout and stderr.
     bool capture = true;
-    // A pipe the child gets as this descriptor for a result meant for this
-    // process alone (check --result-fd), read into ChildOutcome::result; -1: none.
+    // A pipe the child gets as this descriptor (4 to 9) for a result meant
+    // for this process alone (check --result-fd), read into
+    // ChildOutcome::result; -1: none.
     int result_fd = -1;
     // Called just before the command starts: a descriptor the child gets as
     // its fd 3 (grade's output folder for one check), closed here once the
