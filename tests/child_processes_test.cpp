@@ -96,13 +96,14 @@ TEST(Supervisor, AForkRunsItsBodyAndWritesItsResultApartFromStdout) {
 }
 
 TEST(Supervisor, AForkThatCrashesIsSignalledAndNamed) {
+    // SIGKILL: a sanitizer's handler would turn SIGSEGV into an exit.
     const ChildOutcome o = run_one(fork_running([] {
-        ::raise(SIGSEGV);
+        ::kill(::getpid(), SIGKILL);
         return 0;
     }));
     EXPECT_EQ(o.end, ChildOutcome::End::Signalled);
-    EXPECT_EQ(o.signal, SIGSEGV);
-    EXPECT_EQ(how_it_ended(o, 20), "died of signal 11 (Segmentation fault)");
+    EXPECT_EQ(o.signal, SIGKILL);
+    EXPECT_EQ(how_it_ended(o, 20), "died of signal 9 (Killed)");
 }
 
 TEST(Supervisor, AForkThatThrowsEndsWithStatus70) {
