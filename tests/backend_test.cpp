@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 
 namespace whitted::test {
 namespace {
@@ -35,6 +36,7 @@ std::filesystem::path temp_dir(const std::string& name) {
 }
 
 TEST(Backends, EglAndOSMesaRenderTheSameImage) {
+    Inputs inputs;
     auto dir = temp_dir("same");
     for (const char* scene : {"seed", "courtyard"}) {
         std::string base = std::string("render scenes/") + scene + ".json --width 120 --height 90 --depth 6 --aa 1 --json ";
@@ -45,7 +47,7 @@ TEST(Backends, EglAndOSMesaRenderTheSameImage) {
         auto je = nlohmann::json::parse(egl.out), jo = nlohmann::json::parse(osm.out);
         EXPECT_EQ(je["backend"], "egl");
         EXPECT_EQ(jo["backend"], "osmesa");
-        Image a = read_image(dir / "egl.exr"), b = read_image(dir / "osmesa.exr");
+        Image a = read_image(dir / "egl.exr", inputs), b = read_image(dir / "osmesa.exr", inputs);
         ASSERT_EQ(a.rgb.size(), b.rgb.size());
         if (je["renderer"] == jo["renderer"]) {
             // The same rasteriser behind both: the same bits.
@@ -61,11 +63,12 @@ TEST(Backends, EglAndOSMesaRenderTheSameImage) {
 }
 
 TEST(Backends, PngIsTheSpecsQuantisationOfTheExr) {
+    Inputs inputs;
     auto dir = temp_dir("png");
     const std::string base = "render scenes/seed.json --width 64 --height 48 --depth 3 --backend osmesa -o ";
     ASSERT_EQ(run(base + (dir / "a.png").string()).status, 0);
     ASSERT_EQ(run(base + (dir / "a.exr").string()).status, 0);
-    Image png = read_image(dir / "a.png"), exr = read_image(dir / "a.exr");
+    Image png = read_image(dir / "a.png", inputs), exr = read_image(dir / "a.exr", inputs);
     ASSERT_EQ(png.rgb.size(), exr.rgb.size());
     for (std::size_t i = 0; i < png.rgb.size(); ++i)
         ASSERT_EQ(static_cast<int>(std::lround(png.rgb[i] * 255.0f)), to_8bit(exr.rgb[i])) << i;
@@ -73,6 +76,7 @@ TEST(Backends, PngIsTheSpecsQuantisationOfTheExr) {
 }
 
 TEST(Backends, FailedRendersLeaveNoFileAndKeepAnOldOne) {
+    Inputs inputs;
     auto dir = temp_dir("partial");
     // A broken shader: the frame fails after the scene was accepted.
     std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
@@ -86,12 +90,12 @@ TEST(Backends, FailedRendersLeaveNoFileAndKeepAnOldOne) {
     // A good render, then a failing one over it: the old file stays whole.
     ASSERT_EQ(run("render scenes/seed.json --width 16 --height 12 -o " + out.string()).status, 0);
     auto before = std::filesystem::file_size(out);
-    Image old_image = read_image(out);
+    Image old_image = read_image(out, inputs);
     r = run("render scenes/seed.json --width 16 --height 12 --shader " + (dir / "shaders" / "whitted.frag.glsl").string() +
             " -o " + out.string());
     EXPECT_EQ(r.status, 1);
     EXPECT_EQ(std::filesystem::file_size(out), before);
-    EXPECT_EQ(read_image(out).rgb, old_image.rgb);
+    EXPECT_EQ(read_image(out, inputs).rgb, old_image.rgb);
     // Nothing but the one output (and the shader copy) is left in the directory.
     int files = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();

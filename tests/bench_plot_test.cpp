@@ -268,9 +268,10 @@ TEST(BenchTimeLeft, ThePlanFollowsTheSweepsOrder) {
 // estimate before) was beyond 25% at 168 steps of 169.
 // WHITTED_BENCH_REPLAY=FILE replays another and prints every step.
 TEST(BenchTimeLeft, OnARealSweepMostStepsAreWithinAQuarter) {
+    whitted::Inputs inputs;
     const char* other = std::getenv("WHITTED_BENCH_REPLAY");
     const std::string file = other ? other : std::string(WHITTED_SOURCE_DIR) + "/tests/data/bench-three-scenes.json";
-    const SweepResult r = whitted::bench::from_json(whitted::JsonFile::read(file, "bench.json", whitted::kMaxTextBytes));
+    const SweepResult r = whitted::bench::from_json(whitted::JsonFile::read(file, "bench.json", whitted::kMaxTextBytes, inputs));
     ASSERT_FALSE(r.calibration.is_null()) << "the sweep's calibration is in its bench.json";
     const auto trace = whitted::bench::replay(r);
     ASSERT_GT(trace.size(), 100u);

@@ -7,6 +7,7 @@
 
 #include "core/camera_orbit.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/scene_loader.hpp"
 #include "core/scene_writer.hpp"
 #include "temp_dir.hpp"
@@ -52,6 +53,7 @@ TEST(CameraMoves, PanMovesBothPointsAndZoomScalesTheDistance) {
 }
 
 TEST(SceneWriter, ReplacesOnlyTheCameraAndKeepsComments) {
+    Inputs inputs;
     const std::string text = "// my scene\n{\n  \"image\": {\"width\": 64}, /* size */\n  \"camera\": {\n    // old\n"
                              "    \"position\": [0, 1, -5], \"look_at\": [0, 0, 0], \"vfov\": 40\n  },\n"
                              "  \"background\": 0.5 // grey\n}\n";
@@ -62,7 +64,7 @@ TEST(SceneWriter, ReplacesOnlyTheCameraAndKeepsComments) {
     EXPECT_NE(out.find("/* size */"), std::string::npos);
     EXPECT_NE(out.find("// grey"), std::string::npos);
     EXPECT_EQ(out.find("// old"), std::string::npos);
-    Scene s = parse_scene(out, "s.json");
+    Scene s = parse_scene(out, "s.json", inputs);
     EXPECT_EQ(s.camera.position, c.position);
     EXPECT_EQ(s.camera.look_at, c.look_at);
     EXPECT_EQ(s.camera.vfov_degrees, 33.5);
@@ -70,18 +72,19 @@ TEST(SceneWriter, ReplacesOnlyTheCameraAndKeepsComments) {
     EXPECT_EQ(s.background, Color(0.5));
     // The camera as the last key, no trailing newline.
     const std::string last = "{\"background\": 1, \"camera\": {\"position\": [0,0,-1], \"look_at\": [0,0,0], \"vfov\": 50}}";
-    EXPECT_EQ(parse_scene(with_camera(last, c, "l.json"), "l.json").camera.vfov_degrees, 33.5);
+    EXPECT_EQ(parse_scene(with_camera(last, c, "l.json"), "l.json", inputs).camera.vfov_degrees, 33.5);
     EXPECT_THROW(with_camera("{\"background\": 1}", c, "n.json"), InputError);
 }
 
 TEST(SceneWriter, WritesTheFileInPlace) {
+    Inputs inputs;
     TempDir dir;
     std::ifstream in(WHITTED_SOURCE_DIR "/scenes/seed.json");
     const auto file = dir.write("seed.json", std::string((std::istreambuf_iterator<char>(in)), {}));
     Camera c = seed_camera();
     c.position = {1, 2, -7};
-    write_camera(file, c);
-    Scene s = load_scene(file);
+    write_camera(file, c, inputs);
+    Scene s = load_scene(file, inputs);
     EXPECT_EQ(s.camera.position, glm::dvec3(1, 2, -7));
     EXPECT_EQ(s.spheres.size(), 2u);
 }

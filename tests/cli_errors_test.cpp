@@ -20,6 +20,7 @@
 
 #include "core/image.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
@@ -216,6 +217,7 @@ TEST(Cli, HelpExitsZero) {
 class ValidRender : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ValidRender, WritesATinyPng) {
+    whitted::Inputs inputs;
     TempDir dir;
     const fs::path output = dir / "frame.png";
     const Result r = whitted({"render", kSeed.string(), "--width", "8", "--height", "6", "--backend", GetParam(), "-o",
@@ -228,7 +230,7 @@ TEST_P(ValidRender, WritesATinyPng) {
     const std::string bytes = read_file(output);
     ASSERT_GE(bytes.size(), 8u);
     EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-    const whitted::Image img = whitted::read_image(output);
+    const whitted::Image img = whitted::read_image(output, inputs);
     ASSERT_EQ(img.width, 8);
     ASSERT_EQ(img.height, 6);
     // The top-left corner looks past everything at the sky: background
@@ -272,12 +274,13 @@ INSTANTIATE_TEST_SUITE_P(Cli, ValidRender, ::testing::Values(std::string("egl"),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 TEST(Cli, ExrOutputHoldsLinearFloats) {
+    whitted::Inputs inputs;
     TempDir dir;
     const fs::path output = dir / "frame.exr";
     const Result r = whitted({"render", kSeed.string(), "--width", "8", "--height", "6", "-o", output.string()});
     ASSERT_EQ(r.status, 0) << "stderr: " << r.err;
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"frame.exr"});
-    const whitted::Image img = whitted::read_image(output);
+    const whitted::Image img = whitted::read_image(output, inputs);
     ASSERT_EQ(img.width, 8);
     ASSERT_EQ(img.height, 6);
     const float* sky = img.pixel(0, 0);  // unquantised background

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/image_compare.hpp"
+#include "core/input_file.hpp"
 #include "gl_fixture.hpp"
 #include "reference/reference_tracer.hpp"
 #include "run_whitted.hpp"
@@ -20,7 +21,8 @@ struct Part {
 };
 
 Scene seed(const CourseSimplifications& parts, Model model = Model::Course) {
-    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+    Inputs inputs;
+    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
     apply_overrides(s, {.width = 160, .height = 120});
     s.trace.model = model;
     s.trace.course = parts;

@@ -18,6 +18,7 @@
 
 #include "core/image.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
@@ -89,6 +90,7 @@ TEST_P(Exercise, StubCompilesRunsAndFailsEveryView) {
 }
 
 TEST_P(Exercise, SolutionPassesAndWritesTheImages) {
+    whitted::Inputs inputs;
     const auto& e = GetParam();
     TempDir dir;
     const Result r = check(dir, {e.id, (kExercises / "solutions" / (e.id + ".glsl")).string()});
@@ -100,7 +102,7 @@ TEST_P(Exercise, SolutionPassesAndWritesTheImages) {
     for (const auto& f : fs::directory_iterator(dir / "out")) {
         if (f.path().string().ends_with("-diff.png")) {
             ++diffs;
-            const whitted::Image diff = whitted::read_image(f.path());
+            const whitted::Image diff = whitted::read_image(f.path(), inputs);
             std::size_t lit = 0;
             for (float c : diff.rgb) lit += c > 0.0f;
             EXPECT_LE(lit, diff.rgb.size() / 1000) << f.path();
@@ -264,6 +266,7 @@ TEST(StatedAlternatives, EachFormulaTheGuideAllowsHasARightSubmission) {
 // the tracer's: here a direct light of one flat colour, which the tracer's
 // Phong shading never gives, and which stages after it (trace()) use.
 TEST(OneInclude, AStageInTheStudentsFileReplacesTheTracersOwn) {
+    whitted::Inputs inputs;
     TempDir dir;
     const fs::path mine = dir.write("flat.glsl",
                                     "#define WHITTED_OWN_SHADE\n"
@@ -275,7 +278,7 @@ TEST(OneInclude, AStageInTheStudentsFileReplacesTheTracersOwn) {
         args.insert(args.end(), shader.begin(), shader.end());
         const Result r = whitted(args);
         EXPECT_EQ(r.status, 0) << r.out << r.err;
-        return whitted::read_image(dir / out);
+        return whitted::read_image(dir / out, inputs);
     };
     const whitted::Image yours = render({"--shader", mine.string()}, "flat.exr");
     const whitted::Image tracer = render({}, "tracer.exr");
@@ -717,11 +720,12 @@ TEST(CheckCommand, ABrokenManifestNamesTheKey) {
 // ---- the contact sheet ----
 
 TEST(Sheet, HoldsTheFramesRenderMakesInAGridWithLabels) {
+    whitted::Inputs inputs;
     TempDir dir;
     const std::string seed = (kSource / "scenes" / "seed.json").string();
     const Result r = whitted({"sheet", seed, "--width", "64", "--height", "48", "-o", (dir / "sheet.png").string()});
     ASSERT_EQ(r.status, 0) << r.err;
-    const whitted::Image sheet = whitted::read_image(dir / "sheet.png");
+    const whitted::Image sheet = whitted::read_image(dir / "sheet.png", inputs);
     // 7 depths and the antialiased 8: two rows of four, 8-pixel gaps, a
     // 34-pixel title and a 26-pixel label under each frame.
     EXPECT_EQ(sheet.width, 8 + 4 * (64 + 8));
@@ -729,7 +733,7 @@ TEST(Sheet, HoldsTheFramesRenderMakesInAGridWithLabels) {
 
     // Frame 5 (depth 4, the first of the second row) is render's picture.
     ASSERT_EQ(whitted({"render", seed, "--width", "64", "--height", "48", "--depth", "4", "-o", (dir / "d4.png").string()}).status, 0);
-    const whitted::Image frame = whitted::read_image(dir / "d4.png");
+    const whitted::Image frame = whitted::read_image(dir / "d4.png", inputs);
     const int x0 = 8, y0 = 34 + (48 + 26 + 8);
     int differ = 0;
     for (int y = 0; y < 48; ++y)

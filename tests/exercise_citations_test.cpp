@@ -14,6 +14,7 @@
 #include "classroom/citations.hpp"
 #include "classroom/exercise_manifest.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
 
@@ -44,12 +45,13 @@ TEST(Citations, NormalisingRemovesBackticksAndCollapsesWhitespaceOnly) {
 }
 
 TEST(Citations, TheHeaderIsTheCommentBeforeYourCode) {
-    const std::string h = cls::stub_header(kExercises / "03-shadows.glsl");
+    whitted::Inputs inputs;
+    const std::string h = cls::stub_header(kExercises / "03-shadows.glsl", inputs);
     EXPECT_TRUE(contains(h, "Exercise 3: shadow rays.")) << h;
     EXPECT_TRUE(contains(h, " S_l = product over the surfaces crossed of kt")) << h;
     EXPECT_FALSE(contains(h, "#define")) << h;
     EXPECT_FALSE(contains(h, "S_l for the shadow ray `ray`")) << h;  // the function's comment, after the marker
-    const std::string s = cls::guide_section(kGuide, 3);
+    const std::string s = cls::guide_section(kGuide, 3, inputs);
     EXPECT_EQ(s.rfind("## 3. Shadow rays", 0), 0u) << s;
     EXPECT_FALSE(contains(s, "## 4.")) << s;
 }
@@ -57,9 +59,10 @@ TEST(Citations, TheHeaderIsTheCommentBeforeYourCode) {
 // The real manifest and probe files: every view and case cites at least
 // one rule, and every rule's texts are where they say.
 TEST(Citations, EveryViewAndProbeCaseCitesWhatTheStudentWasTold) {
-    const auto exercises = cls::load_exercises(kExercises / "exercises.json");  // an unknown id would throw here
+    whitted::Inputs inputs;
+    const auto exercises = cls::load_exercises(kExercises / "exercises.json", inputs);  // an unknown id would throw here
     ASSERT_EQ(exercises.size(), 8u);
-    EXPECT_EQ(joined(cls::citation_problems(exercises, kGuide, kCatalan)), "");
+    EXPECT_EQ(joined(cls::citation_problems(exercises, kGuide, kCatalan, inputs)), "");
     std::size_t cases = 0, views = 0;
     for (const auto& e : exercises) {
         EXPECT_FALSE(e.told.empty()) << e.id();
@@ -92,7 +95,10 @@ struct Copy {
         text.replace(at, from.size(), to);
         dir.write(("exercises/" + file), text);
     }
-    std::string problems() const { return joined(cls::citation_problems(cls::load_exercises(manifest), kGuide, kCatalan)); }
+    std::string problems() const {
+        whitted::Inputs inputs;
+        return joined(cls::citation_problems(cls::load_exercises(manifest, inputs), kGuide, kCatalan, inputs));
+    }
 };
 
 TEST(Citations, TheUntouchedCopyPasses) {
@@ -141,10 +147,11 @@ TEST(Citations, ACaseOrViewThatCitesNothingIsReported) {
 }
 
 TEST(Citations, AnUnknownIdIsALoadErrorNamingTheCaseAndTheNearestId) {
+    whitted::Inputs inputs;
     Copy c;
     c.edit("probes/03-shadows.json", R"("told": ["product"])", R"("told": ["prodcut"])");
     try {
-        cls::load_exercises(c.manifest);
+        cls::load_exercises(c.manifest, inputs);
         FAIL() << "loaded";
     } catch (const whitted::InputError& e) {
         const std::string m = e.what();
@@ -155,10 +162,11 @@ TEST(Citations, AnUnknownIdIsALoadErrorNamingTheCaseAndTheNearestId) {
 }
 
 TEST(Citations, AnUnknownIdInAViewIsALoadError) {
+    whitted::Inputs inputs;
     Copy c;
     c.edit("exercises.json", R"("told": ["product"] })", R"("told": ["shadow"] })");
     try {
-        cls::load_exercises(c.manifest);
+        cls::load_exercises(c.manifest, inputs);
         FAIL() << "loaded";
     } catch (const whitted::InputError& e) {
         const std::string m = e.what();
@@ -168,10 +176,11 @@ TEST(Citations, AnUnknownIdInAViewIsALoadError) {
 }
 
 TEST(Citations, ARuleWithoutItsCatalanTextIsALoadError) {
+    whitted::Inputs inputs;
     Copy c;
     c.edit("exercises.json", R"("ca": "només compten les superfícies amb 0 < t < dist")", R"("cat": "només compten les superfícies amb 0 < t < dist")");
     try {
-        cls::load_exercises(c.manifest);
+        cls::load_exercises(c.manifest, inputs);
         FAIL() << "loaded";
     } catch (const whitted::InputError& e) {
         EXPECT_TRUE(contains(e.what(), "exercises[2].told.segment.ca: missing")) << e.what();

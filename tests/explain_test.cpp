@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/camera.hpp"
+#include "core/input_file.hpp"
 #include "core/scene.hpp"
 #include "core/scene_loader.hpp"
 #include "reference/ray_tree.hpp"
@@ -44,7 +45,8 @@ void expect_color(const dvec3& got, const dvec3& want, double tol = kTol) {
 }
 
 const Scene& seed() {
-    static const Scene scene = load_scene(kSeed);
+    Inputs inputs;
+    static const Scene scene = load_scene(kSeed, inputs);
     return scene;
 }
 

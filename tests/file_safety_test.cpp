@@ -53,64 +53,97 @@ std::string error_of(F&& f) {
 // ------------------------------------------------------------ inputs
 
 TEST(InputFile, ReadsARegularFileWhole) {
+    Inputs inputs;
     TempDir dir;
     write(dir / "a.json", std::string(100000, 'x'));
-    EXPECT_EQ(read_input_file(dir / "a.json", "scene file", kMaxSceneBytes).size(), 100000u);
+    EXPECT_EQ(inputs.read(dir / "a.json", "scene file", kMaxSceneBytes).size(), 100000u);
 }
 
 TEST(InputFile, ANamedPipeIsRefusedWithoutBlocking) {
+    Inputs inputs;
     TempDir dir;
     ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
     // No writer ever opens it: a blocking open would hang the test (CTest's timeout fails it).
-    const std::string e = error_of([&] { read_input_file(dir / "pipe", "scene file", kMaxSceneBytes); });
+    const std::string e = error_of([&] { inputs.read(dir / "pipe", "scene file", kMaxSceneBytes); });
     EXPECT_NE(e.find("named pipe"), std::string::npos) << e;
     EXPECT_NE(e.find((dir / "pipe").string()), std::string::npos) << e;
 }
 
 TEST(InputFile, DevicesDirectoriesAndMissingFilesAreNamedAsSuch) {
+    Inputs inputs;
     TempDir dir;
-    EXPECT_NE(error_of([] { read_input_file("/dev/zero", "scene file", kMaxSceneBytes); }).find("character device"), std::string::npos);
-    EXPECT_NE(error_of([&] { read_input_file(dir.path(), "scene file", kMaxSceneBytes); }).find("is a directory"), std::string::npos);
-    EXPECT_NE(error_of([&] { read_input_file(dir / "none.json", "scene file", kMaxSceneBytes); }).find("no such scene file"),
+    EXPECT_NE(error_of([&] { inputs.read("/dev/zero", "scene file", kMaxSceneBytes); }).find("character device"), std::string::npos);
+    EXPECT_NE(error_of([&] { inputs.read(dir.path(), "scene file", kMaxSceneBytes); }).find("is a directory"), std::string::npos);
+    EXPECT_NE(error_of([&] { inputs.read(dir / "none.json", "scene file", kMaxSceneBytes); }).find("no such scene file"),
               std::string::npos);
-    const std::string in_missing_dir = error_of([&] { read_input_file(dir / "nodir" / "a.json", "shader", kMaxTextBytes); });
+    const std::string in_missing_dir = error_of([&] { inputs.read(dir / "nodir" / "a.json", "shader", kMaxTextBytes); });
     EXPECT_NE(in_missing_dir.find("the directory " + (dir / "nodir").string() + " does not exist"), std::string::npos) << in_missing_dir;
     write(dir / "f", "x");
-    EXPECT_NE(error_of([&] { read_input_file(dir / "f" / "a.json", "shader", kMaxTextBytes); }).find("is a file, not a directory"),
+    EXPECT_NE(error_of([&] { inputs.read(dir / "f" / "a.json", "shader", kMaxTextBytes); }).find("is a file, not a directory"),
               std::string::npos);
-    EXPECT_NE(error_of([&] { check_input_file("/dev/null", "image", kMaxImageBytes); }).find("character device"), std::string::npos);
+    EXPECT_NE(error_of([&] { inputs.check("/dev/null", "image", kMaxImageBytes); }).find("character device"), std::string::npos);
 }
 
 TEST(InputFile, TheSizeLimitIsCheckedBeforeReading) {
+    Inputs inputs;
     TempDir dir;
     write(dir / "big.json", std::string(2000, ' '));
-    const std::string e = error_of([&] { read_input_file(dir / "big.json", "scene file", 1000); });
+    const std::string e = error_of([&] { inputs.read(dir / "big.json", "scene file", 1000); });
     EXPECT_NE(e.find("is 2000 bytes; a scene file may be at most 1000 bytes"), std::string::npos) << e;
-    EXPECT_EQ(read_input_file(dir / "big.json", "scene file", 2000).size(), 2000u);
+    EXPECT_EQ(inputs.read(dir / "big.json", "scene file", 2000).size(), 2000u);
 }
 
 TEST(InputFile, EveryAliasOfAnInputIsAnInput) {
+    Inputs inputs;
     TempDir dir;
     write(dir / "s.json", "{}");
     write(dir / "other.json", "{}");
     fs::create_hard_link(dir / "s.json", dir / "hard.json");
     fs::create_symlink("s.json", dir / "sym.png");
-    EXPECT_FALSE(is_input(dir / "s.json"));
-    read_input_file(dir / "s.json", "scene file", kMaxSceneBytes);
-    EXPECT_TRUE(is_input(dir / "s.json"));
-    EXPECT_TRUE(is_input(dir / "hard.json"));
-    EXPECT_TRUE(is_input(dir / "sym.png"));
-    EXPECT_TRUE(is_input(dir.path() / "." / ".." / dir.path().filename() / "s.json"));
-    EXPECT_FALSE(is_input(dir / "other.json"));
-    EXPECT_NE(input_description(dir / "hard.json").find("the scene file"), std::string::npos);
+    EXPECT_FALSE(inputs.contains(dir / "s.json"));
+    inputs.read(dir / "s.json", "scene file", kMaxSceneBytes);
+    EXPECT_TRUE(inputs.contains(dir / "s.json"));
+    EXPECT_TRUE(inputs.contains(dir / "hard.json"));
+    EXPECT_TRUE(inputs.contains(dir / "sym.png"));
+    EXPECT_TRUE(inputs.contains(dir.path() / "." / ".." / dir.path().filename() / "s.json"));
+    EXPECT_FALSE(inputs.contains(dir / "other.json"));
+    EXPECT_NE(inputs.description(dir / "hard.json").find("the scene file"), std::string::npos);
+}
+
+TEST(InputFile, EachCommandHasItsOwnInputs) {
+    // Two commands in one process (a test binary, the server) never see
+    // each other's reads: what one read, the other may write.
+    TempDir dir;
+    write(dir / "s.json", "{}");
+    Inputs first, second;
+    first.read(dir / "s.json", "scene file", kMaxSceneBytes);
+    EXPECT_TRUE(first.contains(dir / "s.json"));
+    EXPECT_FALSE(second.contains(dir / "s.json"));
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "s.json", first, "image"); }).find("an input of this command"), std::string::npos);
+    OutputFile out(dir / "s.json", second, "image");
+    out.write("image");
+    out.commit();
+    EXPECT_EQ(slurp(dir / "s.json"), "image");
+}
+
+TEST(InputFile, AReplacedInputIsNoLongerOne) {
+    // Its inode may be handed on to a new file, which nobody read.
+    TempDir dir;
+    write(dir / "s.json", "{}");
+    Inputs inputs;
+    inputs.read(dir / "s.json", "scene file", kMaxSceneBytes);
+    fs::remove(dir / "s.json");
+    write(dir / "s.json", "new");
+    EXPECT_FALSE(inputs.contains(dir / "s.json"));
 }
 
 // ------------------------------------------------------------ outputs
 
 TEST(OutputFile, AppearsOnlyWhenCommitted) {
+    Inputs inputs;
     TempDir dir;
     {
-        OutputFile out(dir / "a.csv", "table");
+        OutputFile out(dir / "a.csv", inputs, "table");
         out.write("1,2\n");
         // Meanwhile only a hidden temporary file is there, with the extension.
         const auto during = names(dir.path());
@@ -122,7 +155,7 @@ TEST(OutputFile, AppearsOnlyWhenCommitted) {
     EXPECT_EQ(names(dir.path()), std::vector<std::string>{"a.csv"});
     EXPECT_EQ(slurp(dir / "a.csv"), "1,2\n");
     {
-        OutputFile out(dir / "a.csv", "table");
+        OutputFile out(dir / "a.csv", inputs, "table");
         out.write("half");
     }  // not committed: the old file stays, the temporary one goes
     EXPECT_EQ(names(dir.path()), std::vector<std::string>{"a.csv"});
@@ -130,13 +163,14 @@ TEST(OutputFile, AppearsOnlyWhenCommitted) {
 }
 
 TEST(OutputFile, NeverReplacesAnInput) {
+    Inputs inputs;
     TempDir dir;
     write(dir / "s.json", "scene");
-    read_input_file(dir / "s.json", "scene file", kMaxSceneBytes);
+    inputs.read(dir / "s.json", "scene file", kMaxSceneBytes);
     fs::create_hard_link(dir / "s.json", dir / "hard.png");
     fs::create_symlink("s.json", dir / "link.png");
     for (const fs::path& target : {dir / "s.json", dir / "hard.png", dir / "link.png", dir.path() / "." / "s.json"}) {
-        const std::string e = error_of([&] { OutputFile out(target, "image"); });
+        const std::string e = error_of([&] { OutputFile out(target, inputs, "image"); });
         EXPECT_NE(e.find("an input of this command"), std::string::npos) << target << ": " << e;
         EXPECT_NE(e.find("nothing was written"), std::string::npos) << e;
     }
@@ -146,24 +180,26 @@ TEST(OutputFile, NeverReplacesAnInput) {
 }
 
 TEST(OutputFile, AnInputReadAfterTheReservationIsCaughtAtCommit) {
+    Inputs inputs;
     TempDir dir;
     write(dir / "late.glsl", "shader");
-    OutputFile out(dir / "late.glsl", "image");
+    OutputFile out(dir / "late.glsl", inputs, "image");
     out.write("image bytes");
-    read_input_file(dir / "late.glsl", "shader", kMaxTextBytes);
+    inputs.read(dir / "late.glsl", "shader", kMaxTextBytes);
     EXPECT_THROW(out.commit(), InputError);
     EXPECT_EQ(slurp(dir / "late.glsl"), "shader");
     EXPECT_EQ(names(dir.path()), std::vector<std::string>{"late.glsl"});
 }
 
 TEST(OutputFile, WritesThroughASymlinkAndKeepsIt) {
+    Inputs inputs;
     TempDir dir;
     fs::create_directories(dir / "real");
     write(dir / "real" / "x.png", "old");
     fs::create_symlink("real/x.png", dir / "link.png");
     fs::create_symlink("real/new.png", dir / "dangling.png");
     {
-        OutputFile out(dir / "link.png", "image");
+        OutputFile out(dir / "link.png", inputs, "image");
         EXPECT_EQ(out.final_path(), dir / "real" / "x.png");
         out.write("new");
         out.commit();
@@ -171,7 +207,7 @@ TEST(OutputFile, WritesThroughASymlinkAndKeepsIt) {
     EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
     EXPECT_EQ(slurp(dir / "real" / "x.png"), "new");
     {
-        OutputFile out(dir / "dangling.png", "image");
+        OutputFile out(dir / "dangling.png", inputs, "image");
         out.write("created");
         out.commit();
     }
@@ -180,14 +216,15 @@ TEST(OutputFile, WritesThroughASymlinkAndKeepsIt) {
 }
 
 TEST(OutputFile, RefusesDirectoriesDevicesAndMissingDirectories) {
+    Inputs inputs;
     TempDir dir;
     fs::create_directories(dir / "sub");
-    EXPECT_NE(error_of([&] { OutputFile out(dir / "sub", "image"); }).find("is a directory"), std::string::npos);
-    EXPECT_NE(error_of([&] { OutputFile out("/dev/null", "image"); }).find("not a regular file"), std::string::npos);
-    EXPECT_NE(error_of([&] { OutputFile out(dir / "nodir" / "x.png", "image"); }).find("does not exist (create it first)"),
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "sub", inputs, "image"); }).find("is a directory"), std::string::npos);
+    EXPECT_NE(error_of([&] { OutputFile out("/dev/null", inputs, "image"); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "nodir" / "x.png", inputs, "image"); }).find("does not exist (create it first)"),
               std::string::npos);
     write(dir / "file", "x");
-    EXPECT_NE(error_of([&] { OutputFile out(dir / "file" / "x.png", "image"); }).find("is a file, not a directory"),
+    EXPECT_NE(error_of([&] { OutputFile out(dir / "file" / "x.png", inputs, "image"); }).find("is a file, not a directory"),
               std::string::npos);
     EXPECT_NE(error_of([&] { ensure_output_directory(dir / "file", "--images"); }).find("--images " + (dir / "file").string() + ": is a file"),
               std::string::npos);
@@ -195,10 +232,11 @@ TEST(OutputFile, RefusesDirectoriesDevicesAndMissingDirectories) {
 }
 
 TEST(OutputFile, KeepsTheModeOfTheFileItReplaces) {
+    Inputs inputs;
     TempDir dir;
     write(dir / "x.txt", "old");
     ::chmod((dir / "x.txt").c_str(), 0640);
-    write_text_file(dir / "x.txt", "new", "table");
+    write_text_file(dir / "x.txt", "new", "table", inputs);
     struct stat st {};
     ASSERT_EQ(::stat((dir / "x.txt").c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 07777, 0640u);
@@ -207,13 +245,14 @@ TEST(OutputFile, KeepsTheModeOfTheFileItReplaces) {
 
 // A signal ends the process by that signal and takes the temporary file with it.
 TEST(SignalCleanup, SigintSigtermAndSighupRemoveTheTemporaryFile) {
+    Inputs inputs;
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
         TempDir dir;
         const pid_t pid = fork();
         ASSERT_GE(pid, 0);
         if (pid == 0) {
             install_signal_cleanup();
-            OutputFile out(dir / "x.png", "image");
+            OutputFile out(dir / "x.png", inputs, "image");
             out.write("partial");
             ::kill(::getpid(), sig);
             _exit(0);  // not reached

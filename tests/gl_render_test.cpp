@@ -10,6 +10,7 @@
 #include "core/camera.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "gl/shader_source.hpp"
 #include "gl_fixture.hpp"
 
@@ -24,7 +25,8 @@ std::filesystem::path temp_dir(const std::string& name) {
 }
 
 Scene seed(int w, int h, int depth) {
-    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+    Inputs inputs;
+    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
     apply_overrides(s, {.width = w, .height = h, .max_depth = depth});
     return s;
 }
@@ -148,6 +150,7 @@ glm::dvec3 expected_panorama(const Panorama& p, glm::dvec3 d) {
 }
 
 TEST(GlRender, PanoramaSamplesTheExpectedTexels) {
+    Inputs inputs;
     auto dir = temp_dir("pano");
     const int W = 16, H = 8;
     write_panorama(dir, W, H);
@@ -157,7 +160,7 @@ TEST(GlRender, PanoramaSamplesTheExpectedTexels) {
                    View{"[0,-1,0]", "[0,0,1]"}, View{"[1,0.3,0.2]", "[0,1,0]"}}) {
         std::string json = std::string(R"({"camera": {"position": [0,0,0], "look_at": )") + v.look + R"(, "up": )" + v.up +
                            R"(, "vfov": 100}, "image": {"width": 41, "height": 31}, "panorama": "pano.exr"})";
-        Scene s = parse_scene(json, dir / "scene.json");
+        Scene s = parse_scene(json, dir / "scene.json", inputs);
         Image img = render_gl(s);
         const CameraBasis cam = camera_basis(s.camera, s.width, s.height);
         double worst = 0;
@@ -175,7 +178,7 @@ TEST(GlRender, PanoramaSamplesTheExpectedTexels) {
     }
     // The centre pixel looking straight back sits on the seam: half texel W-1, half texel 0.
     Scene s = parse_scene(R"({"camera": {"position": [0,0,0], "look_at": [0,0,1], "vfov": 10},
-                              "image": {"width": 1, "height": 1}, "panorama": "pano.exr"})", dir / "scene.json");
+                              "image": {"width": 1, "height": 1}, "panorama": "pano.exr"})", dir / "scene.json", inputs);
     Image img = render_gl(s);
     const float* t_last = &s.panorama->texels[static_cast<std::size_t>((3 * W + W - 1) * 3)];
     const float* t_first = &s.panorama->texels[static_cast<std::size_t>((3 * W + 0) * 3)];
@@ -195,9 +198,10 @@ TEST(GlRender, GenericProgramMatchesSpecialisedProgram) {
 }
 
 TEST(GlRender, TilesJoinSeamlessly) {
+    Inputs inputs;
     Scene s = seed(150, 90, 2);
     gl_context();
-    gl::RenderPass pass(s, {});
+    gl::RenderPass pass(s, {}, inputs);
     Image whole = gl::render_offscreen(pass, 4096).image;
     gl::Frame tiled = gl::render_offscreen(pass, 32);
     EXPECT_EQ(tiled.tiles, 5 * 3);
@@ -205,8 +209,9 @@ TEST(GlRender, TilesJoinSeamlessly) {
 }
 
 TEST(GlRender, NoNaNOrInfinityReachesAPixel) {
+    Inputs inputs;
     for (const char* name : {"seed", "courtyard", "nested"}) {
-        Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + name + ".json");
+        Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + name + ".json", inputs);
         apply_overrides(s, {.width = 64, .height = 48, .max_depth = 6, .aa = 1});
         Image img = render_gl(s);
         for (float v : img.rgb) ASSERT_TRUE(std::isfinite(v)) << name;
@@ -214,6 +219,7 @@ TEST(GlRender, NoNaNOrInfinityReachesAPixel) {
 }
 
 TEST(GlRender, ShaderErrorsNameTheFileAndLine) {
+    Inputs inputs;
     auto dir = temp_dir("shader");
     std::filesystem::copy(WHITTED_SOURCE_DIR "/shaders", dir, std::filesystem::copy_options::recursive);
     {
@@ -234,7 +240,7 @@ TEST(GlRender, ShaderErrorsNameTheFileAndLine) {
     options.fragment_shader = dir / "whitted.frag.glsl";
     // The includes resolve next to the given file, so the broken copy is used.
     try {
-        gl::RenderPass pass(seed(8, 8, 1), options);
+        gl::RenderPass pass(seed(8, 8, 1), options, inputs);
         FAIL() << "a broken shader compiled";
     } catch (const InputError& e) {
         std::string msg = e.what();

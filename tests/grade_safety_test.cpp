@@ -29,8 +29,8 @@
 #include "core/input_file.hpp"
 #include "core/output_tree.hpp"
 #include "core/printable.hpp"
-#include "gl/undefined_checks.hpp"
 #include "gl/shader_source.hpp"
+#include "gl/undefined_checks.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -224,8 +224,8 @@ TEST(OutputTree, NothingPlantedInTheFolderSendsAWriteElsewhere) {
         {"gradebook.csv"}, {"skipped.csv"}, {"gradebook.json"}, {"students"}, {"students", "ann"},
         {"students", "ann", "01-ray-casting"}, {"students", "ann", "01-ray-casting", "spheres-yours.png"},
         {"students", "ann", "01-ray-casting", "report.txt"}, {"students", "ann", "01-ray-casting", ".report.tmp-x.txt"}};
-    // The victims live through every case: the inputs are known by device
-    // and inode, which a deleted file would hand on to a new one.
+    // The victims live through every case, and every case must leave them
+    // as they were.
     TempDir shared;
     const fs::path victims = shared / "class";
     write(victims / "bob" / "01.glsl", "bob's submission\n");
@@ -243,12 +243,13 @@ TEST(OutputTree, NothingPlantedInTheFolderSendsAWriteElsewhere) {
             if (HasFatalFailure()) return;
             const auto before = snapshot(victims);
             // The victim is also an input of the run, as every submission is.
-            whitted::note_input(victims / "bob" / "01.glsl", "submission");
+            whitted::Inputs inputs;  // each case a run of its own
+            inputs.note(victims / "bob" / "01.glsl", "submission");
 
             bool refused = false;
             try {
                 const bool file_at_end = path.size() == 1 || path.back().find('.') != std::string::npos;
-                whitted::OutputTree folder = whitted::OutputTree::open(out, "--out");
+                whitted::OutputTree folder = whitted::OutputTree::open(out, "--out", inputs);
                 for (std::size_t k = 0; k + (file_at_end ? 1 : 0) < path.size(); ++k) folder = folder.folder(path[k]);
                 const std::string name = file_at_end ? path.back() : "report.txt";
                 folder.write_file(name, "written\n", "output");
@@ -278,11 +279,12 @@ TEST(OutputTree, NothingPlantedInTheFolderSendsAWriteElsewhere) {
 // The name an input was read by is never renamed over, even when the file
 // has other names too: that input's path would then hold an output.
 TEST(OutputTree, TheNameAnInputWasReadByIsRefused) {
+    whitted::Inputs inputs;
     TempDir tmp;
     write(tmp / "out" / "report.txt", "the student's shader\n");
     fs::create_hard_link(tmp / "out" / "report.txt", tmp / "second-name.glsl");
-    (void)whitted::read_input_file(tmp / "out" / "report.txt", "shader", 1000);
-    const whitted::OutputTree out = whitted::OutputTree::open(tmp / "out", "--out");
+    (void)inputs.read(tmp / "out" / "report.txt", "shader", 1000);
+    const whitted::OutputTree out = whitted::OutputTree::open(tmp / "out", "--out", inputs);
     try {
         out.write_file("report.txt", "a report\n", "report");
         FAIL() << "replaced the input";
@@ -298,9 +300,10 @@ TEST(OutputTree, TheNameAnInputWasReadByIsRefused) {
 }
 
 TEST(OutputTree, AFileWhereAFolderBelongsIsNamedAndNothingIsWritten) {
+    whitted::Inputs inputs;
     TempDir tmp;
     write(tmp / "out" / "students", "a file\n");
-    const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out");
+    const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out", inputs);
     try {
         (void)root.folder("students");
         FAIL() << "no error";
@@ -314,8 +317,9 @@ TEST(OutputTree, AFileWhereAFolderBelongsIsNamedAndNothingIsWritten) {
 }
 
 TEST(OutputTree, AWriterThatFailsLeavesNoTemporaryFile) {
+    whitted::Inputs inputs;
     TempDir tmp;
-    const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out");
+    const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out", inputs);
     write(tmp / "out" / "kept.txt", "old\n");
     EXPECT_THROW(root.write_with("kept.txt", "output", [](const fs::path&) { throw whitted::EnvironmentError("disk full"); }),
                  whitted::EnvironmentError);
@@ -333,8 +337,9 @@ constexpr const char* kSecret = "SECRET-8c1f marker words";
 // "" when it was allowed.
 std::string include_result(const fs::path& student_dir, const std::string& include, const fs::path& root) {
     write(student_dir / "01.glsl", "#include \"" + include + "\"\nvoid main() {}\n");
+    whitted::Inputs inputs;
     try {
-        const auto src = whitted::gl::assemble_shader(student_dir / "01.glsl", "", "#version 330 core", {}, root);
+        const auto src = whitted::gl::assemble_shader(student_dir / "01.glsl", "", inputs, "#version 330 core", {}, root);
         EXPECT_FALSE(contains(src.text, "SECRET-8c1f")) << include;
         return "";
     } catch (const whitted::Error& e) {
@@ -345,6 +350,7 @@ std::string include_result(const fs::path& student_dir, const std::string& inclu
 }  // namespace
 
 TEST(Includes, ASubmissionReachesOnlyItsFolderAndTheLibrary) {
+    whitted::Inputs inputs;
     TempDir tmp;
     const fs::path cls = tmp / "class", ann = cls / "ann";
     write(tmp / "secret.txt", std::string(kSecret) + "\n");
@@ -410,12 +416,13 @@ TEST(Includes, ASubmissionReachesOnlyItsFolderAndTheLibrary) {
     EXPECT_TRUE(contains(include_result(ann, "../whitted.frag.glsl", ann), "outside your folder"));
     // Without a root (render, view: the user's own files), anything goes.
     write(ann / "free.glsl", "#include \"../secret.txt\"\n");
-    EXPECT_TRUE(contains(whitted::gl::assemble_shader(ann / "free.glsl", "").text, "SECRET-8c1f"));
+    EXPECT_TRUE(contains(whitted::gl::assemble_shader(ann / "free.glsl", "", inputs).text, "SECRET-8c1f"));
 }
 
 // ---- the walk of a class folder ----
 
 TEST(Walk, EveryEntryIsGradedOrSkippedWithAReason) {
+    whitted::Inputs inputs;
     TempDir tmp;
     const fs::path cls = tmp / "class";
     const auto names = hostile_names(300);
@@ -443,7 +450,7 @@ TEST(Walk, EveryEntryIsGradedOrSkippedWithAReason) {
     write(deep / "01.glsl", "x\n");
     fs::create_symlink(tmp / "elsewhere", cls / "toplink");
 
-    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
+    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json", inputs);
     const auto list = whitted::classroom::find_submissions(cls, exercises, {}, nullptr, std::nullopt);
 
     std::set<std::string> graded, skipped;
@@ -495,6 +502,7 @@ TEST(Walk, EveryEntryIsGradedOrSkippedWithAReason) {
 // the end of the run. Root reads anything: the walk then runs in a child
 // process as nobody.
 TEST(Walk, AnUnreadableFolderIsARowAndTheOthersAreGraded) {
+    whitted::Inputs inputs;
     TempDir tmp;
     const fs::path cls = tmp / "class";
     write(cls / "ann" / "01.glsl", "x\n");
@@ -503,7 +511,7 @@ TEST(Walk, AnUnreadableFolderIsARowAndTheOthersAreGraded) {
     for (const fs::path& p : {tmp.path(), cls, cls / "ann", cls / "bob"}) fs::permissions(p, fs::perms(0755));
     for (const fs::path& p : {cls / "ann" / "01.glsl", cls / "bob" / "01.glsl"}) fs::permissions(p, fs::perms(0644));
     fs::permissions(cls / "bob" / "locked", fs::perms::none);
-    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
+    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json", inputs);
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
     const pid_t pid = ::fork();
@@ -632,6 +640,7 @@ TEST(Lint, AHugeFileGetsABoundedListQuickly) {
 // lines declare, on the line it was on; declarations, members, comments,
 // other arrays and the library's lines are left alone.
 TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
+    whitted::Inputs inputs;
     TempDir tmp;
     const std::vector<std::string> in = {
         "vec3 stack[4];",
@@ -650,7 +659,7 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
     for (const auto& l : in) text += l + "\n";
     const fs::path file = tmp.path() / "mine.glsl";
     std::ofstream(file) << text;
-    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
+    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "", inputs);
     const std::string out = whitted::gl::with_undefined_checks(source, whitted::shader_dir(), {true, false});
     std::vector<std::string> lines;
     std::istringstream s(out);
@@ -668,9 +677,9 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
     EXPECT_EQ(lines[11], "    return stack[whitted_index(top, stack.length())];");
     // A file with no arrays, and the library's own lines, come back as they were.
     std::ofstream(file) << "void g() { scene.spheres[2]; }\n";
-    const whitted::gl::ShaderSource plain = whitted::gl::assemble_shader(file, "");
+    const whitted::gl::ShaderSource plain = whitted::gl::assemble_shader(file, "", inputs);
     EXPECT_EQ(whitted::gl::with_undefined_checks(plain, whitted::shader_dir()), plain.text);
-    const whitted::gl::ShaderSource tracer = whitted::gl::assemble_shader(whitted::shader_dir() / "whitted.frag.glsl", "");
+    const whitted::gl::ShaderSource tracer = whitted::gl::assemble_shader(whitted::shader_dir() / "whitted.frag.glsl", "", inputs);
     EXPECT_EQ(whitted::gl::with_undefined_checks(tracer, whitted::shader_dir()), tracer.text);
 }
 
@@ -678,6 +687,7 @@ TEST(IndexChecks, EveryIndexIntoAStudentsArrayIsCheckedOnItsLine) {
 // operands as C binds them (the `%` itself becomes the comma); a `%=` and
 // comments are left alone.
 TEST(IndexChecks, EveryModuloOfTheStudentsIsCheckedAsCBindsIt) {
+    whitted::Inputs inputs;
     TempDir tmp;
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"int p = c % 2;", "int p = whitted_mod(c , 2);"},
@@ -696,7 +706,7 @@ TEST(IndexChecks, EveryModuloOfTheStudentsIsCheckedAsCBindsIt) {
     for (const auto& c : cases) text += c.first + "\n";
     const fs::path file = tmp.path() / "mine.glsl";
     std::ofstream(file) << text;
-    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
+    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "", inputs);
     std::istringstream s(whitted::gl::with_undefined_checks(source, whitted::shader_dir()));
     std::vector<std::string> lines;
     for (std::string l; std::getline(s, l);) lines.push_back(l);
@@ -707,13 +717,14 @@ TEST(IndexChecks, EveryModuloOfTheStudentsIsCheckedAsCBindsIt) {
 // A hostile file, a megabyte line of indices and `%`, is rewritten in
 // bounded time: at most 256 of each a line.
 TEST(IndexChecks, AHugeLineIsRewrittenQuickly) {
+    whitted::Inputs inputs;
     TempDir tmp;
     std::string line = "float a[2]; void f() { x = ";
     while (line.size() < (1u << 20)) line += "a[0] % 2 + ";
     line += "0; }\n";
     const fs::path file = tmp.path() / "big.glsl";
     std::ofstream(file) << line;
-    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "");
+    const whitted::gl::ShaderSource source = whitted::gl::assemble_shader(file, "", inputs);
     const auto start = std::chrono::steady_clock::now();
     const std::string out = whitted::gl::with_undefined_checks(source, whitted::shader_dir());
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
@@ -734,7 +745,8 @@ TEST(Gradebook, TheFirstLineOfACompileErrorIsItsFirstMessage) {
 }
 
 TEST(Gradebook, RowsEscapeNamesAndTheCountsAddUp) {
-    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json");
+    whitted::Inputs inputs;
+    const auto exercises = whitted::classroom::load_exercises(fs::path(WHITTED_SOURCE_DIR) / "shaders" / "exercises" / "exercises.json", inputs);
     whitted::classroom::Gradebook book;
     const auto names = hostile_names(200);
     for (std::size_t i = 0; i < names.size(); ++i) {

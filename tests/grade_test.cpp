@@ -22,6 +22,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "core/input_file.hpp"
 #include <nlohmann/json.hpp>
 
 #include "classroom/submissions.hpp"
@@ -122,7 +124,8 @@ std::vector<pid_t> processes_mentioning(const std::string& part) {
 // ---- the file names ----
 
 std::vector<whitted::classroom::Exercise> course() {
-    return whitted::classroom::load_exercises(kExercises / "exercises.json");
+    whitted::Inputs inputs;
+    return whitted::classroom::load_exercises(kExercises / "exercises.json", inputs);
 }
 
 TEST(GradeNames, TheRecognisedFormsGiveTheirExercise) {

@@ -22,8 +22,9 @@
 
 #include "core/image.hpp"
 #include "core/image_io.hpp"
-#include "temp_dir.hpp"
+#include "core/input_file.hpp"
 #include "run_whitted.hpp"
+#include "temp_dir.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -452,13 +453,14 @@ TEST(Limits, MoreSpheresThanTheUniformBlockHoldsIsAnInputError) {
 }
 
 TEST(Limits, TheWidestImageRendersInTiles) {
+    whitted::Inputs inputs;
     TempDir dir;
     const fs::path output = dir / "wide.exr";
     const Result r = whitted({"render", kSeed.string(), "--width", "16384", "--height", "16", "--depth", "2", "--json",
                               "-o", output.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(json::parse(r.out)["tiles"], 16);  // 16 tiles of at most 1024 x 1024
-    const whitted::Image img = whitted::read_image(output);
+    const whitted::Image img = whitted::read_image(output, inputs);
     EXPECT_EQ(img.width, 16384);
     EXPECT_EQ(img.height, 16);
     // The top row looks at the sky on both ends, unquantised.

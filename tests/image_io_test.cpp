@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
@@ -97,9 +98,10 @@ bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
 }
 
 TEST(ImageIo, PngDecodesInOpenImageIoToTheSameBytesAsItsOwnWriterStored) {
+    whitted::Inputs inputs;
     TempDir dir;
     const Image img = awkward_image();
-    whitted::write_image(img, dir / "new.png");
+    whitted::write_image(img, dir / "new.png", inputs);
     oiio_write_image(img, dir / "old.png");
     const OiioPixels now = oiio_read(dir / "new.png"), before = oiio_read(dir / "old.png");
     ASSERT_EQ(now.width, 37);
@@ -112,9 +114,10 @@ TEST(ImageIo, PngDecodesInOpenImageIoToTheSameBytesAsItsOwnWriterStored) {
 }
 
 TEST(ImageIo, ExrDecodesInOpenImageIoToTheSameFloatBits) {
+    whitted::Inputs inputs;
     TempDir dir;
     const Image img = awkward_image();
-    whitted::write_image(img, dir / "new.exr");
+    whitted::write_image(img, dir / "new.exr", inputs);
     const OiioPixels now = oiio_read(dir / "new.exr");
     ASSERT_EQ(now.width, 37);
     ASSERT_EQ(now.height, 5);
@@ -127,14 +130,15 @@ TEST(ImageIo, ExrDecodesInOpenImageIoToTheSameFloatBits) {
 }
 
 TEST(ImageIo, ReadsWhatItWritesAndWhatOpenImageIoWroteAsOpenImageIoReadIt) {
+    whitted::Inputs inputs;
     TempDir dir;
     const Image img = awkward_image();
     for (const char* ext : {".png", ".exr"}) {
         oiio_write_image(img, dir / (std::string("old") + ext));
-        whitted::write_image(img, dir / (std::string("new") + ext));
+        whitted::write_image(img, dir / (std::string("new") + ext), inputs);
         const OiioPixels reference = oiio_read(dir / (std::string("old") + ext));
         for (const char* name : {"old", "new"}) {
-            const Image back = whitted::read_image(dir / (std::string(name) + ext));
+            const Image back = whitted::read_image(dir / (std::string(name) + ext), inputs);
             EXPECT_EQ(back.width, 37);
             EXPECT_EQ(back.height, 5);
             EXPECT_TRUE(same_bits(back.rgb, reference.f)) << name << ext;
@@ -143,6 +147,7 @@ TEST(ImageIo, ReadsWhatItWritesAndWhatOpenImageIoWroteAsOpenImageIoReadIt) {
 }
 
 TEST(ImageIo, ReadsOtherPngLayoutsAsOpenImageIoDid) {
+    whitted::Inputs inputs;
     TempDir dir;
     // Every 16-bit value once, as grey; every 8-bit value in grey and RGB.
     std::vector<std::uint16_t> g16(256 * 256);
@@ -156,7 +161,7 @@ TEST(ImageIo, ReadsOtherPngLayoutsAsOpenImageIoDid) {
     oiio_write(dir / "g8.png", 16, 16, 1, OIIO::TypeDesc::UINT8, g8.data());
     for (const char* name : {"g16.png", "rgb16.png", "g8.png"}) {
         const OiioPixels ref = oiio_read(dir / name);
-        const Image img = whitted::read_image(dir / name);
+        const Image img = whitted::read_image(dir / name, inputs);
         ASSERT_EQ(img.width, ref.width) << name;
         ASSERT_EQ(img.height, ref.height) << name;
         const auto nc = static_cast<std::size_t>(ref.channels);
@@ -168,6 +173,7 @@ TEST(ImageIo, ReadsOtherPngLayoutsAsOpenImageIoDid) {
 }
 
 TEST(ImageIo, ReadsHalfTiledAndOffsetExrAsOpenImageIoDid) {
+    whitted::Inputs inputs;
     TempDir dir;
     std::vector<float> px(19 * 11 * 4);
     for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::sin(static_cast<float>(i)) * 40.0f;
@@ -186,7 +192,7 @@ TEST(ImageIo, ReadsHalfTiledAndOffsetExrAsOpenImageIoDid) {
     oiio_write(dir / "y.exr", 19, 11, 1, OIIO::TypeDesc::FLOAT, px.data(), "none");
     for (const char* name : {"tiled.exr", "y.exr"}) {
         const OiioPixels ref = oiio_read(dir / name);
-        const Image img = whitted::read_image(dir / name);
+        const Image img = whitted::read_image(dir / name, inputs);
         ASSERT_EQ(img.width, 19) << name;
         ASSERT_EQ(img.height, 11) << name;
         const auto nc = static_cast<std::size_t>(ref.channels);
@@ -224,16 +230,17 @@ std::string declaring(std::string bytes, const std::string& ext, std::uint32_t w
 }
 
 TEST(ImageIo, HeadersDeclaringMoreThanTheLimitAreRefusedNamingFileSizeAndLimit) {
+    whitted::Inputs inputs;
     static_assert(whitted::kMaxImageFilePixels == 67108864u, "docs/scene-format.md states the limit");
     TempDir dir;
     for (const char* ext : {".png", ".exr"}) {
-        whitted::write_image(Image(4, 3), dir / (std::string("small") + ext));
+        whitted::write_image(Image(4, 3), dir / (std::string("small") + ext), inputs);
         const std::string small = whitted::test::read_file(dir / (std::string("small") + ext));
         // Just over the limit (8193 x 8192) and absurd (a million on a side): both refused from the header alone.
         for (const auto& [w, h] : {std::pair<std::uint32_t, std::uint32_t>{8193, 8192}, {1000000u, 1000000u}}) {
             const fs::path file = dir.write(std::string("big") + std::to_string(w) + ext, declaring(small, ext, w, h));
             try {
-                whitted::read_image(file);
+                whitted::read_image(file, inputs);
                 ADD_FAILURE() << file << " was read";
             } catch (const whitted::InputError& e) {
                 const std::string msg = e.what();
@@ -245,7 +252,7 @@ TEST(ImageIo, HeadersDeclaringMoreThanTheLimitAreRefusedNamingFileSizeAndLimit) 
         // A header under the limit passes; the missing pixels are then the error.
         const fs::path edge = dir.write(std::string("edge") + ext, declaring(small, ext, 64, 48));
         try {
-            whitted::read_image(edge);
+            whitted::read_image(edge, inputs);
             ADD_FAILURE() << edge << " was read";
         } catch (const whitted::InputError& e) {
             EXPECT_EQ(std::string(e.what()).find("declares"), std::string::npos) << e.what();
@@ -261,16 +268,17 @@ TEST(ImageIo, HeadersDeclaringMoreThanTheLimitAreRefusedNamingFileSizeAndLimit) 
 }
 
 TEST(ImageIo, TruncatedAndMislabelledFilesAreInputErrorsOnOneLine) {
+    whitted::Inputs inputs;
     TempDir dir;
-    whitted::write_image(awkward_image(), dir / "a.png");
-    whitted::write_image(awkward_image(), dir / "a.exr");
+    whitted::write_image(awkward_image(), dir / "a.png", inputs);
+    whitted::write_image(awkward_image(), dir / "a.exr", inputs);
     for (const char* ext : {".png", ".exr"}) {
         const std::string whole = whitted::test::read_file(dir / (std::string("a") + ext));
         const fs::path cut = dir.write(std::string("cut") + ext, whole.substr(0, whole.size() / 2));
         const fs::path text = dir.write(std::string("text") + ext, "not an image\n");
         for (const fs::path& f : {cut, text}) {
             try {
-                whitted::read_image(f);
+                whitted::read_image(f, inputs);
                 ADD_FAILURE() << f << " was read";
             } catch (const whitted::InputError& e) {
                 const std::string msg = e.what();
@@ -282,6 +290,7 @@ TEST(ImageIo, TruncatedAndMislabelledFilesAreInputErrorsOnOneLine) {
 }
 
 TEST(ImageIo, OtherFormatsAreReadThroughThePlugin) {
+    whitted::Inputs inputs;
     TempDir dir;
     std::vector<float> px(9 * 4 * 3);
     for (std::size_t i = 0; i < px.size(); ++i) px[i] = static_cast<float>(i) * 0.25f;
@@ -291,7 +300,7 @@ TEST(ImageIo, OtherFormatsAreReadThroughThePlugin) {
     oiio_write(dir / "p.tif", 9, 4, 3, OIIO::TypeDesc::UINT8, b.data());
     for (const char* name : {"p.hdr", "p.tif"}) {
         const OiioPixels ref = oiio_read(dir / name);
-        const Image img = whitted::read_image(dir / name);
+        const Image img = whitted::read_image(dir / name, inputs);
         EXPECT_EQ(img.width, 9);
         EXPECT_EQ(img.height, 4);
         EXPECT_TRUE(same_bits(img.rgb, ref.f)) << name;
@@ -302,6 +311,7 @@ TEST(ImageIo, OtherFormatsAreReadThroughThePlugin) {
 // a .hdr is an environment error naming the file, the format, where it
 // looked and the fix; PNG and EXR still work, since they never need it.
 TEST(ImageIo, WithoutThePluginOtherFormatsNameTheFormatAndTheFix) {
+    whitted::Inputs inputs;
     TempDir dir;
     fs::create_directories(dir / "bin");
     const fs::path exe = dir / "bin" / "whitted";
@@ -327,8 +337,8 @@ TEST(ImageIo, WithoutThePluginOtherFormatsNameTheFormatAndTheFix) {
     EXPECT_EQ(ok.status, 0) << ok.err;
     // PNG and EXR need no plugin.
     fs::remove(lib);
-    whitted::write_image(Image(3, 2), dir / "a.png");
-    whitted::write_image(Image(3, 2), dir / "a.exr");
+    whitted::write_image(Image(3, 2), dir / "a.png", inputs);
+    whitted::write_image(Image(3, 2), dir / "a.exr", inputs);
     for (const char* f : {"a.png", "a.exr"}) {
         const whitted::test::Result r2 = whitted::test::run_shell(whitted::test::quote(exe.string()) + " compare " +
                                                                   whitted::test::quote((dir / f).string()) + " " +

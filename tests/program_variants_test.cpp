@@ -9,6 +9,7 @@
 #include <span>
 
 #include "core/camera.hpp"
+#include "core/input_file.hpp"
 #include "core/secondary_ray_cells.hpp"
 #include "gl/program_features.hpp"
 #include "gl/render_pass.hpp"
@@ -20,7 +21,8 @@ namespace whitted::test {
 namespace {
 
 Scene scene_file(const std::string& name, int width, int height) {
-    Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + name + ".json");
+    Inputs inputs;
+    Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + name + ".json", inputs);
     s.width = width;
     s.height = height;
     return s;
@@ -34,12 +36,13 @@ struct Rendered {
 Rendered render_with(const Scene& s, bool bake, bool specialize = true, bool shallow_cells = true, int tile = 1024,
                      double* shallow = nullptr, bool live_materials = false) {
     gl_context();
+    Inputs inputs;
     gl::PassOptions options;
     options.bake_scene = bake;
     options.live_materials = live_materials;
     options.specialize = specialize;
     options.shallow_cells = shallow_cells;
-    gl::RenderPass pass(s, options);
+    gl::RenderPass pass(s, options, inputs);
     gl::Frame frame = gl::render_offscreen(pass, tile);
     EXPECT_EQ(frame.truncated_pixels, 0u);
     if (shallow) *shallow = pass.shallow_fraction();
@@ -204,9 +207,10 @@ TEST(DepthZeroCells, APictureInManyPiecesIsDrawnWhole) {
 // The viewer draws tiles under its own scissor: the cells' scissors must
 // stay inside it and leave it as they found it.
 TEST(DepthZeroCells, KeepTheCallersScissor) {
+    Inputs inputs;
     const Scene s = scene_file("seed", 64, 48);
     gl_context();
-    gl::RenderPass pass(s, {});
+    gl::RenderPass pass(s, {}, inputs);
     Target target(64, 48);
     glClearColor(-1.0f, -1.0f, -1.0f, -1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -307,10 +311,11 @@ TEST(GreyWeights, OnlyWhenEveryKrAndKtIsGreyAndBaked) {
 // The viewer draws one jittered sample at a time in a scene of any aa: the
 // pass must switch to the one-sample program for it and back.
 TEST(SingleSample, EachDrawGetsTheProgramForItsSamples) {
+    Inputs inputs;
     Scene s = scene_file("seed", 32, 24);
     s.trace.aa = 2;
     gl_context();
-    gl::RenderPass pass(s, {});
+    gl::RenderPass pass(s, {}, inputs);
     Target target(32, 24);
     EXPECT_FALSE(pass.features().single_sample);
     pass.draw(0, 0, 32, 24, 1, 0.5f, 0.5f);
@@ -325,12 +330,13 @@ TEST(SingleSample, EachDrawGetsTheProgramForItsSamples) {
 // every member of every struct, in every array slot, sits where the linker
 // put it, in the generic program (the one that keeps every array whole).
 TEST(SceneLayout, EveryMemberSitsWhereTheGlPutsIt) {
+    Inputs inputs;
     gl_context();
     const Scene s = scene_file("seed", 32, 24);
     const gl::ProgramFeatures f = gl::features_for(s, {.specialize = false});
     gl::PassOptions options;
     options.specialize = false;
-    const auto program = gl::build_program(f, options);
+    const auto program = gl::build_program(f, options, inputs);
     auto offset_of = [&](const std::string& member) -> long {
         const std::string name = "scene_block." + member;
         const char* names[1] = {name.c_str()};

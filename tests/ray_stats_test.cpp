@@ -12,13 +12,14 @@ void expect_close(std::uint64_t gl, std::uint64_t ref, double tolerance, const c
 }
 
 TEST(RayStats, ShaderCountsMatchTheReference) {
+    Inputs inputs;
     for (double min_weight : {0.0, 1.0 / 255}) {
-        Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+        Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
         apply_overrides(s, {.width = 160, .height = 120, .max_depth = 6, .min_weight = min_weight});
         gl_context();
         gl::PassOptions options;
         options.count_rays = true;
-        gl::RenderPass pass(s, options);
+        gl::RenderPass pass(s, options, inputs);
         gl::Frame frame = gl::render_offscreen(pass);
         const gl::RayCounts c = frame.rays;
         const reference::RayStats r = reference::render(s).stats;
@@ -36,12 +37,13 @@ TEST(RayStats, ShaderCountsMatchTheReference) {
 }
 
 TEST(RayStats, CountingDoesNotChangeThePicture) {
-    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+    Inputs inputs;
+    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
     apply_overrides(s, {.width = 96, .height = 72, .max_depth = 4});
     Image plain = render_gl(s);
     gl::PassOptions options;
     options.count_rays = true;
-    gl::RenderPass pass(s, options);
+    gl::RenderPass pass(s, options, inputs);
     EXPECT_EQ(gl::render_offscreen(pass).image.rgb, plain.rgb);
 }
 

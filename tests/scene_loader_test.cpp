@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "core/scene.hpp"
 #include "core/scene_loader.hpp"
 #include "temp_dir.hpp"
@@ -68,8 +69,9 @@ std::string mutated(const std::function<void(json&)>& edit) {
 // The message of the InputError that load_scene throws for `file`, or a
 // test failure (and "") when it throws none.
 std::string file_error(const fs::path& file) {
+    Inputs inputs;
     try {
-        load_scene(file);
+        load_scene(file, inputs);
     } catch (const InputError& e) {
         EXPECT_EQ(e.code(), ExitCode::InvalidInput);
         return e.what();
@@ -80,8 +82,9 @@ std::string file_error(const fs::path& file) {
 
 // The parts of the InputError that parse_scene throws for `text`.
 ErrorDetail input_error_detail(std::string_view text) {
+    Inputs inputs;
     try {
-        parse_scene(text, kInlineFile);
+        parse_scene(text, kInlineFile, inputs);
     } catch (const InputError& e) {
         EXPECT_EQ(e.what(), describe(e.detail()));
         return e.detail();
@@ -92,8 +95,9 @@ ErrorDetail input_error_detail(std::string_view text) {
 
 // The parts of the InputError that load_scene throws for `file`.
 ErrorDetail file_error_detail(const fs::path& file) {
+    Inputs inputs;
     try {
-        load_scene(file);
+        load_scene(file, inputs);
     } catch (const InputError& e) {
         return e.detail();
     }
@@ -135,8 +139,9 @@ void expect_vec(const glm::dvec3& v, double x, double y, double z) {
 // ---------------------------------------------------------------- valid input
 
 TEST(SceneLoader, SeedSceneLoadsExpectedValues) {
+    Inputs inputs;
     const fs::path file = fs::path(WHITTED_SOURCE_DIR) / "scenes" / "seed.json";
-    const Scene s = load_scene(file);
+    const Scene s = load_scene(file, inputs);
 
     EXPECT_EQ(s.file, file);
     expect_vec(s.camera.position, 0, 1.5, -6);
@@ -221,6 +226,7 @@ TEST(SceneLoader, SeedSceneLoadsExpectedValues) {
 }
 
 TEST(SceneLoader, CommentsAreAccepted) {
+    Inputs inputs;
     const Scene s = parse_scene(R"(// a line comment before the document
 {
   /* a block comment
@@ -234,15 +240,16 @@ TEST(SceneLoader, CommentsAreAccepted) {
 }
 /* a comment after the document */
 )",
-                                kInlineFile);
+                                kInlineFile, inputs);
     expect_vec(s.camera.position, 0, 2, -5);
     EXPECT_DOUBLE_EQ(s.camera.vfov_degrees, 60);
     expect_vec(s.ambient, 0.25, 0.25, 0.25);
 }
 
 TEST(SceneLoader, DefaultsOfAMinimalScene) {
+    Inputs inputs;
     const Scene s = parse_scene(R"({ "camera": { "position": [0, 0, -3], "look_at": [0, 0, 0], "vfov": 30 } })",
-                                kInlineFile);
+                                kInlineFile, inputs);
     EXPECT_EQ(s.file, kInlineFile);
     EXPECT_EQ(s.width, 640);
     EXPECT_EQ(s.height, 480);
@@ -262,6 +269,7 @@ TEST(SceneLoader, DefaultsOfAMinimalScene) {
 }
 
 TEST(SceneLoader, DefaultsInsideSections) {
+    Inputs inputs;
     const Scene s = parse_scene(R"({
       "camera": { "position": [0, 0, -3], "look_at": [0, 0, 0], "up": [1, 0, 0], "vfov": 30 },
       "image": { "width": 100 },
@@ -271,7 +279,7 @@ TEST(SceneLoader, DefaultsInsideSections) {
       "spheres": [ { "center": [0, 0, 0], "radius": 0.5, "material": "plain" } ],
       "checkerboard": { "materials": ["plain", "plain"], "extent": 4 }
     })",
-                                kInlineFile);
+                                kInlineFile, inputs);
     expect_vec(s.camera.up, 1, 0, 0);
     EXPECT_EQ(s.width, 100);
     EXPECT_EQ(s.height, 480);
@@ -300,6 +308,7 @@ TEST(SceneLoader, DefaultsInsideSections) {
 }
 
 TEST(SceneLoader, BoundaryValuesAreAccepted) {
+    Inputs inputs;
     const Scene s = parse_scene(mutated([](json& j) {
                                     j["camera"]["vfov"] = 179.5;
                                     j["image"] = {{"width", kMaxImageSide}, {"height", 1}};
@@ -310,7 +319,7 @@ TEST(SceneLoader, BoundaryValuesAreAccepted) {
                                     j["spheres"][1]["thickness"] = 0.999;
                                     j["checkerboard"]["size"] = 1e-6;
                                 }),
-                                kInlineFile);
+                                kInlineFile, inputs);
     EXPECT_DOUBLE_EQ(s.camera.vfov_degrees, 179.5);
     EXPECT_EQ(s.width, kMaxImageSide);
     EXPECT_EQ(s.height, 1);
@@ -322,34 +331,36 @@ TEST(SceneLoader, BoundaryValuesAreAccepted) {
     EXPECT_DOUBLE_EQ(s.spheres[1].thickness, 0.999);
     EXPECT_DOUBLE_EQ(s.checkerboard->size, 1e-6);
 
-    const Scene zero_depth = parse_scene(mutated([](json& j) { j["trace"]["max_depth"] = 0; }), kInlineFile);
+    const Scene zero_depth = parse_scene(mutated([](json& j) { j["trace"]["max_depth"] = 0; }), kInlineFile, inputs);
     EXPECT_EQ(zero_depth.trace.max_depth, 0);
 }
 
 TEST(SceneLoader, ShortOrLongUpVectorIsAccepted) {
+    Inputs inputs;
     // Only the direction of up matters; a short vector is not "parallel".
-    const Scene s = parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e-12, 0}; }), kInlineFile);
+    const Scene s = parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e-12, 0}; }), kInlineFile, inputs);
     expect_vec(s.camera.up, 0, 1e-12, 0);
-    const Scene big = parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e300, 1e300}; }), kInlineFile);
+    const Scene big = parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e300, 1e300}; }), kInlineFile, inputs);
     expect_vec(big.camera.up, 0, 1e300, 1e300);
     // Found with the scene fuzzer's invariants: such an up made camera_basis's cross product
     // overflow (or underflow) into a zero basis.
-    for (const Scene& scene : {s, big, parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e-300, 0}; }), kInlineFile)}) {
+    for (const Scene& scene : {s, big, parse_scene(mutated([](json& j) { j["camera"]["up"] = {0, 1e-300, 0}; }), kInlineFile, inputs)}) {
         const CameraBasis b = camera_basis(scene.camera, scene.width, scene.height);
         for (const glm::dvec3& v : {b.forward, b.right, b.up}) EXPECT_NEAR(glm::length(v), 1.0, 1e-12);
     }
 }
 
 TEST(SceneLoader, PanoramaLoadsRelativeToTheSceneFile) {
+    Inputs inputs;
     TempDir dir;
     fs::create_directories(dir.path() / "sky");
     Image pano(4, 2);
     for (std::size_t i = 0; i < pano.rgb.size(); ++i) pano.rgb[i] = 0.25f * static_cast<float>(i % 7);
     pano.pixel(3, 1)[2] = 5.5f;  // unclamped HDR value, stored as is
-    write_image(pano, dir.path() / "sky" / "pano.exr");
+    write_image(pano, dir.path() / "sky" / "pano.exr", inputs);
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "sky/pano.exr"; }));
 
-    const Scene s = load_scene(file);
+    const Scene s = load_scene(file, inputs);
     ASSERT_TRUE(s.panorama.has_value());
     EXPECT_EQ(s.panorama->width, 4);
     EXPECT_EQ(s.panorama->height, 2);
@@ -637,10 +648,11 @@ TEST(SceneLoaderInvalid, UnreadablePanorama) {
 }
 
 TEST(SceneLoaderInvalid, PanoramaWithInfiniteTexels) {
+    Inputs inputs;
     TempDir dir;
     Image pano(2, 2);
     pano.pixel(1, 0)[1] = std::numeric_limits<float>::infinity();
-    write_image(pano, dir.path() / "inf.exr");
+    write_image(pano, dir.path() / "inf.exr", inputs);
     const fs::path file = dir.write("scene.json", mutated([](json& j) { j["panorama"] = "inf.exr"; }));
     const ErrorDetail d = file_error_detail(file);
     EXPECT_EQ(d.subject, file.string());
@@ -722,6 +734,7 @@ TEST(SceneLoaderInvalid, LookAtEqualsPosition) {
 // key, as beyond the shader's 32-bit floats; within that range the
 // difference can neither overflow nor underflow a double.
 TEST(SceneLoaderInvalid, LookAtTooFarOrTooCloseToPosition) {
+    Inputs inputs;
     expect_invalid(
         [](json& j) {
             j["camera"]["position"] = {-1e308, 0, 0};
@@ -745,7 +758,7 @@ TEST(SceneLoaderInvalid, LookAtTooFarOrTooCloseToPosition) {
                                     j["camera"]["position"] = {0, 0, 0};
                                     j["camera"]["look_at"] = {1.2e-38, 0, 3e38};
                                 }),
-                                kInlineFile);
+                                kInlineFile, inputs);
     EXPECT_EQ(s.camera.look_at.z, 3e38);
 }
 
@@ -818,8 +831,9 @@ TEST(SceneLoaderInvalid, MissingSceneFile) {
 }
 
 TEST(SceneLoaderInvalid, SceneFileIsADirectory) {
+    Inputs inputs;
     TempDir dir;
-    EXPECT_THROW(load_scene(dir.path()), InputError);
+    EXPECT_THROW(load_scene(dir.path(), inputs), InputError);
 }
 
 TEST(SceneLoaderInvalid, ErrorsFromFilesNameTheFile) {
@@ -839,7 +853,8 @@ TEST(SceneLoaderInvalid, ErrorsFromFilesNameTheFile) {
 // The message of the Error that apply_overrides throws; fails unless it is a
 // usage error (ExitCode::Usage), not an InputError.
 std::string usage_error(const Overrides& o) {
-    Scene s = parse_scene(base_scene().dump(), kInlineFile);
+    Inputs inputs;
+    Scene s = parse_scene(base_scene().dump(), kInlineFile, inputs);
     try {
         apply_overrides(s, o);
     } catch (const InputError& e) {
@@ -854,7 +869,8 @@ std::string usage_error(const Overrides& o) {
 }
 
 TEST(ApplyOverrides, ValidOverridesReplaceSceneValues) {
-    Scene s = parse_scene(base_scene().dump(), kInlineFile);
+    Inputs inputs;
+    Scene s = parse_scene(base_scene().dump(), kInlineFile, inputs);
     Overrides o;
     o.width = 8;
     o.height = kMaxImageSide;
@@ -870,7 +886,7 @@ TEST(ApplyOverrides, ValidOverridesReplaceSceneValues) {
     EXPECT_DOUBLE_EQ(s.trace.min_weight, 1.0);
     EXPECT_EQ(s.trace.model, Model::Course);
 
-    Scene untouched = parse_scene(base_scene().dump(), kInlineFile);
+    Scene untouched = parse_scene(base_scene().dump(), kInlineFile, inputs);
     apply_overrides(untouched, Overrides{});
     EXPECT_EQ(untouched.width, 64);
     EXPECT_EQ(untouched.height, 48);

@@ -13,6 +13,7 @@
 #include "core/camera.hpp"
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "gl_fixture.hpp"
 #include "reference/reference_tracer.hpp"
 #include "temp_dir.hpp"
@@ -26,11 +27,12 @@ struct Rendered {
 };
 
 Rendered shader(const Scene& s, gl::BvhMode bvh = gl::BvhMode::Auto, bool count_rays = false) {
+    Inputs inputs;
     gl_context();
     gl::PassOptions options;
     options.bvh = bvh;
     options.count_rays = count_rays;
-    gl::RenderPass pass(s, options);
+    gl::RenderPass pass(s, options, inputs);
     EXPECT_EQ(pass.features().bvh, bvh == gl::BvhMode::On) << "the hierarchy was not used as asked";
     gl::Frame frame = gl::render_offscreen(pass);
     EXPECT_EQ(frame.truncated_pixels, 0u) << "the driver cut ray trees short";
@@ -128,7 +130,8 @@ TEST(Situations, RayWeightExactlyAtMinWeightIsTraced) {
 //    every ray meets the surface past the critical angle
 //    (scenes/stress/tir-critical-plus.json).
 TEST(Situations, TotalInternalReflectionInAGlassWithoutKr) {
-    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/stress/tir-critical-plus.json");
+    Inputs inputs;
+    Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/stress/tir-critical-plus.json", inputs);
     for (Material& m : s.materials)
         if (m.transparent()) m.kr = glm::dvec3(0.0);
     const Rendered gl = shader(s, gl::BvhMode::Auto, true);
@@ -144,12 +147,13 @@ TEST(Situations, TotalInternalReflectionInAGlassWithoutKr) {
 //    hierarchy's boxes: the stress bound against the reference, and the
 //    loop's bits.
 TEST(Situations, SphereHierarchyAtSmallScales) {
+    Inputs inputs;
     struct Case {
         const char *scene, *truth;
     };
     for (Case c : {Case{"tiny-sphere", "tiny-sphere"}, Case{"scale-1e-3", "base"}}) {
         const std::string dir = WHITTED_SOURCE_DIR "/scenes/stress/";
-        Scene s = load_scene(dir + c.scene + ".json"), truth = load_scene(dir + c.truth + ".json");
+        Scene s = load_scene(dir + c.scene + ".json", inputs), truth = load_scene(dir + c.truth + ".json", inputs);
         // The tiny spheres at an odd size: the centre column's rays have
         // d.x = 0 exactly, parallel to the x slabs of every box.
         if (std::string(c.scene) == "tiny-sphere")
@@ -225,6 +229,7 @@ TEST(Situations, RayAtTheCriticalAngleIsRefracted) {
 //    reference does): the mean of the top (bottom) row's texels W/2 - 1 and
 //    W/2. One pixel, whose ray is the pole exactly.
 TEST(Situations, CameraStraightUpAtAPanorama) {
+    Inputs inputs;
     TempDir dir;
     const int W = 16, H = 8;
     Image pano(W, H);
@@ -236,7 +241,7 @@ TEST(Situations, CameraStraightUpAtAPanorama) {
             p[0] = static_cast<float>(i * i % 17) / 17.0f, p[1] = static_cast<float>((i * 7 + j * 3) % 11) / 11.0f;
             p[2] = static_cast<float>(j) / H;
         }
-    write_image(pano, dir / "pano.exr");
+    write_image(pano, dir / "pano.exr", inputs);
     for (const char* look : {"[0, 1, 0]", "[0, -1, 0]"}) {
         const Scene s = scene(std::string(R"("camera": {"position": [0, 0, 0], "look_at": )") + look +
                                   R"(, "up": [0, 0, 1], "vfov": 10}, "image": {"width": 1, "height": 1}, "panorama": "pano.exr")",
@@ -283,6 +288,7 @@ TEST(Situations, LightJustAboveTheBoard) {
 // on values the compiler cannot fold (gl_FragCoord.x is 0.5); and a
 // highlight of that shininess in a picture, whose peak must not pass ks I_l.
 TEST(Situations, SpecularPowerOfAboveOneIsOne) {
+    Inputs inputs;
     TempDir dir;
     const auto probe = dir.write("probe.glsl", R"(
 uniform ivec2 u_tile_origin;
@@ -303,7 +309,7 @@ void main() {
         gl::PassOptions options;
         options.extra_defines = "#define WHITTED_PROBE 1\n";
         options.appended_shaders = {probe};
-        gl::RenderPass pass(one, options);
+        gl::RenderPass pass(one, options, inputs);
         const Image img = gl::render_offscreen(pass).image;
         EXPECT_EQ(img.rgb[0], 1.0f) << "phong_specular(1 + 2.4e-7, 1e6)";
         EXPECT_EQ(img.rgb[1], 1.0f) << "phong_specular(1 + 1e-6, 200)";
@@ -319,6 +325,7 @@ void main() {
 // Exercise 1's given shading (WHITTED_HEADLIGHT, before Phong): a lamp on
 // the camera, kd max(0, N.V), exactly; N from the reference's closest hit.
 TEST(Situations, ExerciseOnesHeadlight) {
+    Inputs inputs;
     const Scene s = scene(R"("camera": {"position": [0, 0, 0], "look_at": [0, 0, 5], "vfov": 30},
         "image": {"width": 9, "height": 9}, "trace": {"max_depth": 0}, "background": [0.2, 0.3, 0.8], "ambient": 1,
         "lights": [{"position": [-4, 6, -3], "color": 1}],
@@ -326,7 +333,7 @@ TEST(Situations, ExerciseOnesHeadlight) {
     gl_context();
     gl::PassOptions options;
     options.extra_defines = "#define WHITTED_HEADLIGHT 1\n";
-    gl::RenderPass pass(s, options);
+    gl::RenderPass pass(s, options, inputs);
     const Image gl = gl::render_offscreen(pass).image;
     const reference::Tracer tracer(s);
     const CameraBasis cam = camera_basis(s.camera, s.width, s.height);

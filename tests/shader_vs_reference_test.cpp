@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/image_compare.hpp"
+#include "core/input_file.hpp"
 #include "gl_fixture.hpp"
 #include "reference/reference_tracer.hpp"
 
@@ -23,15 +24,16 @@ struct Param {
 class ShaderVsReference : public ::testing::TestWithParam<Param> {};
 
 TEST_P(ShaderVsReference, WithinTheMeasuredBounds) {
+    Inputs inputs;
     const Param p = GetParam();
-    Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + p.scene + ".json");
+    Scene s = load_scene(std::string(WHITTED_SOURCE_DIR "/scenes/") + p.scene + ".json", inputs);
     // 160x120 keeps the 48 frames and their references inside CI's budget.
     apply_overrides(s, {.width = 160, .height = 120, .max_depth = p.depth, .aa = p.aa});
     const Image ref = reference::render(s).image;
     for (gl::Backend backend : {gl::Backend::Egl, gl::Backend::OSMesa}) {
         // A fresh context per backend; the fixture's shared one is not used here.
         auto ctx = gl::create_headless_context(backend);
-        gl::RenderPass pass(s, {});
+        gl::RenderPass pass(s, {}, inputs);
         const gl::Frame frame = gl::render_offscreen(pass);
         EXPECT_EQ(frame.truncated_pixels, 0u);
         const Image& img = frame.image;

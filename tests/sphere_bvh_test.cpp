@@ -6,6 +6,7 @@
 
 #include "bench/bench.hpp"
 #include "core/image_compare.hpp"
+#include "core/input_file.hpp"
 #include "gl/sphere_bvh.hpp"
 #include "gl_fixture.hpp"
 #include "reference/reference_tracer.hpp"
@@ -14,11 +15,12 @@ namespace whitted::test {
 namespace {
 
 Image render(const Scene& s, gl::BvhMode bvh, bool specialize = true) {
+    Inputs inputs;
     gl_context();
     gl::PassOptions options;
     options.bvh = bvh;
     options.specialize = specialize;
-    gl::RenderPass pass(s, options);
+    gl::RenderPass pass(s, options, inputs);
     EXPECT_EQ(pass.features().bvh, bvh == gl::BvhMode::On);
     gl::Frame frame = gl::render_offscreen(pass);
     EXPECT_EQ(frame.truncated_pixels, 0u);
@@ -74,8 +76,9 @@ TEST(SphereBvh, SameBitsAsTheLoopOverEverySphere) {
 }
 
 TEST(SphereBvh, SameBitsWithShellsTheGenericProgramAndTheCourseModel) {
-    Scene seed = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
-    Scene nested = load_scene(WHITTED_SOURCE_DIR "/scenes/nested.json");
+    Inputs inputs;
+    Scene seed = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
+    Scene nested = load_scene(WHITTED_SOURCE_DIR "/scenes/nested.json", inputs);
     for (Scene* s : {&seed, &nested}) apply_overrides(*s, {.width = 64, .height = 48});
     EXPECT_EQ(render(nested, gl::BvhMode::On).rgb, render(nested, gl::BvhMode::Off).rgb) << "nested";
     EXPECT_EQ(render(seed, gl::BvhMode::On, false).rgb, render(seed, gl::BvhMode::Off, false).rgb) << "seed, generic";
@@ -84,10 +87,11 @@ TEST(SphereBvh, SameBitsWithShellsTheGenericProgramAndTheCourseModel) {
 }
 
 TEST(SphereBvh, UpdateRebuildsTheHierarchy) {
+    Inputs inputs;
     Scene s = bench::sphere_grid_scene(40);
     apply_overrides(s, {.width = 48, .height = 36, .max_depth = 3});
     gl_context();
-    gl::RenderPass pass(s, {});
+    gl::RenderPass pass(s, {}, inputs);
     ASSERT_TRUE(pass.features().bvh) << "auto: 40 spheres is past the threshold";
     gl::render_offscreen(pass);
     s.spheres[0].center.y += 0.5;  // what the viewer does when a sphere moves

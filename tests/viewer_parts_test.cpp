@@ -13,14 +13,15 @@
 
 #include "core/camera.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/scene_loader.hpp"
 #include "reference/ray_tree.hpp"
+#include "viewer/cost_map.hpp"
 #include "viewer/input.hpp"
 #include "viewer/inspector.hpp"
 #include "viewer/layout.hpp"
-#include "viewer/script_runner.hpp"
-#include "viewer/cost_map.hpp"
 #include "viewer/panel_text.hpp"
+#include "viewer/script_runner.hpp"
 #include "viewer/tile_plan.hpp"
 #include "viewer/viewer_script.hpp"
 
@@ -451,7 +452,8 @@ TEST(ScriptRunner, AScreenshotWaitsForThePictureAndARefusalEndsTheScriptWithStat
 // ------------------------------------------------------------------ inspector
 
 TEST(Inspector, ThePrimaryRayIsSeenEndOnAtItsPixelAndTheOthersStartWhereItHits) {
-    Scene scene = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json");
+    Inputs inputs;
+    Scene scene = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
     const int x = 480, y = 240;  // the glass shell
     const auto tree = reference::explain_pixel(scene, x, y);
     const auto segments = project_tree(tree, scene);

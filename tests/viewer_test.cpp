@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/image_io.hpp"
+#include "core/input_file.hpp"
 #include "run_whitted.hpp"
 #include "temp_dir.hpp"
 #include "test_files.hpp"
@@ -57,8 +58,9 @@ Outcome run(const std::string& args, const std::string& xvfb = kXvfb) {
 
 // The sum of every channel of an image written by the viewer: how bright it is overall.
 double brightness(const std::filesystem::path& png) {
+    Inputs inputs;
     double sum = 0;
-    for (float v : read_image(png).rgb) sum += v;
+    for (float v : read_image(png, inputs).rgb) sum += v;
     return sum;
 }
 
@@ -90,6 +92,7 @@ TEST(Viewer, OpensAWindowOnARealGlxContext) {
 }
 
 TEST(Viewer, ScriptedSliderAndCameraChangeThePicture) {
+    Inputs inputs;
     TempDir dir;
     const auto p = [&](const char* n) { return (dir / n).string(); };
     Outcome o = run("view scenes/seed.json --json --script " +
@@ -99,8 +102,8 @@ TEST(Viewer, ScriptedSliderAndCameraChangeThePicture) {
                         .string());
     ASSERT_EQ(o.status, 0) << o.out;
     EXPECT_EQ(summary(o.out)["program_depth"], 0);
-    Image d8 = read_image(p("depth8.png")), d0 = read_image(p("depth0.png"));
-    Image orbited = read_image(p("orbit.png")), reset = read_image(p("reset.png"));
+    Image d8 = read_image(p("depth8.png"), inputs), d0 = read_image(p("depth0.png"), inputs);
+    Image orbited = read_image(p("orbit.png"), inputs), reset = read_image(p("reset.png"), inputs);
     auto differing = [](const Image& a, const Image& b) {
         std::size_t n = 0;
         for (std::size_t i = 0; i < a.rgb.size(); i += 3) n += a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2];
@@ -115,6 +118,7 @@ TEST(Viewer, ScriptedSliderAndCameraChangeThePicture) {
 }
 
 TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
+    Inputs inputs;
     TempDir dir;
     for (const char* scene : {"seed", "courtyard"}) {
         const auto shot = dir / (std::string(scene) + "-view.png"), headless = dir / (std::string(scene) + "-render.png");
@@ -122,7 +126,7 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
         ASSERT_EQ(o.status, 0) << o.out;
         Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/" + scene + ".json -o " + headless.string() + " 2>&1").c_str(), "r"));
         ASSERT_EQ(r.status, 0) << r.out;
-        EXPECT_EQ(read_image(shot).rgb, read_image(headless).rgb) << scene;
+        EXPECT_EQ(read_image(shot, inputs).rgb, read_image(headless, inputs).rgb) << scene;
     }
 }
 
@@ -133,6 +137,7 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRender) {
 // picture as the first pass, aa 1's). aa 1 refines with the one-sample
 // program, aa 2 with the aa loops' program at u_aa = 1.
 TEST(Viewer, RefinementConvergesToTheRenderOfAFinerGrid) {
+    Inputs inputs;
     TempDir dir;
     auto mean_error = [](const Image& a, const Image& b) {
         double sum = 0;
@@ -142,7 +147,7 @@ TEST(Viewer, RefinementConvergesToTheRenderOfAFinerGrid) {
     auto render = [&](const std::string& args, const std::filesystem::path& file) {
         Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + args + " -o " + file.string() + " 2>&1").c_str(), "r"));
         EXPECT_EQ(r.status, 0) << r.out;
-        return read_image(file);
+        return read_image(file, inputs);
     };
     const std::string size = " --width 64 --height 48 --depth 3";
     const Image fine = render(size + " --aa 8", dir / "aa8.exr");
@@ -151,7 +156,7 @@ TEST(Viewer, RefinementConvergesToTheRenderOfAFinerGrid) {
         const auto shot = dir / ("refined-aa" + std::to_string(aa) + ".exr");
         Outcome o = run("view scenes/seed.json" + grid + " --passes 64 --screenshot " + shot.string());
         ASSERT_EQ(o.status, 0) << o.out;
-        const Image first = render(grid, dir / ("aa" + std::to_string(aa) + ".exr")), refined = read_image(shot);
+        const Image first = render(grid, dir / ("aa" + std::to_string(aa) + ".exr")), refined = read_image(shot, inputs);
         const double before = mean_error(first, fine), after = mean_error(refined, fine);
         std::printf("aa %d against aa 8: first pass %.3f levels, after 64 passes %.3f\n", aa, before, after);
         EXPECT_GT(before, 0.5) << "aa " << aa << ": the grids are too alike to tell refinement";
@@ -161,6 +166,7 @@ TEST(Viewer, RefinementConvergesToTheRenderOfAFinerGrid) {
 
 // Issue 15, item 4: the scene options mean in the viewer what they mean in render.
 TEST(Viewer, SceneOptionsMeanWhatTheyMeanInRender) {
+    Inputs inputs;
     TempDir dir;
     const std::string options = " --width 64 --height 48 --course-only tir --min-weight 1/255 --depth 4";
     const auto shot = dir / "view.png", headless = dir / "render.png", plain = dir / "plain.png";
@@ -170,8 +176,8 @@ TEST(Viewer, SceneOptionsMeanWhatTheyMeanInRender) {
         Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + args + " -o " + file.string() + " 2>&1").c_str(), "r"));
         ASSERT_EQ(r.status, 0) << r.out;
     }
-    EXPECT_EQ(read_image(shot).rgb, read_image(headless).rgb);
-    EXPECT_NE(read_image(shot).rgb, read_image(plain).rgb) << "the options changed nothing";
+    EXPECT_EQ(read_image(shot, inputs).rgb, read_image(headless, inputs).rgb);
+    EXPECT_NE(read_image(shot, inputs).rgb, read_image(plain, inputs).rgb) << "the options changed nothing";
 }
 
 // Runs `whitted view VIEW_ARGS` with a script that takes before.png, waits
@@ -219,6 +225,7 @@ TEST(Viewer, AShaderEditedOnDiskIsPickedUp) {
 }
 
 TEST(Viewer, ABrokenShaderIsReportedAndTheLastGoodOneKeepsRunning) {
+    Inputs inputs;
     TempDir dir;
     Outcome o = edit_while_running(dir, [](std::string t) { return t + "\nthis is not glsl;\n"; });
     ASSERT_EQ(o.status, 0) << o.out;
@@ -227,10 +234,11 @@ TEST(Viewer, ABrokenShaderIsReportedAndTheLastGoodOneKeepsRunning) {
     EXPECT_NE(err.find("lib/shade.glsl:"), std::string::npos) << err;
     EXPECT_NE(err.find("does not compile"), std::string::npos) << err;
     // Still the old program's picture.
-    EXPECT_EQ(read_image(dir / "before.png").rgb, read_image(dir / "after.png").rgb);
+    EXPECT_EQ(read_image(dir / "before.png", inputs).rgb, read_image(dir / "after.png", inputs).rgb);
 }
 
 TEST(Viewer, ASceneEditedOnDiskIsPickedUpAndABrokenOneReported) {
+    Inputs inputs;
     {
         TempDir dir;
         // The sky turns red.
@@ -241,7 +249,7 @@ TEST(Viewer, ASceneEditedOnDiskIsPickedUpAndABrokenOneReported) {
         }, "seed.json");
         ASSERT_EQ(o.status, 0) << o.out;
         EXPECT_EQ(summary(o.out)["last_error"], "");
-        const Image after = read_image(dir / "after.png");
+        const Image after = read_image(dir / "after.png", inputs);
         const float* sky = after.pixel(0, 0);
         EXPECT_EQ(sky[0], 1.0f);
         EXPECT_EQ(sky[2], 0.0f);
@@ -256,7 +264,7 @@ TEST(Viewer, ASceneEditedOnDiskIsPickedUpAndABrokenOneReported) {
         ASSERT_EQ(o.status, 0) << o.out;
         const std::string err = summary(o.out)["last_error"];
         EXPECT_NE(err.find("spheres[0].radius: must be greater than 0"), std::string::npos) << err;
-        EXPECT_EQ(read_image(dir / "before.png").rgb, read_image(dir / "after.png").rgb);
+        EXPECT_EQ(read_image(dir / "before.png", inputs).rgb, read_image(dir / "after.png", inputs).rgb);
     }
 }
 
@@ -358,6 +366,7 @@ TEST(Viewer, MeasuresWhatTheCourseModelCosts) {
 // `render` refuses that frame, and the viewer counts the same pixels,
 // reports them, can highlight them, and refuses the screenshot the same way.
 TEST(Viewer, PixelsTheDriverCutShortAreReportedHighlightedAndTheScreenshotRefused) {
+    Inputs inputs;
     TempDir dir;
     const std::string size = " --width 80 --height 60 --depth 20 --aa 2";
     Outcome r = finish(::popen((std::string(WHITTED_BINARY) + " render scenes/seed.json" + size + " -o " + (dir / "r.png").string() + " 2>&1").c_str(), "r"));
@@ -380,7 +389,7 @@ TEST(Viewer, PixelsTheDriverCutShortAreReportedHighlightedAndTheScreenshotRefuse
     for (const auto& e : j["errors"]) reported |= e.get<std::string>().find(std::to_string(cut) + " of 4800 pixels") != std::string::npos;
     EXPECT_TRUE(reported) << j["errors"];
     // Highlighted: magenta where the picture has none of its own.
-    const Image w = read_image(window);
+    const Image w = read_image(window, inputs);
     std::size_t magenta = 0;
     for (std::size_t i = 0; i < w.rgb.size(); i += 3) magenta += w.rgb[i] == 1.0f && w.rgb[i + 1] == 0.0f && w.rgb[i + 2] == 1.0f;
     EXPECT_GE(magenta, static_cast<std::size_t>(cut));

@@ -110,10 +110,11 @@ SweepResult from_json(JsonFile file) {
     return r;
 }
 
-void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files,
+                            const Inputs& inputs) {
     // Every file is staged before any is renamed: each is then either old or
     // whole; a link planted in the folder is replaced, never written through.
-    OutputTree::open(dir, "--out").write_files(files, "bench file");
+    OutputTree::open(dir, "--out", inputs).write_files(files, "bench file");
 }
 
 }  // namespace whitted::bench

@@ -21,7 +21,7 @@ SweepResult from_json(JsonFile file);
 // The files appear together or not at all: each is written to a temporary
 // name in `dir` (created if needed) and then renamed. Throws
 // EnvironmentError when a write fails, removing the temporaries.
-void write_files_atomically(const std::filesystem::path& dir,
-                            const std::vector<std::pair<std::string, std::string>>& name_contents);
+void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& name_contents,
+                            const Inputs& inputs);
 
 }  // namespace whitted::bench

@@ -17,7 +17,7 @@
 
 namespace whitted::bench {
 
-SweepResult sweep(const SweepOptions& o, const std::function<void(const std::string&)>& progress,
+SweepResult sweep(const SweepOptions& o, Inputs& inputs, const std::function<void(const std::string&)>& progress,
                   const std::function<void(std::size_t, const PointCost&)>& on_cost) {
     SweepResult result;
     auto str = [](GLenum e) {
@@ -59,7 +59,7 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                                 Image image;
                                 {
                                     const auto t0 = std::chrono::steady_clock::now();
-                                    gl::RenderPass pass(s, po);
+                                    gl::RenderPass pass(s, po, inputs);
                                     p.bvh = pass.features().bvh;
                                     for (int i = 0; i < o.warmup + o.frames; ++i) {
                                         gl::Frame f = gl::render_offscreen(pass, o.tile);
@@ -79,7 +79,7 @@ SweepResult sweep(const SweepOptions& o, const std::function<void(const std::str
                                 if (o.count_rays) {
                                     // Counters slow the frame: a separate, untimed one.
                                     po.count_rays = true;
-                                    gl::RenderPass counted(s, po);
+                                    gl::RenderPass counted(s, po, inputs);
                                     p.rays = gl::render_offscreen(counted, o.tile).rays.total();
                                     p.rays_per_second = p.frame_ms > 0 ? static_cast<double>(p.rays) / (p.frame_ms * 1e-3) : 0.0;
                                 }

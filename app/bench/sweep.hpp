@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.hpp"
 #include "core/scene.hpp"
 #include "gl/program_features.hpp"
 
@@ -84,7 +85,8 @@ struct PointCost;
 
 // Runs the sweep; `progress` (may be empty) hears one line per point, and
 // `cost` (may be empty) each point's index and what it cost, before it.
-SweepResult sweep(const SweepOptions& options, const std::function<void(const std::string&)>& progress = {},
+// The shaders are read into `inputs`.
+SweepResult sweep(const SweepOptions& options, Inputs& inputs, const std::function<void(const std::string&)>& progress = {},
                   const std::function<void(std::size_t, const PointCost&)>& cost = {});
 
 }  // namespace whitted::bench

@@ -53,7 +53,7 @@ std::vector<PlannedPoint> plan(const SweepOptions& o) {
     return out;
 }
 
-Calibration calibrate(const SweepOptions& o) {
+Calibration calibrate(const SweepOptions& o, Inputs& inputs) {
     Calibration c;
     double rays = 0.0, ms = 0.0;
     auto count = [&](Scene s, int depth, double mw) {
@@ -76,7 +76,7 @@ Calibration calibrate(const SweepOptions& o) {
         try {
             Scene g = source.scene;
             g.width = 128, g.height = 96, g.trace.aa = 1, g.trace.max_depth = 8, g.trace.min_weight = 1.0 / 255.0;
-            gl::RenderPass pass(g, gl::PassOptions{});
+            gl::RenderPass pass(g, gl::PassOptions{}, inputs);
             std::vector<double> frames;
             for (int i = 0; i < 4; ++i) {
                 const gl::Frame f = gl::render_offscreen(pass, 1024);

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/input_file.hpp"
+
 namespace whitted::bench {
 
 // One point of the plan, in the sweep's order.
@@ -65,7 +67,7 @@ std::vector<ReplayStep> replay(const SweepResult& result);
 // each scene at 16 x 12 pixels, aa 1, on the CPU, and a few frames of
 // 128 x 96 on the GPU (the GL context must be current).
 std::vector<PlannedPoint> plan(const SweepOptions& options);
-Calibration calibrate(const SweepOptions& options);
+Calibration calibrate(const SweepOptions& options, Inputs& inputs);
 
 class TimeModel {
 public:

@@ -25,8 +25,8 @@ std::string normalise_citation(std::string_view text) {
     return out;
 }
 
-std::string stub_header(const std::filesystem::path& stub) {
-    std::istringstream in(read_input_file(stub, "exercise stub", kMaxTextBytes));
+std::string stub_header(const std::filesystem::path& stub, Inputs& inputs) {
+    std::istringstream in(inputs.read(stub, "exercise stub", kMaxTextBytes));
     std::string line, header;
     while (std::getline(in, line)) {
         const auto first = line.find_first_not_of(" \t");
@@ -37,8 +37,8 @@ std::string stub_header(const std::filesystem::path& stub) {
     throw InputError(display_path(stub) + ": no \"your code\" marker: the header is the comment before it");
 }
 
-std::string guide_section(const std::filesystem::path& guide, int number) {
-    std::istringstream in(read_input_file(guide, "exercise guide", kMaxTextBytes));
+std::string guide_section(const std::filesystem::path& guide, int number, Inputs& inputs) {
+    std::istringstream in(inputs.read(guide, "exercise guide", kMaxTextBytes));
     const std::string heading = "## " + std::to_string(number) + ". ";
     std::string line, section;
     bool inside = false;
@@ -54,15 +54,15 @@ std::string guide_section(const std::filesystem::path& guide, int number) {
 }
 
 std::vector<std::string> citation_problems(const std::vector<Exercise>& exercises, const std::filesystem::path& guide,
-                                           const std::filesystem::path& catalan_guide) {
+                                           const std::filesystem::path& catalan_guide, Inputs& inputs) {
     std::vector<std::string> problems;
     for (const auto& ex : exercises) {
         const std::string name = "exercise " + std::to_string(ex.number);
         std::string header, section, catalan;
         try {
-            header = normalise_citation(stub_header(ex.student));
-            section = normalise_citation(guide_section(guide, ex.number));
-            catalan = normalise_citation(guide_section(catalan_guide, ex.number));
+            header = normalise_citation(stub_header(ex.student, inputs));
+            section = normalise_citation(guide_section(guide, ex.number, inputs));
+            catalan = normalise_citation(guide_section(catalan_guide, ex.number, inputs));
         } catch (const Error& e) {
             problems.push_back(name + ": " + e.what());
             continue;

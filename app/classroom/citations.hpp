@@ -21,11 +21,11 @@ std::string normalise_citation(std::string_view text);
 // The stub's header: its comment lines before the "your code" marker, each
 // without its leading "//". Throws InputError when the file cannot be read
 // or has no marker.
-std::string stub_header(const std::filesystem::path& stub);
+std::string stub_header(const std::filesystem::path& stub, Inputs& inputs);
 
 // Section N of a guide ("## N. ..." up to the next "## "). Throws
 // InputError when the file cannot be read or has no such section.
-std::string guide_section(const std::filesystem::path& guide, int number);
+std::string guide_section(const std::filesystem::path& guide, int number, Inputs& inputs);
 
 // Everything wrong with the exercises' citations, one line each ("exercise
 // 3, rule segment: its \"en\" text is not in ..."): an exercise without
@@ -33,6 +33,6 @@ std::string guide_section(const std::filesystem::path& guide, int number);
 // the stub's header nor the guide's section, a "ca" text not in the Catalan
 // guide's section. Empty when every citation holds.
 std::vector<std::string> citation_problems(const std::vector<Exercise>& exercises, const std::filesystem::path& guide,
-                                           const std::filesystem::path& catalan_guide);
+                                           const std::filesystem::path& catalan_guide, Inputs& inputs);
 
 }  // namespace whitted::classroom

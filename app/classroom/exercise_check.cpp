@@ -168,11 +168,11 @@ std::string first_line_of(const std::string& text) {
 
 // The first `#define WHITTED_OWN_...` of the exercise's stub that the
 // student's file (as assembled, its own includes with it) does not have.
-std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource& student) {
+std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource& student, Inputs& inputs) {
     static const std::regex define_re(R"(^\s*#\s*define\s+(WHITTED_OWN_[A-Z_]+)\b)");
     std::string stub;
     try {
-        stub = read_input_file(exercise.student, "exercise file", kMaxTextBytes);
+        stub = inputs.read(exercise.student, "exercise file", kMaxTextBytes);
     } catch (const Error&) {
         return {};  // no stub to compare with: the compiler will say what it says
     }
@@ -447,26 +447,27 @@ const ProbeFailure* CheckReport::first_probe_failure() const {
     return best;
 }
 
-CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options) {
+CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options,
+                           Inputs& inputs) {
     // A directory, a pipe, a link loop or a huge file, named as such.
     std::error_code ec;
     if (!std::filesystem::exists(std::filesystem::symlink_status(student, ec)))
         throw InputError(display_path(student) + ": no such shader file (start from " + display_path(exercise.student) + ")");
-    check_input_file(student, "shader", kMaxTextBytes);
+    inputs.check(student, "shader", kMaxTextBytes);
     (void)shader_dir();  // no library is the machine's fault (3), before any file of the student's is blamed
 
     // The student's file with its #includes, read once here: a missing or
     // refused include is the file's fault (status 1), named at its line,
     // before any render.
-    const gl::ShaderSource assembled = gl::assemble_shader(student, "", "#version 330 core", {}, options.include_root);
+    const gl::ShaderSource assembled = gl::assemble_shader(student, "", inputs, "#version 330 core", {}, options.include_root);
     // The stub's `#define WHITTED_OWN_...` lines tell the tracer to take
     // those stages from the student's file; without one, the tracer's own
     // stage is compiled beside the student's and the compiler's "redefined"
     // points into the library. Named here as what it is.
     // (Said only when the compiler does complain: a file that brings no
     // stage of its own compiles, and its pictures are judged as they are.)
-    const std::string missing_define = missing_own_define(exercise, assembled);
-    const std::string student_text = read_input_file(student, "shader", kMaxTextBytes);
+    const std::string missing_define = missing_own_define(exercise, assembled, inputs);
+    const std::string student_text = inputs.read(student, "shader", kMaxTextBytes);
     const UndefinedBehaviour undefined = undefined_behaviour(student, student_text);
 
     // Every image it will write, checked before the first: none may be an
@@ -476,7 +477,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             for (const char* suffix : {"-yours.png", "-solution.png", "-diff.png"}) options.out->check_target(view.name + suffix, "image");
 
     std::vector<Scene> scenes;
-    for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view));
+    for (const auto& view : exercise.views) scenes.push_back(load_view_scene(view, inputs));
 
     // The jobs: the probes first (a few pixels each), then the views.
     const std::size_t n_probes = exercise.probes.size();
@@ -485,7 +486,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // The student's programs also flag a pow() outside its domain and an
     // index outside an array (gl::PassOptions::undefined_checks).
     for (const auto& f : exercise.probes) {
-        const Scene scene = probe_scene(f);
+        const Scene scene = probe_scene(f, inputs);
         solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}, false});
         student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root, true});
     }

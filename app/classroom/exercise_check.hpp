@@ -74,7 +74,10 @@ UndefinedBehaviour undefined_behaviour(const std::filesystem::path& file, const 
 // Every string in `j` made valid UTF-8 (printable.hpp, valid_utf8).
 void make_valid_utf8(nlohmann::json& j);
 
-CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options);
+// Every file it reads (the student's, the scenes, the probes) is recorded
+// in `inputs`, the same the command's outputs (options.out) refuse to replace.
+CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path& student, const CheckOptions& options,
+                           Inputs& inputs);
 
 // The report as the command prints it.
 std::string format_report(const Exercise& exercise, const std::filesystem::path& student, const CheckReport& report);

@@ -59,9 +59,9 @@ std::string Exercise::id() const {
 
 std::filesystem::path default_manifest() { return shader_dir() / "exercises" / "exercises.json"; }
 
-std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
+std::vector<Exercise> load_exercises(const std::filesystem::path& manifest, Inputs& inputs) {
     const std::string file = display_path(manifest);
-    const JsonFile doc = JsonFile::read(manifest, "exercise manifest", kMaxTextBytes, file);
+    const JsonFile doc = JsonFile::read(manifest, "exercise manifest", kMaxTextBytes, inputs, file);
     const std::filesystem::path base = manifest.parent_path();
     if (!doc.json().is_object() || !doc.json().contains("exercises"))
         doc.fail("exercises", "missing", "the manifest is { \"exercises\": [ ... ] }");
@@ -120,7 +120,7 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest) {
             ex.views.push_back(std::move(view));
         }
         // The probes live in a file of their own: long lists of cases.
-        if (const std::string probes = e.string("probes", ""); !probes.empty()) ex.probes = load_probes(base / probes);
+        if (const std::string probes = e.string("probes", ""); !probes.empty()) ex.probes = load_probes(base / probes, inputs);
         for (std::size_t f = 0; f < ex.probes.size(); ++f)
             for (std::size_t c = 0; c < ex.probes[f].cases.size(); ++c)
                 for (const auto& id : ex.probes[f].cases[c].told)
@@ -143,14 +143,14 @@ const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std:
     throw Error(ExitCode::Usage, "no exercise \"" + which + "\"; the exercises are:" + list);
 }
 
-Scene load_view_scene(const ExerciseView& view) {
+Scene load_view_scene(const ExerciseView& view, Inputs& inputs) {
     Scene scene;
     if (view.camera) {
         // The camera's errors name the manifest it is written in.
         const JsonFile camera(*view.camera, view.manifest, display_path(view.manifest));
-        scene = load_scene(view.scene, JsonValue(camera, camera.json(), view.camera_key));
+        scene = load_scene(view.scene, JsonValue(camera, camera.json(), view.camera_key), inputs);
     } else {
-        scene = load_scene(view.scene);
+        scene = load_scene(view.scene, inputs);
     }
     apply_overrides(scene, view.overrides);
     return scene;

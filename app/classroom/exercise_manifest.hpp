@@ -70,14 +70,14 @@ std::filesystem::path default_manifest();
 // and on a view or probe case that cites a rule id its exercise's "told"
 // does not hold (naming the file, the case and the nearest id). A view or
 // case that cites nothing loads; the citation test fails on it.
-std::vector<Exercise> load_exercises(const std::filesystem::path& manifest);
+std::vector<Exercise> load_exercises(const std::filesystem::path& manifest, Inputs& inputs);
 
 // By number ("3", "03"), name ("shadows") or id ("03-shadows"); a Usage
 // error listing the exercises otherwise.
 const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std::string& which);
 
 // The view's scene with its camera and overrides applied.
-Scene load_view_scene(const ExerciseView& view);
+Scene load_view_scene(const ExerciseView& view, Inputs& inputs);
 
 // The hint for wrong pixels at `where`: the view's, else the exercise's,
 // else the exercise's "default".

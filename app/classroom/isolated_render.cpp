@@ -67,6 +67,9 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chr
         setrlimit(RLIMIT_DATA, &limit);
     }
     std::string message;
+    // This process writes no file, so what it reads (the shaders again) need
+    // not reach the parent's inputs, which recorded them when it checked them.
+    Inputs inputs;
     try {
         auto context = gl::create_headless_context(backend);
         for (std::size_t k = 0; k < jobs.size(); ++k) {
@@ -80,7 +83,7 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chr
             options.appended_shaders = jobs[k].appended;
             options.include_root = jobs[k].include_root;
             options.undefined_checks = jobs[k].undefined_checks;
-            gl::RenderPass pass(jobs[k].scene, options);
+            gl::RenderPass pass(jobs[k].scene, options, inputs);
             gl::Frame frame = gl::render_offscreen(pass, kTileSize, deadline);
             if (!frame.complete) return kTimedOut;
             if (jobs[k].trusted) gl::require_complete(frame, context->info().renderer);

@@ -106,11 +106,11 @@ namespace {
 // entry, the number of recorded mistakes failing each case. Optional (a
 // missing or stale count leaves file order deciding); the test
 // exercise.CaseCounts keeps it current.
-void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunction>& functions) {
+void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunction>& functions, Inputs& inputs) {
     const std::filesystem::path counts_file = file.parent_path() / "case-counts.json";
     std::error_code ec;
     if (!std::filesystem::is_regular_file(counts_file, ec)) return;
-    const JsonFile doc = JsonFile::read(counts_file, "case counts", kMaxTextBytes);
+    const JsonFile doc = JsonFile::read(counts_file, "case counts", kMaxTextBytes, inputs);
     const nlohmann::json& counts = doc.json();
     const nlohmann::json* entries = nullptr;
     if (counts.is_object() && counts.contains("files") && counts["files"].is_object() &&
@@ -137,8 +137,8 @@ std::vector<std::string> told_ids(const JsonValue& j) {
     return ids;
 }
 
-std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
-    const JsonFile doc = JsonFile::read(file, "probe file", kMaxTextBytes, display_path(file));
+std::vector<ProbeFunction> load_probes(const std::filesystem::path& file, Inputs& inputs) {
+    const JsonFile doc = JsonFile::read(file, "probe file", kMaxTextBytes, inputs, display_path(file));
     const std::filesystem::path base = file.parent_path();
     if (!doc.json().is_object() || !doc.json().contains("functions"))
         doc.fail("functions", "missing", "a probe file is { \"functions\": [ ... ] }");
@@ -194,12 +194,12 @@ std::vector<ProbeFunction> load_probes(const std::filesystem::path& file) {
         }
         out.push_back(std::move(f));
     }
-    apply_case_counts(file, out);
+    apply_case_counts(file, out, inputs);
     return out;
 }
 
-Scene probe_scene(const ProbeFunction& f) {
-    Scene scene = load_scene(f.scene);
+Scene probe_scene(const ProbeFunction& f, Inputs& inputs) {
+    Scene scene = load_scene(f.scene, inputs);
     Overrides o;
     o.width = static_cast<int>(f.cases.size());
     o.height = static_cast<int>(f.results.size());

@@ -63,13 +63,13 @@ struct ProbeFunction {
 };
 
 // Throws InputError naming the file, the position and functions[i].key.
-std::vector<ProbeFunction> load_probes(const std::filesystem::path& file);
+std::vector<ProbeFunction> load_probes(const std::filesystem::path& file, Inputs& inputs);
 // The rule ids a view or a probe case cites: "told": ["segment", ...].
 std::vector<std::string> told_ids(const JsonValue& j);
 
 // The scene a function's probe runs in: its scene file, one pixel column
 // per case and one row per result.
-Scene probe_scene(const ProbeFunction& f);
+Scene probe_scene(const ProbeFunction& f, Inputs& inputs);
 
 // The #defines and constants the probe program is built with.
 std::string probe_defines(const ProbeFunction& f);

@@ -53,8 +53,8 @@ bool is_glsl(const fs::path& p) { return lower(p.extension().string()) == ".glsl
 
 }  // namespace
 
-std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises) {
-    const JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, display_path(file));
+std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises, Inputs& inputs) {
+    const JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, inputs, display_path(file));
     const nlohmann::json& root = doc.json();
     if (!root.is_object() || !root.contains("files") || !root["files"].is_array())
         doc.fail(root.is_object() ? "files" : "", root.is_object() ? "missing or not an array" : "must be an object",

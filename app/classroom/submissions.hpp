@@ -57,7 +57,7 @@ struct GradeRule {
 // "student": "file" } ] }. An exercise is given as in
 // `whitted check` (3, "03", "shadows", "03-shadows"). Throws InputError
 // "FILE: files[i].key: reason".
-std::vector<GradeRule> load_grade_rules(const std::filesystem::path& file, const std::vector<Exercise>& exercises);
+std::vector<GradeRule> load_grade_rules(const std::filesystem::path& file, const std::vector<Exercise>& exercises, Inputs& inputs);
 
 // The exercise a file's name says, or why it says none: NN-NAME, NN or N,
 // exN / ex-N / ex_N / exerciseN (also with - or _), or NAME alone, then

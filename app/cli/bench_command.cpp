@@ -118,6 +118,7 @@ Runner add_bench_command(CLI::App& app) {
     add_progress_flags(*cmd, opt->progress);
 
     return [opt, cmd]() {
+        Inputs inputs;  // bench.json of --from, the scenes, the shaders: none may be replaced by --out's files
         // --from measures nothing: an option that says what to measure would be ignored.
         if (!opt->from.empty())
             for (const CLI::Option* o : cmd->get_options())
@@ -153,7 +154,7 @@ Runner add_bench_command(CLI::App& app) {
                     {"bench.svg", bench::pareto_svg(result, title)},
                 };
                 if (std::string scaling = bench::scaling_svg(result); !scaling.empty()) outputs.emplace_back("scaling.svg", scaling);
-                bench::write_files_atomically(opt->out, outputs);
+                bench::write_files_atomically(opt->out, outputs, inputs);
             }
             if (opt->json) {
                 std::cout << bench::to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
@@ -175,7 +176,7 @@ Runner add_bench_command(CLI::App& app) {
         }
 
         if (!opt->from.empty()) {
-            bench::SweepResult result = bench::from_json(JsonFile::read(opt->from, "bench.json", kMaxTextBytes));
+            bench::SweepResult result = bench::from_json(JsonFile::read(opt->from, "bench.json", kMaxTextBytes, inputs));
             std::set<std::string> names;
             for (const auto& p : result.points) names.insert(p.scene);
             finish(result, names.size() == 1 ? *names.begin() : "");
@@ -194,7 +195,7 @@ Runner add_bench_command(CLI::App& app) {
             if (!std::filesystem::exists(f, ec))
                 throw InputError(display_path(f) + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
                                      "or use --spheres N)");
-            so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(f, model_only)});
+            so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(f, model_only, inputs)});
         }
         for (int n : spheres) {
             Scene generated = bench::sphere_grid_scene(n);
@@ -214,7 +215,7 @@ Runner add_bench_command(CLI::App& app) {
         std::optional<bench::TimeModel> model;
         nlohmann::json calibration;
         if (!opt->progress.quiet) {
-            const bench::Calibration c = bench::calibrate(so);
+            const bench::Calibration c = bench::calibrate(so, inputs);
             calibration = bench::calibration_json(c);
             model.emplace(bench::plan(so), c, so.frames + so.warmup);
         }
@@ -236,7 +237,7 @@ Runner add_bench_command(CLI::App& app) {
         auto progress = make_progress(opt->progress, "bench", total, "points");
         if (model && total > 1) progress->set_time_left(model->remaining_ms(1) / 1000.0, model->predicted_ms(0) / 1000.0);
         bench::SweepResult result = bench::sweep(
-            so,
+            so, inputs,
             [&](const std::string& line) {
                 progress->note(line);
                 progress->advance();

@@ -114,8 +114,9 @@ Runner add_check_command(CLI::App& app) {
         // wrong command line (2): a refused file (1) or a broken machine (3)
         // too, so that a program reading it never finds it empty.
         int exercise_number = -1;  // for the JSON of a check that could not judge
+        Inputs inputs;  // the manifest, the scenes, the probes, the student's file: no image or report may replace one
         try {
-            const auto exercises = classroom::load_exercises(manifest);
+            const auto exercises = classroom::load_exercises(manifest, inputs);
             if (opt->list && !opt->exercise.empty()) {
                 const auto& exercise = classroom::find_exercise(exercises, opt->exercise);
                 if (opt->json)
@@ -137,14 +138,14 @@ Runner add_check_command(CLI::App& app) {
             options.backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
             options.timeout_seconds = seconds_or_unlimited(opt->timeout);
             const std::filesystem::path out = opt->out.empty() ? std::filesystem::path("whitted-check") / exercise.id() : std::filesystem::path(opt->out);
-            options.out = std::make_shared<const OutputTree>(opt->out_fd >= 0 ? OutputTree::adopt(opt->out_fd, out)
-                                                                               : OutputTree::open(out, "--out"));
+            options.out = std::make_shared<const OutputTree>(opt->out_fd >= 0 ? OutputTree::adopt(opt->out_fd, out, inputs)
+                                                                               : OutputTree::open(out, "--out", inputs));
             // The student's own folder unless told otherwise: what passes
             // here passes in grade, which confines each student to theirs.
             options.include_root = opt->include_root.empty() ? std::filesystem::absolute(opt->file).parent_path()
                                                              : std::filesystem::path(opt->include_root);
             options.out->check_target("report.txt", "report");
-            const auto report = classroom::check_exercise(exercise, opt->file, options);
+            const auto report = classroom::check_exercise(exercise, opt->file, options, inputs);
             const std::string text = classroom::format_report(exercise, opt->file, report);
             // Beside the images, when there are images: a shader that could
             // not be compared leaves nothing behind (grade writes its row's report).

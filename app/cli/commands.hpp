@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/input_file.hpp"
 #include "core/progress.hpp"
 #include "core/scene_loader.hpp"
 #include "gl/context.hpp"
@@ -68,8 +69,8 @@ constexpr double kUnlimitedSeconds = 1e9;
 // The limit to enforce: `seconds`, or kUnlimitedSeconds for 0.
 double seconds_or_unlimited(double seconds);
 // Loads the scene and applies the flags (the one way every command does it).
-Scene load_with_flags(const SceneFlags& flags);
-Scene load_with_flags(const std::string& file, const SceneFlags& flags);
+Scene load_with_flags(const SceneFlags& flags, Inputs& inputs);
+Scene load_with_flags(const std::string& file, const SceneFlags& flags, Inputs& inputs);
 
 // --backend, for the commands that take no scene (stress, check).
 void add_backend_flag(CLI::App& cmd, std::string& backend);

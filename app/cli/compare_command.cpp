@@ -67,12 +67,13 @@ Runner add_compare_command(CLI::App& app) {
     cmd->add_option("--max-inf", opt->max_inf, "Fail if either image holds more infinite values than this (default 0)");
 
     return [opt]() {
-        const Image a = read_image(opt->test);
-        const Image b = read_image(opt->reference);
+        Inputs inputs;
+        const Image a = read_image(opt->test, inputs);
+        const Image b = read_image(opt->reference, inputs);
         std::optional<OutputFile> diff;
         if (!opt->diff.empty()) {
-            check_output_path(opt->diff, "--diff");
-            diff.emplace(opt->diff, "heat map");  // never one of A and B: they are inputs
+            check_output_path(opt->diff, inputs, "--diff");
+            diff.emplace(opt->diff, inputs, "heat map");  // never one of A and B: they are inputs
         }
         if (a.width != b.width || a.height != b.height)
             throw InputError(opt->test + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + " but " +

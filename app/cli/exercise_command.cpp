@@ -39,12 +39,12 @@ std::string shell_word(const std::string& s) {
 // Writes `text` to `target` only if no file is there: a temporary file
 // through OutputFile, then link(2), which refuses an existing name
 // atomically (a rename would replace it).
-void create_new_file(const fs::path& target, const std::string& text) {
+void create_new_file(const fs::path& target, const std::string& text, const Inputs& inputs) {
     const std::string refuse = target.string() + ": already exists; whitted exercise never replaces a file (it may hold your work): "
                                                  "rename or remove it, or give another directory";
     struct stat st {};
     if (::lstat(target.c_str(), &st) == 0) throw InputError(refuse);
-    OutputFile out(target, "exercise file");
+    OutputFile out(target, inputs, "exercise file");
     out.write(text);
     if (::link(out.temp_path().c_str(), target.c_str()) != 0) {
         const int err = errno;
@@ -120,13 +120,14 @@ Runner add_exercise_command(CLI::App& app) {
 
     return [opt]() {
         const fs::path manifest = opt->manifest.empty() ? classroom::default_manifest() : fs::path(opt->manifest);
-        const auto exercises = classroom::load_exercises(manifest);
+        Inputs inputs;
+        const auto exercises = classroom::load_exercises(manifest, inputs);
         const auto& e = classroom::find_exercise(exercises, opt->exercise);
-        const std::string text = read_input_file(e.student, "exercise file", kMaxTextBytes);
+        const std::string text = inputs.read(e.student, "exercise file", kMaxTextBytes);
         const fs::path dir = opt->dir;
         ensure_output_directory(dir, "DIR");
         const fs::path target = dir / e.student.filename();
-        create_new_file(target, text);
+        create_new_file(target, text, inputs);
 
         const std::string file = shell_word(shown_path(target));
         const std::string whitted = program_word();

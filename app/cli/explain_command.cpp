@@ -246,7 +246,8 @@ Runner add_explain_command(CLI::App& app) {
         if (!(sx >= 0.0 && sx < 1.0 && sy >= 0.0 && sy < 1.0))
             throw usage("--sample: " + opt->sample + " is outside [0, 1) x [0, 1)");
 
-        const Scene scene = load_with_flags(opt->scene);
+        Inputs inputs;  // explain writes no file
+        const Scene scene = load_with_flags(opt->scene, inputs);
         if (x < 0 || x >= scene.width || y < 0 || y >= scene.height)
             throw usage("--pixel: " + opt->pixel + " is outside the " + std::to_string(scene.width) + "x" +
                         std::to_string(scene.height) + " image: X must be 0.." + std::to_string(scene.width - 1) +

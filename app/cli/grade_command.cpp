@@ -56,7 +56,8 @@ Runner add_grade_command(CLI::App& app) {
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
         const fs::path course = opt->exercises.empty() ? classroom::default_manifest() : fs::path(opt->exercises);
-        const auto exercises = classroom::load_exercises(course);
+        Inputs inputs;  // the manifests and every submission: no file of the gradebook may replace one
+        const auto exercises = classroom::load_exercises(course, inputs);
         const fs::path dir = opt->dir;
         std::error_code ec;
         if (!fs::is_directory(dir, ec))
@@ -82,7 +83,7 @@ Runner add_grade_command(CLI::App& app) {
         if (!opt->exercise.empty()) every = &classroom::find_exercise(exercises, opt->exercise);
         fs::path manifest = opt->manifest;
         if (manifest.empty() && fs::is_regular_file(fs::symlink_status(dir / "grade.json", ec))) manifest = dir / "grade.json";
-        const auto rules = manifest.empty() ? std::vector<classroom::GradeRule>{} : classroom::load_grade_rules(manifest, exercises);
+        const auto rules = manifest.empty() ? std::vector<classroom::GradeRule>{} : classroom::load_grade_rules(manifest, exercises, inputs);
 
         const auto list = classroom::find_submissions(dir, exercises, rules, every,
                                                       manifest.empty() ? std::nullopt : std::optional<fs::path>(manifest));
@@ -96,9 +97,9 @@ Runner add_grade_command(CLI::App& app) {
                              (why.empty() ? std::string() : ":" + why));
         }
         // Every submission is an input: no output may replace one.
-        for (const auto& s : list.submissions) note_input(s.file, "submission");
+        for (const auto& s : list.submissions) inputs.note(s.file, "submission");
 
-        const OutputTree out_tree = OutputTree::open(out, "--out");
+        const OutputTree out_tree = OutputTree::open(out, "--out", inputs);
         // Before any check: the gradebook's own names must take it (a folder
         // there, or an input read by that name, stops the run now, not after).
         for (const char* name : {"gradebook.csv", "skipped.csv", "gradebook.json"}) out_tree.check_target(name, "gradebook");

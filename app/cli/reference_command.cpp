@@ -36,9 +36,10 @@ Runner add_reference_command(CLI::App& app) {
 
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
-        Scene scene = load_with_flags(opt->scene);
-        check_output_path(opt->output);
-        OutputFile output(opt->output, "image");  // reserved before the frame: an unwritable place is found first
+        Inputs inputs;  // the scene, its panorama and the shaders: none may be replaced by the image
+        Scene scene = load_with_flags(opt->scene, inputs);
+        check_output_path(opt->output, inputs);
+        OutputFile output(opt->output, inputs, "image");  // reserved before the frame: an unwritable place is found first
 
         reference::RenderOptions options;
         options.threads = opt->threads;

@@ -69,9 +69,10 @@ Runner add_render_command(CLI::App& app) {
             deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(opt->timeout));
         const int tile = opt->tile > 0 ? opt->tile : deadline ? kTimeoutTileSize : 1024;
-        Scene scene = load_with_flags(opt->scene);
-        check_output_path(opt->output);
-        OutputFile output(opt->output, "image");  // reserved before the frame: an unwritable place is found first
+        Inputs inputs;  // the scene, its panorama and the shaders: none may be replaced by the image
+        Scene scene = load_with_flags(opt->scene, inputs);
+        check_output_path(opt->output, inputs);
+        OutputFile output(opt->output, inputs, "image");  // reserved before the frame: an unwritable place is found first
 
         auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
         gl::PassOptions pass_options;
@@ -81,7 +82,7 @@ Runner add_render_command(CLI::App& app) {
         pass_options.naive = opt->naive;
         pass_options.count_rays = opt->stats;
         pass_options.bvh = opt->bvh == "on" ? gl::BvhMode::On : opt->bvh == "off" ? gl::BvhMode::Off : gl::BvhMode::Auto;
-        gl::RenderPass pass(scene, pass_options);
+        gl::RenderPass pass(scene, pass_options, inputs);
         gl::Frame frame;
         {
             const int across = (scene.width + tile - 1) / tile, down = (scene.height + tile - 1) / tile;

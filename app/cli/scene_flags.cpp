@@ -111,13 +111,13 @@ gl::Backend parse_backend(const std::string& name) {
     return gl::Backend::Auto;
 }
 
-Scene load_with_flags(const std::string& file, const SceneFlags& f) {
-    Scene scene = load_scene(file);
+Scene load_with_flags(const std::string& file, const SceneFlags& f, Inputs& inputs) {
+    Scene scene = load_scene(file, inputs);
     apply_overrides(scene, f.overrides);
     return scene;
 }
 
-Scene load_with_flags(const SceneFlags& f) { return load_with_flags(f.scene, f); }
+Scene load_with_flags(const SceneFlags& f, Inputs& inputs) { return load_with_flags(f.scene, f, inputs); }
 
 void add_progress_flags(CLI::App& cmd, ProgressFlags& flags) {
     CLI::Option* force = cmd.add_flag("--progress", flags.force,

@@ -63,9 +63,10 @@ Runner add_serve_command(CLI::App& app) {
                 throw Error(ExitCode::Usage, "--tokens " + display_path(s.tokens) + ": is inside the class folder; keep it outside");
             std::error_code ec;
             if (!opt->roster.empty()) {
-                const auto ids = serve::read_roster(opt->roster);
+                Inputs inputs;  // the tokens file is rewritten in place, on purpose
+                const auto ids = serve::read_roster(opt->roster, inputs);
                 serve::Roster r;
-                if (fs::exists(s.tokens, ec)) r = serve::read_tokens(s.tokens);
+                if (fs::exists(s.tokens, ec)) r = serve::read_tokens(s.tokens, inputs);
                 const int added = serve::merge_roster(r, ids);
                 serve::write_tokens(s.tokens, r);
                 std::cout << "whitted serve: " << display_path(s.tokens) << ": " << r.students.size() << " students, "

@@ -35,10 +35,11 @@ Runner add_sheet_command(CLI::App& app) {
     add_progress_flags(*cmd, opt->progress);
 
     return [opt]() {
-        Scene scene = load_with_flags(opt->scene);
+        Inputs inputs;
+        Scene scene = load_with_flags(opt->scene, inputs);
         if (opt->depths.empty()) throw Error(ExitCode::Usage, "--depths: give at least one depth");
-        check_output_path(opt->output);
-        OutputFile output(opt->output, "contact sheet");  // reserved before the frames
+        check_output_path(opt->output, inputs);
+        OutputFile output(opt->output, inputs, "contact sheet");  // reserved before the frames
         classroom::require_label_plugin();  // before the frames: the labels need it
         auto context = gl::create_headless_context(parse_backend(opt->scene.backend));
 
@@ -55,7 +56,7 @@ Runner add_sheet_command(CLI::App& app) {
             frame_scene.trace.aa = s.aa;
             gl::PassOptions options;
             options.fragment_shader = opt->shader;
-            gl::RenderPass pass(frame_scene, options);
+            gl::RenderPass pass(frame_scene, options, inputs);
             gl::Frame frame = gl::render_offscreen(pass);
             gl::require_complete(frame, context->info().renderer);
             std::string label = "depth " + std::to_string(s.depth);

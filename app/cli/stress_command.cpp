@@ -35,7 +35,8 @@ Runner add_stress_command(CLI::App& app) {
 
     return [opt]() {
         const std::string suite = opt->suite.empty() ? data_file("scenes/stress/suite.json").string() : opt->suite;
-        auto cases = stress::load_suite(suite);
+        Inputs inputs;
+        auto cases = stress::load_suite(suite, inputs);
         if (!opt->only.empty()) {
             std::vector<stress::Case> picked;
             for (const auto& name : opt->only) {
@@ -66,7 +67,7 @@ Runner add_stress_command(CLI::App& app) {
         auto progress = make_progress(opt->progress, "stress", cases.size(), "cases");
         for (const auto& c : cases) {
             progress->note(c.name);
-            stress::Outcome o = stress::run_case(c, run_options);
+            stress::Outcome o = stress::run_case(c, run_options, inputs);
             progress->advance();
             all = all && o.pass;
             rows.push_back({{"case", o.name}, {"kind", c.kind}, {"bound", o.bound}, {"measured", o.measured},

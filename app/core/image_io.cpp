@@ -60,11 +60,11 @@ bool ends_with_png_iend(const std::filesystem::path& file) {
 
 }  // namespace
 
-void check_output_path(const std::filesystem::path& path, std::string_view flag) {
+void check_output_path(const std::filesystem::path& path, const Inputs& inputs, std::string_view flag) {
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
         throw Error(ExitCode::Usage, std::string(flag) + ": " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
-    check_output_target(path, "image");
+    check_output_target(path, inputs, "image");
 }
 
 void check_declared_size(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height) {
@@ -77,9 +77,9 @@ void check_declared_size(const std::filesystem::path& path, std::uint64_t width,
                      " that whitted reads (kMaxImageFilePixels); use a smaller image");
 }
 
-void write_image(const Image& image, const std::filesystem::path& path) {
+void write_image(const Image& image, const std::filesystem::path& path, const Inputs& inputs) {
     format_for(path);
-    OutputFile out(path, "image");
+    OutputFile out(path, inputs, "image");
     write_image(image, out);
 }
 
@@ -113,8 +113,8 @@ void write_image(const Image& image, const OutputTree& folder, const std::string
     });
 }
 
-Image read_image(const std::filesystem::path& path) {
-    check_input_file(path, "image", kMaxImageBytes);  // a regular file, not a pipe or device, of a sane size
+Image read_image(const std::filesystem::path& path, Inputs& inputs) {
+    inputs.check(path, "image", kMaxImageBytes);  // a regular file, not a pipe or device, of a sane size
     unsigned char head[8] = {};
     std::size_t got = 0;
     {

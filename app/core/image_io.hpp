@@ -27,13 +27,13 @@ std::uint8_t to_8bit(float c);
 // name in a directory that exists, not one of the command's inputs
 // (output_file.hpp). Throws Error(Usage) for the extension, InputError for
 // the rest.
-void check_output_path(const std::filesystem::path& path, std::string_view flag = "--output");
+void check_output_path(const std::filesystem::path& path, const Inputs& inputs, std::string_view flag = "--output");
 
 // Writes `image` to `path`; the format follows the extension (.png, .exr).
 // The file appears atomically (temporary file + rename) or not at all.
 // Throws InputError for an unsupported extension or a missing directory,
 // EnvironmentError when the write itself fails (disk full, permissions).
-void write_image(const Image& image, const std::filesystem::path& path);
+void write_image(const Image& image, const std::filesystem::path& path, const Inputs& inputs);
 // The same into an output reserved before the work (render reserves it
 // before the frame, so an unwritable place is found first). Commits it.
 void write_image(const Image& image, OutputFile& out);
@@ -45,7 +45,7 @@ void write_image(const Image& image, const OutputTree& folder, const std::string
 // recognised by their first bytes; any other format needs the OpenImageIO
 // plugin. Throws InputError naming the file (also when it declares more than
 // kMaxImageFilePixels, or is not a regular file), EnvironmentError when the plugin is needed and missing.
-Image read_image(const std::filesystem::path& path);
+Image read_image(const std::filesystem::path& path, Inputs& inputs);
 
 // Throws InputError for a file whose header declares width x height pixels
 // when that is more than kMaxImageFilePixels, or none.

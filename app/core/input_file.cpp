@@ -7,49 +7,11 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <mutex>
-#include <vector>
 
 #include "error.hpp"
 
 namespace whitted {
 namespace {
-
-struct Seen {
-    dev_t dev;
-    ino_t ino;
-    std::string description;
-    std::string path;  // absolute: an entry whose file is gone (its inode reused) is stale
-};
-
-// Whether the file remembered as `s` is still there: a deleted input's
-// inode may be handed on to a new file, which is no input.
-bool still_there(const Seen& s) {
-    struct stat now {};
-    return ::stat(s.path.c_str(), &now) == 0 && now.st_dev == s.dev && now.st_ino == s.ino;
-}
-
-// Inputs are few (a scene, its panorama, a shader and its includes, two
-// images): a vector is enough. Guarded: the reference tracer and the checker
-// run threads, though inputs are read from one.
-std::mutex g_mutex;
-std::vector<Seen>& seen() {
-    static std::vector<Seen> s;
-    return s;
-}
-
-void remember(const struct stat& st, const std::filesystem::path& file, std::string_view what) {
-    std::lock_guard lock(g_mutex);
-    for (Seen& s : seen())
-        if (s.dev == st.st_dev && s.ino == st.st_ino) {
-            if (still_there(s)) return;
-            s.dev = 0, s.ino = 0;  // stale: replaced below
-        }
-    std::error_code ec;
-    const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
-    seen().push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + file.string(),
-                      ec ? file.string() : absolute.string()});
-}
 
 const char* kind_of(mode_t mode) {
     if (S_ISDIR(mode)) return "a directory";
@@ -101,7 +63,7 @@ std::string size_in_words(std::uintmax_t bytes) {
     return buf;
 }
 
-std::string read_input_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
+std::string Inputs::read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
     if (file.empty()) throw InputError(std::string("the ") + std::string(what) + " path is empty (give a file name)");
     // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever;
     // fstat on the descriptor then refuses it (and anything else but a
@@ -134,7 +96,7 @@ std::string read_input_file(const std::filesystem::path& file, std::string_view 
     return text;
 }
 
-void check_input_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
+void Inputs::check(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
     if (file.empty()) throw InputError(std::string("the ") + std::string(what) + " path is empty (give a file name)");
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0) fail_open(file, what, errno);
@@ -143,25 +105,23 @@ void check_input_file(const std::filesystem::path& file, std::string_view what, 
     remember(st, file, what);
 }
 
-bool is_input(const std::filesystem::path& file) { return !input_description(file).empty(); }
-
-std::string input_description(const std::filesystem::path& file) {
+std::string Inputs::description(const std::filesystem::path& file) const {
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0) return {};
-    return input_description(st);
+    return description(st);
 }
 
-void note_input(const std::filesystem::path& file, std::string_view what) {
+void Inputs::note(const std::filesystem::path& file, std::string_view what) {
     struct stat st {};
     if (::stat(file.c_str(), &st) == 0) remember(st, file, what);
 }
 
-std::string input_replaced_at(int dirfd, const std::string& name) {
+std::string Inputs::replaced_at(int dirfd, const std::string& name) const {
     struct stat st {}, dir {};
     if (::fstatat(dirfd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || ::fstat(dirfd, &dir) != 0) return {};
-    std::lock_guard lock(g_mutex);
-    for (const Seen& s : seen()) {
-        if (s.dev != st.st_dev || s.ino != st.st_ino || !still_there(s)) continue;
+    std::lock_guard lock(mutex_);
+    for (const Seen& s : seen_) {
+        if (s.dev != st.st_dev || s.ino != st.st_ino || !s.still_there()) continue;
         if (st.st_nlink <= 1) return s.description;
         // Read by this very name? Its folder and its last component.
         const std::filesystem::path read_as(s.path);
@@ -173,11 +133,29 @@ std::string input_replaced_at(int dirfd, const std::string& name) {
     return {};
 }
 
-std::string input_description(const struct stat& st) {
-    std::lock_guard lock(g_mutex);
-    for (const Seen& s : seen())
-        if (s.dev == st.st_dev && s.ino == st.st_ino && still_there(s)) return s.description;
+std::string Inputs::description(const struct stat& st) const {
+    std::lock_guard lock(mutex_);
+    for (const Seen& s : seen_)
+        if (s.dev == st.st_dev && s.ino == st.st_ino && s.still_there()) return s.description;
     return {};
+}
+
+bool Inputs::Seen::still_there() const {
+    struct stat now {};
+    return ::stat(path.c_str(), &now) == 0 && now.st_dev == dev && now.st_ino == ino;
+}
+
+void Inputs::remember(const struct stat& st, const std::filesystem::path& file, std::string_view what) {
+    std::lock_guard lock(mutex_);
+    for (Seen& s : seen_)
+        if (s.dev == st.st_dev && s.ino == st.st_ino) {
+            if (s.still_there()) return;
+            s.dev = 0, s.ino = 0;  // stale: replaced below
+        }
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
+    seen_.push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + file.string(),
+                     ec ? file.string() : absolute.string()});
 }
 
 }  // namespace whitted

@@ -218,8 +218,9 @@ JsonFile::JsonFile(std::string text, const std::filesystem::path& file, std::str
 JsonFile::JsonFile(nlohmann::json root, const std::filesystem::path& file, std::string display)
     : file_(file), display_(display.empty() ? file.string() : std::move(display)), root_(std::move(root)) {}
 
-JsonFile JsonFile::read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes, std::string display) {
-    return JsonFile(read_input_file(file, what, max_bytes), file, std::move(display));
+JsonFile JsonFile::read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes, Inputs& inputs,
+                        std::string display) {
+    return JsonFile(inputs.read(file, what, max_bytes), file, std::move(display));
 }
 
 JsonValue JsonFile::root() const { return JsonValue(*this, root_, ""); }

@@ -20,6 +20,7 @@
 
 namespace whitted {
 
+class Inputs;
 class JsonValue;
 
 class JsonFile {
@@ -29,8 +30,9 @@ public:
     JsonFile(std::string text, const std::filesystem::path& file, std::string display = {});
     // A document built in memory: its errors have no position.
     JsonFile(nlohmann::json root, const std::filesystem::path& file, std::string display = {});
-    // read_input_file (input_file.hpp), then parse.
-    static JsonFile read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes, std::string display = {});
+    // Inputs::read (input_file.hpp), then parse.
+    static JsonFile read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes, Inputs& inputs,
+                         std::string display = {});
 
     JsonValue root() const;
     const std::filesystem::path& file() const { return file_; }

@@ -50,7 +50,7 @@ mode_t process_umask() {
 
 }  // namespace
 
-fs::path check_output_target(const fs::path& target, std::string_view what, OutputFile::Input input) {
+fs::path check_output_target(const fs::path& target, const Inputs& inputs, std::string_view what, OutputFile::Input input) {
     if (target.empty()) throw Error(ExitCode::Usage, "the " + std::string(what) + " path is empty (give a file name)");
     if (target.filename().native().size() > 255)
         throw InputError(target.string().substr(0, 80) + "...: the file name is longer than 255 bytes; choose a shorter one; nothing was written");
@@ -69,7 +69,7 @@ fs::path check_output_target(const fs::path& target, std::string_view what, Outp
             fail(target, "is a directory; give the name of a file to write (e.g. " + (target / "out.png").string() + ")");
         if (!S_ISREG(st.st_mode))
             fail(target, "is not a regular file (a device, pipe or socket); give the name of a file to create or replace");
-        if (const std::string in = input_description(final_path); !in.empty() && input == OutputFile::Input::Refused)
+        if (const std::string in = inputs.description(final_path); !in.empty() && input == OutputFile::Input::Refused)
             fail(target, "is " + in + ", an input of this command; write the " + std::string(what) + " to another file");
         if (::access(final_path.c_str(), W_OK) != 0)
             fail(target, "is read-only; make it writable (chmod u+w) or write to another file");
@@ -77,9 +77,9 @@ fs::path check_output_target(const fs::path& target, std::string_view what, Outp
     return final_path;
 }
 
-OutputFile::OutputFile(fs::path target, std::string_view what, Input input)
-    : target_(std::move(target)), what_(what), input_(input) {
-    final_ = check_output_target(target_, what_, input_);
+OutputFile::OutputFile(fs::path target, const Inputs& inputs, std::string_view what, Input input)
+    : target_(std::move(target)), inputs_(&inputs), what_(what), input_(input) {
+    final_ = check_output_target(target_, *inputs_, what_, input_);
     fs::path dir = final_.parent_path();
     if (dir.empty()) dir = ".";
     // ".NAME.tmp-XXXXXX.EXT" beside the final file: hidden, the same
@@ -143,7 +143,7 @@ void OutputFile::commit() {
         }
     }
     try {
-        check_output_target(target_, what_, input_);
+        check_output_target(target_, *inputs_, what_, input_);
     } catch (...) {
         discard();
         throw;
@@ -191,8 +191,8 @@ void ensure_output_directory(const fs::path& dir, std::string_view flag) {
         throw EnvironmentError(std::string(flag) + " " + dir.string() + ": cannot create the directory: " + ec.message());
 }
 
-void write_text_file(const fs::path& target, std::string_view bytes, std::string_view what) {
-    OutputFile out(target, what);
+void write_text_file(const fs::path& target, std::string_view bytes, std::string_view what, const Inputs& inputs) {
+    OutputFile out(target, inputs, what);
     out.write(bytes);
     out.commit();
 }

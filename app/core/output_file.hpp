@@ -10,18 +10,22 @@
 #include <string>
 #include <string_view>
 
+#include "input_file.hpp"
+
 namespace whitted {
 
 class OutputFile {
 public:
     // Checks the target and reserves the temporary file, so an unwritable
-    // place is found before any work. `what` names the output in messages.
+    // place is found before any work. `inputs` are the command's, which it
+    // keeps reading until the commit and must outlive this. `what` names the
+    // output in messages.
     // Throws InputError (the target is an input, a directory, a device, or
     // its directory is missing) or EnvironmentError (no permission, no space).
     // Whether the output may be one of the inputs: only an edit of a file in
     // place (the viewer saving the camera into its scene) says so.
     enum class Input { Refused, MayReplace };
-    explicit OutputFile(std::filesystem::path target, std::string_view what = "output", Input input = Input::Refused);
+    OutputFile(std::filesystem::path target, const Inputs& inputs, std::string_view what = "output", Input input = Input::Refused);
     OutputFile(const OutputFile&) = delete;
     OutputFile& operator=(const OutputFile&) = delete;
     ~OutputFile();
@@ -43,6 +47,7 @@ public:
 
 private:
     std::filesystem::path target_, final_, temp_;
+    const Inputs* inputs_;
     std::string what_;
     Input input_;
     int fd_ = -1;
@@ -53,7 +58,7 @@ private:
 // The checks of the constructor without reserving anything: the directory
 // exists, the target is not a directory, a device or an input. Returns the
 // file that would be replaced (the symlink's target when it is one).
-std::filesystem::path check_output_target(const std::filesystem::path& target, std::string_view what,
+std::filesystem::path check_output_target(const std::filesystem::path& target, const Inputs& inputs, std::string_view what,
                                           OutputFile::Input input = OutputFile::Input::Refused);
 
 // Makes sure `dir` is a directory for outputs, creating it (and its parents)
@@ -66,6 +71,6 @@ void ensure_output_directory(const std::filesystem::path& dir, std::string_view 
 int write_all(int fd, std::string_view bytes);
 
 // Writes a whole text file through an OutputFile.
-void write_text_file(const std::filesystem::path& target, std::string_view bytes, std::string_view what);
+void write_text_file(const std::filesystem::path& target, std::string_view bytes, std::string_view what, const Inputs& inputs);
 
 }  // namespace whitted

@@ -55,28 +55,29 @@ bool is_path_component(std::string_view name) {
            name.find('\0') == std::string_view::npos;
 }
 
-OutputTree OutputTree::open(const fs::path& root, std::string_view flag) {
+OutputTree OutputTree::open(const fs::path& root, std::string_view flag, const Inputs& inputs) {
     ensure_output_directory(root, flag);
     const int fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) environment(root, "open the folder", errno);
-    return OutputTree(fd, root);
+    return OutputTree(fd, root, inputs);
 }
 
-OutputTree OutputTree::adopt(int fd, fs::path shown_as) {
+OutputTree OutputTree::adopt(int fd, fs::path shown_as, const Inputs& inputs) {
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISDIR(st.st_mode))
         throw Error(ExitCode::Usage, "descriptor " + std::to_string(fd) + " is not an open folder (an option for grade's own checks)");
     (void)::fcntl(fd, F_SETFD, FD_CLOEXEC);
-    return OutputTree(fd, std::move(shown_as));
+    return OutputTree(fd, std::move(shown_as), inputs);
 }
 
-OutputTree::OutputTree(OutputTree&& other) noexcept : fd_(other.fd_), path_(std::move(other.path_)) { other.fd_ = -1; }
+OutputTree::OutputTree(OutputTree&& other) noexcept : fd_(other.fd_), path_(std::move(other.path_)), inputs_(other.inputs_) { other.fd_ = -1; }
 
 OutputTree& OutputTree::operator=(OutputTree&& other) noexcept {
     if (this != &other) {
         if (fd_ >= 0) ::close(fd_);
         fd_ = other.fd_;
         path_ = std::move(other.path_);
+        inputs_ = other.inputs_;
         other.fd_ = -1;
     }
     return *this;
@@ -92,7 +93,7 @@ OutputTree OutputTree::folder(const std::string& name) const {
     for (int attempt = 0; attempt < 2; ++attempt) {
         if (::mkdirat(fd_, name.c_str(), 0777) != 0 && errno != EEXIST) environment(where, "create the folder", errno);
         const int fd = ::openat(fd_, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-        if (fd >= 0) return OutputTree(fd, where);
+        if (fd >= 0) return OutputTree(fd, where, *inputs_);
         const int err = errno;
         struct stat st {};
         if (::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) environment(where, "open the folder", err);
@@ -117,7 +118,7 @@ void OutputTree::check_target(const std::string& name, std::string_view what) co
     if (S_ISDIR(st.st_mode))
         throw InputError(shown(target) + ": a folder is where the " + std::string(what) +
                          " belongs; move it away or write elsewhere; nothing was written");
-    if (const std::string in = input_replaced_at(fd_, name); !in.empty())
+    if (const std::string in = inputs_->replaced_at(fd_, name); !in.empty())
         throw InputError(shown(target) + ": is " + in + ", an input of this command; write elsewhere; nothing was written");
 }
 

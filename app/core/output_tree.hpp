@@ -5,7 +5,8 @@
 // their place is removed, never followed), and a file appears by renameat of
 // a new O_EXCL temporary file, which replaces the name (a link included)
 // without writing through it. A name that is one of the command's inputs is
-// refused (input_file.hpp), whatever the alias.
+// refused (input_file.hpp), whatever the alias; the tree and every folder
+// opened from it keep the command's Inputs, which must outlive them.
 #pragma once
 
 #include <filesystem>
@@ -15,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "input_file.hpp"
+
 namespace whitted {
 
 class OutputTree {
@@ -23,10 +26,10 @@ public:
     // the user's own path and may itself be a link. `flag` names the option
     // in messages ("--out"). Throws InputError (a file in the way) or
     // EnvironmentError (cannot create or open it).
-    static OutputTree open(const std::filesystem::path& root, std::string_view flag);
+    static OutputTree open(const std::filesystem::path& root, std::string_view flag, const Inputs& inputs);
     // Takes over an open directory descriptor (one inherited from grade);
     // `shown` is its name in messages.
-    static OutputTree adopt(int fd, std::filesystem::path shown);
+    static OutputTree adopt(int fd, std::filesystem::path shown, const Inputs& inputs);
 
     OutputTree(OutputTree&& other) noexcept;
     OutputTree& operator=(OutputTree&& other) noexcept;
@@ -70,9 +73,10 @@ public:
     int duplicate_for_child() const;
 
 private:
-    OutputTree(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
+    OutputTree(int fd, std::filesystem::path path, const Inputs& inputs) : fd_(fd), path_(std::move(path)), inputs_(&inputs) {}
     int fd_ = -1;
     std::filesystem::path path_;
+    const Inputs* inputs_;
 };
 
 // Whether `name` can be one component of a path: not empty, ".", "..", and

@@ -9,12 +9,12 @@
 
 namespace whitted {
 
-Panorama read_panorama(const std::filesystem::path& path) {
+Panorama read_panorama(const std::filesystem::path& path, Inputs& inputs) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
         throw InputError("the panorama file " + path.string() + " does not exist (paths are relative to the scene file)");
-    check_input_file(path, "panorama image", kMaxImageBytes);
-    Image img = read_image(path);
+    inputs.check(path, "panorama image", kMaxImageBytes);
+    Image img = read_image(path, inputs);
     // Values are used as stored (lossy EXR codecs leave tiny negatives, kept
     // as they are), but a NaN or an infinity would reach every pixel that sees it.
     for (float v : img.rgb)

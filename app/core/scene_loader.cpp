@@ -139,7 +139,7 @@ Checkerboard read_checker(const JsonValue& j, const std::map<std::string, int>& 
 }
 
 // `camera`, when given, replaces the file's (an exercise view's own).
-Scene read_scene(const JsonFile& file, const std::optional<JsonValue>& camera = std::nullopt) {
+Scene read_scene(const JsonFile& file, Inputs& inputs, const std::optional<JsonValue>& camera = std::nullopt) {
     const JsonValue root = file.root();
     Scene s;
     s.file = file.file();
@@ -157,7 +157,7 @@ Scene read_scene(const JsonFile& file, const std::optional<JsonValue>& camera = 
         const std::string rel = v->string();
         if (rel.empty()) v->fail("must name an image file");
         try {
-            s.panorama = read_panorama(file.file().parent_path() / rel);
+            s.panorama = read_panorama(file.file().parent_path() / rel, inputs);
         } catch (const InputError& e) {
             v->fail(e.what());
         }
@@ -184,12 +184,16 @@ Scene read_scene(const JsonFile& file, const std::optional<JsonValue>& camera = 
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, const std::filesystem::path& file) { return read_scene(JsonFile(std::string(text), file)); }
+Scene parse_scene(std::string_view text, const std::filesystem::path& file, Inputs& inputs) {
+    return read_scene(JsonFile(std::string(text), file), inputs);
+}
 
-Scene load_scene(const std::filesystem::path& file) { return read_scene(JsonFile::read(file, "scene file", kMaxSceneBytes)); }
+Scene load_scene(const std::filesystem::path& file, Inputs& inputs) {
+    return read_scene(JsonFile::read(file, "scene file", kMaxSceneBytes, inputs), inputs);
+}
 
-Scene load_scene(const std::filesystem::path& file, const JsonValue& camera) {
-    return read_scene(JsonFile::read(file, "scene file", kMaxSceneBytes), camera);
+Scene load_scene(const std::filesystem::path& file, const JsonValue& camera, Inputs& inputs) {
+    return read_scene(JsonFile::read(file, "scene file", kMaxSceneBytes, inputs), inputs, camera);
 }
 
 void apply_overrides(Scene& scene, const Overrides& o) {

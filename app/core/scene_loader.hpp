@@ -10,15 +10,18 @@
 
 namespace whitted {
 
-// Reads, parses and validates a scene file, and loads its panorama.
-Scene load_scene(const std::filesystem::path& file);
-// The same with another file's `camera` (an exercise view's) in place of its own.
+class Inputs;
 class JsonValue;
-Scene load_scene(const std::filesystem::path& file, const JsonValue& camera);
+
+// Reads, parses and validates a scene file, and loads its panorama; both
+// are recorded in `inputs`.
+Scene load_scene(const std::filesystem::path& file, Inputs& inputs);
+// The same with another file's `camera` (an exercise view's) in place of its own.
+Scene load_scene(const std::filesystem::path& file, const JsonValue& camera, Inputs& inputs);
 
 // Parses scene text as if read from `file` (relative paths resolve against
 // its directory). Used by load_scene and by tests.
-Scene parse_scene(std::string_view text, const std::filesystem::path& file);
+Scene parse_scene(std::string_view text, const std::filesystem::path& file, Inputs& inputs);
 
 // Command-line overrides of the scene's image and trace settings; a value
 // that is out of range is an Error with ExitCode::Usage naming the flag.

@@ -85,10 +85,10 @@ std::string with_camera(std::string_view t, const Camera& c, const std::filesyst
     throw InputError(file.string() + ": camera: no top-level camera object to rewrite");
 }
 
-void write_camera(const std::filesystem::path& file, const Camera& camera) {
-    const std::string text = with_camera(read_input_file(file, "scene file", kMaxSceneBytes), camera, file);
+void write_camera(const std::filesystem::path& file, const Camera& camera, Inputs& inputs) {
+    const std::string text = with_camera(inputs.read(file, "scene file", kMaxSceneBytes), camera, file);
     // The one output that replaces an input on purpose: the edit in place.
-    OutputFile out(file, "scene file", OutputFile::Input::MayReplace);
+    OutputFile out(file, inputs, "scene file", OutputFile::Input::MayReplace);
     out.write(text);
     out.commit();
 }

@@ -10,11 +10,13 @@
 
 namespace whitted {
 
+class Inputs;
+
 // `text` with its top-level "camera" object replaced by `camera`. Throws
 // InputError when the text has no top-level camera object.
 std::string with_camera(std::string_view text, const Camera& camera, const std::filesystem::path& file);
 
 // Rewrites the camera of the scene file `file` in place (atomically).
-void write_camera(const std::filesystem::path& file, const Camera& camera);
+void write_camera(const std::filesystem::path& file, const Camera& camera, Inputs& inputs);
 
 }  // namespace whitted

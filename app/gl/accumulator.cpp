@@ -45,10 +45,10 @@ std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
 
 }  // namespace
 
-Accumulator::Accumulator() {
+Accumulator::Accumulator(Inputs& inputs) {
     const auto dir = shader_dir();
-    present_ = std::make_unique<Program>(assemble_shader(dir / "fullscreen.vert.glsl", ""),
-                                         assemble_shader(dir / "present.frag.glsl", ""));
+    present_ = std::make_unique<Program>(assemble_shader(dir / "fullscreen.vert.glsl", "", inputs),
+                                         assemble_shader(dir / "present.frag.glsl", "", inputs));
     glGenVertexArrays(1, &vao_);
 }
 

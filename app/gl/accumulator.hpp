@@ -25,7 +25,7 @@ struct TileRect {
 
 class Accumulator {
 public:
-    Accumulator();
+    explicit Accumulator(Inputs& inputs);  // reads its shaders into the command's inputs
     ~Accumulator();
     Accumulator(const Accumulator&) = delete;
     Accumulator& operator=(const Accumulator&) = delete;

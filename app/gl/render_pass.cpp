@@ -8,14 +8,14 @@
 
 namespace whitted::gl {
 
-std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options,
+std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options, Inputs& inputs,
                                        std::vector<std::filesystem::path>* files) {
     const std::filesystem::path dir = shader_dir();
     const std::filesystem::path frag = options.fragment_shader.empty() ? dir / "whitted.frag.glsl" : options.fragment_shader;
-    ShaderSource vs = assemble_shader(dir / "fullscreen.vert.glsl", "");
+    ShaderSource vs = assemble_shader(dir / "fullscreen.vert.glsl", "", inputs);
     // Storage buffers (the ray counters) need GLSL 4.30; everything else is 3.30.
     ShaderSource fs = assemble_shader(frag, features.defines() + options.extra_defines + (options.undefined_checks ? "#define WHITTED_UB_CHECKS 1\n" : ""),
-                                      features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders,
+                                      inputs, features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders,
                                       options.include_root);
     if (files) {
         *files = vs.files;
@@ -40,9 +40,10 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
     return std::make_unique<Program>(vs, fs);
 }
 
-RenderPass::RenderPass(const Scene& scene, const PassOptions& options)
+RenderPass::RenderPass(const Scene& scene, const PassOptions& options, Inputs& inputs)
     : scene_(scene),
       options_(options),
+      inputs_(&inputs),
       features_(features_for(scene, options)) {
     if (options.count_rays) {
         GLint major = 0, minor = 0;
@@ -90,7 +91,7 @@ RayCounts RenderPass::ray_counts() const {
 Program& RenderPass::program_for(const ProgramFeatures& features) {
     auto it = std::find_if(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == features; });
     if (it == cache_.end()) {
-        cache_.emplace_back(features, build_program(features, options_, &shader_files_));
+        cache_.emplace_back(features, build_program(features, options_, *inputs_, &shader_files_));
         ++built_;
         it = cache_.end() - 1;
     }
@@ -125,7 +126,7 @@ void RenderPass::update(const Scene& scene, const Toggles& toggles) {
 
 void RenderPass::reload_shaders() {
     std::vector<std::filesystem::path> files;
-    auto fresh = build_program(features_, options_, &files);  // may throw: keep the old ones
+    auto fresh = build_program(features_, options_, *inputs_, &files);  // may throw: keep the old ones
     cache_.clear();
     cache_.emplace_back(features_, std::move(fresh));
     ++built_;

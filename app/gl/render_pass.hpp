@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/input_file.hpp"
 #include "core/scene.hpp"
 #include "core/secondary_ray_cells.hpp"
 #include "program.hpp"
@@ -48,7 +49,9 @@ inline constexpr int kRayKinds = 6;
 
 class RenderPass {
 public:
-    RenderPass(const Scene& scene, const PassOptions& options);
+    // Shaders are read as programs are first needed, into `inputs` (the
+    // command's, which must outlive the pass).
+    RenderPass(const Scene& scene, const PassOptions& options, Inputs& inputs);
     ~RenderPass();
     RenderPass(const RenderPass&) = delete;
     RenderPass& operator=(const RenderPass&) = delete;
@@ -101,6 +104,7 @@ private:
 
     Scene scene_;
     PassOptions options_;
+    Inputs* inputs_;
     ProgramFeatures features_;
     std::vector<std::pair<ProgramFeatures, std::unique_ptr<Program>>> cache_;
     Program* program_ = nullptr;
@@ -115,7 +119,7 @@ private:
 
 // Assembles and links the vertex and fragment shaders for `features`;
 // `files` receives every shader file read.
-std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options,
+std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options, Inputs& inputs,
                                        std::vector<std::filesystem::path>* files = nullptr);
 
 }  // namespace whitted::gl

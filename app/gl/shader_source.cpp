@@ -36,6 +36,8 @@ std::filesystem::path library_or_empty() {
 }
 
 struct Assembler {
+    explicit Assembler(Inputs& recorded) : inputs(recorded) {}
+    Inputs& inputs;  // every file read is recorded there
     ShaderSource out;
     std::vector<std::filesystem::path> open;  // include stack, for cycle detection
     static constexpr int kMaxIncludes = 1000;  // the tracer has about 20
@@ -89,7 +91,7 @@ struct Assembler {
             if (!std::filesystem::path(name).is_absolute() && !shared_canonical.empty() && in_library(shared_canonical) &&
                 std::filesystem::exists(shared, ec))
                 return shared;
-            if (local_allowed) return local;  // missing: read_input_file names it
+            if (local_allowed) return local;  // missing: Inputs::read names it
         }
         throw InputError(where + ": #include \"" + printable(name) +
                          "\" names a file outside your folder and the tracer's library; a checked shader may include only "
@@ -110,12 +112,12 @@ struct Assembler {
     void add(const std::filesystem::path& file, const std::string& from) {
         std::error_code ec;
         std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
-        if (ec) canonical = std::filesystem::absolute(file, ec);  // a link loop: read_input_file names it
+        if (ec) canonical = std::filesystem::absolute(file, ec);  // a link loop: Inputs::read names it
         for (const auto& f : open)
             if (f == canonical) throw InputError(from + ": #include cycle through " + display_path(file));
         std::string text;
         try {
-            text = read_input_file(file, "shader", kMaxTextBytes);
+            text = inputs.read(file, "shader", kMaxTextBytes);
         } catch (const InputError& e) {
             // Name the include that asked for it, when one did.
             throw InputError(from == display_path(file) ? std::string(e.what()) : from + ": " + e.what());
@@ -159,8 +161,9 @@ struct Assembler {
 // The prelude of the tracer `file` includes (lib/prelude.glsl beside that
 // whitted.frag.glsl), when it includes one and is not the tracer itself
 // (which includes its prelude first anyway).
-std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path& file, const std::filesystem::path& root) {
-    Assembler first;  // the program as written: which files it reads
+std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path& file, const std::filesystem::path& root,
+                                                    Inputs& inputs) {
+    Assembler first(inputs);  // the program as written: which files it reads
     first.root = root;
     first.out.names.push_back("<defines>");
     first.add(file, display_path(file));
@@ -171,14 +174,14 @@ std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path&
 
 }  // namespace
 
-ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
+ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude, Inputs& inputs,
                              const std::string& version_line, const std::vector<std::filesystem::path>& after,
                              const std::filesystem::path& include_root) {
     const std::filesystem::path root = include_root.empty() ? include_root : canonical_or_empty(include_root);
     if (!include_root.empty() && root.empty())
         throw InputError(display_path(include_root) + ": cannot resolve the include root (check the path)");
-    const std::optional<std::filesystem::path> tracer = tracer_prelude(file, root);
-    Assembler a;
+    const std::optional<std::filesystem::path> tracer = tracer_prelude(file, root, inputs);
+    Assembler a(inputs);
     a.root = root;
     a.out.names.push_back("<defines>");
     a.append(version_line, 0, 0);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/input_file.hpp"
+
 namespace whitted::gl {
 
 struct SourceLine {
@@ -22,8 +24,9 @@ struct ShaderSource {
     std::vector<std::filesystem::path> files; // every file read (for hot reload)
 };
 
-// Reads `file`, resolving includes relative to the including file (else
-// relative to shader_dir(), so a copied exercise finds the library), after
+// Reads `file` (recording it and every include in `inputs`), resolving
+// includes relative to the including file (else relative to shader_dir(),
+// so a copied exercise finds the library), after
 // `version_line` and `prelude` (the #defines, named "<defines>"). No #line
 // directives: drivers disagree on which errors honour their source-string
 // numbers (Mesa drops them for type errors), so the host keeps a table from
@@ -41,7 +44,7 @@ struct ShaderSource {
 // exercises.md, "Includes"). Anything else is an InputError that names the
 // line and never reads a byte of the file it names. A file missing from the
 // library itself is an EnvironmentError (a broken installation).
-ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude,
+ShaderSource assemble_shader(const std::filesystem::path& file, const std::string& prelude, Inputs& inputs,
                              const std::string& version_line = "#version 330 core",
                              const std::vector<std::filesystem::path>& after = {},
                              const std::filesystem::path& include_root = {});

@@ -83,8 +83,8 @@ std::optional<int> Roster::who(std::string_view token) const {
     return found;
 }
 
-Roster read_tokens(const std::filesystem::path& file) {
-    const std::string text = read_input_file(file, "tokens file", kMaxRosterBytes);
+Roster read_tokens(const std::filesystem::path& file, Inputs& inputs) {
+    const std::string text = inputs.read(file, "tokens file", kMaxRosterBytes);
     Roster r;
     std::istringstream in(text);
     std::string line;
@@ -111,8 +111,8 @@ Roster read_tokens(const std::filesystem::path& file) {
     return r;
 }
 
-std::vector<std::string> read_roster(const std::filesystem::path& file) {
-    const std::string text = read_input_file(file, "roster", kMaxRosterBytes);
+std::vector<std::string> read_roster(const std::filesystem::path& file, Inputs& inputs) {
+    const std::string text = inputs.read(file, "roster", kMaxRosterBytes);
     std::vector<std::string> ids;
     std::set<std::string> seen;
     std::istringstream in(text);

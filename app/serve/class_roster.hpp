@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_file.hpp"
+
 namespace whitted::serve {
 
 struct Student {
@@ -39,12 +41,12 @@ std::string new_token();
 bool equal_in_constant_time(std::string_view a, std::string_view b);
 
 // Reads the tokens file (InputError naming the line when malformed).
-Roster read_tokens(const std::filesystem::path& file);
+Roster read_tokens(const std::filesystem::path& file, Inputs& inputs);
 
 // Reads a roster: ids, one a line (a CSV's first column; a header line
 // "id" or "student" and blank or '#' lines are skipped). InputError names
 // the line of an invalid or repeated id.
-std::vector<std::string> read_roster(const std::filesystem::path& file);
+std::vector<std::string> read_roster(const std::filesystem::path& file, Inputs& inputs);
 
 // The tokens file for `roster` plus `existing`: existing tokens kept, new
 // ones made; the teacher's made when missing. Returns how many were new.

@@ -97,8 +97,8 @@ struct Job {
 class Server {
 public:
     explicit Server(const ServeOptions& o) : opt_(o) {
-        exercises_ = classroom::load_exercises(opt_.manifest.empty() ? classroom::default_manifest() : opt_.manifest);
-        course_ = build_web_course(exercises_);
+        exercises_ = classroom::load_exercises(opt_.manifest.empty() ? classroom::default_manifest() : opt_.manifest, inputs_);
+        course_ = build_web_course(exercises_, inputs_);
         for (const char* name : {"index.html", "app.js", "preview-worker.js", "app.css"}) {
             const fs::path p = opt_.web_dir / name;
             std::error_code ec;
@@ -117,9 +117,9 @@ public:
 private:
     // --- the class ------------------------------------------------------
     void open_class() {
-        roster_ = read_tokens(opt_.tokens);
-        class_tree_ = std::make_unique<OutputTree>(OutputTree::open(opt_.class_dir, "--class"));
-        grade_tree_ = std::make_unique<OutputTree>(OutputTree::open(opt_.grade_dir, "--class (its grade folder)"));
+        roster_ = read_tokens(opt_.tokens, inputs_);
+        class_tree_ = std::make_unique<OutputTree>(OutputTree::open(opt_.class_dir, "--class", inputs_));
+        grade_tree_ = std::make_unique<OutputTree>(OutputTree::open(opt_.grade_dir, "--class (its grade folder)", inputs_));
         students_tree_ = std::make_unique<OutputTree>(grade_tree_->folder("students"));
         // What a restart finds: each stored submission's last verdict, or
         // (stopped before its check ended) a check to make again.
@@ -223,7 +223,7 @@ private:
                 folder.remove_file("outcome.json");
                 return classroom::fresh_report_folder(folder, *job->exercise);
             }
-            return OutputTree::open(job->out, "the check's folder").duplicate_for_child();
+            return OutputTree::open(job->out, "the check's folder", inputs_).duplicate_for_child();
         };
         return c;
     }
@@ -440,6 +440,7 @@ private:
     }
 
     ServeOptions opt_;
+    Inputs inputs_;  // what the server read (the course, the tokens): no store or grade folder may replace one
     std::vector<classroom::Exercise> exercises_;
     WebCourse course_;
     std::map<std::string, std::string> pages_;
@@ -604,7 +605,7 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
             job->file = job->work / "in" / (exercise->id() + ".glsl");
             job->include_root = job->work / "in";
             job->out = job->work / "out";
-            OutputTree::open(job->work / "in", "the check's folder").write_file(exercise->id() + ".glsl", source, "submission");
+            OutputTree::open(job->work / "in", "the check's folder", inputs_).write_file(exercise->id() + ".glsl", source, "submission");
         }
     } catch (const Error& e) {
         log(std::string("cannot store a submission: ") + e.what());

@@ -36,9 +36,9 @@ std::string base64(const void* data, std::size_t n) {
 json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
 // One file with its #includes resolved, as the page takes it.
-json flattened(const fs::path& file, const std::string& shown_as) {
+json flattened(const fs::path& file, const std::string& shown_as, Inputs& inputs) {
     // No version line and no defines: the page puts its own in front.
-    const gl::ShaderSource s = gl::assemble_shader(file, "", "");
+    const gl::ShaderSource s = gl::assemble_shader(file, "", inputs, "");
     json lines = json::array();
     // Line 1 is the empty version line assemble_shader always writes.
     for (std::size_t k = 1; k < s.lines.size(); ++k) lines.push_back(json::array({s.lines[k].file - 1, s.lines[k].line}));
@@ -61,15 +61,15 @@ gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& 
     return gl::features_for(scene, {.specialize = false, .toggles = exercise.switches, .bvh = gl::BvhMode::Off, .bake_scene = false});
 }
 
-json web_library() {
+json web_library(Inputs& inputs) {
     const fs::path dir = shader_dir();
     json files = json::object();
-    files["whitted.frag.glsl"] = flattened(dir / "whitted.frag.glsl", "whitted.frag.glsl");
+    files["whitted.frag.glsl"] = flattened(dir / "whitted.frag.glsl", "whitted.frag.glsl", inputs);
     std::vector<fs::path> lib;
     for (const auto& e : fs::directory_iterator(dir / "lib"))
         if (e.path().extension() == ".glsl") lib.push_back(e.path());
     std::sort(lib.begin(), lib.end());
-    for (const auto& f : lib) files["lib/" + f.filename().string()] = flattened(f, "lib/" + f.filename().string());
+    for (const auto& f : lib) files["lib/" + f.filename().string()] = flattened(f, "lib/" + f.filename().string(), inputs);
     return files;
 }
 
@@ -115,23 +115,23 @@ json view_json(const std::string& name, const std::string& why, const Scene& sce
 
 }  // namespace
 
-WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises) {
+WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises, Inputs& inputs) {
     WebCourse course;
     course.index = json::array();
-    const json library = web_library();
+    const json library = web_library(inputs);
     const fs::path dir = shader_dir();
-    course.vertex_shader = std::string(kEsHeader) + "\n" + flattened(dir / "fullscreen.vert.glsl", "fullscreen.vert.glsl")["text"].get<std::string>();
+    course.vertex_shader = std::string(kEsHeader) + "\n" + flattened(dir / "fullscreen.vert.glsl", "fullscreen.vert.glsl", inputs)["text"].get<std::string>();
     for (const auto& e : exercises) {
         WebExercise w;
         json views = json::array();
         for (const auto& v : e.views) {
-            const Scene scene = classroom::load_view_scene(v);
+            const Scene scene = classroom::load_view_scene(v, inputs);
             std::string texels;
             views.push_back(view_json(v.name, v.why, scene, web_features(scene, e), texels));
             w.panoramas.push_back(std::move(texels));
         }
         w.page = {{"number", e.number}, {"name", e.name}, {"title", e.title}, {"id", e.id()}, {"file", e.id() + ".glsl"},
-                  {"stub", read_input_file(e.student, "exercise file", kMaxTextBytes)}, {"header", kEsHeader},
+                  {"stub", inputs.read(e.student, "exercise file", kMaxTextBytes)}, {"header", kEsHeader},
                   {"views", views}, {"library", library}};
         course.index.push_back({{"number", e.number}, {"name", e.name}, {"title", e.title}, {"id", e.id()}, {"views", e.views.size()}});
         course.exercises.emplace(e.number, std::move(w));
@@ -143,7 +143,7 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises) {
         const fs::path file = data_file(fs::path("scenes") / (std::string(name) + ".json"));
         std::error_code ec;
         if (!fs::is_regular_file(file, ec)) continue;
-        const Scene scene = load_scene(file);
+        const Scene scene = load_scene(file, inputs);
         WebExercise w;
         std::string texels;
         const gl::ProgramFeatures f = gl::features_for(scene, {.specialize = false, .bvh = gl::BvhMode::Off, .bake_scene = false});

@@ -42,13 +42,13 @@ struct WebCourse {
 
 // Loads every exercise's stub, views and scenes, and the library (throws
 // InputError / EnvironmentError as loading them does).
-WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises);
+WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises, Inputs& inputs);
 
 // The library for the page: whitted.frag.glsl and every lib/*.glsl with their
 // #includes resolved, each as { text, names, lines } (lines[k] = [file, line]
 // of text line k + 1, names[file] the file's name): the page resolves a
 // student's #include "whitted.frag.glsl" (or "lib/x.glsl") with them and
 // maps a compiler message back to the student's line.
-nlohmann::json web_library();
+nlohmann::json web_library(Inputs& inputs);
 
 }  // namespace whitted::serve

@@ -17,10 +17,10 @@ namespace whitted::stress {
 namespace {
 
 // The shader's image; pixels the driver cut short are counted in `truncated`.
-Image render_gl(const Scene& scene, bool naive, std::size_t& truncated) {
+Image render_gl(const Scene& scene, bool naive, std::size_t& truncated, Inputs& inputs) {
     gl::PassOptions options;
     options.naive = naive;
-    gl::RenderPass pass(scene, options);
+    gl::RenderPass pass(scene, options, inputs);
     gl::Frame frame = gl::render_offscreen(pass);
     truncated += frame.truncated_pixels;
     return std::move(frame.image);
@@ -30,11 +30,11 @@ std::size_t non_finite(const Image& img) {
     return static_cast<std::size_t>(std::count_if(img.rgb.begin(), img.rgb.end(), [](float v) { return !std::isfinite(v); }));
 }
 
-Outcome run_compare(const Case& c, const RunOptions& o) {
+Outcome run_compare(const Case& c, const RunOptions& o, Inputs& inputs) {
     Outcome out;
-    Scene scene = load_scene(c.scene);
-    Scene truth = load_scene(c.truth);
-    Image gl = render_gl(scene, o.naive, out.truncated);
+    Scene scene = load_scene(c.scene, inputs);
+    Scene truth = load_scene(c.truth, inputs);
+    Image gl = render_gl(scene, o.naive, out.truncated, inputs);
     Image ref = reference::render(truth).image;
     CompareResult r = compare_images(gl, ref);
     out.measured = r.outside_neighbourhood;
@@ -43,25 +43,25 @@ Outcome run_compare(const Case& c, const RunOptions& o) {
     out.nans = r.nan_a + r.inf_a;
     out.pass = out.measured <= c.bound && out.nans == 0 && out.truncated == 0;
     if (!o.image_dir.empty()) {
-        write_image(gl, o.image_dir / (c.name + "-gl.png"));
-        write_image(ref, o.image_dir / (c.name + "-ref.png"));
-        write_image(diff_heatmap(gl, ref), o.image_dir / (c.name + "-diff.png"));
+        write_image(gl, o.image_dir / (c.name + "-gl.png"), inputs);
+        write_image(ref, o.image_dir / (c.name + "-ref.png"), inputs);
+        write_image(diff_heatmap(gl, ref), o.image_dir / (c.name + "-diff.png"), inputs);
     }
     return out;
 }
 
 // Every level adds kr/kt-weighted, non-negative terms, so no pixel may get
 // darker as max_depth grows, and the change per level must die out.
-Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
+Outcome run_depth_sweep(const Case& c, const RunOptions& o, Inputs& inputs) {
     Outcome out;
-    Scene scene = load_scene(c.scene);
+    Scene scene = load_scene(c.scene, inputs);
     const int deepest = scene.trace.max_depth;
     Image prev;
     std::vector<char> bad(static_cast<std::size_t>(scene.width * scene.height), 0);
     double worst_drop = 0.0, last_change = 0.0;
     for (int d = 0; d <= deepest; ++d) {
         scene.trace.max_depth = d;
-        Image img = render_gl(scene, o.naive, out.truncated);
+        Image img = render_gl(scene, o.naive, out.truncated, inputs);
         out.nans += non_finite(img);
         if (d > 0) {
             last_change = 0.0;
@@ -88,8 +88,8 @@ Outcome run_depth_sweep(const Case& c, const RunOptions& o) {
 
 }  // namespace
 
-std::vector<Case> load_suite(const std::filesystem::path& manifest) {
-    JsonFile doc = JsonFile::read(manifest, "stress suite", kMaxTextBytes);
+std::vector<Case> load_suite(const std::filesystem::path& manifest, Inputs& inputs) {
+    JsonFile doc = JsonFile::read(manifest, "stress suite", kMaxTextBytes, inputs);
     doc.set_fix("see scenes/stress/suite.json for the shape");
     std::vector<Case> cases;
     const auto dir = manifest.parent_path();
@@ -108,8 +108,8 @@ std::vector<Case> load_suite(const std::filesystem::path& manifest) {
     return cases;
 }
 
-Outcome run_case(const Case& c, const RunOptions& options) {
-    Outcome out = c.kind == "depth-sweep" ? run_depth_sweep(c, options) : run_compare(c, options);
+Outcome run_case(const Case& c, const RunOptions& options, Inputs& inputs) {
+    Outcome out = c.kind == "depth-sweep" ? run_depth_sweep(c, options, inputs) : run_compare(c, options, inputs);
     out.name = c.name;
     out.bound = c.bound;
     return out;

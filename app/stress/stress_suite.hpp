@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_file.hpp"
 #include "gl/context.hpp"
 
 namespace whitted::stress {
@@ -35,13 +36,15 @@ struct Outcome {
 };
 
 // Reads the manifest; paths in it are relative to it. Throws InputError.
-std::vector<Case> load_suite(const std::filesystem::path& manifest);
+std::vector<Case> load_suite(const std::filesystem::path& manifest, Inputs& inputs);
 
 struct RunOptions {
     bool naive = false;                  // the textbook numerics instead of the robust ones
     std::filesystem::path image_dir;     // when set, writes <case>-gl.png, -ref.png, -diff.png there
 };
 
-Outcome run_case(const Case& c, const RunOptions& options);
+// Reads the case's scenes and the shaders into `inputs`, which the images
+// under options.image_dir may not replace.
+Outcome run_case(const Case& c, const RunOptions& options, Inputs& inputs);
 
 }  // namespace whitted::stress

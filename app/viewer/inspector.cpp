@@ -57,10 +57,10 @@ std::vector<OverlaySegment> project_tree(const reference::RayTree& tree, const S
     return out;
 }
 
-RayOverlay::RayOverlay() {
+RayOverlay::RayOverlay(Inputs& inputs) {
     const auto dir = shader_dir();
-    program_ = std::make_unique<gl::Program>(gl::assemble_shader(dir / "overlay.vert.glsl", ""),
-                                             gl::assemble_shader(dir / "overlay.frag.glsl", ""));
+    program_ = std::make_unique<gl::Program>(gl::assemble_shader(dir / "overlay.vert.glsl", "", inputs),
+                                             gl::assemble_shader(dir / "overlay.frag.glsl", "", inputs));
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &vbo_);
     glBindVertexArray(vao_);

@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/input_file.hpp"
 #include "core/scene.hpp"
 #include "gl/gl.hpp"
 #include "gl/program.hpp"
@@ -32,7 +33,7 @@ std::vector<OverlaySegment> project_tree(const reference::RayTree& tree, const S
 // Draws segments over the image rectangle.
 class RayOverlay {
 public:
-    RayOverlay();
+    explicit RayOverlay(Inputs& inputs);  // reads its shaders into the command's inputs
     ~RayOverlay();
     RayOverlay(const RayOverlay&) = delete;
     RayOverlay& operator=(const RayOverlay&) = delete;
@@ -51,6 +52,7 @@ private:
 // The inspected pixel: its tree, kept up to date with the scene, and drawn.
 class Inspector {
 public:
+    explicit Inspector(Inputs& inputs) : overlay_(inputs) {}
     // Traces pixel (x, y) of `scene` (throws std::invalid_argument outside the image).
     void inspect(const Scene& scene, int x, int y);
     // The scene changed: the same pixel again.

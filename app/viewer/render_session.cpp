@@ -16,8 +16,8 @@ float halton(int index, int base) {
     return r;
 }
 
-RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options)
-    : pass_(std::make_unique<gl::RenderPass>(scene, options)) {
+RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options, Inputs& inputs)
+    : pass_(std::make_unique<gl::RenderPass>(scene, options, inputs)), accum_(inputs) {
     // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
     threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
     // A strip a thread: four strips on two threads balanced no better here

@@ -21,7 +21,8 @@ namespace whitted::viewer {
 
 class RenderSession {
 public:
-    RenderSession(const Scene& scene, const gl::PassOptions& options);
+    // Shaders are read into `inputs` (the command's, which must outlive this).
+    RenderSession(const Scene& scene, const gl::PassOptions& options, Inputs& inputs);
 
     // A changed scene or switches: the program for them (may throw, keeping
     // the old state), then a new picture.

@@ -65,8 +65,8 @@ nlohmann::json vec_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 // script, reloads, input, the changes, tiles within the budget, the draw.
 class Viewer final : public ScriptTarget {
 public:
-    explicit Viewer(const ViewerOptions& options) : options_(options) {
-        file_scene_ = load_scene(options.scene);
+    Viewer(const ViewerOptions& options, Inputs& inputs) : options_(options), inputs_(inputs) {
+        file_scene_ = load_scene(options.scene, inputs_);
         apply_overrides(file_scene_, options.overrides);
         scene_ = file_scene_;
         if (!options.script.empty()) runner_.emplace(options.script);
@@ -79,8 +79,8 @@ public:
         // materials and lights in the block: a slider step re-uploads the
         // block and never compiles a program.
         po.live_materials = true;
-        session_ = std::make_unique<RenderSession>(scene_, po);
-        inspector_ = std::make_unique<Inspector>();
+        session_ = std::make_unique<RenderSession>(scene_, po, inputs_);
+        inspector_ = std::make_unique<Inspector>(inputs_);
         watch_files();
 
         // Our callbacks first: ImGui's, installed next, call them after their own.
@@ -199,7 +199,7 @@ public:
             gl::PassOptions po;
             po.fragment_shader = options_.shader;
             po.toggles = toggles_;
-            gl::RenderPass spec_pass(spec, po), course_pass(scene_, po);
+            gl::RenderPass spec_pass(spec, po, inputs_), course_pass(scene_, po, inputs_);
             const Image a = gl::render_offscreen(course_pass).image, b = gl::render_offscreen(spec_pass).image;
             const CompareResult r = compare_images(a, b);
             course_mean_ = r.mean_abs_8bit;
@@ -242,7 +242,7 @@ public:
             return false;
         }
         try {
-            write_image(session_->picture(), path);
+            write_image(session_->picture(), path, inputs_);
             screenshots_.push_back(path);
             std::cerr << "whitted: wrote " << printable(path) << " (" << session_->samples_per_pixel() << " samples per pixel)\n";
             return true;
@@ -350,7 +350,7 @@ private:
         ++reload_events_;
         if (scene_changed) {
             try {
-                Scene fresh = load_scene(options_.scene);
+                Scene fresh = load_scene(options_.scene, inputs_);
                 apply_overrides(fresh, options_.overrides);
                 file_scene_ = fresh;
                 scene_ = fresh;
@@ -471,7 +471,7 @@ private:
         if (rq.reset_camera) reset_camera();
         if (rq.write_camera) {
             try {
-                write_camera(options_.scene, scene_.camera);
+                write_camera(options_.scene, scene_.camera, inputs_);
             } catch (const Error& e) {
                 set_error("camera", e.what());
             }
@@ -514,7 +514,7 @@ private:
                 for (int c = 0; c < 3; ++c)
                     img.pixel(x, h - 1 - y)[c] = px[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(c)];
         try {
-            write_image(img, path);
+            write_image(img, path, inputs_);
             screenshots_.push_back(path);
         } catch (const Error& e) {
             set_error("screenshot", e.what());
@@ -565,6 +565,7 @@ private:
     }
 
     ViewerOptions options_;
+    Inputs& inputs_;  // the view command's
     Scene file_scene_, scene_;
     gl::Toggles toggles_;
     std::unique_ptr<Window> window_;
@@ -596,8 +597,8 @@ private:
 
 }  // namespace
 
-int run_viewer(const ViewerOptions& options) {
-    Viewer viewer(options);
+int run_viewer(const ViewerOptions& options, Inputs& inputs) {
+    Viewer viewer(options, inputs);
     return viewer.run();
 }
 

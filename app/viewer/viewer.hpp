@@ -32,6 +32,8 @@ struct ViewerOptions {
 };
 
 // Runs until the window closes or the script quits; returns the exit status.
-int run_viewer(const ViewerOptions& options);
+// Every file it reads (the scene again on each reload, the shaders) joins
+// `inputs`, which its screenshots may not replace.
+int run_viewer(const ViewerOptions& options, Inputs& inputs);
 
 }  // namespace whitted::viewer

@@ -175,8 +175,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     return out;
 }
 
-std::vector<ScriptCommand> load_script(const std::filesystem::path& file) {
-    return parse_script(read_input_file(file, "viewer script", kMaxTextBytes), file.string());
+std::vector<ScriptCommand> load_script(const std::filesystem::path& file, Inputs& inputs) {
+    return parse_script(inputs.read(file, "viewer script", kMaxTextBytes), file.string());
 }
 
 }  // namespace whitted::viewer

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/input_file.hpp"
+
 namespace whitted::viewer {
 
 struct ScriptCommand {
@@ -32,7 +34,7 @@ struct ScriptCommandSpec {
 const std::vector<ScriptCommandSpec>& script_commands();
 
 // Parses and checks every line; throws Error(Usage) naming file:line.
-std::vector<ScriptCommand> load_script(const std::filesystem::path& file);
+std::vector<ScriptCommand> load_script(const std::filesystem::path& file, Inputs& inputs);
 // The same on text (the tests).
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file);
 

@@ -15,6 +15,7 @@
 
 #include "core/camera.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/scene_loader.hpp"
 
 namespace {
@@ -71,8 +72,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    whitted::Inputs inputs;  // one run each: nothing carries over between inputs
     try {
-        check(whitted::parse_scene(text, g_dir / "scene.json"));
+        check(whitted::parse_scene(text, g_dir / "scene.json", inputs));
     } catch (const whitted::Error&) {
         // Rejected with a message: the expected outcome for bad input.
     }
