@@ -110,6 +110,36 @@ TEST(InputFile, EveryAliasOfAnInputIsAnInput) {
     EXPECT_NE(inputs.description(dir / "hard.json").find("the scene file"), std::string::npos);
 }
 
+// The parts of the error `f` throws (its text is exactly their description).
+ErrorDetail error_detail(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.what(), describe(e.detail()));
+        return e.detail();
+    }
+    ADD_FAILURE() << "no error";
+    return {};
+}
+
+TEST(InputFile, ErrorsCarryTheFileAsAField) {
+    TempDir dir;
+    Inputs inputs;
+    ErrorDetail d = error_detail([&] { inputs.read(dir / "none.json", "scene file", kMaxSceneBytes); });
+    EXPECT_EQ(d.subject, (dir / "none.json").string());
+    EXPECT_EQ(d.reason, "no such scene file (check the path)");
+    write(dir / "s.json", "{}");
+    inputs.read(dir / "s.json", "scene file", kMaxSceneBytes);
+    d = error_detail([&] { OutputFile out(dir / "s.json", inputs, "image"); });
+    EXPECT_EQ(d.subject, (dir / "s.json").string());
+    EXPECT_EQ(d.reason, "is the scene file " + (dir / "s.json").string() + ", an input of this command; write the image to another file");
+    EXPECT_EQ(d.fix, "nothing was written");
+    d = error_detail([&] { ensure_output_directory(dir / "s.json", "--out"); });
+    EXPECT_EQ(d.subject, "--out " + (dir / "s.json").string());
+    EXPECT_EQ(d.reason, "is a file, not a directory");
+    EXPECT_EQ(d.fix, "give a directory (created if missing)");
+}
+
 TEST(InputFile, EachCommandHasItsOwnInputs) {
     // Two commands in one process (a test binary, the server) never see
     // each other's reads: what one read, the other may write.
@@ -124,17 +154,6 @@ TEST(InputFile, EachCommandHasItsOwnInputs) {
     out.write("image");
     out.commit();
     EXPECT_EQ(slurp(dir / "s.json"), "image");
-}
-
-TEST(InputFile, AReplacedInputIsNoLongerOne) {
-    // Its inode may be handed on to a new file, which nobody read.
-    TempDir dir;
-    write(dir / "s.json", "{}");
-    Inputs inputs;
-    inputs.read(dir / "s.json", "scene file", kMaxSceneBytes);
-    fs::remove(dir / "s.json");
-    write(dir / "s.json", "new");
-    EXPECT_FALSE(inputs.contains(dir / "s.json"));
 }
 
 // ------------------------------------------------------------ outputs

@@ -28,6 +28,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/output_tree.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 #include "gl/shader_source.hpp"
 #include "gl/undefined_checks.hpp"
@@ -332,6 +333,22 @@ TEST(OutputTree, AWriterThatFailsLeavesNoTemporaryFile) {
 namespace {
 
 constexpr const char* kSecret = "SECRET-8c1f marker words";
+
+TEST(IncludeLines, AnIncludeErrorNamesItsFileAndLineAsFields) {
+    TempDir tmp;
+    write(tmp / "a.glsl", "void f();\n#include b.glsl\n");
+    whitted::Inputs inputs;
+    try {
+        (void)whitted::gl::assemble_shader(tmp / "a.glsl", "", inputs);
+        FAIL() << "a malformed #include was accepted";
+    } catch (const whitted::InputError& e) {
+        EXPECT_EQ(e.detail().subject, whitted::display_path(tmp / "a.glsl"));
+        EXPECT_EQ(e.detail().line, 2u);
+        EXPECT_EQ(e.detail().reason, "malformed #include");
+        EXPECT_EQ(e.detail().fix, "write #include \"file.glsl\"");
+        EXPECT_EQ(e.what(), whitted::display_path(tmp / "a.glsl") + ":2: malformed #include; write #include \"file.glsl\"");
+    }
+}
 
 // The refusal of `include` from a student's file under an include root, or
 // "" when it was allowed.

@@ -28,10 +28,11 @@ struct ErrorDetail {
 };
 
 // The one shape of every message: "SUBJECT:LINE:COL: KEY: reason; fix", each
-// part left out when empty (the compilers' shape, which editors can follow).
+// part left out when empty or 0 (the compilers' shape, which editors can follow).
 inline std::string describe(const ErrorDetail& d) {
     std::string s = d.subject;
-    if (d.line > 0) s += ":" + std::to_string(d.line) + ":" + std::to_string(d.column);
+    if (d.line > 0) s += ":" + std::to_string(d.line);
+    if (d.line > 0 && d.column > 0) s += ":" + std::to_string(d.column);
     for (const std::string* part : {&d.key, &d.reason})
         if (!part->empty()) s += (s.empty() ? "" : ": ") + *part;
     return d.fix.empty() ? s : s + "; " + d.fix;
@@ -64,6 +65,7 @@ public:
 
 class EnvironmentError : public Error {
 public:
+    explicit EnvironmentError(ErrorDetail detail) : Error(ExitCode::Environment, std::move(detail)) {}
     explicit EnvironmentError(const std::string& message) : Error(ExitCode::Environment, message) {}
 };
 

@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& target, const std::string& why) {
-    throw InputError(target.string() + ": " + why + "; nothing was written");
+    throw InputError({.subject = target.string(), .reason = why, .fix = "nothing was written"});
 }
 
 // Follows a chain of symbolic links (a dangling one included, whose target
@@ -34,7 +34,7 @@ fs::path resolve_links(const fs::path& target) {
         if (ec) return p;
         p = next.is_absolute() ? next : p.parent_path() / next;
     }
-    throw InputError(target.string() + ": too many levels of symbolic links; nothing was written");
+    throw InputError({.subject = target.string(), .reason = "too many levels of symbolic links", .fix = "nothing was written"});
 }
 
 mode_t process_umask() {
@@ -53,9 +53,11 @@ mode_t process_umask() {
 fs::path check_output_target(const fs::path& target, const Inputs& inputs, std::string_view what, OutputFile::Input input) {
     if (target.empty()) throw Error(ExitCode::Usage, "the " + std::string(what) + " path is empty (give a file name)");
     if (target.filename().native().size() > 255)
-        throw InputError(target.string().substr(0, 80) + "...: the file name is longer than 255 bytes; choose a shorter one; nothing was written");
+        throw InputError({.subject = target.string().substr(0, 80) + "...", .reason = "the file name is longer than 255 bytes",
+                          .fix = "choose a shorter one; nothing was written"});
     if (target.native().size() >= 4096)
-        throw InputError(target.string().substr(0, 80) + "...: the path is longer than 4095 bytes; choose a shorter one; nothing was written");
+        throw InputError({.subject = target.string().substr(0, 80) + "...", .reason = "the path is longer than 4095 bytes",
+                          .fix = "choose a shorter one; nothing was written"});
     const fs::path final_path = resolve_links(target);
     fs::path dir = final_path.parent_path();
     if (dir.empty()) dir = ".";
@@ -95,9 +97,10 @@ OutputFile::OutputFile(fs::path target, const Inputs& inputs, std::string_view w
     }
     if (fd_ < 0) {
         const int err = errno;
-        throw EnvironmentError(target_.string() + ": cannot create a file in " + dir.string() + ": " + std::strerror(err) +
-                               (err == EACCES || err == EROFS ? " (check the directory's permissions)" : "") +
-                               "; nothing was written");
+        throw EnvironmentError({.subject = target_.string(),
+                                .reason = "cannot create a file in " + dir.string() + ": " + std::strerror(err) +
+                                          (err == EACCES || err == EROFS ? " (check the directory's permissions)" : ""),
+                                .fix = "nothing was written"});
     }
     temp_ = name;
     // mkstemps makes the file private (0600); the result gets the mode the
@@ -125,8 +128,9 @@ int write_all(int fd, std::string_view bytes) {
 void OutputFile::write(std::string_view bytes) {
     if (const int err = write_all(fd_, bytes)) {
         discard();
-        throw EnvironmentError(target_.string() + ": cannot write the " + what_ + ": " + std::strerror(err) +
-                               " (check free space and permissions); nothing was written");
+        throw EnvironmentError({.subject = target_.string(),
+                                .reason = "cannot write the " + what_ + ": " + std::strerror(err) + " (check free space and permissions)",
+                                .fix = "nothing was written"});
     }
 }
 
@@ -138,8 +142,8 @@ void OutputFile::commit() {
         if (rc != 0) {
             const int err = errno;
             discard();
-            throw EnvironmentError(target_.string() + ": cannot write the " + what_ + ": " + std::strerror(err) +
-                                   "; nothing was written");
+            throw EnvironmentError({.subject = target_.string(), .reason = "cannot write the " + what_ + ": " + std::strerror(err),
+                                    .fix = "nothing was written"});
         }
     }
     try {
@@ -152,8 +156,8 @@ void OutputFile::commit() {
     fs::rename(temp_, final_, ec);
     if (ec) {
         discard();
-        throw EnvironmentError(target_.string() + ": cannot rename the temporary file into place: " + ec.message() +
-                               "; nothing was written");
+        throw EnvironmentError({.subject = target_.string(), .reason = "cannot rename the temporary file into place: " + ec.message(),
+                                .fix = "nothing was written"});
     }
     forget_on_signal(signal_slot_);
     signal_slot_ = -1;
@@ -176,19 +180,20 @@ void ensure_output_directory(const fs::path& dir, std::string_view flag) {
     struct stat st {};
     if (::stat(dir.c_str(), &st) == 0) {
         if (S_ISDIR(st.st_mode)) return;
-        throw InputError(std::string(flag) + " " + dir.string() + ": is a file, not a directory; give a directory (created if missing)");
+        throw InputError({.subject = std::string(flag) + " " + dir.string(), .reason = "is a file, not a directory",
+                          .fix = "give a directory (created if missing)"});
     }
     // A file on the way ("a/file/b") is named as such.
     for (fs::path p = dir.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
         if (::stat(p.c_str(), &st) == 0) {
             if (!S_ISDIR(st.st_mode))
-                throw InputError(std::string(flag) + " " + dir.string() + ": " + p.string() + " is a file, not a directory");
+                throw InputError({.subject = std::string(flag) + " " + dir.string(), .reason = p.string() + " is a file, not a directory"});
             break;
         }
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec)
-        throw EnvironmentError(std::string(flag) + " " + dir.string() + ": cannot create the directory: " + ec.message());
+        throw EnvironmentError({.subject = std::string(flag) + " " + dir.string(), .reason = "cannot create the directory: " + ec.message()});
 }
 
 void write_text_file(const fs::path& target, std::string_view bytes, std::string_view what, const Inputs& inputs) {

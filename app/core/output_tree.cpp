@@ -22,8 +22,10 @@ namespace fs = std::filesystem;
 std::string shown(const fs::path& p) { return printable(p.string()); }
 
 [[noreturn]] void environment(const fs::path& where, const std::string& doing, int err) {
-    throw EnvironmentError(shown(where) + ": cannot " + doing + ": " + std::strerror(err) +
-                           (err == EACCES || err == EROFS ? " (check the folder's permissions)" : "") + "; nothing was written there");
+    throw EnvironmentError({.subject = shown(where),
+                            .reason = "cannot " + doing + ": " + std::strerror(err) +
+                                      (err == EACCES || err == EROFS ? " (check the folder's permissions)" : ""),
+                            .fix = "nothing was written there"});
 }
 
 std::string random_suffix() {
@@ -45,7 +47,7 @@ void write_and_close(int fd, std::string_view bytes, const fs::path& target, std
 
 void require_component(const std::string& name, const fs::path& in) {
     if (!is_path_component(name))
-        throw InputError(shown(in) + ": \"" + printable(name) + "\" is not a file name (whitted's bug; please report it)");
+        throw InputError({.subject = shown(in), .reason = "\"" + printable(name) + "\" is not a file name (whitted's bug; please report it)"});
 }
 
 }  // namespace
@@ -104,7 +106,8 @@ OutputTree OutputTree::folder(const std::string& name) const {
             continue;
         }
         if (!S_ISDIR(st.st_mode))
-            throw InputError(shown(where) + ": a file is where this output folder belongs; move it away or give another --out");
+            throw InputError({.subject = shown(where), .reason = "a file is where this output folder belongs",
+                              .fix = "move it away or give another --out"});
         environment(where, "open the folder", err);
     }
     environment(where, "create the folder (it keeps turning into a link)", ELOOP);
@@ -116,10 +119,11 @@ void OutputTree::check_target(const std::string& name, std::string_view what) co
     struct stat st {};
     if (::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) return;
     if (S_ISDIR(st.st_mode))
-        throw InputError(shown(target) + ": a folder is where the " + std::string(what) +
-                         " belongs; move it away or write elsewhere; nothing was written");
+        throw InputError({.subject = shown(target), .reason = "a folder is where the " + std::string(what) + " belongs",
+                          .fix = "move it away or write elsewhere; nothing was written"});
     if (const std::string in = inputs_->replaced_at(fd_, name); !in.empty())
-        throw InputError(shown(target) + ": is " + in + ", an input of this command; write elsewhere; nothing was written");
+        throw InputError({.subject = shown(target), .reason = "is " + in + ", an input of this command",
+                          .fix = "write elsewhere; nothing was written"});
 }
 
 void OutputTree::write_with(const std::string& name, std::string_view what,

@@ -53,7 +53,14 @@ struct Assembler {
     // include root, a file outside the library may name only files under the
     // root or in the library: the one that names something else is refused
     // before a byte of it is read.
-    std::filesystem::path resolve(const std::filesystem::path& from, const std::string& name, const std::string& where) const {
+    // `at` is the #include line (its file and line), which every refusal names.
+    std::filesystem::path resolve(const std::filesystem::path& from, const std::string& name, const ErrorDetail& at) const {
+        const auto refusal = [&](std::string reason, std::string fix = {}) {
+            ErrorDetail d = at;
+            d.key = "#include \"" + printable(name) + "\"";
+            d.reason = std::move(reason), d.fix = std::move(fix);
+            return d;
+        };
         std::error_code ec;
         const std::filesystem::path local = from.parent_path() / name;
         const bool from_library = in_library(canonical_or_empty(from));
@@ -67,15 +74,15 @@ struct Assembler {
             const bool from_tracer = !library.empty() && (is_within(from_canonical, library / "lib") ||
                                                            from_canonical == library / kTracerFile);
             if (from_tracer)
-                throw EnvironmentError(where + ": #include \"" + printable(name) + "\": the tracer's library misses " +
-                                       display_path(local) + " (the installation is incomplete: reinstall whitted, or set "
-                                       "WHITTED_SHADER_DIR to a whole shaders/ folder)");
+                throw EnvironmentError(refusal("the tracer's library misses " + display_path(local) +
+                                               " (the installation is incomplete: reinstall whitted, or set WHITTED_SHADER_DIR "
+                                               "to a whole shaders/ folder)"));
             return local;
         }
         std::error_code cec;
         const std::filesystem::path local_canonical = std::filesystem::weakly_canonical(local, cec);
         if (cec && cec != std::errc::no_such_file_or_directory)
-            throw InputError(where + ": #include \"" + printable(name) + "\": " + cec.message() + " (check the path)");
+            throw InputError(refusal(cec.message() + " (check the path)"));
         const bool local_allowed = !local_canonical.empty() && is_within(local_canonical, root);
         // A file beside the student's that exists is the one meant: inside
         // the root it is read, outside it is refused (never silently swapped
@@ -93,39 +100,50 @@ struct Assembler {
                 return shared;
             if (local_allowed) return local;  // missing: Inputs::read names it
         }
-        throw InputError(where + ": #include \"" + printable(name) +
-                         "\" names a file outside your folder and the tracer's library; a checked shader may include only "
-                         "files in its own folder (or below it) and the library's (\"lib/scene.glsl\"); copy what you need "
-                         "into your folder");
+        ErrorDetail outside = at;
+        outside.reason = "#include \"" + printable(name) + "\" names a file outside your folder and the tracer's library";
+        outside.fix = "a checked shader may include only files in its own folder (or below it) and the library's "
+                      "(\"lib/scene.glsl\"); copy what you need into your folder";
+        throw InputError(outside);
     }
 
     void append(const std::string& line, int file, int number) {
         // An #include repeated at every level doubles the text each time.
         if (out.text.size() + line.size() >= kMaxTextBytes)
-            throw InputError(out.names[static_cast<std::size_t>(file)] + ":" + std::to_string(number) +
-                             ": the shader with its #includes passes " + size_in_words(kMaxTextBytes) +
-                             " (is a file included over and over?)");
+            throw InputError({.subject = out.names[static_cast<std::size_t>(file)], .line = static_cast<std::size_t>(number),
+                              .reason = "the shader with its #includes passes " + size_in_words(kMaxTextBytes) +
+                                        " (is a file included over and over?)"});
         out.text += line + "\n";
         out.lines.push_back({file, number});
     }
 
-    void add(const std::filesystem::path& file, const std::string& from) {
+    // `from` is where it was asked for: the #include line, or the file itself.
+    void add(const std::filesystem::path& file, const ErrorDetail& from) {
         std::error_code ec;
         std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
         if (ec) canonical = std::filesystem::absolute(file, ec);  // a link loop: Inputs::read names it
         for (const auto& f : open)
-            if (f == canonical) throw InputError(from + ": #include cycle through " + display_path(file));
+            if (f == canonical) {
+                ErrorDetail cycle = from;
+                cycle.reason = "#include cycle through " + display_path(file);
+                throw InputError(cycle);
+            }
         std::string text;
         try {
             text = inputs.read(file, "shader", kMaxTextBytes);
         } catch (const InputError& e) {
             // Name the include that asked for it, when one did.
-            throw InputError(from == display_path(file) ? std::string(e.what()) : from + ": " + e.what());
+            if (from.line == 0 && from.subject == display_path(file)) throw;
+            ErrorDetail asked = from;
+            asked.reason = e.what();
+            throw InputError(asked);
         }
         // The GLSL compiler would stop at a NUL and ignore the rest.
         if (const auto nul = text.find('\0'); nul != std::string::npos)
-            throw InputError(display_path(file) + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n')) +
-                             ": holds a NUL byte; a shader is text (is it the right file?)");
+            throw InputError({.subject = display_path(file),
+                              .line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n')),
+                              .reason = "holds a NUL byte",
+                              .fix = "a shader is text (is it the right file?)"});
         std::istringstream in(text);
         open.push_back(canonical);
         out.files.push_back(canonical);
@@ -141,14 +159,18 @@ struct Assembler {
             if (std::regex_match(line, m, include_re)) {
                 std::string arg = m[1].str();
                 std::smatch q;
-                std::string where = display_path(file) + ":" + std::to_string(number);
-                if (!std::regex_match(arg, q, quoted_re))
-                    throw InputError(where + ": malformed #include; write #include \"file.glsl\"");
+                const ErrorDetail where{.subject = display_path(file), .line = static_cast<std::size_t>(number)};
+                if (!std::regex_match(arg, q, quoted_re)) {
+                    ErrorDetail malformed = where;
+                    malformed.reason = "malformed #include", malformed.fix = "write #include \"file.glsl\"";
+                    throw InputError(malformed);
+                }
                 // The same file may be included many times (no cycle), but
                 // each level doubling them would never end.
                 if (++includes > kMaxIncludes)
-                    throw InputError(where + ": more than " + std::to_string(kMaxIncludes) +
-                                     " #includes in all (is a file included over and over?)");
+                    throw InputError({.subject = where.subject, .line = where.line,
+                                      .reason = "more than " + std::to_string(kMaxIncludes) +
+                                                " #includes in all (is a file included over and over?)"});
                 add(resolve(file, q[1].str(), where), where);
             } else {
                 append(line, index, number);
@@ -166,7 +188,7 @@ std::optional<std::filesystem::path> tracer_prelude(const std::filesystem::path&
     Assembler first(inputs);  // the program as written: which files it reads
     first.root = root;
     first.out.names.push_back("<defines>");
-    first.add(file, display_path(file));
+    first.add(file, {.subject = display_path(file)});
     for (std::size_t k = 1; k < first.out.files.size(); ++k)
         if (first.out.files[k].filename() == kTracerFile) return first.out.files[k].parent_path() / "lib" / "prelude.glsl";
     return std::nullopt;
@@ -179,7 +201,7 @@ ShaderSource assemble_shader(const std::filesystem::path& file, const std::strin
                              const std::filesystem::path& include_root) {
     const std::filesystem::path root = include_root.empty() ? include_root : canonical_or_empty(include_root);
     if (!include_root.empty() && root.empty())
-        throw InputError(display_path(include_root) + ": cannot resolve the include root (check the path)");
+        throw InputError({.subject = display_path(include_root), .reason = "cannot resolve the include root (check the path)"});
     const std::optional<std::filesystem::path> tracer = tracer_prelude(file, root, inputs);
     Assembler a(inputs);
     a.root = root;
@@ -190,10 +212,10 @@ ShaderSource assemble_shader(const std::filesystem::path& file, const std::strin
     for (int n = 1; std::getline(defines, line); ++n) a.append(line, 0, n);
     // An exercise's stage comes before the tracer it includes, and uses the
     // types and the stages the prelude declares (docs/extending-the-shader.md).
-    if (tracer) a.add(*tracer, display_path(file));
-    a.add(file, display_path(file));
+    if (tracer) a.add(*tracer, {.subject = display_path(file)});
+    a.add(file, {.subject = display_path(file)});
     a.out.name = display_path(file);
-    for (const auto& f : after) a.add(f, display_path(f));
+    for (const auto& f : after) a.add(f, {.subject = display_path(f)});
     return std::move(a.out);
 }
 
