@@ -3,9 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <iomanip>
-#include <memory>
 #include <sstream>
 
 #include "bench/pareto.hpp"

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <map>
 #include <set>
-#include <cstring>
 #include <sstream>
 
 #include "check_process.hpp"

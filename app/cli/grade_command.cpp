@@ -2,7 +2,6 @@
 // `whitted check N FILE --json` in a child process of its own, on all
 // cores, into a gradebook (docs/teaching.md, "Grading a class").
 #include <chrono>
-#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -27,7 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using classroom::GradedSubmission;
-
 
 }  // namespace
 

@@ -5,7 +5,6 @@
 // registrations as the help.
 #include <algorithm>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "commands.hpp"

@@ -2,7 +2,6 @@
 // library beside the executable, opened on first use.
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "image_plugin_abi.h"

@@ -3,7 +3,6 @@
 // reference and the viewer; it knows nothing of OpenGL.
 #pragma once
 
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <optional>

@@ -34,14 +34,10 @@ public:
     void resize(int w, int h);
     // Forgets which pixels were cut short (a new picture).
     void clear_cut_short();
-    // Draws `r` of one pass and adds it in: first (the picture's first pass,
-    // the aa grid at offset 0.5) replaces, a refinement adds. Waits for the
-    // GL (it reads the tile back). Returns the tile's pixels cut short.
-    std::size_t draw_tile(RenderPass& pass, const TileRect& r, bool first, int aa, float ox, float oy) {
-        return draw_tiles(pass, {r}, first, aa, ox, oy);
-    }
-    // The same for several rectangles at once: all are drawn before the one
-    // wait, so that the driver's threads can take them in parallel.
+    // Draws `rects` of one pass and adds them in: first (the picture's first
+    // pass, the aa grid at offset 0.5) replaces, a refinement adds. All are
+    // drawn before the one wait (it reads the tiles back), so that the
+    // driver's threads can take them in parallel. Returns the pixels cut short.
     std::size_t draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, bool first, int aa, float ox, float oy);
     // Draws one pixel of each program `pass` uses for aa x aa samples into
     // the sample buffer and waits: llvmpipe compiles a program for each

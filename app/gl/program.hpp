@@ -1,8 +1,6 @@
 // A linked GL program built from assembled shader sources.
 #pragma once
 
-#include <string>
-
 #include "gl.hpp"
 #include "shader_source.hpp"
 

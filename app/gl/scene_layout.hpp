@@ -5,10 +5,8 @@
 // GL test compares every member's offset with what the linker reports.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <span>
 
 namespace whitted::gl {
 

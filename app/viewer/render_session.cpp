@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <thread>
 
 namespace whitted::viewer {
@@ -30,19 +29,15 @@ RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options)
 void RenderSession::warm_up() {
     // llvmpipe compiles a program at its first draw: done here, in the
     // refresh that built it, and not in the first tiles of the pass.
-    using Clock = std::chrono::steady_clock;
-    const auto t0 = Clock::now();
     const Scene& s = pass_->scene();
     accum_.resize(s.width, s.height);
     if (s.trace.aa != 1) accum_.warm_up(*pass_, 1);
     accum_.warm_up(*pass_, s.trace.aa);
-    compile_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
     const int built = pass_->programs_built();
     pass_->update(scene, toggles);
-    compile_ms_ = 0.0;
     if (pass_->programs_built() != built) warm_up();
     restart();
 }

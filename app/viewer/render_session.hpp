@@ -42,8 +42,6 @@ public:
     // first draw that reaches the budget).
     double last_step_ms() const { return step_ms_; }
     double last_step_longest_draw_ms() const { return step_longest_ms_; }
-    // The ms spent building and warming up programs in the last update() or reload_shaders().
-    double last_compile_ms() const { return compile_ms_; }
 
     bool in_pass() const { return in_pass_; }
     // The picture's first pass is complete: it can be saved.
@@ -88,7 +86,7 @@ private:
     double ms_per_pixel_ = 0.0;  // running mean, for pixels the cost map has not seen
     long long last_unknown_pixels_ = 0;  // of the last step's pixels, those it had not seen
     long long last_deep_unknown_ = 0;    // of those, the ones where secondary rays may begin
-    double step_ms_ = 0.0, step_longest_ms_ = 0.0, compile_ms_ = 0.0;
+    double step_ms_ = 0.0, step_longest_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
     std::vector<double> pass_times_;
 };

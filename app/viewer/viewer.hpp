@@ -9,8 +9,6 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
-#include <string>
 #include <vector>
 
 #include "core/scene_loader.hpp"

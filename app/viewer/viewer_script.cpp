@@ -1,7 +1,6 @@
 #include "viewer_script.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
