@@ -10,7 +10,6 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/scene.hpp"
-#include "core/output_file.hpp"
 #include "core/output_tree.hpp"
 
 namespace whitted::bench {

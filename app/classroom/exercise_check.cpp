@@ -154,10 +154,6 @@ std::string nan_box(const Image& image) {
     return "NaN at x " + std::to_string(x0) + ".." + std::to_string(x1) + ", y " + std::to_string(y0) + ".." + std::to_string(y1);
 }
 
-}  // namespace
-
-namespace {
-
 std::string first_line_of(const std::string& text) {
     std::istringstream in(text);
     std::string line;
@@ -192,7 +188,6 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
 
 }  // namespace
 
-
 void make_valid_utf8(nlohmann::json& j) {
     if (j.is_string()) j = valid_utf8(j.get<std::string>());
     else if (j.is_structured())
@@ -217,7 +212,23 @@ struct CodeIndex {
     }
 };
 
-bool word_char(char c) { return identifier_char(c); }
+// Where the spaces before `end` begin.
+std::size_t space_back(const std::string& code, std::size_t end) {
+    while (end > 0 && std::isspace(static_cast<unsigned char>(code[end - 1]))) --end;
+    return end;
+}
+
+// Where the spaces from `at` on end.
+std::size_t space_on(const std::string& code, std::size_t at) {
+    while (at < code.size() && std::isspace(static_cast<unsigned char>(code[at]))) ++at;
+    return at;
+}
+
+// Whether `name` stands at `at` as a whole identifier.
+bool word_at(const std::string& code, std::size_t at, const std::string& name) {
+    return code.compare(at, name.size(), name) == 0 && (at == 0 || !identifier_char(code[at - 1])) &&
+           (at + name.size() >= code.size() || !identifier_char(code[at + name.size()]));
+}
 
 // The function whose body holds offset `at` ("main", "trace"), or "".
 std::string function_at(const std::string& code, const CodeIndex& index, std::size_t at) {
@@ -225,25 +236,16 @@ std::string function_at(const std::string& code, const CodeIndex& index, std::si
     while (b > 0 && index.open[b] > 0) --b;  // back to the body's `{`
     const std::size_t close = code.rfind(')', b);
     if (close == std::string::npos || code.find_first_not_of(" \t\r\n", close + 1) != b) return {};
-    std::size_t open = code.rfind('(', close);
+    const std::size_t open = code.rfind('(', close);
     if (open == std::string::npos) return {};
-    while (open > 0 && std::isspace(static_cast<unsigned char>(code[open - 1]))) --open;
-    std::size_t w = open;
-    while (w > 0 && word_char(code[w - 1])) --w;
-    return code.substr(w, open - w);
+    return word_before(code, open);
 }
 
 // Whether the `{` at `at` opens a block that runs only on a condition: an
 // if's, an else's or a switch's (a loop's body runs on its first turn, and a
 // plain block always).
 bool conditional_block(const std::string& code, std::size_t at) {
-    std::size_t b = at;
-    while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
-    const auto word_before = [&](std::size_t end) {
-        std::size_t w = end;
-        while (w > 0 && word_char(code[w - 1])) --w;
-        return code.substr(w, end - w);
-    };
+    const std::size_t b = space_back(code, at);
     if (b > 0 && code[b - 1] == ')') {
         int depth = 0;
         std::size_t k = b - 1;
@@ -252,11 +254,10 @@ bool conditional_block(const std::string& code, std::size_t at) {
             if (code[k] == '(' && --depth == 0) break;
         }
         if (depth != 0) return true;
-        while (k > 0 && std::isspace(static_cast<unsigned char>(code[k - 1]))) --k;
-        const std::string w = word_before(k);
+        const std::string w = word_before(code, k);
         return w != "for" && w != "while";
     }
-    const std::string w = word_before(b);
+    const std::string w = word_before(code, b);
     return w == "else" || w == "case" || w == "default";
 }
 
@@ -282,12 +283,8 @@ bool never_written(const std::string& code, std::size_t at, const std::string& n
     for (std::size_t i = at + name.size(); i < code.size() && i < at + 65536; ++i) {
         if (code[i] == '{') ++depth;
         if (code[i] == '}' && --depth < 0) return true;  // the end of the declaring block
-        if (code.compare(i, name.size(), name) != 0 || (i > 0 && word_char(code[i - 1])) ||
-            (i + name.size() < code.size() && word_char(code[i + name.size()])))
-            continue;
-        std::size_t j = i + name.size(), b = i;
-        while (j < code.size() && std::isspace(static_cast<unsigned char>(code[j]))) ++j;
-        while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+        if (!word_at(code, i, name)) continue;
+        const std::size_t j = space_on(code, i + name.size()), b = space_back(code, i);
         const char before = b > 0 ? code[b - 1] : '\0';
         if (before == '.') continue;  // a member of that name of another variable
         if (before == '(' || before == ',') return false;
@@ -325,13 +322,8 @@ void uninitialised_reads(const std::filesystem::path& file, const std::string& c
                 if (blocks.empty()) break;  // the end of the declaring block
                 blocks.pop_back();
             }
-            if (code.compare(i, name.size(), name) != 0 || (i > 0 && word_char(code[i - 1])) ||
-                (i + name.size() < code.size() && word_char(code[i + name.size()])))
-                continue;
-            std::size_t j = i + name.size();
-            while (j < code.size() && std::isspace(static_cast<unsigned char>(code[j]))) ++j;
-            std::size_t b = i;
-            while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+            if (!word_at(code, i, name)) continue;
+            const std::size_t j = space_on(code, i + name.size()), b = space_back(code, i);
             const char before = b > 0 ? code[b - 1] : '\0';
             if (before == '.') continue;  // another variable's member of that name (hit.t)
             const auto op = [&](const char* o) { return code.compare(j, std::strlen(o), o) == 0; };

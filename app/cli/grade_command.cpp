@@ -14,7 +14,6 @@
 #include "core/child_processes.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
-#include "core/output_file.hpp"
 #include "core/output_tree.hpp"
 #include "core/paths.hpp"
 #include "core/printable.hpp"

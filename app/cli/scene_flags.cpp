@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "core/error.hpp"
 #include "core/number_text.hpp"
 
 namespace whitted::cli {

@@ -10,7 +10,6 @@
 #include "core/paths.hpp"
 #include "gl/context.hpp"
 #include "gl/offscreen.hpp"
-#include "gl/shader_source.hpp"
 
 namespace whitted::cli {
 

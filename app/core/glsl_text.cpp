@@ -1,5 +1,6 @@
 #include "glsl_text.hpp"
 
+#include <cctype>
 #include <regex>
 
 namespace whitted {
@@ -30,6 +31,13 @@ std::string without_comments(const std::string& text) {
         }
     }
     return code;
+}
+
+std::string word_before(const std::string& code, std::size_t end) {
+    while (end > 0 && std::isspace(static_cast<unsigned char>(code[end - 1]))) --end;
+    std::size_t w = end;
+    while (w > 0 && identifier_char(code[w - 1])) --w;
+    return code.substr(w, end - w);
 }
 
 bool statement_word(const std::string& word) { return word == "return" || word == "else" || word == "do" || word == "case"; }

@@ -14,6 +14,10 @@ std::string without_comments(const std::string& text);
 // A character of an identifier or a number.
 inline bool identifier_char(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
 
+// The identifier that ends right before offset `end` of `code` (spaces
+// skipped), or "" when another character comes first.
+std::string word_before(const std::string& code, std::size_t end);
+
 // Whether `word` begins a statement (return, else, do, case) rather than
 // naming a type: `return a[i]` indexes, `vec3 a[4]` declares.
 bool statement_word(const std::string& word);

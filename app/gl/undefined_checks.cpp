@@ -11,18 +11,7 @@
 namespace whitted::gl {
 namespace {
 
-bool word_char(char c) { return identifier_char(c); }
-
-// The word that ends right before offset `end` of `line` (spaces skipped),
-// or "" when a non-word character comes first.
-std::string word_before(const std::string& line, std::size_t end) {
-    while (end > 0 && std::isspace(static_cast<unsigned char>(line[end - 1]))) --end;
-    std::size_t w = end;
-    while (w > 0 && word_char(line[w - 1])) --w;
-    return line.substr(w, end - w);
-}
-
-bool term_end(char c) { return word_char(c) || c == ')' || c == ']'; }
+bool term_end(char c) { return identifier_char(c) || c == ')' || c == ']'; }
 
 std::size_t skip_space_back(const std::string& c, std::size_t pos) {
     while (pos > 0 && std::isspace(static_cast<unsigned char>(c[pos - 1]))) --pos;
@@ -54,9 +43,9 @@ std::size_t postfix_start(const std::string& c, std::size_t end) {
             if (depth != 0) return std::string::npos;
             pos = k;
             if (ch == ']') continue;                           // what it indexes comes before
-            if (pos > 0 && word_char(c[pos - 1])) continue;   // a call: its name comes before
-        } else if (word_char(ch)) {
-            while (pos > 0 && (word_char(c[pos - 1]) || (c[pos - 1] == '.' && pos >= 2 && std::isdigit(static_cast<unsigned char>(c[pos - 2])))))
+            if (pos > 0 && identifier_char(c[pos - 1])) continue;   // a call: its name comes before
+        } else if (identifier_char(ch)) {
+            while (pos > 0 && (identifier_char(c[pos - 1]) || (c[pos - 1] == '.' && pos >= 2 && std::isdigit(static_cast<unsigned char>(c[pos - 2])))))
                 --pos;
         } else {
             return std::string::npos;
@@ -109,8 +98,8 @@ std::size_t right_operand_end(const std::string& c, std::size_t at) {
     };
     if (c[pos] == '(') {
         pos = group_end(pos);
-    } else if (word_char(c[pos])) {
-        while (pos < c.size() && (word_char(c[pos]) || (c[pos] == '.' && std::isdigit(static_cast<unsigned char>(c[pos - 1]))))) ++pos;
+    } else if (identifier_char(c[pos])) {
+        while (pos < c.size() && (identifier_char(c[pos]) || (c[pos] == '.' && std::isdigit(static_cast<unsigned char>(c[pos - 1]))))) ++pos;
         if (pos < c.size() && c[pos] == '(') pos = group_end(pos);
     } else {
         return std::string::npos;
@@ -118,9 +107,9 @@ std::size_t right_operand_end(const std::string& c, std::size_t at) {
     while (pos != std::string::npos && pos < c.size()) {
         if (c[pos] == '[') {
             pos = group_end(pos);
-        } else if (c[pos] == '.' && pos + 1 < c.size() && word_char(c[pos + 1])) {
+        } else if (c[pos] == '.' && pos + 1 < c.size() && identifier_char(c[pos + 1])) {
             ++pos;
-            while (pos < c.size() && word_char(c[pos])) ++pos;
+            while (pos < c.size() && identifier_char(c[pos])) ++pos;
         } else {
             break;
         }
@@ -194,9 +183,9 @@ std::string with_undefined_checks(const ShaderSource& source, const std::filesys
             // rewritten before the outer one looks for its `]`.
             std::vector<std::pair<std::size_t, std::string>> uses;
             for (std::size_t i = 0; i < c.size(); ++i) {
-                if (!word_char(c[i]) || (i > 0 && word_char(c[i - 1]))) continue;
+                if (!identifier_char(c[i]) || (i > 0 && identifier_char(c[i - 1]))) continue;
                 std::size_t e = i;
-                while (e < c.size() && word_char(c[e])) ++e;
+                while (e < c.size() && identifier_char(c[e])) ++e;
                 const std::string name = c.substr(i, e - i);
                 std::size_t b = e;
                 while (b < c.size() && std::isspace(static_cast<unsigned char>(c[b]))) ++b;

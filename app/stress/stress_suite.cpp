@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
 #include "core/image_compare.hpp"
