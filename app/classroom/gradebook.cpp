@@ -46,6 +46,21 @@ std::uint64_t fnv1a(const std::string& s) {
     return h;
 }
 
+// What a check that left no result wrote last on stderr (a sanitizer's
+// report, a driver's abort), cut to a length a gradebook row can hold.
+std::string last_words(const std::string& err) {
+    std::string text = err;
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    if (text.size() > 4000) text = "..." + text.substr(text.size() - 4000);
+    return text;
+}
+
+std::string limit_text(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
 }  // namespace
 
 const char* result_name(GradedSubmission::Result r) {
@@ -269,25 +284,6 @@ std::string gradebook_text(const Gradebook& book, const std::string& out_shown) 
     return s.str();
 }
 
-namespace {
-
-// What a check that left no result wrote last on stderr (a sanitizer's
-// report, a driver's abort), cut to a length a gradebook row can hold.
-std::string last_words(const std::string& err) {
-    std::string text = err;
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    if (text.size() > 4000) text = "..." + text.substr(text.size() - 4000);
-    return text;
-}
-
-std::string limit_text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
-}  // namespace
-
 // What one check's process said, as a gradebook row.
 GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, double limit) {
     GradedSubmission g;
@@ -295,23 +291,21 @@ GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, dou
     g.seconds = o.seconds;
     g.total = static_cast<int>(sub.exercise->probes.size() + sub.exercise->views.size());
     using R = GradedSubmission::Result;
+    // The row's verdict, what failed and the first hint: the row.
+    const auto verdict = [&g](R result, std::string failing, std::string hint) {
+        g.result = result;
+        g.failing = std::move(failing);
+        g.first_hint = std::move(hint);
+        return g;
+    };
     switch (o.end) {
-        case ChildOutcome::End::NotStarted:
-            g.result = R::Error;
-            g.failing = "not started";
-            g.first_hint = o.start_error;
-            return g;
+        case ChildOutcome::End::NotStarted: return verdict(R::Error, "not started", o.start_error);
         case ChildOutcome::End::TimedOut:
-            g.result = R::Fail;
-            g.failing = "time limit";
-            g.first_hint = "the check did not finish within " + limit_text(limit) +
-                           " s and was stopped (a loop that never ends, or a shader that takes too long to compile or run)";
-            return g;
+            return verdict(R::Fail, "time limit",
+                           "the check did not finish within " + limit_text(limit) +
+                               " s and was stopped (a loop that never ends, or a shader that takes too long to compile or run)");
         case ChildOutcome::End::Signalled:
-            g.result = R::Fail;
-            g.failing = "crash";
-            g.first_hint = "the check " + how_it_ended(o, limit) + (o.err.empty() ? "" : ": " + last_words(o.err));
-            return g;
+            return verdict(R::Fail, "crash", "the check " + how_it_ended(o, limit) + (o.err.empty() ? "" : ": " + last_words(o.err)));
         case ChildOutcome::End::Exited: break;
     }
     // The check's result: its verdict, or why it could not judge (status 1:
@@ -320,39 +314,22 @@ GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, dou
     const std::string said = result ? result->first_hint : o.err.empty() ? std::string() : last_words(o.err);
     if (result && !result->refused_with && (o.exit_status == 0 || o.exit_status == 1)) {
         g.check = result->report;
-        if (result->pass != (o.exit_status == 0)) {
-            g.result = R::Error;
-            g.failing = "check";
-            g.first_hint = "the check's report and its exit status disagree (whitted's bug; please report it)";
-            return g;
-        }
-        g.result = result->pass ? R::Pass : R::Fail;
-        g.failing = result->failing;
-        g.first_hint = result->first_hint;
+        if (result->pass != (o.exit_status == 0))
+            return verdict(R::Error, "check", "the check's report and its exit status disagree (whitted's bug; please report it)");
         g.notes = result->warnings;
         g.passed = result->parts_passed;
-        return g;
+        return verdict(result->pass ? R::Pass : R::Fail, result->failing, result->first_hint);
     }
     if (o.exit_status == 1) {
         // The check refused the file before any report: unreadable, too
         // large, an #include outside the student's folder... the student's to fix.
-        g.result = R::Fail;
-        g.failing = "input";
-        g.first_hint = said.empty() ? "the check failed without a message" : said;
         g.check = result ? result->report : nlohmann::json(nullptr);
-        return g;
+        return verdict(R::Fail, "input", said.empty() ? "the check failed without a message" : said);
     }
-    if (o.exit_status == 0) {
-        g.result = R::Error;
-        g.failing = "check";
-        g.first_hint = "the check left no result (whitted's bug; please report it)";
-        return g;
-    }
-    g.result = R::Error;
-    g.failing = o.exit_status == 3 ? "environment" : "check";
-    g.first_hint = said.empty() ? "the check " + how_it_ended(o, limit) : said;
-    if (o.exit_status == 2) g.first_hint = "the check refused its command line (whitted's bug; please report it): " + g.first_hint;
-    return g;
+    if (o.exit_status == 0) return verdict(R::Error, "check", "the check left no result (whitted's bug; please report it)");
+    std::string hint = said.empty() ? "the check " + how_it_ended(o, limit) : said;
+    if (o.exit_status == 2) hint = "the check refused its command line (whitted's bug; please report it): " + hint;
+    return verdict(R::Error, o.exit_status == 3 ? "environment" : "check", hint);
 }
 
 }  // namespace whitted::classroom
