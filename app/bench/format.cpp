@@ -5,13 +5,11 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/number_text.hpp"
+
 namespace whitted::bench {
 
-std::string format_number(double v) {
-    std::ostringstream s;
-    s << std::setprecision(6) << v;
-    return s.str();
-}
+std::string format_number(double v) { return significant(v, 6); }
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;

@@ -1,6 +1,6 @@
 #include "check_process.hpp"
 
-#include <sstream>
+#include "core/number_text.hpp"
 
 namespace whitted::classroom {
 
@@ -11,13 +11,6 @@ namespace {
 // The check's descriptor for its result (fd 3 is the report folder).
 constexpr int kResultFd = 4;
 
-std::string number_text(double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-}
-
 }  // namespace
 
 ChildCommand check_command(const CheckRequest& r) {
@@ -25,7 +18,7 @@ ChildCommand check_command(const CheckRequest& r) {
     c.program = "/proc/self/exe";
     c.argv = {"whitted", "check", std::to_string(r.exercise->number), fs::absolute(r.file).string(),
               "--out", r.out.string(), "--out-fd", "3", "--result-fd", std::to_string(kResultFd),
-              "--include-root", fs::absolute(r.include_root).string(), "--timeout", number_text(r.timeout), "--backend", r.backend};
+              "--include-root", fs::absolute(r.include_root).string(), "--timeout", significant(r.timeout, 17), "--backend", r.backend};
     if (!r.manifest.empty()) c.argv.insert(c.argv.end(), {"--exercises", fs::absolute(r.manifest).string()});
     c.limit_seconds = r.limit;
     c.result_fd = kResultFd;

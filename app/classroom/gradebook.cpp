@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "check_process.hpp"
+#include "core/number_text.hpp"
 #include "core/printable.hpp"
 
 namespace whitted::classroom {
@@ -53,12 +54,6 @@ std::string last_words(const std::string& err) {
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
     if (text.size() > 4000) text = "..." + text.substr(text.size() - 4000);
     return text;
-}
-
-std::string limit_text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
 }
 
 }  // namespace
@@ -302,7 +297,7 @@ GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, dou
         case ChildOutcome::End::NotStarted: return verdict(R::Error, "not started", o.start_error);
         case ChildOutcome::End::TimedOut:
             return verdict(R::Fail, "time limit",
-                           "the check did not finish within " + limit_text(limit) +
+                           "the check did not finish within " + significant(limit, 6) +
                                " s and was stopped (a loop that never ends, or a shader that takes too long to compile or run)");
         case ChildOutcome::End::Signalled:
             return verdict(R::Fail, "crash", "the check " + how_it_ended(o, limit) + (o.err.empty() ? "" : ": " + last_words(o.err)));

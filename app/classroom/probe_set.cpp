@@ -98,10 +98,6 @@ std::vector<JsonValue> list(const JsonValue& j, const std::string& key, std::siz
     return v->items();
 }
 
-}  // namespace
-
-namespace {
-
 // case-counts.json beside the probe files: per probe file, per function
 // entry, the number of recorded mistakes failing each case. Optional (a
 // missing or stale count leaves file order deciding); the test

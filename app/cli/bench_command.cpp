@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
+#include "core/number_text.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "core/scene_loader.hpp"
@@ -32,12 +33,6 @@ constexpr std::size_t kAnnouncedPoints = 100;
 
 const char* const kDefaultScenes[] = {"scenes/seed.json", "scenes/courtyard.json", "scenes/nested.json"};
 
-std::string weight_text(double w) {
-    std::ostringstream s;
-    s << std::setprecision(4) << w;
-    return s.str();
-}
-
 void print_table(const bench::SweepResult& r, std::ostream& out) {
     out << "renderer: " << r.renderer << "; frame time: median of " << r.frames << " after " << r.warmup
         << " warm-up (" << r.timing << "); error: against the CPU reference at depth " << bench::kConvergedDepth
@@ -53,7 +48,7 @@ void print_table(const bench::SweepResult& r, std::ostream& out) {
     for (const bench::Point& p : r.points) {
         out << std::left << std::setw(14) << p.scene << std::setw(10)
             << (std::to_string(p.width) + "x" + std::to_string(p.height)) << std::right << std::setw(5) << p.depth
-            << std::setw(4) << p.aa << std::setw(10) << weight_text(p.min_weight) << std::setw(13)
+            << std::setw(4) << p.aa << std::setw(10) << significant(p.min_weight, 4) << std::setw(13)
             << (std::string(p.specialize ? "spec" : "generic") + (p.bvh ? "+bvh" : ""));
         if (!p.ok()) {
             out << "  failed: " << p.failure << "\n";
@@ -73,7 +68,7 @@ void print_table(const bench::SweepResult& r, std::ostream& out) {
         std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->frame_ms < b->frame_ms; });
         out << "\nPareto front, " << key << " (fastest first):\n";
         for (const bench::Point* p : front)
-            out << "  depth " << p->depth << ", aa " << p->aa << ", min_weight " << weight_text(p->min_weight) << ", "
+            out << "  depth " << p->depth << ", aa " << p->aa << ", min_weight " << significant(p->min_weight, 4) << ", "
                 << (p->specialize ? "specialised" : "generic") << (p->bvh ? ", bvh" : "") << ": " << std::fixed << std::setprecision(2) << p->frame_ms
                 << " ms, " << std::setprecision(4) << p->mean_error_8bit << " levels" << std::defaultfloat << "\n";
     }

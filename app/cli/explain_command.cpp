@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <utility>
 
@@ -13,6 +12,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "core/number_text.hpp"
 #include "reference/ray_tree.hpp"
 
 namespace whitted::cli {
@@ -50,12 +50,7 @@ bool parse_double(const std::string& s, double& out) {
     return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
 }
 
-std::string num(double v) {
-    std::ostringstream os;
-    os.precision(4);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return significant(v, 4); }
 
 std::string vec(const dvec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
 

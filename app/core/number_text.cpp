@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 namespace whitted {
 
@@ -25,6 +26,13 @@ std::optional<double> parse_number_or_fraction(std::string_view text) {
     const double v = *num / *den;
     if (!std::isfinite(v)) return std::nullopt;
     return v;
+}
+
+std::string significant(double v, int digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    return s.str();
 }
 
 }  // namespace whitted

@@ -34,10 +34,6 @@ int clamp_pixel(double p, int size, int margin) {
     return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(size)));
 }
 
-}  // namespace
-
-namespace {
-
 PixelRect footprint(const CameraBasis& b, const glm::dvec3& eye, int width, int height, const glm::dvec3& center,
                     double radius) {
     const PixelRect whole{0, 0, width, height};
