@@ -53,20 +53,21 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
         const ScriptCommand& c = commands_[pc_++];
         auto num = [&](std::size_t i) { return script_number(c.args[i]); };
         auto whole = [&](std::size_t i) { return static_cast<int>(script_number(c.args[i])); };
+        // The next command after `k` more refreshes.
+        auto wait_refreshes = [&](int k) {
+            refresh_target_ = t.refreshes() + k;
+            wait_ = Wait::Refreshes;
+            return Status::Running;
+        };
         const std::string& n = c.name;
-        if (n == "frames" || n == "passes") {
-            t.request_passes(whole(0));
-            if (n == "frames") {
+        if (n == "frames" || n == "passes" || n == "wait") {
+            if (n != "wait") t.request_passes(whole(0));
+            if (n != "passes") {  // frames and wait: until the passes are done
                 wait_ = Wait::Passes;
                 return Status::Running;
             }
-        } else if (n == "wait") {
-            wait_ = Wait::Passes;
-            return Status::Running;
         } else if (n == "refreshes") {
-            refresh_target_ = t.refreshes() + whole(0);
-            wait_ = Wait::Refreshes;
-            return Status::Running;
+            return wait_refreshes(whole(0));
         } else if (n == "depth") {
             t.set_depth(whole(0));
         } else if (n == "aa") {
@@ -107,9 +108,7 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
                 t.pixel_to_window(x, y, wx, wy);
                 t.mouse_event(wx, wy, GLFW_PRESS, 0);
                 releases_.push_back([wx, wy](ScriptTarget& target) { target.mouse_event(wx, wy, GLFW_RELEASE, 0); });
-                refresh_target_ = t.refreshes() + 1;
-                wait_ = Wait::Refreshes;
-                return Status::Running;
+                return wait_refreshes(1);
             }
         } else if (n == "highlight") {
             t.set_highlight(c.args[0] == "on");
@@ -120,16 +119,12 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
             if (exit_code_ != 0) return Status::Failed;
         } else if (n == "window_shot") {
             t.window_shot(c.args[0]);
-            refresh_target_ = t.refreshes() + 1;
-            wait_ = Wait::Refreshes;
-            return Status::Running;
+            return wait_refreshes(1);
         } else if (n == "key") {
             const int key = key_code(c.args[0]);
             t.key_event(key, GLFW_PRESS);
             releases_.push_back([key](ScriptTarget& target) { target.key_event(key, GLFW_RELEASE); });
-            refresh_target_ = t.refreshes() + 1;
-            wait_ = Wait::Refreshes;
-            return Status::Running;
+            return wait_refreshes(1);
         } else if (n == "type") {
             for (unsigned char ch : c.args[0]) t.char_event(ch);
         } else if (n == "widget") {
@@ -143,9 +138,7 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
                 target.mouse_event(x, y, GLFW_RELEASE, ctrl ? GLFW_MOD_CONTROL : 0);
                 if (ctrl) target.key_event(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE);
             });
-            refresh_target_ = t.refreshes() + 1;
-            wait_ = Wait::Refreshes;
-            return Status::Running;
+            return wait_refreshes(1);
         } else if (n == "drag") {
             const int button = c.args[0] == "left" ? GLFW_MOUSE_BUTTON_LEFT
                                : c.args[0] == "right" ? GLFW_MOUSE_BUTTON_RIGHT
