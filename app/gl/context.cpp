@@ -40,17 +40,20 @@ const char* backend_name(Backend b) {
     }
 }
 
-void HeadlessContext::read_info() {
+void read_current_info(ContextInfo& info) {
     auto str = [](GLenum name) {
         const auto* s = glGetString(name);
         return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
     };
-    info_.renderer = str(GL_RENDERER);
-    info_.vendor = str(GL_VENDOR);
-    info_.version = str(GL_VERSION);
-    info_.glsl_version = str(GL_SHADING_LANGUAGE_VERSION);
-    glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
-    glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
+    info.renderer = str(GL_RENDERER);
+    info.vendor = str(GL_VENDOR);
+    info.version = str(GL_VERSION);
+    glGetIntegerv(GL_MAJOR_VERSION, &info.major);
+    glGetIntegerv(GL_MINOR_VERSION, &info.minor);
+}
+
+void HeadlessContext::read_info() {
+    read_current_info(info_);
     keep_drivers_loaded();
     if (info_.major * 10 + info_.minor < 33)
         throw EnvironmentError("the " + info_.backend + " context is OpenGL " + info_.version +

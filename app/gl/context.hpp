@@ -15,7 +15,7 @@ const char* backend_name(Backend b);
 struct ContextInfo {
     std::string backend;   // "egl" or "osmesa"
     std::string platform;  // e.g. "device (NVIDIA)", "surfaceless", "osmesa"
-    std::string renderer, vendor, version, glsl_version;
+    std::string renderer, vendor, version;
     int major = 0, minor = 0;
 };
 
@@ -28,6 +28,9 @@ protected:
     ContextInfo info_;
     void read_info();  // fills renderer, vendor and versions once current
 };
+
+// The current context's renderer, vendor and versions, into `info`.
+void read_current_info(ContextInfo& info);
 
 // In sanitizer builds, pins every loaded module (the GL driver among them)
 // for the life of the process, so the leak check at exit can attribute the

@@ -42,6 +42,11 @@ std::size_t take_whole_tile(std::vector<float>& rgba, Image& image, UndefinedFla
     return cut;
 }
 
+// Whether the renderer's GL_TIME_ELAPSED measures real work.
+bool timer_query_is_reliable(const std::string& renderer) {
+    return renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos;
+}
+
 }  // namespace
 
 Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const TileCallback& on_tile) {
@@ -140,10 +145,6 @@ void require_complete(const Frame& frame, const std::string& renderer) {
                                              static_cast<std::size_t>(frame.image.width) * static_cast<std::size_t>(frame.image.height),
                                              renderer) +
                            ". No image was written");
-}
-
-bool timer_query_is_reliable(const std::string& renderer) {
-    return renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos;
 }
 
 }  // namespace whitted::gl

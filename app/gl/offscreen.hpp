@@ -56,9 +56,6 @@ void require_complete(const Frame& frame, const std::string& renderer);
 // shows it too.
 std::string cut_short_message(std::size_t truncated, std::size_t total, const std::string& renderer);
 
-// Whether the renderer's GL_TIME_ELAPSED measures real work.
-bool timer_query_is_reliable(const std::string& renderer);
-
 using Deadline = std::optional<std::chrono::steady_clock::time_point>;
 
 // Renders the pass's whole image. At most one tile_size^2 RGBA32F tile

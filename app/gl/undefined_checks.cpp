@@ -141,8 +141,9 @@ void rewrite_modulo(std::string& line, std::string& code) {
     }
 }
 
-}  // namespace
-
+// Whether line k of `source` comes from a file outside the tracer's library
+// (lib/, whitted.frag.glsl and the probes' exercises/probes/ under
+// `library`): the student's own.
 bool students_line(const ShaderSource& source, std::size_t k, const std::filesystem::path& library) {
     if (k >= source.lines.size()) return false;
     const int file = source.lines[k].file;
@@ -154,6 +155,8 @@ bool students_line(const ShaderSource& source, std::size_t k, const std::filesys
     const bool probes = first == "exercises" && std::next(rel.begin()) != rel.end() && *std::next(rel.begin()) == "probes";
     return !(first == "lib" || rel == "whitted.frag.glsl" || probes);
 }
+
+}  // namespace
 
 std::string with_undefined_checks(const ShaderSource& source, const std::filesystem::path& library, UndefinedRewrites rewrites) {
     const std::string blank = without_comments(source.text);

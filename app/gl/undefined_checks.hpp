@@ -27,11 +27,6 @@ namespace whitted::gl {
 inline constexpr int kUndefinedIndexBit = 4;
 inline constexpr int kUndefinedModuloBit = 8;
 
-// Whether line k of `source` comes from a file outside the tracer's library
-// (lib/, whitted.frag.glsl and the probes' exercises/probes/ under
-// `library`): the student's own.
-bool students_line(const ShaderSource& source, std::size_t k, const std::filesystem::path& library);
-
 struct UndefinedRewrites {
     bool indices = true;  // name[i] -> name[whitted_index(i, name.length())]
     bool modulo = true;   // a % b -> whitted_mod(a, b)

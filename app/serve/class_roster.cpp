@@ -36,8 +36,7 @@ bool valid_token(std::string_view t) {
     return true;
 }
 
-}  // namespace
-
+// Whether `id` may be a student's id (and so a folder under DIR).
 bool valid_student_id(std::string_view id) {
     if (id.empty() || id.size() > 64 || id[0] == '.' || id[0] == '-') return false;
     for (char c : id)
@@ -45,6 +44,17 @@ bool valid_student_id(std::string_view id) {
             return false;
     return true;
 }
+
+// Byte strings equal, in time that depends only on their lengths.
+bool equal_in_constant_time(std::string_view a, std::string_view b) {
+    // The length of a token is no secret (it is always 32); its bytes are.
+    if (a.size() != b.size()) return false;
+    volatile unsigned char diff = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) diff = static_cast<unsigned char>(diff | (a[i] ^ b[i]));
+    return diff == 0;
+}
+
+}  // namespace
 
 std::string new_token() {
     unsigned char bytes[kTokenHex / 2];
@@ -62,14 +72,6 @@ std::string new_token() {
         t += hex[b & 15];
     }
     return t;
-}
-
-bool equal_in_constant_time(std::string_view a, std::string_view b) {
-    // The length of a token is no secret (it is always 32); its bytes are.
-    if (a.size() != b.size()) return false;
-    volatile unsigned char diff = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) diff = static_cast<unsigned char>(diff | (a[i] ^ b[i]));
-    return diff == 0;
 }
 
 std::optional<int> Roster::who(std::string_view token) const {

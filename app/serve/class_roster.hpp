@@ -29,14 +29,8 @@ struct Roster {
     std::optional<int> who(std::string_view token) const;
 };
 
-// Whether `id` may be a student's id (and so a folder under DIR).
-bool valid_student_id(std::string_view id);
-
 // 32 hex digits from getrandom(2). Throws EnvironmentError.
 std::string new_token();
-
-// Byte strings equal, in time that depends only on their lengths.
-bool equal_in_constant_time(std::string_view a, std::string_view b);
 
 // Reads the tokens file (InputError naming the line when malformed).
 Roster read_tokens(const std::filesystem::path& file);

@@ -34,17 +34,9 @@ Window::Window(const std::string& title) {
         throw EnvironmentError("cannot load the OpenGL functions through GLFW");
     }
     gl::keep_drivers_loaded();
-    auto str = [](GLenum name) {
-        const auto* s = glGetString(name);
-        return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
-    };
     info_.backend = "glfw";
     info_.platform = "glx";  // GLFW 3.3 on Linux: X11 windows, GLX contexts
-    info_.renderer = str(GL_RENDERER);
-    info_.vendor = str(GL_VENDOR);
-    info_.version = str(GL_VERSION);
-    glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
-    glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
+    gl::read_current_info(info_);
 }
 
 WorkArea Window::work_area() const {
