@@ -8,7 +8,6 @@
 
 #include "bench/pareto.hpp"
 #include "core/error.hpp"
-#include "core/json_file.hpp"
 #include "core/scene.hpp"
 #include "core/output_tree.hpp"
 

@@ -10,7 +10,6 @@
 #include "core/child_processes.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
-#include "gl/offscreen.hpp"
 #include "gl/render_pass.hpp"
 
 namespace whitted::classroom {

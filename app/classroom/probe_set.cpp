@@ -8,7 +8,6 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
-#include "core/json_file.hpp"
 #include "core/paths.hpp"
 #include "core/scene_loader.hpp"
 

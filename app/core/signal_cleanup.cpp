@@ -1,6 +1,5 @@
 #include "signal_cleanup.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <array>

@@ -1,7 +1,6 @@
 #include "accumulator.hpp"
 
 #include <algorithm>
-#include <vector>
 
 #include "core/data_files.hpp"
 #include "core/error.hpp"

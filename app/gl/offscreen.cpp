@@ -1,7 +1,6 @@
 #include "offscreen.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <vector>
 
 #include "core/error.hpp"

@@ -2,7 +2,6 @@
 
 #include <optional>
 #include <stdexcept>
-#include <string>
 
 #include <glm/geometric.hpp>
 

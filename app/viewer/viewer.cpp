@@ -20,7 +20,6 @@
 #include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/printable.hpp"
-#include "core/scene_loader.hpp"
 #include "core/scene_writer.hpp"
 #include "error_log.hpp"
 #include "file_watch.hpp"
