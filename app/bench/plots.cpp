@@ -42,18 +42,16 @@ struct Axis {
 constexpr double kLinear = 0.01;
 double symlog(double e) { return e <= kLinear ? e / kLinear : 1.0 + std::log10(e / kLinear); }
 
-void log_ticks(std::ostringstream& svg, const Axis& x, bool vertical_grid, double y0, double y1, const char* unit) {
+// The 1, 2, 5 ticks of each decade on the log axis `x`, each with its grid line from y0 to y1.
+void log_ticks(std::ostringstream& svg, const Axis& x, double y0, double y1) {
     for (int e = static_cast<int>(std::floor(x.lo)); e <= static_cast<int>(std::ceil(x.hi)); ++e)
         for (int m : {1, 2, 5}) {
             const double v = std::log10(m) + e;
             if (v < x.lo - 1e-9 || v > x.hi + 1e-9) continue;
             const double px = x.map(v);
-            if (vertical_grid)
-                svg << "<line x1='" << fmt(px) << "' y1='" << fmt(y0) << "' x2='" << fmt(px) << "' y2='" << fmt(y1)
-                    << "' stroke='#ddd'/>\n";
-            const double value = m * std::pow(10.0, e);
-            svg << "<text x='" << fmt(px) << "' y='" << fmt(y0 + 16) << "' text-anchor='middle'>" << format_number(value)
-                << unit << "</text>\n";
+            svg << "<line x1='" << fmt(px) << "' y1='" << fmt(y0) << "' x2='" << fmt(px) << "' y2='" << fmt(y1)
+                << "' stroke='#ddd'/>\n<text x='" << fmt(px) << "' y='" << fmt(y0 + 16) << "' text-anchor='middle'>"
+                << format_number(m * std::pow(10.0, e)) << "</text>\n";
         }
 }
 
@@ -89,7 +87,7 @@ std::string pareto_svg(const SweepResult& r, const std::string& title) {
     // Axes, grid and ticks.
     svg << "<rect x='" << L << "' y='" << T << "' width='" << (W - R - L) << "' height='" << (H - B - T)
         << "' fill='none' stroke='#888'/>\n";
-    log_ticks(svg, x, true, H - B, T, "");
+    log_ticks(svg, x, H - B, T);
     for (int k = 0; k <= static_cast<int>(y.hi); ++k) {
         const double py = y.map(k);
         const double value = k == 0 ? 0.0 : kLinear * std::pow(10.0, k - 1);

@@ -107,14 +107,6 @@ int finish(int status) {
     return status;
 }
 
-int run(int argc, char** argv);
-
-}  // namespace
-
-int main(int argc, char** argv) { return finish(run(argc, argv)); }
-
-namespace {
-
 int run(int argc, char** argv) {
     install_signal_cleanup();
     // Results on stdout line by line, also into a pipe (a stress table read
@@ -205,3 +197,5 @@ int run(int argc, char** argv) {
 }
 
 }  // namespace
+
+int main(int argc, char** argv) { return finish(run(argc, argv)); }
