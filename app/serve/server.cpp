@@ -88,7 +88,6 @@ struct Job {
     json report;  // the check's JSON report, scrubbed
     std::string verdict, failing, first_hint;
     std::map<std::string, std::string> images;  // "K/kind" -> PNG bytes (open mode)
-    std::uint64_t sequence = 0;
 };
 
 class Server {
@@ -183,7 +182,6 @@ private:
 
     // With mutex_ held.
     void enqueue(const std::shared_ptr<Job>& job) {
-        job->sequence = ++sequence_;
         waiting_.push_back(job);
         jobs_[job->id] = job;
         pending_[job->owner] = job->id;
@@ -286,7 +284,6 @@ private:
                 done_.pop_front();
             }
             ++checks_done_;
-            book_dirty_ = true;
         }
         if (!opt_.quiet)
             log("check " + job->exercise->id() + " by " + (job->student >= 0 ? job->owner : std::string("a visitor")) + ": " +
@@ -455,9 +452,9 @@ private:
     std::map<std::string, std::string> pending_;  // owner -> the job not yet done
     std::map<std::string, std::deque<Clock::time_point>> starts_;
     std::map<std::pair<int, int>, ChildOutcome> latest_;  // (student, exercise) -> the last check
-    std::uint64_t sequence_ = 0, checks_done_ = 0;
+    std::uint64_t checks_done_ = 0;
     std::size_t reserved_ = 0;  // places in the queue taken by requests still storing their file
-    bool stopping_ = false, book_dirty_ = false;
+    bool stopping_ = false;
     std::mutex storage_;  // writes under DIR and DIR-grade
 };
 
