@@ -86,7 +86,7 @@ struct Job {
     Clock::time_point submitted;
     double queued_seconds = 0.0, check_seconds = 0.0;
     json report;  // the check's JSON report, scrubbed
-    std::string verdict, failing, first_hint;
+    std::string verdict, first_hint;
     std::map<std::string, std::string> images;  // "K/kind" -> PNG bytes (open mode)
 };
 
@@ -273,7 +273,6 @@ private:
             job->check_seconds = o.seconds;
             job->report = std::move(report);
             job->verdict = classroom::result_name(g.result);
-            job->failing = g.failing;
             job->first_hint = g.first_hint;
             job->images = std::move(images);
             if (pending_.count(job->owner) && pending_[job->owner] == job->id) pending_.erase(job->owner);
