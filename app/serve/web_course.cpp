@@ -55,18 +55,12 @@ json flattened(const fs::path& file, const std::string& shown_as) {
     return {{"text", first == std::string::npos ? std::string() : s.text.substr(first + 1)}, {"names", names}, {"lines", lines}};
 }
 
-// The generic program's features for a view, as the page builds it: every
-// feature compiled in, counts from the block, no sphere hierarchy (WebGL2
-// has no buffer textures), nothing baked. Its defines are the page's.
+}  // namespace
+
 gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& exercise) {
     return gl::features_for(scene, {.specialize = false, .toggles = exercise.switches, .bvh = gl::BvhMode::Off, .bake_scene = false});
 }
 
-// The library for the page: whitted.frag.glsl and every lib/*.glsl with their
-// #includes resolved, each as { text, names, lines } (lines[k] = [file, line]
-// of text line k + 1, names[file] the file's name): the page resolves a
-// student's #include "whitted.frag.glsl" (or "lib/x.glsl") with them and
-// maps a compiler message back to the student's line.
 json web_library() {
     const fs::path dir = shader_dir();
     json files = json::object();
@@ -78,6 +72,8 @@ json web_library() {
     for (const auto& f : lib) files["lib/" + f.filename().string()] = flattened(f, "lib/" + f.filename().string());
     return files;
 }
+
+namespace {
 
 // One view of a page: its size and trace settings, the generic program's
 // defines, the block's bytes, and what moves with the camera (for the orbit).

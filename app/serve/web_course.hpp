@@ -20,6 +20,11 @@ namespace whitted::serve {
 inline constexpr const char* kEsHeader =
     "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;";
 
+// The generic program's features for a view, as the page builds it: every
+// feature compiled in, counts from the block, no sphere hierarchy (WebGL2
+// has no buffer textures), nothing baked. Its defines are the page's.
+gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& exercise);
+
 struct WebExercise {
     nlohmann::json page;  // GET /api/exercises/N: everything but the panoramas' texels
     // Per view (by index), the panorama's texels as little-endian float32
@@ -38,5 +43,12 @@ struct WebCourse {
 // Loads every exercise's stub, views and scenes, and the library (throws
 // InputError / EnvironmentError as loading them does).
 WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises);
+
+// The library for the page: whitted.frag.glsl and every lib/*.glsl with their
+// #includes resolved, each as { text, names, lines } (lines[k] = [file, line]
+// of text line k + 1, names[file] the file's name): the page resolves a
+// student's #include "whitted.frag.glsl" (or "lib/x.glsl") with them and
+// maps a compiler message back to the student's line.
+nlohmann::json web_library();
 
 }  // namespace whitted::serve
