@@ -3,16 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <iomanip>
-#include <memory>
 #include <sstream>
 
 #include "bench/pareto.hpp"
 #include "core/error.hpp"
-#include "core/json_file.hpp"
 #include "core/scene.hpp"
-#include "core/output_file.hpp"
 #include "core/output_tree.hpp"
 
 namespace whitted::bench {

@@ -8,7 +8,6 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
-#include "core/json_file.hpp"
 #include "core/paths.hpp"
 #include "core/scene_loader.hpp"
 
@@ -97,10 +96,6 @@ std::vector<JsonValue> list(const JsonValue& j, const std::string& key, std::siz
         j.file().fail(json_key_path(j.path(), key), "must be " + shape);
     return v->items();
 }
-
-}  // namespace
-
-namespace {
 
 // case-counts.json beside the probe files: per probe file, per function
 // entry, the number of recorded mistakes failing each case. Optional (a

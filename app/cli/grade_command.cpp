@@ -2,7 +2,6 @@
 // `whitted check N FILE --json` in a child process of its own, on all
 // cores, into a gradebook (docs/teaching.md, "Grading a class").
 #include <chrono>
-#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -15,7 +14,6 @@
 #include "core/child_processes.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
-#include "core/output_file.hpp"
 #include "core/output_tree.hpp"
 #include "core/paths.hpp"
 #include "core/printable.hpp"
@@ -27,7 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using classroom::GradedSubmission;
-
 
 }  // namespace
 

@@ -1,7 +1,6 @@
 #include "offscreen.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <vector>
 
 #include "core/error.hpp"
@@ -40,6 +39,11 @@ std::size_t take_whole_tile(std::vector<float>& rgba, Image& image, UndefinedFla
     rgba.resize(n * 3);
     image.rgb = std::move(rgba);
     return cut;
+}
+
+// Whether the renderer's GL_TIME_ELAPSED measures real work.
+bool timer_query_is_reliable(const std::string& renderer) {
+    return renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos;
 }
 
 }  // namespace
@@ -140,10 +144,6 @@ void require_complete(const Frame& frame, const std::string& renderer) {
                                              static_cast<std::size_t>(frame.image.width) * static_cast<std::size_t>(frame.image.height),
                                              renderer) +
                            ". No image was written");
-}
-
-bool timer_query_is_reliable(const std::string& renderer) {
-    return renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos;
 }
 
 }  // namespace whitted::gl

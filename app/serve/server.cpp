@@ -7,7 +7,6 @@
 #include <fcntl.h>
 #include <netdb.h>
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
@@ -20,8 +19,6 @@
 #include <map>
 #include <mutex>
 #include <optional>
-#include <set>
-#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -89,9 +86,8 @@ struct Job {
     Clock::time_point submitted;
     double queued_seconds = 0.0, check_seconds = 0.0;
     json report;  // the check's JSON report, scrubbed
-    std::string verdict, failing, first_hint;
+    std::string verdict, first_hint;
     std::map<std::string, std::string> images;  // "K/kind" -> PNG bytes (open mode)
-    std::uint64_t sequence = 0;
 };
 
 class Server {
@@ -186,7 +182,6 @@ private:
 
     // With mutex_ held.
     void enqueue(const std::shared_ptr<Job>& job) {
-        job->sequence = ++sequence_;
         waiting_.push_back(job);
         jobs_[job->id] = job;
         pending_[job->owner] = job->id;
@@ -278,7 +273,6 @@ private:
             job->check_seconds = o.seconds;
             job->report = std::move(report);
             job->verdict = classroom::result_name(g.result);
-            job->failing = g.failing;
             job->first_hint = g.first_hint;
             job->images = std::move(images);
             if (pending_.count(job->owner) && pending_[job->owner] == job->id) pending_.erase(job->owner);
@@ -289,7 +283,6 @@ private:
                 done_.pop_front();
             }
             ++checks_done_;
-            book_dirty_ = true;
         }
         if (!opt_.quiet)
             log("check " + job->exercise->id() + " by " + (job->student >= 0 ? job->owner : std::string("a visitor")) + ": " +
@@ -459,9 +452,9 @@ private:
     std::map<std::string, std::string> pending_;  // owner -> the job not yet done
     std::map<std::string, std::deque<Clock::time_point>> starts_;
     std::map<std::pair<int, int>, ChildOutcome> latest_;  // (student, exercise) -> the last check
-    std::uint64_t sequence_ = 0, checks_done_ = 0;
+    std::uint64_t checks_done_ = 0;
     std::size_t reserved_ = 0;  // places in the queue taken by requests still storing their file
-    bool stopping_ = false, book_dirty_ = false;
+    bool stopping_ = false;
     std::mutex storage_;  // writes under DIR and DIR-grade
 };
 
