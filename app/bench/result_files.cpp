@@ -8,21 +8,11 @@
 
 #include "bench/pareto.hpp"
 #include "core/error.hpp"
-#include "core/scene.hpp"
 #include "core/output_tree.hpp"
+#include "core/printable.hpp"
+#include "core/scene.hpp"
 
 namespace whitted::bench {
-
-namespace {
-
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
-
-}  // namespace
 
 std::string to_csv(const SweepResult& r) {
     std::ostringstream csv;
@@ -32,10 +22,10 @@ std::string to_csv(const SweepResult& r) {
     for (const Point& p : r.points) {
         const double lo = p.frames_ms.empty() ? 0.0 : *std::min_element(p.frames_ms.begin(), p.frames_ms.end());
         const double hi = p.frames_ms.empty() ? 0.0 : *std::max_element(p.frames_ms.begin(), p.frames_ms.end());
-        csv << csv_field(p.scene) << ',' << p.spheres << ',' << p.width << ',' << p.height << ',' << p.depth << ',' << p.aa << ','
+        csv << csv_cell(p.scene) << ',' << p.spheres << ',' << p.width << ',' << p.height << ',' << p.depth << ',' << p.aa << ','
             << p.min_weight << ',' << (p.specialize ? "on" : "off") << ',' << p.frames_ms.size() << ',' << p.frame_ms << ','
             << lo << ',' << hi << ',' << r.timing << ',' << p.rays << ',' << p.rays_per_second << ',' << p.mean_error_8bit
-            << ',' << p.over_2 << ',' << p.truncated_pixels << ',' << (p.pareto ? 1 : 0) << ',' << (p.bvh ? "on" : "off") << ',' << p.setup_ms << ',' << csv_field(p.failure) << '\n';
+            << ',' << p.over_2 << ',' << p.truncated_pixels << ',' << (p.pareto ? 1 : 0) << ',' << (p.bvh ? "on" : "off") << ',' << p.setup_ms << ',' << csv_cell(p.failure) << '\n';
     }
     return csv.str();
 }

@@ -84,7 +84,7 @@ Runner add_check_command(CLI::App& app) {
     cmd->add_option("--out", opt->out,
                     "Folder for each view's yours / solution / diff images and report.txt (default whitted-check/NN-name)");
     add_timeout_option(*cmd, opt->timeout, "Stop the student's shader after this many seconds");
-    cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    add_backend_flag(*cmd, opt->backend);
     cmd->add_flag("--json", opt->json, "Print one JSON object (per view: pass, numbers, hint) instead of text");
     cmd->add_option("--exercises", opt->manifest, "Exercise manifest (default shaders/exercises/exercises.json)");
     cmd->add_option("--include-root", opt->include_root,
@@ -135,7 +135,7 @@ Runner add_check_command(CLI::App& app) {
             const auto& exercise = classroom::find_exercise(exercises, opt->exercise);
             exercise_number = exercise.number;
             classroom::CheckOptions options;
-            options.backend = opt->backend == "egl" ? gl::Backend::Egl : opt->backend == "osmesa" ? gl::Backend::OSMesa : gl::Backend::Auto;
+            options.backend = parse_backend(opt->backend);
             options.timeout_seconds = seconds_or_unlimited(opt->timeout);
             const std::filesystem::path out = opt->out.empty() ? std::filesystem::path("whitted-check") / exercise.id() : std::filesystem::path(opt->out);
             options.out = std::make_shared<const OutputTree>(opt->out_fd >= 0 ? OutputTree::adopt(opt->out_fd, out, inputs)

@@ -46,7 +46,7 @@ Runner add_grade_command(CLI::App& app) {
     add_timeout_option(*cmd, opt->timeout, "Stop a student's shader after this many seconds (check --timeout)");
     cmd->add_option("--limit", opt->limit, "Stop a whole check (and its processes) after this many seconds (default 2 x timeout + 60)")
         ->check(CLI::Range(0.1, 10000.0));
-    cmd->add_option("--backend", opt->backend, "Headless GL: auto, egl or osmesa")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    add_backend_flag(*cmd, opt->backend);
     cmd->add_option("--exercises", opt->exercises, "Exercise manifest (default shaders/exercises/exercises.json)");
     add_progress_flags(*cmd, opt->progress);
 

@@ -86,7 +86,7 @@ struct Job {
     Clock::time_point submitted;
     double queued_seconds = 0.0, check_seconds = 0.0;
     json report;  // the check's JSON report, scrubbed
-    std::string verdict, first_hint;
+    std::string verdict;
     std::map<std::string, std::string> images;  // "K/kind" -> PNG bytes (open mode)
 };
 
@@ -273,7 +273,6 @@ private:
             job->check_seconds = o.seconds;
             job->report = std::move(report);
             job->verdict = classroom::result_name(g.result);
-            job->first_hint = g.first_hint;
             job->images = std::move(images);
             if (pending_.count(job->owner) && pending_[job->owner] == job->id) pending_.erase(job->owner);
             if (job->student >= 0) latest_[{job->student, job->exercise->number}] = o;
@@ -320,7 +319,10 @@ private:
                     std::lock_guard lock(mutex_);
                     job->state = Job::State::Done;
                     job->verdict = "error";
-                    job->first_hint = "the server could not record this check; try again";
+                    // What the page shows of a check it cannot show: the problem and the hint.
+                    const std::string hint = "the server could not record this check; try again";
+                    job->report = {{"pass", false},       {"verdict", "error"},         {"problem", hint},
+                                   {"first_hint", hint}, {"probes", json::array()}, {"views", json::array()}};
                     pending_.erase(job->owner);
                 }
             });
@@ -634,6 +636,7 @@ void Server::get_image(const httplib::Request& req, httplib::Response& res) {
         const auto w = who(req);
         if (!w || *w == Roster::kTeacher) return refuse(res, 401, "sign in with your token first");
         owner = roster_.students[static_cast<std::size_t>(*w)].id;
+        t_who = owner;
     }
     std::shared_ptr<Job> job;
     {
