@@ -212,18 +212,6 @@ struct CodeIndex {
     }
 };
 
-// Where the spaces before `end` begin.
-std::size_t space_back(const std::string& code, std::size_t end) {
-    while (end > 0 && std::isspace(static_cast<unsigned char>(code[end - 1]))) --end;
-    return end;
-}
-
-// Where the spaces from `at` on end.
-std::size_t space_on(const std::string& code, std::size_t at) {
-    while (at < code.size() && std::isspace(static_cast<unsigned char>(code[at]))) ++at;
-    return at;
-}
-
 // Whether `name` stands at `at` as a whole identifier.
 bool word_at(const std::string& code, std::size_t at, const std::string& name) {
     return code.compare(at, name.size(), name) == 0 && (at == 0 || !identifier_char(code[at - 1])) &&

@@ -33,8 +33,18 @@ std::string without_comments(const std::string& text) {
     return code;
 }
 
-std::string word_before(const std::string& code, std::size_t end) {
+std::size_t space_back(const std::string& code, std::size_t end) {
     while (end > 0 && std::isspace(static_cast<unsigned char>(code[end - 1]))) --end;
+    return end;
+}
+
+std::size_t space_on(const std::string& code, std::size_t at) {
+    while (at < code.size() && std::isspace(static_cast<unsigned char>(code[at]))) ++at;
+    return at;
+}
+
+std::string word_before(const std::string& code, std::size_t end) {
+    end = space_back(code, end);
     std::size_t w = end;
     while (w > 0 && identifier_char(code[w - 1])) --w;
     return code.substr(w, end - w);

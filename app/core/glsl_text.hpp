@@ -14,6 +14,11 @@ std::string without_comments(const std::string& text);
 // A character of an identifier or a number.
 inline bool identifier_char(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
 
+// Where the spaces before offset `end` of `code` begin, and where those from
+// `at` on end.
+std::size_t space_back(const std::string& code, std::size_t end);
+std::size_t space_on(const std::string& code, std::size_t at);
+
 // The identifier that ends right before offset `end` of `code` (spaces
 // skipped), or "" when another character comes first.
 std::string word_before(const std::string& code, std::size_t end);

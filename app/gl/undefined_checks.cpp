@@ -13,21 +13,12 @@ namespace {
 
 bool term_end(char c) { return identifier_char(c) || c == ')' || c == ']'; }
 
-std::size_t skip_space_back(const std::string& c, std::size_t pos) {
-    while (pos > 0 && std::isspace(static_cast<unsigned char>(c[pos - 1]))) --pos;
-    return pos;
-}
-
-std::size_t skip_space(const std::string& c, std::size_t pos) {
-    while (pos < c.size() && std::isspace(static_cast<unsigned char>(c[pos]))) ++pos;
-    return pos;
-}
 
 // The start of the postfix expression that ends right before `end` (a name,
 // a number, a call, a parenthesised group, with members and indices), or
 // npos when there is none.
 std::size_t postfix_start(const std::string& c, std::size_t end) {
-    std::size_t pos = skip_space_back(c, end);
+    std::size_t pos = space_back(c, end);
     for (;;) {
         if (pos == 0) return std::string::npos;
         const char ch = c[pos - 1];
@@ -65,10 +56,10 @@ std::size_t left_operand(const std::string& c, std::size_t at) {
     std::size_t start = postfix_start(c, at);
     for (;;) {
         if (start == std::string::npos) return start;
-        std::size_t b = skip_space_back(c, start);
+        std::size_t b = space_back(c, start);
         // Unary signs bind tighter than %: `-a % b` is `(-a) % b`.
         while (b > 0 && (c[b - 1] == '-' || c[b - 1] == '+' || c[b - 1] == '!' || c[b - 1] == '~')) {
-            const std::size_t before = skip_space_back(c, b - 1);
+            const std::size_t before = space_back(c, b - 1);
             if (before > 0 && (term_end(c[before - 1]) || c[before - 1] == c[b - 1])) break;  // binary, or ++/--
             start = b - 1;
             b = before;
@@ -84,8 +75,8 @@ std::size_t left_operand(const std::string& c, std::size_t at) {
 // The end of the right operand of the `%` at `at`: unary signs, then a
 // postfix expression, or npos.
 std::size_t right_operand_end(const std::string& c, std::size_t at) {
-    std::size_t pos = skip_space(c, at + 1);
-    while (pos < c.size() && (c[pos] == '-' || c[pos] == '+' || c[pos] == '!' || c[pos] == '~')) pos = skip_space(c, pos + 1);
+    std::size_t pos = space_on(c, at + 1);
+    while (pos < c.size() && (c[pos] == '-' || c[pos] == '+' || c[pos] == '!' || c[pos] == '~')) pos = space_on(c, pos + 1);
     if (pos >= c.size()) return std::string::npos;
     const auto group_end = [&](std::size_t open) -> std::size_t {
         const char o = c[open], cl = o == '(' ? ')' : ']';
