@@ -170,7 +170,8 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     write(dir / "bob" / "notes.txt", "done\n");
     write(dir / "carol.glsl", solution("01-ray-casting"));                                    // a student's file: no exercise
 
-    const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "2"});
+    // 5 s: room for the right solution under a sanitizer on a loaded machine, where 2 s once ran out.
+    const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "5"});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
 
     const json book = read_json(out / "gradebook.json");
@@ -199,7 +200,7 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     ASSERT_TRUE(loop);
     EXPECT_EQ((*loop)["result"], "fail");
     EXPECT_EQ((*loop)["exercise"], 8);
-    EXPECT_TRUE(contains((*loop)["first_hint"].get<std::string>(), "stopped after 2 s")) << loop->dump(2);
+    EXPECT_TRUE(contains((*loop)["first_hint"].get<std::string>(), "stopped after 5 s")) << loop->dump(2);
 
     std::map<std::string, std::string> skipped;
     for (const auto& s : book["skipped"]) skipped[s["file"]] = s["reason"];
@@ -243,7 +244,7 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     // Each check's images and report in the student's own folder under students/.
     EXPECT_TRUE(fs::exists(out / "students" / "alice" / "02-phong" / "spheres-yours.png"));
     EXPECT_TRUE(contains(read_file(out / "students" / "alice" / "02-phong" / "report.txt"), "exercise 2"));
-    EXPECT_TRUE(contains(read_file(out / "students" / "bob" / "08-antialiasing" / "report.txt"), "stopped after 2 s"));
+    EXPECT_TRUE(contains(read_file(out / "students" / "bob" / "08-antialiasing" / "report.txt"), "stopped after 5 s"));
     EXPECT_TRUE(temp_files(out).empty());
     // The tables on stdout: a failure's first line whole, and where its report is.
     EXPECT_TRUE(std::regex_search(r.out, std::regex("\nalice +01-ray-casting +PASS +1.00 "))) << r.out;
