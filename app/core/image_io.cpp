@@ -45,7 +45,8 @@ Format format_for(const std::filesystem::path& path) {
     const std::string ext = lower_extension(path);
     if (ext == ".png") return Format::Png;
     if (ext == ".exr") return Format::Exr;
-    throw InputError({.subject = display_path(path), .reason = "unsupported output format \"" + ext + "\"", .fix = "use .png (8-bit) or .exr (float)"});
+    throw InputError(
+        {.subject = display_path(path), .reason = "unsupported output format \"" + ext + "\"", .fix = "use .png (8-bit) or .exr (float)"});
 }
 
 // Whether the file ends with PNG's IEND chunk (length 0, "IEND", its CRC).

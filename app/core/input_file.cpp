@@ -23,7 +23,9 @@ const char* kind_of(mode_t mode) {
     return "not a regular file";
 }
 
-[[noreturn]] void fail(const std::filesystem::path& file, const std::string& why) { throw InputError({.subject = display_path(file), .reason = why}); }
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& why) {
+    throw InputError({.subject = display_path(file), .reason = why});
+}
 
 // The checks shared by both entry points, on what stat or fstat said.
 void check_stat(const struct stat& st, const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {

@@ -188,7 +188,8 @@ void ensure_output_directory(const fs::path& dir, std::string_view flag) {
     for (fs::path p = dir.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
         if (::stat(p.c_str(), &st) == 0) {
             if (!S_ISDIR(st.st_mode))
-                throw InputError({.subject = std::string(flag) + " " + display_path(dir), .reason = display_path(p) + " is a file, not a directory"});
+                throw InputError(
+                    {.subject = std::string(flag) + " " + display_path(dir), .reason = display_path(p) + " is a file, not a directory"});
             break;
         }
     std::error_code ec;

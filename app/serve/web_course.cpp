@@ -120,7 +120,8 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises, In
     course.index = json::array();
     const json library = web_library(inputs);
     const fs::path dir = shader_dir();
-    course.vertex_shader = std::string(kEsHeader) + "\n" + flattened(dir / "fullscreen.vert.glsl", "fullscreen.vert.glsl", inputs)["text"].get<std::string>();
+    course.vertex_shader =
+        std::string(kEsHeader) + "\n" + flattened(dir / "fullscreen.vert.glsl", "fullscreen.vert.glsl", inputs)["text"].get<std::string>();
     for (const auto& e : exercises) {
         WebExercise w;
         json views = json::array();
