@@ -2,11 +2,14 @@
 // and returns the function that runs it (returning the process exit status).
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
+#include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/progress.hpp"
 #include "core/scene_loader.hpp"
@@ -68,6 +71,11 @@ void add_timeout_option(CLI::App& cmd, double& seconds, const std::string& what)
 constexpr double kUnlimitedSeconds = 1e9;
 // The limit to enforce: `seconds`, or kUnlimitedSeconds for 0.
 double seconds_or_unlimited(double seconds);
+// When a --timeout of `seconds` from `start` runs out; none for 0.
+std::optional<std::chrono::steady_clock::time_point> deadline_after(std::chrono::steady_clock::time_point start, double seconds);
+// What a command its --timeout stopped says: how long it ran, the limit,
+// and `done` ("12 of 40 rows"); no image was written.
+EnvironmentError stopped_by_timeout(std::chrono::steady_clock::time_point start, double timeout, const std::string& done);
 // Loads the scene and applies the flags (the one way every command does it).
 Scene load_with_flags(const SceneFlags& flags, Inputs& inputs);
 Scene load_with_flags(const std::string& file, const SceneFlags& flags, Inputs& inputs);

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -43,22 +42,14 @@ Runner add_reference_command(CLI::App& app) {
 
         reference::RenderOptions options;
         options.threads = opt->threads;
-        if (opt->timeout > 0.0)
-            options.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                           std::chrono::duration<double>(opt->timeout));
+        options.deadline = deadline_after(start, opt->timeout);
         auto progress = make_progress(opt->progress, "reference", static_cast<std::uint64_t>(scene.height), "rows");
         options.on_row = [&] { progress->advance(); };
         const reference::RenderResult result = reference::render(scene, options);
         if (result.complete) progress->finish();
         progress.reset();
-        if (!result.complete) {
-            const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::ostringstream msg;
-            msg << "stopped after " << std::fixed << std::setprecision(1) << spent << " s (--timeout "
-                << std::defaultfloat << std::setprecision(6) << opt->timeout << ") with " << result.rows_done << " of " << scene.height
-                << " rows done; no image was written (raise --timeout, or lower --width, --height, --aa or --depth)";
-            throw EnvironmentError(msg.str());
-        }
+        if (!result.complete)
+            throw stopped_by_timeout(start, opt->timeout, std::to_string(result.rows_done) + " of " + std::to_string(scene.height) + " rows");
         write_image(result.image, output);
 
         const reference::RayStats& rays = result.stats;

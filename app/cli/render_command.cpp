@@ -2,7 +2,6 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -64,10 +63,7 @@ Runner add_render_command(CLI::App& app) {
 
     return [opt]() {
         const auto start = std::chrono::steady_clock::now();
-        gl::Deadline deadline;
-        if (opt->timeout > 0.0)
-            deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(opt->timeout));
+        const gl::Deadline deadline = deadline_after(start, opt->timeout);
         const int tile = opt->tile > 0 ? opt->tile : deadline ? kTimeoutTileSize : 1024;
         Inputs inputs;  // the scene, its panorama and the shaders: none may be replaced by the image
         Scene scene = load_with_flags(opt->scene, inputs);
@@ -90,15 +86,10 @@ Runner add_render_command(CLI::App& app) {
             frame = gl::render_offscreen(pass, tile, deadline, [&](int, int) { progress->advance(); });
             if (frame.complete && frame.truncated_pixels == 0) progress->finish();
         }
-        if (!frame.complete) {
-            const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::ostringstream msg;
-            msg << "stopped after " << std::fixed << std::setprecision(1) << spent << " s (--timeout "
-                << std::defaultfloat << std::setprecision(6) << opt->timeout << ") with " << frame.tiles << " of " << frame.tiles_total
-                << " tiles of " << tile << "x" << tile << " done; no image was written"
-                << " (raise --timeout, or lower --width, --height, --aa or --depth)";
-            throw EnvironmentError(msg.str());
-        }
+        if (!frame.complete)
+            throw stopped_by_timeout(start, opt->timeout,
+                                     std::to_string(frame.tiles) + " of " + std::to_string(frame.tiles_total) + " tiles of " +
+                                         std::to_string(tile) + "x" + std::to_string(tile));
         gl::require_complete(frame, context->info().renderer);
         write_image(frame.image, output);
 

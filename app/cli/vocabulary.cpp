@@ -4,6 +4,7 @@
 // with the reason, and the options' reference (cli.md) made from the same
 // registrations as the help.
 #include <algorithm>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -81,6 +82,20 @@ void add_timeout_option(CLI::App& cmd, double& seconds, const std::string& what)
 }
 
 double seconds_or_unlimited(double seconds) { return seconds > 0.0 ? seconds : kUnlimitedSeconds; }
+
+std::optional<std::chrono::steady_clock::time_point> deadline_after(std::chrono::steady_clock::time_point start, double seconds) {
+    if (seconds <= 0.0) return std::nullopt;
+    return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+EnvironmentError stopped_by_timeout(std::chrono::steady_clock::time_point start, double timeout, const std::string& done) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::ostringstream msg;
+    msg << "stopped after " << std::fixed << std::setprecision(1) << spent << " s (--timeout " << std::defaultfloat
+        << std::setprecision(6) << timeout << ") with " << done
+        << " done; no image was written (raise --timeout, or lower --width, --height, --aa or --depth)";
+    return EnvironmentError(msg.str());
+}
 
 void refuse_the_rest(CLI::App& app, const std::vector<std::string>& commands) {
     // The vocabulary: every name some subcommand takes (the hidden and the
