@@ -424,6 +424,7 @@ private:
     void get_image(const httplib::Request& req, httplib::Response& res);
     void get_mine(const httplib::Request& req, httplib::Response& res);
     json job_json(const Job& job) const;
+    std::optional<std::string> job_owner(const httplib::Request& req, httplib::Response& res);
 
     static void log(const std::string& line) {
         static std::mutex m;
@@ -615,34 +616,36 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
     send_json(res, 202, job_json(*job));
 }
 
-void Server::get_job(const httplib::Request& req, httplib::Response& res) {
-    std::string owner = req.remote_addr;
-    if (class_mode()) {
-        const auto w = who(req);
-        if (!w || *w == Roster::kTeacher) return refuse(res, 401, "sign in with your token first");
-        owner = roster_.students[static_cast<std::size_t>(*w)].id;
-        t_who = owner;
+// Whose jobs a request may see: the signed-in student's, or (no class) the
+// visitor's address; none after refusing it.
+std::optional<std::string> Server::job_owner(const httplib::Request& req, httplib::Response& res) {
+    if (!class_mode()) return req.remote_addr;
+    const auto w = who(req);
+    if (!w || *w == Roster::kTeacher) {
+        refuse(res, 401, "sign in with your token first");
+        return std::nullopt;
     }
+    return t_who = roster_.students[static_cast<std::size_t>(*w)].id;
+}
+
+void Server::get_job(const httplib::Request& req, httplib::Response& res) {
+    const auto owner = job_owner(req, res);
+    if (!owner) return;
     std::lock_guard lock(mutex_);
     auto it = jobs_.find(req.matches[1].str());
     // Another's job is answered as a job that does not exist.
-    if (it == jobs_.end() || it->second->owner != owner) return refuse(res, 404, "no such check (it may be too old)");
+    if (it == jobs_.end() || it->second->owner != *owner) return refuse(res, 404, "no such check (it may be too old)");
     send_json(res, 200, job_json(*it->second));
 }
 
 void Server::get_image(const httplib::Request& req, httplib::Response& res) {
-    std::string owner = req.remote_addr;
-    if (class_mode()) {
-        const auto w = who(req);
-        if (!w || *w == Roster::kTeacher) return refuse(res, 401, "sign in with your token first");
-        owner = roster_.students[static_cast<std::size_t>(*w)].id;
-        t_who = owner;
-    }
+    const auto owner = job_owner(req, res);
+    if (!owner) return;
     std::shared_ptr<Job> job;
     {
         std::lock_guard lock(mutex_);
         auto it = jobs_.find(req.matches[1].str());
-        if (it == jobs_.end() || it->second->owner != owner || it->second->state != Job::State::Done)
+        if (it == jobs_.end() || it->second->owner != *owner || it->second->state != Job::State::Done)
             return refuse(res, 404, "no such image");
         job = it->second;
     }
