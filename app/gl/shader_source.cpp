@@ -55,10 +55,10 @@ struct Assembler {
     // before a byte of it is read.
     // `at` is the #include line (its file and line), which every refusal names.
     std::filesystem::path resolve(const std::filesystem::path& from, const std::string& name, const ErrorDetail& at) const {
-        const auto refusal = [&](std::string reason, std::string fix = {}) {
+        const auto refusal = [&](std::string reason) {
             ErrorDetail d = at;
             d.key = "#include \"" + printable(name) + "\"";
-            d.reason = std::move(reason), d.fix = std::move(fix);
+            d.reason = std::move(reason);
             return d;
         };
         std::error_code ec;
