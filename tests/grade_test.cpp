@@ -534,7 +534,9 @@ TEST(ExerciseCopy, CopiesTheFileSaysHowToViewAndCheckAndNeverReplaces) {
     // The file's header's --depth 0, in every scene of the exercise.
     EXPECT_TRUE(contains(r.out, "scenes/exercises/shadows.json --shader " + shown(copy) + " --depth 0\n")) << r.out;
     EXPECT_TRUE(contains(r.out, "scenes/exercises/phong.json --shader " + shown(copy) + " --depth 0\n")) << r.out;
-    EXPECT_FALSE(contains(r.out, "../")) << "paths relative to the current directory, normalised: " << r.out;
+    // Normalised: the manifest's "../../scenes" never shows. (The copy itself may lie
+    // above the current directory: a clone in /tmp sees its temporary folder as "../".)
+    EXPECT_FALSE(contains(r.out, "/../") || contains(r.out, "../scenes")) << "paths relative to the current directory, normalised: " << r.out;
     EXPECT_TRUE(contains(r.out, shown(WHITTED_BINARY) + " check 3 " + shown(copy))) << r.out;
 
     // A second copy would replace the student's work: refused, file untouched.
