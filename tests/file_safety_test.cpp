@@ -19,6 +19,7 @@
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
 #include "core/output_file.hpp"
+#include "core/paths.hpp"
 #include "core/printable.hpp"
 #include "core/signal_cleanup.hpp"
 #include "temp_dir.hpp"
@@ -138,6 +139,25 @@ TEST(InputFile, ErrorsCarryTheFileAsAField) {
     EXPECT_EQ(d.subject, "--out " + (dir / "s.json").string());
     EXPECT_EQ(d.reason, "is a file, not a directory");
     EXPECT_EQ(d.fix, "give a directory (created if missing)");
+}
+
+TEST(InputFile, APathIsPrintedOneWayFromAnyWorkingDirectory) {
+    // Relative paths as given, absolute ones shortened only inside the
+    // working directory: a message never gains a "../" its user did not type.
+    TempDir dir;
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::create_directories(dir / "run");
+    std::filesystem::current_path(dir / "run");
+    const std::string inside = display_path(dir / "run" / "a" / ".." / "b.json");
+    const std::string outside = display_path(dir / "c.json");
+    const std::string as_given = display_path("../x/./c.json");
+    const std::string escaped = display_path(dir / "run" / "new\nline");
+    std::filesystem::current_path(before);
+    EXPECT_EQ(inside, "b.json");
+    EXPECT_EQ(outside, (dir / "c.json").string());
+    EXPECT_EQ(as_given, "../x/c.json");
+    EXPECT_EQ(escaped, printable("new\nline"));
+    EXPECT_EQ(display_path(dir / "c.json"), (dir / "c.json").string());
 }
 
 TEST(InputFile, EachCommandHasItsOwnInputs) {

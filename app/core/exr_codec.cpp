@@ -15,6 +15,7 @@
 
 #include "error.hpp"
 #include "image_io.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 
@@ -71,11 +72,11 @@ exr_attr_box2i_t declared_window(const std::filesystem::path& path) {
     if (rv == EXR_ERR_SUCCESS) rv = exr_get_storage(ctx, 0, &storage);
     exr_finish(&ctx);
     if (rv != EXR_ERR_SUCCESS)
-        throw InputError({.subject = path.string(), .reason = "cannot read the image: " + (message.empty()
+        throw InputError({.subject = display_path(path), .reason = "cannot read the image: " + (message.empty()
                                                                                           ? std::string(exr_get_default_error_message(rv))
                                                                                           : message)});
     if (storage == EXR_STORAGE_DEEP_SCANLINE || storage == EXR_STORAGE_DEEP_TILED)
-        throw InputError({.subject = path.string(), .reason = "cannot read the image: a deep OpenEXR image", .fix = "flatten it first"});
+        throw InputError({.subject = display_path(path), .reason = "cannot read the image: a deep OpenEXR image", .fix = "flatten it first"});
     return window;
 }
 
@@ -113,14 +114,14 @@ bool is_exr_signature(const unsigned char* head, std::size_t size) {
 Image decode_exr(const std::filesystem::path& path) {
     const exr_attr_box2i_t dw = declared_window(path);
     const std::int64_t w = std::int64_t{dw.max.x} - dw.min.x + 1, h = std::int64_t{dw.max.y} - dw.min.y + 1;
-    if (w < 1 || h < 1) throw InputError({.subject = path.string(), .reason = "the image is empty"});
+    if (w < 1 || h < 1) throw InputError({.subject = display_path(path), .reason = "the image is empty"});
     check_declared_size(path, static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h));
     try {
         Imf::InputFile in(path.c_str(), 0);
         const Imf::Header& header = in.header();
         const Imath::Box2i window = header.dataWindow();
         if (window.min.x != dw.min.x || window.min.y != dw.min.y || window.max.x != dw.max.x || window.max.y != dw.max.y)
-            throw InputError({.subject = path.string(), .reason = "cannot read the image: the header changed while it was read"});
+            throw InputError({.subject = display_path(path), .reason = "cannot read the image: the header changed while it was read"});
         // R, G, B; else one channel replicated, as OpenImageIO's grey images
         // were: Y, else R, else the first by name.
         const Imf::ChannelList& channels = header.channels();
@@ -130,7 +131,7 @@ Image decode_exr(const std::filesystem::path& path) {
             if (channels.findChannel("Y")) grey = "Y";
             else if (channels.findChannel("R")) grey = "R";
             else if (channels.begin() != channels.end()) grey = channels.begin().name();
-            else throw InputError({.subject = path.string(), .reason = "the image is empty"});
+            else throw InputError({.subject = display_path(path), .reason = "the image is empty"});
         }
         Image img(static_cast<int>(w), static_cast<int>(h));
         Imf::FrameBuffer fb;
@@ -146,7 +147,7 @@ Image decode_exr(const std::filesystem::path& path) {
     } catch (const Error&) {
         throw;
     } catch (const std::exception& e) {
-        throw InputError({.subject = path.string(), .reason = std::string("cannot decode the image: ") + e.what()});
+        throw InputError({.subject = display_path(path), .reason = std::string("cannot decode the image: ") + e.what()});
     }
 }
 

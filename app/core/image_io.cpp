@@ -14,6 +14,7 @@
 #include "image_plugin.hpp"
 #include "input_file.hpp"
 #include "png_codec.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 
@@ -45,7 +46,7 @@ Format format_for(const std::filesystem::path& path) {
     if (ext == ".png") return Format::Png;
     if (ext == ".exr") return Format::Exr;
     throw InputError(
-        {.subject = path.string(), .reason = "unsupported output format \"" + ext + "\"", .fix = "use .png (8-bit) or .exr (float)"});
+        {.subject = display_path(path), .reason = "unsupported output format \"" + ext + "\"", .fix = "use .png (8-bit) or .exr (float)"});
 }
 
 // Whether the file ends with PNG's IEND chunk (length 0, "IEND", its CRC).
@@ -64,16 +65,16 @@ bool ends_with_png_iend(const std::filesystem::path& file) {
 void check_output_path(const std::filesystem::path& path, const Inputs& inputs, std::string_view flag) {
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
-        throw Error(ExitCode::Usage, std::string(flag) + ": " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
+        throw Error(ExitCode::Usage, std::string(flag) + ": " + display_path(path) + ": use a .png (8-bit) or .exr (float) file name");
     check_output_target(path, inputs, "image");
 }
 
 void check_declared_size(const std::filesystem::path& path, std::uint64_t width, std::uint64_t height) {
-    if (width < 1 || height < 1) throw InputError({.subject = path.string(), .reason = "the image is empty"});
+    if (width < 1 || height < 1) throw InputError({.subject = display_path(path), .reason = "the image is empty"});
     if (width <= kMaxImageFilePixels && height <= kMaxImageFilePixels &&
         width * height <= kMaxImageFilePixels)
         return;
-    throw InputError({.subject = path.string(),
+    throw InputError({.subject = display_path(path),
                       .reason = "the image declares " + std::to_string(width) + " x " + std::to_string(height) + " pixels, more than the " +
                                 std::to_string(kMaxImageFilePixels) + " that whitted reads (kMaxImageFilePixels)",
                       .fix = "use a smaller image"});
@@ -98,7 +99,7 @@ void write_image(const Image& image, OutputFile& out) {
     }
     if (!ok) {
         out.discard();
-        throw EnvironmentError({.subject = out.target().string(),
+        throw EnvironmentError({.subject = display_path(out.target()),
                                 .reason = "cannot write the image: " + one_line(why.empty() ? "unknown error" : why) +
                                           " (check free space and permissions)",
                                 .fix = "no file was written"});
@@ -112,7 +113,7 @@ void write_image(const Image& image, const OutputTree& folder, const std::string
         std::string why = format == Format::Png ? encode_png(image, tmp) : encode_exr(image, tmp);
         if (why.empty() && format == Format::Png && !ends_with_png_iend(tmp)) why = "the file was cut short";
         if (!why.empty())
-            throw EnvironmentError({.subject = (folder.path() / name).string(),
+            throw EnvironmentError({.subject = display_path(folder.path() / name),
                                     .reason = "cannot write the image: " + one_line(why) + " (check free space and permissions)",
                                     .fix = "no file was written"});
     });
@@ -124,7 +125,7 @@ Image read_image(const std::filesystem::path& path, Inputs& inputs) {
     std::size_t got = 0;
     {
         std::ifstream in(path, std::ios::binary);
-        if (!in) throw InputError({.subject = path.string(), .reason = std::string("cannot read the image: ") + std::strerror(errno)});
+        if (!in) throw InputError({.subject = display_path(path), .reason = std::string("cannot read the image: ") + std::strerror(errno)});
         in.read(reinterpret_cast<char*>(head), sizeof head);
         got = static_cast<std::size_t>(in.gcount());
     }
@@ -136,7 +137,7 @@ Image read_image(const std::filesystem::path& path, Inputs& inputs) {
     }
     const std::string ext = lower_extension(path);
     if (ext == ".png" || ext == ".exr")
-        throw InputError({.subject = path.string(), .reason = std::string("cannot read the image: it is not ") +
+        throw InputError({.subject = display_path(path), .reason = std::string("cannot read the image: it is not ") +
                                                                (ext == ".png" ? "a PNG" : "an OpenEXR") + " file (its first bytes do not match)"});
 
     // Every other format: OpenImageIO, through the plugin.
@@ -148,9 +149,9 @@ Image read_image(const std::filesystem::path& path, Inputs& inputs) {
     if (status == WHITTED_PLUGIN_TOO_LARGE) check_declared_size(path, static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h));
     if (status != WHITTED_PLUGIN_OK || !rgb) {
         const std::string why = one_line(err);
-        if (why == "the image is empty") throw InputError({.subject = path.string(), .reason = "the image is empty"});
-        if (why.rfind("cannot decode the image: ", 0) == 0) throw InputError({.subject = path.string(), .reason = why});
-        throw InputError({.subject = path.string(), .reason = std::string("cannot read the image: ") + (why.empty() ? "unknown format" : why)});
+        if (why == "the image is empty") throw InputError({.subject = display_path(path), .reason = "the image is empty"});
+        if (why.rfind("cannot decode the image: ", 0) == 0) throw InputError({.subject = display_path(path), .reason = why});
+        throw InputError({.subject = display_path(path), .reason = std::string("cannot read the image: ") + (why.empty() ? "unknown format" : why)});
     }
     Image img;
     img.width = w;

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "error.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 namespace {
@@ -23,7 +24,7 @@ const char* kind_of(mode_t mode) {
 }
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& why) {
-    throw InputError({.subject = file.string(), .reason = why});
+    throw InputError({.subject = display_path(file), .reason = why});
 }
 
 // The checks shared by both entry points, on what stat or fstat said.
@@ -41,12 +42,12 @@ void check_stat(const struct stat& st, const std::filesystem::path& file, std::s
         const std::filesystem::path dir = file.parent_path();
         std::error_code ec;
         if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
-            fail(file, "no such " + std::string(what) + ": the directory " + dir.string() + " does not exist (check the path)");
+            fail(file, "no such " + std::string(what) + ": the directory " + display_path(dir) + " does not exist (check the path)");
         fail(file, "no such " + std::string(what) + " (check the path)");
     }
     if (err == EACCES)
         fail(file, "cannot read the " + std::string(what) + ": Permission denied (check its permissions, e.g. chmod a+r " +
-                       file.string() + ")");
+                       display_path(file) + ")");
     if (err == ENOTDIR) fail(file, "no such " + std::string(what) + ": a part of the path is a file, not a directory (check the path)");
     if (err == ELOOP) fail(file, "cannot read the " + std::string(what) + ": too many levels of symbolic links (check the path)");
     if (err == ENAMETOOLONG) fail(file, "the path is too long (check the path)");
@@ -156,7 +157,7 @@ void Inputs::remember(const struct stat& st, const std::filesystem::path& file, 
         }
     std::error_code ec;
     const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
-    seen_.push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + file.string(),
+    seen_.push_back({st.st_dev, st.st_ino, std::string("the ") + std::string(what) + " " + display_path(file),
                      ec ? file.string() : absolute.string()});
 }
 

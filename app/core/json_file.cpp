@@ -8,6 +8,7 @@
 
 #include "edit_distance.hpp"
 #include "input_file.hpp"
+#include "paths.hpp"
 #include "printable.hpp"
 #include "scene.hpp"
 
@@ -201,7 +202,7 @@ private:
 }  // namespace
 
 JsonFile::JsonFile(std::string text, const std::filesystem::path& file, std::string display)
-    : file_(file), display_(display.empty() ? file.string() : std::move(display)), text_(std::move(text)) {
+    : file_(file), display_(display.empty() ? display_path(file) : std::move(display)), text_(std::move(text)) {
     // nlohmann's lexer takes a NUL byte for the end of the input, so what
     // follows one would be ignored; a JSON file is text.
     if (const auto nul = text_.find('\0'); nul != std::string::npos) {
@@ -216,7 +217,7 @@ JsonFile::JsonFile(std::string text, const std::filesystem::path& file, std::str
 }
 
 JsonFile::JsonFile(nlohmann::json root, const std::filesystem::path& file, std::string display)
-    : file_(file), display_(display.empty() ? file.string() : std::move(display)), root_(std::move(root)) {}
+    : file_(file), display_(display.empty() ? display_path(file) : std::move(display)), root_(std::move(root)) {}
 
 JsonFile JsonFile::read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes, Inputs& inputs,
                         std::string display) {

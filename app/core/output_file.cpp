@@ -12,6 +12,7 @@
 #include "error.hpp"
 #include "input_file.hpp"
 #include "signal_cleanup.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& target, const std::string& why) {
-    throw InputError({.subject = target.string(), .reason = why, .fix = "nothing was written"});
+    throw InputError({.subject = display_path(target), .reason = why, .fix = "nothing was written"});
 }
 
 // Follows a chain of symbolic links (a dangling one included, whose target
@@ -34,7 +35,7 @@ fs::path resolve_links(const fs::path& target) {
         if (ec) return p;
         p = next.is_absolute() ? next : p.parent_path() / next;
     }
-    throw InputError({.subject = target.string(), .reason = "too many levels of symbolic links", .fix = "nothing was written"});
+    throw InputError({.subject = display_path(target), .reason = "too many levels of symbolic links", .fix = "nothing was written"});
 }
 
 mode_t process_umask() {
@@ -53,22 +54,22 @@ mode_t process_umask() {
 fs::path check_output_target(const fs::path& target, const Inputs& inputs, std::string_view what, OutputFile::Input input) {
     if (target.empty()) throw Error(ExitCode::Usage, "the " + std::string(what) + " path is empty (give a file name)");
     if (target.filename().native().size() > 255)
-        throw InputError({.subject = target.string().substr(0, 80) + "...", .reason = "the file name is longer than 255 bytes",
+        throw InputError({.subject = display_path(target).substr(0, 80) + "...", .reason = "the file name is longer than 255 bytes",
                           .fix = "choose a shorter one; nothing was written"});
     if (target.native().size() >= 4096)
-        throw InputError({.subject = target.string().substr(0, 80) + "...", .reason = "the path is longer than 4095 bytes",
+        throw InputError({.subject = display_path(target).substr(0, 80) + "...", .reason = "the path is longer than 4095 bytes",
                           .fix = "choose a shorter one; nothing was written"});
     const fs::path final_path = resolve_links(target);
     fs::path dir = final_path.parent_path();
     if (dir.empty()) dir = ".";
     struct stat ds {};
     if (::stat(dir.c_str(), &ds) != 0)
-        fail(target, "the output directory " + dir.string() + " does not exist (create it first)");
-    if (!S_ISDIR(ds.st_mode)) fail(target, dir.string() + " is a file, not a directory (check the path)");
+        fail(target, "the output directory " + display_path(dir) + " does not exist (create it first)");
+    if (!S_ISDIR(ds.st_mode)) fail(target, display_path(dir) + " is a file, not a directory (check the path)");
     struct stat st {};
     if (::stat(final_path.c_str(), &st) == 0) {
         if (S_ISDIR(st.st_mode))
-            fail(target, "is a directory; give the name of a file to write (e.g. " + (target / "out.png").string() + ")");
+            fail(target, "is a directory; give the name of a file to write (e.g. " + display_path(target / "out.png") + ")");
         if (!S_ISREG(st.st_mode))
             fail(target, "is not a regular file (a device, pipe or socket); give the name of a file to create or replace");
         if (const std::string in = inputs.description(final_path); !in.empty() && input == OutputFile::Input::Refused)
@@ -97,8 +98,8 @@ OutputFile::OutputFile(fs::path target, const Inputs& inputs, std::string_view w
     }
     if (fd_ < 0) {
         const int err = errno;
-        throw EnvironmentError({.subject = target_.string(),
-                                .reason = "cannot create a file in " + dir.string() + ": " + std::strerror(err) +
+        throw EnvironmentError({.subject = display_path(target_),
+                                .reason = "cannot create a file in " + display_path(dir) + ": " + std::strerror(err) +
                                           (err == EACCES || err == EROFS ? " (check the directory's permissions)" : ""),
                                 .fix = "nothing was written"});
     }
@@ -109,8 +110,8 @@ OutputFile::OutputFile(fs::path target, const Inputs& inputs, std::string_view w
     const mode_t mode = ::stat(final_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~process_umask());
     (void)::fchmod(fd_, mode);
     if (final_ != target_)
-        std::cerr << "whitted: note: " << target_.string() << " is a symbolic link; writing the " << what_ << " to "
-                  << final_.string() << "\n";
+        std::cerr << "whitted: note: " << display_path(target_) << " is a symbolic link; writing the " << what_ << " to "
+                  << display_path(final_) << "\n";
 }
 
 OutputFile::~OutputFile() { discard(); }
@@ -128,7 +129,7 @@ int write_all(int fd, std::string_view bytes) {
 void OutputFile::write(std::string_view bytes) {
     if (const int err = write_all(fd_, bytes)) {
         discard();
-        throw EnvironmentError({.subject = target_.string(),
+        throw EnvironmentError({.subject = display_path(target_),
                                 .reason = "cannot write the " + what_ + ": " + std::strerror(err) + " (check free space and permissions)",
                                 .fix = "nothing was written"});
     }
@@ -142,7 +143,7 @@ void OutputFile::commit() {
         if (rc != 0) {
             const int err = errno;
             discard();
-            throw EnvironmentError({.subject = target_.string(), .reason = "cannot write the " + what_ + ": " + std::strerror(err),
+            throw EnvironmentError({.subject = display_path(target_), .reason = "cannot write the " + what_ + ": " + std::strerror(err),
                                     .fix = "nothing was written"});
         }
     }
@@ -156,7 +157,7 @@ void OutputFile::commit() {
     fs::rename(temp_, final_, ec);
     if (ec) {
         discard();
-        throw EnvironmentError({.subject = target_.string(), .reason = "cannot rename the temporary file into place: " + ec.message(),
+        throw EnvironmentError({.subject = display_path(target_), .reason = "cannot rename the temporary file into place: " + ec.message(),
                                 .fix = "nothing was written"});
     }
     forget_on_signal(signal_slot_);
@@ -180,7 +181,7 @@ void ensure_output_directory(const fs::path& dir, std::string_view flag) {
     struct stat st {};
     if (::stat(dir.c_str(), &st) == 0) {
         if (S_ISDIR(st.st_mode)) return;
-        throw InputError({.subject = std::string(flag) + " " + dir.string(), .reason = "is a file, not a directory",
+        throw InputError({.subject = std::string(flag) + " " + display_path(dir), .reason = "is a file, not a directory",
                           .fix = "give a directory (created if missing)"});
     }
     // A file on the way ("a/file/b") is named as such.
@@ -188,13 +189,13 @@ void ensure_output_directory(const fs::path& dir, std::string_view flag) {
         if (::stat(p.c_str(), &st) == 0) {
             if (!S_ISDIR(st.st_mode))
                 throw InputError(
-                    {.subject = std::string(flag) + " " + dir.string(), .reason = p.string() + " is a file, not a directory"});
+                    {.subject = std::string(flag) + " " + display_path(dir), .reason = display_path(p) + " is a file, not a directory"});
             break;
         }
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec)
-        throw EnvironmentError({.subject = std::string(flag) + " " + dir.string(), .reason = "cannot create the directory: " + ec.message()});
+        throw EnvironmentError({.subject = std::string(flag) + " " + display_path(dir), .reason = "cannot create the directory: " + ec.message()});
 }
 
 void write_text_file(const fs::path& target, std::string_view bytes, std::string_view what, const Inputs& inputs) {

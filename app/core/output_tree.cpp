@@ -13,13 +13,14 @@
 #include "output_file.hpp"
 #include "printable.hpp"
 #include "signal_cleanup.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string shown(const fs::path& p) { return printable(p.string()); }
+std::string shown(const fs::path& p) { return display_path(p); }
 
 [[noreturn]] void environment(const fs::path& where, const std::string& doing, int err) {
     throw EnvironmentError({.subject = shown(where),

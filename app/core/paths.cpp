@@ -22,11 +22,12 @@ std::filesystem::path resolved(const std::filesystem::path& p) {
 }
 
 std::string display_path(const std::filesystem::path& p) {
+    const std::filesystem::path normal = p.lexically_normal();
     std::error_code ec;
-    auto rel = std::filesystem::proximate(p, ec);
-    if (ec || rel.empty()) return printable(p.string());
-    std::string r = rel.string();
-    return printable(r.size() < p.string().size() ? r : p.string());
+    const std::filesystem::path cwd = std::filesystem::current_path(ec);
+    const bool inside = !ec && cwd.has_relative_path() && normal != cwd && is_within(normal, cwd);
+    if (normal.is_relative() || !inside) return printable(normal.string());
+    return printable(normal.lexically_relative(cwd).string());
 }
 
 }  // namespace whitted

@@ -7,8 +7,11 @@
 
 namespace whitted {
 
-// A path as every message prints it: relative to the working directory when
-// that is shorter, control characters escaped (printable.hpp).
+// A path as every message prints it, control characters escaped
+// (printable.hpp): a relative one as given (normalised), an absolute one
+// relative to the working directory when it lies inside it, else absolute.
+// Never "../" that the user did not type, so a message names the same file
+// the same way from wherever it is run.
 std::string display_path(const std::filesystem::path& p);
 
 

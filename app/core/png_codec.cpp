@@ -11,6 +11,7 @@
 
 #include "error.hpp"
 #include "image_io.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 
@@ -148,7 +149,7 @@ bool is_png_signature(const unsigned char* head, std::size_t size) {
 
 Image decode_png(const std::filesystem::path& path) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InputError({.subject = path.string(), .reason = std::string("cannot read the image: ") + std::strerror(errno)});
+    if (!f) throw InputError({.subject = display_path(path), .reason = std::string("cannot read the image: ") + std::strerror(errno)});
     PngPixels px;
     PngMessage m;
     const ReadStatus status = read_rows(f, px, m);
@@ -161,8 +162,8 @@ Image decode_png(const std::filesystem::path& path) {
         }
     } release{px};
     if (status == ReadStatus::TooLarge) check_declared_size(path, px.width, px.height);
-    if (status != ReadStatus::Ok) throw InputError({.subject = path.string(), .reason = std::string("cannot read the image: ") + m.text});
-    if (px.width < 1 || px.height < 1) throw InputError({.subject = path.string(), .reason = "the image is empty"});
+    if (status != ReadStatus::Ok) throw InputError({.subject = display_path(path), .reason = std::string("cannot read the image: ") + m.text});
+    if (px.width < 1 || px.height < 1) throw InputError({.subject = display_path(path), .reason = "the image is empty"});
 
     Image img(static_cast<int>(px.width), static_cast<int>(px.height));
     const std::size_t n = static_cast<std::size_t>(px.width) * px.height;

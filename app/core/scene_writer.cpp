@@ -12,6 +12,7 @@
 #include "error.hpp"
 #include "input_file.hpp"
 #include "output_file.hpp"
+#include "paths.hpp"
 
 namespace whitted {
 namespace {
@@ -65,7 +66,7 @@ std::string vec(const glm::dvec3& v) {
 
 std::string with_camera(std::string_view t, const Camera& c, const std::filesystem::path& file) {
     std::size_t i = skip(t, 0);
-    if (i >= t.size() || t[i] != '{') throw InputError({.subject = file.string(), .reason = "the scene is not a JSON object"});
+    if (i >= t.size() || t[i] != '{') throw InputError({.subject = display_path(file), .reason = "the scene is not a JSON object"});
     i = skip(t, i + 1);
     while (i < t.size() && t[i] == '"') {
         const std::size_t key_end = value_end(t, i);
@@ -82,7 +83,7 @@ std::string with_camera(std::string_view t, const Camera& c, const std::filesyst
         i = skip(t, v_end);
         if (i < t.size() && t[i] == ',') i = skip(t, i + 1);
     }
-    throw InputError({.subject = file.string(), .key = "camera", .reason = "no top-level camera object to rewrite"});
+    throw InputError({.subject = display_path(file), .key = "camera", .reason = "no top-level camera object to rewrite"});
 }
 
 void write_camera(const std::filesystem::path& file, const Camera& camera, Inputs& inputs) {
