@@ -322,7 +322,7 @@ TEST(OutputTree, AWriterThatFailsLeavesNoTemporaryFile) {
     TempDir tmp;
     const whitted::OutputTree root = whitted::OutputTree::open(tmp / "out", "--out", inputs);
     write(tmp / "out" / "kept.txt", "old\n");
-    EXPECT_THROW(root.write_with("kept.txt", "output", [](const fs::path&) { throw whitted::EnvironmentError("disk full"); }),
+    EXPECT_THROW(root.write_with("kept.txt", "output", [](const fs::path&) { throw whitted::EnvironmentError({.reason = "disk full"}); }),
                  whitted::EnvironmentError);
     EXPECT_EQ(read(tmp / "out" / "kept.txt"), "old\n");
     EXPECT_EQ(std::distance(fs::directory_iterator(tmp / "out"), fs::directory_iterator()), 1);

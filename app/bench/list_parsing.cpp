@@ -14,7 +14,7 @@ namespace whitted::bench {
 namespace {
 
 [[noreturn]] void usage_error(const std::string& option, const std::string& what, const std::string& fix) {
-    throw Error(ExitCode::Usage, option + ": " + what + "; " + fix);
+    throw UsageError({.subject = option, .reason = what, .fix = fix});
 }
 
 std::vector<std::string> split_list(const std::string& option, const std::string& text, const std::string& fix) {

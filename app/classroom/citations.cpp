@@ -34,7 +34,7 @@ std::string stub_header(const std::filesystem::path& stub, Inputs& inputs) {
         if (line.find("your code") != std::string::npos) return header;
         header += line.substr(first + 2) + "\n";
     }
-    throw InputError(display_path(stub) + ": no \"your code\" marker: the header is the comment before it");
+    throw InputError({.subject = display_path(stub), .reason = "no \"your code\" marker: the header is the comment before it"});
 }
 
 std::string guide_section(const std::filesystem::path& guide, int number, Inputs& inputs) {
@@ -49,7 +49,7 @@ std::string guide_section(const std::filesystem::path& guide, int number, Inputs
         }
         if (inside) section += line + "\n";
     }
-    if (section.empty()) throw InputError(display_path(guide) + ": no section \"" + heading + "...\"");
+    if (section.empty()) throw InputError({.subject = display_path(guide), .reason = "no section \"" + heading + "...\""});
     return section;
 }
 

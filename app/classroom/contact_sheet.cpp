@@ -20,18 +20,17 @@ void text(const whitted_image_plugin& plugin, Image& sheet, int x, int y, const 
     char err[512] = "";
     if (plugin.render_text(sheet.rgb.data(), sheet.width, sheet.height, x, y, s.c_str(), size, kFont, white, err,
                            sizeof err) != WHITTED_PLUGIN_OK)
-        throw EnvironmentError(std::string("cannot draw the sheet's labels (") + err +
-                               "); install the DejaVu fonts (Debian: fonts-dejavu-core)");
+        throw EnvironmentError({.reason = std::string("cannot draw the sheet's labels (") + err + ")", .fix = "install the DejaVu fonts (Debian: fonts-dejavu-core)"});
 }
 }  // namespace
 
 void require_label_plugin() { image_plugin("drawing the contact sheet's labels"); }
 
 Image contact_sheet(const std::vector<LabelledFrame>& frames, int columns, const std::string& title) {
-    if (frames.empty()) throw InputError("contact sheet: no frames");
+    if (frames.empty()) throw InputError({.subject = "contact sheet", .reason = "no frames"});
     const int w = frames[0].image.width, h = frames[0].image.height;
     for (const auto& f : frames)
-        if (f.image.width != w || f.image.height != h) throw InputError("contact sheet: frames of different sizes");
+        if (f.image.width != w || f.image.height != h) throw InputError({.subject = "contact sheet", .reason = "frames of different sizes"});
     columns = std::clamp(columns, 1, static_cast<int>(frames.size()));
     const int rows = (static_cast<int>(frames.size()) + columns - 1) / columns;
     const int W = kGap + columns * (w + kGap), H = kTitleRows + rows * (h + kLabelRows + kGap);

@@ -432,7 +432,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // A directory, a pipe, a link loop or a huge file, named as such.
     std::error_code ec;
     if (!std::filesystem::exists(std::filesystem::symlink_status(student, ec)))
-        throw InputError(display_path(student) + ": no such shader file (start from " + display_path(exercise.student) + ")");
+        throw InputError({.subject = display_path(student), .reason = "no such shader file (start from " + display_path(exercise.student) + ")"});
     inputs.check(student, "shader", kMaxTextBytes);
     (void)shader_dir();  // no library is the machine's fault (3), before any file of the student's is blamed
 
@@ -488,17 +488,16 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     if (solutions.status != IsolatedResult::Status::Ok) {
         const std::string on = "the reference solution, " + job_name(solutions.failed_job);
         // A broken solution is whitted's bug (or the machine's), not the student's.
-        throw EnvironmentError(on + ": " + (solutions.status == IsolatedResult::Status::TimedOut
-                                                ? "took more than " + std::to_string(static_cast<int>(kSolutionSeconds)) + " s"
-                                                : solutions.message));
+        throw EnvironmentError({.subject = on, .reason = solutions.status == IsolatedResult::Status::TimedOut
+                                                             ? "took more than " + std::to_string(static_cast<int>(kSolutionSeconds)) + " s"
+                                                             : solutions.message});
     }
     // The yardstick must agree with what the probe files say the model gives.
     for (std::size_t k = 0; k < n_probes; ++k) {
         const ProbeOutcome own = judge_expectations(exercise.probes[k], solutions.images[k]);
         if (!own.failures.empty())
-            throw EnvironmentError("the reference solution disagrees with " + display_path(exercise.probes[k].file) +
-                                   ", which states the model's result: " + own.failures.front().message +
-                                   " (a bug in whitted or in the probe file, not in your shader)");
+            throw EnvironmentError({.reason = "the reference solution disagrees with " + display_path(exercise.probes[k].file) + ", which states the model's result: " +
+                                              own.failures.front().message + " (a bug in whitted or in the probe file, not in your shader)"});
     }
 
     CheckReport report;

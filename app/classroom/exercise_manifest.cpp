@@ -34,13 +34,13 @@ Hints read_hints(const JsonValue& j) {
             best = r.id;
         }
     }
-    std::string msg = where + ": told: unknown rule \"" + id + "\"";
-    if (!best.empty() && best_d <= std::max<std::size_t>(2, id.size() / 3)) msg += " (did you mean \"" + best + "\"?)";
-    msg += list.empty() ? "; exercise " + std::to_string(ex.number) + " has no \"told\" rules in " + manifest
-                        : "; exercise " + std::to_string(ex.number) + "'s rules (\"told\" in " + manifest + ") are " + list;
-    msg += ". Cite one of them, or add the sentence that states the rule to the stub's header or docs/exercises.md (and "
+    std::string reason = "unknown rule \"" + id + "\"";
+    if (!best.empty() && best_d <= std::max<std::size_t>(2, id.size() / 3)) reason += " (did you mean \"" + best + "\"?)";
+    std::string fix = list.empty() ? "exercise " + std::to_string(ex.number) + " has no \"told\" rules in " + manifest
+                                   : "exercise " + std::to_string(ex.number) + "'s rules (\"told\" in " + manifest + ") are " + list;
+    fix += ". Cite one of them, or add the sentence that states the rule to the stub's header or docs/exercises.md (and "
            "docs/exercises.ca.md) and give it an id in \"told\"";
-    throw InputError(msg);
+    throw InputError({.subject = where, .key = "told", .reason = reason, .fix = fix});
 }
 
 }  // namespace
@@ -140,7 +140,7 @@ const Exercise& find_exercise(const std::vector<Exercise>& exercises, const std:
     }
     std::string list;
     for (const auto& e : exercises) list += "\n  " + std::to_string(e.number) + "  " + e.name + ": " + e.title;
-    throw Error(ExitCode::Usage, "no exercise \"" + which + "\"; the exercises are:" + list);
+    throw UsageError({.reason = "no exercise \"" + which + "\"", .fix = "the exercises are:" + list});
 }
 
 Scene load_view_scene(const ExerciseView& view, Inputs& inputs) {

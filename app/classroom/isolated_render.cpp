@@ -140,7 +140,7 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     std::size_t bytes = 0;  // what the images may take on the pipe, with room for the records
     for (const RenderJob& j : jobs) bytes += static_cast<std::size_t>(j.scene.width) * j.scene.height * 3 * sizeof(float) + 64;
     run_child_commands({command}, 1, [&](std::size_t, const ChildOutcome& o) { ended = o; }, bytes + 65536);
-    if (ended.end == ChildOutcome::End::NotStarted) throw EnvironmentError("cannot start a render process: " + ended.start_error);
+    if (ended.end == ChildOutcome::End::NotStarted) throw EnvironmentError({.reason = "cannot start a render process: " + ended.start_error});
 
     IsolatedResult result;
     std::string_view in = ended.result;
@@ -180,7 +180,7 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
         result.status = IsolatedResult::Status::Error;
         if (result.message.empty()) result.message = "the render process " + how_it_ended(ended, command.limit_seconds);
     } else if (result.images.size() != jobs.size()) {
-        throw EnvironmentError("the render process left no image for frame " + std::to_string(result.images.size()));
+        throw EnvironmentError({.reason = "the render process left no image for frame " + std::to_string(result.images.size())});
     } else {
         result.failed_job = -1;
     }

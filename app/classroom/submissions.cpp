@@ -236,9 +236,9 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     const int root = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (root < 0) {
         const int err = errno;
-        throw InputError(display_path(dir) + ": " +
-                         (err == ENOENT ? "no such directory" : err == ENOTDIR ? "is not a directory" : "cannot read it: " + error_text(err)) +
-                         "; give the directory of the submissions (one folder or .glsl file per student)");
+        throw InputError({.subject = display_path(dir),
+                          .reason = err == ENOENT ? "no such directory" : err == ENOTDIR ? "is not a directory" : "cannot read it: " + error_text(err),
+                          .fix = "give the directory of the submissions (one folder or .glsl file per student)"});
     }
     struct Closer {
         int fd;
@@ -277,7 +277,7 @@ SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>
     const std::vector<Entry> top_entries = root_copy >= 0 ? entries_of(root_copy, top_err) : std::vector<Entry>{};
     if (root_copy < 0 || top_err != 0) {
         const int err = root_copy < 0 ? errno : top_err;
-        throw InputError(display_path(dir) + ": cannot read the directory: " + error_text(err));
+        throw InputError({.subject = display_path(dir), .reason = "cannot read the directory: " + error_text(err)});
     }
     std::size_t entries = top_entries.size();
     for (const Entry& top_entry : top_entries) {

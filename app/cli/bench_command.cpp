@@ -117,8 +117,8 @@ Runner add_bench_command(CLI::App& app) {
         if (!opt->from.empty())
             for (const CLI::Option* o : cmd->get_options())
                 if (o->count() > 0 && o->get_name() != "--from" && o->get_name() != "--out" && o->get_name() != "--json")
-                    throw Error(ExitCode::Usage, "--from: measures nothing, so " + (o->get_name().empty() ? std::string("a scene") : o->get_name()) +
-                                                     " has no effect with it; drop it (only --out and --json go with --from)");
+                    throw UsageError({.subject = "--from", .reason = "measures nothing, so " + (o->get_name().empty() ? std::string("a scene") : o->get_name()) +
+                                      " has no effect with it", .fix = "drop it (only --out and --json go with --from)"});
         // Every argument is checked before any frame, so a typo costs nothing and writes nothing.
         bench::SweepOptions so;
         so.depths = bench::parse_int_list("--depths", opt->depths, kDepthRange.lo, kDepthRange.hi);
@@ -130,11 +130,11 @@ Runner add_bench_command(CLI::App& app) {
         so.warmup = opt->warmup;
         if (!opt->sizes.empty()) {
             if (opt->scene.overrides.width || opt->scene.overrides.height)
-                throw Error(ExitCode::Usage, "--sizes: cannot be combined with --width/--height; give the resolutions in --sizes alone");
+                throw UsageError({.subject = "--sizes", .reason = "cannot be combined with --width/--height", .fix = "give the resolutions in --sizes alone"});
             so.sizes = bench::parse_size_list("--sizes", opt->sizes);
         } else {
             for (auto [name, v] : {std::pair{"--width", opt->scene.overrides.width}, std::pair{"--height", opt->scene.overrides.height}})
-                if (v && !kImageSide.contains(*v)) throw UsageError(name, "must be " + kImageSide.between());
+                if (v && !kImageSide.contains(*v)) throw UsageError({.subject = name, .reason = "must be " + kImageSide.between()});
             so.sizes = {bench::Size{opt->scene.overrides.width.value_or(0), opt->scene.overrides.height.value_or(0)}};
         }
         // Writes the files and prints the table: the end of a sweep or of --from.
@@ -166,7 +166,7 @@ Runner add_bench_command(CLI::App& app) {
         if (!opt->out.empty()) {
             std::error_code ec;
             if (std::filesystem::exists(opt->out, ec) && !std::filesystem::is_directory(opt->out, ec))
-                throw Error(ExitCode::Usage, "--out: " + opt->out + " is a file, not a directory; give a directory (created if missing)");
+                throw UsageError({.subject = "--out", .reason = opt->out + " is a file, not a directory", .fix = "give a directory (created if missing)"});
         }
 
         if (!opt->from.empty()) {
@@ -187,8 +187,7 @@ Runner add_bench_command(CLI::App& app) {
         for (const std::string& f : files) {
             std::error_code ec;
             if (!std::filesystem::exists(f, ec))
-                throw InputError(display_path(f) + ": no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, "
-                                     "or use --spheres N)");
+                throw InputError({.subject = display_path(f), .reason = "no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, or use --spheres N)"});
             so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(f, model_only, inputs)});
         }
         for (int n : spheres) {

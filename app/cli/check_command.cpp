@@ -102,14 +102,14 @@ Runner add_check_command(CLI::App& app) {
             if (opt->json) std::cout << line << std::flush;
             if (opt->result_fd >= 0)
                 if (const int err = write_all(opt->result_fd, line))
-                    throw EnvironmentError(std::string("check: cannot write the result to --result-fd: ") + std::strerror(err));
+                    throw EnvironmentError({.subject = "check", .reason = std::string("cannot write the result to --result-fd: ") + std::strerror(err)});
         };
         const std::filesystem::path manifest = opt->manifest.empty() ? classroom::default_manifest() : std::filesystem::path(opt->manifest);
         if (opt->list && !opt->file.empty())
-            throw Error(ExitCode::Usage, "check --list [EXERCISE]: lists the exercises, or one exercise's views and probe cases, and "
-                                         "takes no shader file; give either --list [EXERCISE] or an exercise and a shader file");
+            throw UsageError({.subject = "check --list [EXERCISE]", .reason = "lists the exercises, or one exercise's views and probe cases, and takes no shader file",
+                              .fix = "give either --list [EXERCISE] or an exercise and a shader file"});
         if (!opt->list && (opt->exercise.empty() || opt->file.empty()))
-            throw Error(ExitCode::Usage, "check: give an exercise and a shader file, e.g. whitted check 3 my-shadows.glsl (--list shows the exercises)");
+            throw UsageError({.subject = "check", .reason = "give an exercise and a shader file, e.g. whitted check 3 my-shadows.glsl (--list shows the exercises)"});
         // With --json, stdout holds one JSON object whatever happens but a
         // wrong command line (2): a refused file (1) or a broken machine (3)
         // too, so that a program reading it never finds it empty.

@@ -76,9 +76,8 @@ Runner add_compare_command(CLI::App& app) {
             diff.emplace(opt->diff, inputs, "heat map");  // never one of A and B: they are inputs
         }
         if (a.width != b.width || a.height != b.height)
-            throw InputError(opt->test + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + " but " +
-                             opt->reference + " is " + std::to_string(b.width) + "x" + std::to_string(b.height) +
-                             ": compare images of the same size");
+            throw InputError({.reason = opt->test + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + " but " + opt->reference + " is " +
+                                        std::to_string(b.width) + "x" + std::to_string(b.height) + ": compare images of the same size"});
         CompareOptions options;
         options.neighbourhood_tolerance = opt->tolerance;
         const CompareResult r = compare_images(a, b, options);

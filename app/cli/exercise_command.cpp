@@ -40,8 +40,8 @@ std::string shell_word(const std::string& s) {
 // through OutputFile, then link(2), which refuses an existing name
 // atomically (a rename would replace it).
 void create_new_file(const fs::path& target, const std::string& text, const Inputs& inputs) {
-    const std::string refuse = target.string() + ": already exists; whitted exercise never replaces a file (it may hold your work): "
-                                                 "rename or remove it, or give another directory";
+    const ErrorDetail refuse{.subject = target.string(), .reason = "already exists",
+                             .fix = "whitted exercise never replaces a file (it may hold your work): rename or remove it, or give another directory"};
     struct stat st {};
     if (::lstat(target.c_str(), &st) == 0) throw InputError(refuse);
     OutputFile out(target, inputs, "exercise file");
@@ -49,7 +49,7 @@ void create_new_file(const fs::path& target, const std::string& text, const Inpu
     if (::link(out.temp_path().c_str(), target.c_str()) != 0) {
         const int err = errno;
         if (err == EEXIST) throw InputError(refuse);
-        throw EnvironmentError(target.string() + ": cannot create the file: " + std::strerror(err) + "; nothing was written");
+        throw EnvironmentError({.subject = target.string(), .reason = std::string("cannot create the file: ") + std::strerror(err), .fix = "nothing was written"});
     }
     out.discard();  // the temporary name; the new file keeps the bytes
 }

@@ -23,8 +23,6 @@ using reference::HitKind;
 using reference::RayNode;
 using reference::RayTree;
 
-Error usage(const std::string& message) { return Error(ExitCode::Usage, message); }
-
 // "A,B" as two numbers; false if the text is anything else.
 bool split_pair(const std::string& text, std::string& a, std::string& b) {
     const std::size_t comma = text.find(',');
@@ -234,19 +232,18 @@ Runner add_explain_command(CLI::App& app) {
         std::string a, b;
         int x = 0, y = 0;
         if (!split_pair(opt->pixel, a, b) || !parse_int(a, x) || !parse_int(b, y))
-            throw usage("--pixel: expected X,Y (two integers), got \"" + opt->pixel + "\"");
+            throw UsageError({.subject = "--pixel", .reason = "expected X,Y (two integers), got \"" + opt->pixel + "\""});
         double sx = 0.5, sy = 0.5;
         if (!split_pair(opt->sample, a, b) || !parse_double(a, sx) || !parse_double(b, sy))
-            throw usage("--sample: expected SX,SY (two numbers), got \"" + opt->sample + "\"");
+            throw UsageError({.subject = "--sample", .reason = "expected SX,SY (two numbers), got \"" + opt->sample + "\""});
         if (!(sx >= 0.0 && sx < 1.0 && sy >= 0.0 && sy < 1.0))
-            throw usage("--sample: " + opt->sample + " is outside [0, 1) x [0, 1)");
+            throw UsageError({.subject = "--sample", .reason = opt->sample + " is outside [0, 1) x [0, 1)"});
 
         Inputs inputs;  // explain writes no file
         const Scene scene = load_with_flags(opt->scene, inputs);
         if (x < 0 || x >= scene.width || y < 0 || y >= scene.height)
-            throw usage("--pixel: " + opt->pixel + " is outside the " + std::to_string(scene.width) + "x" +
-                        std::to_string(scene.height) + " image: X must be 0.." + std::to_string(scene.width - 1) +
-                        " and Y 0.." + std::to_string(scene.height - 1));
+            throw UsageError({.subject = "--pixel", .reason = opt->pixel + " is outside the " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                              " image: X must be 0.." + std::to_string(scene.width - 1) + " and Y 0.." + std::to_string(scene.height - 1)});
 
         const RayTree tree = reference::explain_pixel(scene, x, y, sx, sy);
         if (opt->json)

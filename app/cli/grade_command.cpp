@@ -58,24 +58,22 @@ Runner add_grade_command(CLI::App& app) {
         const fs::path dir = opt->dir;
         std::error_code ec;
         if (!fs::is_directory(dir, ec))
-            throw InputError(printable(opt->dir) + ": " + (fs::exists(dir, ec) ? "is not a directory" : "no such directory") +
-                             "; give the directory of the submissions (one folder or .glsl file per student)");
+            throw InputError({.subject = printable(opt->dir), .reason = fs::exists(dir, ec) ? "is not a directory" : "no such directory",
+                              .fix = "give the directory of the submissions (one folder or .glsl file per student)"});
         const fs::path class_dir = resolved(dir);
         if (class_dir == class_dir.root_path())
-            throw Error(ExitCode::Usage, printable(opt->dir) + ": is the root of the file system; give the folder of the submissions");
+            throw UsageError({.subject = printable(opt->dir), .reason = "is the root of the file system", .fix = "give the folder of the submissions"});
         // Students control every byte under DIR, links included: the output
         // folder lies outside it, and DIR outside the output folder.
         const fs::path out = opt->out.empty() ? class_dir.parent_path() / (class_dir.filename().string() + "-grade") : fs::path(opt->out);
         const fs::path out_resolved = resolved(out);
         if (is_within(out_resolved, class_dir))
-            throw Error(ExitCode::Usage, "--out " + display_path(out) + ": is inside the submissions folder " + display_path(dir) +
-                                             ", where students control every name and link (a planted link could send the gradebook "
-                                             "anywhere); give a folder outside it (the default is " +
-                                             display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
+            throw UsageError({.subject = "--out " + display_path(out), .reason = "is inside the submissions folder " + display_path(dir) +
+                              ", where students control every name and link (a planted link could send the gradebook anywhere)",
+                              .fix = "give a folder outside it (the default is " + display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")"});
         if (is_within(class_dir, out_resolved))
-            throw Error(ExitCode::Usage, "--out " + display_path(out) + ": holds the submissions folder " + display_path(dir) +
-                                             "; give a folder beside it, not above it (the default is " +
-                                             display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")");
+            throw UsageError({.subject = "--out " + display_path(out), .reason = "holds the submissions folder " + display_path(dir),
+                              .fix = "give a folder beside it, not above it (the default is " + display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")"});
         const classroom::Exercise* every = nullptr;
         if (!opt->exercise.empty()) every = &classroom::find_exercise(exercises, opt->exercise);
         fs::path manifest = opt->manifest;
@@ -89,9 +87,8 @@ Runner add_grade_command(CLI::App& app) {
             for (std::size_t i = 0; i < list.skipped.size() && i < 5; ++i)
                 why += "\n  " + escaped_name(list.skipped[i].relative) + ": " + escaped_name(list.skipped[i].reason);
             if (list.skipped.size() > 5) why += "\n  ... (" + std::to_string(list.skipped.size() - 5) + " more)";
-            throw InputError(display_path(dir) + ": no submission to check; put each student's shaders in a folder named after the student, named "
-                             "like 03-shadows.glsl or ex3.glsl (or map them with grade.json); nothing was written" +
-                             (why.empty() ? std::string() : ":" + why));
+            throw InputError({.subject = display_path(dir), .reason = "no submission to check", .fix = "put each student's shaders in a folder named after the student, named "
+                              "like 03-shadows.glsl or ex3.glsl (or map them with grade.json); nothing was written" + (why.empty() ? std::string() : ":" + why)});
         }
         // Every submission is an input: no output may replace one.
         for (const auto& s : list.submissions) inputs.note(s.file, "submission");
@@ -186,7 +183,7 @@ Runner add_grade_command(CLI::App& app) {
                 ++errors;
             }
         if (errors == book.graded.size())
-            throw EnvironmentError("grade: no submission could be checked (the gradebook lists them); the first check said: " + first_error);
+            throw EnvironmentError({.subject = "grade", .reason = "no submission could be checked (the gradebook lists them); the first check said: " + first_error});
         return 0;
     };
 }

@@ -46,21 +46,21 @@ Runner add_serve_command(CLI::App& app) {
         s.timeout = seconds_or_unlimited(s.timeout);
         for (const auto& o : s.origins)
             if (!(o.rfind("http://", 0) == 0 || o.rfind("https://", 0) == 0) || o.back() == '/' || o.size() > 200)
-                throw Error(ExitCode::Usage, "--origin " + printable(o) + ": give a scheme and a host, e.g. https://ray.example.edu:8026 (no path)");
+                throw UsageError({.subject = "--origin " + printable(o), .reason = "give a scheme and a host, e.g. https://ray.example.edu:8026 (no path)"});
         if (opt->class_dir.empty() && (!opt->roster.empty() || !opt->tokens.empty() || opt->roster_only))
-            throw Error(ExitCode::Usage, "--roster, --tokens and --roster-only go with --class DIR");
-        if (opt->roster_only && opt->roster.empty()) throw Error(ExitCode::Usage, "--roster-only needs --roster FILE");
+            throw UsageError({.reason = "--roster, --tokens and --roster-only go with --class DIR"});
+        if (opt->roster_only && opt->roster.empty()) throw UsageError({.reason = "--roster-only needs --roster FILE"});
         s.manifest = opt->manifest;
         s.jobs = opt->jobs > 0 ? opt->jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
         if (!opt->class_dir.empty()) {
             const fs::path dir = opt->class_dir;
             const fs::path abs = resolved(dir);
-            if (abs == abs.root_path()) throw Error(ExitCode::Usage, "--class: give a folder for the class, not the root");
+            if (abs == abs.root_path()) throw UsageError({.subject = "--class", .reason = "give a folder for the class, not the root"});
             s.class_dir = abs;
             s.tokens = opt->tokens.empty() ? fs::path(abs.string() + "-tokens.csv") : fs::path(opt->tokens);
             s.grade_dir = fs::path(abs.string() + "-grade");
             if (is_within(resolved(s.tokens), abs))
-                throw Error(ExitCode::Usage, "--tokens " + display_path(s.tokens) + ": is inside the class folder; keep it outside");
+                throw UsageError({.subject = "--tokens " + display_path(s.tokens), .reason = "is inside the class folder", .fix = "keep it outside"});
             std::error_code ec;
             if (!opt->roster.empty()) {
                 Inputs inputs;  // the tokens file is rewritten in place, on purpose
@@ -74,8 +74,8 @@ Runner add_serve_command(CLI::App& app) {
                           << std::endl;
                 if (opt->roster_only) return 0;
             } else if (!fs::exists(s.tokens, ec)) {
-                throw InputError(display_path(s.tokens) + ": no tokens file; make one with whitted serve --class " +
-                                 printable(opt->class_dir) + " --roster roster.csv (one student id a line)");
+                throw InputError({.subject = display_path(s.tokens), .reason = "no tokens file",
+                                  .fix = "make one with whitted serve --class " + printable(opt->class_dir) + " --roster roster.csv (one student id a line)"});
             }
             fs::create_directories(abs, ec);
         }

@@ -36,7 +36,7 @@ Runner add_sheet_command(CLI::App& app) {
     return [opt]() {
         Inputs inputs;
         Scene scene = load_with_flags(opt->scene, inputs);
-        if (opt->depths.empty()) throw Error(ExitCode::Usage, "--depths: give at least one depth");
+        if (opt->depths.empty()) throw UsageError({.subject = "--depths", .reason = "give at least one depth"});
         check_output_path(opt->output, inputs);
         OutputFile output(opt->output, inputs, "contact sheet");  // reserved before the frames
         classroom::require_label_plugin();  // before the frames: the labels need it

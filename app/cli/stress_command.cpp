@@ -44,8 +44,7 @@ Runner add_stress_command(CLI::App& app) {
                 if (it == cases.end()) {
                     std::string names;
                     for (const auto& c : cases) names += (names.empty() ? "" : ", ") + c.name;
-                    throw whitted::Error(ExitCode::Usage, "--case: no case named \"" + name + "\" in " + display_path(suite) +
-                                                              " (its cases: " + names + ")");
+                    throw UsageError({.subject = "--case", .reason = "no case named \"" + name + "\" in " + display_path(suite) + " (its cases: " + names + ")"});
                 }
                 picked.push_back(*it);
             }

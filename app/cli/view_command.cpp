@@ -28,8 +28,8 @@ Runner add_view_command(CLI::App& app) {
     return [opt, cmd]() {
         const char* given = cmd->count("--frames") > 0 ? "--frames" : "--passes";
         if (cmd->count(given) > 0 && opt->screenshot.empty())
-            throw Error(ExitCode::Usage, std::string(given) + ": counts the passes before --screenshot, and there is none; give "
-                                         "--screenshot OUT too (or a script's frames command)");
+            throw UsageError({.subject = given, .reason = "counts the passes before --screenshot, and there is none",
+                              .fix = "give --screenshot OUT too (or a script's frames command)"});
         viewer::ViewerOptions o;
         o.scene = opt->scene.scene;
         o.overrides = opt->scene.overrides;

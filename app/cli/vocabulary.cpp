@@ -92,9 +92,8 @@ EnvironmentError stopped_by_timeout(std::chrono::steady_clock::time_point start,
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ostringstream msg;
     msg << "stopped after " << std::fixed << std::setprecision(1) << spent << " s (--timeout " << std::defaultfloat
-        << std::setprecision(6) << timeout << ") with " << done
-        << " done; no image was written (raise --timeout, or lower --width, --height, --aa or --depth)";
-    return EnvironmentError(msg.str());
+        << std::setprecision(6) << timeout << ") with " << done << " done";
+    return EnvironmentError({.reason = msg.str(), .fix = "no image was written (raise --timeout, or lower --width, --height, --aa or --depth)"});
 }
 
 void refuse_the_rest(CLI::App& app, const std::vector<std::string>& commands) {

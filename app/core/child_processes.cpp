@@ -247,7 +247,7 @@ void run_child_feed(const std::function<ChildFeed(ChildCommand&, std::size_t&, b
                 if (fd >= 0) fds.push_back({fd, POLLIN, 0});
         if (!fds.empty()) {
             if (::poll(fds.data(), fds.size(), 50) < 0 && errno != EINTR)
-                throw EnvironmentError(std::string("cannot wait for the checks: poll: ") + std::strerror(errno));
+                throw EnvironmentError({.reason = std::string("cannot wait for the checks: poll: ") + std::strerror(errno)});
         } else {
             ::usleep(20000);
         }

@@ -19,7 +19,7 @@ std::filesystem::path shader_dir() {
     };
     if (const char* env = std::getenv("WHITTED_SHADER_DIR"); env && *env) {
         if (ok(env)) return env;
-        throw EnvironmentError(std::string("WHITTED_SHADER_DIR=") + printable(env) + " holds no whitted.frag.glsl with its lib/ folder");
+        throw EnvironmentError({.reason = "WHITTED_SHADER_DIR=" + printable(env) + " holds no whitted.frag.glsl with its lib/ folder"});
     }
     std::error_code ec;
     auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -28,13 +28,13 @@ std::filesystem::path shader_dir() {
         if (ok(installed)) return installed;
         std::error_code e2;
         if (std::filesystem::is_regular_file(installed / "whitted.frag.glsl", e2))
-            throw EnvironmentError(display_path(installed) + " holds whitted.frag.glsl without its lib/ folder: the installation is "
-                                   "incomplete; install whitted again (cmake --install) or set WHITTED_SHADER_DIR to a whole shaders/ folder");
+            throw EnvironmentError({.reason = display_path(installed) + " holds whitted.frag.glsl without its lib/ folder: the installation is incomplete",
+                                    .fix = "install whitted again (cmake --install) or set WHITTED_SHADER_DIR to a whole shaders/ folder"});
     }
     std::filesystem::path source_tree = WHITTED_SOURCE_SHADER_DIR;
     if (ok(source_tree)) return source_tree;
-    throw EnvironmentError("cannot find the shaders (whitted.frag.glsl and its lib/ folder; the installation is incomplete?); "
-                           "reinstall whitted or set WHITTED_SHADER_DIR to the shaders/ directory");
+    throw EnvironmentError({.reason = "cannot find the shaders (whitted.frag.glsl and its lib/ folder; the installation is incomplete?)",
+                            .fix = "reinstall whitted or set WHITTED_SHADER_DIR to the shaders/ directory"});
 }
 
 std::filesystem::path data_file(const std::filesystem::path& relative) {

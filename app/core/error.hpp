@@ -41,8 +41,6 @@ inline std::string describe(const ErrorDetail& d) {
 class Error : public std::runtime_error {
 public:
     Error(ExitCode code, ErrorDetail detail) : std::runtime_error(describe(detail)), code_(code), detail_(std::move(detail)) {}
-    // A message already whole: it is the reason.
-    Error(ExitCode code, const std::string& message) : Error(code, ErrorDetail{.reason = message}) {}
     ExitCode code() const { return code_; }
     const ErrorDetail& detail() const { return detail_; }
 
@@ -54,19 +52,16 @@ private:
 class InputError : public Error {
 public:
     explicit InputError(ErrorDetail detail) : Error(ExitCode::InvalidInput, std::move(detail)) {}
-    explicit InputError(const std::string& message) : Error(ExitCode::InvalidInput, message) {}
 };
 
 class UsageError : public Error {
 public:
-    UsageError(std::string option, std::string reason, std::string fix = {})
-        : Error(ExitCode::Usage, ErrorDetail{.subject = std::move(option), .reason = std::move(reason), .fix = std::move(fix)}) {}
+    explicit UsageError(ErrorDetail detail) : Error(ExitCode::Usage, std::move(detail)) {}
 };
 
 class EnvironmentError : public Error {
 public:
     explicit EnvironmentError(ErrorDetail detail) : Error(ExitCode::Environment, std::move(detail)) {}
-    explicit EnvironmentError(const std::string& message) : Error(ExitCode::Environment, message) {}
 };
 
 }  // namespace whitted

@@ -15,9 +15,8 @@ namespace {
 
 void check_sizes(const Image& a, const Image& b) {
     if (a.width != b.width || a.height != b.height)
-        throw InputError("the images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                         " against " + std::to_string(b.width) + "x" + std::to_string(b.height) +
-                         " (render both at the same --width and --height)");
+        throw InputError({.reason = "the images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " against " +
+                                    std::to_string(b.width) + "x" + std::to_string(b.height) + " (render both at the same --width and --height)"});
 }
 
 std::vector<int> quantise(const Image& img) {

@@ -64,7 +64,7 @@ bool ends_with_png_iend(const std::filesystem::path& file) {
 void check_output_path(const std::filesystem::path& path, const Inputs& inputs, std::string_view flag) {
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
-        throw Error(ExitCode::Usage, std::string(flag) + ": " + path.string() + ": use a .png (8-bit) or .exr (float) file name");
+        throw UsageError({.subject = std::string(flag), .key = path.string(), .reason = "use a .png (8-bit) or .exr (float) file name"});
     check_output_target(path, inputs, "image");
 }
 
@@ -132,7 +132,7 @@ Image read_image(const std::filesystem::path& path, Inputs& inputs) {
         if (is_png_signature(head, got)) return decode_png(path);
         if (is_exr_signature(head, got)) return decode_exr(path);
     } catch (const InputError& e) {
-        throw InputError(one_line(e.what()));
+        throw InputError({.subject = e.detail().subject, .reason = one_line(e.detail().reason), .fix = e.detail().fix});
     }
     const std::string ext = lower_extension(path);
     if (ext == ".png" || ext == ".exr")

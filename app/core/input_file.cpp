@@ -66,7 +66,7 @@ std::string size_in_words(std::uintmax_t bytes) {
 }
 
 std::string Inputs::read(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
-    if (file.empty()) throw InputError(std::string("the ") + std::string(what) + " path is empty (give a file name)");
+    if (file.empty()) throw InputError({.reason = "the " + std::string(what) + " path is empty (give a file name)"});
     // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever;
     // fstat on the descriptor then refuses it (and anything else but a
     // regular file) without a read.
@@ -99,7 +99,7 @@ std::string Inputs::read(const std::filesystem::path& file, std::string_view wha
 }
 
 void Inputs::check(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes) {
-    if (file.empty()) throw InputError(std::string("the ") + std::string(what) + " path is empty (give a file name)");
+    if (file.empty()) throw InputError({.reason = "the " + std::string(what) + " path is empty (give a file name)"});
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0) fail_open(file, what, errno);
     check_stat(st, file, what, max_bytes);

@@ -51,7 +51,7 @@ mode_t process_umask() {
 }  // namespace
 
 fs::path check_output_target(const fs::path& target, const Inputs& inputs, std::string_view what, OutputFile::Input input) {
-    if (target.empty()) throw Error(ExitCode::Usage, "the " + std::string(what) + " path is empty (give a file name)");
+    if (target.empty()) throw UsageError({.reason = "the " + std::string(what) + " path is empty (give a file name)"});
     if (target.filename().native().size() > 255)
         throw InputError({.subject = target.string().substr(0, 80) + "...", .reason = "the file name is longer than 255 bytes",
                           .fix = "choose a shorter one; nothing was written"});
@@ -176,7 +176,7 @@ void OutputFile::discard() noexcept {
 }
 
 void ensure_output_directory(const fs::path& dir, std::string_view flag) {
-    if (dir.empty()) throw Error(ExitCode::Usage, std::string(flag) + ": the directory name is empty");
+    if (dir.empty()) throw UsageError({.subject = std::string(flag), .reason = "the directory name is empty"});
     struct stat st {};
     if (::stat(dir.c_str(), &st) == 0) {
         if (S_ISDIR(st.st_mode)) return;

@@ -67,7 +67,7 @@ OutputTree OutputTree::open(const fs::path& root, std::string_view flag, const I
 OutputTree OutputTree::adopt(int fd, fs::path shown_as, const Inputs& inputs) {
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISDIR(st.st_mode))
-        throw Error(ExitCode::Usage, "descriptor " + std::to_string(fd) + " is not an open folder (an option for grade's own checks)");
+        throw UsageError({.reason = "descriptor " + std::to_string(fd) + " is not an open folder (an option for grade's own checks)"});
     (void)::fcntl(fd, F_SETFD, FD_CLOEXEC);
     return OutputTree(fd, std::move(shown_as), inputs);
 }

@@ -12,14 +12,14 @@ namespace whitted {
 Panorama read_panorama(const std::filesystem::path& path, Inputs& inputs) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
-        throw InputError("the panorama file " + path.string() + " does not exist (paths are relative to the scene file)");
+        throw InputError({.reason = "the panorama file " + path.string() + " does not exist (paths are relative to the scene file)"});
     inputs.check(path, "panorama image", kMaxImageBytes);
     Image img = read_image(path, inputs);
     // Values are used as stored (lossy EXR codecs leave tiny negatives, kept
     // as they are), but a NaN or an infinity would reach every pixel that sees it.
     for (float v : img.rgb)
         if (!std::isfinite(v))
-            throw InputError("the panorama " + path.string() + " holds a NaN or infinite texel; clean it first");
+            throw InputError({.reason = "the panorama " + path.string() + " holds a NaN or infinite texel", .fix = "clean it first"});
     Panorama p;
     p.path = path;
     p.width = img.width;

@@ -199,7 +199,7 @@ Scene load_scene(const std::filesystem::path& file, const JsonValue& camera, Inp
 void apply_overrides(Scene& scene, const Overrides& o) {
     const auto set = [](auto& field, const auto& value, const auto& range, const char* flag) {
         if (!value) return;
-        if (!range.contains(*value)) throw UsageError(flag, "must be " + range.between());
+        if (!range.contains(*value)) throw UsageError({.subject = flag, .reason = "must be " + range.between()});
         field = *value;
     };
     set(scene.width, o.width, kImageSide, "--width");

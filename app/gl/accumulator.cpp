@@ -19,7 +19,7 @@ void make_target(GLuint& tex, GLuint& fbo, int w, int h) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw EnvironmentError("the GL cannot render into an RGBA32F framebuffer");
+        throw EnvironmentError({.reason = "the GL cannot render into an RGBA32F framebuffer"});
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -56,8 +56,7 @@ void HeadlessContext::read_info() {
     read_current_info(info_);
     keep_drivers_loaded();
     if (info_.major * 10 + info_.minor < 33)
-        throw EnvironmentError("the " + info_.backend + " context is OpenGL " + info_.version +
-                               "; whitted needs 3.3 core or later");
+        throw EnvironmentError({.reason = "the " + info_.backend + " context is OpenGL " + info_.version + "; whitted needs 3.3 core or later"});
 }
 
 std::unique_ptr<HeadlessContext> create_headless_context(Backend backend) {
@@ -73,8 +72,7 @@ std::unique_ptr<HeadlessContext> create_headless_context(Backend backend) {
         return create_osmesa_context();
     } catch (const Error& e) {
         // Each backend's message already starts with its name.
-        throw EnvironmentError("no OpenGL context: " + egl_error + "; " + e.what() +
-                               " (install libegl1-mesa-dev, libosmesa6-dev and libgl1-mesa-dri)");
+        throw EnvironmentError({.reason = "no OpenGL context: " + egl_error + "; " + e.what() + " (install libegl1-mesa-dev, libosmesa6-dev and libgl1-mesa-dri)"});
     }
 }
 

@@ -77,9 +77,9 @@ public:
         for (EGLDeviceEXT dev : devices)
             if (try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr), "device")) { finish(); return; }
         if (try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY), "default display")) { finish(); return; }
-        throw EnvironmentError("EGL: no display could be initialised (" + last_error_ +
-                               "): glvnd found no usable EGL vendor; install libegl-mesa0 (or the GPU driver's EGL), "
-                               "check __EGL_VENDOR_LIBRARY_FILENAMES and __EGL_VENDOR_LIBRARY_DIRS, or use --backend osmesa");
+        throw EnvironmentError({.subject = "EGL", .reason = "no display could be initialised (" + last_error_ + "): glvnd found no usable EGL vendor",
+                                .fix = "install libegl-mesa0 (or the GPU driver's EGL), check __EGL_VENDOR_LIBRARY_FILENAMES and "
+                                       "__EGL_VENDOR_LIBRARY_DIRS, or use --backend osmesa"});
     }
 
     ~EglContext() override {
@@ -109,7 +109,7 @@ private:
     void finish() {
         info_.backend = "egl";
         if (!eglBindAPI(EGL_OPENGL_API))
-            throw EnvironmentError("EGL (" + info_.platform + "): desktop OpenGL is not available (eglBindAPI)");
+            throw EnvironmentError({.subject = "EGL (" + info_.platform + ")", .reason = "desktop OpenGL is not available (eglBindAPI)"});
         // No surface is needed: we render into our own framebuffer object.
         // The default EGL_SURFACE_TYPE is EGL_WINDOW_BIT, which a surfaceless
         // display never offers: ask for pbuffer configs, then for any.
@@ -119,18 +119,17 @@ private:
         EGLint count = 0;
         if ((!eglChooseConfig(display_, pbuffer_attribs, &config, 1, &count) || count < 1) &&
             (!eglChooseConfig(display_, any_attribs, &config, 1, &count) || count < 1))
-            throw EnvironmentError("EGL (" + info_.platform + "): no desktop OpenGL config, " + egl_error_name(eglGetError()));
+            throw EnvironmentError({.subject = "EGL (" + info_.platform + ")", .reason = "no desktop OpenGL config, " + egl_error_name(eglGetError())});
         const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
         context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctx_attribs);
         if (context_ == EGL_NO_CONTEXT)
-            throw EnvironmentError("EGL (" + info_.platform + "): cannot create a 3.3 core context, " +
-                                   egl_error_name(eglGetError()));
+            throw EnvironmentError({.subject = "EGL (" + info_.platform + ")", .reason = "cannot create a 3.3 core context, " + egl_error_name(eglGetError())});
         if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-            throw EnvironmentError("EGL (" + info_.platform + "): cannot make the context current without a surface, " +
-                                   egl_error_name(eglGetError()));
+            throw EnvironmentError({.subject = "EGL (" + info_.platform + ")",
+                                    .reason = "cannot make the context current without a surface, " + egl_error_name(eglGetError())});
         if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress)))
-            throw EnvironmentError("EGL (" + info_.platform + "): cannot load the OpenGL functions");
+            throw EnvironmentError({.subject = "EGL (" + info_.platform + ")", .reason = "cannot load the OpenGL functions"});
         read_info();
     }
 

@@ -30,7 +30,7 @@ constexpr const char* kOSMesaLibrary = "libOSMesa.so.8";
 template <class F>
 F symbol(void* lib, const char* name) {
     void* p = ::dlsym(lib, name);
-    if (!p) throw EnvironmentError(std::string("OSMesa: ") + kOSMesaLibrary + " lacks " + name + "; reinstall libosmesa6 or use --backend egl");
+    if (!p) throw EnvironmentError({.subject = "OSMesa", .reason = std::string(kOSMesaLibrary) + " lacks " + name, .fix = "reinstall libosmesa6 or use --backend egl"});
     return reinterpret_cast<F>(p);
 }
 
@@ -40,8 +40,8 @@ const OSMesaApi& osmesa() {
         void* lib = ::dlopen(kOSMesaLibrary, RTLD_NOW | RTLD_LOCAL);
         if (!lib) {
             const char* why = ::dlerror();
-            throw EnvironmentError(std::string("OSMesa: cannot load ") + kOSMesaLibrary + " (" + (why ? why : "not found") +
-                                   "); install it (Debian: libosmesa6) or use --backend egl");
+            throw EnvironmentError({.subject = "OSMesa", .reason = std::string("cannot load ") + kOSMesaLibrary + " (" + (why ? why : "not found") + ")",
+                                    .fix = "install it (Debian: libosmesa6) or use --backend egl"});
         }
         OSMesaApi a;
         a.create = symbol<decltype(a.create)>(lib, "OSMesaCreateContextAttribs");
@@ -61,19 +61,19 @@ public:
         if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver && *driver) {
             const std::string d = driver;
             if (d != "llvmpipe" && d != "softpipe" && d != "swr" && d != "zink" && d != "d3d12")
-                throw EnvironmentError("OSMesa: GALLIUM_DRIVER=" + d +
-                                       " is not a software driver OSMesa can load; unset it or set GALLIUM_DRIVER=llvmpipe");
+                throw EnvironmentError({.subject = "OSMesa", .reason = "GALLIUM_DRIVER=" + d + " is not a software driver OSMesa can load",
+                                        .fix = "unset it or set GALLIUM_DRIVER=llvmpipe"});
         }
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                                OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
         context_ = osmesa().create(attribs, nullptr);
-        if (!context_) throw EnvironmentError("OSMesa: cannot create a 3.3 core context");
+        if (!context_) throw EnvironmentError({.subject = "OSMesa", .reason = "cannot create a 3.3 core context"});
         // OSMesa needs a colour buffer to be current; we draw into our own FBO.
         if (!osmesa().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
-            throw EnvironmentError("OSMesa: cannot make the context current");
+            throw EnvironmentError({.subject = "OSMesa", .reason = "cannot make the context current"});
         if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(osmesa().get_proc_address)))
-            throw EnvironmentError("OSMesa: cannot load the OpenGL functions");
+            throw EnvironmentError({.subject = "OSMesa", .reason = "cannot load the OpenGL functions"});
         info_.backend = "osmesa";
         info_.platform = "osmesa";
         read_info();

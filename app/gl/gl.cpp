@@ -24,7 +24,7 @@ void check_errors(const std::string& what) {
         if (e == GL_NO_ERROR) break;
         errors += (errors.empty() ? "" : ", ") + std::string(error_name(e));
     }
-    if (!errors.empty()) throw EnvironmentError(errors + " after " + what);
+    if (!errors.empty()) throw EnvironmentError({.reason = errors + " after " + what});
 }
 
 }  // namespace whitted::gl

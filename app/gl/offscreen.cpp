@@ -75,8 +75,7 @@ Frame render_offscreen(RenderPass& pass, int tile_size, Deadline deadline, const
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw EnvironmentError("the GL cannot render into an RGBA32F framebuffer of " + std::to_string(tw) + "x" +
-                               std::to_string(th));
+        throw EnvironmentError({.reason = "the GL cannot render into an RGBA32F framebuffer of " + std::to_string(tw) + "x" + std::to_string(th)});
     check_errors("creating the framebuffer");
 
     // One pixel with each program first: compiling them is not the frame.
@@ -140,10 +139,10 @@ std::string cut_short_message(std::size_t truncated, std::size_t total, const st
 
 void require_complete(const Frame& frame, const std::string& renderer) {
     if (frame.truncated_pixels == 0) return;
-    throw EnvironmentError(cut_short_message(frame.truncated_pixels,
-                                             static_cast<std::size_t>(frame.image.width) * static_cast<std::size_t>(frame.image.height),
-                                             renderer) +
-                           ". No image was written");
+    throw EnvironmentError({.reason = cut_short_message(frame.truncated_pixels,
+                                                        static_cast<std::size_t>(frame.image.width) * static_cast<std::size_t>(frame.image.height),
+                                                        renderer) +
+                                      ". No image was written"});
 }
 
 }  // namespace whitted::gl

@@ -20,7 +20,7 @@ GLuint compile(GLenum stage, const ShaderSource& src) {
     glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
     glDeleteShader(shader);
     std::string main_file = !src.name.empty() ? src.name : src.names.size() > 1 ? src.names[1] : "shader";
-    throw InputError(main_file + ": the shader does not compile:\n" + map_info_log(log.data(), src));
+    throw InputError({.subject = main_file, .reason = "the shader does not compile:\n" + map_info_log(log.data(), src)});
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ Program::Program(const ShaderSource& vertex, const ShaderSource& fragment) {
         glDeleteProgram(id_);
         id_ = 0;
         std::string main_file = !fragment.name.empty() ? fragment.name : fragment.names.size() > 1 ? fragment.names[1] : "shader";
-        throw InputError(main_file + ": the program does not link:\n" + map_info_log(log.data(), fragment));
+        throw InputError({.subject = main_file, .reason = "the program does not link:\n" + map_info_log(log.data(), fragment)});
     }
 }
 

@@ -171,14 +171,14 @@ void SceneResources::upload_bvh(const Scene& scene, const ProgramFeatures& featu
     const glm::dvec3 eye = features.naive ? glm::dvec3(0.0) : scene.camera.position;
     const SphereBvh bvh = build_sphere_bvh(scene.spheres, eye);
     if (bvh.depth > kBvhMaxDepth)
-        throw EnvironmentError("the sphere hierarchy is " + std::to_string(bvh.depth) + " levels deep, more than the shader's stack holds");
+        throw EnvironmentError({.reason = "the sphere hierarchy is " + std::to_string(bvh.depth) + " levels deep, more than the shader's stack holds"});
     GLint max_texels = 0;
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
     const std::size_t texels = std::max(bvh.nodes.size(), bvh.spheres.size()) / 4;
     if (texels > static_cast<std::size_t>(max_texels))
-        throw InputError(scene.file.string() + ": spheres: the sphere hierarchy needs " + std::to_string(texels) +
-                         " texels, more than this GL's GL_MAX_TEXTURE_BUFFER_SIZE of " + std::to_string(max_texels) +
-                         " (" + std::to_string(scene.spheres.size()) + " spheres); use fewer spheres");
+        throw InputError({.subject = scene.file.string(), .key = "spheres", .reason = "the sphere hierarchy needs " + std::to_string(texels) +
+                          " texels, more than this GL's GL_MAX_TEXTURE_BUFFER_SIZE of " + std::to_string(max_texels) + " (" +
+                          std::to_string(scene.spheres.size()) + " spheres)", .fix = "use fewer spheres"});
     const std::pair<const std::vector<float>*, int> parts[2] = {{&bvh.nodes, 0}, {&bvh.spheres, 1}};
     for (auto [data, i] : parts) {
         if (!bvh_buffers_[i]) glGenBuffers(1, &bvh_buffers_[i]);
@@ -207,10 +207,10 @@ SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& featur
             key = "materials", fix = "use fewer materials (spheres can share one)";
         else if (light_bytes >= sphere_bytes)
             key = "lights", fix = "use fewer lights";
-        throw InputError(scene.file.string() + ": " + key + ": the scene needs " + std::to_string(bytes.size()) +
-                         " bytes of uniforms, more than this GL's GL_MAX_UNIFORM_BLOCK_SIZE of " + std::to_string(max_block) +
-                         " (" + std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.lights.size()) +
-                         " lights, " + std::to_string(scene.materials.size()) + " materials); " + fix);
+        throw InputError({.subject = scene.file.string(), .key = key, .reason = "the scene needs " + std::to_string(bytes.size()) +
+                          " bytes of uniforms, more than this GL's GL_MAX_UNIFORM_BLOCK_SIZE of " + std::to_string(max_block) + " (" +
+                          std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.lights.size()) + " lights, " +
+                          std::to_string(scene.materials.size()) + " materials)", .fix = fix});
     }
     size_ = bytes.size();
     if (features.bvh) upload_bvh(scene, features);
@@ -229,9 +229,9 @@ SceneResources::SceneResources(const Scene& scene, const ProgramFeatures& featur
         glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_tex);
         const Panorama& pano = *scene.panorama;
         if (pano.width > max_tex || pano.height > max_tex)
-            throw InputError(scene.file.string() + ": panorama: " + pano.path.string() + " is " + std::to_string(pano.width) +
-                             "x" + std::to_string(pano.height) + ", beyond this GL's GL_MAX_TEXTURE_SIZE of " +
-                             std::to_string(max_tex) + "; scale it down");
+            throw InputError({.subject = scene.file.string(), .key = "panorama", .reason = pano.path.string() + " is " + std::to_string(pano.width) +
+                              "x" + std::to_string(pano.height) + ", beyond this GL's GL_MAX_TEXTURE_SIZE of " + std::to_string(max_tex),
+                              .fix = "scale it down"});
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, pano.width, pano.height, 0, GL_RGB, GL_FLOAT, pano.texels.data());
     } else {
         const float black[3] = {0, 0, 0};
@@ -262,12 +262,12 @@ void SceneResources::update(const Scene& scene, const ProgramFeatures& features)
 void SceneResources::bind(GLuint program) const {
     GLuint block = glGetUniformBlockIndex(program, "SceneBlock");
     if (block == GL_INVALID_INDEX)
-        throw InputError("the shader declares no SceneBlock uniform block (include lib/scene.glsl and use it)");
+        throw InputError({.reason = "the shader declares no SceneBlock uniform block (include lib/scene.glsl and use it)"});
     GLint data_size = 0;
     glGetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_DATA_SIZE, &data_size);
     if (static_cast<std::size_t>(data_size) != size_)
-        throw InputError("the shader's SceneBlock is " + std::to_string(data_size) + " bytes but the host uploads " +
-                         std::to_string(size_) + ": the shader's copy of shaders/lib/scene.glsl differs from app/gl/scene_upload.cpp");
+        throw InputError({.reason = "the shader's SceneBlock is " + std::to_string(data_size) + " bytes but the host uploads " +
+                                    std::to_string(size_) + ": the shader's copy of shaders/lib/scene.glsl differs from app/gl/scene_upload.cpp"});
     glUniformBlockBinding(program, block, 0);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_);
     glActiveTexture(GL_TEXTURE0);

@@ -98,8 +98,8 @@ private:
         // A tree may hold 2^(depth+1) rays: refuse one too large to show
         // before it fills the memory.
         if (tree_.nodes.size() >= kMaxTreeRays)
-            throw InputError("this pixel's ray tree has more than " + std::to_string(kMaxTreeRays) +
-                             " rays; lower --depth or raise --min-weight (1/255 prunes what cannot change the pixel)");
+            throw InputError({.reason = "this pixel's ray tree has more than " + std::to_string(kMaxTreeRays) + " rays",
+                              .fix = "lower --depth or raise --min-weight (1/255 prunes what cannot change the pixel)"});
         RayNode n;
         n.id = static_cast<int>(tree_.nodes.size()) + 1;
         n.parent = parent;

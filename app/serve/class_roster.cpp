@@ -54,6 +54,11 @@ bool equal_in_constant_time(std::string_view a, std::string_view b) {
     return diff == 0;
 }
 
+// An error on line n of the file.
+InputError at(const std::filesystem::path& file, int n, std::string reason, std::string fix = {}) {
+    return InputError({.subject = printable(file.string()), .line = static_cast<std::size_t>(n), .reason = std::move(reason), .fix = std::move(fix)});
+}
+
 }  // namespace
 
 std::string new_token() {
@@ -62,7 +67,7 @@ std::string new_token() {
     while (got < sizeof bytes) {
         const ssize_t n = ::getrandom(bytes + got, sizeof bytes - got, 0);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw EnvironmentError(std::string("cannot make a token: getrandom: ") + std::strerror(errno));
+        if (n <= 0) throw EnvironmentError({.reason = std::string("cannot make a token: getrandom: ") + std::strerror(errno)});
         got += static_cast<std::size_t>(n);
     }
     static const char* hex = "0123456789abcdef";
@@ -95,21 +100,21 @@ Roster read_tokens(const std::filesystem::path& file, Inputs& inputs) {
         line = trim(line);
         if (line.empty() || line[0] == '#') continue;
         const auto comma = line.find(',');
-        const std::string where = printable(file.string()) + ":" + std::to_string(n);
-        if (comma == std::string::npos) throw InputError(where + ": expected id,token (the file `whitted serve --roster` writes)");
+        if (comma == std::string::npos) throw at(file, n, "expected id,token (the file `whitted serve --roster` writes)");
         const std::string id = trim(line.substr(0, comma)), token = trim(line.substr(comma + 1));
-        if (!valid_token(token)) throw InputError(where + ": the token is not 32 hex digits; delete the line and run whitted serve --roster again to make one");
+        if (!valid_token(token)) throw at(file, n, "the token is not 32 hex digits", "delete the line and run whitted serve --roster again to make one");
         if (id == "(teacher)") {
             r.teacher_token = token;
             continue;
         }
         if (!valid_student_id(id))
-            throw InputError(where + ": \"" + printable(id) + "\" is not a student id (letters, digits, '.', '_', '-', at most 64)");
-        if (!seen.insert(id).second) throw InputError(where + ": the id " + id + " comes twice");
-        if (r.students.size() >= kMaxStudents) throw InputError(where + ": more than " + std::to_string(kMaxStudents) + " students");
+            throw at(file, n, "\"" + printable(id) + "\" is not a student id (letters, digits, '.', '_', '-', at most 64)");
+        if (!seen.insert(id).second) throw at(file, n, "the id " + id + " comes twice");
+        if (r.students.size() >= kMaxStudents) throw at(file, n, "more than " + std::to_string(kMaxStudents) + " students");
         r.students.push_back({id, token});
     }
-    if (r.teacher_token.empty()) throw InputError(printable(file.string()) + ": no (teacher),TOKEN line; run whitted serve --roster to make one");
+    if (r.teacher_token.empty())
+        throw InputError({.subject = printable(file.string()), .reason = "no (teacher),TOKEN line", .fix = "run whitted serve --roster to make one"});
     return r;
 }
 
@@ -126,15 +131,14 @@ std::vector<std::string> read_roster(const std::filesystem::path& file, Inputs& 
         std::string id = trim(line.substr(0, line.find(',')));
         if (id.size() >= 2 && id.front() == '"' && id.back() == '"') id = id.substr(1, id.size() - 2);
         if (ids.empty() && (id == "id" || id == "student")) continue;
-        const std::string where = printable(file.string()) + ":" + std::to_string(n);
         if (!valid_student_id(id))
-            throw InputError(where + ": \"" + printable(id) + "\" is not a student id: use letters, digits, '.', '_' and '-' (at most 64, "
-                             "not starting with '.' or '-'); it names the student's folder");
-        if (!seen.insert(id).second) throw InputError(where + ": the id " + id + " comes twice; each student once");
-        if (ids.size() >= kMaxStudents) throw InputError(where + ": more than " + std::to_string(kMaxStudents) + " students");
+            throw at(file, n, "\"" + printable(id) + "\" is not a student id: use letters, digits, '.', '_' and '-' (at most 64, "
+                     "not starting with '.' or '-'); it names the student's folder");
+        if (!seen.insert(id).second) throw at(file, n, "the id " + id + " comes twice", "each student once");
+        if (ids.size() >= kMaxStudents) throw at(file, n, "more than " + std::to_string(kMaxStudents) + " students");
         ids.push_back(id);
     }
-    if (ids.empty()) throw InputError(printable(file.string()) + ": no student id in it (one a line)");
+    if (ids.empty()) throw InputError({.subject = printable(file.string()), .reason = "no student id in it (one a line)"});
     return ids;
 }
 
@@ -158,16 +162,16 @@ void write_tokens(const std::filesystem::path& file, const Roster& r) {
     const std::string tmp = file.string() + ".tmp-XXXXXX";
     std::string name = tmp;
     const int fd = ::mkstemp(name.data());  // O_EXCL, mode 0600
-    if (fd < 0) throw EnvironmentError("cannot write " + printable(file.string()) + ": " + std::strerror(errno));
+    if (fd < 0) throw EnvironmentError({.reason = "cannot write " + printable(file.string()) + ": " + std::strerror(errno)});
     if (const int e = write_all(fd, text)) {
         ::close(fd);
         ::unlink(name.c_str());
-        throw EnvironmentError("cannot write " + printable(file.string()) + ": " + std::strerror(e));
+        throw EnvironmentError({.reason = "cannot write " + printable(file.string()) + ": " + std::strerror(e)});
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0 || ::rename(name.c_str(), file.c_str()) != 0) {
         const int e = errno;
         ::unlink(name.c_str());
-        throw EnvironmentError("cannot write " + printable(file.string()) + ": " + std::strerror(e));
+        throw EnvironmentError({.reason = "cannot write " + printable(file.string()) + ": " + std::strerror(e)});
     }
 }
 

@@ -99,8 +99,8 @@ public:
             const fs::path p = opt_.web_dir / name;
             std::error_code ec;
             if (!fs::is_regular_file(p, ec))
-                throw EnvironmentError(display_path(p) + ": the page is missing (build whitted with its page: cmake --build; or set "
-                                       "WHITTED_WEB_DIR to the folder holding index.html, app.js, preview-worker.js and app.css)");
+                throw EnvironmentError({.subject = display_path(p), .reason = "the page is missing (build whitted with its page: cmake --build; or set "
+                                        "WHITTED_WEB_DIR to the folder holding index.html, app.js, preview-worker.js and app.css)"});
             pages_[name] = read_whole(p);
         }
         library_paths_ = {{shader_dir().string() + "/", ""}, {resolved(shader_dir()).string() + "/", ""}};
@@ -595,7 +595,7 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
             fs::path tmp = fs::temp_directory_path(ec);
             if (ec) tmp = "/tmp";
             std::string pattern = (tmp / "whitted-serve-XXXXXX").string();
-            if (!mkdtemp(pattern.data())) throw EnvironmentError("cannot make a temporary folder in " + tmp.string());
+            if (!mkdtemp(pattern.data())) throw EnvironmentError({.reason = "cannot make a temporary folder in " + tmp.string()});
             job->work = pattern;
             fs::create_directory(job->work / "in");
             job->file = job->work / "in" / (exercise->id() + ".glsl");
@@ -821,17 +821,17 @@ int Server::run() {
 
     if (opt_.port == 0) {
         port_ = http.bind_to_any_port(opt_.bind);
-        if (port_ <= 0) throw EnvironmentError("cannot listen on " + opt_.bind + " (is it this machine's address?)");
+        if (port_ <= 0) throw EnvironmentError({.reason = "cannot listen on " + opt_.bind + " (is it this machine's address?)"});
     } else {
         port_ = opt_.port;
         // cpp-httplib binds with SO_REUSEPORT, so a second server on a port
         // in use would share it without a word: ask the port first.
         if (port_in_use(opt_.bind, opt_.port))
-            throw EnvironmentError("cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) +
-                                   ": the port is in use (another whitted serve?); try --port with another number, or --port 0 for any");
+            throw EnvironmentError({.reason = "cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) + ": the port is in use (another whitted serve?)",
+                                    .fix = "try --port with another number, or --port 0 for any"});
         if (!http.bind_to_port(opt_.bind, opt_.port))
-            throw EnvironmentError("cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) +
-                                   " (is another server on that port? try --port with another number, or --port 0 for any)");
+            throw EnvironmentError({.reason = "cannot listen on " + opt_.bind + ":" + std::to_string(opt_.port) +
+                                              " (is another server on that port? try --port with another number, or --port 0 for any)"});
     }
     widen_backlog(port_);
     const std::string host = opt_.bind.find(':') != std::string::npos ? "[" + opt_.bind + "]" : opt_.bind;
@@ -846,7 +846,7 @@ int Server::run() {
     // lands on: a sanitizer's runtime has threads of its own), and a thread
     // that reads it stops the server.
     static int stop_pipe[2] = {-1, -1};
-    if (::pipe2(stop_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot make a pipe for the signals");
+    if (::pipe2(stop_pipe, O_CLOEXEC) != 0) throw EnvironmentError({.reason = "cannot make a pipe for the signals"});
     struct sigaction sa {};
     sa.sa_handler = [](int) {
         const char c = 's';
@@ -887,7 +887,7 @@ fs::path web_dir() {
     };
     if (const char* env = std::getenv("WHITTED_WEB_DIR"); env && *env) {
         if (ok(env)) return env;
-        throw EnvironmentError(std::string("WHITTED_WEB_DIR=") + printable(env) + " holds no index.html and app.js");
+        throw EnvironmentError({.reason = "WHITTED_WEB_DIR=" + printable(env) + " holds no index.html and app.js"});
     }
     std::error_code ec;
     const auto exe = fs::read_symlink("/proc/self/exe", ec);
@@ -897,8 +897,8 @@ fs::path web_dir() {
         const fs::path built = exe.parent_path().parent_path() / "web";  // build/bin/whitted: build/web
         if (ok(built)) return built;
     }
-    throw EnvironmentError("cannot find the page of whitted serve (index.html and app.js in share/whitted/web beside the program, or "
-                           "the build's web/ folder); build it (cmake --build, which runs npm ci and esbuild) or set WHITTED_WEB_DIR");
+    throw EnvironmentError({.reason = "cannot find the page of whitted serve (index.html and app.js in share/whitted/web beside the program, or the build's web/ folder)",
+                            .fix = "build it (cmake --build, which runs npm ci and esbuild) or set WHITTED_WEB_DIR"});
 }
 
 int run_server(const ServeOptions& options) {

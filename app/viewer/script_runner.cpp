@@ -21,7 +21,7 @@ bool ScriptRunner::waiting(ScriptTarget& t) {
     case Wait::Reload:
         if (t.reloads() > reloads_at_wait_) break;
         if (std::chrono::steady_clock::now() > deadline_) {
-            t.report(commands_[pc_ - 1].where() + "wait_reload: nothing changed on disk in time");
+            t.report(describe(commands_[pc_ - 1].at("wait_reload", "nothing changed on disk in time")));
             exit_code_ = 1;
             wait_ = Wait::None;
             pc_ = commands_.size();
@@ -91,16 +91,15 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
         } else if (n == "light") {
             const auto i = static_cast<std::size_t>(whole(0));
             if (i >= t.light_count())
-                throw Error(ExitCode::Usage, c.where() + "light " + c.args[0] + ": the scene has " + std::to_string(t.light_count()) +
-                                                 " light(s); give an index from 0 to " + std::to_string(t.light_count() - 1));
+                throw UsageError(c.at("light " + c.args[0], "the scene has " + std::to_string(t.light_count()) + " light(s)",
+                                      "give an index from 0 to " + std::to_string(t.light_count() - 1)));
             t.move_light(i, num(1), num(2), num(3));
         } else if (n == "inspect" || n == "click") {
             const int x = whole(0), y = whole(1);
             if (x >= t.image_width() || y >= t.image_height())
-                throw Error(ExitCode::Usage, c.where() + n + " " + c.args[0] + " " + c.args[1] + ": outside the " +
-                                                 std::to_string(t.image_width()) + "x" + std::to_string(t.image_height()) +
-                                                 " image; give a pixel from 0 0 to " + std::to_string(t.image_width() - 1) + " " +
-                                                 std::to_string(t.image_height() - 1));
+                throw UsageError(c.at(n + " " + c.args[0] + " " + c.args[1],
+                                      "outside the " + std::to_string(t.image_width()) + "x" + std::to_string(t.image_height()) + " image",
+                                      "give a pixel from 0 0 to " + std::to_string(t.image_width() - 1) + " " + std::to_string(t.image_height() - 1)));
             if (n == "inspect") {
                 t.inspect(x, y);
             } else {
@@ -130,7 +129,7 @@ ScriptRunner::Status ScriptRunner::step(ScriptTarget& t) {
         } else if (n == "widget") {
             double x = 0, y = 0;
             if (!t.widget_centre(c.args[0], x, y))
-                throw Error(ExitCode::Usage, c.where() + "widget " + c.args[0] + ": the panel shows no such widget now");
+                throw UsageError(c.at("widget " + c.args[0], "the panel shows no such widget now"));
             const bool ctrl = c.args[1] == "ctrl-click";
             if (ctrl) t.key_event(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS);
             t.mouse_event(x, y, GLFW_PRESS, ctrl ? GLFW_MOD_CONTROL : 0);

@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/error.hpp"
 #include "core/number_text.hpp"
 #include "core/input_file.hpp"
 #include "core/scene.hpp"
@@ -77,8 +76,9 @@ std::string range_text(const Rule& r) {
 
 }  // namespace
 
-std::string ScriptCommand::where() const {
-    return line == 0 ? std::string("--screenshot: ") : file + ":" + std::to_string(line) + ": ";
+ErrorDetail ScriptCommand::at(std::string key, std::string reason, std::string fix) const {
+    return {.subject = line == 0 ? std::string("--screenshot") : file, .line = static_cast<std::size_t>(line), .key = std::move(key),
+            .reason = std::move(reason), .fix = std::move(fix)};
 }
 
 const std::vector<ScriptCommandSpec>& script_commands() {
@@ -138,16 +138,14 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
         c.file = file;
         if (!(words >> c.name)) continue;
         for (std::string w; words >> w;) c.args.push_back(w);
-        const std::string where = c.where();
         auto it = rules().find(c.name);
-        if (it == rules().end())
-            throw Error(ExitCode::Usage, where + "unknown command \"" + c.name + "\" (docs/viewer.md lists the commands)");
+        if (it == rules().end()) throw UsageError(c.at("", "unknown command \"" + c.name + "\" (docs/viewer.md lists the commands)"));
         const auto& rule = it->second;
         std::string usage = c.name;
         for (const auto& spec : script_commands())
             if (c.name == spec.name && *spec.args) usage += std::string(" ") + spec.args;
         if (c.args.size() != rule.size())
-            throw Error(ExitCode::Usage, where + c.name + " takes " + std::to_string(rule.size()) + " argument(s): " + usage);
+            throw UsageError(c.at("", c.name + " takes " + std::to_string(rule.size()) + " argument(s): " + usage));
         for (std::size_t i = 0; i < rule.size(); ++i) {
             const Rule& r = rule[i];
             const std::string& a = c.args[i];
@@ -155,19 +153,19 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
                 if (r.words.empty()) continue;
                 bool ok = false;
                 for (const auto& w : r.words) ok = ok || w == a;
-                if (!ok) throw Error(ExitCode::Usage, where + c.name + ": \"" + a + "\" is not one of " + usage);
+                if (!ok) throw UsageError(c.at(c.name, "\"" + a + "\" is not one of " + usage));
                 continue;
             }
             double v = 0;
             try {
                 v = script_number(a);
             } catch (const std::exception&) {
-                throw Error(ExitCode::Usage, where + c.name + ": \"" + a + "\" is not a number; give " + range_text(r));
+                throw UsageError(c.at(c.name, "\"" + a + "\" is not a number", "give " + range_text(r)));
             }
             const bool in_range = r.kind == Arg::Positive ? v > 0 && v <= r.hi : v >= r.lo && v <= r.hi;
             const bool integral = r.kind != Arg::Int || v == std::floor(v);
             if (!in_range || !integral)
-                throw Error(ExitCode::Usage, where + c.name + ": " + a + " is out of range; give " + range_text(r));
+                throw UsageError(c.at(c.name, a + " is out of range", "give " + range_text(r)));
         }
         out.push_back(c);
     }

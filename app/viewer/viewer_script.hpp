@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/input_file.hpp"
 
 namespace whitted::viewer {
@@ -21,8 +22,8 @@ struct ScriptCommand {
     std::vector<std::string> args;
     int line = 0;      // 0: made by the program (--screenshot), not read from a file
     std::string file;  // the script's path, for errors
-    // "FILE:LINE: " for an error message ("--screenshot: " for line 0).
-    std::string where() const;
+    // An error at this command: FILE:LINE (--screenshot for line 0), then the rest.
+    ErrorDetail at(std::string key, std::string reason, std::string fix = {}) const;
 };
 
 struct ScriptCommandSpec {

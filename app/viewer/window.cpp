@@ -14,7 +14,7 @@ std::string glfw_error() {
 
 Window::Window(const std::string& title) {
     if (!glfwInit())
-        throw EnvironmentError("cannot start GLFW: " + glfw_error() + " (is there a display? try xvfb-run)");
+        throw EnvironmentError({.reason = "cannot start GLFW: " + glfw_error() + " (is there a display? try xvfb-run)"});
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -24,14 +24,14 @@ Window::Window(const std::string& title) {
     if (!window_) {
         std::string why = glfw_error();
         glfwTerminate();
-        throw EnvironmentError("cannot open a window with an OpenGL 3.3 core context: " + why);
+        throw EnvironmentError({.reason = "cannot open a window with an OpenGL 3.3 core context: " + why});
     }
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(0);  // frame times are the tracer's, not the display's
     if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
         glfwDestroyWindow(window_);
         glfwTerminate();
-        throw EnvironmentError("cannot load the OpenGL functions through GLFW");
+        throw EnvironmentError({.reason = "cannot load the OpenGL functions through GLFW"});
     }
     gl::keep_drivers_loaded();
     info_.backend = "glfw";
