@@ -11,15 +11,19 @@
 #include <functional>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/image_io.hpp"
 #include "core/input_file.hpp"
 #include "core/json_file.hpp"
 #include "core/output_file.hpp"
 #include "core/printable.hpp"
+#include "core/scene_loader.hpp"
 #include "core/signal_cleanup.hpp"
 #include "temp_dir.hpp"
 
@@ -138,6 +142,59 @@ TEST(InputFile, ErrorsCarryTheFileAsAField) {
     EXPECT_EQ(d.subject, "--out " + (dir / "s.json").string());
     EXPECT_EQ(d.reason, "is a file, not a directory");
     EXPECT_EQ(d.fix, "give a directory (created if missing)");
+}
+
+// The code and the parts of the error `f` throws.
+std::pair<ExitCode, ErrorDetail> error_parts(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.what(), describe(e.detail()));
+        return {e.code(), e.detail()};
+    }
+    ADD_FAILURE() << "no error";
+    return {ExitCode::Ok, {}};
+}
+
+TEST(Errors, ASceneValueOutOfRangeCarriesItsFileKeyPathAndPosition) {
+    TempDir dir;
+    const std::string camera = "\"camera\": {\"position\": [0, 0, 5], \"look_at\": [0, 0, 0], \"vfov\": 40}";
+    write(dir / "s.json", "{\n  " + camera + ",\n  \"image\": {\"width\": 0}\n}\n");
+    auto [code, d] = error_parts([&] { Inputs inputs; load_scene(dir / "s.json", inputs); });
+    EXPECT_EQ(code, ExitCode::InvalidInput);
+    EXPECT_EQ(d.subject, (dir / "s.json").string());
+    EXPECT_EQ(d.line, 3u);
+    EXPECT_EQ(d.column, 22u);
+    EXPECT_EQ(d.key, "image.width");
+    EXPECT_EQ(d.reason, "must be " + kImageSide.between() + " pixels");
+    EXPECT_EQ(d.fix, "");
+    // An error of the panorama's own file becomes the reason at the scene's key.
+    write(dir / "p.json", "{" + camera + ", \"panorama\": \"missing.exr\"}");
+    std::tie(code, d) = error_parts([&] { Inputs inputs; load_scene(dir / "p.json", inputs); });
+    EXPECT_EQ(code, ExitCode::InvalidInput);
+    EXPECT_EQ(d.subject, (dir / "p.json").string());
+    EXPECT_EQ(d.key, "panorama");
+    EXPECT_EQ(d.reason, "the panorama file " + (dir / "missing.exr").string() + " does not exist (paths are relative to the scene file)");
+}
+
+TEST(Errors, UsageAndEnvironmentErrorsCarryTheOptionOrTheResource) {
+    TempDir dir;
+    Inputs inputs;
+    auto [code, d] = error_parts([&] { check_output_path(dir / "a.jpg", inputs, "--output"); });
+    EXPECT_EQ(code, ExitCode::Usage);
+    EXPECT_EQ(d.subject, "--output");
+    EXPECT_EQ(d.key, (dir / "a.jpg").string());
+    EXPECT_EQ(d.reason, "use a .png (8-bit) or .exr (float) file name");
+    std::tie(code, d) = error_parts([&] { ensure_output_directory("", "--out"); });
+    EXPECT_EQ(code, ExitCode::Usage);
+    EXPECT_EQ(d.subject, "--out");
+    EXPECT_EQ(d.reason, "the directory name is empty");
+    // /proc takes no new folder, not even from root.
+    std::tie(code, d) = error_parts([&] { ensure_output_directory("/proc/whitted-test/out", "--out"); });
+    EXPECT_EQ(code, ExitCode::Environment);
+    EXPECT_EQ(d.subject, "--out /proc/whitted-test/out");
+    EXPECT_EQ(d.reason.rfind("cannot create the directory: ", 0), 0u) << d.reason;
+    EXPECT_EQ(d.fix, "");
 }
 
 TEST(InputFile, EachCommandHasItsOwnInputs) {

@@ -1,6 +1,7 @@
 // The GLSL tracer end to end, in process: exact background, what depth 1
 // adds over depth 0, panorama lookups, shells, tiles, shader error reports.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numbers>
 
@@ -29,6 +30,21 @@ Scene seed(int w, int h, int depth) {
     Scene s = load_scene(WHITTED_SOURCE_DIR "/scenes/seed.json", inputs);
     apply_overrides(s, {.width = w, .height = h, .max_depth = depth});
     return s;
+}
+
+TEST(GlContext, ABadGalliumDriverIsAnEnvironmentErrorOfOSMesaWithItsFix) {
+    // Refused before OSMesa is asked for a context (it would crash).
+    ::setenv("GALLIUM_DRIVER", "nonexistent", 1);
+    try {
+        gl::create_osmesa_context();
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::Environment);
+        EXPECT_EQ(e.detail().subject, "OSMesa");
+        EXPECT_EQ(e.detail().reason, "GALLIUM_DRIVER=nonexistent is not a software driver OSMesa can load");
+        EXPECT_EQ(e.detail().fix, "unset it or set GALLIUM_DRIVER=llvmpipe");
+    }
+    ::unsetenv("GALLIUM_DRIVER");
 }
 
 TEST(GlRender, ContextIsCore33OrLater) {

@@ -286,6 +286,20 @@ TEST(Script, ValuesOutOfRangeAreErrorsWithTheLineNumber) {
     EXPECT_EQ(error("inspect -1 3\n"), "s.txt:1: inspect: -1 is out of range; give an integer from 0 to 65535");
 }
 
+TEST(Script, ErrorsCarryTheFileLineAndCommandAsFields) {
+    try {
+        parse_script("frames 1\ndepth 99\n", "s.txt");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::Usage);
+        EXPECT_EQ(e.detail().subject, "s.txt");
+        EXPECT_EQ(e.detail().line, 2u);
+        EXPECT_EQ(e.detail().key, "depth");
+        EXPECT_EQ(e.detail().reason, "99 is out of range");
+        EXPECT_EQ(e.detail().fix, "give an integer from 0 to 64");
+    }
+}
+
 TEST(Script, MinWeightTakesAFraction) {
     auto c = parse_script("min_weight 1/255\n", "s.txt");
     ASSERT_EQ(c.size(), 1u);
