@@ -20,7 +20,8 @@ void text(const whitted_image_plugin& plugin, Image& sheet, int x, int y, const 
     char err[512] = "";
     if (plugin.render_text(sheet.rgb.data(), sheet.width, sheet.height, x, y, s.c_str(), size, kFont, white, err,
                            sizeof err) != WHITTED_PLUGIN_OK)
-        throw EnvironmentError({.reason = std::string("cannot draw the sheet's labels (") + err + ")", .fix = "install the DejaVu fonts (Debian: fonts-dejavu-core)"});
+        throw EnvironmentError({.reason = std::string("cannot draw the sheet's labels (") + err + ")",
+                                .fix = "install the DejaVu fonts (Debian: fonts-dejavu-core)"});
 }
 }  // namespace
 

@@ -496,8 +496,9 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (std::size_t k = 0; k < n_probes; ++k) {
         const ProbeOutcome own = judge_expectations(exercise.probes[k], solutions.images[k]);
         if (!own.failures.empty())
-            throw EnvironmentError({.reason = "the reference solution disagrees with " + display_path(exercise.probes[k].file) + ", which states the model's result: " +
-                                              own.failures.front().message + " (a bug in whitted or in the probe file, not in your shader)"});
+            throw EnvironmentError({.reason = "the reference solution disagrees with " + display_path(exercise.probes[k].file) +
+                                              ", which states the model's result: " + own.failures.front().message +
+                                              " (a bug in whitted or in the probe file, not in your shader)"});
     }
 
     CheckReport report;

@@ -187,7 +187,8 @@ Runner add_bench_command(CLI::App& app) {
         for (const std::string& f : files) {
             std::error_code ec;
             if (!std::filesystem::exists(f, ec))
-                throw InputError({.subject = display_path(f), .reason = "no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, or use --spheres N)"});
+                throw InputError({.subject = display_path(f),
+                                  .reason = "no such scene file (give existing scene files, e.g. whitted bench scenes/seed.json, or use --spheres N)"});
             so.scenes.push_back({std::filesystem::path(f).stem().string(), load_with_flags(f, model_only, inputs)});
         }
         for (int n : spheres) {

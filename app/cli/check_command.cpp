@@ -106,10 +106,12 @@ Runner add_check_command(CLI::App& app) {
         };
         const std::filesystem::path manifest = opt->manifest.empty() ? classroom::default_manifest() : std::filesystem::path(opt->manifest);
         if (opt->list && !opt->file.empty())
-            throw UsageError({.subject = "check --list [EXERCISE]", .reason = "lists the exercises, or one exercise's views and probe cases, and takes no shader file",
+            throw UsageError({.subject = "check --list [EXERCISE]",
+                              .reason = "lists the exercises, or one exercise's views and probe cases, and takes no shader file",
                               .fix = "give either --list [EXERCISE] or an exercise and a shader file"});
         if (!opt->list && (opt->exercise.empty() || opt->file.empty()))
-            throw UsageError({.subject = "check", .reason = "give an exercise and a shader file, e.g. whitted check 3 my-shadows.glsl (--list shows the exercises)"});
+            throw UsageError(
+                {.subject = "check", .reason = "give an exercise and a shader file, e.g. whitted check 3 my-shadows.glsl (--list shows the exercises)"});
         // With --json, stdout holds one JSON object whatever happens but a
         // wrong command line (2): a refused file (1) or a broken machine (3)
         // too, so that a program reading it never finds it empty.

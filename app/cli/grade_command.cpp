@@ -70,10 +70,12 @@ Runner add_grade_command(CLI::App& app) {
         if (is_within(out_resolved, class_dir))
             throw UsageError({.subject = "--out " + display_path(out), .reason = "is inside the submissions folder " + display_path(dir) +
                               ", where students control every name and link (a planted link could send the gradebook anywhere)",
-                              .fix = "give a folder outside it (the default is " + display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")"});
+                              .fix = "give a folder outside it (the default is " +
+                                     display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")"});
         if (is_within(class_dir, out_resolved))
             throw UsageError({.subject = "--out " + display_path(out), .reason = "holds the submissions folder " + display_path(dir),
-                              .fix = "give a folder beside it, not above it (the default is " + display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")"});
+                              .fix = "give a folder beside it, not above it (the default is " +
+                                     display_path(class_dir.parent_path() / (class_dir.filename().string() + "-grade")) + ")"});
         const classroom::Exercise* every = nullptr;
         if (!opt->exercise.empty()) every = &classroom::find_exercise(exercises, opt->exercise);
         fs::path manifest = opt->manifest;
@@ -87,8 +89,9 @@ Runner add_grade_command(CLI::App& app) {
             for (std::size_t i = 0; i < list.skipped.size() && i < 5; ++i)
                 why += "\n  " + escaped_name(list.skipped[i].relative) + ": " + escaped_name(list.skipped[i].reason);
             if (list.skipped.size() > 5) why += "\n  ... (" + std::to_string(list.skipped.size() - 5) + " more)";
-            throw InputError({.subject = display_path(dir), .reason = "no submission to check", .fix = "put each student's shaders in a folder named after the student, named "
-                              "like 03-shadows.glsl or ex3.glsl (or map them with grade.json); nothing was written" + (why.empty() ? std::string() : ":" + why)});
+            throw InputError({.subject = display_path(dir), .reason = "no submission to check",
+                              .fix = "put each student's shaders in a folder named after the student, named like 03-shadows.glsl or ex3.glsl "
+                                     "(or map them with grade.json); nothing was written" + (why.empty() ? std::string() : ":" + why)});
         }
         // Every submission is an input: no output may replace one.
         for (const auto& s : list.submissions) inputs.note(s.file, "submission");
@@ -183,7 +186,8 @@ Runner add_grade_command(CLI::App& app) {
                 ++errors;
             }
         if (errors == book.graded.size())
-            throw EnvironmentError({.subject = "grade", .reason = "no submission could be checked (the gradebook lists them); the first check said: " + first_error});
+            throw EnvironmentError(
+                {.subject = "grade", .reason = "no submission could be checked (the gradebook lists them); the first check said: " + first_error});
         return 0;
     };
 }

@@ -132,7 +132,7 @@ Image read_image(const std::filesystem::path& path, Inputs& inputs) {
         if (is_png_signature(head, got)) return decode_png(path);
         if (is_exr_signature(head, got)) return decode_exr(path);
     } catch (const InputError& e) {
-        throw InputError({.subject = e.detail().subject, .reason = one_line(e.detail().reason), .fix = e.detail().fix});
+        throw InputError({.subject = one_line(e.detail().subject), .reason = one_line(e.detail().reason), .fix = one_line(e.detail().fix)});
     }
     const std::string ext = lower_extension(path);
     if (ext == ".png" || ext == ".exr")

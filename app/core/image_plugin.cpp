@@ -63,7 +63,8 @@ const whitted_image_plugin& image_plugin(const std::string& need) {
     std::call_once(once, [] { loaded = load(); });
     if (!loaded.plugin)
         throw EnvironmentError({.reason = need + " needs whitted's OpenImageIO plugin " + kImagePluginName + ", which cannot be loaded: " + loaded.failure,
-                                .fix = "build it (cmake --build build --target whitted_oiio) or install OpenImageIO (Debian: libopenimageio-dev), or use a .png or .exr file"});
+                                .fix = "build it (cmake --build build --target whitted_oiio) or install OpenImageIO (Debian: libopenimageio-dev), "
+                                       "or use a .png or .exr file"});
     return *loaded.plugin;
 }
 

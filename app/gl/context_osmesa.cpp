@@ -30,7 +30,8 @@ constexpr const char* kOSMesaLibrary = "libOSMesa.so.8";
 template <class F>
 F symbol(void* lib, const char* name) {
     void* p = ::dlsym(lib, name);
-    if (!p) throw EnvironmentError({.subject = "OSMesa", .reason = std::string(kOSMesaLibrary) + " lacks " + name, .fix = "reinstall libosmesa6 or use --backend egl"});
+    if (!p)
+        throw EnvironmentError({.subject = "OSMesa", .reason = std::string(kOSMesaLibrary) + " lacks " + name, .fix = "reinstall libosmesa6 or use --backend egl"});
     return reinterpret_cast<F>(p);
 }
 

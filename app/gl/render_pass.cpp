@@ -50,7 +50,8 @@ RenderPass::RenderPass(const Scene& scene, const PassOptions& options, Inputs& i
         glGetIntegerv(GL_MAJOR_VERSION, &major);
         glGetIntegerv(GL_MINOR_VERSION, &minor);
         if (major * 10 + minor < 43)
-            throw EnvironmentError({.reason = "ray statistics need OpenGL 4.3 (storage buffers); this context is " + std::to_string(major) + "." + std::to_string(minor)});
+            throw EnvironmentError(
+                {.reason = "ray statistics need OpenGL 4.3 (storage buffers); this context is " + std::to_string(major) + "." + std::to_string(minor)});
         glGenBuffers(1, &counters_);
         reset_ray_counts();
     }

@@ -897,7 +897,8 @@ fs::path web_dir() {
         const fs::path built = exe.parent_path().parent_path() / "web";  // build/bin/whitted: build/web
         if (ok(built)) return built;
     }
-    throw EnvironmentError({.reason = "cannot find the page of whitted serve (index.html and app.js in share/whitted/web beside the program, or the build's web/ folder)",
+    throw EnvironmentError({.reason = "cannot find the page of whitted serve (index.html and app.js in share/whitted/web beside the program, or "
+                                      "the build's web/ folder)",
                             .fix = "build it (cmake --build, which runs npm ci and esbuild) or set WHITTED_WEB_DIR"});
 }
 
