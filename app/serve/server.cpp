@@ -708,25 +708,19 @@ int Server::run() {
         res.set_header("Content-Security-Policy",
                        "default-src 'self'; img-src 'self' blob: data:; style-src 'self' 'unsafe-inline'; frame-ancestors 'none'; "
                        "base-uri 'none'; form-action 'none'");
-        if (!allowed_host(req.get_header_value("Host"))) {
-            refuse(res, 421, "this server answers only to its own address (start it with --origin for another name)");
+        const auto handled = [&res](int status, const char* message) {
+            refuse(res, status, message);
             return httplib::Server::HandlerResponse::Handled;
-        }
+        };
+        if (!allowed_host(req.get_header_value("Host")))
+            return handled(421, "this server answers only to its own address (start it with --origin for another name)");
         if (req.method != "GET" && req.method != "POST") {
             res.set_header("Allow", "GET, POST");
-            refuse(res, 405, "only GET and POST");
-            return httplib::Server::HandlerResponse::Handled;
+            return handled(405, "only GET and POST");
         }
-        if (req.method == "POST") {
-            if (!allowed_origin(req)) {
-                refuse(res, 403, "requests from other pages are refused");
-                return httplib::Server::HandlerResponse::Handled;
-            }
-            if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
-                refuse(res, 415, "send JSON (Content-Type: application/json)");
-                return httplib::Server::HandlerResponse::Handled;
-            }
-        }
+        if (req.method == "POST" && !allowed_origin(req)) return handled(403, "requests from other pages are refused");
+        if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0)
+            return handled(415, "send JSON (Content-Type: application/json)");
         return httplib::Server::HandlerResponse::Unhandled;
     });
     auto page = [this](const char* name, const char* type) {

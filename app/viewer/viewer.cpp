@@ -192,7 +192,7 @@ public:
     // this context. A second or so on llvmpipe, so only on request.
     void measure_course() override {
         if (dirty_) flush();
-        try {
+        reporting("program", [&] {
             Scene spec = scene_;
             spec.trace.model = Model::Whitted;
             gl::PassOptions po;
@@ -207,9 +207,7 @@ public:
             std::snprintf(text, sizeof text, "against the spec's model: mean %.2f levels, %.1f%% of the pixels off by more than 2",
                           r.mean_abs_8bit, 100.0 * r.over_2);
             course_cost_ = text;
-        } catch (const Error& e) {
-            set_error("program", e.what());
-        }
+        });
     }
     void orbit(double yaw, double pitch) override { whitted::orbit(scene_.camera, yaw, pitch), changed(); }
     void pan(double right, double up) override { whitted::pan(scene_.camera, right, up), changed(); }
@@ -303,12 +301,10 @@ private:
     // stays), then a new picture.
     void flush() {
         dirty_ = false;
-        try {
+        reporting("program", [&] {
             session_->update(scene_, toggles_);
             errors_.clear({"program"});
-        } catch (const Error& e) {
-            set_error("program", e.what());
-        }
+        });
         cut_reported_ = false;
         try {
             inspector_->refresh(scene_);
@@ -331,6 +327,15 @@ private:
     }
 
     void set_error(const std::string& source, const std::string& message) { errors_.report(source, message); }
+    // Runs `f`; an Error it throws is reported under `source` (the last good state stays).
+    template <typename F>
+    void reporting(const std::string& source, F&& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            set_error(source, e.what());
+        }
+    }
     int screenshot_status_ = 3;  // of the last refused screenshot: 1 for a bad output name, 3 otherwise
 
     void watch_files() {
@@ -347,25 +352,19 @@ private:
         const bool scene_changed = scene_watch_.changed(), shaders_changed = shader_watch_.changed();
         if (!scene_changed && !shaders_changed) return;
         ++reload_events_;
-        if (scene_changed) {
-            try {
+        if (scene_changed)
+            reporting("scene", [&] {
                 Scene fresh = load_scene(options_.scene, inputs_);
                 apply_overrides(fresh, options_.overrides);
                 file_scene_ = fresh;
                 scene_ = fresh;
                 errors_.clear({"scene"});
-            } catch (const Error& e) {
-                set_error("scene", e.what());
-            }
-        }
-        if (shaders_changed) {
-            try {
+            });
+        if (shaders_changed)
+            reporting("shader", [&] {
                 session_->reload_shaders();
                 errors_.clear({"shader", "program"});
-            } catch (const Error& e) {
-                set_error("shader", e.what());
-            }
-        }
+            });
         ++reloads_;
         watch_files();
         changed();
@@ -468,13 +467,7 @@ private:
         if (rq.course) set_course(rq.course->first, rq.course->second);
         if (rq.measure_course) measure_course();
         if (rq.reset_camera) reset_camera();
-        if (rq.write_camera) {
-            try {
-                write_camera(options_.scene, scene_.camera, inputs_);
-            } catch (const Error& e) {
-                set_error("camera", e.what());
-            }
-        }
+        if (rq.write_camera) reporting("camera", [&] { write_camera(options_.scene, scene_.camera, inputs_); });
         if (rq.screenshot) pending_screenshot_ = options_.scene.stem().string() + "-view.png";
         if (rq.toggle_highlight) highlight_ = !highlight_;
         if (rq.hide) panel_.set_visible(false);
@@ -512,12 +505,10 @@ private:
             for (int x = 0; x < w; ++x)
                 for (int c = 0; c < 3; ++c)
                     img.pixel(x, h - 1 - y)[c] = px[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(c)];
-        try {
+        reporting("screenshot", [&] {
             write_image(img, path, inputs_);
             screenshots_.push_back(path);
-        } catch (const Error& e) {
-            set_error("screenshot", e.what());
-        }
+        });
     }
 
     void print_summary() const {
