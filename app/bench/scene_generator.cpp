@@ -33,12 +33,7 @@ Scene sphere_grid_scene(int n) {
         sp.material = i % 3;  // matte, mirror, glass in turn
         s.spheres.push_back(sp);
     }
-    Checkerboard board;
-    board.height = 0.0;
-    board.size = 1.0;
-    board.materials[0] = 3;
-    board.materials[1] = 4;
-    s.checkerboard = board;
+    s.checkerboard = Checkerboard{.height = 0.0, .size = 1.0, .materials = {3, 4}};
     return s;
 }
 

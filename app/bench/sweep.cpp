@@ -43,11 +43,8 @@ SweepResult sweep(const SweepOptions& o, Inputs& inputs, const std::function<voi
                         for (gl::BvhMode bvh : o.bvh) {
                             const auto point_start = std::chrono::steady_clock::now();
                             PointCost cost;
-                            Point p;
-                            p.scene = source.name;
-                            p.spheres = static_cast<int>(base.spheres.size());
-                            p.width = base.width, p.height = base.height;
-                            p.depth = depth, p.aa = aa, p.min_weight = mw, p.specialize = spec;
+                            Point p{.scene = source.name, .spheres = static_cast<int>(base.spheres.size()), .width = base.width,
+                                    .height = base.height, .depth = depth, .aa = aa, .min_weight = mw, .specialize = spec};
                             Scene s = base;
                             s.trace.max_depth = depth;
                             s.trace.aa = aa;

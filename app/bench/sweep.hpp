@@ -46,7 +46,7 @@ struct Point {
     double min_weight = 0.0;
     bool specialize = true;
     bool bvh = false;               // whether the sphere hierarchy was used
-    std::vector<double> frames_ms;  // every timed frame
+    std::vector<double> frames_ms{};  // every timed frame
     double frame_ms = 0.0;          // their median
     double setup_ms = 0.0;          // the point's program: assembly, compilation (at the first draw) and the first
                                     // frame's framebuffer and read-back, i.e. the first render minus its frame
@@ -58,7 +58,7 @@ struct Point {
     bool pareto = false;
     double wall_ms = 0.0;       // the whole point: set-up, every frame, the rays' frame, its share of the reference
     double reference_ms = 0.0;  // the converged reference it computed (the first of its scene, size and aa), else 0
-    std::string failure;  // non-empty: the point could not be rendered (why)
+    std::string failure{};  // non-empty: the point could not be rendered (why)
 
     bool ok() const { return failure.empty(); }
 };

@@ -39,15 +39,12 @@ std::vector<PlannedPoint> plan(const SweepOptions& o) {
                     for (double mw : o.min_weights)
                         for (bool spec : o.specialize)
                             for (gl::BvhMode bvh : o.bvh) {
-                                PlannedPoint p;
-                                p.scene = static_cast<int>(s);
-                                p.width = size.width > 0 ? size.width : o.scenes[s].scene.width;
-                                p.height = size.height > 0 ? size.height : o.scenes[s].scene.height;
-                                p.depth = depth, p.aa = aa, p.min_weight = mw, p.specialize = spec;
-                                p.bvh = static_cast<int>(bvh);
-                                p.first_of_group = first;
+                                out.push_back({.scene = static_cast<int>(s),
+                                               .width = size.width > 0 ? size.width : o.scenes[s].scene.width,
+                                               .height = size.height > 0 ? size.height : o.scenes[s].scene.height,
+                                               .depth = depth, .aa = aa, .min_weight = mw, .specialize = spec,
+                                               .bvh = static_cast<int>(bvh), .first_of_group = first});
                                 first = false;
-                                out.push_back(p);
                             }
             }
     return out;
@@ -319,13 +316,9 @@ std::vector<ReplayStep> replay(const SweepResult& r) {
     for (const Point& p : r.points) {
         auto it = std::find(scenes.begin(), scenes.end(), p.scene);
         if (it == scenes.end()) it = scenes.insert(scenes.end(), p.scene);
-        PlannedPoint q;
-        q.scene = static_cast<int>(it - scenes.begin());
-        q.width = p.width, q.height = p.height, q.depth = p.depth, q.aa = p.aa, q.min_weight = p.min_weight;
-        q.specialize = p.specialize;
-        q.bvh = p.bvh ? 1 : 0;
-        q.first_of_group = groups.emplace(std::make_tuple(p.scene, p.width, p.height, p.aa), true).second;
-        plan.push_back(q);
+        plan.push_back({.scene = static_cast<int>(it - scenes.begin()), .width = p.width, .height = p.height, .depth = p.depth,
+                        .aa = p.aa, .min_weight = p.min_weight, .specialize = p.specialize, .bvh = p.bvh ? 1 : 0,
+                        .first_of_group = groups.emplace(std::make_tuple(p.scene, p.width, p.height, p.aa), true).second});
     }
     TimeModel model(plan, calibration_from_json(r.calibration), r.frames + r.warmup);
     double total = 0.0;

@@ -44,7 +44,7 @@ std::string student_folder(const std::string& student);
 
 struct Gradebook {
     std::string directory;  // as given
-    std::vector<GradedSubmission> graded;  // in the order of SubmissionList
+    std::vector<GradedSubmission> graded{};  // in the order of SubmissionList
     std::vector<SkippedFile> skipped;
     std::vector<std::string> students;
     double seconds = 0.0;  // the whole run

@@ -19,12 +19,12 @@ namespace whitted::classroom {
 struct Submission {
     std::string student;
     const Exercise* exercise = nullptr;
-    std::filesystem::path file;  // as found under DIR
-    std::string relative;        // the path under DIR, '/'-separated
+    std::filesystem::path file{};  // as found under DIR
+    std::string relative{};        // the path under DIR, '/'-separated
     // What an #include of this file may reach besides the tracer's library:
     // the student's folder, or the file alone when the student is named by
     // the file (a top-level file, or a "student": "file" rule).
-    std::filesystem::path include_root;
+    std::filesystem::path include_root{};
 };
 
 struct SkippedFile {

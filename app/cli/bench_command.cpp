@@ -27,10 +27,10 @@ namespace whitted::cli {
 
 namespace {
 
-// Where whitted is installed or built (data_file), so bench works from any directory.
 // A sweep of more points says its size and its estimated time before it starts.
 constexpr std::size_t kAnnouncedPoints = 100;
 
+// Where whitted is installed or built (data_file), so bench works from any directory.
 const char* const kDefaultScenes[] = {"scenes/seed.json", "scenes/courtyard.json", "scenes/nested.json"};
 
 void print_table(const bench::SweepResult& r, std::ostream& out) {

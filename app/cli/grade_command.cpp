@@ -116,27 +116,16 @@ Runner add_grade_command(CLI::App& app) {
         for (const auto& s : list.submissions) {
             // The check writes into the folder grade opened for it (fd 3),
             // and names it as the gradebook does.
-            classroom::CheckRequest request;
-            request.exercise = s.exercise;
-            request.file = s.file;
-            request.out = out / report_name(s);
-            request.include_root = s.include_root;
-            if (!opt->exercises.empty()) request.manifest = course;
-            request.timeout = opt->timeout;
-            request.backend = opt->backend;
-            request.limit = limit;
-            ChildCommand c = classroom::check_command(request);
+            ChildCommand c = classroom::check_command({.exercise = s.exercise, .file = s.file, .out = out / report_name(s),
+                                                       .include_root = s.include_root,
+                                                       .manifest = opt->exercises.empty() ? fs::path() : course,
+                                                       .timeout = opt->timeout, .backend = opt->backend, .limit = limit});
             c.fd3 = [report_folder, s] { return classroom::fresh_report_folder(report_folder(s), *s.exercise); };
             commands.push_back(std::move(c));
         }
 
-        classroom::Gradebook book;
-        book.directory = opt->dir;
-        book.skipped = list.skipped;
-        book.students = list.students;
-        book.jobs = jobs;
-        book.timeout = opt->timeout;
-        book.limit = limit;
+        classroom::Gradebook book{.directory = opt->dir, .skipped = list.skipped, .students = list.students, .jobs = jobs,
+                                  .timeout = opt->timeout, .limit = limit};
         book.graded.resize(list.submissions.size());
         // The shared reporter (core/progress): the share graded and the time
         // left, with the last submission and its result; the rows are on stdout.

@@ -124,8 +124,7 @@ Runner add_render_command(CLI::App& app) {
                           << " skipped (min_weight); " << r.total() << " in all, " << std::setprecision(1)
                           << rays_per_second(r, frame.frame_ms) / 1e6 << " million per second (with counters on)\n";
             }
-            std::cout
-                      << "wrote:    " << display_path(opt->output) << "\n";
+            std::cout << "wrote:    " << display_path(opt->output) << "\n";
         }
         return 0;
     };

@@ -40,7 +40,7 @@ Runner add_serve_command(CLI::App& app) {
     cmd->add_option("--exercises", opt->manifest, "Exercise manifest (default shaders/exercises/exercises.json)");
     cmd->add_flag("--quiet", opt->serve.quiet, "No request log on stderr");
 
-    return [opt, cmd]() {
+    return [opt]() {
         namespace fs = std::filesystem;
         serve::ServeOptions s = opt->serve;
         s.timeout = seconds_or_unlimited(s.timeout);
@@ -80,7 +80,6 @@ Runner add_serve_command(CLI::App& app) {
             fs::create_directories(abs, ec);
         }
         s.web_dir = serve::web_dir();
-        (void)cmd;
         return serve::run_server(s);
     };
 }

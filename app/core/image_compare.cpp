@@ -30,11 +30,8 @@ std::vector<int> quantise(const Image& img) {
 
 CompareResult compare_images(const Image& a, const Image& b, const CompareOptions& options) {
     check_sizes(a, b);
-    CompareResult r;
-    r.width = a.width;
-    r.height = a.height;
-    r.pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
-    r.neighbourhood_tolerance = options.neighbourhood_tolerance;
+    CompareResult r{.width = a.width, .height = a.height, .pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height),
+                    .neighbourhood_tolerance = options.neighbourhood_tolerance};
     if (r.pixels == 0) return r;
 
     const std::vector<int> qa = quantise(a), qb = quantise(b);

@@ -86,7 +86,7 @@ struct Sphere {
 struct Checkerboard {
     double height = 0.0;
     double size = 1.0;
-    std::optional<double> extent;  // board covers |x| <= E and |z| <= E; nullopt: infinite
+    std::optional<double> extent{};  // board covers |x| <= E and |z| <= E; nullopt: infinite
     int materials[2] = {0, 0};
 };
 

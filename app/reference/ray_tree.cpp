@@ -100,16 +100,8 @@ private:
         if (tree_.nodes.size() >= kMaxTreeRays)
             throw InputError("this pixel's ray tree has more than " + std::to_string(kMaxTreeRays) +
                              " rays; lower --depth or raise --min-weight (1/255 prunes what cannot change the pixel)");
-        RayNode n;
-        n.id = static_cast<int>(tree_.nodes.size()) + 1;
-        n.parent = parent;
-        n.kind = kind;
-        n.depth = depth;
-        n.origin = ray.origin;
-        n.direction = ray.dir;
-        n.coefficient = k;
-        n.weight = parent_weight * k;
-        n.mu = mu;
+        RayNode n{.id = static_cast<int>(tree_.nodes.size()) + 1, .parent = parent, .kind = kind, .depth = depth,
+                  .origin = ray.origin, .direction = ray.dir, .coefficient = k, .weight = parent_weight * k, .mu = mu};
         if (parent > 0) node(parent).children.push_back(n.id);
         tree_.nodes.push_back(std::move(n));
         return tree_.nodes.back().id;
@@ -173,17 +165,9 @@ RayTree explain_pixel(const Scene& scene, int x, int y, double sx, double sy) {
                                     std::to_string(scene.width) + "x" + std::to_string(scene.height) + " image");
     if (!(sx >= 0.0 && sx < 1.0 && sy >= 0.0 && sy < 1.0))
         throw std::invalid_argument("sample offset must lie in [0, 1)");
-    RayTree tree;
-    tree.x = x;
-    tree.y = y;
-    tree.sx = sx;
-    tree.sy = sy;
-    tree.width = scene.width;
-    tree.height = scene.height;
-    tree.max_depth = scene.trace.max_depth;
-    tree.min_weight = scene.trace.min_weight;
-    tree.model = scene.trace.model;
-    tree.model_label = scene.trace.model_label();
+    RayTree tree{.x = x, .y = y, .sx = sx, .sy = sy, .width = scene.width, .height = scene.height,
+                 .max_depth = scene.trace.max_depth, .min_weight = scene.trace.min_weight, .model = scene.trace.model,
+                 .model_label = scene.trace.model_label()};
 
     const CameraBasis basis = camera_basis(scene.camera, scene.width, scene.height);
     const dvec3 dir = primary_direction(basis, scene.width, scene.height, x + sx, y + sy);

@@ -200,16 +200,9 @@ private:
     }
 
     ChildCommand command_for(const std::shared_ptr<Job>& job) {
-        classroom::CheckRequest request;
-        request.exercise = job->exercise;
-        request.file = job->file;
-        request.out = job->out;
-        request.include_root = job->include_root;
-        request.manifest = opt_.manifest;
-        request.timeout = opt_.timeout;
-        request.backend = opt_.backend;
-        request.limit = limit_;
-        ChildCommand c = classroom::check_command(request);
+        ChildCommand c = classroom::check_command({.exercise = job->exercise, .file = job->file, .out = job->out,
+                                                   .include_root = job->include_root, .manifest = opt_.manifest,
+                                                   .timeout = opt_.timeout, .backend = opt_.backend, .limit = limit_});
         c.fd3 = [this, job]() -> int {
             // As grade does: what an earlier check left goes first.
             std::lock_guard lock(storage_);
@@ -224,12 +217,9 @@ private:
     }
 
     void finish(const std::shared_ptr<Job>& job, const ChildOutcome& o) {
-        classroom::Submission sub;
-        sub.student = job->owner;
-        sub.exercise = job->exercise;
-        sub.file = job->file;
-        sub.relative = job->owner + "/" + job->exercise->id() + ".glsl";
-        sub.include_root = job->include_root;
+        const classroom::Submission sub{.student = job->owner, .exercise = job->exercise, .file = job->file,
+                                        .relative = job->owner + "/" + job->exercise->id() + ".glsl",
+                                        .include_root = job->include_root};
         const classroom::GradedSubmission g = classroom::grade_outcome(sub, o, limit_);
         json report = g.check.is_object() ? g.check : json{{"pass", false}, {"problem", g.first_hint}, {"first_hint", g.first_hint},
                                                              {"failing", g.failing}, {"probes", json::array()},
@@ -330,14 +320,9 @@ private:
 
     // --- the gradebook -------------------------------------------------------
     classroom::Gradebook gradebook() {
-        classroom::Gradebook book;
-        book.directory = opt_.class_dir.filename().string();
         const auto list = classroom::find_submissions(opt_.class_dir, exercises_, {}, nullptr, std::nullopt);
-        book.skipped = list.skipped;
-        book.students = list.students;
-        book.jobs = opt_.jobs;
-        book.timeout = opt_.timeout;
-        book.limit = limit_;
+        classroom::Gradebook book{.directory = opt_.class_dir.filename().string(), .skipped = list.skipped, .students = list.students,
+                                  .jobs = opt_.jobs, .timeout = opt_.timeout, .limit = limit_};
         std::map<std::string, int> index;
         for (std::size_t i = 0; i < roster_.students.size(); ++i) index[roster_.students[i].id] = static_cast<int>(i);
         std::lock_guard lock(mutex_);
@@ -679,12 +664,8 @@ void Server::get_mine(const httplib::Request& req, httplib::Response& res) {
         json s = {{"source", source}};
         std::lock_guard lock(mutex_);
         auto it = latest_.find({*w, e.number});
-        if (it != latest_.end()) {
-            classroom::Submission sub;
-            sub.student = id;
-            sub.exercise = &e;
-            s["verdict"] = classroom::result_name(classroom::grade_outcome(sub, it->second, limit_).result);
-        }
+        if (it != latest_.end())
+            s["verdict"] = classroom::result_name(classroom::grade_outcome({.student = id, .exercise = &e}, it->second, limit_).result);
         subs[std::to_string(e.number)] = s;
     }
     send_json(res, 200, {{"role", "student"}, {"id", id}, {"submissions", subs}});

@@ -24,12 +24,8 @@ Size first_window_size(int image_w, int image_h, double panel_w, Size work, doub
 
 Rect fit_image(Rect area, int image_w, int image_h) {
     const double scale = std::min(area.w / image_w, area.h / image_h);
-    Rect r;
-    r.w = std::max(1.0, image_w * scale);
-    r.h = std::max(1.0, image_h * scale);
-    r.x = area.x + (area.w - r.w) / 2;
-    r.y = area.y + (area.h - r.h) / 2;
-    return r;
+    const double w = std::max(1.0, image_w * scale), h = std::max(1.0, image_h * scale);
+    return {area.x + (area.w - w) / 2, area.y + (area.h - h) / 2, w, h};
 }
 
 std::optional<Pixel> pixel_at(const Rect& view, int image_w, int image_h, double x, double y) {

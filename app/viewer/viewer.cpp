@@ -434,23 +434,15 @@ private:
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        PanelStatus st;
-        st.renderer = window_->info().renderer;
-        st.image_w = scene_.width, st.image_h = scene_.height;
-        st.view_scale = view_.w / scene_.width;
-        st.samples = session_->samples_per_pixel();
-        st.passes = session_->passes();
-        st.in_pass = session_->in_pass();
-        st.pass_progress = session_->pass_progress();
-        st.ui_ms = stats_.mean_ms();
-        st.pass_ms = session_->last_pass_ms();
-        st.cut_short = session_->cut_short();
-        st.pixels = session_->pixel_count();
-        if (st.cut_short) st.cut_short_message = cut_message();
-        st.highlight = highlight_;
-        st.error = errors_.last();
-        st.course_cost = course_cost_;
-        st.tree = inspector_->tree();
+        const PanelStatus st{.renderer = window_->info().renderer, .image_w = scene_.width, .image_h = scene_.height,
+                             .view_scale = view_.w / scene_.width, .samples = session_->samples_per_pixel(),
+                             .passes = session_->passes(), .in_pass = session_->in_pass(),
+                             .pass_progress = session_->pass_progress(), .ui_ms = stats_.mean_ms(),
+                             .pass_ms = session_->last_pass_ms(), .cut_short = session_->cut_short(),
+                             .pixels = session_->pixel_count(),
+                             .cut_short_message = session_->cut_short() ? cut_message() : std::string(),
+                             .highlight = highlight_, .error = errors_.last(), .course_cost = course_cost_,
+                             .tree = inspector_->tree()};
         const PanelRequests rq = panel_.draw(scene_, toggles_, st, win_h, win_w);
         // ImGui places its scrollbar from the last frame's content, so the
         // frame right after a resize or a new scale may lay out once against

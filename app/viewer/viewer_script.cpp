@@ -64,11 +64,7 @@ const std::map<std::string, std::vector<Rule>>& rules() {
 }
 
 std::string range_text(const Rule& r) {
-    auto num = [](double v) {
-        std::ostringstream s;
-        s << v;
-        return s.str();
-    };
+    const auto num = [](double v) { return significant(v, 6); };  // as a stream prints it
     if (r.kind == Arg::Int) return "an integer from " + num(r.lo) + " to " + num(r.hi);
     if (r.kind == Arg::Positive) return "a number greater than 0 and at most " + num(r.hi);
     if (std::isinf(r.lo)) return "a number";
