@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/glsl_text.hpp"
 #include "core/input_file.hpp"
 #include "core/paths.hpp"
 #include "core/scene_loader.hpp"
@@ -195,11 +196,7 @@ std::vector<ProbeFunction> load_probes(const std::filesystem::path& file, Inputs
 
 Scene probe_scene(const ProbeFunction& f, Inputs& inputs) {
     Scene scene = load_scene(f.scene, inputs);
-    Overrides o;
-    o.width = static_cast<int>(f.cases.size());
-    o.height = static_cast<int>(f.results.size());
-    o.aa = 1;
-    apply_overrides(scene, o);
+    apply_overrides(scene, {.width = static_cast<int>(f.cases.size()), .height = static_cast<int>(f.results.size()), .aa = 1});
     return scene;
 }
 
@@ -218,15 +215,8 @@ std::string probe_defines(const ProbeFunction& f) {
     for (const auto& c : f.cases)
         for (const auto& a : c.args) {
             s << (first ? "" : ",") << "vec4(";
-            for (int k = 0; k < 4; ++k) {
-                char buf[40];
-                // %.9g round-trips a float; the value is rounded to float first,
-                // as the student's function will see it.
-                std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(a[static_cast<std::size_t>(k)])));
-                std::string t = buf;
-                if (t.find_first_of(".e") == std::string::npos) t += ".0";
-                s << (k ? "," : "") << t;
-            }
+            // Each value rounded to float first, as the student's function will see it.
+            for (int k = 0; k < 4; ++k) s << (k ? "," : "") << float_literal(static_cast<float>(a[static_cast<std::size_t>(k)]));
             s << ")";
             first = false;
         }

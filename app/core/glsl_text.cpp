@@ -1,9 +1,18 @@
 #include "glsl_text.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <regex>
 
 namespace whitted {
+
+std::string float_literal(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));  // 9 digits read back to the same float
+    std::string t = buf;
+    if (t.find_first_of(".e") == std::string::npos) t += ".0";  // a float literal: -0 stays -0
+    return t;
+}
 
 std::string without_comments(const std::string& text) {
     std::string code = text;

@@ -7,6 +7,10 @@
 
 namespace whitted {
 
+// `v` as a GLSL float literal that reads back as the same float ("0.5",
+// "1.0", "-0.0", "1e+30").
+std::string float_literal(float v);
+
 // The text with its comments blanked out (newlines kept, so offsets and
 // line numbers stay those of the file).
 std::string without_comments(const std::string& text);

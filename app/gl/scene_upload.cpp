@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <span>
 #include <stdexcept>
 
 #include "core/camera.hpp"
 #include "core/error.hpp"
+#include "core/glsl_text.hpp"
 #include "scene_layout.hpp"
 #include "sphere_bvh.hpp"
 
@@ -121,13 +121,6 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
         clear(at.materials, static_cast<std::size_t>(f.material_capacity) * sizeof(GpuMaterial));
     }
 
-    auto literal = [](float v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));  // 9 digits read back to the same float
-        std::string t = buf;
-        if (t.find_first_of(".e") == std::string::npos) t += ".0";  // a float literal: -0 stays -0
-        return t;
-    };
     // One member, read at `offset` as the table says it is laid out.
     auto member = [&](const BlockMember& m, std::size_t offset) -> std::string {
         // Only the member's own bytes: a float at the end of the block has
@@ -138,11 +131,11 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
         std::memcpy(x, bytes.data() + offset, size);
         std::memcpy(k, bytes.data() + offset, size);
         switch (m.type) {
-            case GlslType::Float: return literal(x[0]);
+            case GlslType::Float: return float_literal(x[0]);
             case GlslType::Int: return std::to_string(k[0]);
-            case GlslType::Vec3: return "vec3(" + literal(x[0]) + ", " + literal(x[1]) + ", " + literal(x[2]) + ")";
+            case GlslType::Vec3: return "vec3(" + float_literal(x[0]) + ", " + float_literal(x[1]) + ", " + float_literal(x[2]) + ")";
             case GlslType::Vec4:
-                return "vec4(" + literal(x[0]) + ", " + literal(x[1]) + ", " + literal(x[2]) + ", " + literal(x[3]) + ")";
+                return "vec4(" + float_literal(x[0]) + ", " + float_literal(x[1]) + ", " + float_literal(x[2]) + ", " + float_literal(x[3]) + ")";
             case GlslType::IVec4:
                 return "ivec4(" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ", " +
                        std::to_string(k[3]) + ")";
