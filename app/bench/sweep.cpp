@@ -11,7 +11,7 @@
 #include "bench/time_model.hpp"
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
-#include "gl/gl.hpp"
+#include "gl/context.hpp"
 #include "gl/offscreen.hpp"
 #include "reference/reference_tracer.hpp"
 
@@ -20,12 +20,10 @@ namespace whitted::bench {
 SweepResult sweep(const SweepOptions& o, Inputs& inputs, const std::function<void(const std::string&)>& progress,
                   const std::function<void(std::size_t, const PointCost&)>& on_cost) {
     SweepResult result;
-    auto str = [](GLenum e) {
-        const auto* s = reinterpret_cast<const char*>(glGetString(e));
-        return std::string(s ? s : "");
-    };
-    result.renderer = str(GL_RENDERER);
-    result.gl_version = str(GL_VERSION);
+    gl::ContextInfo info;
+    gl::read_current_info(info);
+    result.renderer = info.renderer;
+    result.gl_version = info.version;
     result.frames = o.frames;
     result.warmup = o.warmup;
 

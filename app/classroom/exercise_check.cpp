@@ -596,9 +596,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             notes.push_back("your code takes `%` of a negative number, where GLSL leaves it undefined: Mesa floors it (-3 % 2 = 1), "
                             "other GPUs truncate (-3 % 2 = -1), so the checker computes it as those do (the NOTEs name each `%`); "
                             "make both operands >= 0 first, or take the parity with `& 1`");
-        std::string out;
-        for (const auto& n : notes) out += (out.empty() ? "" : "; ") + n;
-        return out;
+        return joined(notes, "; ");
     };
     // An index outside one of the student's arrays: clamped into it there,
     // so the values may agree, but undefined (undefined_checks.hpp): it fails.

@@ -117,13 +117,6 @@ std::string verdict_line(const GradedSubmission& g) {
     return line;
 }
 
-// A row's NOTEs in one cell, " | " between them.
-static std::string joined_notes(const std::vector<std::string>& notes) {
-    std::string out;
-    for (const auto& n : notes) out += (out.empty() ? "" : " | ") + n;
-    return out;
-}
-
 std::string gradebook_csv(const Gradebook& book) {
     std::ostringstream s;
     s << "student,exercise,verdict,score,passed,total,failing,first_line,file,report,seconds,notes\n";
@@ -133,7 +126,7 @@ std::string gradebook_csv(const Gradebook& book) {
           << score_text(g) << ',' << (error ? "" : std::to_string(g.passed)) << ',' << g.total << ','
           << csv_cell(escaped_name(g.failing)) << ',' << csv_cell(escaped_name(first_line(g.first_hint))) << ','
           << csv_cell(escaped_name(g.submission.relative)) << ',' << csv_cell(escaped_name(g.report)) << ',' << seconds_text(g.seconds)
-          << ',' << csv_cell(escaped_name(joined_notes(g.notes))) << '\n';
+          << ',' << csv_cell(escaped_name(joined(g.notes, " | "))) << '\n';
     }
     return s.str();
 }

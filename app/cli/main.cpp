@@ -79,10 +79,9 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
 // "unknown subcommand "rendr"; did you mean render? ...", naming the
 // nearest subcommands (by edit distance, or those it begins).
 std::string unknown_subcommand(std::string_view given, const std::vector<std::string>& names) {
-    std::string list, near;
+    std::string near;
     std::size_t best = std::string::npos;
     for (const auto& n : names) {
-        list += (list.empty() ? "" : ", ") + n;
         const std::size_t d = n.rfind(given, 0) == 0 && !given.empty() ? 0 : edit_distance(given, n);
         if (d < best) {
             best = d;
@@ -93,7 +92,7 @@ std::string unknown_subcommand(std::string_view given, const std::vector<std::st
     }
     std::string msg = "unknown subcommand \"" + std::string(given.substr(0, 80)) + "\"";
     if (best <= std::max<std::size_t>(2, given.size() / 3)) msg += "; did you mean " + near + "?";
-    return msg + " (the subcommands: " + list + "; whitted --help explains them)";
+    return msg + " (the subcommands: " + joined(names, ", ") + "; whitted --help explains them)";
 }
 
 // Results go to stdout: a failed write there (a full disk, /dev/full) is
@@ -164,11 +163,7 @@ int run(int argc, char** argv) {
                 parsed = cmd;
             }
         if (argc < 2)
-            report("give a subcommand: " + [&] {
-                std::string l;
-                for (const auto& n : names) l += (l.empty() ? "" : ", ") + n;
-                return l;
-            }() + " (whitted --help explains them)");
+            report("give a subcommand: " + joined(names, ", ") + " (whitted --help explains them)");
         else
             report(parser_message(e.what(), parsed) + " (" + where + " --help lists the options)");
         return static_cast<int>(ExitCode::Usage);

@@ -143,6 +143,12 @@ std::string valid_utf8(std::string_view text) {
     return out;
 }
 
+std::string joined(const std::vector<std::string>& parts, std::string_view separator) {
+    std::string out;
+    for (const auto& p : parts) out += (out.empty() ? "" : std::string(separator)) + p;
+    return out;
+}
+
 std::string csv_cell(std::string_view text) {
     std::string s(text);
     if (!s.empty() && (s[0] == '=' || s[0] == '+' || s[0] == '-' || s[0] == '@' || s[0] == '\t' || s[0] == '\r')) s = "'" + s;

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace whitted {
 
@@ -31,5 +32,8 @@ std::string valid_utf8(std::string_view text);
 // =, +, -, @, a tab or a carriage return, so that a spreadsheet shows it as
 // text instead of running it as a formula (OWASP, "CSV Injection").
 std::string csv_cell(std::string_view text);
+
+// The parts with `separator` between them ("a, b, c").
+std::string joined(const std::vector<std::string>& parts, std::string_view separator);
 
 }  // namespace whitted

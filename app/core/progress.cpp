@@ -51,13 +51,17 @@ Progress::Progress(std::string what, std::uint64_t total, std::string unit, Prog
     });
 }
 
-Progress::~Progress() {
+void Progress::stop_ticker() {
     {
         std::lock_guard lock(mutex_);
         stop_ = true;
     }
     wake_.notify_all();
     if (ticker_.joinable()) ticker_.join();
+}
+
+Progress::~Progress() {
+    stop_ticker();
     if (live_open_ && !finished_) out_ << "\r\x1b[K" << std::flush;  // failed: the error message follows on a clean line
 }
 
@@ -135,12 +139,7 @@ void Progress::draw(double now, bool last) {
 }
 
 void Progress::finish() {
-    {
-        std::lock_guard lock(mutex_);
-        stop_ = true;
-    }
-    wake_.notify_all();
-    if (ticker_.joinable()) ticker_.join();
+    stop_ticker();
     std::lock_guard lock(mutex_);
     if (finished_) return;
     if (options_.mode == ProgressMode::Always || (options_.mode == ProgressMode::Auto && shown_)) draw(options_.clock(), true);

@@ -67,6 +67,7 @@ public:
 
 private:
     void draw(double now, bool last);  // with mutex_ held
+    void stop_ticker();
 
     std::string what_, unit_;
     std::uint64_t total_;
