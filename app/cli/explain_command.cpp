@@ -59,8 +59,6 @@ std::string col(const dvec3& c) { return c.x == c.y && c.y == c.z ? num(c.x) : v
 
 nlohmann::json jvec(const dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
-const char* model_name(Model m) { return m == Model::Course ? "course" : "whitted"; }
-
 std::string surface_text(const Scene& scene, const RayNode& n) {
     std::string s;
     if (n.hit == HitKind::Sphere) {
@@ -204,7 +202,7 @@ nlohmann::json to_json(const Scene& scene, const RayTree& tree) {
         {"max_depth", tree.max_depth},
         {"min_weight", tree.min_weight},
         {"aa", scene.trace.aa},
-        {"model", model_name(tree.model)},
+        {"model", tree.model == Model::Course ? "course" : "whitted"},
         {"nodes", std::move(nodes)},
         {"total", jvec(p)},
         {"contribution_sum", jvec(tree.contribution_sum)},

@@ -77,8 +77,7 @@ Runner add_stress_command(CLI::App& app) {
                 const bool share = c.kind == "compare";
                 auto fmt = [share](double v) {
                     std::ostringstream s;
-                    if (share) s << std::fixed << std::setprecision(3) << 100.0 * v << "%";
-                    else s << std::fixed << std::setprecision(3) << v << "lv";
+                    s << std::fixed << std::setprecision(3) << (share ? 100.0 * v : v) << (share ? "%" : "lv");
                     return s.str();
                 };
                 std::cout << std::left << std::setw(20) << o.name << std::right << std::setw(10) << fmt(o.bound)
