@@ -636,10 +636,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         const ExerciseView& view = exercise.views[v];
         const Image& yours = rendered.images[n_probes + v];
         const Image& solution = solutions.images[n_probes + v];
-        ViewReport r;
-        r.name = view.name;
-        r.why = view.why;
-        r.pixels = static_cast<std::size_t>(yours.width) * static_cast<std::size_t>(yours.height);
+        ViewReport r{.name = view.name, .why = view.why, .pixels = static_cast<std::size_t>(yours.width) * static_cast<std::size_t>(yours.height)};
         std::vector<std::uint8_t> wrong(r.pixels, 0);
         std::vector<const Image*> alternatives;
         for (std::size_t a = 0; a < exercise.alternatives.size(); ++a)

@@ -35,9 +35,9 @@ struct ViewReport {
     double mean_levels = 0.0;  // mean |yours - solution| over channels, 8-bit levels
     double wrong_share = 0.0;  // of pixels
     std::size_t wrong_pixels = 0, nan_pixels = 0, pixels = 0;
-    std::string where;  // "on the glass (62%), on the floor (30%); x 40..120, y 30..90"
-    std::string hint;
-    std::vector<std::filesystem::path> images;  // written, if any
+    std::string where{};  // "on the glass (62%), on the floor (30%); x 40..120, y 30..90"
+    std::string hint{};
+    std::vector<std::filesystem::path> images{};  // written, if any
 };
 
 struct CheckReport {

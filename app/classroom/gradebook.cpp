@@ -274,10 +274,8 @@ std::string gradebook_text(const Gradebook& book, const std::string& out_shown) 
 
 // What one check's process said, as a gradebook row.
 GradedSubmission grade_outcome(const Submission& sub, const ChildOutcome& o, double limit) {
-    GradedSubmission g;
-    g.submission = sub;
-    g.seconds = o.seconds;
-    g.total = static_cast<int>(sub.exercise->probes.size() + sub.exercise->views.size());
+    GradedSubmission g{.submission = sub, .total = static_cast<int>(sub.exercise->probes.size() + sub.exercise->views.size()),
+                       .seconds = o.seconds};
     using R = GradedSubmission::Result;
     // The row's verdict, what failed and the first hint: the row.
     const auto verdict = [&g](R result, std::string failing, std::string hint) {

@@ -21,17 +21,17 @@ struct GradedSubmission {
     // (no GL, a full disk, whitted's bug), which says nothing of the student.
     enum class Result { Pass, Fail, Error };
     Result result = Result::Error;
-    std::string failing;     // the check's "failing" ("view low-light"), or what ended it ("time limit")
-    std::string first_hint;  // the check's first hint, or the reason
+    std::string failing{};   // the check's "failing" ("view low-light"), or what ended it ("time limit")
+    std::string first_hint{};  // the check's first hint, or the reason
     // Views and probe functions passed, of all the exercise has; no score
     // for an error.
     int passed = 0, total = 0;
-    std::string report;      // the full report's path under the output folder ("students/ann/03-shadows/report.txt")
+    std::string report{};    // the full report's path under the output folder ("students/ann/03-shadows/report.txt")
     double seconds = 0.0;
     // The check's NOTEs: undefined behaviour this driver forgives (a `%` of
     // a possibly negative int), which do not change the verdict.
-    std::vector<std::string> notes;
-    nlohmann::json check;    // the check's JSON report (null when there is none)
+    std::vector<std::string> notes{};
+    nlohmann::json check{};  // the check's JSON report (null when there is none)
 };
 
 const char* result_name(GradedSubmission::Result r);  // "pass", "fail", "error"
