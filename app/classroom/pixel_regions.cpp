@@ -1,7 +1,6 @@
 #include "pixel_regions.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include <glm/geometric.hpp>
 

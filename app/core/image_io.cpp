@@ -5,9 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <system_error>
-
-#include <unistd.h>
 
 #include "error.hpp"
 #include "exr_codec.hpp"

@@ -1,11 +1,6 @@
 #include "scene_writer.hpp"
 
 #include <cctype>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 

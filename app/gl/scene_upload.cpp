@@ -1,7 +1,6 @@
 #include "scene_upload.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <span>

@@ -1,14 +1,10 @@
 #include "shader_source.hpp"
 
 #include <algorithm>
-#include <cstdlib>
-#include <fstream>
 #include <optional>
 #include <regex>
 #include <sstream>
 #include <vector>
-
-#include <unistd.h>
 
 #include "core/data_files.hpp"
 #include "core/error.hpp"

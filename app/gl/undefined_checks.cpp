@@ -1,6 +1,5 @@
 #include "undefined_checks.hpp"
 
-#include <algorithm>
 #include <cctype>
 #include <set>
 #include <sstream>

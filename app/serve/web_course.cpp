@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstring>
 
-#include "core/camera.hpp"
 #include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
