@@ -6,12 +6,8 @@ namespace whitted::classroom {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 // The check's descriptor for its result (fd 3 is the report folder).
 constexpr int kResultFd = 4;
-
-}  // namespace
 
 ChildCommand check_command(const CheckRequest& r) {
     ChildCommand c;

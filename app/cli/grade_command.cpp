@@ -21,12 +21,8 @@
 
 namespace whitted::cli {
 
-namespace {
-
 namespace fs = std::filesystem;
 using classroom::GradedSubmission;
-
-}  // namespace
 
 Runner add_grade_command(CLI::App& app) {
     struct Options {
