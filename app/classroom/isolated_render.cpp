@@ -44,18 +44,6 @@ bool take(std::string_view& in, T& v) {
 
 void send(std::string record) { write_all(kResultFd, record); }
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
-
 // The child: renders every job, saying on its result descriptor which one
 // it starts, then its image; or why it failed. Returns its exit status.
 int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chrono::steady_clock::time_point deadline) {
@@ -115,7 +103,9 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chr
 }  // namespace
 
 std::size_t render_memory_mib() {
-    if (kSanitized) return 0;
+#ifdef WHITTED_ASAN
+    return 0;
+#endif
     if (const char* env = std::getenv("WHITTED_CHECK_MEMORY_MB"); env && *env) {
         char* end = nullptr;
         const unsigned long long v = std::strtoull(env, &end, 10);

@@ -6,14 +6,6 @@
 #include "core/error.hpp"
 #include "gl.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define WHITTED_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define WHITTED_ASAN 1
-#endif
-#endif
-
 namespace whitted::gl {
 
 void keep_drivers_loaded() {

@@ -6,6 +6,15 @@
 #include <memory>
 #include <string>
 
+// WHITTED_ASAN: defined in an AddressSanitizer build.
+#if defined(__SANITIZE_ADDRESS__)
+#define WHITTED_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WHITTED_ASAN 1
+#endif
+#endif
+
 namespace whitted::gl {
 
 enum class Backend { Auto, Egl, OSMesa };
