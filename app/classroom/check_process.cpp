@@ -10,14 +10,13 @@ namespace fs = std::filesystem;
 constexpr int kResultFd = 4;
 
 ChildCommand check_command(const CheckRequest& r) {
-    ChildCommand c;
-    c.program = "/proc/self/exe";
-    c.argv = {"whitted", "check", std::to_string(r.exercise->number), fs::absolute(r.file).string(),
-              "--out", r.out.string(), "--out-fd", "3", "--result-fd", std::to_string(kResultFd),
-              "--include-root", fs::absolute(r.include_root).string(), "--timeout", significant(r.timeout, 17), "--backend", r.backend};
+    ChildCommand c{.program = "/proc/self/exe",
+                   .argv = {"whitted", "check", std::to_string(r.exercise->number), fs::absolute(r.file).string(), "--out",
+                            r.out.string(), "--out-fd", "3", "--result-fd", std::to_string(kResultFd), "--include-root",
+                            fs::absolute(r.include_root).string(), "--timeout", significant(r.timeout, 17), "--backend", r.backend},
+                   .limit_seconds = r.limit,
+                   .result_fd = kResultFd};
     if (!r.manifest.empty()) c.argv.insert(c.argv.end(), {"--exercises", fs::absolute(r.manifest).string()});
-    c.limit_seconds = r.limit;
-    c.result_fd = kResultFd;
     return c;
 }
 

@@ -120,12 +120,10 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     // then the kill.
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
-    ChildCommand command;
-    command.run = [&] { return child_main(jobs, backend, deadline); };
-    command.limit_seconds = timeout_seconds + 5.0;
-    command.grace_seconds = 0.0;
-    command.capture = false;  // the driver's own warnings reach the terminal as they would in render
-    command.result_fd = kResultFd;
+    const ChildCommand command{.run = [&] { return child_main(jobs, backend, deadline); }, .limit_seconds = timeout_seconds + 5.0,
+                               .grace_seconds = 0.0,
+                               .capture = false,  // the driver's own warnings reach the terminal as they would in render
+                               .result_fd = kResultFd};
     ChildOutcome ended;
     std::size_t bytes = 0;  // what the images may take on the pipe, with room for the records
     for (const RenderJob& j : jobs) bytes += static_cast<std::size_t>(j.scene.width) * j.scene.height * 3 * sizeof(float) + 64;

@@ -16,14 +16,14 @@
 namespace whitted {
 
 struct ChildCommand {
-    std::string program;            // the file executed ("/proc/self/exe")
-    std::vector<std::string> argv;  // argv[0] included
+    std::string program{};          // the file executed ("/proc/self/exe")
+    std::vector<std::string> argv{};  // argv[0] included
     // Instead of a program: a fork of this process that runs `run` and exits
     // with what it returns (the checker's render process, which needs the
     // scene and the jobs already in memory). Its SIGINT, SIGTERM and SIGHUP
     // are at their defaults (this process's clean-up is not the child's to
     // run), and it is killed when this process dies.
-    std::function<int()> run;
+    std::function<int()> run{};
     double limit_seconds = 60.0;
     // Seconds between SIGTERM and SIGKILL for a command over its limit; 0
     // sends SIGKILL at once (a child that already stops itself at its deadline).
@@ -38,7 +38,7 @@ struct ChildCommand {
     // its fd 3 (grade's output folder for one check), closed here once the
     // child has it; -1 for none. What it throws is the command's
     // start_error (it does not run).
-    std::function<int()> fd3;
+    std::function<int()> fd3{};
 };
 
 struct ChildOutcome {
@@ -46,10 +46,10 @@ struct ChildOutcome {
     End end = End::NotStarted;
     int exit_status = -1;  // when Exited
     int signal = 0;        // when Signalled
-    std::string out, err;  // captured (each cut at its cap)
-    std::string result;    // what the child wrote to its result_fd
+    std::string out{}, err{};  // captured (each cut at its cap)
+    std::string result{};  // what the child wrote to its result_fd
     double seconds = 0.0;  // from start to end
-    std::string start_error;  // when NotStarted
+    std::string start_error{};  // when NotStarted
 };
 
 // How a child ended, in words after its name: "ended with status 3", "died

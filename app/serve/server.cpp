@@ -150,18 +150,16 @@ private:
                 {"err", o.err.substr(0, 8000)}, {"seconds", o.seconds}, {"start_error", o.start_error}};
     }
     static ChildOutcome outcome_from_json(const json& j) {
-        ChildOutcome o;
         auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0; };
         auto str = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
-        o.end = static_cast<ChildOutcome::End>(std::clamp(static_cast<int>(num("end")), 0, 3));
-        o.exit_status = static_cast<int>(num("exit_status"));
-        o.signal = static_cast<int>(num("signal"));
-        // Stored by an earlier whitted, whose check printed its result on stdout.
-        o.result = j.contains("result") ? str("result") : str("out");
-        o.err = str("err");
-        o.seconds = num("seconds");
-        o.start_error = str("start_error");
-        return o;
+        return {.end = static_cast<ChildOutcome::End>(std::clamp(static_cast<int>(num("end")), 0, 3)),
+                .exit_status = static_cast<int>(num("exit_status")),
+                .signal = static_cast<int>(num("signal")),
+                .err = str("err"),
+                // Stored by an earlier whitted, whose check printed its result on stdout.
+                .result = j.contains("result") ? str("result") : str("out"),
+                .seconds = num("seconds"),
+                .start_error = str("start_error")};
     }
 
     // --- jobs -------------------------------------------------------------
