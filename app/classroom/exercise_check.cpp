@@ -186,16 +186,6 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
     return {};
 }
 
-}  // namespace
-
-void make_valid_utf8(nlohmann::json& j) {
-    if (j.is_string()) j = valid_utf8(j.get<std::string>());
-    else if (j.is_structured())
-        for (auto& item : j) make_valid_utf8(item);
-}
-
-namespace {
-
 // Per offset: its line (1-based) and how many `{` are still open there, so
 // that a hostile file of a megabyte is scanned in linear time.
 struct CodeIndex {
@@ -358,6 +348,12 @@ std::vector<std::string> declared_arrays(const std::string& text) {
 }
 
 }  // namespace
+
+void make_valid_utf8(nlohmann::json& j) {
+    if (j.is_string()) j = valid_utf8(j.get<std::string>());
+    else if (j.is_structured())
+        for (auto& item : j) make_valid_utf8(item);
+}
 
 // Where the student's own files (not the tracer's library) call `function`:
 // "file:line" for each, in the order they come.

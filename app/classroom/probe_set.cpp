@@ -121,6 +121,57 @@ void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunct
     }
 }
 
+// `expected(c, r)` gives case c's result r, or nullptr where it has none.
+template <class Expected>
+ProbeOutcome judge(const ProbeFunction& f, Expected expected, const Image& yours) {
+    ProbeOutcome out;
+    out.function = f.name;
+    out.cases = f.cases.size();
+    for (std::size_t c = 0; c < f.cases.size(); ++c) {
+        const int x = static_cast<int>(c);
+        for (std::size_t r = 0; r < f.results.size(); ++r) {
+            const ProbeResult& res = f.results[r];
+            if (!res.when.empty()) {
+                std::size_t w = 0;
+                while (f.results[w].name != res.when) ++w;
+                const float* condition = expected(c, w);
+                if (condition && !(condition[0] > 0.5f)) continue;
+            }
+            const float* e = expected(c, r);
+            if (!e) continue;
+            const float* y = yours.pixel(x, static_cast<int>(r));
+            bool bad = false;
+            for (int k = 0; k < components(res.type); ++k) {
+                if (!std::isfinite(e[k])) continue;  // the reference has no value here: nothing to compare
+                if (!std::isfinite(y[k])) {
+                    bad = true;
+                } else if (res.type == ProbeType::Bool) {
+                    bad = bad || ((e[k] > 0.5f) != (y[k] > 0.5f));
+                } else if (res.type == ProbeType::Int) {
+                    bad = bad || std::lround(e[k]) != std::lround(y[k]);
+                } else {
+                    const double d = std::abs(static_cast<double>(y[k]) - e[k]);
+                    bad = bad || !(d <= res.abs_tolerance + res.rel_tolerance * std::abs(static_cast<double>(e[k])));
+                }
+            }
+            if (!bad) continue;
+            const ProbeCase& pc = f.cases[c];
+            std::ostringstream m;
+            m << f.name << "(";
+            for (std::size_t a = 0; a < f.args.size(); ++a) {
+                float v[3] = {static_cast<float>(pc.args[a][0]), static_cast<float>(pc.args[a][1]), static_cast<float>(pc.args[a][2])};
+                m << (a ? ", " : "") << f.args[a].name << " " << value_text(f.args[a].type, v);
+            }
+            m << "): " << pc.what << "; " << res.name << ": expected " << value_text(res.type, e) << ", got "
+              << value_text(res.type, y);
+            if (!pc.rule.empty()) m << ": " << pc.rule;
+            out.failures.push_back({c, f.cases[c].shared_by, res.name, m.str()});
+            break;  // one result per case: the first that differs
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 std::vector<std::string> told_ids(const JsonValue& j) {
@@ -223,61 +274,6 @@ std::string probe_defines(const ProbeFunction& f) {
     s << ");\n";
     return s.str();
 }
-
-namespace {
-
-// `expected(c, r)` gives case c's result r, or nullptr where it has none.
-template <class Expected>
-ProbeOutcome judge(const ProbeFunction& f, Expected expected, const Image& yours) {
-    ProbeOutcome out;
-    out.function = f.name;
-    out.cases = f.cases.size();
-    for (std::size_t c = 0; c < f.cases.size(); ++c) {
-        const int x = static_cast<int>(c);
-        for (std::size_t r = 0; r < f.results.size(); ++r) {
-            const ProbeResult& res = f.results[r];
-            if (!res.when.empty()) {
-                std::size_t w = 0;
-                while (f.results[w].name != res.when) ++w;
-                const float* condition = expected(c, w);
-                if (condition && !(condition[0] > 0.5f)) continue;
-            }
-            const float* e = expected(c, r);
-            if (!e) continue;
-            const float* y = yours.pixel(x, static_cast<int>(r));
-            bool bad = false;
-            for (int k = 0; k < components(res.type); ++k) {
-                if (!std::isfinite(e[k])) continue;  // the reference has no value here: nothing to compare
-                if (!std::isfinite(y[k])) {
-                    bad = true;
-                } else if (res.type == ProbeType::Bool) {
-                    bad = bad || ((e[k] > 0.5f) != (y[k] > 0.5f));
-                } else if (res.type == ProbeType::Int) {
-                    bad = bad || std::lround(e[k]) != std::lround(y[k]);
-                } else {
-                    const double d = std::abs(static_cast<double>(y[k]) - e[k]);
-                    bad = bad || !(d <= res.abs_tolerance + res.rel_tolerance * std::abs(static_cast<double>(e[k])));
-                }
-            }
-            if (!bad) continue;
-            const ProbeCase& pc = f.cases[c];
-            std::ostringstream m;
-            m << f.name << "(";
-            for (std::size_t a = 0; a < f.args.size(); ++a) {
-                float v[3] = {static_cast<float>(pc.args[a][0]), static_cast<float>(pc.args[a][1]), static_cast<float>(pc.args[a][2])};
-                m << (a ? ", " : "") << f.args[a].name << " " << value_text(f.args[a].type, v);
-            }
-            m << "): " << pc.what << "; " << res.name << ": expected " << value_text(res.type, e) << ", got "
-              << value_text(res.type, y);
-            if (!pc.rule.empty()) m << ": " << pc.rule;
-            out.failures.push_back({c, f.cases[c].shared_by, res.name, m.str()});
-            break;  // one result per case: the first that differs
-        }
-    }
-    return out;
-}
-
-}  // namespace
 
 ProbeOutcome judge_probe(const ProbeFunction& f, const Image& expected, const Image& yours) {
     return judge(f, [&](std::size_t c, std::size_t r) { return expected.pixel(static_cast<int>(c), static_cast<int>(r)); }, yours);

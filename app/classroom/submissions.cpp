@@ -51,74 +51,6 @@ std::string numbers(const std::vector<Exercise>& exercises) {
 
 bool is_glsl(const fs::path& p) { return lower(p.extension().string()) == ".glsl"; }
 
-}  // namespace
-
-std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises, Inputs& inputs) {
-    const JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, inputs, display_path(file));
-    const nlohmann::json& root = doc.json();
-    if (!root.is_object() || !root.contains("files") || !root["files"].is_array())
-        doc.fail(root.is_object() ? "files" : "", root.is_object() ? "missing or not an array" : "must be an object",
-                 "the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }");
-    std::vector<GradeRule> rules;
-    for (const JsonValue& r : doc.root().object({"files"}).at("files").items()) {
-        if (!r.json().is_object()) r.fail("must be an object { \"glob\": ..., \"exercise\": ... }");
-        r.object({"glob", "exercise", "ignore", "student"});
-        GradeRule rule;
-        const auto glob = r.find("glob");
-        if (!glob || !glob->json().is_string() || glob->string().empty())
-            doc.fail(json_key_path(r.path(), "glob"), "missing", "give a pattern for paths under the submissions directory, e.g. \"*/lab3.glsl\"");
-        rule.glob = glob->string();
-        if (auto v = r.find("ignore")) rule.ignore = v->boolean();
-        if (auto e = r.find("exercise")) {
-            if (!e->json().is_string() && !e->json().is_number_integer()) e->fail("must be an exercise number or name (3, \"shadows\", \"03-shadows\")");
-            const std::string which = e->json().is_string() ? e->string() : std::to_string(e->integer());
-            try {
-                rule.exercise = &find_exercise(exercises, which);
-            } catch (const Error&) {
-                e->fail("no exercise \"" + printable(which) + "\" in the course (its numbers: " + numbers(exercises) + ")",
-                        "whitted check --list names them");
-            }
-        }
-        if (auto st = r.find("student")) {
-            if (!st->json().is_string() || (st->string() != "folder" && st->string() != "file"))
-                st->fail("must be \"folder\" (the student is the top folder, the default) or \"file\" (the file's name)");
-            rule.student_from_file = st->string() == "file";
-        }
-        if (rule.ignore == (rule.exercise != nullptr)) r.fail("give either \"exercise\" or \"ignore\": true");
-        rules.push_back(rule);
-    }
-    return rules;
-}
-
-NameMatch exercise_from_name(const std::string& file_name, const std::vector<Exercise>& exercises) {
-    const std::string forms = "; the names recognised are NN-NAME, NN, exN or NAME with .glsl (03-shadows.glsl, 3.glsl, ex3.glsl, shadows.glsl)";
-    fs::path p(file_name);
-    if (!is_glsl(p)) return {nullptr, "not a .glsl file"};
-    const std::string stem = lower(p.stem().string());
-    static const std::regex number_re(R"(^(?:ex|exercise)?[-_]?([0-9]{1,2})$)");
-    static const std::regex numbered_re(R"(^([0-9]{1,2})[-_](.+)$)");
-    std::smatch m;
-    if (std::regex_match(stem, m, number_re) && (m[0].str()[0] != '-' && m[0].str()[0] != '_')) {
-        const int n = std::stoi(m[1].str());
-        if (const Exercise* e = by_number(exercises, n)) return {e, ""};
-        return {nullptr, "exercise " + std::to_string(n) + " is not in the course (its numbers: " + numbers(exercises) + ")"};
-    }
-    if (std::regex_match(stem, m, numbered_re)) {
-        const int n = std::stoi(m[1].str());
-        const Exercise* named = by_name(exercises, m[2].str());
-        const Exercise* numbered = by_number(exercises, n);
-        if (named && named == numbered) return {named, ""};
-        if (named)
-            return {nullptr, "its number " + std::to_string(n) + " and its name " + m[2].str() + " disagree (" + named->name +
-                                 " is exercise " + std::to_string(named->number) + "); rename it"};
-        return {nullptr, "\"" + m[2].str() + "\" is not the name of an exercise" + forms};
-    }
-    if (const Exercise* e = by_name(exercises, stem)) return {e, ""};
-    return {nullptr, "its name says no exercise" + forms};
-}
-
-namespace {
-
 // How deep a student's folder may go, and how many entries a class may have:
 // past them one row says what was not read (a tree 1,500 folders deep, or a
 // million files, is a prank, not a submission).
@@ -230,6 +162,70 @@ void walk(int parent, const std::string& name, const std::string& prefix, int de
 }
 
 }  // namespace
+
+std::vector<GradeRule> load_grade_rules(const fs::path& file, const std::vector<Exercise>& exercises, Inputs& inputs) {
+    const JsonFile doc = JsonFile::read(file, "grade manifest", kMaxTextBytes, inputs, display_path(file));
+    const nlohmann::json& root = doc.json();
+    if (!root.is_object() || !root.contains("files") || !root["files"].is_array())
+        doc.fail(root.is_object() ? "files" : "", root.is_object() ? "missing or not an array" : "must be an object",
+                 "the grade manifest is { \"files\": [ { \"glob\": \"*/lab3.glsl\", \"exercise\": 3 } ] }");
+    std::vector<GradeRule> rules;
+    for (const JsonValue& r : doc.root().object({"files"}).at("files").items()) {
+        if (!r.json().is_object()) r.fail("must be an object { \"glob\": ..., \"exercise\": ... }");
+        r.object({"glob", "exercise", "ignore", "student"});
+        GradeRule rule;
+        const auto glob = r.find("glob");
+        if (!glob || !glob->json().is_string() || glob->string().empty())
+            doc.fail(json_key_path(r.path(), "glob"), "missing", "give a pattern for paths under the submissions directory, e.g. \"*/lab3.glsl\"");
+        rule.glob = glob->string();
+        if (auto v = r.find("ignore")) rule.ignore = v->boolean();
+        if (auto e = r.find("exercise")) {
+            if (!e->json().is_string() && !e->json().is_number_integer()) e->fail("must be an exercise number or name (3, \"shadows\", \"03-shadows\")");
+            const std::string which = e->json().is_string() ? e->string() : std::to_string(e->integer());
+            try {
+                rule.exercise = &find_exercise(exercises, which);
+            } catch (const Error&) {
+                e->fail("no exercise \"" + printable(which) + "\" in the course (its numbers: " + numbers(exercises) + ")",
+                        "whitted check --list names them");
+            }
+        }
+        if (auto st = r.find("student")) {
+            if (!st->json().is_string() || (st->string() != "folder" && st->string() != "file"))
+                st->fail("must be \"folder\" (the student is the top folder, the default) or \"file\" (the file's name)");
+            rule.student_from_file = st->string() == "file";
+        }
+        if (rule.ignore == (rule.exercise != nullptr)) r.fail("give either \"exercise\" or \"ignore\": true");
+        rules.push_back(rule);
+    }
+    return rules;
+}
+
+NameMatch exercise_from_name(const std::string& file_name, const std::vector<Exercise>& exercises) {
+    const std::string forms = "; the names recognised are NN-NAME, NN, exN or NAME with .glsl (03-shadows.glsl, 3.glsl, ex3.glsl, shadows.glsl)";
+    fs::path p(file_name);
+    if (!is_glsl(p)) return {nullptr, "not a .glsl file"};
+    const std::string stem = lower(p.stem().string());
+    static const std::regex number_re(R"(^(?:ex|exercise)?[-_]?([0-9]{1,2})$)");
+    static const std::regex numbered_re(R"(^([0-9]{1,2})[-_](.+)$)");
+    std::smatch m;
+    if (std::regex_match(stem, m, number_re) && (m[0].str()[0] != '-' && m[0].str()[0] != '_')) {
+        const int n = std::stoi(m[1].str());
+        if (const Exercise* e = by_number(exercises, n)) return {e, ""};
+        return {nullptr, "exercise " + std::to_string(n) + " is not in the course (its numbers: " + numbers(exercises) + ")"};
+    }
+    if (std::regex_match(stem, m, numbered_re)) {
+        const int n = std::stoi(m[1].str());
+        const Exercise* named = by_name(exercises, m[2].str());
+        const Exercise* numbered = by_number(exercises, n);
+        if (named && named == numbered) return {named, ""};
+        if (named)
+            return {nullptr, "its number " + std::to_string(n) + " and its name " + m[2].str() + " disagree (" + named->name +
+                                 " is exercise " + std::to_string(named->number) + "); rename it"};
+        return {nullptr, "\"" + m[2].str() + "\" is not the name of an exercise" + forms};
+    }
+    if (const Exercise* e = by_name(exercises, stem)) return {e, ""};
+    return {nullptr, "its name says no exercise" + forms};
+}
 
 SubmissionList find_submissions(const fs::path& dir, const std::vector<Exercise>& exercises, const std::vector<GradeRule>& rules,
                                 const Exercise* every_file, const std::optional<fs::path>& manifest) {
