@@ -27,11 +27,7 @@ Scene sphere_grid_scene(int n) {
 
     for (int i = 0; i < n; ++i) {
         const int row = i / side, col = i % side;
-        Sphere sp;
-        sp.center = {col - half, radius, row - half};
-        sp.radius = radius;
-        sp.material = i % 3;  // matte, mirror, glass in turn
-        s.spheres.push_back(sp);
+        s.spheres.push_back({.center = {col - half, radius, row - half}, .radius = radius, .material = i % 3});  // matte, mirror, glass in turn
     }
     s.checkerboard = Checkerboard{.height = 0.0, .size = 1.0, .materials = {3, 4}};
     return s;
