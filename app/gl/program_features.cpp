@@ -102,21 +102,12 @@ std::string ProgramFeatures::defines() const {
     s += def("SPECIALIZED", int(specialized));
     s += def("COPY_SCENE", int(copy_scene));
     if (!scene_constants.empty()) s += "#define SCENE_CONSTANTS " + scene_constants + "\n";
-    s += def("SINGLE_SAMPLE", int(single_sample));
-    s += def("LIVE_MATERIALS", int(live_materials));
-    s += def("GREY_WEIGHTS", int(grey_weights));
-    s += def("HAS_CHECKER", int(checker));
-    s += def("HAS_PANORAMA", int(panorama));
-    s += def("HAS_REFLECTION", int(reflection));
-    s += def("HAS_TRANSMISSION", int(transmission));
-    s += def("HAS_SHELLS", int(shells));
-    s += def("HAS_SHADOWS", int(shadows));
-    s += def("MODEL_COURSE_SHADOW", int(course_shadow));
-    s += def("MODEL_COURSE_INDEX", int(course_index));
-    s += def("MODEL_COURSE_TIR", int(course_tir));
-    s += def("NAIVE_NUMERICS", int(naive));
-    s += def("COUNT_RAYS", int(count_rays));
-    s += def("USE_BVH", int(bvh));
+    for (const auto& [name, on] :
+         {std::pair{"SINGLE_SAMPLE", single_sample}, {"LIVE_MATERIALS", live_materials}, {"GREY_WEIGHTS", grey_weights},
+          {"HAS_CHECKER", checker}, {"HAS_PANORAMA", panorama}, {"HAS_REFLECTION", reflection}, {"HAS_TRANSMISSION", transmission},
+          {"HAS_SHELLS", shells}, {"HAS_SHADOWS", shadows}, {"MODEL_COURSE_SHADOW", course_shadow}, {"MODEL_COURSE_INDEX", course_index},
+          {"MODEL_COURSE_TIR", course_tir}, {"NAIVE_NUMERICS", naive}, {"COUNT_RAYS", count_rays}, {"USE_BVH", bvh}})
+        s += def(name, int(on));
     return s;
 }
 
