@@ -139,10 +139,9 @@ Runner add_exercise_command(CLI::App& app) {
         std::vector<std::pair<std::string, std::string>> commands;
         for (const auto& v : e.views) {
             std::vector<std::pair<std::string, std::string>> flags;  // the view's own settings win over the header's
-            if (v.overrides.width) flags.emplace_back("--width", std::to_string(*v.overrides.width));
-            if (v.overrides.height) flags.emplace_back("--height", std::to_string(*v.overrides.height));
-            if (v.overrides.max_depth) flags.emplace_back("--depth", std::to_string(*v.overrides.max_depth));
-            if (v.overrides.aa) flags.emplace_back("--aa", std::to_string(*v.overrides.aa));
+            for (const auto& [flag, value] : {std::pair{"--width", v.overrides.width}, {"--height", v.overrides.height},
+                                              {"--depth", v.overrides.max_depth}, {"--aa", v.overrides.aa}})
+                if (value) flags.emplace_back(flag, std::to_string(*value));
             if (!header.empty()) {
                 // The header's line for this scene, else its first line (its
                 // --depth 0 holds for every scene of an exercise before reflection).

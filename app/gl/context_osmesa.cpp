@@ -43,12 +43,10 @@ const OSMesaApi& osmesa() {
             throw EnvironmentError(std::string("OSMesa: cannot load ") + kOSMesaLibrary + " (" + (why ? why : "not found") +
                                    "); install it (Debian: libosmesa6) or use --backend egl");
         }
-        OSMesaApi a;
-        a.create = symbol<decltype(a.create)>(lib, "OSMesaCreateContextAttribs");
-        a.make_current = symbol<decltype(a.make_current)>(lib, "OSMesaMakeCurrent");
-        a.get_proc_address = symbol<decltype(a.get_proc_address)>(lib, "OSMesaGetProcAddress");
-        a.destroy = symbol<decltype(a.destroy)>(lib, "OSMesaDestroyContext");
-        return a;
+        return OSMesaApi{.create = symbol<decltype(&OSMesaCreateContextAttribs)>(lib, "OSMesaCreateContextAttribs"),
+                         .make_current = symbol<decltype(&OSMesaMakeCurrent)>(lib, "OSMesaMakeCurrent"),
+                         .get_proc_address = symbol<decltype(&OSMesaGetProcAddress)>(lib, "OSMesaGetProcAddress"),
+                         .destroy = symbol<decltype(&OSMesaDestroyContext)>(lib, "OSMesaDestroyContext")};
     }();
     return api;
 }
