@@ -184,17 +184,12 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
             const bool open = ImGui::TreeNode(m.name.c_str(), "%s", name.c_str());
             tooltip_if_cut(m.name, ImGui::GetContentRegionAvail().x - ImGui::GetTreeNodeToLabelSpacing());
             if (!open) continue;
-            auto color = [&](const char* label, Color& col) {
-                float v[3] = {static_cast<float>(col.x), static_cast<float>(col.y), static_cast<float>(col.z)};
+            for (const auto& [label, col] : {std::pair{"ka", &m.ka}, {"kd", &m.kd}, {"ks", &m.ks}, {"kr", &m.kr}, {"kt", &m.kt}}) {
+                float v[3] = {static_cast<float>(col->x), static_cast<float>(col->y), static_cast<float>(col->z)};
                 if (ImGui::ColorEdit3(label, v, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
-                    col = {std::max(0.0f, v[0]), std::max(0.0f, v[1]), std::max(0.0f, v[2])}, rq.changed = true;
+                    *col = {std::max(0.0f, v[0]), std::max(0.0f, v[1]), std::max(0.0f, v[2])}, rq.changed = true;
                 check_fits();
-            };
-            color("ka", m.ka);
-            color("kd", m.kd);
-            color("ks", m.ks);
-            color("kr", m.kr);
-            color("kt", m.kt);
+            }
             float sh = static_cast<float>(m.shininess), ior = static_cast<float>(m.ior);
             if (ImGui::DragFloat("shininess", &sh, 1.0f, 0.0f, 1000.0f)) m.shininess = std::max(0.0f, sh), rq.changed = true;
             check_fits();
