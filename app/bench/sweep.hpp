@@ -27,10 +27,10 @@ struct Size {
 };
 
 struct SweepOptions {
-    std::vector<SceneSource> scenes;
-    std::vector<int> depths, aas;
-    std::vector<double> min_weights;
-    std::vector<bool> specialize;  // true: the specialised program
+    std::vector<SceneSource> scenes{};
+    std::vector<int> depths{}, aas{};
+    std::vector<double> min_weights{};
+    std::vector<bool> specialize{};  // true: the specialised program
     std::vector<gl::BvhMode> bvh{gl::BvhMode::Auto};
     std::vector<Size> sizes{Size{}};
     int frames = 5;  // timed frames per point; their median is reported

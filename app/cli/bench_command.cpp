@@ -120,14 +120,11 @@ Runner add_bench_command(CLI::App& app) {
                     throw Error(ExitCode::Usage, "--from: measures nothing, so " + (o->get_name().empty() ? std::string("a scene") : o->get_name()) +
                                                      " has no effect with it; drop it (only --out and --json go with --from)");
         // Every argument is checked before any frame, so a typo costs nothing and writes nothing.
-        bench::SweepOptions so;
-        so.depths = bench::parse_int_list("--depths", opt->depths, kDepthRange.lo, kDepthRange.hi);
-        so.aas = bench::parse_int_list("--aa", opt->aa, kAARange.lo, kAARange.hi);
-        so.min_weights = bench::parse_number_list("--min-weights", opt->min_weights, kMinWeightRange.lo, kMinWeightRange.hi);
-        so.specialize = bench::parse_on_off_list("--specialize", opt->specialize);
-        so.bvh = bench::parse_bvh_list("--bvh", opt->bvh);
-        so.frames = opt->frames;
-        so.warmup = opt->warmup;
+        bench::SweepOptions so{.depths = bench::parse_int_list("--depths", opt->depths, kDepthRange.lo, kDepthRange.hi),
+                               .aas = bench::parse_int_list("--aa", opt->aa, kAARange.lo, kAARange.hi),
+                               .min_weights = bench::parse_number_list("--min-weights", opt->min_weights, kMinWeightRange.lo, kMinWeightRange.hi),
+                               .specialize = bench::parse_on_off_list("--specialize", opt->specialize),
+                               .bvh = bench::parse_bvh_list("--bvh", opt->bvh), .frames = opt->frames, .warmup = opt->warmup};
         if (!opt->sizes.empty()) {
             if (opt->scene.overrides.width || opt->scene.overrides.height)
                 throw Error(ExitCode::Usage, "--sizes: cannot be combined with --width/--height; give the resolutions in --sizes alone");

@@ -40,11 +40,9 @@ Runner add_reference_command(CLI::App& app) {
         check_output_path(opt->output, inputs);
         OutputFile output(opt->output, inputs, "image");  // reserved before the frame: an unwritable place is found first
 
-        reference::RenderOptions options;
-        options.threads = opt->threads;
-        options.deadline = deadline_after(start, opt->timeout);
         auto progress = make_progress(opt->progress, "reference", static_cast<std::uint64_t>(scene.height), "rows");
-        options.on_row = [&] { progress->advance(); };
+        const reference::RenderOptions options{.threads = opt->threads, .deadline = deadline_after(start, opt->timeout),
+                                               .on_row = [&] { progress->advance(); }};
         const reference::RenderResult result = reference::render(scene, options);
         if (result.complete) progress->finish();
         progress.reset();
