@@ -68,12 +68,9 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest, Inpu
     std::vector<Exercise> out;
     for (const JsonValue& e : doc.root().at("exercises").items()) {
         e.object();
-        Exercise ex;
-        ex.number = static_cast<int>(e.integer("number").value_or(static_cast<long long>(out.size()) + 1));
-        ex.name = e.at("name").string();
-        ex.title = e.at("title").string();
-        ex.student = base / e.at("student").string();
-        ex.solution = base / e.at("solution").string();
+        Exercise ex{.number = static_cast<int>(e.integer("number").value_or(static_cast<long long>(out.size()) + 1)),
+                    .name = e.at("name").string(), .title = e.at("title").string(), .student = base / e.at("student").string(),
+                    .solution = base / e.at("solution").string()};
         if (auto alts = e.find("alternatives"))
             for (const JsonValue& alt : alts->items("a list of shader files")) ex.alternatives.push_back(base / alt.string());
         ex.hints = read_hints(e);
@@ -94,10 +91,8 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest, Inpu
         if (views.items("a non-empty array").empty()) views.fail("must be a non-empty array");
         for (const JsonValue& v : views.items()) {
             v.object();
-            ExerciseView view;
-            view.name = v.at("name").file_name_part();  // it names image files under --out
-            view.why = v.string("why", "");
-            view.scene = base / v.at("scene").string();
+            ExerciseView view{.name = v.at("name").file_name_part(),  // it names image files under --out
+                              .why = v.string("why", ""), .scene = base / v.at("scene").string()};
             if (auto c = v.find("camera")) {
                 c->object();
                 view.camera = c->json();
@@ -109,10 +104,8 @@ std::vector<Exercise> load_exercises(const std::filesystem::path& manifest, Inpu
                 if (auto x = v.find(key)) return static_cast<int>(x->integer(range.lo, range.hi));
                 return std::nullopt;
             };
-            view.overrides.width = setting("width", kImageSide);
-            view.overrides.height = setting("height", kImageSide);
-            view.overrides.max_depth = setting("depth", kDepthRange);
-            view.overrides.aa = setting("aa", kAARange);
+            view.overrides = {.width = setting("width", kImageSide), .height = setting("height", kImageSide),
+                              .max_depth = setting("depth", kDepthRange), .aa = setting("aa", kAARange)};
             view.hints = read_hints(v);
             view.told = told_ids(v);
             for (const auto& id : view.told)

@@ -37,12 +37,12 @@ struct ToldRule {
 struct ExerciseView {
     std::string name, why;
     std::filesystem::path scene;
-    std::optional<nlohmann::json> camera;  // replaces the scene's camera object
-    std::filesystem::path manifest;        // where the camera is written,
-    std::string camera_key;                // and at which key path
-    Overrides overrides;                   // width, height, depth, aa
-    Hints hints;
-    std::vector<std::string> told;         // the ids of the rules it tests
+    std::optional<nlohmann::json> camera{};  // replaces the scene's camera object
+    std::filesystem::path manifest{};      // where the camera is written,
+    std::string camera_key{};              // and at which key path
+    Overrides overrides{};                 // width, height, depth, aa
+    Hints hints{};
+    std::vector<std::string> told{};       // the ids of the rules it tests
 };
 
 struct Exercise {
@@ -52,12 +52,12 @@ struct Exercise {
     // Other correct solutions whose pixels differ from the solution's by
     // the driver's precision (acos against atan): a student's pixel passes
     // where it lies between theirs and the solution's.
-    std::vector<std::filesystem::path> alternatives;
-    gl::Toggles switches;
-    std::vector<ExerciseView> views;
-    std::vector<ProbeFunction> probes;  // the stage functions check calls directly
-    Hints hints;
-    std::vector<ToldRule> told;  // by id; every id a view or case cites is here
+    std::vector<std::filesystem::path> alternatives{};
+    gl::Toggles switches{};
+    std::vector<ExerciseView> views{};
+    std::vector<ProbeFunction> probes{};  // the stage functions check calls directly
+    Hints hints{};
+    std::vector<ToldRule> told{};  // by id; every id a view or case cites is here
 
     std::string id() const;  // "03-shadows"
     const ToldRule* told_rule(const std::string& id) const;  // nullptr if none

@@ -192,11 +192,8 @@ std::vector<ProbeFunction> load_probes(const std::filesystem::path& file, Inputs
     std::vector<ProbeFunction> out;
     for (const JsonValue& j : doc.root().at("functions").items()) {
         j.object();
-        ProbeFunction f;
-        f.name = j.at("name").string();
-        f.file = file;
-        f.glsl = base / j.at("glsl").string();
-        f.scene = base / j.at("scene").string();
+        ProbeFunction f{.name = j.at("name").string(), .file = file, .glsl = base / j.at("glsl").string(),
+                        .scene = base / j.at("scene").string()};
         for (const JsonValue& arg : list(j, "args", 1, SIZE_MAX, "a list like [\"origin vec3\", \"dist float\"]")) {
             const std::string text = arg.json().is_string() ? arg.string() : "";
             const auto space = text.find(' ');

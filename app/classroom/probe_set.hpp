@@ -57,9 +57,9 @@ struct ProbeFunction {
     std::filesystem::path file;    // the probe file that defines it
     std::filesystem::path glsl;    // its run_probe(), shaders/exercises/probes/NAME.glsl
     std::filesystem::path scene;   // what scene.* holds while it runs
-    std::vector<ProbeArg> args;
-    std::vector<ProbeResult> results;
-    std::vector<ProbeCase> cases;
+    std::vector<ProbeArg> args{};
+    std::vector<ProbeResult> results{};
+    std::vector<ProbeCase> cases{};
 };
 
 // Throws InputError naming the file, the position and functions[i].key.
