@@ -17,16 +17,10 @@ constexpr int kCopyMaxSpheres = 16, kCopyMaxLights = 16, kCopyMaxMaterials = 16;
 
 // Everything the scene could use, before the viewer's switches.
 ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive) {
-    ProgramFeatures f;
-    f.naive = naive;
-    f.max_depth = scene.trace.max_depth;
-    f.specialized = specialize;
-    f.num_spheres = static_cast<int>(scene.spheres.size());
-    f.num_lights = static_cast<int>(scene.lights.size());
+    ProgramFeatures f{.max_depth = scene.trace.max_depth, .specialized = specialize, .num_spheres = static_cast<int>(scene.spheres.size()),
+                      .num_lights = static_cast<int>(scene.lights.size()), .course_shadow = scene.trace.course_shadow(),
+                      .course_index = scene.trace.course_index(), .course_tir = scene.trace.course_drops_tir(), .naive = naive};
     const int nm = static_cast<int>(scene.materials.size());
-    f.course_shadow = scene.trace.course_shadow();
-    f.course_index = scene.trace.course_index();
-    f.course_tir = scene.trace.course_drops_tir();
     if (!specialize) {
         f.sphere_capacity = std::max(kGenericSpheres, f.num_spheres);
         f.light_capacity = std::max(kGenericLights, f.num_lights);

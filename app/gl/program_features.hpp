@@ -37,7 +37,7 @@ struct ProgramFeatures {
     // says what still comes from the block). Empty: everything from the
     // block. Headless frames bake; the viewer, whose sliders edit materials
     // and lights, does not.
-    std::string scene_constants;
+    std::string scene_constants{};
     // With the constants: only the scene's structure is compiled in (each
     // sphere's material and hollowness, the board's cell materials); the
     // materials, the lights' colours, the background and the ambient light
