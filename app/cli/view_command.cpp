@@ -30,7 +30,11 @@ Runner add_view_command(CLI::App& app) {
         if (cmd->count(given) > 0 && opt->screenshot.empty())
             throw Error(ExitCode::Usage, std::string(given) + ": counts the passes before --screenshot, and there is none; give "
                                          "--screenshot OUT too (or a script's frames command)");
-        viewer::ViewerOptions o{.scene = opt->scene.scene, .overrides = opt->scene.overrides, .shader = opt->shader, .json = opt->json};
+        viewer::ViewerOptions o;
+        o.scene = opt->scene.scene;
+        o.overrides = opt->scene.overrides;
+        o.shader = opt->shader;
+        o.json = opt->json;
         Inputs inputs;  // the script, the scene and the shaders: no screenshot may replace one
         if (!opt->script.empty()) o.script = viewer::load_script(opt->script, inputs);
         if (!opt->screenshot.empty()) {

@@ -20,7 +20,12 @@ Panorama read_panorama(const std::filesystem::path& path, Inputs& inputs) {
     for (float v : img.rgb)
         if (!std::isfinite(v))
             throw InputError("the panorama " + path.string() + " holds a NaN or infinite texel; clean it first");
-    return {.path = path, .width = img.width, .height = img.height, .texels = std::move(img.rgb)};
+    Panorama p;
+    p.path = path;
+    p.width = img.width;
+    p.height = img.height;
+    p.texels = std::move(img.rgb);
+    return p;
 }
 
 }  // namespace whitted

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "core/camera.hpp"
-#include "core/error.hpp"
 #include "core/glsl_text.hpp"
+#include "core/error.hpp"
 #include "scene_layout.hpp"
 #include "sphere_bvh.hpp"
 

@@ -100,8 +100,16 @@ private:
         if (tree_.nodes.size() >= kMaxTreeRays)
             throw InputError("this pixel's ray tree has more than " + std::to_string(kMaxTreeRays) +
                              " rays; lower --depth or raise --min-weight (1/255 prunes what cannot change the pixel)");
-        RayNode n{.id = static_cast<int>(tree_.nodes.size()) + 1, .parent = parent, .kind = kind, .depth = depth,
-                  .origin = ray.origin, .direction = ray.dir, .coefficient = k, .weight = parent_weight * k, .mu = mu};
+        RayNode n;
+        n.id = static_cast<int>(tree_.nodes.size()) + 1;
+        n.parent = parent;
+        n.kind = kind;
+        n.depth = depth;
+        n.origin = ray.origin;
+        n.direction = ray.dir;
+        n.coefficient = k;
+        n.weight = parent_weight * k;
+        n.mu = mu;
         if (parent > 0) node(parent).children.push_back(n.id);
         tree_.nodes.push_back(std::move(n));
         return tree_.nodes.back().id;

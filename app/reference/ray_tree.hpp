@@ -32,7 +32,7 @@ enum class HitKind { Nothing, Sphere, Checkerboard };
 struct RayNode {
     int id = 1;                  // 1-based, in the order the reference traces them (transmitted before reflected)
     int parent = 0;              // 0: none (the primary ray)
-    std::vector<int> children{};  // ids
+    std::vector<int> children;   // ids
     RayKind kind = RayKind::Primary;
     int depth = 0;
     glm::dvec3 origin{0.0};
@@ -42,14 +42,14 @@ struct RayNode {
     double mu = 1.0;             // index of the medium the ray travels in
 
     bool skipped = false;
-    std::string skip_reason{};   // "max_depth", "min_weight" or "course model drops TIR"
+    std::string skip_reason;     // "max_depth", "min_weight" or "course model drops TIR"
 
     HitKind hit = HitKind::Nothing;
     int sphere = -1;             // index into Scene::spheres
     bool inner_surface = false;  // the inner sphere of a hollow shell
     int cell = -1;               // checkerboard: 0 = even cell (materials[0]), 1 = odd
     int material = -1;           // index into Scene::materials
-    std::string material_name{};
+    std::string material_name;
     double t = 0.0;
     glm::dvec3 point{0.0};
     glm::dvec3 geometric_normal{0.0};  // Ng
@@ -58,7 +58,7 @@ struct RayNode {
     double eta_i = 1.0, eta_t = 1.0;   // as the transmission uses them (course model: the slides' toggle)
 
     glm::dvec3 ambient{0.0};           // ka Ia
-    std::vector<LightTerm> lights{};   // one per scene light
+    std::vector<LightTerm> lights;     // one per scene light
     glm::dvec3 direct{0.0};            // I_D
     glm::dvec3 environment{0.0};       // what a ray that hits nothing sees
 

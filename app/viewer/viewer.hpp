@@ -20,7 +20,7 @@ struct ViewerOptions {
     std::filesystem::path scene;
     Overrides overrides;                 // the scene options: --width, --height, --depth, --aa, --min-weight, --model, --course-only
     std::filesystem::path shader;        // empty: shaders/whitted.frag.glsl
-    std::vector<ScriptCommand> script{}; // run instead of waiting for the user
+    std::vector<ScriptCommand> script;   // run instead of waiting for the user
     bool json = false;                   // print a JSON summary on exit
     int max_samples = 1024;              // progressive refinement stops here
     // Tracing time per display refresh (at least one draw of tiles): with
