@@ -11,7 +11,7 @@
 #include "bench/time_model.hpp"
 #include "core/error.hpp"
 #include "core/image_compare.hpp"
-#include "gl/gl.hpp"
+#include "gl/context.hpp"
 #include "gl/offscreen.hpp"
 #include "reference/reference_tracer.hpp"
 
@@ -20,12 +20,10 @@ namespace whitted::bench {
 SweepResult sweep(const SweepOptions& o, Inputs& inputs, const std::function<void(const std::string&)>& progress,
                   const std::function<void(std::size_t, const PointCost&)>& on_cost) {
     SweepResult result;
-    auto str = [](GLenum e) {
-        const auto* s = reinterpret_cast<const char*>(glGetString(e));
-        return std::string(s ? s : "");
-    };
-    result.renderer = str(GL_RENDERER);
-    result.gl_version = str(GL_VERSION);
+    gl::ContextInfo info;
+    gl::read_current_info(info);
+    result.renderer = info.renderer;
+    result.gl_version = info.version;
     result.frames = o.frames;
     result.warmup = o.warmup;
 
@@ -43,11 +41,8 @@ SweepResult sweep(const SweepOptions& o, Inputs& inputs, const std::function<voi
                         for (gl::BvhMode bvh : o.bvh) {
                             const auto point_start = std::chrono::steady_clock::now();
                             PointCost cost;
-                            Point p;
-                            p.scene = source.name;
-                            p.spheres = static_cast<int>(base.spheres.size());
-                            p.width = base.width, p.height = base.height;
-                            p.depth = depth, p.aa = aa, p.min_weight = mw, p.specialize = spec;
+                            Point p{.scene = source.name, .spheres = static_cast<int>(base.spheres.size()), .width = base.width,
+                                    .height = base.height, .depth = depth, .aa = aa, .min_weight = mw, .specialize = spec};
                             Scene s = base;
                             s.trace.max_depth = depth;
                             s.trace.aa = aa;

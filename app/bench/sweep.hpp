@@ -27,10 +27,10 @@ struct Size {
 };
 
 struct SweepOptions {
-    std::vector<SceneSource> scenes;
-    std::vector<int> depths, aas;
-    std::vector<double> min_weights;
-    std::vector<bool> specialize;  // true: the specialised program
+    std::vector<SceneSource> scenes{};
+    std::vector<int> depths{}, aas{};
+    std::vector<double> min_weights{};
+    std::vector<bool> specialize{};  // true: the specialised program
     std::vector<gl::BvhMode> bvh{gl::BvhMode::Auto};
     std::vector<Size> sizes{Size{}};
     int frames = 5;  // timed frames per point; their median is reported
@@ -46,7 +46,7 @@ struct Point {
     double min_weight = 0.0;
     bool specialize = true;
     bool bvh = false;               // whether the sphere hierarchy was used
-    std::vector<double> frames_ms;  // every timed frame
+    std::vector<double> frames_ms{};  // every timed frame
     double frame_ms = 0.0;          // their median
     double setup_ms = 0.0;          // the point's program: assembly, compilation (at the first draw) and the first
                                     // frame's framebuffer and read-back, i.e. the first render minus its frame
@@ -58,7 +58,7 @@ struct Point {
     bool pareto = false;
     double wall_ms = 0.0;       // the whole point: set-up, every frame, the rays' frame, its share of the reference
     double reference_ms = 0.0;  // the converged reference it computed (the first of its scene, size and aa), else 0
-    std::string failure;  // non-empty: the point could not be rendered (why)
+    std::string failure{};  // non-empty: the point could not be rendered (why)
 
     bool ok() const { return failure.empty(); }
 };

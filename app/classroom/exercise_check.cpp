@@ -186,16 +186,6 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
     return {};
 }
 
-}  // namespace
-
-void make_valid_utf8(nlohmann::json& j) {
-    if (j.is_string()) j = valid_utf8(j.get<std::string>());
-    else if (j.is_structured())
-        for (auto& item : j) make_valid_utf8(item);
-}
-
-namespace {
-
 // Per offset: its line (1-based) and how many `{` are still open there, so
 // that a hostile file of a megabyte is scanned in linear time.
 struct CodeIndex {
@@ -358,6 +348,12 @@ std::vector<std::string> declared_arrays(const std::string& text) {
 }
 
 }  // namespace
+
+void make_valid_utf8(nlohmann::json& j) {
+    if (j.is_string()) j = valid_utf8(j.get<std::string>());
+    else if (j.is_structured())
+        for (auto& item : j) make_valid_utf8(item);
+}
 
 // Where the student's own files (not the tracer's library) call `function`:
 // "file:line" for each, in the order they come.
@@ -596,9 +592,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             notes.push_back("your code takes `%` of a negative number, where GLSL leaves it undefined: Mesa floors it (-3 % 2 = 1), "
                             "other GPUs truncate (-3 % 2 = -1), so the checker computes it as those do (the NOTEs name each `%`); "
                             "make both operands >= 0 first, or take the parity with `& 1`");
-        std::string out;
-        for (const auto& n : notes) out += (out.empty() ? "" : "; ") + n;
-        return out;
+        return joined(notes, "; ");
     };
     // An index outside one of the student's arrays: clamped into it there,
     // so the values may agree, but undefined (undefined_checks.hpp): it fails.
@@ -638,10 +632,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
         const ExerciseView& view = exercise.views[v];
         const Image& yours = rendered.images[n_probes + v];
         const Image& solution = solutions.images[n_probes + v];
-        ViewReport r;
-        r.name = view.name;
-        r.why = view.why;
-        r.pixels = static_cast<std::size_t>(yours.width) * static_cast<std::size_t>(yours.height);
+        ViewReport r{.name = view.name, .why = view.why, .pixels = static_cast<std::size_t>(yours.width) * static_cast<std::size_t>(yours.height)};
         std::vector<std::uint8_t> wrong(r.pixels, 0);
         std::vector<const Image*> alternatives;
         for (std::size_t a = 0; a < exercise.alternatives.size(); ++a)

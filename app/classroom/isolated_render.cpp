@@ -44,18 +44,6 @@ bool take(std::string_view& in, T& v) {
 
 void send(std::string record) { write_all(kResultFd, record); }
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
-
 // The child: renders every job, saying on its result descriptor which one
 // it starts, then its image; or why it failed. Returns its exit status.
 int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chrono::steady_clock::time_point deadline) {
@@ -115,7 +103,9 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chr
 }  // namespace
 
 std::size_t render_memory_mib() {
-    if (kSanitized) return 0;
+#ifdef WHITTED_ASAN
+    return 0;
+#endif
     if (const char* env = std::getenv("WHITTED_CHECK_MEMORY_MB"); env && *env) {
         char* end = nullptr;
         const unsigned long long v = std::strtoull(env, &end, 10);
@@ -130,12 +120,10 @@ IsolatedResult render_isolated(const std::vector<RenderJob>& jobs, gl::Backend b
     // then the kill.
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_seconds));
-    ChildCommand command;
-    command.run = [&] { return child_main(jobs, backend, deadline); };
-    command.limit_seconds = timeout_seconds + 5.0;
-    command.grace_seconds = 0.0;
-    command.capture = false;  // the driver's own warnings reach the terminal as they would in render
-    command.result_fd = kResultFd;
+    const ChildCommand command{.run = [&] { return child_main(jobs, backend, deadline); }, .limit_seconds = timeout_seconds + 5.0,
+                               .grace_seconds = 0.0,
+                               .capture = false,  // the driver's own warnings reach the terminal as they would in render
+                               .result_fd = kResultFd};
     ChildOutcome ended;
     std::size_t bytes = 0;  // what the images may take on the pipe, with room for the records
     for (const RenderJob& j : jobs) bytes += static_cast<std::size_t>(j.scene.width) * j.scene.height * 3 * sizeof(float) + 64;

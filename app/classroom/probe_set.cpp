@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/glsl_text.hpp"
 #include "core/input_file.hpp"
 #include "core/paths.hpp"
 #include "core/scene_loader.hpp"
@@ -120,122 +121,6 @@ void apply_case_counts(const std::filesystem::path& file, std::vector<ProbeFunct
     }
 }
 
-}  // namespace
-
-std::vector<std::string> told_ids(const JsonValue& j) {
-    std::vector<std::string> ids;
-    if (auto v = j.find("told"))
-        for (const JsonValue& id : v->items("a list of rule ids, like [\"segment\"]")) {
-            if (!id.json().is_string() || id.string().empty()) id.fail("must be a rule id (a non-empty string)");
-            ids.push_back(id.string());
-        }
-    return ids;
-}
-
-std::vector<ProbeFunction> load_probes(const std::filesystem::path& file, Inputs& inputs) {
-    const JsonFile doc = JsonFile::read(file, "probe file", kMaxTextBytes, inputs, display_path(file));
-    const std::filesystem::path base = file.parent_path();
-    if (!doc.json().is_object() || !doc.json().contains("functions"))
-        doc.fail("functions", "missing", "a probe file is { \"functions\": [ ... ] }");
-    std::vector<ProbeFunction> out;
-    for (const JsonValue& j : doc.root().at("functions").items()) {
-        j.object();
-        ProbeFunction f;
-        f.name = j.at("name").string();
-        f.file = file;
-        f.glsl = base / j.at("glsl").string();
-        f.scene = base / j.at("scene").string();
-        for (const JsonValue& arg : list(j, "args", 1, SIZE_MAX, "a list like [\"origin vec3\", \"dist float\"]")) {
-            const std::string text = arg.json().is_string() ? arg.string() : "";
-            const auto space = text.find(' ');
-            ProbeArg pa;
-            if (space == std::string::npos || !parse_type(text.substr(space + 1), pa.type))
-                arg.fail("must be \"NAME TYPE\" with TYPE float, int, bool, vec2, vec3 or unit3");
-            pa.name = text.substr(0, space);
-            f.args.push_back(pa);
-        }
-        for (const JsonValue& res : list(j, "results", 1, kMaxRows, "a list of 1 to " + std::to_string(kMaxRows) + " results")) {
-            res.object();
-            ProbeResult pr;
-            pr.name = res.at("name").string();
-            const JsonValue type = res.at("type");
-            if (!parse_type(type.string(), pr.type) || pr.type == ProbeType::Unit3) type.fail("must be float, int, bool, vec2 or vec3");
-            for (const auto& [k, target] : {std::pair<const char*, double*>{"abs", &pr.abs_tolerance}, {"rel", &pr.rel_tolerance}})
-                if (auto v = res.find(k); v && (*target = v->number()) < 0.0) v->fail("must be a number >= 0");
-            if (auto when = res.find("when")) {
-                pr.when = when->string();
-                if (std::none_of(f.results.begin(), f.results.end(),
-                                 [&](const ProbeResult& e) { return e.name == pr.when && e.type == ProbeType::Bool; }))
-                    when->fail("must name an earlier bool result");
-            }
-            f.results.push_back(pr);
-        }
-        for (const JsonValue& cj : list(j, "cases", 1, kMaxCases, "a list of 1 to " + std::to_string(kMaxCases) + " cases")) {
-            cj.object();
-            const auto args = list(cj, "args", f.args.size(), f.args.size(), "a list of " + std::to_string(f.args.size()) + " values");
-            ProbeCase pc;
-            for (std::size_t a = 0; a < f.args.size(); ++a) pc.args.push_back(read_value(args[a], f.args[a].type));
-            pc.what = cj.at("what").string();
-            pc.rule = cj.string("rule", "");
-            pc.told = told_ids(cj);
-            pc.expect.resize(f.results.size());
-            if (cj.has("expect")) {
-                const auto expect = list(cj, "expect", f.results.size(), f.results.size(),
-                                         "a list of " + std::to_string(f.results.size()) + " values (null for one not stated)");
-                for (std::size_t r = 0; r < f.results.size(); ++r)
-                    if (!expect[r].json().is_null()) pc.expect[r] = read_value(expect[r], f.results[r].type);
-            }
-            f.cases.push_back(std::move(pc));
-        }
-        out.push_back(std::move(f));
-    }
-    apply_case_counts(file, out, inputs);
-    return out;
-}
-
-Scene probe_scene(const ProbeFunction& f, Inputs& inputs) {
-    Scene scene = load_scene(f.scene, inputs);
-    Overrides o;
-    o.width = static_cast<int>(f.cases.size());
-    o.height = static_cast<int>(f.results.size());
-    o.aa = 1;
-    apply_overrides(scene, o);
-    return scene;
-}
-
-std::string probe_defines(const ProbeFunction& f) {
-    std::ostringstream s;
-    const std::size_t n = f.cases.size() * f.args.size();
-    // A stage that is main() itself (exercise 8) becomes an ordinary function
-    // the probe does not call: probe_main.glsl #undefs main for its own.
-    s << "#define WHITTED_PROBE 1\n"
-      << "#define main whitted_stage_main\n"
-      << "#define PROBE_CASES " << f.cases.size() << "\n"
-      << "#define PROBE_ARGS " << f.args.size() << "\n"
-      << "#define PROBE_ROWS " << f.results.size() << "\n"
-      << "const vec4 PROBE_ARG[" << n << "] = vec4[" << n << "](";
-    bool first = true;
-    for (const auto& c : f.cases)
-        for (const auto& a : c.args) {
-            s << (first ? "" : ",") << "vec4(";
-            for (int k = 0; k < 4; ++k) {
-                char buf[40];
-                // %.9g round-trips a float; the value is rounded to float first,
-                // as the student's function will see it.
-                std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(a[static_cast<std::size_t>(k)])));
-                std::string t = buf;
-                if (t.find_first_of(".e") == std::string::npos) t += ".0";
-                s << (k ? "," : "") << t;
-            }
-            s << ")";
-            first = false;
-        }
-    s << ");\n";
-    return s.str();
-}
-
-namespace {
-
 // `expected(c, r)` gives case c's result r, or nullptr where it has none.
 template <class Expected>
 ProbeOutcome judge(const ProbeFunction& f, Expected expected, const Image& yours) {
@@ -288,6 +173,104 @@ ProbeOutcome judge(const ProbeFunction& f, Expected expected, const Image& yours
 }
 
 }  // namespace
+
+std::vector<std::string> told_ids(const JsonValue& j) {
+    std::vector<std::string> ids;
+    if (auto v = j.find("told"))
+        for (const JsonValue& id : v->items("a list of rule ids, like [\"segment\"]")) {
+            if (!id.json().is_string() || id.string().empty()) id.fail("must be a rule id (a non-empty string)");
+            ids.push_back(id.string());
+        }
+    return ids;
+}
+
+std::vector<ProbeFunction> load_probes(const std::filesystem::path& file, Inputs& inputs) {
+    const JsonFile doc = JsonFile::read(file, "probe file", kMaxTextBytes, inputs, display_path(file));
+    const std::filesystem::path base = file.parent_path();
+    if (!doc.json().is_object() || !doc.json().contains("functions"))
+        doc.fail("functions", "missing", "a probe file is { \"functions\": [ ... ] }");
+    std::vector<ProbeFunction> out;
+    for (const JsonValue& j : doc.root().at("functions").items()) {
+        j.object();
+        ProbeFunction f{.name = j.at("name").string(), .file = file, .glsl = base / j.at("glsl").string(),
+                        .scene = base / j.at("scene").string()};
+        for (const JsonValue& arg : list(j, "args", 1, SIZE_MAX, "a list like [\"origin vec3\", \"dist float\"]")) {
+            const std::string text = arg.json().is_string() ? arg.string() : "";
+            const auto space = text.find(' ');
+            ProbeArg pa;
+            if (space == std::string::npos || !parse_type(text.substr(space + 1), pa.type))
+                arg.fail("must be \"NAME TYPE\" with TYPE float, int, bool, vec2, vec3 or unit3");
+            pa.name = text.substr(0, space);
+            f.args.push_back(pa);
+        }
+        for (const JsonValue& res : list(j, "results", 1, kMaxRows, "a list of 1 to " + std::to_string(kMaxRows) + " results")) {
+            res.object();
+            ProbeResult pr;
+            pr.name = res.at("name").string();
+            const JsonValue type = res.at("type");
+            if (!parse_type(type.string(), pr.type) || pr.type == ProbeType::Unit3) type.fail("must be float, int, bool, vec2 or vec3");
+            for (const auto& [k, target] : {std::pair<const char*, double*>{"abs", &pr.abs_tolerance}, {"rel", &pr.rel_tolerance}})
+                if (auto v = res.find(k); v && (*target = v->number()) < 0.0) v->fail("must be a number >= 0");
+            if (auto when = res.find("when")) {
+                pr.when = when->string();
+                if (std::none_of(f.results.begin(), f.results.end(),
+                                 [&](const ProbeResult& e) { return e.name == pr.when && e.type == ProbeType::Bool; }))
+                    when->fail("must name an earlier bool result");
+            }
+            f.results.push_back(pr);
+        }
+        for (const JsonValue& cj : list(j, "cases", 1, kMaxCases, "a list of 1 to " + std::to_string(kMaxCases) + " cases")) {
+            cj.object();
+            const auto args = list(cj, "args", f.args.size(), f.args.size(), "a list of " + std::to_string(f.args.size()) + " values");
+            ProbeCase pc;
+            for (std::size_t a = 0; a < f.args.size(); ++a) pc.args.push_back(read_value(args[a], f.args[a].type));
+            pc.what = cj.at("what").string();
+            pc.rule = cj.string("rule", "");
+            pc.told = told_ids(cj);
+            pc.expect.resize(f.results.size());
+            if (cj.has("expect")) {
+                const auto expect = list(cj, "expect", f.results.size(), f.results.size(),
+                                         "a list of " + std::to_string(f.results.size()) + " values (null for one not stated)");
+                for (std::size_t r = 0; r < f.results.size(); ++r)
+                    if (!expect[r].json().is_null()) pc.expect[r] = read_value(expect[r], f.results[r].type);
+            }
+            f.cases.push_back(std::move(pc));
+        }
+        out.push_back(std::move(f));
+    }
+    apply_case_counts(file, out, inputs);
+    return out;
+}
+
+Scene probe_scene(const ProbeFunction& f, Inputs& inputs) {
+    Scene scene = load_scene(f.scene, inputs);
+    apply_overrides(scene, {.width = static_cast<int>(f.cases.size()), .height = static_cast<int>(f.results.size()), .aa = 1});
+    return scene;
+}
+
+std::string probe_defines(const ProbeFunction& f) {
+    std::ostringstream s;
+    const std::size_t n = f.cases.size() * f.args.size();
+    // A stage that is main() itself (exercise 8) becomes an ordinary function
+    // the probe does not call: probe_main.glsl #undefs main for its own.
+    s << "#define WHITTED_PROBE 1\n"
+      << "#define main whitted_stage_main\n"
+      << "#define PROBE_CASES " << f.cases.size() << "\n"
+      << "#define PROBE_ARGS " << f.args.size() << "\n"
+      << "#define PROBE_ROWS " << f.results.size() << "\n"
+      << "const vec4 PROBE_ARG[" << n << "] = vec4[" << n << "](";
+    bool first = true;
+    for (const auto& c : f.cases)
+        for (const auto& a : c.args) {
+            s << (first ? "" : ",") << "vec4(";
+            // Each value rounded to float first, as the student's function will see it.
+            for (int k = 0; k < 4; ++k) s << (k ? "," : "") << float_literal(static_cast<float>(a[static_cast<std::size_t>(k)]));
+            s << ")";
+            first = false;
+        }
+    s << ");\n";
+    return s.str();
+}
 
 ProbeOutcome judge_probe(const ProbeFunction& f, const Image& expected, const Image& yours) {
     return judge(f, [&](std::size_t c, std::size_t r) { return expected.pixel(static_cast<int>(c), static_cast<int>(r)); }, yours);

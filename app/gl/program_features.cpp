@@ -17,16 +17,10 @@ constexpr int kCopyMaxSpheres = 16, kCopyMaxLights = 16, kCopyMaxMaterials = 16;
 
 // Everything the scene could use, before the viewer's switches.
 ProgramFeatures all_features_for(const Scene& scene, bool specialize, bool naive) {
-    ProgramFeatures f;
-    f.naive = naive;
-    f.max_depth = scene.trace.max_depth;
-    f.specialized = specialize;
-    f.num_spheres = static_cast<int>(scene.spheres.size());
-    f.num_lights = static_cast<int>(scene.lights.size());
+    ProgramFeatures f{.max_depth = scene.trace.max_depth, .specialized = specialize, .num_spheres = static_cast<int>(scene.spheres.size()),
+                      .num_lights = static_cast<int>(scene.lights.size()), .course_shadow = scene.trace.course_shadow(),
+                      .course_index = scene.trace.course_index(), .course_tir = scene.trace.course_drops_tir(), .naive = naive};
     const int nm = static_cast<int>(scene.materials.size());
-    f.course_shadow = scene.trace.course_shadow();
-    f.course_index = scene.trace.course_index();
-    f.course_tir = scene.trace.course_drops_tir();
     if (!specialize) {
         f.sphere_capacity = std::max(kGenericSpheres, f.num_spheres);
         f.light_capacity = std::max(kGenericLights, f.num_lights);
@@ -102,21 +96,12 @@ std::string ProgramFeatures::defines() const {
     s += def("SPECIALIZED", int(specialized));
     s += def("COPY_SCENE", int(copy_scene));
     if (!scene_constants.empty()) s += "#define SCENE_CONSTANTS " + scene_constants + "\n";
-    s += def("SINGLE_SAMPLE", int(single_sample));
-    s += def("LIVE_MATERIALS", int(live_materials));
-    s += def("GREY_WEIGHTS", int(grey_weights));
-    s += def("HAS_CHECKER", int(checker));
-    s += def("HAS_PANORAMA", int(panorama));
-    s += def("HAS_REFLECTION", int(reflection));
-    s += def("HAS_TRANSMISSION", int(transmission));
-    s += def("HAS_SHELLS", int(shells));
-    s += def("HAS_SHADOWS", int(shadows));
-    s += def("MODEL_COURSE_SHADOW", int(course_shadow));
-    s += def("MODEL_COURSE_INDEX", int(course_index));
-    s += def("MODEL_COURSE_TIR", int(course_tir));
-    s += def("NAIVE_NUMERICS", int(naive));
-    s += def("COUNT_RAYS", int(count_rays));
-    s += def("USE_BVH", int(bvh));
+    for (const auto& [name, on] :
+         {std::pair{"SINGLE_SAMPLE", single_sample}, {"LIVE_MATERIALS", live_materials}, {"GREY_WEIGHTS", grey_weights},
+          {"HAS_CHECKER", checker}, {"HAS_PANORAMA", panorama}, {"HAS_REFLECTION", reflection}, {"HAS_TRANSMISSION", transmission},
+          {"HAS_SHELLS", shells}, {"HAS_SHADOWS", shadows}, {"MODEL_COURSE_SHADOW", course_shadow}, {"MODEL_COURSE_INDEX", course_index},
+          {"MODEL_COURSE_TIR", course_tir}, {"NAIVE_NUMERICS", naive}, {"COUNT_RAYS", count_rays}, {"USE_BVH", bvh}})
+        s += def(name, int(on));
     return s;
 }
 

@@ -173,17 +173,9 @@ RayTree explain_pixel(const Scene& scene, int x, int y, double sx, double sy) {
                                     std::to_string(scene.width) + "x" + std::to_string(scene.height) + " image");
     if (!(sx >= 0.0 && sx < 1.0 && sy >= 0.0 && sy < 1.0))
         throw std::invalid_argument("sample offset must lie in [0, 1)");
-    RayTree tree;
-    tree.x = x;
-    tree.y = y;
-    tree.sx = sx;
-    tree.sy = sy;
-    tree.width = scene.width;
-    tree.height = scene.height;
-    tree.max_depth = scene.trace.max_depth;
-    tree.min_weight = scene.trace.min_weight;
-    tree.model = scene.trace.model;
-    tree.model_label = scene.trace.model_label();
+    RayTree tree{.x = x, .y = y, .sx = sx, .sy = sy, .width = scene.width, .height = scene.height,
+                 .max_depth = scene.trace.max_depth, .min_weight = scene.trace.min_weight, .model = scene.trace.model,
+                 .model_label = scene.trace.model_label()};
 
     const CameraBasis basis = camera_basis(scene.camera, scene.width, scene.height);
     const dvec3 dir = primary_direction(basis, scene.width, scene.height, x + sx, y + sy);

@@ -150,18 +150,16 @@ private:
                 {"err", o.err.substr(0, 8000)}, {"seconds", o.seconds}, {"start_error", o.start_error}};
     }
     static ChildOutcome outcome_from_json(const json& j) {
-        ChildOutcome o;
         auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0; };
         auto str = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
-        o.end = static_cast<ChildOutcome::End>(std::clamp(static_cast<int>(num("end")), 0, 3));
-        o.exit_status = static_cast<int>(num("exit_status"));
-        o.signal = static_cast<int>(num("signal"));
-        // Stored by an earlier whitted, whose check printed its result on stdout.
-        o.result = j.contains("result") ? str("result") : str("out");
-        o.err = str("err");
-        o.seconds = num("seconds");
-        o.start_error = str("start_error");
-        return o;
+        return {.end = static_cast<ChildOutcome::End>(std::clamp(static_cast<int>(num("end")), 0, 3)),
+                .exit_status = static_cast<int>(num("exit_status")),
+                .signal = static_cast<int>(num("signal")),
+                .err = str("err"),
+                // Stored by an earlier whitted, whose check printed its result on stdout.
+                .result = j.contains("result") ? str("result") : str("out"),
+                .seconds = num("seconds"),
+                .start_error = str("start_error")};
     }
 
     // --- jobs -------------------------------------------------------------
@@ -200,16 +198,9 @@ private:
     }
 
     ChildCommand command_for(const std::shared_ptr<Job>& job) {
-        classroom::CheckRequest request;
-        request.exercise = job->exercise;
-        request.file = job->file;
-        request.out = job->out;
-        request.include_root = job->include_root;
-        request.manifest = opt_.manifest;
-        request.timeout = opt_.timeout;
-        request.backend = opt_.backend;
-        request.limit = limit_;
-        ChildCommand c = classroom::check_command(request);
+        ChildCommand c = classroom::check_command({.exercise = job->exercise, .file = job->file, .out = job->out,
+                                                   .include_root = job->include_root, .manifest = opt_.manifest,
+                                                   .timeout = opt_.timeout, .backend = opt_.backend, .limit = limit_});
         c.fd3 = [this, job]() -> int {
             // As grade does: what an earlier check left goes first.
             std::lock_guard lock(storage_);
@@ -224,12 +215,9 @@ private:
     }
 
     void finish(const std::shared_ptr<Job>& job, const ChildOutcome& o) {
-        classroom::Submission sub;
-        sub.student = job->owner;
-        sub.exercise = job->exercise;
-        sub.file = job->file;
-        sub.relative = job->owner + "/" + job->exercise->id() + ".glsl";
-        sub.include_root = job->include_root;
+        const classroom::Submission sub{.student = job->owner, .exercise = job->exercise, .file = job->file,
+                                        .relative = job->owner + "/" + job->exercise->id() + ".glsl",
+                                        .include_root = job->include_root};
         const classroom::GradedSubmission g = classroom::grade_outcome(sub, o, limit_);
         json report = g.check.is_object() ? g.check : json{{"pass", false}, {"problem", g.first_hint}, {"first_hint", g.first_hint},
                                                              {"failing", g.failing}, {"probes", json::array()},
@@ -330,14 +318,9 @@ private:
 
     // --- the gradebook -------------------------------------------------------
     classroom::Gradebook gradebook() {
-        classroom::Gradebook book;
-        book.directory = opt_.class_dir.filename().string();
         const auto list = classroom::find_submissions(opt_.class_dir, exercises_, {}, nullptr, std::nullopt);
-        book.skipped = list.skipped;
-        book.students = list.students;
-        book.jobs = opt_.jobs;
-        book.timeout = opt_.timeout;
-        book.limit = limit_;
+        classroom::Gradebook book{.directory = opt_.class_dir.filename().string(), .skipped = list.skipped, .students = list.students,
+                                  .jobs = opt_.jobs, .timeout = opt_.timeout, .limit = limit_};
         std::map<std::string, int> index;
         for (std::size_t i = 0; i < roster_.students.size(); ++i) index[roster_.students[i].id] = static_cast<int>(i);
         std::lock_guard lock(mutex_);
@@ -679,12 +662,8 @@ void Server::get_mine(const httplib::Request& req, httplib::Response& res) {
         json s = {{"source", source}};
         std::lock_guard lock(mutex_);
         auto it = latest_.find({*w, e.number});
-        if (it != latest_.end()) {
-            classroom::Submission sub;
-            sub.student = id;
-            sub.exercise = &e;
-            s["verdict"] = classroom::result_name(classroom::grade_outcome(sub, it->second, limit_).result);
-        }
+        if (it != latest_.end())
+            s["verdict"] = classroom::result_name(classroom::grade_outcome({.student = id, .exercise = &e}, it->second, limit_).result);
         subs[std::to_string(e.number)] = s;
     }
     send_json(res, 200, {{"role", "student"}, {"id", id}, {"submissions", subs}});
@@ -708,25 +687,19 @@ int Server::run() {
         res.set_header("Content-Security-Policy",
                        "default-src 'self'; img-src 'self' blob: data:; style-src 'self' 'unsafe-inline'; frame-ancestors 'none'; "
                        "base-uri 'none'; form-action 'none'");
-        if (!allowed_host(req.get_header_value("Host"))) {
-            refuse(res, 421, "this server answers only to its own address (start it with --origin for another name)");
+        const auto handled = [&res](int status, const char* message) {
+            refuse(res, status, message);
             return httplib::Server::HandlerResponse::Handled;
-        }
+        };
+        if (!allowed_host(req.get_header_value("Host")))
+            return handled(421, "this server answers only to its own address (start it with --origin for another name)");
         if (req.method != "GET" && req.method != "POST") {
             res.set_header("Allow", "GET, POST");
-            refuse(res, 405, "only GET and POST");
-            return httplib::Server::HandlerResponse::Handled;
+            return handled(405, "only GET and POST");
         }
-        if (req.method == "POST") {
-            if (!allowed_origin(req)) {
-                refuse(res, 403, "requests from other pages are refused");
-                return httplib::Server::HandlerResponse::Handled;
-            }
-            if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
-                refuse(res, 415, "send JSON (Content-Type: application/json)");
-                return httplib::Server::HandlerResponse::Handled;
-            }
-        }
+        if (req.method == "POST" && !allowed_origin(req)) return handled(403, "requests from other pages are refused");
+        if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0)
+            return handled(415, "send JSON (Content-Type: application/json)");
         return httplib::Server::HandlerResponse::Unhandled;
     });
     auto page = [this](const char* name, const char* type) {
