@@ -579,11 +579,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
               << ", where GLSL leaves " << function
               << "() undefined: GPUs differ there (one returns a number, another NaN), so the checker makes it NaN";
             const std::vector<std::string> sites = call_sites(assembled, function);
-            if (!sites.empty()) {
-                s << " (your " << function << "() calls: ";
-                for (std::size_t i = 0; i < sites.size(); ++i) s << (i ? ", " : "") << sites[i];
-                s << ")";
-            }
+            if (!sites.empty()) s << " (your " << function << "() calls: " << joined(sites, ", ") << ")";
             s << (is_pow ? "; keep x > 0 there, or give the edge its value yourself (the model takes x^0 = 1)"
                          : "; test for that case first and give it its value yourself (straight up or down, u = 0.5)");
             notes.push_back(s.str());
@@ -613,10 +609,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                  "overwrite anything, so the check fails it. Keep every index in 0 .. size - 1 (a stack of STACK_SIZE: "
                  "push only while top < STACK_SIZE)";
             const std::vector<std::string> arrays = declared_arrays(student_text);
-            if (!arrays.empty()) {
-                s << "; your arrays: ";
-                for (std::size_t i = 0; i < arrays.size(); ++i) s << (i ? ", " : "") << arrays[i];
-            }
+            if (!arrays.empty()) s << "; your arrays: " << joined(arrays, ", ");
             report.undefined.push_back(s.str());
         }
     }

@@ -144,43 +144,28 @@ nlohmann::json to_json(const Scene& scene, const RayTree& tree) {
         if (n.skipped) {
             j["skip_reason"] = n.skip_reason;
         } else if (n.hit == HitKind::Nothing) {
-            j["hit"] = "nothing";
-            j["environment"] = jvec(n.environment);
-            j["radiance"] = jvec(n.radiance);
+            j.update({{"hit", "nothing"}, {"environment", jvec(n.environment)}, {"radiance", jvec(n.radiance)}});
         } else {
-            if (n.hit == HitKind::Sphere) {
-                j["hit"] = "sphere";
-                j["sphere"] = n.sphere;
-                j["surface"] = n.inner_surface ? "inner" : "outer";
-            } else {
-                j["hit"] = "checkerboard";
-                j["cell"] = n.cell == 0 ? "even" : "odd";
-            }
-            j["material"] = n.material_name;
-            j["material_index"] = n.material;
-            j["t"] = n.t;
-            j["point"] = jvec(n.point);
-            j["geometric_normal"] = jvec(n.geometric_normal);
-            j["normal"] = jvec(n.normal);
-            j["entering"] = n.entering;
-            j["eta_i"] = n.eta_i;
-            j["eta_t"] = n.eta_t;
-            j["ambient"] = jvec(n.ambient);
+            if (n.hit == HitKind::Sphere)
+                j.update({{"hit", "sphere"}, {"sphere", n.sphere}, {"surface", n.inner_surface ? "inner" : "outer"}});
+            else
+                j.update({{"hit", "checkerboard"}, {"cell", n.cell == 0 ? "even" : "odd"}});
+            j.update({{"material", n.material_name},     {"material_index", n.material},
+                      {"t", n.t},                        {"point", jvec(n.point)},
+                      {"geometric_normal", jvec(n.geometric_normal)}, {"normal", jvec(n.normal)},
+                      {"entering", n.entering},          {"eta_i", n.eta_i},
+                      {"eta_t", n.eta_t},                {"ambient", jvec(n.ambient)}});
             nlohmann::json lights = nlohmann::json::array();
             for (const reference::LightTerm& l : n.lights) {
                 nlohmann::json jl = {{"light", l.light},       {"L", jvec(l.L)},
                                      {"distance", l.distance}, {"n_dot_l", l.n_dot_l},
                                      {"on_point", l.on_point}, {"behind", l.behind},
                                      {"shadow_ray", l.shadow_ray}};
-                if (l.shadow_ray) {
-                    jl["shadow_from"] = jvec(l.shadow_from);
-                    jl["shadow_to"] = jvec(l.shadow_to);
-                    jl["S"] = jvec(l.S);
-                    jl["surfaces_crossed"] = l.surfaces_crossed;
-                    jl["r_dot_v"] = l.r_dot_v;
-                    jl["diffuse"] = jvec(l.diffuse);
-                    jl["specular"] = jvec(l.specular);
-                }
+                if (l.shadow_ray)
+                    jl.update({{"shadow_from", jvec(l.shadow_from)}, {"shadow_to", jvec(l.shadow_to)},
+                               {"S", jvec(l.S)},                     {"surfaces_crossed", l.surfaces_crossed},
+                               {"r_dot_v", l.r_dot_v},               {"diffuse", jvec(l.diffuse)},
+                               {"specular", jvec(l.specular)}});
                 jl["term"] = jvec(l.term);
                 lights.push_back(std::move(jl));
             }
@@ -214,8 +199,7 @@ nlohmann::json to_json(const Scene& scene, const RayTree& tree) {
 Runner add_explain_command(CLI::App& app) {
     struct Options {
         SceneFlags scene;
-        std::string pixel;
-        std::string sample = "0.5,0.5";
+        std::string pixel, sample = "0.5,0.5";
         bool json = false;
     };
     auto opt = std::make_shared<Options>();

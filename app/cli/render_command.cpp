@@ -26,14 +26,8 @@ Runner add_render_command(CLI::App& app) {
     struct Options {
         SceneFlags scene;
         ProgressFlags progress;
-        std::string output;
-        bool json = false;
-        bool no_specialize = false;
-        bool no_shallow_cells = false;
-        bool naive = false;
-        bool stats = false;
-        std::string bvh = "auto";
-        std::string shader;
+        std::string output, bvh = "auto", shader;
+        bool json = false, no_specialize = false, no_shallow_cells = false, naive = false, stats = false;
         double timeout = 0.0;  // seconds; 0: none
         int tile = 0;          // 0: 1024, or kTimeoutTileSize with a timeout
     };

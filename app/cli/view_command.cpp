@@ -39,9 +39,9 @@ Runner add_view_command(CLI::App& app) {
         if (!opt->script.empty()) o.script = viewer::load_script(opt->script, inputs);
         if (!opt->screenshot.empty()) {
             check_output_path(opt->screenshot, inputs, "--screenshot");
-            o.script.push_back({"frames", {std::to_string(opt->frames)}, 0});
-            o.script.push_back({"screenshot", {opt->screenshot}, 0});
-            o.script.push_back({"quit", {}, 0});
+            o.script.push_back({"frames", {std::to_string(opt->frames)}, 0, {}});
+            o.script.push_back({"screenshot", {opt->screenshot}, 0, {}});
+            o.script.push_back({"quit", {}, 0, {}});
         }
         return viewer::run_viewer(o, inputs);
     };

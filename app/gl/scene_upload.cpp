@@ -10,6 +10,7 @@
 #include "core/glsl_text.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "core/printable.hpp"
 #include "scene_layout.hpp"
 #include "sphere_bvh.hpp"
 
@@ -125,22 +126,15 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
     auto member = [&](const BlockMember& m, std::size_t offset) -> std::string {
         // Only the member's own bytes: a float at the end of the block has
         // no 12 more after it.
-        const std::size_t size = m.type == GlslType::Float || m.type == GlslType::Int ? 4 : m.type == GlslType::Vec3 ? 12 : 16;
+        const bool ints = m.type == GlslType::Int || m.type == GlslType::IVec4;
+        const std::size_t n = m.type == GlslType::Float || m.type == GlslType::Int ? 1 : m.type == GlslType::Vec3 ? 3 : 4;
         float x[4] = {};
         std::int32_t k[4] = {};
-        std::memcpy(x, bytes.data() + offset, size);
-        std::memcpy(k, bytes.data() + offset, size);
-        switch (m.type) {
-            case GlslType::Float: return float_literal(x[0]);
-            case GlslType::Int: return std::to_string(k[0]);
-            case GlslType::Vec3: return "vec3(" + float_literal(x[0]) + ", " + float_literal(x[1]) + ", " + float_literal(x[2]) + ")";
-            case GlslType::Vec4:
-                return "vec4(" + float_literal(x[0]) + ", " + float_literal(x[1]) + ", " + float_literal(x[2]) + ", " + float_literal(x[3]) + ")";
-            case GlslType::IVec4:
-                return "ivec4(" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ", " +
-                       std::to_string(k[3]) + ")";
-        }
-        return {};
+        std::memcpy(x, bytes.data() + offset, 4 * n);
+        std::memcpy(k, bytes.data() + offset, 4 * n);
+        std::vector<std::string> parts;
+        for (std::size_t i = 0; i < n; ++i) parts.push_back(ints ? std::to_string(k[i]) : float_literal(x[i]));
+        return n == 1 ? parts[0] : std::string(ints ? "ivec" : "vec") + std::to_string(n) + "(" + joined(parts, ", ") + ")";
     };
     auto value = [&](const char* type, std::span<const BlockMember> members, std::size_t base) {
         std::string t = std::string(type) + "(";

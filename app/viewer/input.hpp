@@ -24,23 +24,18 @@ struct InputEvent {
 
 class InputQueue {
 public:
-    void push(const InputEvent& e) {
-        events_.push_back(e);
-        ++pushed_;
-    }
+    void push(const InputEvent& e) { events_.push_back(e); }
     // Every event since the last call, in order.
     std::vector<InputEvent> take() {
         std::vector<InputEvent> out;
         out.swap(events_);
         return out;
     }
-    std::size_t pushed() const { return pushed_; }
     // The events take() would give, left in the queue.
     const std::vector<InputEvent>& peek() const { return events_; }
 
 private:
     std::vector<InputEvent> events_;
-    std::size_t pushed_ = 0;
 };
 
 struct Action {

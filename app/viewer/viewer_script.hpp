@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -15,9 +14,6 @@
 namespace whitted::viewer {
 
 struct ScriptCommand {
-    ScriptCommand() = default;
-    ScriptCommand(std::string name_, std::vector<std::string> args_, int line_, std::string file_ = {})
-        : name(std::move(name_)), args(std::move(args_)), line(line_), file(std::move(file_)) {}
     std::string name;
     std::vector<std::string> args;
     int line = 0;      // 0: made by the program (--screenshot), not read from a file
