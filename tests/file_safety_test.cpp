@@ -161,7 +161,6 @@ TEST(InputFile, APathIsPrintedOneWayFromAnyWorkingDirectory) {
     EXPECT_EQ(outside, (dir / "c.json").string());
     EXPECT_EQ(as_given, "../x/c.json");
     EXPECT_EQ(escaped, printable("new\nline"));
-    EXPECT_EQ(display_path(dir / "c.json"), (dir / "c.json").string());
 }
 
 // The code and the parts of the error `f` throws.

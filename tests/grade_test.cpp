@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include "core/input_file.hpp"
+#include "core/paths.hpp"
 #include <nlohmann/json.hpp>
 
 #include "classroom/submissions.hpp"
@@ -57,12 +58,8 @@ std::string solution(const std::string& id) {
 }
 std::string stub(const std::string& id) { return read_file(kExercises / (id + ".glsl")); }
 
-// A path as whitted prints it: relative to the working directory when that
-// is shorter (a checkout next to the temporary directory, as in /tmp).
-std::string shown(const fs::path& p) {
-    const std::string rel = fs::proximate(p).string();
-    return rel.size() < p.string().size() ? rel : p.string();
-}
+// A path as whitted prints it (its one display_path(), core/paths.hpp).
+std::string shown(const fs::path& p) { return whitted::display_path(fs::weakly_canonical(p)); }
 
 // Exercise 8's student file with a main() that never ends (its colour is
 // never negative; only the time limit stops it).
@@ -561,10 +558,10 @@ TEST(ExerciseCopy, ThePrintedCommandsRunAsPrinted) {
     const auto at = r.out.find("check it:\n  ");
     ASSERT_NE(at, std::string::npos) << r.out;
     const std::string check = r.out.substr(at + 12, r.out.find('\n', at + 12) - at - 12);
-    // Each path as the shorter of absolute and relative to that directory.
+    // Each path relative to that directory when it lies inside it, else absolute.
     const auto from_tmp = [&](const fs::path& p) {
-        const std::string a = fs::weakly_canonical(p).string(), rel = fs::path(a).lexically_proximate(fs::weakly_canonical(tmp.path())).string();
-        return rel.size() < a.size() ? rel : a;
+        const fs::path a = fs::weakly_canonical(p), rel = a.lexically_relative(fs::weakly_canonical(tmp.path()));
+        return !rel.empty() && *rel.begin() != ".." ? rel.string() : a.string();
     };
     EXPECT_EQ(check, from_tmp(WHITTED_BINARY) + " check 5 mine/05-reflection.glsl");
     EXPECT_TRUE(contains(r.out, from_tmp(WHITTED_BINARY) + " view " + from_tmp(fs::path(WHITTED_SOURCE_DIR) / "scenes/exercises/mirrors.json") +

@@ -55,16 +55,12 @@ void create_new_file(const fs::path& target, const std::string& text, const Inpu
     out.discard();  // the temporary name; the new file keeps the bytes
 }
 
-// A path as the reader's shell should take it: relative to the current
-// directory when that is shorter than the absolute path, both normalised
-// (a manifest's "../../scenes" never shows).
+// A path as the reader's shell should take it: display_path() of where it
+// leads (a manifest's "../../scenes" never shows).
 std::string shown_path(const fs::path& p) {
     std::error_code ec;
     const fs::path absolute = fs::weakly_canonical(fs::absolute(p, ec), ec);
-    if (ec) return p.string();
-    const fs::path relative = absolute.lexically_proximate(fs::current_path(ec));
-    const std::string r = relative.string(), a = absolute.string();
-    return !relative.empty() && r.size() < a.size() ? r : a;
+    return ec ? p.string() : display_path(absolute);
 }
 
 // How to start this very program: "whitted" when the PATH leads to it,
