@@ -38,11 +38,11 @@ struct ExerciseView {
     std::string name, why;
     std::filesystem::path scene;
     std::optional<nlohmann::json> camera{};  // replaces the scene's camera object
-    std::filesystem::path manifest{};      // where the camera is written,
-    std::string camera_key{};              // and at which key path
-    Overrides overrides{};                 // width, height, depth, aa
+    std::filesystem::path manifest{};        // where the camera is written,
+    std::string camera_key{};                // and at which key path
+    Overrides overrides{};                   // width, height, depth, aa
     Hints hints{};
-    std::vector<std::string> told{};       // the ids of the rules it tests
+    std::vector<std::string> told{};         // the ids of the rules it tests
 };
 
 struct Exercise {

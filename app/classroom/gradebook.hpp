@@ -21,7 +21,7 @@ struct GradedSubmission {
     // (no GL, a full disk, whitted's bug), which says nothing of the student.
     enum class Result { Pass, Fail, Error };
     Result result = Result::Error;
-    std::string failing{};   // the check's "failing" ("view low-light"), or what ended it ("time limit")
+    std::string failing{};     // the check's "failing" ("view low-light"), or what ended it ("time limit")
     std::string first_hint{};  // the check's first hint, or the reason
     // Views and probe functions passed, of all the exercise has; no score
     // for an error.

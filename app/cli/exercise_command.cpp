@@ -60,7 +60,7 @@ void create_new_file(const fs::path& target, const std::string& text, const Inpu
 std::string shown_path(const fs::path& p) {
     std::error_code ec;
     const fs::path absolute = fs::weakly_canonical(fs::absolute(p, ec), ec);
-    return ec ? p.string() : display_path(absolute);
+    return display_path(ec ? p : absolute);
 }
 
 // How to start this very program: "whitted" when the PATH leads to it,

@@ -16,7 +16,7 @@
 namespace whitted {
 
 struct ChildCommand {
-    std::string program{};          // the file executed ("/proc/self/exe")
+    std::string program{};            // the file executed ("/proc/self/exe")
     std::vector<std::string> argv{};  // argv[0] included
     // Instead of a program: a fork of this process that runs `run` and exits
     // with what it returns (the checker's render process, which needs the
@@ -44,11 +44,11 @@ struct ChildCommand {
 struct ChildOutcome {
     enum class End { Exited, Signalled, TimedOut, NotStarted };
     End end = End::NotStarted;
-    int exit_status = -1;  // when Exited
-    int signal = 0;        // when Signalled
-    std::string out{}, err{};  // captured (each cut at its cap)
-    std::string result{};  // what the child wrote to its result_fd
-    double seconds = 0.0;  // from start to end
+    int exit_status = -1;       // when Exited
+    int signal = 0;             // when Signalled
+    std::string out{}, err{};   // captured (each cut at its cap)
+    std::string result{};       // what the child wrote to its result_fd
+    double seconds = 0.0;       // from start to end
     std::string start_error{};  // when NotStarted
 };
 
