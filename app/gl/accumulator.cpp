@@ -9,7 +9,8 @@
 namespace whitted::gl {
 namespace {
 
-void make_target(GLuint& tex, GLuint& fbo, int w, int h) {
+// Cleared to alpha -1: no pass has drawn there yet (a drawn pixel's alpha is 1, or 0 where cut short).
+void make_target(GLuint& tex, GLuint& fbo, int w, int h, float alpha = 0.0f) {
     if (!tex) glGenTextures(1, &tex);
     if (!fbo) glGenFramebuffers(1, &fbo);
     glBindTexture(GL_TEXTURE_2D, tex);
@@ -20,7 +21,7 @@ void make_target(GLuint& tex, GLuint& fbo, int w, int h) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw EnvironmentError({.reason = "the GL cannot render into an RGBA32F framebuffer"});
-    glClearColor(0, 0, 0, 0);
+    glClearColor(0, 0, 0, alpha);
     glClear(GL_COLOR_BUFFER_BIT);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -63,8 +64,14 @@ Accumulator::~Accumulator() {
 void Accumulator::resize(int w, int h) {
     if (w == width_ && h == height_) return;
     width_ = w, height_ = h;
-    make_target(sample_tex_, sample_fbo_, w, h);
+    make_target(sample_tex_, sample_fbo_, w, h, -1.0f);
     make_target(accum_tex_, accum_fbo_, w, h);
+    // The read-back scratch at its largest now: grown tile by tile, each
+    // growth is a fresh mapping whose first touch faults every 4 KiB (5-6 ms
+    // of a 640x480 read that otherwise takes 0.3 ms).
+    tile_.clear();
+    tile_.shrink_to_fit();
+    tile_.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     if (!mask_tex_) glGenTextures(1, &mask_tex_);
     glBindTexture(GL_TEXTURE_2D, mask_tex_);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -85,59 +92,45 @@ void Accumulator::clear_cut_short() {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_, height_, GL_RED, GL_UNSIGNED_BYTE, cut_.data());
 }
 
-void Accumulator::blit(GLuint texture, int x, int y, int w, int h, float scale, int mode) {
-    glUseProgram(present_->id());
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, mask_tex_);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glUniform1i(present_->uniform("u_image"), 0);
-    glUniform1i(present_->uniform("u_mask"), 1);
-    glUniform2f(present_->uniform("u_origin"), static_cast<float>(x), static_cast<float>(y));
-    glUniform2f(present_->uniform("u_size"), static_cast<float>(w), static_cast<float>(h));
-    glUniform1f(present_->uniform("u_scale"), scale);
-    glUniform1i(present_->uniform("u_mode"), mode);
-    glViewport(x, y, w, h);
-    glBindVertexArray(vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-}
-
-std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, bool first, int aa, float ox,
+std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, int refinement, int aa, float ox,
                                     float oy) {
-    // The pass covers the whole sample buffer; the scissor keeps all but the
-    // tile's fragments from running. Texture row r is image row r.
+    // The pass covers the whole image; the scissor keeps all but the tile's
+    // fragments from running. Texture row r is image row r. The first pass
+    // goes into the sample buffer and empties the sums where it draws; a
+    // refinement adds into the sums directly (no second pass to copy it).
     glEnable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
+    if (refinement == 0) {
+        first_weight_ = static_cast<float>(aa * aa);
+        glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
+        glClearColor(0, 0, 0, 0);
+        for (const TileRect& r : rects) {
+            glScissor(r.x, r.y, r.w, r.h);
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+    }
+    const GLuint target = refinement == 0 ? sample_fbo_ : accum_fbo_;
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    pass.set_additive(refinement > 0);
     for (const TileRect& r : rects) {
         glScissor(r.x, r.y, r.w, r.h);
         pass.draw(0, 0, width_, height_, aa, ox, oy);
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
-    if (first) {
-        glDisable(GL_BLEND);  // the first pass replaces the old picture
-    } else {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE);
-    }
-    for (const TileRect& r : rects) {
-        glScissor(r.x, r.y, r.w, r.h);
-        blit(sample_tex_, 0, 0, width_, height_, first ? static_cast<float>(aa * aa) : 1.0f, 0);
-    }
-    glDisable(GL_BLEND);
+    pass.set_additive(false);
     glDisable(GL_SCISSOR_TEST);
+    // Reading the tiles back waits for them, and tells which pixels were cut
+    // short: the shader's alpha is 1, or 0 for a pixel cut short, so a sum
+    // whose count is short of the refinements drawn had one.
+    const float whole = refinement == 0 ? 0.5f : static_cast<float>(refinement) - 0.5f;
     std::size_t cut = 0;
     for (const TileRect& r : rects) {
-        // Reading the tile back waits for it, and tells which pixels were cut short.
-        read_rgba(sample_fbo_, r.x, r.y, r.w, r.h, tile_);
+        read_rgba(target, r.x, r.y, r.w, r.h, tile_);
         bool new_cut = false;
         for (int row = 0; row < r.h; ++row)
             for (int col = 0; col < r.w; ++col) {
-                if (tile_[(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col)) * 4 + 3] >= 0.5f)
+                if (tile_[(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col)) * 4 + 3] >= whole)
                     continue;
-                ++cut;
                 std::uint8_t& m = cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x + col)];
-                if (!m) m = 255, ++cut_count_, new_cut = true;
+                if (!m) m = 255, ++cut_count_, ++cut, new_cut = true;
             }
         if (new_cut) {
             std::vector<std::uint8_t> sub(static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h));
@@ -149,25 +142,29 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
             glTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.w, r.h, GL_RED, GL_UNSIGNED_BYTE, sub.data());
         }
     }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     check_errors("drawing a tile of the viewer's picture");
     return cut;
 }
 
-void Accumulator::warm_up(RenderPass& pass, int aa) {
-    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
+void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
+    // Into pixel (0, 0) of the buffer the pass draws into (a 1x1 target of
+    // the same format did not spare the first tile 5 ms). A refinement's
+    // sample added there is cleared again, which warms up the scissored
+    // clear a first pass makes (a draw of the driver's own).
+    glBindFramebuffer(GL_FRAMEBUFFER, refinement ? accum_fbo_ : sample_fbo_);
+    pass.set_additive(refinement);
     pass.warm_up(width_, height_, aa);
-    // The accumulation's two blits too (replace and add).
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, 1, 1);
-    glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
-    blit(sample_tex_, 0, 0, width_, height_, 0.0f, 0);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    blit(sample_tex_, 0, 0, width_, height_, 0.0f, 0);
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
+    pass.set_additive(false);
+    if (refinement) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, 1, 1);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+        glFinish();
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glFinish();
 }
 
 void Accumulator::present(int window_width, int window_height, int x, int y, int w, int h, bool highlight) {
@@ -175,7 +172,23 @@ void Accumulator::present(int window_width, int window_height, int x, int y, int
     glViewport(0, 0, window_width, window_height);
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    blit(accum_tex_, x, y, w, h, 1.0f, highlight ? 2 : 1);
+    glUseProgram(present_->id());
+    const GLuint textures[] = {sample_tex_, accum_tex_, mask_tex_};
+    const char* names[] = {"u_first", "u_sums", "u_mask"};
+    for (int i = 0; i < 3; ++i) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + i));
+        glBindTexture(GL_TEXTURE_2D, textures[i]);
+        glUniform1i(present_->uniform(names[i]), i);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glUniform2f(present_->uniform("u_origin"), static_cast<float>(x), static_cast<float>(y));
+    glUniform2f(present_->uniform("u_size"), static_cast<float>(w), static_cast<float>(h));
+    glUniform1f(present_->uniform("u_first_weight"), first_weight_);
+    glUniform1i(present_->uniform("u_highlight"), highlight ? 1 : 0);
+    glViewport(x, y, w, h);
+    glBindVertexArray(vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
 }
 
 Image Accumulator::first_pass() const {
@@ -187,11 +200,14 @@ Image Accumulator::first_pass() const {
 }
 
 Image Accumulator::mean() const {
-    const std::vector<float> px = read_rgba(accum_fbo_, 0, 0, width_, height_);
+    // As present.frag.glsl computes it.
+    const std::vector<float> first = read_rgba(sample_fbo_, 0, 0, width_, height_);
+    const std::vector<float> sums = read_rgba(accum_fbo_, 0, 0, width_, height_);
     Image img(width_, height_);
     for (std::size_t i = 0; i < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); ++i) {
-        const float n = px[i * 4 + 3];
-        for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = n > 0 ? px[i * 4 + c] / n : 0.0f;
+        const float n = first_weight_ + sums[i * 4 + 3];
+        for (std::size_t c = 0; c < 3; ++c)
+            img.rgb[i * 3 + c] = first[i * 4 + 3] < -0.5f ? 0.0f : (first[i * 4 + c] * first_weight_ + sums[i * 4 + c]) / n;
     }
     return img;
 }

@@ -1,11 +1,11 @@
-// Progressive refinement for the viewer, tile by tile: a pass of the render
-// pass (the scene's aa grid, or one jittered sample per pixel) is drawn into
-// a sample buffer one scissored rectangle at a time and added, with the
-// number of samples it stands for, into a float accumulation buffer whose
-// alpha counts each pixel's samples; the screen shows each pixel's mean. A
-// picture's first pass replaces what it covers, so until a tile is redrawn
-// the screen keeps the previous picture there. Pixels the driver cut short
-// (the shader's alpha 0) are counted and can be highlighted.
+// Progressive refinement for the viewer, tile by tile, one scissored
+// rectangle at a time: a picture's first pass (the scene's aa grid) is drawn
+// into a sample buffer, and each refinement (one jittered sample per pixel)
+// is added by blending into a float buffer of sums whose alpha counts them;
+// the screen shows each pixel's mean, the first pass weighing as the aa x aa
+// samples it stands for. A first pass replaces what it covers, so until a
+// tile is redrawn the screen keeps the previous picture there. Pixels the
+// driver cut short (the shader's alpha 0) are counted and can be highlighted.
 #pragma once
 
 #include <cstdint>
@@ -34,16 +34,18 @@ public:
     void resize(int w, int h);
     // Forgets which pixels were cut short (a new picture).
     void clear_cut_short();
-    // Draws `rects` of one pass and adds them in: first (the picture's first
-    // pass, the aa grid at offset 0.5) replaces, a refinement adds. All are
-    // drawn before the one wait (it reads the tiles back), so that the
-    // driver's threads can take them in parallel. Returns the pixels cut short.
-    std::size_t draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, bool first, int aa, float ox, float oy);
-    // Draws one pixel of each program `pass` uses for aa x aa samples into
-    // the sample buffer and waits: llvmpipe compiles a program for each
-    // framebuffer format at its first draw there, which the first tile
-    // should not pay (a warm-up into the window's framebuffer did not help).
-    void warm_up(RenderPass& pass, int aa);
+    // Draws `rects` of one pass: `refinement` 0, the picture's first pass
+    // (the aa grid at offset 0.5), replaces; refinement n (n = 1, 2, ...)
+    // adds. All are drawn before the one wait (it reads the tiles back), so
+    // that the driver's threads can take them in parallel. Returns the pixels
+    // newly found cut short.
+    std::size_t draw_tiles(RenderPass& pass, const std::vector<TileRect>& rects, int refinement, int aa, float ox, float oy);
+    // Draws one pixel of each program `pass` uses for aa x aa samples, as a
+    // first pass or a refinement draws it, and waits: llvmpipe compiles a
+    // program for each framebuffer format and blending at its first draw
+    // there, which the first tile should not pay (a warm-up into the
+    // window's framebuffer did not help).
+    void warm_up(RenderPass& pass, int aa, bool refinement);
     // Clears the window's framebuffer and draws each pixel's mean into the
     // window rectangle (x, y, w, h) (GL's, y up); with `highlight` the pixels
     // cut short are magenta.
@@ -59,12 +61,11 @@ public:
     int height() const { return height_; }
 
 private:
-    void blit(GLuint texture, int x, int y, int w, int h, float scale, int mode);
-
     std::unique_ptr<Program> present_;
     GLuint vao_ = 0;
     GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
     int width_ = 0, height_ = 0;
+    float first_weight_ = 1.0f;  // the samples a first-pass pixel stands for (aa x aa)
     std::vector<std::uint8_t> cut_;  // 255 where a sample was cut short, row 0 the top
     std::size_t cut_count_ = 0;
     std::vector<float> tile_;        // read-back scratch

@@ -231,7 +231,12 @@ void RenderPass::draw_with(Program& program, int x0, int y0, int w, int h, int a
     if (counters_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, counters_);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
+    if (additive_) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+        glDisable(GL_BLEND);
+    }
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);

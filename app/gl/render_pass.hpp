@@ -68,6 +68,9 @@ public:
     void warm_up(int w, int h) { warm_up(w, h, scene_.trace.aa); }
     // The same for the programs of aa x aa samples (the viewer's refinements draw aa 1).
     void warm_up(int w, int h, int aa);
+    // The viewer's refinements add their samples into the bound target
+    // (blending one to one, alpha counting them); every other draw replaces.
+    void set_additive(bool additive) { additive_ = additive; }
     // How many programs were built so far (the viewer counts its refreshes that compiled one apart).
     int programs_built() const { return built_; }
 
@@ -113,6 +116,7 @@ private:
     SecondaryRayCells cells_;
     std::uint64_t drawn_pixels_ = 0, shallow_pixels_ = 0;
     int built_ = 0;
+    bool additive_ = false;
     GLuint vao_ = 0, counters_ = 0;
     GLint loc_image_size_ = -1, loc_tile_origin_ = -1, loc_aa_ = -1, loc_sample_offset_ = -1;
 };

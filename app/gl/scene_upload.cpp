@@ -113,13 +113,23 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
         clear(sphere + offsetof(GpuSphere, center), sizeof(GpuSphere::center) + sizeof(GpuSphere::radius));
     }
     // The viewer's program: the values its sliders edit stay in the block
-    // too, so that an edit never changes the program's text.
+    // too. Of a material's colours the constant keeps only which are zero
+    // (1 marks one that is not): the program then drops what a zero term
+    // would cost, as the fully baked one does (a third of a deep frame), and
+    // an edit changes its text only when a colour becomes zero or stops being.
     if (f.live_materials) {
         clear(offsetof(GpuHeader, background), sizeof(Vec4));
         clear(offsetof(GpuHeader, ambient), sizeof(Vec4));
         for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i)
             clear(at.lights + i * sizeof(GpuLight) + offsetof(GpuLight, color), 12);
-        clear(at.materials, static_cast<std::size_t>(f.material_capacity) * sizeof(GpuMaterial));
+        for (std::size_t i = 0; i < static_cast<std::size_t>(f.material_capacity); ++i) {
+            auto* m = reinterpret_cast<GpuMaterial*>(bytes.data() + at.materials + i * sizeof(GpuMaterial));
+            for (float* c : {m->ka, m->kd, m->ks, m->kr, m->kt}) {
+                const float marker = c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f ? 1.0f : 0.0f;
+                std::fill_n(c, 3, marker);
+            }
+            m->shininess = m->ior = 0.0f;
+        }
     }
 
     // One member, read at `offset` as the table says it is laid out.

@@ -19,9 +19,12 @@ RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options,
     : pass_(std::make_unique<gl::RenderPass>(scene, options, inputs)), accum_(inputs) {
     // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
     threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-    // A strip a thread: four strips on two threads balanced no better here
-    // and gave longer refreshes (p95 75-96 ms against 50-59, load 6-7).
-    strips_ = threads_;
+    // Four strips a thread, each run sized to its share of the threads'
+    // time: the threads take the runs as they come, so one run that costs
+    // more than predicted no longer leaves the other thread idle. With a
+    // strip a thread the seed scene's depth-16 pass cost 1.27 times render's
+    // frame, with four 1.13 (docs/benchmark.md).
+    strips_ = 4 * threads_;
     warm_up();
     restart();
 }
@@ -31,8 +34,8 @@ void RenderSession::warm_up() {
     // refresh that built it, and not in the first tiles of the pass.
     const Scene& s = pass_->scene();
     accum_.resize(s.width, s.height);
-    if (s.trace.aa != 1) accum_.warm_up(*pass_, 1);
-    accum_.warm_up(*pass_, s.trace.aa);
+    accum_.warm_up(*pass_, 1, true);
+    accum_.warm_up(*pass_, s.trace.aa, false);
 }
 
 void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
@@ -56,7 +59,8 @@ void RenderSession::restart() {
     costs_.new_picture();
     in_pass_ = false;
     passes_ = samples_ = 0;
-    last_unknown_pixels_ = last_deep_unknown_ = 0;  // start small: the new settings may cost far more a pixel
+    // Start small: the new settings may cost far more a pixel.
+    unknown_cap_ = deep_cap_ = TilePlan::kBand * TilePlan::kBlock;
 }
 
 std::size_t RenderSession::pixel_count() const {
@@ -77,9 +81,8 @@ long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) con
     const Scene& s = pass_->scene();
     // Block by block along the band (and on into whole bands from a band's
     // start) while the prediction fits; pixels never measured are trusted
-    // at most twice as many as the last run's.
-    const long long unknown_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_unknown_pixels_);
-    const long long deep_cap = std::max<long long>(TilePlan::kBand * TilePlan::kBlock, 2 * last_deep_unknown_);
+    // only up to the caps (step() grows them).
+    const long long unknown_cap = unknown_cap_, deep_cap = deep_cap_;
     long long pixels = 0, unknown = 0, deep_unknown = 0;
     double ms = 0.0;
     int x = at.x, y = at.y;
@@ -91,7 +94,7 @@ long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) con
         if (pixels > 0 && (ms + c > room || unknown + u > unknown_cap)) break;
         // Blocks never measured where secondary rays may begin: the block
         // above (the sky over a glass sphere) says little of them, so a run
-        // takes at most twice as many of them as the last run measured.
+        // takes only so many of them.
         const bool deep = u > 0 && pass_->may_branch_at(x, y);
         if (deep && pixels > 0 && deep_unknown + u > deep_cap) break;
         if (deep) deep_unknown += u;
@@ -122,7 +125,11 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         // A step costs a wait and a read-back whatever its size: the last
         // few ms of the budget are left to the next refresh.
         if (step_ms_ > 0 && room < 0.2 * budget_ms) break;
-        const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, room); });
+        // Each strip's run its share of the threads' room: with more strips than
+        // threads, the driver's threads take the runs as they come, so a run
+        // that costs more than predicted holds up no thread but its own.
+        const double share = room * threads_ / std::max(1, plan_.strips());
+        const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, share); });
         long long pixels = 0, unknown = 0, deep_unknown = 0;
         for (const auto& r : runs) {
             long long u = 0;
@@ -135,13 +142,22 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
                             deep_unknown += static_cast<long long>(std::min(TilePlan::kBlock, r.x + r.w - x)) * std::min(TilePlan::kBand, r.y + r.h - y);
         }
         const auto t0 = Clock::now();
-        accum_.draw_tiles(*pass_, runs, first_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
+        accum_.draw_tiles(*pass_, runs, passes_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         costs_.learn(runs, ms, ms_per_pixel_, threads_);
-        // Per run: each of the next step's runs may take twice a run's share.
-        const auto n = static_cast<long long>(std::max<std::size_t>(1, runs.size()));
-        last_unknown_pixels_ = unknown / n;
-        last_deep_unknown_ = deep_unknown / n;
+        // The caps on pixels never measured grow while a step that had some
+        // costs under half its room (four times under a quarter), and halve
+        // when one overran: from one block, a start-up pass reaches whole
+        // bands in a few steps without trusting a guess for pixels that may
+        // cost a hundred times more.
+        const long long most = static_cast<long long>(pixel_count());
+        const long long least = TilePlan::kBand * TilePlan::kBlock;
+        auto adjust = [&](long long& cap) {
+            if (ms < 0.5 * room) cap = std::min(most, cap * (ms < 0.25 * room ? 4 : 2));
+            else if (ms > room) cap = std::max(least, cap / 2);
+        };
+        if (unknown > 0) adjust(unknown_cap_);
+        if (deep_unknown > 0) adjust(deep_cap_);
         tiles_ += static_cast<int>(runs.size());
         pass_ms_ += ms;
         step_ms_ += ms;

@@ -85,8 +85,8 @@ private:
     int passes_ = 0, samples_ = 0, tiles_ = 0;
     float ox_ = 0.5f, oy_ = 0.5f;
     double ms_per_pixel_ = 0.0;  // running mean, for pixels the cost map has not seen
-    long long last_unknown_pixels_ = 0;  // of the last step's pixels, those it had not seen
-    long long last_deep_unknown_ = 0;    // of those, the ones where secondary rays may begin
+    long long unknown_cap_ = 0;  // pixels never measured a run may take
+    long long deep_cap_ = 0;     // of those, where secondary rays may begin
     double step_ms_ = 0.0, step_longest_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
     std::vector<double> pass_times_;

@@ -113,7 +113,16 @@ Scene copy_scene() {
     s.background = scene_block.background;
     s.ambient = scene_block.ambient;
     for (int i = 0; i < LIGHT_CAPACITY; ++i) s.lights[i].color = scene_block.lights[i].color;
-    for (int i = 0; i < MATERIAL_CAPACITY; ++i) s.materials[i] = scene_block.materials[i];
+    // A colour the constant has as zero stays the constant zero (the host
+    // marks the others with 1): its terms fold away as in the baked program.
+    for (int i = 0; i < MATERIAL_CAPACITY; ++i) {
+        Material m = scene_block.materials[i];
+        s.materials[i] = Material(baked.materials[i].ka.x != 0.0 ? m.ka : vec3(0.0), m.shininess,
+                                  baked.materials[i].kd.x != 0.0 ? m.kd : vec3(0.0), m.ior,
+                                  baked.materials[i].ks.x != 0.0 ? m.ks : vec3(0.0),
+                                  baked.materials[i].kr.x != 0.0 ? m.kr : vec3(0.0),
+                                  baked.materials[i].kt.x != 0.0 ? m.kt : vec3(0.0));
+    }
 #endif
 #else
     // Member by member: a copy of the whole struct at once leaves it in
@@ -183,7 +192,11 @@ Board board() {
 // picking among the few materials with constant indices keeps them in
 // registers.
 Material material_at(int i) {
-#if COPY_SCENE
+#if COPY_SCENE && LIVE_MATERIALS && MAX_DEPTH == 0
+    // The viewer's depth-0 program meets one material a pixel: gathering it
+    // from the block costs less than copying them all (the copy is then unused).
+    return scene_block.materials[i];
+#elif COPY_SCENE
     Material m = scene.materials[0];
     for (int k = 1; k < MATERIAL_CAPACITY; ++k)
         if (i == k) m = scene.materials[k];
