@@ -145,19 +145,24 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         accum_.draw_tiles(*pass_, runs, passes_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         costs_.learn(runs, ms, ms_per_pixel_, threads_);
-        // The caps on pixels never measured grow while a step that had some
-        // costs under half its room (four times under a quarter), and halve
-        // when one overran: from one block, a start-up pass reaches whole
-        // bands in a few steps without trusting a guess for pixels that may
-        // cost a hundred times more.
-        const long long most = static_cast<long long>(pixel_count());
-        const long long least = TilePlan::kBand * TilePlan::kBlock;
-        auto adjust = [&](long long& cap) {
-            if (ms < 0.5 * room) cap = std::min(most, cap * (ms < 0.25 * room ? 4 : 2));
-            else if (ms > room) cap = std::max(least, cap / 2);
-        };
-        if (unknown > 0) adjust(unknown_cap_);
-        if (deep_unknown > 0) adjust(deep_cap_);
+        // The cap on pixels never measured grows while a step that had some
+        // costs under half its room (by as much as half the room allows, up
+        // to sixteenfold), and shrinks by as much as one overran: from one
+        // block, a start-up pass reaches whole bands in a few steps. Where
+        // secondary rays may begin, the next block of glass can cost a
+        // hundred times the last, so a run takes at most twice as many of
+        // them as the last step's runs had each (growing that cap by the
+        // time left too let a step run 300 ms).
+        if (unknown > 0) {
+            if (ms < 0.5 * room)
+                unknown_cap_ = std::min<long long>(static_cast<long long>(pixel_count()),
+                                                   static_cast<long long>(static_cast<double>(unknown_cap_) * std::clamp(0.5 * room / ms, 2.0, 16.0)));
+            else if (ms > room)
+                unknown_cap_ = std::max<long long>(TilePlan::kBand * TilePlan::kBlock,
+                                                   static_cast<long long>(static_cast<double>(unknown_cap_) * std::min(0.5, room / ms)));
+        }
+        deep_cap_ = std::max<long long>(TilePlan::kBand * TilePlan::kBlock,
+                                        2 * deep_unknown / static_cast<long long>(std::max<std::size_t>(1, runs.size())));
         tiles_ += static_cast<int>(runs.size());
         pass_ms_ += ms;
         step_ms_ += ms;
