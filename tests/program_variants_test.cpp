@@ -107,6 +107,31 @@ TEST_P(Scenes, TheViewersLiveMaterialsGiveTheBitsOfTheBakedProgram) {
     EXPECT_EQ(channels_differing(baked.image, live.image), 0);
 }
 
+// A slider's edit in the viewer: the program built for the scene as loaded,
+// the edited values uploaded, gives the bits of a program baked for the
+// edited scene, with no second program built.
+TEST(SceneConstants, AnEditUploadedIntoTheLiveProgramGivesTheEditedScenesBits) {
+    Scene s = scene_file("seed", 96, 72);
+    gl_context();
+    Inputs inputs;
+    gl::PassOptions options;
+    options.live_materials = true;
+    gl::RenderPass pass(s, options, inputs);
+    gl::render_offscreen(pass);
+    const int built = pass.programs_built();
+    for (auto& m : s.materials) {
+        if (m.kr != Color(0.0)) m.kr = m.kr * 0.5;
+        m.kd = Color(m.kd.x * 0.5, 0.25, m.kd.z);
+        m.ks = Color(0.0);
+    }
+    s.lights[0].color = Color(0.5, 0.25, 1.0);
+    s.background = Color(0.1, 0.2, 0.3);
+    pass.update(s, options.toggles);
+    const Image live = gl::render_offscreen(pass).image;
+    EXPECT_EQ(pass.programs_built(), built) << "an edit built a program";
+    EXPECT_EQ(channels_differing(live, render_with(s, true).image), 0);
+}
+
 // The copy and the one-sample program against the generic one, which has
 // neither (it reads the block where it needs it and loops over u_aa).
 TEST_P(Scenes, CopyAndOneSampleProgramGiveTheBitsOfTheGenericProgram) {
@@ -272,6 +297,21 @@ TEST(SceneConstants, LiveMaterialsDoNotFollowTheSlidersButDoFollowTheStructure) 
     EXPECT_EQ(features(s), f) << "an edit would compile a program";
     s.spheres[0].material = s.spheres[0].material == 2 ? 3 : 2;
     EXPECT_NE(features(s).scene_constants, f.scene_constants) << "a sphere's material is structure";
+    // Whether a material's kr and kt are zero is structure too (the rays
+    // they would spawn are compiled out): a kr that becomes zero, or stops
+    // being, is a second program; any other value of it is not.
+    Scene z = scene_file("seed", 64, 48);
+    ASSERT_EQ(z.materials[2].kr, Color(0.0));
+    z.materials[2].kr = Color(0.5);
+    EXPECT_NE(features(z).scene_constants, f.scene_constants) << "a reflection where there was none";
+    Scene z2 = z;
+    z2.materials[2].kr = Color(0.75);
+    EXPECT_EQ(features(z2), features(z)) << "a non-zero kr changed to another";
+    z2.materials[2].kd = z2.materials[2].ks = Color(0.0);
+    EXPECT_EQ(features(z2), features(z)) << "a diffuse or specular colour made zero";
+    ASSERT_EQ(z.materials[3].kt, Color(0.0));
+    z.materials[3].kt = Color(0.5);
+    EXPECT_NE(features(z).scene_constants, features(z2).scene_constants) << "a transmission where there was none";
     // A kr made coloured changes what the weights are: a second program.
     Scene c = scene_file("seed", 64, 48);
     c.materials[0].kr = Color(0.8, 0.4, 0.2);

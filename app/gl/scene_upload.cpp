@@ -113,10 +113,11 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
         clear(sphere + offsetof(GpuSphere, center), sizeof(GpuSphere::center) + sizeof(GpuSphere::radius));
     }
     // The viewer's program: the values its sliders edit stay in the block
-    // too. Of a material's colours the constant keeps only which are zero
-    // (1 marks one that is not): the program then drops what a zero term
-    // would cost, as the fully baked one does (a third of a deep frame), and
-    // an edit changes its text only when a colour becomes zero or stops being.
+    // too. Of a material's kr and kt the constant keeps only whether each is
+    // zero (1 marks one that is not): the program then drops the secondary
+    // rays a zero weight would cost, as the fully baked one does (a fifth of
+    // a deep frame), and an edit changes its text only when a surface starts
+    // or stops reflecting or transmitting.
     if (f.live_materials) {
         clear(offsetof(GpuHeader, background), sizeof(Vec4));
         clear(offsetof(GpuHeader, ambient), sizeof(Vec4));
@@ -124,10 +125,10 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
             clear(at.lights + i * sizeof(GpuLight) + offsetof(GpuLight, color), 12);
         for (std::size_t i = 0; i < static_cast<std::size_t>(f.material_capacity); ++i) {
             auto* m = reinterpret_cast<GpuMaterial*>(bytes.data() + at.materials + i * sizeof(GpuMaterial));
-            for (float* c : {m->ka, m->kd, m->ks, m->kr, m->kt}) {
-                const float marker = c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f ? 1.0f : 0.0f;
-                std::fill_n(c, 3, marker);
-            }
+            for (float* c : {m->kr, m->kt}) std::fill_n(c, 3, c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f ? 1.0f : 0.0f);
+            std::fill_n(m->ka, 3, 0.0f);
+            std::fill_n(m->kd, 3, 0.0f);
+            std::fill_n(m->ks, 3, 0.0f);
             m->shininess = m->ior = 0.0f;
         }
     }

@@ -113,15 +113,12 @@ Scene copy_scene() {
     s.background = scene_block.background;
     s.ambient = scene_block.ambient;
     for (int i = 0; i < LIGHT_CAPACITY; ++i) s.lights[i].color = scene_block.lights[i].color;
-    // A colour the constant has as zero stays the constant zero (the host
-    // marks the others with 1): its terms fold away as in the baked program.
+    // A kr or kt the constant has as zero stays the constant zero (the host
+    // marks the others with 1): the rays it would spawn fold away.
     for (int i = 0; i < MATERIAL_CAPACITY; ++i) {
-        Material m = scene_block.materials[i];
-        s.materials[i] = Material(baked.materials[i].ka.x != 0.0 ? m.ka : vec3(0.0), m.shininess,
-                                  baked.materials[i].kd.x != 0.0 ? m.kd : vec3(0.0), m.ior,
-                                  baked.materials[i].ks.x != 0.0 ? m.ks : vec3(0.0),
-                                  baked.materials[i].kr.x != 0.0 ? m.kr : vec3(0.0),
-                                  baked.materials[i].kt.x != 0.0 ? m.kt : vec3(0.0));
+        s.materials[i] = scene_block.materials[i];
+        if (baked.materials[i].kr.x == 0.0) s.materials[i].kr = vec3(0.0);
+        if (baked.materials[i].kt.x == 0.0) s.materials[i].kt = vec3(0.0);
     }
 #endif
 #else
