@@ -255,22 +255,35 @@ TEST(BenchTimeLeft, ThePlanFollowsTheSweepsOrder) {
     EXPECT_EQ(plan[0].samples(), 64.0 * 48.0);
 }
 
-// A real sweep (tests/data/bench-three-scenes.json: bench --width 160
-// --height 120 --depths 0,1,2,4,8,12,16 --aa 1,2, the three default scenes,
-// 252 points in 2 min 42 s on llvmpipe with two busy cores, each point's whole
-// cost and the calibration kept), replayed step by step. The goal (within 25%
-// from 20% of the time on) is not met everywhere: a point the driver cuts
-// short costs far less than its rays say until one such point has finished,
-// and a scene not measured yet is priced from the calibration only. What
-// holds, and is kept: from 20% of the time on (while more than 10 s are
-// left), two steps in three are within 25% and every one within a factor
-// of 2.5, where the mean time a point took times the points left (the
-// estimate before) was beyond 25% at 168 steps of 169.
+// Real sweeps, replayed step by step (each point's whole cost and the
+// calibration are in their bench.json), against the goal: from 20% of the
+// time on (while more than 10 s are left) the estimate within 25% of the
+// time that was really left. All three are the three default scenes on
+// llvmpipe, two cores:
+//   bench-quiet-three-scenes.json: --width 160 --height 120 --depths
+//     0,1,2,4,8,12,16 --aa 1,2, 252 points in 2 min 30 s, load about 1.3;
+//     the model was corrected on it (set-up by whether a point's program
+//     was built before, cut-short pixels priced from the calibration, deep
+//     points from another scene's) and meets the goal at every step;
+//   bench-quiet-six-depths.json: --width 200 --height 150 --depths
+//     0,2,3,6,10,16 --aa 1,2, 216 points in 2 min 46 s, recorded after
+//     those corrections: 143 steps of 145 within 25%, the others 27% off;
+//   bench-three-scenes.json: the first sweep's settings with two busy
+//     cores (load about 4: a ray cost 10 to 54 ns within one scene), where
+//     no model of the points can meet it: 145 of 169 (113 before).
 // WHITTED_BENCH_REPLAY=FILE replays another and prints every step.
-TEST(BenchTimeLeft, OnARealSweepMostStepsAreWithinAQuarter) {
+struct ReplayGoal {
+    const char* file;
+    double share_within;  // of the steps from 20% on
+    double worst;         // the largest factor off allowed
+};
+
+class BenchReplay : public ::testing::TestWithParam<ReplayGoal> {};
+
+TEST_P(BenchReplay, OnARealSweepTheEstimateIsWithinAQuarterFromAFifthOn) {
     whitted::Inputs inputs;
     const char* other = std::getenv("WHITTED_BENCH_REPLAY");
-    const std::string file = other ? other : std::string(WHITTED_SOURCE_DIR) + "/tests/data/bench-three-scenes.json";
+    const std::string file = other ? other : std::string(WHITTED_SOURCE_DIR) + "/tests/data/" + GetParam().file;
     const SweepResult r = whitted::bench::from_json(whitted::JsonFile::read(file, "bench.json", whitted::kMaxTextBytes, inputs));
     ASSERT_FALSE(r.calibration.is_null()) << "the sweep's calibration is in its bench.json";
     const auto trace = whitted::bench::replay(r);
@@ -285,10 +298,22 @@ TEST(BenchTimeLeft, OnARealSweepMostStepsAreWithinAQuarter) {
         ++steps;
         within += std::abs(ratio - 1.0) <= 0.25;
         worst = std::max({worst, ratio, 1.0 / ratio});
-        EXPECT_LT(std::max(ratio, 1.0 / ratio), 2.5) << "after point " << i + 1 << " (" << 100 * t.done << "% of the time)";
+        EXPECT_LE(std::max(ratio, 1.0 / ratio), GetParam().worst) << "after point " << i + 1 << " (" << 100 * t.done << "% of the time)";
     }
     std::cout << within << " of " << steps << " steps within 25%; the worst a factor " << worst << "\n";
-    EXPECT_GE(3 * within, 2 * steps) << within << " of " << steps;
+    ASSERT_GT(steps, 100);
+    EXPECT_GE(within, GetParam().share_within * steps) << within << " of " << steps;
 }
+
+INSTANTIATE_TEST_SUITE_P(Sweeps, BenchReplay,
+                         ::testing::Values(ReplayGoal{"bench-quiet-three-scenes.json", 1.0, 1.25},
+                                           ReplayGoal{"bench-quiet-six-depths.json", 0.98, 1.3},
+                                           ReplayGoal{"bench-three-scenes.json", 0.85, 1.5}),
+                         [](const auto& param_info) {
+                             std::string name = param_info.param.file;
+                             name = name.substr(0, name.find('.'));
+                             std::erase(name, '-');
+                             return name;
+                         });
 
 }  // namespace

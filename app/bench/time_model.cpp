@@ -18,9 +18,14 @@ namespace {
 // rests on them.
 constexpr double kPriorGpuMsPerRay = 2.5e-5;
 constexpr double kPriorSetupMs = 150.0;
+constexpr double kPriorCachedSetupMs = 10.0;  // a program built before (driver's cache)
 constexpr double kPriorGenericOverSpecialised = 4.0;
 // A pixel's time once the driver cuts its loops (65535 turns), before a
-// point cut short has been measured (llvmpipe, two cores: 0.1 to 0.4 ms).
+// point cut short has been measured: as many times the calibration's GPU
+// time per ray (llvmpipe, two cores: 1,700-2,200 for the generic program,
+// which meets the limit first; 4,800 for the specialised one, whose loops
+// are unrolled), or without a calibration 0.5 ms.
+constexpr double kPriorCutPixelRays[2] = {6000.0, 2500.0};  // specialised, generic
 constexpr double kPriorCutPixelMs = 0.5;
 // How strongly the fit of the overhead is pulled towards its prior, in points.
 constexpr double kPriorWeight = 3.0;
@@ -50,8 +55,14 @@ std::vector<PlannedPoint> plan(const SweepOptions& o) {
     return out;
 }
 
+bool driver_cuts_loops(const std::string& renderer) {
+    return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+}
+
 Calibration calibrate(const SweepOptions& o, Inputs& inputs) {
     Calibration c;
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    c.driver_cuts_loops = driver_cuts_loops(renderer ? renderer : "");
     double rays = 0.0, ms = 0.0;
     auto count = [&](Scene s, int depth, double mw) {
         s.width = 16, s.height = 12, s.trace.aa = 1, s.trace.max_depth = depth, s.trace.min_weight = mw;
@@ -143,6 +154,7 @@ double TimeModel::per_sample_ms(const PlannedPoint& p) const {
     // scene, min_weight and program at the nearest depth measured, scaled
     // as the program's cost per sample goes with the rays the calibration
     // counts at each depth.
+    double same = -1.0, stretch = 1.0;
     if (const auto seq = measured_.find(key(p)); seq != measured_.end()) {
         const auto& depths = seq->second;
         auto it = depths.lower_bound(p.depth);
@@ -150,10 +162,14 @@ double TimeModel::per_sample_ms(const PlannedPoint& p) const {
         if (it == depths.end() || (it != depths.begin() && p.depth - std::prev(it)->first <= it->first - p.depth)) --it;
         PlannedPoint there = p;
         there.depth = it->first;
-        return it->second * affine(p, rays(p)) / affine(there, rays(there));
+        stretch = rays(p) / rays(there);
+        same = it->second * affine(p, rays(p)) / affine(there, rays(there));
     }
-    // Another scene measured at this key: its time there, scaled by the two
-    // scenes' rays, corrected by what the two scenes' shared points say.
+    // A scaling over more than four times the rays (depth 1 to 16) carries
+    // the scene's cost at few rays into the deep points: another scene
+    // measured at this depth says more, scaled by the two scenes' rays and
+    // corrected by what the two scenes' shared points say.
+    if (same >= 0.0 && stretch <= 4.0 && stretch >= 0.25) return same;
     {
         double log_sum = 0.0;
         int n = 0;
@@ -169,6 +185,7 @@ double TimeModel::per_sample_ms(const PlannedPoint& p) const {
         }
         if (n > 0) return std::exp(log_sum / n);
     }
+    if (same >= 0.0) return same;
     // Otherwise the program's fit, times what this scene's points measured
     // so far say of it.
     return affine(p, rays(p)) * std::exp(scene_fit_correction(p.scene));
@@ -213,11 +230,11 @@ double TimeModel::scene_fit_correction(int scene) const {
     return n > 0 ? sum / n : 0.0;
 }
 
-double TimeModel::overhead_ms(const PlannedPoint& p, double frame_ms) const {
-    const int prog = program(p.specialize);
-    const double setup = setup_count_[prog] > 0 ? setup_sum_[prog] / setup_count_[prog]
-                         : setup_count_[1 - prog] > 0 ? setup_sum_[1 - prog] / setup_count_[1 - prog]
-                                                      : kPriorSetupMs;
+double TimeModel::overhead_ms(const PlannedPoint& p, double frame_ms, bool fresh) const {
+    const int prog = program(p.specialize), f = fresh ? 1 : 0;
+    const double setup = setup_count_[prog][f] > 0       ? setup_sum_[prog][f] / setup_count_[prog][f]
+                         : setup_count_[1 - prog][f] > 0 ? setup_sum_[1 - prog][f] / setup_count_[1 - prog][f]
+                                                         : (fresh ? kPriorSetupMs : kPriorCachedSetupMs);
     // wall - reference = a * setup + m * frame: least squares over the
     // finished points, pulled towards a = 2 and m = frames + 3 (warm-up,
     // timed, counted frames and the read-backs).
@@ -232,15 +249,21 @@ double TimeModel::overhead_ms(const PlannedPoint& p, double frame_ms) const {
     return std::max(a, 0.5) * setup + std::max(m, 1.0) * frame_ms;
 }
 
-double TimeModel::predicted_ms(std::size_t i) const {
+double TimeModel::predicted_ms(std::size_t i) const { return predicted_ms(i, !built_.contains(program_key(plan_.at(i)))); }
+
+double TimeModel::predicted_ms(std::size_t i, bool fresh) const {
     const PlannedPoint& p = plan_.at(i);
     // The driver cuts a pixel's loops after so many turns: no pixel costs
     // more than the dearest pixel of a point it cut short (with a margin).
     double frame = per_sample_ms(p) * p.samples();
     const double pixels = static_cast<double>(p.width) * p.height;
     const double cap = cut_pixel_ms_[program(p.specialize)];
-    frame = std::min(frame, (cap > 0 ? 1.25 * cap : kPriorCutPixelMs) * pixels);
-    double ms = overhead_ms(p, frame);
+    if (cap > 0) {
+        frame = std::min(frame, 1.25 * cap * pixels);
+    } else if (calibration_.driver_cuts_loops) {
+        frame = std::min(frame, (gpu_mean_ms_per_ray_ > 0 ? kPriorCutPixelRays[p.specialize ? 0 : 1] * gpu_mean_ms_per_ray_ : kPriorCutPixelMs) * pixels);
+    }
+    double ms = overhead_ms(p, frame, fresh);
     if (p.first_of_group && static_cast<std::size_t>(p.scene) < calibration_.scenes.size()) {
         const SceneHint& h = calibration_.scenes[static_cast<std::size_t>(p.scene)];
         const double hinted = h.reference_rays_per_sample * p.samples() * (h.cpu_ms_per_ray > 0 ? h.cpu_ms_per_ray : calibration_.cpu_ms_per_ray);
@@ -250,8 +273,10 @@ double TimeModel::predicted_ms(std::size_t i) const {
 }
 
 double TimeModel::remaining_ms(std::size_t first) const {
+    // In order: the first point left of each program builds it for the rest.
+    std::set<ProgramKey> built = built_;
     double sum = 0.0;
-    for (std::size_t i = first; i < plan_.size(); ++i) sum += predicted_ms(i);
+    for (std::size_t i = first; i < plan_.size(); ++i) sum += predicted_ms(i, built.insert(program_key(plan_[i])).second);
     return sum;
 }
 
@@ -274,8 +299,9 @@ void TimeModel::finished(std::size_t index, const PointCost& c) {
     Fit& f = fit_[prog];
     f.w += w, f.wr += w * r, f.wrr += w * r * r, f.wq += w * q, f.wrq += w * r * q;
     ++f.n;
-    setup_sum_[prog] += c.setup_ms;
-    ++setup_count_[prog];
+    const int fresh = built_.insert(program_key(p)).second ? 1 : 0;
+    setup_sum_[prog][fresh] += c.setup_ms;
+    ++setup_count_[prog][fresh];
     // Scaled to seconds-sized numbers so that the prior's weight is comparable.
     const double x = c.setup_ms / 100.0, y = c.frame_ms / 100.0, o = (c.wall_ms - c.reference_ms) / 100.0;
     sxx_ += x * x, sxy_ += x * y, syy_ += y * y, sxo_ += x * o, syo_ += y * o;
@@ -290,13 +316,14 @@ nlohmann::json calibration_json(const Calibration& c) {
         scenes.push_back({{"rays_per_sample", table}, {"reference_rays_per_sample", h.reference_rays_per_sample},
                           {"cpu_ms_per_ray", h.cpu_ms_per_ray}, {"gpu_ms_per_ray", h.gpu_ms_per_ray}});
     }
-    return {{"cpu_ms_per_ray", c.cpu_ms_per_ray}, {"scenes", scenes}};
+    return {{"cpu_ms_per_ray", c.cpu_ms_per_ray}, {"driver_cuts_loops", c.driver_cuts_loops}, {"scenes", scenes}};
 }
 
 Calibration calibration_from_json(const nlohmann::json& j) {
     Calibration c;
     if (!j.is_object()) return c;
     c.cpu_ms_per_ray = j.value("cpu_ms_per_ray", 0.0);
+    c.driver_cuts_loops = j.value("driver_cuts_loops", false);
     for (const auto& s : j.value("scenes", nlohmann::json::array())) {
         SceneHint h;
         for (const auto& row : s.at("rays_per_sample")) h.rays_per_sample[{row.at(0).get<int>(), row.at(1).get<double>()}] = row.at(2).get<double>();
@@ -320,7 +347,10 @@ std::vector<ReplayStep> replay(const SweepResult& r) {
                         .aa = p.aa, .min_weight = p.min_weight, .specialize = p.specialize, .bvh = p.bvh ? 1 : 0,
                         .first_of_group = groups.emplace(std::make_tuple(p.scene, p.width, p.height, p.aa), true).second});
     }
-    TimeModel model(plan, calibration_from_json(r.calibration), r.frames + r.warmup);
+    Calibration calibration = calibration_from_json(r.calibration);
+    // A bench.json older than the field: its renderer says.
+    if (!r.calibration.contains("driver_cuts_loops")) calibration.driver_cuts_loops = driver_cuts_loops(r.renderer);
+    TimeModel model(plan, calibration, r.frames + r.warmup);
     double total = 0.0;
     for (const Point& p : r.points) total += p.wall_ms;
     std::vector<ReplayStep> out;

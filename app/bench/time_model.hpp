@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <map>
+#include <string>
+#include <set>
 
 #include <nlohmann/json.hpp>
 #include <tuple>
@@ -49,7 +51,13 @@ struct SceneHint {
 struct Calibration {
     std::vector<SceneHint> scenes;
     double cpu_ms_per_ray = 0.0;
+    // The driver stops a pixel's loops after so many turns (llvmpipe's
+    // 65535): no pixel costs more than that, which the model caps before a
+    // point cut short has said by how much. A GPU has no such limit.
+    bool driver_cuts_loops = false;
 };
+// Mesa's CPU drivers, which limit a pixel's loop turns.
+bool driver_cuts_loops(const std::string& renderer);
 
 struct SweepOptions;
 struct SweepResult;
@@ -81,12 +89,18 @@ public:
 private:
     using Key = std::tuple<int, double, bool, int>;  // scene, min_weight, program, bvh
     static Key key(const PlannedPoint& p) { return {p.scene, p.min_weight, p.specialize, p.bvh}; }
+    // What a point's program is made of (min_weight is a uniform): a point
+    // whose program an earlier point built finds it in the driver's cache,
+    // and its set-up costs a few ms, not a compile.
+    using ProgramKey = std::tuple<int, int, bool, bool, int>;  // scene, depth, program, one sample, bvh
+    static ProgramKey program_key(const PlannedPoint& p) { return {p.scene, p.depth, p.specialize, p.aa == 1, p.bvh}; }
+    double predicted_ms(std::size_t i, bool fresh) const;
     double per_sample_ms(const PlannedPoint& p) const;  // the frame's time per sample
     double rays(const PlannedPoint& p) const;
     double scene_log_correction(int scene, int other) const;
     double scene_fit_correction(int scene) const;
     double affine(const PlannedPoint& p, double rays_per_sample) const;  // the program's fitted time per sample           // the calibration's rays per sample (1 without one)
-    double overhead_ms(const PlannedPoint& p, double frame_ms) const;
+    double overhead_ms(const PlannedPoint& p, double frame_ms, bool fresh) const;
 
     std::vector<PlannedPoint> plan_;
     Calibration calibration_;
@@ -100,8 +114,10 @@ private:
     Fit fit_[2];
     double cut_pixel_ms_[2] = {0.0, 0.0};
     double gpu_mean_ms_per_ray_ = 0.0;  // the scenes' geometric mean (0: not every scene has one)  // by program: the dearest per-pixel time of a point cut short
-    double setup_sum_[2] = {0.0, 0.0};
-    int setup_count_[2] = {0, 0};
+    // By program, and by whether the point built its program first (fresh) or found it built.
+    double setup_sum_[2][2] = {};
+    int setup_count_[2][2] = {};
+    std::set<ProgramKey> built_;
     // wall - reference = a * setup + m * frame, fitted by least squares
     // pulled towards the prior (a = 2: the timed and the counted program).
     double sxx_ = 0, sxy_ = 0, syy_ = 0, sxo_ = 0, syo_ = 0;
