@@ -95,12 +95,12 @@ public:
     explicit Server(const ServeOptions& o) : opt_(o) {
         exercises_ = classroom::load_exercises(opt_.manifest.empty() ? classroom::default_manifest() : opt_.manifest, inputs_);
         course_ = build_web_course(exercises_, inputs_);
-        for (const char* name : {"index.html", "app.js", "preview-worker.js", "app.css"}) {
+        for (const char* name : {"index.html", "app.js", "editor.js", "preview-worker.js", "app.css"}) {
             const fs::path p = opt_.web_dir / name;
             std::error_code ec;
             if (!fs::is_regular_file(p, ec))
                 throw EnvironmentError({.subject = display_path(p), .reason = "the page is missing (build whitted with its page: cmake --build; or set "
-                                        "WHITTED_WEB_DIR to the folder holding index.html, app.js, preview-worker.js and app.css)"});
+                                        "WHITTED_WEB_DIR to the folder holding index.html, app.js, editor.js, preview-worker.js and app.css)"});
             pages_[name] = read_whole(p);
         }
         library_paths_ = {{shader_dir().string() + "/", ""}, {resolved(shader_dir()).string() + "/", ""}};
@@ -707,6 +707,7 @@ int Server::run() {
     };
     http.Get("/", page("index.html", "text/html; charset=utf-8"));
     http.Get("/app.js", page("app.js", "text/javascript; charset=utf-8"));
+    http.Get("/editor.js", page("editor.js", "text/javascript; charset=utf-8"));
     http.Get("/preview-worker.js", page("preview-worker.js", "text/javascript; charset=utf-8"));
     http.Get("/app.css", page("app.css", "text/css; charset=utf-8"));
     http.Get("/api/info", [this](const httplib::Request&, httplib::Response& res) {

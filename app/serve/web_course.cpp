@@ -56,8 +56,12 @@ json flattened(const fs::path& file, const std::string& shown_as, Inputs& inputs
 
 }  // namespace
 
-gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& exercise) {
-    return gl::features_for(scene, {.specialize = false, .toggles = exercise.switches, .bvh = gl::BvhMode::Off, .bake_scene = false});
+gl::ProgramFeatures web_features(const Scene& scene, const gl::Toggles& toggles) {
+    gl::ProgramFeatures f = gl::features_for(scene, {.toggles = toggles, .bvh = gl::BvhMode::Off, .bake_scene = false});
+    // GLSL ES forbids the copy's global initialiser (a call), and the copy
+    // pays only on llvmpipe, which reads a uniform lane by lane.
+    f.copy_scene = false;
+    return f;
 }
 
 json web_library(Inputs& inputs) {
@@ -74,10 +78,17 @@ json web_library(Inputs& inputs) {
 
 namespace {
 
-// One view of a page: its size and trace settings, the generic program's
-// defines, the block's bytes, and what moves with the camera (for the orbit).
-json view_json(const std::string& name, const std::string& why, const Scene& scene, const gl::ProgramFeatures& f,
+// One view of a page: its size and trace settings, its program's defines,
+// the block's bytes, and what moves with the camera (for the orbit).
+json view_json(const std::string& name, const std::string& why, const Scene& scene, const gl::Toggles& toggles,
                std::string& texels) {
+    const gl::ProgramFeatures f = web_features(scene, toggles);
+    // The program at depth 0 has no secondary rays; at any other depth it
+    // has them wherever a material does: the page takes the one for its
+    // depth slider's value and writes MAX_DEPTH.
+    Scene shallow = scene, deep = scene;
+    shallow.trace.max_depth = 0;
+    deep.trace.max_depth = std::max(1, scene.trace.max_depth);
     json header_members = json::object();
     for (const auto& m : gl::kHeaderMembers) header_members[m.name] = m.offset;
     const std::vector<std::byte> block = gl::scene_block_bytes(scene, f);
@@ -101,6 +112,8 @@ json view_json(const std::string& name, const std::string& why, const Scene& sce
             {"depth", scene.trace.max_depth},
             {"aa", scene.trace.aa},
             {"defines", f.defines()},
+            {"defines_at_depth_0", web_features(shallow, toggles).defines()},
+            {"defines_below_depth_0", web_features(deep, toggles).defines()},
             {"block", base64(block.data(), block.size())},
             {"layout", {{"header", header_members}, {"lights", at.lights}, {"materials", at.materials}, {"spheres", at.spheres},
                         {"light_stride", sizeof(gl::GpuLight)}, {"sphere_stride", sizeof(gl::GpuSphere)}}},
@@ -127,7 +140,7 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises, In
         for (const auto& v : e.views) {
             const Scene scene = classroom::load_view_scene(v, inputs);
             std::string texels;
-            views.push_back(view_json(v.name, v.why, scene, web_features(scene, e), texels));
+            views.push_back(view_json(v.name, v.why, scene, e.switches, texels));
             w.panoramas.push_back(std::move(texels));
         }
         w.page = {{"number", e.number}, {"name", e.name}, {"title", e.title}, {"id", e.id()}, {"file", e.id() + ".glsl"},
@@ -146,8 +159,7 @@ WebCourse build_web_course(const std::vector<classroom::Exercise>& exercises, In
         const Scene scene = load_scene(file, inputs);
         WebExercise w;
         std::string texels;
-        const gl::ProgramFeatures f = gl::features_for(scene, {.specialize = false, .bvh = gl::BvhMode::Off, .bake_scene = false});
-        json views = json::array({view_json(name, "scenes/" + std::string(name) + ".json", scene, f, texels)});
+        json views = json::array({view_json(name, "scenes/" + std::string(name) + ".json", scene, {}, texels)});
         w.panoramas.push_back(std::move(texels));
         w.page = {{"number", 0}, {"name", name}, {"title", "scenes/" + std::string(name) + ".json"}, {"id", name},
                   {"file", std::string(name) + ".glsl"}, {"stub", "#include \"whitted.frag.glsl\"\n"}, {"header", kEsHeader},

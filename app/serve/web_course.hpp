@@ -2,7 +2,7 @@
 // the student's stub, the tracer's library as GLSL ES 3.00 (generated here,
 // at serve time, from shaders/: the same files with an ES header, never a
 // second copy), and each view's uniform block, byte for byte what the host
-// uploads for the generic program (docs/teaching.md, "A class in the browser").
+// uploads for the view's program (docs/teaching.md, "A class in the browser").
 #pragma once
 
 #include <map>
@@ -20,10 +20,14 @@ namespace whitted::serve {
 inline constexpr const char* kEsHeader =
     "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;";
 
-// The generic program's features for a view, as the page builds it: every
-// feature compiled in, counts from the block, no sphere hierarchy (WebGL2
-// has no buffer textures), nothing baked. Its defines are the page's.
-gl::ProgramFeatures web_features(const Scene& scene, const classroom::Exercise& exercise);
+// A view's program as the page builds it: specialised on the scene's
+// structure as `whitted check` builds a student's (the counts and the
+// features the scene uses at its depth), with `toggles` (the exercise's
+// switches); nothing baked, the block read where it is used (no per-pixel
+// copy), no sphere hierarchy (WebGL2 has no buffer textures). Its defines
+// are the page's, which takes those of depth 0 or of a deeper one for its
+// depth slider and sets MAX_DEPTH and SINGLE_SAMPLE from the slider and aa.
+gl::ProgramFeatures web_features(const Scene& scene, const gl::Toggles& toggles);
 
 struct WebExercise {
     nlohmann::json page;  // GET /api/exercises/N: everything but the panoramas' texels

@@ -1,6 +1,7 @@
 // Bundles the page of `whitted serve` (app/web/src) with esbuild:
 //   node build.mjs --out DIR --modules NODE_MODULES
-// writes DIR/index.html, DIR/app.js (one minified file, CodeMirror inside),
+// writes DIR/index.html, DIR/app.js (the page, minified), DIR/editor.js
+// (CodeMirror and the editor, which app.js loads beside the preview),
 // DIR/preview-worker.js (the WebGL2 preview's worker) and DIR/app.css. Run by the build (app/web/CMakeLists.txt).
 import { copyFileSync, mkdirSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -20,12 +21,15 @@ const modules = arg('--modules');
 const here = dirname(fileURLToPath(import.meta.url));
 const esbuild = await import(pathToFileURL(join(modules, 'esbuild', 'lib', 'main.js')).href);
 mkdirSync(out, { recursive: true });
-for (const [entry, file] of [['main.js', 'app.js'], ['preview-worker.js', 'preview-worker.js']])
+// The editor apart: CodeMirror is most of the page's bytes, and the first
+// picture need not wait while the browser parses it (app.js loads it).
+for (const [entry, file, globalName] of [['main.js', 'app.js'], ['preview-worker.js', 'preview-worker.js'], ['editor.js', 'editor.js', 'whittedEditor']])
 await esbuild.build({
   entryPoints: [join(here, 'src', entry)],
   bundle: true,
   minify: true,
   format: 'iife',
+  globalName,
   target: ['chrome100', 'firefox100', 'safari16'],
   nodePaths: [modules],
   outfile: join(out, file),

@@ -32,7 +32,7 @@ try {
   await page.waitForSelector('#token');
   await page.type('#token', tokens.ada);
   await page.click('#signin');
-  await page.waitForFunction(() => window.whitted && window.whitted.frames > 0, { timeout: 180000 });
+  await page.waitForFunction(() => window.whitted && window.whitted.frames > 0 && window.whitted.editorReady, { timeout: 180000 });
   // A typo, marked at its line.
   const stub = await page.evaluate(() => window.whitted.editor.text());
   const line = stub.split('\n').findIndex((l) => l.includes('vec3 s = vec3(1.0);'));

@@ -107,6 +107,7 @@ try {
 
   // Type an error inside shadow_factor(): a name that does not exist.
   const lineOf = (text, needle) => text.split('\n').findIndex((l) => l.includes(needle)) + 1;
+  await page.waitForFunction(() => window.whitted.editorReady, { timeout: 60000 });
   const stub = await page.evaluate(() => window.whitted.editor.text());
   const errorLine = lineOf(stub, 'vec3 s = vec3(1.0);') + 1;
   check(errorLine > 1, `the stub has shadow_factor's first line (${errorLine - 1})`);

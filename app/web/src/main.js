@@ -4,7 +4,6 @@
 // the page; nothing is fetched from anywhere else.
 import { assemble, mapLog } from './assemble.js';
 import { blockFor, orbit, zoom } from './camera.js';
-import { makeEditor } from './editor.js';
 import { Preview } from './preview.js';
 
 const $ = (sel, root = document) => root.querySelector(sel);
@@ -203,6 +202,7 @@ async function exercise(main, kind, key, me) {
   });
   let editTimer = null;
   hooks.editor = editor;
+  editor.ready.then(() => (hooks.editorReady = true), (e) => (errors.textContent = e.message));
   resetButton.addEventListener('click', () => {
     if (confirm('Replace your code with the exercise as shipped?')) editor.setText(ex.stub);
   });
@@ -231,7 +231,12 @@ async function exercise(main, kind, key, me) {
     const v = views[state.view];
     depthOut.textContent = ` ${state.depth}`;
     why.textContent = v.why;
-    const defines = v.defines.replace(/^#define MAX_DEPTH \d+$/m, `#define MAX_DEPTH ${state.depth}`);
+    // The depth and the aa grid are the page's: depth 0 has a program of its
+    // own, without secondary rays; the host's with_samples() drops the aa
+    // loops from a one-sample program (SINGLE_SAMPLE).
+    const defines = (state.depth === 0 ? v.defines_at_depth_0 : v.defines_below_depth_0)
+      .replace(/^#define MAX_DEPTH \d+$/m, `#define MAX_DEPTH ${state.depth}`)
+      .replace(/^#define SINGLE_SAMPLE \d$/m, `#define SINGLE_SAMPLE ${state.aa === 1 ? 1 : 0}`);
     const program = assemble({ header: ex.header, defines, student: source, library: ex.library, studentName: ex.file });
     if (program.errors.length) {
       showMessages(program.errors.map((e) => ({ ...e, severity: 'error' })));
@@ -271,6 +276,7 @@ async function exercise(main, kind, key, me) {
       hooks.frames++;
       hooks.lastFrame = { ms: fr.ms, longestBandMs: fr.longest, gpuMs: fr.gpuMs, width: fr.width, height: fr.height, pixels: fr.pixels, depth: state.depth, aa: state.aa };
       if (hooks.firstFrameAt === undefined) hooks.firstFrameAt = performance.now();
+      wantEditor();
       status.textContent = `${fr.width}x${fr.height}, depth ${state.depth}, aa ${state.aa}: ${fr.ms.toFixed(0)} ms on ${preview.renderer} (your browser's picture; Check's verdict comes from the server)`;
     };
   }
@@ -410,6 +416,59 @@ async function route() {
 }
 
 let preview = null;
+// The editor's bundle (CodeMirror: most of the page's bytes), loaded beside
+// the preview from the start: until it is there, the editor's box shows
+// the text, and the first picture does not wait for it.
+let editorBundle = null;
+function loadEditor() {
+  if (!editorBundle)
+    editorBundle = new Promise((resolve, reject) => {
+      const script = el('script', { src: 'editor.js' });
+      script.onload = () => (globalThis.whittedEditor ? resolve(globalThis.whittedEditor) : reject(new Error('editor.js defined no editor')));
+      script.onerror = () => reject(new Error('editor.js did not load'));
+      document.head.append(script);
+    });
+  return editorBundle;
+}
+
+// Parsing it takes the CPU that the first picture's compile wants (two
+// cores, SwiftShader in the GPU process): it is fetched once that picture is
+// there, or after 2 s whatever happens.
+let wantEditor = null;
+const editorWanted = new Promise((resolve) => {
+  wantEditor = resolve;
+  setTimeout(resolve, 2000);
+});
+
+// An editor that is there at once: the text in the box until CodeMirror has
+// loaded, then CodeMirror with the same text and every mark made meanwhile.
+function makeEditor(parent, text, onChange) {
+  let real = null, current = text, marks = [];
+  const placeholder = el('pre', { class: 'editor-loading' }, text);
+  parent.append(placeholder);
+  const ready = editorWanted.then(loadEditor).then((bundle) => {
+    real = bundle.makeEditor(parent, current, onChange);
+    placeholder.remove();
+    real.mark(marks);
+    return real;
+  });
+  return {
+    ready,
+    get view() { return real ? real.view : null; },
+    text: () => (real ? real.text() : current),
+    setText(t) {
+      if (real) return real.setText(t);
+      current = t;
+      placeholder.textContent = t;
+      onChange(t);
+    },
+    mark(messages) {
+      marks = messages;
+      if (real) real.mark(messages);
+    },
+  };
+}
+
 function sharedPreview() {
   if (!preview) {
     preview = new Preview();
