@@ -78,7 +78,7 @@ json web_library(Inputs& inputs) {
 
 namespace {
 
-// One view of a page: its size and trace settings, its program's defines,
+// One view of a page: its size and trace settings, its programs' defines,
 // the block's bytes, and what moves with the camera (for the orbit).
 json view_json(const std::string& name, const std::string& why, const Scene& scene, const gl::Toggles& toggles,
                std::string& texels) {
@@ -111,7 +111,6 @@ json view_json(const std::string& name, const std::string& why, const Scene& sce
             {"height", scene.height},
             {"depth", scene.trace.max_depth},
             {"aa", scene.trace.aa},
-            {"defines", f.defines()},
             {"defines_at_depth_0", web_features(shallow, toggles).defines()},
             {"defines_below_depth_0", web_features(deep, toggles).defines()},
             {"block", base64(block.data(), block.size())},
