@@ -124,12 +124,13 @@ std::string scene_constants_glsl(const Scene& scene, const ProgramFeatures& f) {
         for (std::size_t i = 0; i < static_cast<std::size_t>(f.light_capacity); ++i)
             clear(at.lights + i * sizeof(GpuLight) + offsetof(GpuLight, color), 12);
         for (std::size_t i = 0; i < static_cast<std::size_t>(f.material_capacity); ++i) {
-            auto* m = reinterpret_cast<GpuMaterial*>(bytes.data() + at.materials + i * sizeof(GpuMaterial));
-            for (float* c : {m->kr, m->kt}) std::fill_n(c, 3, c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f ? 1.0f : 0.0f);
-            std::fill_n(m->ka, 3, 0.0f);
-            std::fill_n(m->kd, 3, 0.0f);
-            std::fill_n(m->ks, 3, 0.0f);
-            m->shininess = m->ior = 0.0f;
+            std::byte* at_material = bytes.data() + at.materials + i * sizeof(GpuMaterial);
+            GpuMaterial m;
+            std::memcpy(&m, at_material, sizeof m);
+            GpuMaterial marks{};
+            for (auto [from, to] : {std::pair{m.kr, marks.kr}, std::pair{m.kt, marks.kt}})
+                std::fill_n(to, 3, from[0] != 0.0f || from[1] != 0.0f || from[2] != 0.0f ? 1.0f : 0.0f);
+            std::memcpy(at_material, &marks, sizeof marks);
         }
     }
 

@@ -1,10 +1,10 @@
-// The live picture: the tracer's generic program, compiled as GLSL ES 3.00
-// by WebGL2, drawn band by band into an RGBA32F target (the host's rounding
+// The live picture: the tracer's program for the view (specialised on its
+// structure by the server), compiled as GLSL ES 3.00 by WebGL2, drawn band by band into an RGBA32F target (the host's rounding
 // needs the float values: an RGBA8 target rounds ties the other way), each
 // band read back once its fence says the GPU is done with it, and shown.
 //
 // All of it runs in a worker (preview-worker.js) on an OffscreenCanvas:
-// compiling the 1,100-line tracer takes SwiftShader a second or more, and
+// compiling the tracer takes SwiftShader a fraction of a second or more, and
 // WebGL compiles on the thread that asks (no KHR_parallel_shader_compile
 // there), so on the page's own thread it would freeze the editor. Bands are
 // sized to take about 30 ms of GPU time: SwiftShader needs over a second for
