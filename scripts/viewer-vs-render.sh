@@ -6,10 +6,12 @@
 # set, another whitted executable (an older checkout's, built beside this
 # one) whose viewer is measured in the same rounds, for a before/after.
 # Each round, per depth: `render --json` (its frame_ms: the one frame, after
-# the program's warm-up), then the viewer under Xvfb with `frames N` (its
-# summary's passes_ms: every pass's tracing time, programs warmed up apart;
-# pass 1 is the start-up picture's, passes 2.. refine it, one sample a pixel
-# like the aa 1 frame), then the same for BEFORE. The scene is
+# the program's warm-up), then the viewer under Xvfb with `frames N`, an
+# orbit of one degree and `frames N` again (its summary's passes_ms: every
+# pass's tracing time, programs warmed up apart; pass 1 is the start-up
+# picture's, passes 2..N refine it, one sample a pixel like the aa 1 frame,
+# pass N+1 is the first of the picture after the change), then the same
+# for BEFORE. The scene is
 # scenes/seed.json at aa 1 unless the options say otherwise. Prints, per
 # depth, the medians over rounds and the viewer's UI refresh times, with the
 # load average before and after (other jobs on the machine move every number).
@@ -31,7 +33,9 @@ for r in $(seq "$rounds"); do
   for d in ${depths//,/ }; do
     # Fewer passes where a pass takes seconds.
     n=6; [ "$d" -ge 12 ] && n=3
-    printf 'frames %d\nquit\n' "$n" >"$tmp/script.txt"
+    # n passes of the start-up picture, then n of a picture after a change
+    # (an orbit of 1 degree: a new picture, no new program).
+    printf 'frames %d\norbit 1 0\nframes %d\nquit\n' "$n" "$n" >"$tmp/script.txt"
     "$whitted" render scenes/seed.json "${opts[@]}" --depth "$d" -o "$tmp/r.png" --json --quiet >"$tmp/render-$d-$r.json"
     "${xvfb[@]}" "$whitted" view scenes/seed.json "${opts[@]}" --depth "$d" --json --script "$tmp/script.txt" \
       2>"$tmp/view.log" | grep '^{' >"$tmp/view-$d-$r.json" || { cat "$tmp/view.log" >&2; exit 1; }
@@ -47,26 +51,28 @@ import json, statistics, sys, os
 tmp, rounds, depths, before = sys.argv[1], int(sys.argv[2]), sys.argv[3].split(","), sys.argv[4]
 med = statistics.median
 def view(kind, d):
-    first, rest, ui = [], [], []
+    first, rest, changed, ui = [], [], [], []
+    n = 3 if int(d) >= 12 else 6
     for r in range(1, rounds + 1):
         path = f"{tmp}/{kind}-{d}-{r}.json"
         if not os.path.exists(path): return None
         j = json.load(open(path))
         # The older viewer has no passes_ms: its last pass only.
-        p = j.get("passes_ms") or [j["last_pass_ms"]] * 2
-        first.append(p[0]); rest.append(med(p[1:])); ui.append(j["ui_ms"])
-    return med(first), med(rest), ui
-print(f"{'depth':>5} {'render':>9} {'view 1st':>9} {'view 2nd+':>9} {'1st/r':>6} {'2nd/r':>6}  UI refresh in a pass: median / p95 / max (each round)")
+        p = j.get("passes_ms") or [j["last_pass_ms"]] * (2 * n)
+        first.append(p[0]); rest.append(med(p[1:n] + p[n + 1:])); changed.append(p[n]); ui.append(j["ui_ms"])
+    return med(first), med(rest), med(changed), ui
+print(f"{'depth':>5} {'render':>9} {'view 1st':>9} {'view 2nd+':>9} {'changed':>9} {'1st/r':>6} {'2nd/r':>6} {'chg/r':>6}  UI refresh in a pass: median / p95 / max (each round)")
 for d in depths:
     render = med(json.load(open(f"{tmp}/render-{d}-{r}.json"))["frame_ms"] for r in range(1, rounds + 1))
     for kind in ["view"] + (["before"] if before else []):
         v = view(kind, d)
         if v is None: continue
-        first, rest, ui = v
+        first, rest, changed, ui = v
         uis = ", ".join(f"{u['median']:.0f}/{u['p95']:.0f}/{u['max']:.0f}" for u in ui)
         label = "" if kind == "view" else " (before)"
-        print(f"{d:>5} {render:9.1f} {first:9.1f} {rest:9.1f} {first / render:6.2f} {rest / render:6.2f}  {uis}{label}")
+        print(f"{d:>5} {render:9.1f} {first:9.1f} {rest:9.1f} {changed:9.1f} {first / render:6.2f} {rest / render:6.2f} {changed / render:6.2f}  {uis}{label}")
 print("ms; render: frame_ms, median over rounds; view 1st: the start-up picture's pass (the scene's aa grid, as render's frame),")
-print("2nd+: the median of the refinement passes (one sample a pixel: render's frame at aa 1); 1st/r, 2nd/r: over render's.")
+print("2nd+: the median of the refinement passes (one sample a pixel: render's frame at aa 1); changed: the first pass of the")
+print("picture after a change (an orbit of 1 degree); 1st/r, 2nd/r, chg/r: over render's.")
 print("The older viewer reports its last pass only (both columns).")
 PY

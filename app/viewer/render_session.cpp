@@ -61,6 +61,8 @@ void RenderSession::restart() {
     passes_ = samples_ = 0;
     // Start small: the new settings may cost far more a pixel.
     unknown_cap_ = deep_cap_ = TilePlan::kBand * TilePlan::kBlock;
+    shallow_pixels_ = 0;
+    shallow_ms_per_pixel_ = 0.0;
 }
 
 std::size_t RenderSession::pixel_count() const {
@@ -81,8 +83,18 @@ long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) con
     const Scene& s = pass_->scene();
     // Block by block along the band (and on into whole bands from a band's
     // start) while the prediction fits; pixels never measured are trusted
-    // only up to the caps (step() grows them).
-    const long long unknown_cap = unknown_cap_, deep_cap = deep_cap_;
+    // only up to the caps (step() grows them). Where secondary rays may
+    // begin, a pixel of depth d traces at most 2^(d+1) - 1 rays a sample,
+    // each costing about what a pixel without them does: a run may take as
+    // many as that bound (twice over) lets its room pay for, which at the
+    // shallow depths is the whole run.
+    const long long unknown_cap = unknown_cap_;
+    long long deep_cap = deep_cap_;
+    if (shallow_ms_per_pixel_ > 0) {
+        const int d = std::min(s.trace.max_depth, 20);
+        const double bound = 2.0 * static_cast<double>((1 << (d + 1)) - 1) * shallow_ms_per_pixel_;
+        deep_cap = std::max(deep_cap, static_cast<long long>(room / bound));
+    }
     long long pixels = 0, unknown = 0, deep_unknown = 0;
     double ms = 0.0;
     int x = at.x, y = at.y;
@@ -131,20 +143,29 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         const double share = room * threads_ / std::max(1, plan_.strips());
         const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, share); });
         long long pixels = 0, unknown = 0, deep_unknown = 0;
+        bool any_deep = false;
         for (const auto& r : runs) {
             long long u = 0;
             costs_.predict(r, ms_per_pixel_, &u);
             unknown += u, pixels += static_cast<long long>(r.w) * r.h;
-            if (u > 0)
-                for (int y = r.y; y < r.y + r.h; y += TilePlan::kBand)
-                    for (int x = r.x; x < r.x + r.w; x += TilePlan::kBlock)
-                        if (pass_->may_branch_at(x, y) && costs_.unknown_at(x, y))
-                            deep_unknown += static_cast<long long>(std::min(TilePlan::kBlock, r.x + r.w - x)) * std::min(TilePlan::kBand, r.y + r.h - y);
+            for (int y = r.y; y < r.y + r.h; y += TilePlan::kBand)
+                for (int x = r.x; x < r.x + r.w; x += TilePlan::kBlock) {
+                    if (!pass_->may_branch_at(x, y)) continue;
+                    any_deep = true;
+                    if (u > 0 && costs_.unknown_at(x, y))
+                        deep_unknown += static_cast<long long>(std::min(TilePlan::kBlock, r.x + r.w - x)) * std::min(TilePlan::kBand, r.y + r.h - y);
+                }
         }
         const auto t0 = Clock::now();
         accum_.draw_tiles(*pass_, runs, passes_, first_ ? pass_->scene().trace.aa : 1, ox_, oy_);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         costs_.learn(runs, ms, ms_per_pixel_, threads_);
+        // A pixel without secondary rays, in thread-ms, from this picture's
+        // largest step of them only (a small step is mostly its wait).
+        if (!any_deep && pixels > shallow_pixels_) {
+            shallow_pixels_ = pixels;
+            shallow_ms_per_pixel_ = ms * threads_ / static_cast<double>(pixels);
+        }
         // The cap on pixels never measured grows while a step that had some
         // costs under half its room (by as much as half the room allows, up
         // to sixteenfold), and shrinks by as much as one overran: from one

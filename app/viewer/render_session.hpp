@@ -87,6 +87,8 @@ private:
     double ms_per_pixel_ = 0.0;  // running mean, for pixels the cost map has not seen
     long long unknown_cap_ = 0;  // pixels never measured a run may take
     long long deep_cap_ = 0;     // of those, where secondary rays may begin
+    long long shallow_pixels_ = 0;        // of this picture's largest step without secondary rays
+    double shallow_ms_per_pixel_ = 0.0;   // its thread-ms a pixel (0: none yet)
     double step_ms_ = 0.0, step_longest_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
     std::vector<double> pass_times_;
