@@ -21,9 +21,9 @@ RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options,
     threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
     // Four strips a thread, each run sized to its share of the threads'
     // time: the threads take the runs as they come, so one run that costs
-    // more than predicted no longer leaves the other thread idle. With a
-    // strip a thread the seed scene's depth-16 pass cost 1.27 times render's
-    // frame, with four 1.13 (docs/benchmark.md).
+    // more than predicted no longer leaves the other thread idle. The seed
+    // scene's depth-16 pass (materials baked) cost 1.28 times render's frame
+    // with a strip a thread, 1.20 with two, 1.13 with four (docs/benchmark.md).
     strips_ = 4 * threads_;
     warm_up();
     restart();

@@ -13,6 +13,7 @@
 //                                members that move with the camera (app/gl/scene_upload.cpp)
 //   LIVE_MATERIALS               1 (with the constants, the viewer): the materials, light colours,
 //                                background and ambient from the block; only the structure compiled in
+//                                (and which kr and kt are zero)
 //   SINGLE_SAMPLE                1: a program for one sample a pixel, without the aa loops (lib/main.glsl)
 //   GREY_WEIGHTS                 1: every kr and kt is grey, and so is every weight (lib/trace.glsl)
 //   COUNT_RAYS                   1 for ray statistics (lib/stats.glsl; needs GLSL 4.30)
