@@ -74,5 +74,5 @@ for d in depths:
 print("ms; render: frame_ms, median over rounds; view 1st: the start-up picture's pass (the scene's aa grid, as render's frame),")
 print("2nd+: the median of the refinement passes (one sample a pixel: render's frame at aa 1); changed: the first pass of the")
 print("picture after a change (an orbit of 1 degree); 1st/r, 2nd/r, chg/r: over render's.")
-print("The older viewer reports its last pass only (both columns).")
+print("An older viewer without passes_ms reports its last pass only (in every column).")
 PY

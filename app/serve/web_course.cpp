@@ -82,13 +82,13 @@ namespace {
 // the block's bytes, and what moves with the camera (for the orbit).
 json view_json(const std::string& name, const std::string& why, const Scene& scene, const gl::Toggles& toggles,
                std::string& texels) {
-    const gl::ProgramFeatures f = web_features(scene, toggles);
     // The program at depth 0 has no secondary rays; at any other depth it
     // has them wherever a material does: the page takes the one for its
-    // depth slider's value and writes MAX_DEPTH.
+    // depth slider's value and writes MAX_DEPTH. Both have the same block.
     Scene shallow = scene, deep = scene;
     shallow.trace.max_depth = 0;
     deep.trace.max_depth = std::max(1, scene.trace.max_depth);
+    const gl::ProgramFeatures f = web_features(deep, toggles);
     json header_members = json::object();
     for (const auto& m : gl::kHeaderMembers) header_members[m.name] = m.offset;
     const std::vector<std::byte> block = gl::scene_block_bytes(scene, f);
@@ -112,7 +112,7 @@ json view_json(const std::string& name, const std::string& why, const Scene& sce
             {"depth", scene.trace.max_depth},
             {"aa", scene.trace.aa},
             {"defines_at_depth_0", web_features(shallow, toggles).defines()},
-            {"defines_below_depth_0", web_features(deep, toggles).defines()},
+            {"defines_below_depth_0", f.defines()},
             {"block", base64(block.data(), block.size())},
             {"layout", {{"header", header_members}, {"lights", at.lights}, {"materials", at.materials}, {"spheres", at.spheres},
                         {"light_stride", sizeof(gl::GpuLight)}, {"sphere_stride", sizeof(gl::GpuSphere)}}},

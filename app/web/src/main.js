@@ -454,7 +454,6 @@ function makeEditor(parent, text, onChange) {
   });
   return {
     ready,
-    get view() { return real ? real.view : null; },
     text: () => (real ? real.text() : current),
     setText(t) {
       if (real) return real.setText(t);
