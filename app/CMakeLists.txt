@@ -45,6 +45,7 @@ whitted_warnings(whitted_oiio)
 add_library(whitted_gl STATIC
   gl/gl.cpp
   gl/context.cpp
+  gl/driver_threads.cpp
   gl/context_egl.cpp
   gl/context_osmesa.cpp
   gl/shader_source.cpp
@@ -101,6 +102,7 @@ add_library(whitted_viewer STATIC
   viewer/input.cpp
   viewer/tile_plan.cpp
   viewer/cost_map.cpp
+  viewer/cost_prior.cpp
   viewer/render_session.cpp
   viewer/inspector.cpp
   viewer/panel_text.cpp

@@ -1,8 +1,11 @@
 // The GLSL tracer end to end, in process: exact background, what depth 1
 // adds over depth 0, panorama lookups, shells, tiles, shader error reports.
+#include <sched.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -12,6 +15,8 @@
 #include "core/error.hpp"
 #include "core/image_io.hpp"
 #include "core/input_file.hpp"
+#include "gl/accumulator.hpp"
+#include "gl/driver_threads.hpp"
 #include "gl/shader_source.hpp"
 #include "gl_fixture.hpp"
 
@@ -51,6 +56,42 @@ TEST(GlRender, ContextIsCore33OrLater) {
     const auto& info = gl_context().info();
     EXPECT_GE(info.major * 10 + info.minor, 33) << info.version;
     EXPECT_FALSE(info.renderer.empty());
+}
+
+// Issue 24: llvmpipe's threads, woken by the main thread after a compile,
+// ran on its core for the first 100 ms, at one core's speed.
+TEST(GlContext, LlvmpipesThreadsEachKeepACoreOfTheirOwn) {
+    const auto& info = gl_context().info();
+    cpu_set_t allowed;
+    ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+    const int cores = CPU_COUNT(&allowed);
+    EXPECT_EQ(gl::spread_driver_threads("NVIDIA H100"), 0) << "another driver's threads are its own";
+    if (info.renderer.find("llvmpipe") == std::string::npos) {
+        EXPECT_EQ(gl::spread_driver_threads(info.renderer), 0);
+        return;
+    }
+    const int pinned = gl::spread_driver_threads(info.renderer);
+    if (cores < 2) {
+        EXPECT_EQ(pinned, 0) << "one core: nothing to spread";
+        return;
+    }
+    ASSERT_GE(pinned, 2) << "llvmpipe runs a thread a core";
+    // Each llvmpipe-K thread on one core, K's, and the first two apart.
+    std::map<int, int> core_of;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+        std::ifstream in(task.path() / "comm");
+        std::string comm;
+        std::getline(in, comm);
+        if (comm.rfind("llvmpipe-", 0) != 0) continue;
+        cpu_set_t set;
+        ASSERT_EQ(sched_getaffinity(std::stoi(task.path().filename().string()), sizeof set, &set), 0);
+        ASSERT_EQ(CPU_COUNT(&set), 1) << comm;
+        for (int c = 0; c < CPU_SETSIZE; ++c)
+            if (CPU_ISSET(c, &set)) core_of[std::stoi(comm.substr(9))] = c;
+    }
+    ASSERT_TRUE(core_of.count(0) && core_of.count(1));
+    EXPECT_NE(core_of[0], core_of[1]);
+    for (const auto& [k, c] : core_of) EXPECT_TRUE(CPU_ISSET(c, &allowed)) << "llvmpipe-" << k << " on core " << c;
 }
 
 TEST(GlRender, BackgroundOnlySceneIsExactlyTheBackground) {
@@ -222,6 +263,75 @@ TEST(GlRender, TilesJoinSeamlessly) {
     gl::Frame tiled = gl::render_offscreen(pass, 32);
     EXPECT_EQ(tiled.tiles, 5 * 3);
     EXPECT_EQ(whole.rgb, tiled.image.rgb);
+}
+
+// The viewer's buffers: a new picture shows the one before it wherever its
+// first pass has not drawn yet, and the first pass alone is the frame.
+TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
+    Inputs inputs;
+    gl_context();
+    const int w = 64, h = 48;
+    gl::Accumulator acc(inputs);
+    acc.resize(w, h);
+    auto same = [&](const Image& a, const Image& b, const char* what) {
+        ASSERT_EQ(a.rgb.size(), b.rgb.size());
+        for (std::size_t i = 0; i < a.rgb.size(); ++i) ASSERT_NEAR(a.rgb[i], b.rgb[i], 1e-6f) << what << ", value " << i;
+    };
+    const Image empty = acc.screen();
+    EXPECT_NEAR(empty.rgb[0], 0.08f, 1e-6f) << "the window's background";
+    gl::RenderPass a(seed(w, h, 2), {}, inputs);
+    acc.new_picture();
+    acc.draw_tiles(a, {{0, 0, w, h}}, 0, 1, 0.5f, 0.5f);
+    const Image frame = gl::render_offscreen(a).image;
+    EXPECT_EQ(acc.first_pass().rgb, frame.rgb) << "the first pass is the headless frame";
+    acc.draw_tiles(a, {{0, 0, w, h}}, 1, 1, 0.25f, 0.75f);
+    const Image old_mean = acc.mean();
+    same(acc.screen(), old_mean, "a refined picture");
+    {
+        // What present() puts in a window is that picture (y up), whatever
+        // the refinement's draw left on (its blending added the window's
+        // background to every refined pixel once).
+        GLuint tex = 0, fbo = 0;
+        glGenTextures(1, &tex);
+        glBindTexture(GL_TEXTURE_2D, tex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+        glGenFramebuffers(1, &fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+        acc.present(w, h, 0, 0, w, h, false, fbo);
+        std::vector<float> px(static_cast<std::size_t>(w) * h * 4);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, px.data());
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glDeleteFramebuffers(1, &fbo);
+        glDeleteTextures(1, &tex);
+        Image window(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 3; ++c)
+                    window.pixel(x, h - 1 - y)[c] = px[(static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(c)];
+        same(window, old_mean, "the window");
+    }
+    // A new picture (depth 0) whose first pass draws the left half only.
+    gl::RenderPass b(seed(w, h, 0), {}, inputs);
+    acc.new_picture();
+    same(acc.screen(), old_mean, "before the new pass draws");
+    acc.draw_tiles(b, {{0, 0, w / 2, h}}, 0, 1, 0.5f, 0.5f);
+    const Image depth0 = gl::render_offscreen(b).image;
+    Image expected = old_mean;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w / 2; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t i = (static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(c);
+                expected.rgb[i] = depth0.rgb[i];
+            }
+    same(acc.screen(), expected, "half redrawn");
+    // Another change before that pass ends: the screen stays as it was.
+    acc.new_picture();
+    same(acc.screen(), expected, "a change mid-pass");
+    acc.draw_tiles(a, {{0, 0, w, h}}, 0, 1, 0.5f, 0.5f);
+    EXPECT_EQ(acc.first_pass().rgb, frame.rgb);
+    same(acc.screen(), frame, "redrawn whole: the new picture alone, no old sums");
 }
 
 TEST(GlRender, NoNaNOrInfinityReachesAPixel) {

@@ -17,6 +17,7 @@
 #include "core/scene_loader.hpp"
 #include "reference/ray_tree.hpp"
 #include "viewer/cost_map.hpp"
+#include "viewer/cost_prior.hpp"
 #include "viewer/input.hpp"
 #include "viewer/inspector.hpp"
 #include "viewer/layout.hpp"
@@ -260,6 +261,87 @@ TEST(CostMap, PredictsWhatItMeasuredAndScalesAnOlderPictureByTheNewOnesError) {
     EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5), 0.64 * map.scale(), 1e-5) << "from the older picture";
     map.resize(32, 8);
     EXPECT_TRUE(map.empty());
+}
+
+// Issue 24: the start-up pass sized from a guess of each block's rays.
+TEST(CostMap, AGuessOfRaysPredictsBlocksNeverMeasuredOnceARayHasACost) {
+    CostMap map;
+    map.resize(64, 8);  // 16 x 2 blocks
+    // The glass (blocks 2 and 3 of each row) traces 100 rays a pixel, the sky 1.
+    std::vector<float> rays(32, 1.0f);
+    for (int row = 0; row < 2; ++row) rays[row * 16 + 2] = rays[row * 16 + 3] = 100.0f;
+    map.set_prior(rays);
+    long long unknown = 0;
+    // Before any run, a guess says nothing of time: the blocks are unknown.
+    map.predict({0, 0, 16, 4}, 0.5, &unknown);
+    EXPECT_EQ(unknown, 64);
+    EXPECT_EQ(map.ms_per_ray(), 0.0);
+    // One step of sky (two runs on two threads, 32 pixels, 32 rays) in 0.032 ms.
+    map.learn({{0, 4, 4, 4}, {4, 4, 4, 4}}, 0.032, 0.5, 2);
+    EXPECT_NEAR(map.ms_per_ray(), 0.002, 1e-9);  // thread-ms: the step's time on both threads
+    // The glass, never measured, is predicted from its rays, and trusted.
+    EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5, &unknown), 32 * 100 * 0.002, 1e-6);
+    EXPECT_EQ(unknown, 0);
+    // A run's time spreads over its blocks as their rays say.
+    // Its 3,232 rays (two blocks of sky, two of glass) in 6.416 ms, on one thread.
+    map.learn({{0, 0, 16, 4}}, 6.416, 0.5, 1);
+    EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5), 6.416 * 3200 / 3232, 1e-4);
+    EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5), 6.416 * 32 / 3232, 1e-6);
+    // The larger step is the better measure of a ray (less of it a wait).
+    EXPECT_NEAR(map.ms_per_ray(), 6.416 / 3232, 1e-9);
+    // A new picture forgets the guess (it was the old camera's); one that
+    // does not fit the blocks is no guess.
+    map.new_picture();
+    EXPECT_EQ(map.ms_per_ray(), 0.0);
+    map.set_prior(std::vector<float>(5, 1.0f));
+    map.learn({{0, 4, 4, 4}}, 0.016, 0.5, 1);
+    map.predict({16, 0, 4, 4}, 0.5, &unknown);
+    EXPECT_EQ(unknown, 16);
+    map.predict({0, 0, 16, 4}, 0.5, &unknown);
+    EXPECT_EQ(unknown, 0) << "measured in the older picture";
+}
+
+TEST(CostPrior, GlassCostsMoreRaysThanTheSkyAndARunOutBudgetGivesNoGuess) {
+    Scene scene;
+    scene.width = 64, scene.height = 48;
+    scene.camera.position = {0, 0, -5};
+    scene.camera.look_at = {0, 0, 0};
+    Material glass;
+    glass.kd = Color(0.1);
+    glass.kr = Color(0.1);
+    glass.kt = Color(0.8);
+    glass.ior = 1.5;
+    scene.materials = {glass};
+    Sphere ball;
+    ball.radius = 1.0;
+    scene.spheres = {ball};
+    Light light;
+    light.position = {5, 5, -5};
+    scene.lights = {light};
+    scene.trace.max_depth = 6;
+    const CostPrior prior = ray_count_prior(scene, CostMap::kCell, std::chrono::milliseconds(5000), 2);
+    ASSERT_EQ(prior.rays.size(), 16u * 12u);
+    EXPECT_GT(prior.samples, 0);
+    const float corner = prior.rays[0], middle = prior.rays[6 * 16 + 8];
+    EXPECT_EQ(corner, 1.0f) << "a primary ray into the background";
+    EXPECT_GT(middle, 8.0f) << "the glass: reflected and refracted rays, and shadow rays";
+    for (float r : prior.rays) EXPECT_GE(r, 1.0f);
+    // No time: no guess, and the time it took said.
+    scene.trace.max_depth = 40;
+    const CostPrior late = ray_count_prior(scene, CostMap::kCell, std::chrono::milliseconds(0), 1);
+    EXPECT_TRUE(late.rays.empty());
+}
+
+TEST(TilePlan, CountsTheStripsStillAtWork) {
+    TilePlan plan;
+    plan.reset(256, 8, 4);
+    EXPECT_EQ(plan.active(), 4);
+    // The first strip takes all its rows, the others one band.
+    plan.next([](const TilePlan::Cursor& c) { return c.x0 == 0 ? 64LL * 8 : 64LL * 4; });
+    EXPECT_EQ(plan.active(), 3);
+    plan.next(64LL * 4);
+    EXPECT_EQ(plan.active(), 0);
+    EXPECT_TRUE(plan.done());
 }
 
 // ------------------------------------------------------------------ script

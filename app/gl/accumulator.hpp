@@ -3,8 +3,8 @@
 // into a sample buffer, and each refinement (one jittered sample per pixel)
 // is added by blending into a float buffer of sums whose alpha counts them;
 // the screen shows each pixel's mean, the first pass weighing as the aa x aa
-// samples it stands for. A first pass replaces what it covers, so until a
-// tile is redrawn the screen keeps the previous picture there. Pixels the
+// samples it stands for. A new picture keeps the one on screen in a buffer
+// of its own, shown until the new first pass redraws a tile. Pixels the
 // driver cut short (the shader's alpha 0) are counted and can be highlighted.
 #pragma once
 
@@ -34,6 +34,9 @@ public:
     void resize(int w, int h);
     // Forgets which pixels were cut short (a new picture).
     void clear_cut_short();
+    // A new picture: what the screen shows now is kept (shown where the new
+    // first pass has not drawn yet), the first pass and the sums emptied.
+    void new_picture();
     // Draws `rects` of one pass: `refinement` 0, the picture's first pass
     // (the aa grid at offset 0.5), replaces; refinement n (n = 1, 2, ...)
     // adds. All are drawn before the one wait (it reads the tiles back), so
@@ -46,24 +49,35 @@ public:
     // there, which the first tile should not pay (a warm-up into the
     // window's framebuffer did not help).
     void warm_up(RenderPass& pass, int aa, bool refinement);
-    // Clears the window's framebuffer and draws each pixel's mean into the
-    // window rectangle (x, y, w, h) (GL's, y up); with `highlight` the pixels
-    // cut short are magenta.
-    void present(int window_width, int window_height, int x, int y, int w, int h, bool highlight);
+    // Clears the window's framebuffer (or `framebuffer`) and draws each
+    // pixel's mean into the window rectangle (x, y, w, h) (GL's, y up); with
+    // `highlight` the pixels cut short are magenta.
+    void present(int window_width, int window_height, int x, int y, int w, int h, bool highlight, GLuint framebuffer = 0);
 
     // The sample buffer: after a complete first pass, exactly the headless frame.
     Image first_pass() const;
     // Each pixel's mean of the samples added so far.
     Image mean() const;
+    // What present() shows, pixel for pixel (row 0 the top, no highlight).
+    Image screen() const;
     // Pixels cut short since clear_cut_short().
     std::size_t cut_short() const { return cut_count_; }
     int width() const { return width_; }
     int height() const { return height_; }
 
 private:
+    // The screen's picture into the bound framebuffer's viewport: into the
+    // window (y up) or, `window` false, into a shown buffer (image rows).
+    void draw_shown(int x, int y, int w, int h, bool highlight, bool window);
+
     std::unique_ptr<Program> present_;
     GLuint vao_ = 0;
     GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
+    // The picture on screen when the current one began, in two buffers: a
+    // new picture draws the screen's into the one not shown.
+    GLuint shown_tex_[2] = {0, 0}, shown_fbo_[2] = {0, 0};
+    int shown_ = 0;
+    bool drawn_ = false;  // a pass has drawn since the last new picture began
     int width_ = 0, height_ = 0;
     float first_weight_ = 1.0f;  // the samples a first-pass pixel stands for (aa x aa)
     std::vector<std::uint8_t> cut_;  // 255 where a sample was cut short, row 0 the top

@@ -4,6 +4,7 @@
 #include <link.h>
 
 #include "core/error.hpp"
+#include "driver_threads.hpp"
 #include "gl.hpp"
 
 namespace whitted::gl {
@@ -47,6 +48,7 @@ void read_current_info(ContextInfo& info) {
 void HeadlessContext::read_info() {
     read_current_info(info_);
     keep_drivers_loaded();
+    spread_driver_threads(info_.renderer);
     if (info_.major * 10 + info_.minor < 33)
         throw EnvironmentError({.reason = "the " + info_.backend + " context is OpenGL " + info_.version + "; whitted needs 3.3 core or later"});
 }

@@ -93,9 +93,12 @@ public:
     // the depth-0 program drew.
     double shallow_fraction() const;
     const Scene& scene() const { return scene_; }
-    // Whether pixel (x, y) may need secondary rays: in a marked cell of the
-    // depth-0 split, or anywhere when the program is not split.
-    bool may_branch_at(int x, int y) const { return !splits(features_) || cells_.marked_at(x, y); }
+    // Whether pixel (x, y) may need secondary rays: never at depth 0 or in a
+    // scene without kr or kt, else in a marked cell of the depth-0 split, or
+    // anywhere when the program is not split.
+    bool may_branch_at(int x, int y) const {
+        return branches(features_) && (!splits(features_) || cells_.marked_at(x, y));
+    }
 
 private:
     Program& program_for(const ProgramFeatures& features);
@@ -103,6 +106,8 @@ private:
     // Switches to the program for aa x aa samples a pixel, and returns its features.
     const ProgramFeatures& use_samples(int aa);
     bool splits(const ProgramFeatures& features) const;
+    // Whether the program traces any secondary ray (the generic one has both kinds, unless switched off).
+    static bool branches(const ProgramFeatures& f) { return f.max_depth > 0 && (f.reflection || f.transmission); }
     void draw_with(Program& program, int x0, int y0, int w, int h, int aa, float offset_x, float offset_y);
 
     Scene scene_;

@@ -13,14 +13,22 @@ void CostMap::resize(int w, int h) {
     gen_.assign(ms_.size(), 0);
     measured_ = 0;
     scale_ = 1.0;
+    set_prior({});
 }
 
 void CostMap::new_picture() {
     ++picture_;
     scale_ = 1.0;
+    set_prior({});
+}
+
+void CostMap::set_prior(std::vector<float> rays_per_pixel) {
+    prior_ = rays_per_pixel.size() == ms_.size() ? std::move(rays_per_pixel) : std::vector<float>{};
+    ms_per_ray_ = calibrated_rays_ = 0.0;
 }
 
 double CostMap::cell_cost(std::size_t i) const {
+    if (guessed(i)) return prior_[i] * ms_per_ray_;
     if (ms_[i] < 0) {
         // Never measured: the block above, where the pass has just been
         // (a picture's cost changes little from one band to the next).
@@ -42,7 +50,8 @@ double CostMap::predict(const gl::TileRect& r, double fallback, long long* unkno
             const double c = cell_cost(i);
             // Blocks never measured count as unknown even when the block
             // above gives their cost: the caller trusts only so many of them.
-            if (ms_[i] < 0) missing += static_cast<long long>(n);
+            // A guess of their rays, once a ray's cost is known, it trusts.
+            if (ms_[i] < 0 && !guessed(i)) missing += static_cast<long long>(n);
             if (c < 0) {
                 ms += fallback * n;
             } else {
@@ -70,14 +79,41 @@ void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fal
     const double expected = std::max(top, sum / std::max(1, threads));
     // The older values were off by as much, where the prediction was mostly theirs.
     if (old_sum > 0.5 * sum) scale_ = std::clamp(scale_ * std::sqrt(ms / expected), 1e-3, 1e3);
+    // With a guess of rays: the step's rays where nothing was measured
+    // yet, for the cost of a ray (taken from the largest such step: in a
+    // small one the wait weighs most).
+    double rays = 0.0, area = 0.0, guessed_area = 0.0;
+    if (!prior_.empty())
+        for (const auto& r : runs)
+            for (int y = r.y; y < r.y + r.h; y += kCell)
+                for (int x = r.x; x < r.x + r.w; x += kCell) {
+                    const std::size_t i = cell(x / kCell, y / kCell);
+                    const double n = static_cast<double>(std::min(kCell, r.x + r.w - x)) * std::min(kCell, r.y + r.h - y);
+                    area += n;
+                    if (ms_[i] < 0) rays += prior_[i] * n, guessed_area += n;
+                }
+    if (rays > 0 && guessed_area >= 0.9 * area && rays >= calibrated_rays_) {
+        // The threads' time: the step's, times the threads that had a run.
+        ms_per_ray_ = ms * std::min<double>(threads, static_cast<double>(runs.size())) / rays;
+        calibrated_rays_ = rays;
+    }
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& r = runs[k];
         const double per_pixel = ms * pred[k] / expected / std::max(1, r.w * r.h);
+        // A run's cost spread over its blocks as their guessed rays say, else evenly.
+        double run_rays = 0.0, run_area = 0.0;
+        if (!prior_.empty())
+            for (int y = r.y; y < r.y + r.h; y += kCell)
+                for (int x = r.x; x < r.x + r.w; x += kCell) {
+                    const double n = static_cast<double>(std::min(kCell, r.x + r.w - x)) * std::min(kCell, r.y + r.h - y);
+                    run_rays += prior_[cell(x / kCell, y / kCell)] * n, run_area += n;
+                }
         for (int y = r.y; y < r.y + r.h; y += kCell)
             for (int x = r.x; x < r.x + r.w; x += kCell) {
                 const std::size_t i = cell(x / kCell, y / kCell);
                 if (ms_[i] < 0) ++measured_;
-                ms_[i] = static_cast<float>(per_pixel);
+                const double weight = run_rays > 0 ? prior_[i] * run_area / run_rays : 1.0;
+                ms_[i] = static_cast<float>(per_pixel * weight);
                 gen_[i] = picture_;
             }
     }

@@ -3,8 +3,10 @@
 // pixels it will cover, not of the pixels just drawn (a run that moves from
 // the sky onto the glass can cost a hundred times more a pixel). Values from
 // an earlier picture (before a change of depth or camera) are scaled by how
-// far the predictions of this picture's runs were off so far. Pure
-// arithmetic, tested without GL.
+// far the predictions of this picture's runs were off so far. Before any
+// block is measured, a guess of each block's rays (cost_prior.hpp) times the
+// cost of a ray, learnt from the runs drawn, predicts it. Pure arithmetic,
+// tested without GL.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,15 @@ public:
 
     // A w x h picture; a new size forgets everything.
     void resize(int w, int h);
-    // A new picture: what was measured stays, as an estimate.
+    // A new picture: what was measured stays, as an estimate; a guess of
+    // rays is forgotten (it was the old picture's).
     void new_picture();
+    // Each block's rays a pixel, guessed (row-major, as many as the blocks;
+    // empty: none): a block never measured costs that many times the cost
+    // of a ray, once a run has measured it.
+    void set_prior(std::vector<float> rays_per_pixel);
+    // The thread-ms of a ray, as learnt (0: not yet).
+    double ms_per_ray() const { return ms_per_ray_; }
     // The predicted ms of `r`; `unknown` receives its pixels never measured
     // (predicted as the block above, or else at `fallback_ms_per_pixel`),
     // `older` the part predicted from an earlier picture's values.
@@ -41,6 +50,7 @@ public:
 private:
     std::size_t cell(int cx, int cy) const { return static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(cx); }
     double cell_cost(std::size_t i) const;  // ms a pixel, this picture's scale; < 0 unknown
+    bool guessed(std::size_t i) const { return ms_[i] < 0 && !prior_.empty() && ms_per_ray_ > 0; }
 
     int w_ = 0, h_ = 0, cols_ = 0, rows_ = 0;
     std::vector<float> ms_;           // ms a pixel; < 0: never measured
@@ -48,6 +58,9 @@ private:
     std::uint32_t picture_ = 1;
     std::size_t measured_ = 0;
     double scale_ = 1.0;  // this picture's cost over the older values', as measured so far
+    std::vector<float> prior_;      // rays a pixel, guessed; empty: none
+    double ms_per_ray_ = 0.0;       // thread-ms, from the largest step of guessed blocks
+    double calibrated_rays_ = 0.0;  // that step's rays
 };
 
 }  // namespace whitted::viewer

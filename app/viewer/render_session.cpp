@@ -1,5 +1,7 @@
 #include "render_session.hpp"
 
+#include "cost_prior.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <thread>
@@ -54,9 +56,19 @@ void RenderSession::reload_shaders() {
 void RenderSession::restart() {
     const Scene& s = pass_->scene();
     accum_.resize(s.width, s.height);
+    accum_.new_picture();  // its cost is waited for, and counted, in the first step
     accum_.clear_cut_short();
     costs_.resize(s.width, s.height);
     costs_.new_picture();
+    // Nothing measured yet (the window has just opened, or the size changed):
+    // a guess of each block's rays, so that the start-up pass's steps are
+    // sized from its second on. Its time is the pass's.
+    prior_ms_ = 0.0;
+    if (costs_.empty()) {
+        CostPrior prior = ray_count_prior(s, CostMap::kCell, std::chrono::milliseconds(50), threads_);
+        prior_ms_ = prior.ms;
+        costs_.set_prior(std::move(prior.rays));
+    }
     in_pass_ = false;
     passes_ = samples_ = 0;
     // Start small: the new settings may cost far more a pixel.
@@ -76,7 +88,7 @@ void RenderSession::begin_pass() {
     ox_ = first_ ? 0.5f : halton(passes_, 2);
     oy_ = first_ ? 0.5f : halton(passes_, 3);
     in_pass_ = true;
-    pass_ms_ = 0.0;
+    pass_ms_ = first_ ? prior_ms_ : 0.0;
 }
 
 long long RenderSession::run_pixels(const TilePlan::Cursor& at, double room) const {
@@ -139,8 +151,11 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         if (step_ms_ > 0 && room < 0.2 * budget_ms) break;
         // Each strip's run its share of the threads' room: with more strips than
         // threads, the driver's threads take the runs as they come, so a run
-        // that costs more than predicted holds up no thread but its own.
-        const double share = room * threads_ / std::max(1, plan_.strips());
+        // that costs more than predicted holds up no thread but its own. The
+        // strips still at work share it (at the end of a pass, the glass's
+        // columns alone): fewer of them than threads, a run its own thread's.
+        const int active = std::max(1, plan_.active());
+        const double share = active >= threads_ ? room * threads_ / active : room;
         const std::vector<gl::TileRect> runs = plan_.next([&](const TilePlan::Cursor& at) { return run_pixels(at, share); });
         long long pixels = 0, unknown = 0, deep_unknown = 0;
         bool any_deep = false;

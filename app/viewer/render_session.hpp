@@ -91,6 +91,7 @@ private:
     double shallow_ms_per_pixel_ = 0.0;   // its thread-ms a pixel (0: none yet)
     double step_ms_ = 0.0, step_longest_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
+    double prior_ms_ = 0.0;  // the guess of the picture's costs took (the first pass's)
     std::vector<double> pass_times_;
 };
 

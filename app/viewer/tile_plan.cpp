@@ -20,6 +20,10 @@ void TilePlan::reset(int w, int h, int strips) {
     if (strips_.empty()) strips_.push_back({0, w, 0, 0});
 }
 
+int TilePlan::active() const {
+    return static_cast<int>(std::count_if(strips_.begin(), strips_.end(), [&](const Cursor& c) { return c.y < h_; }));
+}
+
 bool TilePlan::done() const {
     return std::all_of(strips_.begin(), strips_.end(), [&](const Cursor& c) { return c.y >= h_; });
 }

@@ -45,6 +45,8 @@ public:
     // The share of the image's pixels handed out so far.
     double progress() const;
     int strips() const { return static_cast<int>(strips_.size()); }
+    // The strips with work left.
+    int active() const;
 
 private:
     gl::TileRect advance(Cursor& c, long long pixels);

@@ -1,5 +1,7 @@
 #include "window.hpp"
 
+#include "gl/driver_threads.hpp"
+
 #include "core/error.hpp"
 
 namespace whitted::viewer {
@@ -37,6 +39,7 @@ Window::Window(const std::string& title) {
     info_.backend = "glfw";
     info_.platform = "glx";  // GLFW 3.3 on Linux: X11 windows, GLX contexts
     gl::read_current_info(info_);
+    gl::spread_driver_threads(info_.renderer);
 }
 
 WorkArea Window::work_area() const {
