@@ -266,7 +266,8 @@ TEST(GlRender, TilesJoinSeamlessly) {
 }
 
 // The viewer's buffers: a new picture shows the one before it wherever its
-// first pass has not drawn yet, and the first pass alone is the frame.
+// first pass has not drawn yet, and the first pass alone is the frame, the
+// refinements' sums emptied (or never filled) under it.
 TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
     Inputs inputs;
     gl_context();
@@ -280,8 +281,8 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
     const Image empty = acc.screen();
     EXPECT_NEAR(empty.rgb[0], 0.08f, 1e-6f) << "the window's background";
     gl::RenderPass a(seed(w, h, 2), {}, inputs);
-    acc.new_picture();
     acc.draw_tiles(a, {{0, 0, w, h}}, 0, 1, 0.5f, 0.5f);
+    acc.first_pass_complete();
     const Image frame = gl::render_offscreen(a).image;
     EXPECT_EQ(acc.first_pass().rgb, frame.rgb) << "the first pass is the headless frame";
     acc.draw_tiles(a, {{0, 0, w, h}}, 1, 1, 0.25f, 0.75f);
@@ -314,7 +315,6 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
     }
     // A new picture (depth 0) whose first pass draws the left half only.
     gl::RenderPass b(seed(w, h, 0), {}, inputs);
-    acc.new_picture();
     same(acc.screen(), old_mean, "before the new pass draws");
     acc.draw_tiles(b, {{0, 0, w / 2, h}}, 0, 1, 0.5f, 0.5f);
     const Image depth0 = gl::render_offscreen(b).image;
@@ -326,10 +326,11 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
                 expected.rgb[i] = depth0.rgb[i];
             }
     same(acc.screen(), expected, "half redrawn");
-    // Another change before that pass ends: the screen stays as it was.
-    acc.new_picture();
-    same(acc.screen(), expected, "a change mid-pass");
-    acc.draw_tiles(a, {{0, 0, w, h}}, 0, 1, 0.5f, 0.5f);
+    // Another change before that pass ends: its first pass empties the
+    // sums still under the old picture as it redraws them.
+    acc.draw_tiles(a, {{w / 2, 0, w - w / 2, h}}, 0, 1, 0.5f, 0.5f);
+    acc.draw_tiles(a, {{0, 0, w / 2, h}}, 0, 1, 0.5f, 0.5f);
+    acc.first_pass_complete();
     EXPECT_EQ(acc.first_pass().rgb, frame.rgb);
     same(acc.screen(), frame, "redrawn whole: the new picture alone, no old sums");
 }

@@ -287,8 +287,8 @@ TEST(CostMap, AGuessOfRaysPredictsBlocksNeverMeasuredOnceARayHasACost) {
     map.learn({{0, 0, 16, 4}}, 6.416, 0.5, 1);
     EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5), 6.416 * 3200 / 3232, 1e-4);
     EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5), 6.416 * 32 / 3232, 1e-6);
-    // The larger step is the better measure of a ray (less of it a wait).
-    EXPECT_NEAR(map.ms_per_ray(), 6.416 / 3232, 1e-9);
+    // A ray's cost: both steps' time over both steps' rays.
+    EXPECT_NEAR(map.ms_per_ray(), (0.064 + 6.416) / (32 + 3232), 1e-9);
     // A new picture forgets the guess (it was the old camera's); one that
     // does not fit the blocks is no guess.
     map.new_picture();
@@ -299,6 +299,28 @@ TEST(CostMap, AGuessOfRaysPredictsBlocksNeverMeasuredOnceARayHasACost) {
     EXPECT_EQ(unknown, 16);
     map.predict({0, 0, 16, 4}, 0.5, &unknown);
     EXPECT_EQ(unknown, 0) << "measured in the older picture";
+}
+
+TEST(CostMap, RaysWhereSecondaryRaysMayBeginArePricedApart) {
+    CostMap map;
+    map.resize(64, 8);
+    std::vector<float> rays(32, 1.0f);
+    std::vector<std::uint8_t> deep(32, 0);
+    for (int row = 0; row < 2; ++row) rays[row * 16 + 2] = rays[row * 16 + 3] = 100.0f, deep[row * 16 + 2] = deep[row * 16 + 3] = 1;
+    map.set_prior(rays, deep);
+    // The sky's rays priced by a step of sky: the glass is still unknown.
+    map.learn({{0, 4, 4, 4}, {4, 4, 4, 4}}, 0.032, 0.5, 2);
+    EXPECT_NEAR(map.ms_per_ray(false), 0.002, 1e-9);
+    EXPECT_EQ(map.ms_per_ray(true), 0.0);
+    long long unknown = 0;
+    map.predict({8, 0, 8, 4}, 0.5, &unknown);
+    EXPECT_EQ(unknown, 32) << "a secondary ray is not a ray into the sky";
+    // A step of the glass (3,200 rays) in 19.2 ms on one thread: 0.006 ms a ray.
+    map.learn({{8, 4, 8, 4}}, 19.2, 0.5, 1);
+    EXPECT_NEAR(map.ms_per_ray(true), 0.006, 1e-9);
+    EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5, &unknown), 19.2, 1e-6);
+    EXPECT_EQ(unknown, 0);
+    EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5, &unknown), 32 * 0.002, 1e-9);
 }
 
 TEST(CostPrior, GlassCostsMoreRaysThanTheSkyAndARunOutBudgetGivesNoGuess) {

@@ -9,9 +9,8 @@
 namespace whitted::gl {
 namespace {
 
-// The sample buffer is cleared to alpha -1: no pass has drawn there yet (a
-// drawn pixel's alpha is 1, or 0 where cut short).
-void make_target(GLuint& tex, GLuint& fbo, int w, int h, const float (&clear)[4]) {
+// Cleared to alpha -1: no pass has drawn there yet (a drawn pixel's alpha is 1, or 0 where cut short).
+void make_target(GLuint& tex, GLuint& fbo, int w, int h, float alpha = 0.0f) {
     if (!tex) glGenTextures(1, &tex);
     if (!fbo) glGenFramebuffers(1, &fbo);
     glBindTexture(GL_TEXTURE_2D, tex);
@@ -22,15 +21,10 @@ void make_target(GLuint& tex, GLuint& fbo, int w, int h, const float (&clear)[4]
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw EnvironmentError({.reason = "the GL cannot render into an RGBA32F framebuffer"});
-    glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    glClearColor(0, 0, 0, alpha);
     glClear(GL_COLOR_BUFFER_BIT);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
-
-constexpr float kNotDrawn[4] = {0, 0, 0, -1};
-constexpr float kZero[4] = {0, 0, 0, 0};
-// What the screen shows where no pass has drawn yet.
-constexpr float kBackground[4] = {0.08f, 0.08f, 0.09f, 1.0f};
 
 // Into the front of `px`, whose memory is kept from call to call and never
 // shrunk: a fresh buffer of a few MB costs a page fault every 4 KiB (about
@@ -67,23 +61,19 @@ Accumulator::~Accumulator() {
     glDeleteTextures(1, &mask_tex_);
     glDeleteFramebuffers(1, &sample_fbo_);
     glDeleteFramebuffers(1, &accum_fbo_);
-    glDeleteTextures(2, shown_tex_);
-    glDeleteFramebuffers(2, shown_fbo_);
 }
 
 void Accumulator::resize(int w, int h) {
     if (w == width_ && h == height_) return;
     width_ = w, height_ = h;
-    make_target(sample_tex_, sample_fbo_, w, h, kNotDrawn);
-    make_target(accum_tex_, accum_fbo_, w, h, kZero);
-    for (int i = 0; i < 2; ++i) make_target(shown_tex_[i], shown_fbo_[i], w, h, kBackground);
-    // llvmpipe compiles the screen's program for a float target at its
-    // first draw there: here, and not in a first pass's first step (4 ms).
-    drawn_ = true;
-    new_picture();
-    // The read-back scratch at its largest now, and touched: grown tile by
-    // tile, or only reserved, its first touch faults every 4 KiB inside the
-    // start-up pass (5-6 ms of a 640x480 read that otherwise takes 0.3 ms).
+    make_target(sample_tex_, sample_fbo_, w, h, -1.0f);
+    make_target(accum_tex_, accum_fbo_, w, h);
+    sums_zero_ = true;
+    // The read-back scratch at its largest now, and touched, and a read of
+    // that size made once: grown tile by tile, or only reserved, its first
+    // touch faulted every 4 KiB inside the start-up pass (5-6 ms of a
+    // 640x480 read that otherwise takes 0.3 ms), and so did the driver's
+    // own buffer for the largest read so far.
     tile_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0.0f);
     read_rgba(sample_fbo_, 0, 0, w, h, tile_);
     if (!mask_tex_) glGenTextures(1, &mask_tex_);
@@ -110,11 +100,22 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
                                     float oy) {
     // The pass covers the whole image; the scissor keeps all but the tile's
     // fragments from running. Texture row r is image row r. The first pass
-    // goes into the sample buffer (new_picture() emptied it and the sums);
-    // a refinement adds into the sums directly (no second pass to copy it).
-    if (refinement == 0) first_weight_ = static_cast<float>(aa * aa);
-    drawn_ = true;
+    // goes into the sample buffer and empties the sums where it draws (unless
+    // no refinement has added to them since they were last emptied: a
+    // scissored clear is a draw of the driver's own, 8 a step, and the
+    // start-up pass and a drag's pictures have none to empty); a refinement
+    // adds into the sums directly (no second pass to copy it).
     glEnable(GL_SCISSOR_TEST);
+    if (refinement > 0) sums_zero_ = false;
+    if (refinement == 0) first_weight_ = static_cast<float>(aa * aa);
+    if (refinement == 0 && !sums_zero_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
+        glClearColor(0, 0, 0, 0);
+        for (const TileRect& r : rects) {
+            glScissor(r.x, r.y, r.w, r.h);
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+    }
     const GLuint target = refinement == 0 ? sample_fbo_ : accum_fbo_;
     glBindFramebuffer(GL_FRAMEBUFFER, target);
     pass.set_additive(refinement > 0);
@@ -157,7 +158,8 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
 void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
     // Into pixel (0, 0) of the buffer the pass draws into (a 1x1 target of
     // the same format did not spare the first tile 5 ms). A refinement's
-    // sample added there is cleared again.
+    // sample added there is cleared again, which warms up the scissored
+    // clear a first pass makes (a draw of the driver's own).
     glBindFramebuffer(GL_FRAMEBUFFER, refinement ? accum_fbo_ : sample_fbo_);
     pass.set_additive(refinement);
     pass.warm_up(width_, height_, aa);
@@ -173,46 +175,17 @@ void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Accumulator::new_picture() {
-    // The picture on screen now (where the new first pass has not drawn yet)
-    // into the other shown buffer, read from this one: a buffer cannot be
-    // read and drawn at once. Then the sample buffer and the sums emptied
-    // whole, in two clears: emptying them tile by tile as the first pass
-    // went cost 8 scissored clears a step, each a draw of the driver's own
-    // (about 6 ms of the seed scene's 16-ms start-up pass at depth 0).
-    if (!drawn_) return;  // the screen's picture is kept already, the buffers empty
-    drawn_ = false;
-    const int next = 1 - shown_;
-    glBindFramebuffer(GL_FRAMEBUFFER, shown_fbo_[next]);
-    glViewport(0, 0, width_, height_);
-    draw_shown(0, 0, width_, height_, false, false);
-    shown_ = next;
-    glClearColor(kNotDrawn[0], kNotDrawn[1], kNotDrawn[2], kNotDrawn[3]);
-    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glClearColor(0, 0, 0, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    check_errors("starting the viewer's new picture");
-}
-
 void Accumulator::present(int window_width, int window_height, int x, int y, int w, int h, bool highlight, GLuint framebuffer) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glViewport(0, 0, window_width, window_height);
-    glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glViewport(x, y, w, h);
-    draw_shown(x, y, w, h, highlight, true);
-}
-
-void Accumulator::draw_shown(int x, int y, int w, int h, bool highlight, bool window) {
     // It replaces what is there: a refinement's draw leaves blending on.
     glDisable(GL_BLEND);
+    glViewport(0, 0, window_width, window_height);
+    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(present_->id());
-    const GLuint textures[] = {sample_tex_, accum_tex_, mask_tex_, shown_tex_[shown_]};
-    const char* names[] = {"u_first", "u_sums", "u_mask", "u_shown"};
-    for (int i = 0; i < 4; ++i) {
+    const GLuint textures[] = {sample_tex_, accum_tex_, mask_tex_};
+    const char* names[] = {"u_first", "u_sums", "u_mask"};
+    for (int i = 0; i < 3; ++i) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + i));
         glBindTexture(GL_TEXTURE_2D, textures[i]);
         glUniform1i(present_->uniform(names[i]), i);
@@ -222,7 +195,7 @@ void Accumulator::draw_shown(int x, int y, int w, int h, bool highlight, bool wi
     glUniform2f(present_->uniform("u_size"), static_cast<float>(w), static_cast<float>(h));
     glUniform1f(present_->uniform("u_first_weight"), first_weight_);
     glUniform1i(present_->uniform("u_highlight"), highlight ? 1 : 0);
-    glUniform1i(present_->uniform("u_window"), window ? 1 : 0);
+    glViewport(x, y, w, h);
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
@@ -251,15 +224,12 @@ Image Accumulator::mean() const {
 
 Image Accumulator::screen() const {
     // As present.frag.glsl computes it.
+    Image img = mean();
     const std::vector<float> first = read_rgba(sample_fbo_, 0, 0, width_, height_);
-    const std::vector<float> sums = read_rgba(accum_fbo_, 0, 0, width_, height_);
-    const std::vector<float> shown = read_rgba(shown_fbo_[shown_], 0, 0, width_, height_);
-    Image img(width_, height_);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); ++i) {
-        const float n = first_weight_ + sums[i * 4 + 3];
-        for (std::size_t c = 0; c < 3; ++c)
-            img.rgb[i * 3 + c] = first[i * 4 + 3] < -0.5f ? shown[i * 4 + c] : (first[i * 4 + c] * first_weight_ + sums[i * 4 + c]) / n;
-    }
+    const float background[3] = {0.08f, 0.08f, 0.09f};
+    for (std::size_t i = 0; i < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); ++i)
+        if (first[i * 4 + 3] < -0.5f)
+            for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = background[c];
     return img;
 }
 

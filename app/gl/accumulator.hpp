@@ -3,8 +3,8 @@
 // into a sample buffer, and each refinement (one jittered sample per pixel)
 // is added by blending into a float buffer of sums whose alpha counts them;
 // the screen shows each pixel's mean, the first pass weighing as the aa x aa
-// samples it stands for. A new picture keeps the one on screen in a buffer
-// of its own, shown until the new first pass redraws a tile. Pixels the
+// samples it stands for. A first pass replaces what it covers, so until a
+// tile is redrawn the screen keeps the previous picture there. Pixels the
 // driver cut short (the shader's alpha 0) are counted and can be highlighted.
 #pragma once
 
@@ -34,9 +34,8 @@ public:
     void resize(int w, int h);
     // Forgets which pixels were cut short (a new picture).
     void clear_cut_short();
-    // A new picture: what the screen shows now is kept (shown where the new
-    // first pass has not drawn yet), the first pass and the sums emptied.
-    void new_picture();
+    // A first pass has covered every pixel, emptying the sums where it drew.
+    void first_pass_complete() { sums_zero_ = true; }
     // Draws `rects` of one pass: `refinement` 0, the picture's first pass
     // (the aa grid at offset 0.5), replaces; refinement n (n = 1, 2, ...)
     // adds. All are drawn before the one wait (it reads the tiles back), so
@@ -66,20 +65,12 @@ public:
     int height() const { return height_; }
 
 private:
-    // The screen's picture into the bound framebuffer's viewport: into the
-    // window (y up) or, `window` false, into a shown buffer (image rows).
-    void draw_shown(int x, int y, int w, int h, bool highlight, bool window);
-
     std::unique_ptr<Program> present_;
     GLuint vao_ = 0;
     GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
-    // The picture on screen when the current one began, in two buffers: a
-    // new picture draws the screen's into the one not shown.
-    GLuint shown_tex_[2] = {0, 0}, shown_fbo_[2] = {0, 0};
-    int shown_ = 0;
-    bool drawn_ = false;  // a pass has drawn since the last new picture began
     int width_ = 0, height_ = 0;
     float first_weight_ = 1.0f;  // the samples a first-pass pixel stands for (aa x aa)
+    bool sums_zero_ = true;      // no refinement has added to the sums since they were emptied
     std::vector<std::uint8_t> cut_;  // 255 where a sample was cut short, row 0 the top
     std::size_t cut_count_ = 0;
     std::vector<float> tile_;        // read-back scratch

@@ -3,8 +3,9 @@
 // it, so after a compile (a second or more on the main thread's core) both
 // threads run on that one core until the balancer parts them, about 100 ms
 // later: the viewer's start-up pass of the seed scene took 13.5 ms at depth
-// 0 against 7.0 ms once they were parted, and it happens again after every
-// idle spell. The cores are those the process may use (taskset chooses them).
+// 0 against 7.0 ms once they were parted, and `render`'s one frame 5 or 9
+// ms from run to run. The cores are those the process may use (taskset
+// chooses them).
 #pragma once
 
 #include <string>

@@ -22,13 +22,14 @@ void CostMap::new_picture() {
     set_prior({});
 }
 
-void CostMap::set_prior(std::vector<float> rays_per_pixel) {
+void CostMap::set_prior(std::vector<float> rays_per_pixel, std::vector<std::uint8_t> deep) {
     prior_ = rays_per_pixel.size() == ms_.size() ? std::move(rays_per_pixel) : std::vector<float>{};
-    ms_per_ray_ = calibrated_rays_ = 0.0;
+    prior_deep_ = deep.size() == prior_.size() ? std::move(deep) : std::vector<std::uint8_t>{};
+    for (int k = 0; k < 2; ++k) ms_per_ray_[k] = calibrated_rays_[k] = calibrated_ms_[k] = 0.0;
 }
 
 double CostMap::cell_cost(std::size_t i) const {
-    if (guessed(i)) return prior_[i] * ms_per_ray_;
+    if (guessed(i)) return prior_[i] * ms_per_ray_[kind(i)];
     if (ms_[i] < 0) {
         // Never measured: the block above, where the pass has just been
         // (a picture's cost changes little from one band to the next).
@@ -80,9 +81,11 @@ void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fal
     // The older values were off by as much, where the prediction was mostly theirs.
     if (old_sum > 0.5 * sum) scale_ = std::clamp(scale_ * std::sqrt(ms / expected), 1e-3, 1e3);
     // With a guess of rays: the step's rays where nothing was measured
-    // yet, for the cost of a ray (taken from the largest such step: in a
-    // small one the wait weighs most).
-    double rays = 0.0, area = 0.0, guessed_area = 0.0;
+    // yet, for the cost of a ray of the kind that has most of them: all
+    // such steps' time over all their rays (a small step is mostly its
+    // wait; the largest step alone, as it was first, is often the one
+    // whose guess was most too high, and then the rest overran 2-3 times).
+    double rays[2] = {0, 0}, area = 0.0, guessed_area = 0.0;
     if (!prior_.empty())
         for (const auto& r : runs)
             for (int y = r.y; y < r.y + r.h; y += kCell)
@@ -90,13 +93,16 @@ void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fal
                     const std::size_t i = cell(x / kCell, y / kCell);
                     const double n = static_cast<double>(std::min(kCell, r.x + r.w - x)) * std::min(kCell, r.y + r.h - y);
                     area += n;
-                    if (ms_[i] < 0) rays += prior_[i] * n, guessed_area += n;
+                    if (ms_[i] < 0) rays[kind(i)] += prior_[i] * n, guessed_area += n;
                 }
-    if (rays > 0 && guessed_area >= 0.9 * area && rays >= calibrated_rays_) {
-        // The threads' time: the step's, times the threads that had a run.
-        ms_per_ray_ = ms * std::min<double>(threads, static_cast<double>(runs.size())) / rays;
-        calibrated_rays_ = rays;
-    }
+    const double all_rays = rays[0] + rays[1];
+    for (int k = 0; k < 2; ++k)
+        if (all_rays > 0 && rays[k] >= 0.8 * all_rays && guessed_area >= 0.9 * area) {
+            // The threads' time: the step's, times the threads that had a run.
+            calibrated_ms_[k] += ms * std::min<double>(threads, static_cast<double>(runs.size()));
+            calibrated_rays_[k] += all_rays;
+            ms_per_ray_[k] = calibrated_ms_[k] / calibrated_rays_[k];
+        }
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& r = runs[k];
         const double per_pixel = ms * pred[k] / expected / std::max(1, r.w * r.h);

@@ -26,11 +26,14 @@ public:
     // rays is forgotten (it was the old picture's).
     void new_picture();
     // Each block's rays a pixel, guessed (row-major, as many as the blocks;
-    // empty: none): a block never measured costs that many times the cost
-    // of a ray, once a run has measured it.
-    void set_prior(std::vector<float> rays_per_pixel);
-    // The thread-ms of a ray, as learnt (0: not yet).
-    double ms_per_ray() const { return ms_per_ray_; }
+    // empty: none), and which blocks may trace secondary rays (empty: none):
+    // a block never measured costs that many times the cost of a ray of its
+    // kind, once a step of mostly that kind has measured it (a secondary
+    // ray, shaded and pushed on the stack, costs more than a primary ray
+    // into the sky: priced as one, the glass's first run overran 10-fold).
+    void set_prior(std::vector<float> rays_per_pixel, std::vector<std::uint8_t> deep = {});
+    // The thread-ms of a ray in blocks of that kind, as learnt (0: not yet).
+    double ms_per_ray(bool deep = false) const { return ms_per_ray_[deep ? 1 : 0]; }
     // The predicted ms of `r`; `unknown` receives its pixels never measured
     // (predicted as the block above, or else at `fallback_ms_per_pixel`),
     // `older` the part predicted from an earlier picture's values.
@@ -50,7 +53,8 @@ public:
 private:
     std::size_t cell(int cx, int cy) const { return static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(cx); }
     double cell_cost(std::size_t i) const;  // ms a pixel, this picture's scale; < 0 unknown
-    bool guessed(std::size_t i) const { return ms_[i] < 0 && !prior_.empty() && ms_per_ray_ > 0; }
+    int kind(std::size_t i) const { return prior_deep_.empty() ? 0 : prior_deep_[i]; }
+    bool guessed(std::size_t i) const { return ms_[i] < 0 && !prior_.empty() && ms_per_ray_[kind(i)] > 0; }
 
     int w_ = 0, h_ = 0, cols_ = 0, rows_ = 0;
     std::vector<float> ms_;           // ms a pixel; < 0: never measured
@@ -58,9 +62,11 @@ private:
     std::uint32_t picture_ = 1;
     std::size_t measured_ = 0;
     double scale_ = 1.0;  // this picture's cost over the older values', as measured so far
-    std::vector<float> prior_;      // rays a pixel, guessed; empty: none
-    double ms_per_ray_ = 0.0;       // thread-ms, from the largest step of guessed blocks
-    double calibrated_rays_ = 0.0;  // that step's rays
+    std::vector<float> prior_;             // rays a pixel, guessed; empty: none
+    std::vector<std::uint8_t> prior_deep_;  // 1: the block may trace secondary rays
+    double ms_per_ray_[2] = {0, 0};        // thread-ms a ray, by kind: the steps' of it, all together
+    double calibrated_ms_[2] = {0, 0};     // those steps' thread-ms
+    double calibrated_rays_[2] = {0, 0};   // and rays
 };
 
 }  // namespace whitted::viewer

@@ -56,18 +56,32 @@ void RenderSession::reload_shaders() {
 void RenderSession::restart() {
     const Scene& s = pass_->scene();
     accum_.resize(s.width, s.height);
-    accum_.new_picture();  // its cost is waited for, and counted, in the first step
     accum_.clear_cut_short();
     costs_.resize(s.width, s.height);
     costs_.new_picture();
     // Nothing measured yet (the window has just opened, or the size changed):
     // a guess of each block's rays, so that the start-up pass's steps are
     // sized from its second on. Its time is the pass's.
-    prior_ms_ = 0.0;
-    if (costs_.empty()) {
+    // The viewer restarts the picture more than once before its first step:
+    // a guess for the same view is made once.
+    const PriorView view{s.camera.position, s.camera.look_at, s.camera.up, s.camera.vfov_degrees, s.width, s.height, s.trace.max_depth};
+    if (!costs_.empty()) {
+        prior_ms_ = 0.0, prior_rays_.clear();
+    } else if (prior_rays_.empty() || !(view == prior_view_)) {
         CostPrior prior = ray_count_prior(s, CostMap::kCell, std::chrono::milliseconds(50), threads_);
         prior_ms_ = prior.ms;
-        costs_.set_prior(std::move(prior.rays));
+        prior_rays_ = std::move(prior.rays);
+        prior_view_ = view;
+    }
+    if (costs_.empty() && !prior_rays_.empty()) {
+        // Which blocks may trace secondary rays: their rays are priced apart.
+        const int cols = (s.width + CostMap::kCell - 1) / CostMap::kCell, rows = (s.height + CostMap::kCell - 1) / CostMap::kCell;
+        std::vector<std::uint8_t> deep(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+        for (int y = 0; y < rows; ++y)
+            for (int x = 0; x < cols; ++x)
+                deep[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)] =
+                    pass_->may_branch_at(x * CostMap::kCell, y * CostMap::kCell) ? 1 : 0;
+        costs_.set_prior(prior_rays_, std::move(deep));
     }
     in_pass_ = false;
     passes_ = samples_ = 0;
@@ -206,6 +220,7 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
         const double per_pixel = ms / static_cast<double>(std::max(1LL, pixels));
         ms_per_pixel_ = ms_per_pixel_ == 0 ? per_pixel : 0.5 * ms_per_pixel_ + 0.5 * per_pixel;
         if (plan_.done()) {
+            if (first_) accum_.first_pass_complete();
             in_pass_ = false;
             samples_ += first_ ? pass_->scene().trace.aa * pass_->scene().trace.aa : 1;
             ++passes_;

@@ -91,7 +91,17 @@ private:
     double shallow_ms_per_pixel_ = 0.0;   // its thread-ms a pixel (0: none yet)
     double step_ms_ = 0.0, step_longest_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
-    double prior_ms_ = 0.0;  // the guess of the picture's costs took (the first pass's)
+    // The start-up picture's guess of each block's rays (cost_prior.hpp),
+    // what it took (the first pass's time) and the view it is of.
+    struct PriorView {
+        glm::dvec3 position, look_at, up;
+        double vfov = 0.0;
+        int w = 0, h = 0, depth = 0;
+        bool operator==(const PriorView&) const = default;
+    };
+    std::vector<float> prior_rays_;
+    double prior_ms_ = 0.0;
+    PriorView prior_view_;
     std::vector<double> pass_times_;
 };
 
