@@ -30,7 +30,8 @@ public:
     // a block never measured costs that many times the cost of a ray of its
     // kind, once a step of mostly that kind has measured it (a secondary
     // ray, shaded and pushed on the stack, costs more than a primary ray
-    // into the sky: priced as one, the glass's first run overran 10-fold).
+    // into the sky: with one price for both, a step at depth 16, aa 2
+    // traced 165 ms of its 16-ms budget).
     void set_prior(std::vector<float> rays_per_pixel, std::vector<std::uint8_t> deep = {});
     // The thread-ms of a ray in blocks of that kind, as learnt (0: not yet).
     double ms_per_ray(bool deep = false) const { return ms_per_ray_[deep ? 1 : 0]; }
