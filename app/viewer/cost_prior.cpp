@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/camera.hpp"
 #include "reference/reference_tracer.hpp"
 
 namespace whitted::viewer {
@@ -18,9 +19,10 @@ CostPrior ray_count_prior(const Scene& scene, int cell, std::chrono::millisecond
     const double blocks = static_cast<double>(cols) * rows;
     const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(blocks / 600.0))));
     const int scols = (cols + step - 1) / step, srows = (rows + step - 1) / step;
-    Scene one = scene;
-    one.trace.aa = 1;  // the first pass's aa grid scales every block alike
-    reference::Tracer tracer(one);
+    // One ray through each sample's pixel centre: the first pass's aa grid
+    // scales every block alike.
+    reference::Tracer tracer(scene);
+    const CameraBasis basis = camera_basis(scene.camera, scene.width, scene.height);
     tracer.set_deadline(start + budget);
     std::vector<float> sampled(static_cast<std::size_t>(scols) * static_cast<std::size_t>(srows), 1.0f);
     std::atomic<int> next{0};
@@ -33,7 +35,8 @@ CostPrior ray_count_prior(const Scene& scene, int cell, std::chrono::millisecond
                 const int px = std::min(scene.width - 1, (sx * step * cell) + step * cell / 2);
                 const int py = std::min(scene.height - 1, (sy * step * cell) + step * cell / 2);
                 reference::RayStats stats;
-                tracer.pixel(px, py, stats);
+                const glm::dvec3 dir = primary_direction(basis, scene.width, scene.height, px + 0.5, py + 0.5);
+                tracer.trace(reference::Ray{scene.camera.position, dir}, stats);
                 sampled[static_cast<std::size_t>(k)] = static_cast<float>(std::max<std::uint64_t>(1, stats.total()));
             }
         } catch (const reference::Tracer::OutOfTime&) {

@@ -20,7 +20,7 @@ struct CostPrior {
     int samples = 0;          // pixels traced
 };
 
-// For the scene's picture at one sample a pixel, in blocks of `cell` pixels,
+// For the scene's picture at one sample a pixel (its centre), in blocks of `cell` pixels,
 // within about `budget` (no guess if it runs out: the deepest trees are the
 // dearest to guess), on `threads` threads.
 CostPrior ray_count_prior(const Scene& scene, int cell, std::chrono::milliseconds budget, int threads);

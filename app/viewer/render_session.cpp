@@ -1,10 +1,10 @@
 #include "render_session.hpp"
 
-#include "cost_prior.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <thread>
+
+#include "cost_prior.hpp"
 
 namespace whitted::viewer {
 
@@ -61,17 +61,18 @@ void RenderSession::restart() {
     costs_.new_picture();
     // Nothing measured yet (the window has just opened, or the size changed):
     // a guess of each block's rays, so that the start-up pass's steps are
-    // sized from its second on. Its time is the pass's.
-    // The viewer restarts the picture more than once before its first step:
-    // a guess for the same view is made once.
+    // sized from its second on; its time is the pass's. The viewer restarts
+    // the picture more than once before its first step: one guess (or one
+    // that ran out of time) for the same view.
     const PriorView view{s.camera.position, s.camera.look_at, s.camera.up, s.camera.vfov_degrees, s.width, s.height, s.trace.max_depth};
     if (!costs_.empty()) {
-        prior_ms_ = 0.0, prior_rays_.clear();
-    } else if (prior_rays_.empty() || !(view == prior_view_)) {
+        prior_ms_ = 0.0, prior_rays_.clear(), prior_tried_ = false;
+    } else if (!prior_tried_ || !(view == prior_view_)) {
         CostPrior prior = ray_count_prior(s, CostMap::kCell, std::chrono::milliseconds(50), threads_);
         prior_ms_ = prior.ms;
         prior_rays_ = std::move(prior.rays);
         prior_view_ = view;
+        prior_tried_ = true;
     }
     if (costs_.empty() && !prior_rays_.empty()) {
         // Which blocks may trace secondary rays: their rays are priced apart.

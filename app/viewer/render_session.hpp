@@ -99,9 +99,10 @@ private:
         int w = 0, h = 0, depth = 0;
         bool operator==(const PriorView&) const = default;
     };
-    std::vector<float> prior_rays_;
+    std::vector<float> prior_rays_;  // empty: none (or it ran out of time)
     double prior_ms_ = 0.0;
     PriorView prior_view_;
+    bool prior_tried_ = false;  // for prior_view_
     std::vector<double> pass_times_;
 };
 
