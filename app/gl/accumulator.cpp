@@ -39,6 +39,9 @@ void read_rgba(GLuint fbo, int x, int y, int w, int h, std::vector<float>& px) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+// What the screen shows where no pass has drawn yet (present.frag.glsl has it too).
+constexpr float kBackground[3] = {0.08f, 0.08f, 0.09f};
+
 std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
     std::vector<float> px;
     read_rgba(fbo, x, y, w, h, px);
@@ -180,7 +183,7 @@ void Accumulator::present(int window_width, int window_height, int x, int y, int
     // It replaces what is there: a refinement's draw leaves blending on.
     glDisable(GL_BLEND);
     glViewport(0, 0, window_width, window_height);
-    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(present_->id());
     const GLuint textures[] = {sample_tex_, accum_tex_, mask_tex_};
@@ -226,10 +229,9 @@ Image Accumulator::screen() const {
     // As present.frag.glsl computes it.
     Image img = mean();
     const std::vector<float> first = read_rgba(sample_fbo_, 0, 0, width_, height_);
-    const float background[3] = {0.08f, 0.08f, 0.09f};
     for (std::size_t i = 0; i < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_); ++i)
         if (first[i * 4 + 3] < -0.5f)
-            for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = background[c];
+            for (std::size_t c = 0; c < 3; ++c) img.rgb[i * 3 + c] = kBackground[c];
     return img;
 }
 
