@@ -56,6 +56,7 @@ add_library(whitted_gl STATIC
   gl/sphere_bvh.cpp
   gl/render_pass.cpp
   gl/offscreen.cpp
+  gl/presenter.cpp
   gl/accumulator.cpp)
 # OSMesa: its headers only; the library is opened with dlopen (context_osmesa.cpp).
 target_link_libraries(whitted_gl PUBLIC whitted_core glad PkgConfig::EGL PRIVATE ${CMAKE_DL_LIBS})
@@ -104,6 +105,7 @@ add_library(whitted_viewer STATIC
   viewer/cost_map.cpp
   viewer/cost_prior.cpp
   viewer/render_session.cpp
+  viewer/trace_thread.cpp
   viewer/inspector.cpp
   viewer/panel_text.cpp
   viewer/panel.cpp

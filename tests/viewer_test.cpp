@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/image_compare.hpp"
 #include "core/image_io.hpp"
 #include "core/input_file.hpp"
 #include "run_whitted.hpp"
@@ -426,12 +427,12 @@ TEST(Viewer, StaysResponsiveAndLosesNoInputDuringAHeavyFrame) {
     // The UI loop went round many times while the pass progressed.
     EXPECT_GE(j["refreshes_in_pass"].get<long>(), 40) << j.dump();
     EXPECT_GT(j["tiles"].get<int>(), 40);
-    // The refresh numbers are honest: every refresh is counted once (the
-    // ones that built a program apart), each refresh in the pass traced, and
-    // none traced past the budget by more than its last draw of tiles.
-    EXPECT_EQ(j["ui_ms"]["count"].get<long>() + j["idle_ui_ms"]["count"].get<long>() + static_cast<long>(j["compile_ms"].size()),
-              j["refreshes"].get<long>());
-    EXPECT_EQ(j["trace_ms"]["count"].get<long>(), j["refreshes_in_pass"].get<long>());
+    // The refresh numbers are honest: every refresh is counted once, a
+    // refresh in the pass asks for at most one step of the tracing thread,
+    // and no step traced past the budget by more than its last draw of tiles.
+    EXPECT_EQ(j["ui_ms"]["count"].get<long>() + j["idle_ui_ms"]["count"].get<long>(), j["refreshes"].get<long>());
+    EXPECT_GE(j["trace_ms"]["count"].get<long>(), 10);
+    EXPECT_LE(j["trace_ms"]["count"].get<long>(), j["refreshes_in_pass"].get<long>());
     EXPECT_EQ(j["budget_overruns"], 0);
     EXPECT_GE(j["compile_ms"].size(), 1u) << "depth 16 with aa 4 is a new program";
     for (const char* k : {"ui_ms", "trace_ms"}) {
@@ -455,6 +456,33 @@ TEST(Viewer, StaysResponsiveAndLosesNoInputDuringAHeavyFrame) {
 // slider a text field that then took every key; and a text entry (a slider
 // ctrl-clicked) kept the keys after Enter for two refreshes, and for ever
 // when the user went on to the picture without Enter.
+// Issue 24: a program is built on the tracing thread, in a GL context of its
+// own, so the window goes on refreshing and answering while llvmpipe
+// compiles (a second or more; Mesa's shader cache is off here, so that the
+// build is one), and the picture it then traces is the one the change asked for.
+TEST(Viewer, TheWindowRefreshesAndAnswersWhileAProgramIsBuilt) {
+    TempDir dir;
+    const std::string text = "frames 1\ndepth 12\nrefreshes 2\nkey H\nrefreshes 1\nwait\nscreenshot " +
+                             (dir.path() / "view.png").string() + "\nquit\n";
+    Outcome o = run("view scenes/seed.json --width 160 --height 120 --depth 1 --json --script " + script(dir, text).string(),
+                    kXvfb + "env MESA_SHADER_CACHE_DISABLE=true ");
+    ASSERT_EQ(o.status, 0) << o.out;
+    auto j = summary(o.out);
+    ASSERT_GE(j["compile_ms"].size(), 1u) << j.dump();
+    EXPECT_EQ(j["program_depth"], 12);
+    // The key pressed two refreshes into the build was handled during it.
+    EXPECT_EQ(j["input"]["during_build"], 1) << j.dump();
+    EXPECT_EQ(j["highlight"], true);
+    EXPECT_GE(j["refreshes_while_building"].get<long>(), 3) << j.dump();
+    EXPECT_EQ(j["ui_ms"]["count"].get<long>() + j["idle_ui_ms"]["count"].get<long>(), j["refreshes"].get<long>());
+    // The screenshot is the depth-12 picture: render's, exactly.
+    Outcome r = run("render scenes/seed.json --width 160 --height 120 --depth 12 -o " + (dir.path() / "render.png").string(), "");
+    ASSERT_EQ(r.status, 0) << r.out;
+    Inputs inputs;
+    const Image a = read_image(dir.path() / "view.png", inputs), b = read_image(dir.path() / "render.png", inputs);
+    EXPECT_EQ(compare_images(a, b).max_abs_8bit, 0);
+}
+
 TEST(Viewer, EveryKeyWorksAfterAnyWidget) {
     TempDir dir;
     const std::string text =

@@ -39,9 +39,6 @@ void read_rgba(GLuint fbo, int x, int y, int w, int h, std::vector<float>& px) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-// What the screen shows where no pass has drawn yet (present.frag.glsl has it too).
-constexpr float kBackground[3] = {0.08f, 0.08f, 0.09f};
-
 std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
     std::vector<float> px;
     read_rgba(fbo, x, y, w, h, px);
@@ -50,12 +47,7 @@ std::vector<float> read_rgba(GLuint fbo, int x, int y, int w, int h) {
 
 }  // namespace
 
-Accumulator::Accumulator(Inputs& inputs) {
-    const auto dir = shader_dir();
-    present_ = std::make_unique<Program>(assemble_shader(dir / "fullscreen.vert.glsl", "", inputs),
-                                         assemble_shader(dir / "present.frag.glsl", "", inputs));
-    glGenVertexArrays(1, &vao_);
-}
+Accumulator::Accumulator(Inputs& inputs) : presenter_(inputs) { glGenVertexArrays(1, &vao_); }
 
 Accumulator::~Accumulator() {
     glDeleteVertexArrays(1, &vao_);
@@ -179,29 +171,7 @@ void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
 }
 
 void Accumulator::present(int window_width, int window_height, int x, int y, int w, int h, bool highlight, GLuint framebuffer) {
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    // It replaces what is there: a refinement's draw leaves blending on.
-    glDisable(GL_BLEND);
-    glViewport(0, 0, window_width, window_height);
-    glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glUseProgram(present_->id());
-    const GLuint textures[] = {sample_tex_, accum_tex_, mask_tex_};
-    const char* names[] = {"u_first", "u_sums", "u_mask"};
-    for (int i = 0; i < 3; ++i) {
-        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + i));
-        glBindTexture(GL_TEXTURE_2D, textures[i]);
-        glUniform1i(present_->uniform(names[i]), i);
-    }
-    glActiveTexture(GL_TEXTURE0);
-    glUniform2f(present_->uniform("u_origin"), static_cast<float>(x), static_cast<float>(y));
-    glUniform2f(present_->uniform("u_size"), static_cast<float>(w), static_cast<float>(h));
-    glUniform1f(present_->uniform("u_first_weight"), first_weight_);
-    glUniform1i(present_->uniform("u_highlight"), highlight ? 1 : 0);
-    glViewport(x, y, w, h);
-    glBindVertexArray(vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
+    presenter_.present(textures(), window_width, window_height, x, y, w, h, highlight, framebuffer);
 }
 
 Image Accumulator::first_pass() const {

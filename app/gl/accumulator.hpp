@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "presenter.hpp"
 #include "program.hpp"
 #include "render_pass.hpp"
 
@@ -52,6 +53,9 @@ public:
     // pixel's mean into the window rectangle (x, y, w, h) (GL's, y up); with
     // `highlight` the pixels cut short are magenta.
     void present(int window_width, int window_height, int x, int y, int w, int h, bool highlight, GLuint framebuffer = 0);
+    // The textures present() shows (their names never change once the
+    // buffers are first made), for a Presenter of another context.
+    PictureTextures textures() const { return {sample_tex_, accum_tex_, mask_tex_, first_weight_}; }
 
     // The sample buffer: after a complete first pass, exactly the headless frame.
     Image first_pass() const;
@@ -65,7 +69,7 @@ public:
     int height() const { return height_; }
 
 private:
-    std::unique_ptr<Program> present_;
+    Presenter presenter_;
     GLuint vao_ = 0;
     GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
     int width_ = 0, height_ = 0;

@@ -105,6 +105,13 @@ void RenderPass::locate_uniforms() {
     loc_sample_offset_ = program_->uniform("u_sample_offset");
 }
 
+bool RenderPass::would_build(const Scene& scene, const Toggles& toggles) const {
+    ProgramOptions switched = options_;
+    switched.toggles = toggles;
+    const ProgramFeatures f = features_for(scene, switched);
+    return std::none_of(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == f; });
+}
+
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
     ProgramOptions switched = options_;
     switched.toggles = toggles;

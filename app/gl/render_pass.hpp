@@ -78,6 +78,8 @@ public:
     // the program for the new features. On a compile error it throws and
     // keeps the previous state.
     void update(const Scene& scene, const Toggles& toggles);
+    // Whether update() with these would build a program (none cached for them).
+    bool would_build(const Scene& scene, const Toggles& toggles) const;
     // Re-reads the shader files: builds the current program anew and, when
     // that works, forgets every cached one. On error the old program stays.
     void reload_shaders();

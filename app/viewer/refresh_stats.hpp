@@ -1,12 +1,11 @@
-// How long the viewer's refreshes take: while a pass is being drawn and
-// while none is (the summary's ui_ms and idle_ui_ms), and a running mean
-// for the panel. A refresh that built a program (a new depth or switch: a
-// second or more on llvmpipe) is counted apart (compile_ms), as `render`
-// keeps its program's warm-up out of the frame time. With each refresh in a
-// pass, its tracing time and its longest draw of tiles: the tracing stops
-// after the draw that reaches the budget, so a refresh traces for at most
-// the budget and that one draw (budget_overruns counts the refreshes that
-// did not).
+// How long the viewer's refreshes take: while the tracing thread works and
+// while it does not (the summary's ui_ms and idle_ui_ms), from the end of
+// the refresh's wait for input to its swap, and a running mean for the
+// panel. Apart: the thread's program builds (compile_ms; a second or more
+// on llvmpipe, while the window goes on refreshing) and its steps: each
+// traces until the budget has passed and stops after the draw of tiles
+// that reaches it, so a step traces for at most the budget and that one
+// draw (budget_overruns counts the steps that did not).
 #pragma once
 
 #include <algorithm>
@@ -18,14 +17,17 @@ namespace whitted::viewer {
 
 class RefreshStats {
 public:
-    void add(double ms, bool in_pass, bool compiled = false) {
+    void add(double ms, bool in_pass) {
         mean_ = mean_ == 0 ? ms : 0.9 * mean_ + 0.1 * ms;
         ++count_;
         if (in_pass) ++in_pass_;
-        auto& t = compiled ? compile_ : in_pass ? busy_ : idle_;
+        auto& t = in_pass ? busy_ : idle_;
         if (t.size() < 100000) t.push_back(ms);
     }
-    // The tracing of a refresh in a pass: its time, its longest draw.
+    void add_build(double ms) {
+        if (compile_.size() < 100000) compile_.push_back(ms);
+    }
+    // A step of the tracing thread: its time, its longest draw.
     void add_trace(double ms, double longest_draw_ms, double budget_ms) {
         if (trace_.size() < 100000) trace_.push_back(ms);
         if (ms > budget_ms + longest_draw_ms) ++overruns_;

@@ -61,6 +61,8 @@ public:
     // The picture: after the first pass alone that pass exactly (equal to
     // `whitted render`), later each pixel's mean. Needs has_picture().
     Image picture() const;
+    // The textures present() shows, for a Presenter of another context.
+    gl::PictureTextures textures() const { return accum_.textures(); }
     // Draws the picture into the window rectangle (GL's, y up).
     void present(int fb_w, int fb_h, int x, int y, int w, int h, bool highlight) {
         accum_.present(fb_w, fb_h, x, y, w, h, highlight);

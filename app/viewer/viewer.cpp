@@ -30,14 +30,20 @@
 #include "panel.hpp"
 #include "panel_text.hpp"
 #include "refresh_stats.hpp"
-#include "render_session.hpp"
 #include "script_runner.hpp"
+#include "trace_thread.hpp"
 #include "window.hpp"
 
 namespace whitted::viewer {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// How long past the tile budget a refresh waits for the tracing thread's
+// step before it redraws without it: a program build (seconds on llvmpipe)
+// or a draw of tiles that runs long goes on while the window answers.
+constexpr double kStepWaitPastBudgetMs = 32.0;
 
 // The height the panel needs for its settings and the ray inspector's first
 // nodes, at content scale 1 (the first window is at least this high).
@@ -78,7 +84,10 @@ public:
         // materials and lights in the block: a slider step re-uploads the
         // block and never compiles a program.
         po.live_materials = true;
-        session_ = std::make_unique<RenderSession>(scene_, po, inputs_);
+        presenter_ = std::make_unique<gl::Presenter>(inputs_);
+        // Interactive: refine while below the sample cap; a script asks for its passes.
+        trace_ = std::make_unique<TraceThread>(*window_, scene_, po, inputs_, options_.tile_budget_ms, runner_ ? 0 : options_.max_samples);
+        st_ = trace_->status();
         inspector_ = std::make_unique<Inspector>(inputs_);
         watch_files();
 
@@ -122,12 +131,14 @@ public:
         int status = 0;
         GLFWwindow* win = window_->handle();
         while (!glfwWindowShouldClose(win) && !quit_) {
-            const auto t0 = Clock::now();
-            // Nothing to draw: sleep until input (a 10 Hz tick for the file
+            // Nothing to do: sleep until input (a 10 Hz tick for the file
             // watch; 50 Hz while a script waits for a file to change).
-            const bool idle = !dirty_ && !session_->in_pass() && (runner_ ? runner_->waiting_on_disk() : !wants_pass());
+            const bool idle = !dirty_ && !st_.busy && (runner_ ? runner_->waiting_on_disk() : true);
+            // While a program is built: refreshes at the budget's pace.
             if (idle) glfwWaitEventsTimeout(runner_ ? 0.02 : 0.1);
+            else if (st_.building) glfwWaitEventsTimeout(options_.tile_budget_ms / 1000.0);
             else glfwPollEvents();
+            wake_ = Clock::now();
             if (pending_scale_ > 0) panel_.set_scale(pending_scale_), pending_scale_ = 0;
             if (runner_) {
                 try {
@@ -143,24 +154,22 @@ public:
                 }
             }
             poll_reload();
-            const int built = session_->pass().programs_built();
             handle_input();
-            // The panel before the tiles: what a widget changed in this
+            // The panel before the step: what a widget changed in this
             // refresh's input is traced in this refresh.
             const PanelRequests rq = build_ui();
             if (end_text_entry_) ImGui::ClearActiveID(), end_text_entry_ = false;
             apply(rq);
             if (dirty_) flush();
-            int allowed = runner_ ? pending_passes_ : wants_pass() ? 1 : 0;
-            const bool was_in_pass = session_->in_pass() || allowed > 0;
-            frames_ += session_->step(options_.tile_budget_ms, allowed);
-            if (was_in_pass) stats_.add_trace(session_->last_step_ms(), session_->last_step_longest_draw_ms(), options_.tile_budget_ms);
-            if (runner_) pending_passes_ = allowed;
+            const bool was_busy = st_.busy || trace_->passes_allowed() > 0 || trace_->sent() != st_.applied;
+            if (was_busy) trace_->step(options_.tile_budget_ms + kStepWaitPastBudgetMs);
+            take_news();
             check_cut_short();
-            if (pending_screenshot_ && session_->has_picture()) screenshot(*pending_screenshot_), pending_screenshot_.reset();
+            if (pending_screenshot_ && current() && st_.has_picture) screenshot(*pending_screenshot_), pending_screenshot_.reset();
             draw();
-            stats_.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), was_in_pass,
-                       session_->pass().programs_built() != built);
+            // The refresh from the end of its wait for events: how long input waits to be answered.
+            stats_.add(ms_since(wake_), was_busy);
+            if (st_.building) ++refreshes_while_building_;
         }
         if (options_.json) print_summary();
         return status;
@@ -230,18 +239,18 @@ public:
     }
     void set_highlight(bool on) override { highlight_ = on; }
     bool picture_ready() const override {
-        return !dirty_ && session_->has_picture() && !session_->in_pass() && pending_passes_ == 0;
+        return !dirty_ && current() && st_.has_picture && !st_.in_pass && trace_->passes_allowed() == 0;
     }
     // The picture; refused, as `render` refuses it, when the driver cut pixels short.
     bool screenshot(const std::string& path) override {
-        if (session_->cut_short() > 0) {
+        if (st_.cut_short > 0) {
             set_error("screenshot", path + ": " + cut_message() + ". No image was written");
             return false;
         }
         try {
-            write_image(session_->picture(), path, inputs_);
+            write_image(trace_->picture(), path, inputs_);
             screenshots_.push_back(path);
-            std::cerr << "whitted: wrote " << printable(path) << " (" << session_->samples_per_pixel() << " samples per pixel)\n";
+            std::cerr << "whitted: wrote " << printable(path) << " (" << st_.samples << " samples per pixel)\n";
             return true;
         } catch (const Error& e) {
             screenshot_status_ = static_cast<int>(e.code());
@@ -251,8 +260,12 @@ public:
     }
     int screenshot_failure_status() const override { return screenshot_status_; }
     void window_shot(const std::string& path) override { window_shot_ = path; }
-    void request_passes(int n) override { pending_passes_ += n; }
-    int passes_pending() const override { return pending_passes_; }
+    // The changes first: the passes are of the picture they make.
+    void request_passes(int n) override {
+        if (dirty_) flush();
+        trace_->allow_passes(n);
+    }
+    int passes_pending() const override { return trace_->passes_allowed(); }
     int reloads() const override { return reloads_; }
     long refreshes() const override { return stats_.count(); }
     void touch(const std::string& path) override {
@@ -292,19 +305,31 @@ public:
 private:
     static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
 
-    // Interactive: refine while below the sample cap.
-    bool wants_pass() const { return !runner_ && session_->samples_per_pixel() < options_.max_samples; }
+    // The thread has taken every change sent: st_ is of the picture they make.
+    bool current() const { return st_.applied == trace_->sent(); }
+
+    // What the tracing thread published, and what happened there since the
+    // last refresh: its steps' and builds' times, its errors.
+    void take_news() {
+        TraceNews news = trace_->take_news();
+        st_ = trace_->status();
+        for (const auto& s : news.steps) stats_.add_trace(s.ms, s.longest_draw_ms, options_.tile_budget_ms);
+        for (double ms : news.builds_ms) stats_.add_build(ms);
+        for (const auto& [source, message] : news.messages) {
+            if (message.empty()) errors_.clear({source.c_str()});
+            else set_error(source, message);
+        }
+        frames_ = static_cast<int>(st_.passes_completed);
+        if (st_.shader_files != watched_shaders_) watched_shaders_ = st_.shader_files, shader_watch_.watch(watched_shaders_);
+    }
 
     void changed() { dirty_ = true; }
 
-    // Applies pending changes: the program for them (on error the old one
-    // stays), then a new picture.
+    // Sends the pending changes: the tracing thread builds the program for
+    // them (on error the old one stays), then starts a new picture.
     void flush() {
         dirty_ = false;
-        reporting("program", [&] {
-            session_->update(scene_, toggles_);
-            errors_.clear({"program"});
-        });
+        trace_->update(scene_, toggles_);
         cut_reported_ = false;
         try {
             inspector_->refresh(scene_);
@@ -314,13 +339,13 @@ private:
     }
 
     std::string cut_message() const {
-        return gl::cut_short_message(session_->cut_short(), session_->pixel_count(), window_->info().renderer);
+        return gl::cut_short_message(st_.cut_short, st_.pixels, window_->info().renderer);
     }
 
     // Says once per picture, in the panel, on stderr and in the summary's
     // errors, that the driver cut pixels short.
     void check_cut_short() {
-        if (cut_reported_ || session_->cut_short() == 0 || !session_->has_picture()) return;
+        if (cut_reported_ || !current() || st_.cut_short == 0 || !st_.has_picture) return;
         cut_reported_ = true;
         ++cut_short_frames_;
         set_error("driver", cut_message());
@@ -342,7 +367,8 @@ private:
         std::vector<std::filesystem::path> scene_files = {options_.scene};
         if (scene_.panorama) scene_files.push_back(scene_.panorama->path);
         scene_watch_.watch(scene_files);
-        shader_watch_.watch(session_->pass().shader_files());
+        watched_shaders_ = st_.shader_files;
+        shader_watch_.watch(watched_shaders_);
     }
 
     // Reloads what changed on disk: the scene (the panel's edits give way to
@@ -360,11 +386,7 @@ private:
                 scene_ = fresh;
                 errors_.clear({"scene"});
             });
-        if (shaders_changed)
-            reporting("shader", [&] {
-                session_->reload_shaders();
-                errors_.clear({"shader", "program"});
-            });
+        if (shaders_changed) trace_->reload_shaders();  // its errors come back as news
         ++reloads_;
         watch_files();
         changed();
@@ -399,7 +421,8 @@ private:
         for (const InputEvent& e : queue_.take()) {
             for (const Action& a : interpreter_.feed(e, focus)) {
                 ++actions_[static_cast<std::size_t>(a.kind)];
-                if (session_->in_pass()) ++actions_in_pass_;
+                if (st_.busy) ++actions_in_pass_;
+                if (st_.building) ++actions_while_building_;
                 switch (a.kind) {
                 case Action::Kind::Orbit: orbit(a.a, a.b); break;
                 case Action::Kind::Pan: pan(-a.a / view_.h, a.b / view_.h); break;
@@ -435,12 +458,12 @@ private:
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         const PanelStatus st{.renderer = window_->info().renderer, .image_w = scene_.width, .image_h = scene_.height,
-                             .view_scale = view_.w / scene_.width, .samples = session_->samples_per_pixel(),
-                             .passes = session_->passes(), .in_pass = session_->in_pass(),
-                             .pass_progress = session_->pass_progress(), .ui_ms = stats_.mean_ms(),
-                             .pass_ms = session_->last_pass_ms(), .cut_short = session_->cut_short(),
-                             .pixels = session_->pixel_count(),
-                             .cut_short_message = session_->cut_short() ? cut_message() : std::string(),
+                             .view_scale = view_.w / scene_.width, .samples = st_.samples,
+                             .passes = st_.passes, .in_pass = st_.in_pass || st_.building,
+                             .pass_progress = st_.pass_progress, .ui_ms = stats_.mean_ms(),
+                             .pass_ms = st_.last_pass_ms, .cut_short = st_.cut_short,
+                             .pixels = st_.pixels,
+                             .cut_short_message = st_.cut_short ? cut_message() : std::string(),
                              .highlight = highlight_, .error = errors_.last(), .course_cost = course_cost_,
                              .tree = inspector_->tree()};
         const PanelRequests rq = panel_.draw(scene_, toggles_, st, win_h, win_w);
@@ -476,7 +499,7 @@ private:
         const double sx = static_cast<double>(fb_w) / win_w, sy = static_cast<double>(fb_h) / win_h;
         const int gx = static_cast<int>(view_.x * sx), gw = static_cast<int>(view_.w * sx), gh = static_cast<int>(view_.h * sy);
         const int gy = fb_h - static_cast<int>((view_.y + view_.h) * sy);
-        session_->present(fb_w, fb_h, gx, gy, std::max(gw, 1), std::max(gh, 1), highlight_);
+        presenter_->present(st_.textures, fb_w, fb_h, gx, gy, std::max(gw, 1), std::max(gh, 1), highlight_);
         inspector_->draw(gx, gy, std::max(gw, 1), std::max(gh, 1));
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!window_shot_.empty()) {
@@ -510,23 +533,26 @@ private:
         auto count = [&](Action::Kind k) { return actions_[static_cast<std::size_t>(k)]; };
         nlohmann::json j = {
             {"renderer", info.renderer},     {"gl_version", info.version}, {"platform", info.platform},
-            {"frames", frames_},             {"samples", session_->samples_per_pixel()},
+            {"frames", frames_},             {"samples", st_.samples},
             {"reload_events", reload_events_}, {"reloads", reloads_},      {"errors", errors_.all()},
             {"last_error", errors_.last()},          {"screenshots", screenshots_},
-            {"max_depth", scene_.trace.max_depth}, {"program_depth", session_->pass().features().max_depth},
+            {"max_depth", scene_.trace.max_depth}, {"program_depth", st_.program_depth},
             {"rss_kb_marks", rss_marks_},
-            {"cut_short_pixels", session_->cut_short()}, {"cut_short_frames", cut_short_frames_}, {"highlight", highlight_},
-            {"refreshes", stats_.count()},   {"refreshes_in_pass", stats_.in_pass()}, {"tiles", session_->tiles_drawn()},
+            {"cut_short_pixels", st_.cut_short}, {"cut_short_frames", cut_short_frames_}, {"highlight", highlight_},
+            {"refreshes", stats_.count()},   {"refreshes_in_pass", stats_.in_pass()}, {"tiles", st_.tiles},
             // The UI's refresh times while a pass was being drawn, and while none was.
             {"ui_ms", stats_.busy_json()}, {"idle_ui_ms", stats_.idle_json()},
-            {"last_pass_ms", session_->last_pass_ms()},
-            // Refreshes that built a program, apart; each refresh's tracing in a pass, and those past the budget and their longest draw.
-            {"compile_ms", stats_.compile_json()}, {"trace_ms", stats_.trace_json()}, {"budget_overruns", stats_.budget_overruns()},
-            {"tile_budget_ms", options_.tile_budget_ms}, {"strips", session_->strips()}, {"passes_ms", session_->pass_times_ms()},
+            {"last_pass_ms", st_.last_pass_ms},
+            // The tracing thread's program builds, and the refreshes while one was under way; each of its
+            // steps, and those past the budget and their longest draw.
+            {"compile_ms", stats_.compile_json()}, {"refreshes_while_building", refreshes_while_building_},
+            {"trace_ms", stats_.trace_json()}, {"budget_overruns", stats_.budget_overruns()},
+            {"tile_budget_ms", options_.tile_budget_ms}, {"strips", st_.strips}, {"passes_ms", st_.pass_times_ms},
             {"input", {{"events", interpreter_.events()}, {"orbits", count(Action::Kind::Orbit)}, {"pans", count(Action::Kind::Pan)},
                        {"zooms", count(Action::Kind::Zoom)}, {"picks", count(Action::Kind::Pick)},
                        {"resets", count(Action::Kind::ResetCamera)}, {"highlight_toggles", count(Action::Kind::ToggleHighlight)},
-                       {"panel_toggles", count(Action::Kind::TogglePanel)}, {"during_pass", actions_in_pass_}}},
+                       {"panel_toggles", count(Action::Kind::TogglePanel)}, {"during_pass", actions_in_pass_},
+                       {"during_build", actions_while_building_}}},
             {"camera", {{"position", vec_json(scene_.camera.position)}, {"look_at", vec_json(scene_.camera.look_at)},
                         {"up", vec_json(scene_.camera.up)}}},
             {"window", {win_w, win_h}},      {"first_window", {first_size_.w, first_size_.h}},
@@ -551,21 +577,25 @@ private:
     Scene file_scene_, scene_;
     gl::Toggles toggles_;
     std::unique_ptr<Window> window_;
-    std::unique_ptr<RenderSession> session_;
+    std::unique_ptr<gl::Presenter> presenter_;  // the window context's
+    std::unique_ptr<TraceThread> trace_;        // after window_: stopped before the window goes
+    TraceStatus st_;                            // as of this refresh's take_news()
+    std::vector<std::filesystem::path> watched_shaders_;
     std::unique_ptr<Inspector> inspector_;
     Panel panel_;
     InputQueue queue_;
     InputInterpreter interpreter_;
     std::optional<ScriptRunner> runner_;
     FileWatch scene_watch_, shader_watch_;
+    Clock::time_point wake_{};  // this refresh's end of its wait for events
     bool dirty_ = true, quit_ = false, highlight_ = false, cut_reported_ = false, end_text_entry_ = false;
     float pending_scale_ = 0;
     ErrorLog errors_;
     RefreshStats stats_;
     std::vector<std::string> screenshots_;
     std::optional<std::string> pending_screenshot_;
-    int reloads_ = 0, reload_events_ = 0, frames_ = 0, pending_passes_ = 0, cut_short_frames_ = 0, max_overflows_ = 0;
-    long actions_in_pass_ = 0;
+    int reloads_ = 0, reload_events_ = 0, frames_ = 0, cut_short_frames_ = 0, max_overflows_ = 0;
+    long actions_in_pass_ = 0, actions_while_building_ = 0, refreshes_while_building_ = 0;
     std::array<long, 9> actions_{};
     std::string course_cost_;  // the last measure_course(), for the panel
     double course_mean_ = 0.0, course_over_2_ = 0.0;

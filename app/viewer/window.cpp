@@ -12,16 +12,22 @@ std::string glfw_error() {
     glfwGetError(&what);
     return what ? what : "unknown GLFW error";
 }
-}  // namespace
 
-Window::Window(const std::string& title) {
-    if (!glfwInit())
-        throw EnvironmentError({.reason = "cannot start GLFW: " + glfw_error() + " (is there a display? try xvfb-run)"});
+
+void context_hints() {
+    glfwDefaultWindowHints();
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+}
+}  // namespace
+
+Window::Window(const std::string& title) {
+    if (!glfwInit())
+        throw EnvironmentError({.reason = "cannot start GLFW: " + glfw_error() + " (is there a display? try xvfb-run)"});
+    context_hints();
     window_ = glfwCreateWindow(640, 480, title.c_str(), nullptr, nullptr);
     if (!window_) {
         std::string why = glfw_error();
@@ -63,6 +69,15 @@ void Window::show(int w, int h) {
     glfwSetWindowPos(window_, a.x, a.y);
     glfwShowWindow(window_);
 }
+
+SharedContext::SharedContext(const Window& window) {
+    context_hints();
+    window_ = glfwCreateWindow(1, 1, "whitted tracing", nullptr, window.handle());
+    if (!window_) throw EnvironmentError({.reason = "cannot make a second OpenGL context sharing the window's: " + glfw_error()});
+    gl::spread_driver_threads(window.info().renderer);
+}
+
+SharedContext::~SharedContext() { glfwDestroyWindow(window_); }
 
 Window::~Window() {
     glfwDestroyWindow(window_);

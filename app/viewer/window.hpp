@@ -42,4 +42,21 @@ private:
     gl::ContextInfo info_;
 };
 
+// A second OpenGL context in the window's share group (its textures are the
+// window's too), on a hidden 1x1 window, for the viewer's tracing thread to
+// make current there. Made and destroyed on the main thread, as GLFW
+// requires; llvmpipe's threads for it are spread over the cores as the
+// window's are.
+class SharedContext {
+public:
+    explicit SharedContext(const Window& window);
+    ~SharedContext();
+    SharedContext(const SharedContext&) = delete;
+    SharedContext& operator=(const SharedContext&) = delete;
+    GLFWwindow* handle() const { return window_; }
+
+private:
+    GLFWwindow* window_ = nullptr;
+};
+
 }  // namespace whitted::viewer
