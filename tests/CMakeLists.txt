@@ -25,7 +25,7 @@ function(whitted_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" ${labels})
 endfunction()
 
-whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl OpenImageIO::OpenImageIO GL)
+whitted_test(gl_render_test gl_render_test.cpp LIBS whitted_gl whitted_viewer OpenImageIO::OpenImageIO GL)
 whitted_test(backend_test backend_test.cpp LIBS whitted_core nlohmann_json::nlohmann_json GL)
 add_dependencies(backend_test whitted)
 

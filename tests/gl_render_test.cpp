@@ -19,6 +19,8 @@
 #include "gl/driver_threads.hpp"
 #include "gl/shader_source.hpp"
 #include "gl_fixture.hpp"
+#include "viewer/render_session.hpp"
+#include "core/camera_orbit.hpp"
 
 namespace whitted::test {
 namespace {
@@ -375,6 +377,45 @@ TEST(GlRender, ShaderErrorsNameTheFileAndLine) {
         EXPECT_NE(msg.find("does not compile"), std::string::npos) << msg;
     }
     std::filesystem::remove_all(dir);
+}
+
+// Issue 24: the viewer's runs of tiles are sized from what it measured,
+// scaled as the new picture's runs measure it, after a change of view (the
+// cost of each block hardly moves); after a new depth, aa or switch they
+// are sized from a new guess of each block's rays, as at the start (sized
+// from the old values, the first steps after a new depth took 95 and 75 ms
+// of a 16-ms budget, after aa 2 170 and 100 ms).
+TEST(GlRender, TheViewerSizesItsRunsAfreshAfterANewDepthAndFromWhatItMeasuredAfterAnOrbit) {
+    Inputs inputs;
+    gl_context();
+    gl::PassOptions options;
+    options.live_materials = true;
+    Scene scene = seed(64, 48, 2);
+    viewer::RenderSession session(scene, options, inputs);
+    auto complete_a_pass = [&] {
+        int allowed = 1;
+        for (int i = 0; i < 1000 && allowed > 0; ++i) session.step(16.0, allowed);
+        ASSERT_EQ(allowed, 0);
+    };
+    EXPECT_FALSE(session.measured());
+    complete_a_pass();
+    EXPECT_TRUE(session.measured());
+    orbit(scene.camera, 1.0, 0.0);
+    session.update(scene, {});
+    EXPECT_TRUE(session.measured()) << "an orbit keeps the measured costs";
+    complete_a_pass();
+    for (auto change : {+[](Scene& s) { s.trace.max_depth = 5; }, +[](Scene& s) { s.trace.aa = 2; },
+                        +[](Scene& s) { s.trace.min_weight = 0.01; }}) {
+        change(scene);
+        session.update(scene, {});
+        EXPECT_FALSE(session.measured());
+        complete_a_pass();
+        EXPECT_TRUE(session.measured());
+    }
+    gl::Toggles no_shadows;
+    no_shadows.shadows = false;
+    session.update(scene, no_shadows);
+    EXPECT_FALSE(session.measured()) << "a switch";
 }
 
 }  // namespace

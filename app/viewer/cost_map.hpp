@@ -25,6 +25,8 @@ public:
     // A new picture: what was measured stays, as an estimate; a guess of
     // rays is forgotten (it was the old picture's).
     void new_picture();
+    // Forgets everything, as a new size does.
+    void forget() { resize(0, 0); }
     // Each block's rays a pixel, guessed (row-major, as many as the blocks;
     // empty: none), and which blocks may trace secondary rays (empty: none):
     // a block never measured costs that many times the cost of a ray of its

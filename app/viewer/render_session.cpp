@@ -18,7 +18,7 @@ float halton(int index, int base) {
 }
 
 RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options, Inputs& inputs)
-    : pass_(std::make_unique<gl::RenderPass>(scene, options, inputs)), accum_(inputs) {
+    : pass_(std::make_unique<gl::RenderPass>(scene, options, inputs)), toggles_(options.toggles), accum_(inputs) {
     // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
     threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
     // Four strips a thread, each run sized to its share of the threads'
@@ -40,9 +40,23 @@ void RenderSession::warm_up() {
     accum_.warm_up(*pass_, s.trace.aa, false);
 }
 
+namespace {
+// Whether a pixel's cost may change beyond what an older picture's values,
+// scaled as this picture's runs measure them, predict: after a new depth the
+// first steps took 95 and 75 ms of a 16-ms budget, after aa 2 170 and 100,
+// while the start-up's guess of each block's rays kept its steps near it.
+bool new_costs(const TraceSettings& a, const TraceSettings& b, const gl::Toggles& ta, const gl::Toggles& tb) {
+    return a.max_depth != b.max_depth || a.aa != b.aa || a.min_weight != b.min_weight || a.model != b.model ||
+           a.course.shadow != b.course.shadow || a.course.index != b.course.index || a.course.tir != b.course.tir || !(ta == tb);
+}
+}  // namespace
+
 void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
     const int built = pass_->programs_built();
+    const bool forget = new_costs(pass_->scene().trace, scene.trace, toggles_, toggles);
     pass_->update(scene, toggles);
+    toggles_ = toggles;
+    if (forget) costs_.forget();
     if (pass_->programs_built() != built) warm_up();
     restart();
 }

@@ -53,6 +53,10 @@ public:
     double last_pass_ms() const { return last_pass_ms_; }
     // Every complete pass's tracing time, in order (all pictures; the summary's passes_ms).
     const std::vector<double>& pass_times_ms() const { return pass_times_; }
+    // Whether the next runs are sized from what this session measured
+    // (false: from the guess, as at the start; after a new depth, aa, model
+    // or switch, whose costs the old values do not predict).
+    bool measured() const { return !costs_.empty(); }
     int tiles_drawn() const { return tiles_; }
     int strips() const { return strips_; }  // of a pass once the cost map has values        // since the start, all pictures
     std::size_t cut_short() const { return accum_.cut_short(); }
@@ -78,6 +82,7 @@ private:
     long long run_pixels(const TilePlan::Cursor& at, double room_ms) const;
 
     std::unique_ptr<gl::RenderPass> pass_;
+    gl::Toggles toggles_;  // the pass's, as last updated
     gl::Accumulator accum_;
     TilePlan plan_;
     CostMap costs_;
