@@ -101,6 +101,7 @@ Image TraceThread::picture() {
 }
 
 bool TraceThread::has_work() const {
+    if (failed_) return false;
     return session_->in_pass() || allowed_ > 0 || (refine_to_ > 0 && session_->samples_per_pixel() < refine_to_);
 }
 
@@ -123,6 +124,7 @@ void TraceThread::publish_locked() {
     if (status_.pass_times_ms.size() != s.pass_times_ms().size()) status_.pass_times_ms = s.pass_times_ms();
     status_.shader_files = s.pass().shader_files();
     status_.textures = s.textures();
+    status_.has_work = has_work();
 }
 
 void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std::promise<void>& started) {
@@ -177,7 +179,7 @@ void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std:
                 try {
                     session_->reload_shaders();
                     said.emplace_back("shader", ""), said.emplace_back("program", "");
-                } catch (const Error& e) {
+                } catch (const std::exception& e) {
                     said.emplace_back("shader", e.what());
                 }
             }
@@ -185,7 +187,7 @@ void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std:
                 try {
                     session_->update(change->first, change->second);
                     said.emplace_back("program", "");
-                } catch (const Error& e) {
+                } catch (const std::exception& e) {
                     said.emplace_back("program", e.what());
                 }
             }
@@ -203,14 +205,20 @@ void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std:
         if (has_work()) {
             int allowed = refine_to_ > 0 ? (session_->samples_per_pixel() < refine_to_ ? 1 : 0) : allowed_;
             lock.unlock();
-            const int completed = session_->step(budget_ms_, allowed);
+            int completed = 0;
+            std::string failure;
+            try {
+                completed = session_->step(budget_ms_, allowed);
+            } catch (const std::exception& e) {
+                failure = e.what();  // what the loop would have died of: said, and no more tracing
+            }
             lock.lock();
+            if (!failure.empty()) failed_ = true, note("driver", failure + " (the picture stops here)");
             if (refine_to_ == 0) allowed_ = allowed;
             status_.passes_completed += completed;
             news_.steps.push_back({session_->last_step_ms(), session_->last_step_longest_draw_ms()});
         }
         publish_locked();
-        status_.has_work = has_work();
         running_ = false;
         done_.notify_all();
         // A step the window stopped waiting for: it shows the result now, not at its next tick.
