@@ -483,6 +483,31 @@ TEST(Viewer, TheWindowRefreshesAndAnswersWhileAProgramIsBuilt) {
     EXPECT_EQ(compare_images(a, b).max_abs_8bit, 0);
 }
 
+// Changes arriving faster than programs build (a depth a refresh, a switch
+// off and on, Mesa's shader cache off): the tracing thread takes the latest
+// scene each time, and the picture saved at the end is the last change's,
+// its first pass alone, exactly `render`'s (a pass completed while the
+// window had stopped waiting for the step once looked still pending to the
+// script, which asked for one more: a mean of two samples was saved).
+TEST(Viewer, ChangesFasterThanTheBuildsEndInTheLastOnesPicture) {
+    TempDir dir;
+    const std::string text = "depth 3\nrefreshes 1\ndepth 9\nrefreshes 1\ndepth 14\nrefreshes 1\ntoggle shadows off\n"
+                             "refreshes 1\ndepth 2\ntoggle shadows on\nwait\nscreenshot " + (dir.path() / "view.png").string() + "\nquit\n";
+    for (int round = 0; round < 3; ++round) {
+        Outcome o = run("view scenes/seed.json --width 160 --height 120 --depth 1 --json --script " + script(dir, text).string(),
+                        kXvfb + "env MESA_SHADER_CACHE_DISABLE=true ");
+        ASSERT_EQ(o.status, 0) << o.out;
+        EXPECT_NE(o.out.find("(1 samples per pixel)"), std::string::npos) << o.out;
+        auto j = summary(o.out);
+        EXPECT_EQ(j["program_depth"], 2);
+        EXPECT_EQ(j["errors"].size(), 0u) << j.dump();
+        Outcome r = run("render scenes/seed.json --width 160 --height 120 --depth 2 -o " + (dir.path() / "render.png").string(), "");
+        ASSERT_EQ(r.status, 0) << r.out;
+        Inputs inputs;
+        EXPECT_EQ(compare_images(read_image(dir.path() / "view.png", inputs), read_image(dir.path() / "render.png", inputs)).max_abs_8bit, 0);
+    }
+}
+
 TEST(Viewer, EveryKeyWorksAfterAnyWidget) {
     TempDir dir;
     const std::string text =

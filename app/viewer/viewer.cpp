@@ -239,7 +239,7 @@ public:
     }
     void set_highlight(bool on) override { highlight_ = on; }
     bool picture_ready() const override {
-        return !dirty_ && current() && st_.has_picture && !st_.in_pass && trace_->passes_allowed() == 0;
+        return !dirty_ && current() && st_.has_picture && !st_.in_pass && st_.passes_allowed == 0;
     }
     // The picture; refused, as `render` refuses it, when the driver cut pixels short.
     bool screenshot(const std::string& path) override {
@@ -265,7 +265,10 @@ public:
         if (dirty_) flush();
         trace_->allow_passes(n);
     }
-    int passes_pending() const override { return trace_->passes_allowed(); }
+    // As of this refresh's take_news(), as picture_ready() is: read live, a
+    // pass completed since would look pending-free while st_ still shows
+    // it under way, and a script would ask for one more.
+    int passes_pending() const override { return st_.passes_allowed; }
     int reloads() const override { return reloads_; }
     long refreshes() const override { return stats_.count(); }
     void touch(const std::string& path) override {
