@@ -98,8 +98,9 @@ PanelRequests Panel::draw(Scene& scene, gl::Toggles& toggles, const PanelStatus&
     fitted(format("%.0fx%.0f shown at %.0f%%", st.image_w, st.image_h, 100.0 * st.view_scale));
     fitted(format("samples %.0f  pass %.0f", st.samples, st.passes + (st.in_pass ? 1 : 0)));
     fitted(format("UI %.1f ms  last pass %.0f ms", st.ui_ms, st.pass_ms));
-    ImGui::ProgressBar(st.in_pass ? static_cast<float>(st.pass_progress) : 1.0f, ImVec2(-1.0f, 0.0f),
-                       st.in_pass ? (st.passes == 0 ? "first pass" : "refining") : "done");
+    // A build shows the old picture for a second or more: say why.
+    ImGui::ProgressBar(st.building ? 0.0f : st.in_pass ? static_cast<float>(st.pass_progress) : 1.0f, ImVec2(-1.0f, 0.0f),
+                       st.building ? "building the program" : st.in_pass ? (st.passes == 0 ? "first pass" : "refining") : "done");
     check_fits();
     if (st.cut_short > 0) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.2f, 1.0f));

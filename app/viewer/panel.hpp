@@ -24,6 +24,7 @@ struct PanelStatus {
     double view_scale = 1.0;       // on-screen size / image size
     int samples = 0, passes = 0;
     bool in_pass = false;
+    bool building = false;         // the tracing thread builds a program for the new settings
     double pass_progress = 0.0;    // of the pass under way
     double ui_ms = 0.0;            // the UI's refresh time (running mean)
     double pass_ms = 0.0;          // the last complete pass's tracing time

@@ -462,7 +462,7 @@ private:
         ImGui::NewFrame();
         const PanelStatus st{.renderer = window_->info().renderer, .image_w = scene_.width, .image_h = scene_.height,
                              .view_scale = view_.w / scene_.width, .samples = st_.samples,
-                             .passes = st_.passes, .in_pass = st_.in_pass || st_.building,
+                             .passes = st_.passes, .in_pass = st_.in_pass, .building = st_.building,
                              .pass_progress = st_.pass_progress, .ui_ms = stats_.mean_ms(),
                              .pass_ms = st_.last_pass_ms, .cut_short = st_.cut_short,
                              .pixels = st_.pixels,
