@@ -14,9 +14,13 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 TraceThread::TraceThread(const Window& window, const Scene& scene, const gl::PassOptions& options, Inputs& inputs,
                          double budget_ms, int refine_to)
     : context_(window), budget_ms_(budget_ms), refine_to_(refine_to) {
+    // The thread owns the promise: it may still be inside set_value() when
+    // get() returns here.
     std::promise<void> started;
     std::future<void> ready = started.get_future();
-    thread_ = std::thread([this, scene, options, &inputs, &started] { run(scene, options, inputs, started); });
+    thread_ = std::thread([this, scene, options, &inputs, started = std::move(started)]() mutable {
+        run(scene, options, inputs, started);
+    });
     try {
         ready.get();
     } catch (...) {
