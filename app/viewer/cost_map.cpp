@@ -42,25 +42,19 @@ double CostMap::cell_cost(std::size_t i) const {
 double CostMap::predict(const gl::TileRect& r, double fallback, long long* unknown, double* older) const {
     double ms = 0.0, old = 0.0;
     long long missing = 0;
-    for (int y = r.y; y < r.y + r.h; y += kCell)
-        for (int x = r.x; x < r.x + r.w;) {
-            const int cx = x / kCell, cy = y / kCell;
-            const int x1 = std::min(r.x + r.w, (cx + 1) * kCell), y1 = std::min(r.y + r.h, (cy + 1) * kCell);
-            const double n = static_cast<double>(x1 - x) * (y1 - y);
-            const std::size_t i = cell(cx, cy);
-            const double c = cell_cost(i);
-            // Blocks never measured count as unknown even when the block
-            // above gives their cost: the caller trusts only so many of them.
-            // A guess of their rays, once a ray's cost is known, it trusts.
-            if (ms_[i] < 0 && !guessed(i)) missing += static_cast<long long>(n);
-            if (c < 0) {
-                ms += fallback * n;
-            } else {
-                ms += c * n;
-                if (gen_[i] != picture_) old += c * n;
-            }
-            x = x1;
+    for_each_block(r, [&](std::size_t i, double n) {
+        const double c = cell_cost(i);
+        // Blocks never measured count as unknown even when the block
+        // above gives their cost: the caller trusts only so many of them.
+        // A guess of their rays, once a ray's cost is known, it trusts.
+        if (ms_[i] < 0 && !guessed(i)) missing += static_cast<long long>(n);
+        if (c < 0) {
+            ms += fallback * n;
+        } else {
+            ms += c * n;
+            if (gen_[i] != picture_) old += c * n;
         }
+    });
     if (unknown) *unknown = missing;
     if (older) *older = old;
     return ms;
@@ -88,13 +82,10 @@ void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fal
     double rays[2] = {0, 0}, area = 0.0, guessed_area = 0.0;
     if (!prior_.empty())
         for (const auto& r : runs)
-            for (int y = r.y; y < r.y + r.h; y += kCell)
-                for (int x = r.x; x < r.x + r.w; x += kCell) {
-                    const std::size_t i = cell(x / kCell, y / kCell);
-                    const double n = static_cast<double>(std::min(kCell, r.x + r.w - x)) * std::min(kCell, r.y + r.h - y);
-                    area += n;
-                    if (ms_[i] < 0) rays[kind(i)] += prior_[i] * n, guessed_area += n;
-                }
+            for_each_block(r, [&](std::size_t i, double n) {
+                area += n;
+                if (ms_[i] < 0) rays[kind(i)] += prior_[i] * n, guessed_area += n;
+            });
     const double all_rays = rays[0] + rays[1];
     for (int k = 0; k < 2; ++k)
         if (all_rays > 0 && rays[k] >= 0.8 * all_rays && guessed_area >= 0.9 * area) {
@@ -108,20 +99,13 @@ void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fal
         const double per_pixel = ms * pred[k] / expected / std::max(1, r.w * r.h);
         // A run's cost spread over its blocks as their guessed rays say, else evenly.
         double run_rays = 0.0, run_area = 0.0;
-        if (!prior_.empty())
-            for (int y = r.y; y < r.y + r.h; y += kCell)
-                for (int x = r.x; x < r.x + r.w; x += kCell) {
-                    const double n = static_cast<double>(std::min(kCell, r.x + r.w - x)) * std::min(kCell, r.y + r.h - y);
-                    run_rays += prior_[cell(x / kCell, y / kCell)] * n, run_area += n;
-                }
-        for (int y = r.y; y < r.y + r.h; y += kCell)
-            for (int x = r.x; x < r.x + r.w; x += kCell) {
-                const std::size_t i = cell(x / kCell, y / kCell);
-                if (ms_[i] < 0) ++measured_;
-                const double weight = run_rays > 0 ? prior_[i] * run_area / run_rays : 1.0;
-                ms_[i] = static_cast<float>(per_pixel * weight);
-                gen_[i] = picture_;
-            }
+        if (!prior_.empty()) for_each_block(r, [&](std::size_t i, double n) { run_rays += prior_[i] * n, run_area += n; });
+        for_each_block(r, [&](std::size_t i, double) {
+            if (ms_[i] < 0) ++measured_;
+            const double weight = run_rays > 0 ? prior_[i] * run_area / run_rays : 1.0;
+            ms_[i] = static_cast<float>(per_pixel * weight);
+            gen_[i] = picture_;
+        });
     }
 }
 

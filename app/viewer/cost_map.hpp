@@ -9,6 +9,7 @@
 // tested without GL.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -55,6 +56,16 @@ public:
 
 private:
     std::size_t cell(int cx, int cy) const { return static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(cx); }
+    // Calls f(block index, pixels of `r` in it) for each block `r` covers.
+    template <typename F>
+    void for_each_block(const gl::TileRect& r, F&& f) const {
+        for (int y = r.y; y < r.y + r.h; y = std::min(r.y + r.h, (y / kCell + 1) * kCell))
+            for (int x = r.x; x < r.x + r.w;) {
+                const int x1 = std::min(r.x + r.w, (x / kCell + 1) * kCell), y1 = std::min(r.y + r.h, (y / kCell + 1) * kCell);
+                f(cell(x / kCell, y / kCell), static_cast<double>(x1 - x) * (y1 - y));
+                x = x1;
+            }
+    }
     double cell_cost(std::size_t i) const;  // ms a pixel, this picture's scale; < 0 unknown
     int kind(std::size_t i) const { return prior_deep_.empty() ? 0 : prior_deep_[i]; }
     bool guessed(std::size_t i) const { return ms_[i] < 0 && !prior_.empty() && ms_per_ray_[kind(i)] > 0; }
