@@ -337,6 +337,48 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
     same(acc.screen(), frame, "redrawn whole: the new picture alone, no old sums");
 }
 
+// Issue 24: the viewer's session builds the live twin once the picture is
+// up, into a pixel of its own (the picture's bits stay as they were: warmed
+// up in the picture's own buffers, the refinement's sum at pixel (0, 0)
+// was cleared), and a slider's edit after that builds no program.
+TEST(GlRender, TheViewerBuildsTheLiveTwinAsideAndAnEditAfterItBuildsNothing) {
+    Inputs inputs;
+    gl_context();
+    gl::PassOptions options;
+    options.live_materials = true;
+    Scene scene = seed(64, 48, 2);
+    scene.camera.look_at = {1.2, 1.0, 0.5};  // the mirror sphere in the top-left corner: the samples of pixel (0, 0) differ
+    scene.camera.vfov_degrees = 8.0;
+    viewer::RenderSession session(scene, options, inputs);
+    auto passes = [&](int n) {
+        int allowed = n;
+        for (int i = 0; i < 1000 && allowed > 0; ++i) session.step(16.0, allowed);
+        ASSERT_EQ(allowed, 0);
+    };
+    EXPECT_FALSE(session.twin_pending()) << "not before the picture is up";
+    passes(1);
+    EXPECT_FALSE(session.pass().features().live_materials);
+    ASSERT_TRUE(session.twin_pending());
+    passes(2);
+    const Image before = session.picture();
+    const int built = session.pass().programs_built();
+    session.prepare_twin();
+    EXPECT_FALSE(session.twin_pending());
+    EXPECT_GT(session.pass().programs_built(), built);
+    EXPECT_EQ(session.picture().rgb, before.rgb) << "building the twin changed the picture";
+    passes(1);
+    EXPECT_EQ(session.samples_per_pixel(), 4) << "the passes go on where they were";
+
+    const int with_twin = session.pass().programs_built();
+    scene.materials[0].kd = Color(0.5, 0.1, 0.9);
+    scene.lights[0].color = Color(0.7, 0.7, 0.2);
+    session.update(scene, {});
+    passes(1);
+    EXPECT_EQ(session.pass().programs_built(), with_twin) << "an edit built a program";
+    EXPECT_TRUE(session.pass().features().live_materials);
+    EXPECT_EQ(session.picture().rgb, gl::render_offscreen(session.pass()).image.rgb) << "the edit's first pass is render's frame";
+}
+
 TEST(GlRender, NoNaNOrInfinityReachesAPixel) {
     Inputs inputs;
     for (const char* name : {"seed", "courtyard", "nested"}) {

@@ -94,30 +94,52 @@ TEST_P(Scenes, CompiledInConstantsGiveTheBitsOfTheBlock) {
     EXPECT_EQ(channels_differing(baked.image, read.image), 0);
 }
 
-// Issue 24: the viewer's program, the structure compiled in and the
-// materials, light colours, background and ambient from the block, gives
-// the bits of `render`'s, which compiles them all in.
-TEST_P(Scenes, TheViewersLiveMaterialsGiveTheBitsOfTheBakedProgram) {
+// Issue 24: the viewer's two programs for a structure. The one it draws
+// first compiles the materials, light colours, background and ambient in,
+// as render's does; its live twin compiles in only the structure and reads
+// them from the block. Both give the bits of render's program.
+TEST_P(Scenes, TheViewersTwoProgramsGiveTheBitsOfTheBakedProgram) {
     Scene s = scene_file(GetParam(), 96, 72);
-    const Rendered baked = render_with(s, true), live = render_with(s, true, true, true, 1024, nullptr, true);
-    ASSERT_TRUE(live.features.copy_scene);
-    EXPECT_TRUE(live.features.live_materials);
-    EXPECT_NE(live.features.defines().find("#define LIVE_MATERIALS 1"), std::string::npos);
-    EXPECT_EQ(live.features.grey_weights, baked.features.grey_weights);
-    EXPECT_EQ(channels_differing(baked.image, live.image), 0);
+    const Rendered baked = render_with(s, true);
+    gl_context();
+    Inputs inputs;
+    gl::PassOptions options;
+    options.live_materials = true;
+    gl::RenderPass pass(s, options, inputs);
+    const Image first = gl::render_offscreen(pass).image;
+    EXPECT_FALSE(pass.features().live_materials) << "the viewer draws the compiled-in program first";
+    EXPECT_EQ(pass.features().defines(), baked.features.defines());
+    ASSERT_TRUE(pass.live_twin_pending());
+    Image twin;
+    gl::ProgramFeatures twin_features;
+    pass.with_live_twin([&] {
+        twin = gl::render_offscreen(pass).image;
+        twin_features = pass.features();
+    });
+    EXPECT_FALSE(pass.live_twin_pending());
+    EXPECT_FALSE(pass.features().live_materials) << "with_live_twin() puts the compiled-in program back";
+    ASSERT_TRUE(twin_features.copy_scene);
+    EXPECT_TRUE(twin_features.live_materials);
+    EXPECT_NE(twin_features.defines().find("#define LIVE_MATERIALS 1"), std::string::npos);
+    EXPECT_EQ(twin_features.grey_weights, baked.features.grey_weights);
+    EXPECT_EQ(channels_differing(baked.image, first), 0);
+    EXPECT_EQ(channels_differing(baked.image, twin), 0);
 }
 
-// A slider's edit in the viewer: the program built for the scene as loaded,
-// the edited values uploaded, gives the bits of a program baked for the
-// edited scene, with no second program built.
-TEST(SceneConstants, AnEditUploadedIntoTheLiveProgramGivesTheEditedScenesBits) {
-    Scene s = scene_file("seed", 96, 72);
+// A slider's edit in the viewer: with the live twin built, the edited values
+// uploaded into it give the bits of a program baked for the edited scene,
+// and no program is built; the values as loaded again bring back the
+// compiled-in program, a change of structure builds one for the new values.
+TEST(SceneConstants, AnEditUploadedIntoTheLiveTwinGivesTheEditedScenesBits) {
+    const Scene loaded = scene_file("seed", 96, 72);
+    Scene s = loaded;
     gl_context();
     Inputs inputs;
     gl::PassOptions options;
     options.live_materials = true;
     gl::RenderPass pass(s, options, inputs);
     gl::render_offscreen(pass);
+    pass.with_live_twin([&] { gl::render_offscreen(pass); });
     const int built = pass.programs_built();
     for (auto& m : s.materials) {
         if (m.kr != Color(0.0)) m.kr = m.kr * 0.5;
@@ -126,10 +148,24 @@ TEST(SceneConstants, AnEditUploadedIntoTheLiveProgramGivesTheEditedScenesBits) {
     }
     s.lights[0].color = Color(0.5, 0.25, 1.0);
     s.background = Color(0.1, 0.2, 0.3);
+    EXPECT_FALSE(pass.would_build(s, options.toggles));
     pass.update(s, options.toggles);
     const Image live = gl::render_offscreen(pass).image;
     EXPECT_EQ(pass.programs_built(), built) << "an edit built a program";
+    EXPECT_TRUE(pass.features().live_materials) << "the edited values are read from the block";
     EXPECT_EQ(channels_differing(live, render_with(s, true).image), 0);
+
+    pass.update(loaded, options.toggles);
+    EXPECT_FALSE(pass.features().live_materials) << "the values it was built with: the compiled-in program again";
+    EXPECT_EQ(channels_differing(gl::render_offscreen(pass).image, render_with(loaded, true).image), 0);
+    EXPECT_EQ(pass.programs_built(), built);
+
+    s.trace.max_depth = 3;
+    EXPECT_TRUE(pass.would_build(s, options.toggles));
+    pass.update(s, options.toggles);
+    EXPECT_FALSE(pass.features().live_materials) << "a new structure compiles the values it has in";
+    EXPECT_TRUE(pass.live_twin_pending());
+    EXPECT_EQ(channels_differing(gl::render_offscreen(pass).image, render_with(s, true).image), 0);
 }
 
 // The copy and the one-sample program against the generic one, which has

@@ -56,6 +56,8 @@ Accumulator::~Accumulator() {
     glDeleteTextures(1, &mask_tex_);
     glDeleteFramebuffers(1, &sample_fbo_);
     glDeleteFramebuffers(1, &accum_fbo_);
+    glDeleteTextures(1, &aside_tex_);
+    glDeleteFramebuffers(1, &aside_fbo_);
 }
 
 void Accumulator::resize(int w, int h) {
@@ -167,6 +169,15 @@ void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
         glDisable(GL_SCISSOR_TEST);
         glFinish();
     }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Accumulator::warm_up_aside(RenderPass& pass, int aa, bool refinement) {
+    if (!aside_fbo_) make_target(aside_tex_, aside_fbo_, 1, 1);
+    glBindFramebuffer(GL_FRAMEBUFFER, aside_fbo_);
+    pass.set_additive(refinement);
+    pass.warm_up(width_, height_, aa);  // its scissor keeps to pixel (0, 0)
+    pass.set_additive(false);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -8,6 +8,12 @@
 
 namespace whitted::gl {
 
+namespace {
+// Enough for every program of a few depths, both twins, each with its
+// one-sample and depth-0 variants.
+constexpr std::size_t kMaxCachedPrograms = 32;
+}  // namespace
+
 std::unique_ptr<Program> build_program(const ProgramFeatures& features, const PassOptions& options, Inputs& inputs,
                                        std::vector<std::filesystem::path>* files) {
     const std::filesystem::path dir = shader_dir();
@@ -43,8 +49,8 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
 RenderPass::RenderPass(const Scene& scene, const PassOptions& options, Inputs& inputs)
     : scene_(scene),
       options_(options),
-      inputs_(&inputs),
-      features_(features_for(scene, options)) {
+      inputs_(&inputs) {
+    features_ = pick(scene_, options_.toggles);  // in the body: pick() reads the cache, a later member
     if (options.count_rays) {
         GLint major = 0, minor = 0;
         glGetIntegerv(GL_MAJOR_VERSION, &major);
@@ -88,9 +94,63 @@ RayCounts RenderPass::ray_counts() const {
     return c;
 }
 
+bool RenderPass::cached(const ProgramFeatures& features) const {
+    return std::any_of(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == features; });
+}
+
+ProgramFeatures RenderPass::pick(const Scene& scene, const Toggles& toggles) const {
+    ProgramOptions o = options_;
+    o.toggles = toggles;
+    if (!options_.live_materials) return features_for(scene, o);
+    o.live_materials = false;
+    ProgramFeatures baked = features_for(scene, o);
+    if (cached(baked)) return baked;
+    o.live_materials = true;
+    ProgramFeatures live = features_for(scene, o);
+    return cached(live) ? live : baked;
+}
+
+ProgramFeatures RenderPass::live_twin() const {
+    ProgramOptions o = options_;
+    o.live_materials = true;
+    return with_samples(features_for(scene_, o), features_.single_sample ? 1 : scene_.trace.aa);
+}
+
+bool RenderPass::live_twin_pending() const {
+    if (!options_.live_materials || features_.live_materials) return false;
+    const ProgramFeatures twin = live_twin();
+    return twin.live_materials && !cached(twin);  // without the copy there is nothing compiled in
+}
+
+void RenderPass::with_live_twin(const std::function<void()>& warm) {
+    const ProgramFeatures current = features_;
+    Program* const program = program_;
+    struct Restore {
+        RenderPass& pass;
+        const ProgramFeatures& features;
+        Program* program;
+        ~Restore() {
+            pass.features_ = features;
+            pass.program_ = program;
+            pass.kept_ = nullptr;
+            pass.locate_uniforms();
+        }
+    } restore{*this, current, program};
+    kept_ = program;  // the twin's own variants built meanwhile must not evict it
+    const ProgramFeatures twin = live_twin();
+    program_ = &program_for(twin);  // may throw: Restore puts the current one back
+    features_ = twin;
+    locate_uniforms();
+    warm();
+}
+
 Program& RenderPass::program_for(const ProgramFeatures& features) {
     auto it = std::find_if(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == features; });
     if (it == cache_.end()) {
+        // Programs compiled in with values a slider has since changed pile
+        // up in a long session: the oldest go (never the one in use).
+        for (auto old = cache_.begin(); cache_.size() >= kMaxCachedPrograms && old != cache_.end();)
+            old = old->second.get() == program_ || old->second.get() == kept_ ? old + 1 : cache_.erase(old);
         cache_.emplace_back(features, build_program(features, options_, *inputs_, &shader_files_));
         ++built_;
         it = cache_.end() - 1;
@@ -105,17 +165,10 @@ void RenderPass::locate_uniforms() {
     loc_sample_offset_ = program_->uniform("u_sample_offset");
 }
 
-bool RenderPass::would_build(const Scene& scene, const Toggles& toggles) const {
-    ProgramOptions switched = options_;
-    switched.toggles = toggles;
-    const ProgramFeatures f = features_for(scene, switched);
-    return std::none_of(cache_.begin(), cache_.end(), [&](const auto& e) { return e.first == f; });
-}
+bool RenderPass::would_build(const Scene& scene, const Toggles& toggles) const { return !cached(pick(scene, toggles)); }
 
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
-    ProgramOptions switched = options_;
-    switched.toggles = toggles;
-    const ProgramFeatures f = features_for(scene, switched);
+    const ProgramFeatures f = pick(scene, toggles);
     Program& program = program_for(f);  // may throw: nothing has changed yet
     const bool new_panorama = (scene.panorama.has_value() != scene_.panorama.has_value()) ||
                               (scene.panorama && scene.panorama->path != scene_.panorama->path);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -80,6 +81,21 @@ public:
     void update(const Scene& scene, const Toggles& toggles);
     // Whether update() with these would build a program (none cached for them).
     bool would_build(const Scene& scene, const Toggles& toggles) const;
+    // With PassOptions::live_materials (the viewer), two programs serve a
+    // structure: one with the materials, light colours, background and
+    // ambient compiled in, as render's (on llvmpipe its passes cost 1.05 and
+    // 1.1 times render's frame at depths 0 and 2, where the other's cost 1.4:
+    // the driver runs both sides of any branch, so one program cannot hold
+    // both), drawn while the scene's values are those it was built with;
+    // and the live twin, which reads them from the block, drawn once a
+    // slider has changed one, so that an edit builds nothing. A new
+    // structure builds the first; the twin is built apart, after the
+    // picture is up (with_live_twin()).
+    bool live_twin_pending() const;
+    // Makes the live twin of the current program current (building it) for
+    // the length of `warm`, which draws with it so that llvmpipe compiles
+    // it then, not at a slider's first step.
+    void with_live_twin(const std::function<void()>& warm);
     // Re-reads the shader files: builds the current program anew and, when
     // that works, forgets every cached one. On error the old program stays.
     void reload_shaders();
@@ -104,6 +120,10 @@ public:
 
 private:
     Program& program_for(const ProgramFeatures& features);
+    bool cached(const ProgramFeatures& features) const;
+    // The features of the program update() draws with (see live_twin_pending()).
+    ProgramFeatures pick(const Scene& scene, const Toggles& toggles) const;
+    ProgramFeatures live_twin() const;
     void locate_uniforms();
     // Switches to the program for aa x aa samples a pixel, and returns its features.
     const ProgramFeatures& use_samples(int aa);
@@ -118,6 +138,7 @@ private:
     ProgramFeatures features_;
     std::vector<std::pair<ProgramFeatures, std::unique_ptr<Program>>> cache_;
     Program* program_ = nullptr;
+    Program* kept_ = nullptr;  // kept in the cache too (with_live_twin())
     std::unique_ptr<SceneResources> resources_;
     std::vector<std::filesystem::path> shader_files_;
     SecondaryRayCells cells_;

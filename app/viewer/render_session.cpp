@@ -61,6 +61,13 @@ void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
     restart();
 }
 
+void RenderSession::prepare_twin() {
+    pass_->with_live_twin([&] {
+        accum_.warm_up_aside(*pass_, 1, true);
+        accum_.warm_up_aside(*pass_, pass_->scene().trace.aa, false);
+    });
+}
+
 void RenderSession::reload_shaders() {
     pass_->reload_shaders();
     warm_up();

@@ -29,6 +29,11 @@ public:
     void update(const Scene& scene, const gl::Toggles& toggles);
     // Re-reads the shader files (may throw), then a new picture.
     void reload_shaders();
+    // Whether the live twin of the pass's program (gl::RenderPass::
+    // live_twin_pending()) is still to be built: once the picture is up.
+    bool twin_pending() const { return has_picture() && pass_->live_twin_pending(); }
+    // Builds and compiles it, the picture left as it is (may throw).
+    void prepare_twin();
     // Starts the picture over: its first pass next.
     void restart();
 

@@ -205,7 +205,29 @@ void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std:
             lock.unlock();
         }
 
+        // The live twin (RenderSession::prepare_twin()), once the picture
+        // is up and nothing else was asked: a slider's first step then
+        // builds nothing. A build like any other for the window and the panel.
         lock.lock();
+        if (change || reload) twin_failed_ = false;
+        if (!change && !reload && !failed_ && !twin_failed_ && session_->twin_pending()) {
+            status_.building = true;
+            done_.notify_all();
+            lock.unlock();
+            const auto t0 = Clock::now();
+            std::string failure;
+            try {
+                session_->prepare_twin();
+            } catch (const std::exception& e) {
+                failure = e.what();
+            }
+            const double ms = ms_since(t0);
+            lock.lock();
+            if (!failure.empty()) twin_failed_ = true, note("program", failure);  // the compiled-in program goes on
+            news_.builds_ms.push_back(ms);
+            status_.building = false;
+            publish_locked();
+        }
         if (has_work()) {
             int allowed = refine_to_ > 0 ? (session_->samples_per_pixel() < refine_to_ ? 1 : 0) : allowed_;
             lock.unlock();
