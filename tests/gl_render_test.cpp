@@ -338,10 +338,10 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
 }
 
 // Issue 24: the viewer's session builds the live twin once the picture is
-// up, into a pixel of its own (the picture's bits stay as they were: warmed
-// up in the picture's own buffers, the refinement's sum at pixel (0, 0)
-// was cleared), and a slider's edit after that builds no program.
-TEST(GlRender, TheViewerBuildsTheLiveTwinAsideAndAnEditAfterItBuildsNothing) {
+// up, warmed up in the picture's own buffers with pixel (0, 0) put back
+// (warm_up() alone clears the refinements' sum there), and a slider's edit
+// after that builds no program.
+TEST(GlRender, TheViewerBuildsTheLiveTwinKeepingThePictureAndAnEditAfterItBuildsNothing) {
     Inputs inputs;
     gl_context();
     gl::PassOptions options;

@@ -56,8 +56,6 @@ Accumulator::~Accumulator() {
     glDeleteTextures(1, &mask_tex_);
     glDeleteFramebuffers(1, &sample_fbo_);
     glDeleteFramebuffers(1, &accum_fbo_);
-    glDeleteTextures(1, &aside_tex_);
-    glDeleteFramebuffers(1, &aside_fbo_);
 }
 
 void Accumulator::resize(int w, int h) {
@@ -172,12 +170,20 @@ void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Accumulator::warm_up_aside(RenderPass& pass, int aa, bool refinement) {
-    if (!aside_fbo_) make_target(aside_tex_, aside_fbo_, 1, 1);
-    glBindFramebuffer(GL_FRAMEBUFFER, aside_fbo_);
-    pass.set_additive(refinement);
-    pass.warm_up(width_, height_, aa);  // its scissor keeps to pixel (0, 0)
-    pass.set_additive(false);
+void Accumulator::warm_up_keeping_picture(RenderPass& pass, int aa, bool refinement) {
+    // Into the buffers themselves, as warm_up() does (a pixel of a target of
+    // its own would leave the first tile a few ms of compiling), with what
+    // the picture has at pixel (0, 0) put back after.
+    float sample[4] = {}, sum[4] = {};
+    for (auto [fbo, px] : {std::pair{sample_fbo_, sample}, std::pair{accum_fbo_, sum}}) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+    }
+    warm_up(pass, aa, refinement);
+    for (auto [tex, px] : {std::pair{sample_tex_, sample}, std::pair{accum_tex_, sum}}) {
+        glBindTexture(GL_TEXTURE_2D, tex);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -49,9 +49,9 @@ public:
     // there, which the first tile should not pay (a warm-up into the
     // window's framebuffer did not help).
     void warm_up(RenderPass& pass, int aa, bool refinement);
-    // The same into a pixel of its own, leaving the picture as it is (the
-    // viewer's live twin, built while a picture is under way).
-    void warm_up_aside(RenderPass& pass, int aa, bool refinement);
+    // The same, leaving the picture as it is (the viewer's live twin, built
+    // while a picture is under way).
+    void warm_up_keeping_picture(RenderPass& pass, int aa, bool refinement);
     // Clears the window's framebuffer (or `framebuffer`) and draws each
     // pixel's mean into the window rectangle (x, y, w, h) (GL's, y up); with
     // `highlight` the pixels cut short are magenta.
@@ -75,7 +75,6 @@ private:
     Presenter presenter_;
     GLuint vao_ = 0;
     GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
-    GLuint aside_tex_ = 0, aside_fbo_ = 0;  // warm_up_aside()'s pixel
     int width_ = 0, height_ = 0;
     float first_weight_ = 1.0f;  // the samples a first-pass pixel stands for (aa x aa)
     bool sums_zero_ = true;      // no refinement has added to the sums since they were emptied

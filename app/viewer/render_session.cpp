@@ -63,8 +63,8 @@ void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
 
 void RenderSession::prepare_twin() {
     pass_->with_live_twin([&] {
-        accum_.warm_up_aside(*pass_, 1, true);
-        accum_.warm_up_aside(*pass_, pass_->scene().trace.aa, false);
+        accum_.warm_up_keeping_picture(*pass_, 1, true);
+        accum_.warm_up_keeping_picture(*pass_, pass_->scene().trace.aa, false);
     });
 }
 
