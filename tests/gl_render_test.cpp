@@ -379,6 +379,44 @@ TEST(GlRender, TheViewerBuildsTheLiveTwinKeepingThePictureAndAnEditAfterItBuilds
     EXPECT_EQ(session.picture().rgb, gl::render_offscreen(session.pass()).image.rgb) << "the edit's first pass is render's frame";
 }
 
+// A --shader whose own main() writes only frag_color (exercise 8's file
+// does): the viewer finds the pixels cut short from the buffers' alpha, and
+// a new picture's first pass empties the sums with clears of its own.
+TEST(GlRender, AShaderWithItsOwnMainIsReadBackByItsAlphaAndItsSumsCleared) {
+    Inputs inputs;
+    gl_context();
+    const auto dir = temp_dir("own-main");
+    const auto file = dir / "own_main.glsl";
+    std::ofstream(file) << "#define WHITTED_OWN_MAIN\n"
+                           "uniform ivec2 u_tile_origin;\nuniform int u_aa;\nuniform vec2 u_sample_offset;\n"
+                           "out vec4 frag_color;\n"
+                           "void main() {\n"
+                           "    ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);\n"
+                           "    vec3 c = trace(primary_ray(vec2(ij) + u_sample_offset), 1.0);\n"
+                           "    frag_color = vec4(c, ij.x < 8 ? 0.0 : 1.0);  // the left 8 columns as if cut short\n"
+                           "}\n"
+                           "#include \"whitted.frag.glsl\"\n";
+    const int w = 32, h = 24;
+    gl::PassOptions options;
+    options.fragment_shader = file;
+    gl::RenderPass pass(seed(w, h, 1), options, inputs);
+    EXPECT_FALSE(pass.marks_whole());
+    gl::Accumulator acc(inputs);
+    acc.resize(w, h);
+    EXPECT_EQ(acc.draw_tiles(pass, {{0, 0, w, h}}, 0, 1, 0.5f, 0.5f), 8u * h);
+    acc.first_pass_complete();
+    EXPECT_EQ(acc.draw_tiles(pass, {{0, 0, w, h}}, 1, 1, 0.25f, 0.75f), 0u) << "marked once";
+    EXPECT_EQ(acc.cut_short(), 8u * h);
+    // A new picture: its first pass must leave no old sum under it.
+    acc.draw_tiles(pass, {{0, 0, w, h}}, 0, 1, 0.5f, 0.5f);
+    acc.first_pass_complete();
+    EXPECT_EQ(acc.mean().rgb, acc.first_pass().rgb);
+
+    gl::RenderPass tracer(seed(w, h, 1), {}, inputs);
+    EXPECT_TRUE(tracer.marks_whole()) << "the tracer's own main() writes frag_whole";
+    std::filesystem::remove_all(dir);
+}
+
 TEST(GlRender, NoNaNOrInfinityReachesAPixel) {
     Inputs inputs;
     for (const char* name : {"seed", "courtyard", "nested"}) {

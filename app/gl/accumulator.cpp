@@ -56,6 +56,7 @@ Accumulator::~Accumulator() {
     glDeleteTextures(1, &mask_tex_);
     glDeleteFramebuffers(1, &sample_fbo_);
     glDeleteFramebuffers(1, &accum_fbo_);
+    glDeleteRenderbuffers(1, &whole_rb_);
 }
 
 void Accumulator::resize(int w, int h) {
@@ -64,6 +65,21 @@ void Accumulator::resize(int w, int h) {
     make_target(sample_tex_, sample_fbo_, w, h, -1.0f);
     make_target(accum_tex_, accum_fbo_, w, h);
     sums_zero_ = true;
+    // The tracer's other outputs (lib/main.glsl): frag_whole into a byte a
+    // pixel beside both buffers, frag_zero into the sums beside the first
+    // pass's buffer.
+    if (!whole_rb_) glGenRenderbuffers(1, &whole_rb_);
+    glBindRenderbuffer(GL_RENDERBUFFER, whole_rb_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, w, h);
+    for (GLuint fbo : {sample_fbo_, accum_fbo_}) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, whole_rb_);
+        if (fbo == sample_fbo_) glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, accum_tex_, 0);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw EnvironmentError({.reason = "the GL cannot render into RGBA32F and R8 buffers together"});
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    whole_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
     // The read-back scratch at its largest now, and touched, and a read of
     // that size made once: grown tile by tile, or only reserved, its first
     // touch faulted every 4 KiB inside the start-up pass (5-6 ms of a
@@ -95,16 +111,20 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
                                     float oy) {
     // The pass covers the whole image; the scissor keeps all but the tile's
     // fragments from running. Texture row r is image row r. The first pass
-    // goes into the sample buffer and empties the sums where it draws (unless
-    // no refinement has added to them since they were last emptied: a
-    // scissored clear is a draw of the driver's own, 8 a step, and the
-    // start-up pass and a drag's pictures have none to empty); a refinement
-    // adds into the sums directly (no second pass to copy it).
+    // goes into the sample buffer and empties the sums where it draws, by
+    // the tracer's frag_zero (unless no refinement has added to them since
+    // they were last emptied: the start-up pass and a drag's pictures have
+    // none to empty; a program without it clears them, a scissored clear
+    // being a draw of the driver's own, 8 a step); a refinement adds into
+    // the sums directly (no second pass to copy it).
     glEnable(GL_SCISSOR_TEST);
+    const bool marks = pass.marks_whole();
+    const bool empty_sums = refinement == 0 && !sums_zero_;
     if (refinement > 0) sums_zero_ = false;
     if (refinement == 0) first_weight_ = static_cast<float>(aa * aa);
-    if (refinement == 0 && !sums_zero_) {
+    if (empty_sums && !marks) {
         glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_);
+        bind_outputs(false, false, false);
         glClearColor(0, 0, 0, 0);
         for (const TileRect& r : rects) {
             glScissor(r.x, r.y, r.w, r.h);
@@ -113,6 +133,7 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
     }
     const GLuint target = refinement == 0 ? sample_fbo_ : accum_fbo_;
     glBindFramebuffer(GL_FRAMEBUFFER, target);
+    bind_outputs(marks, marks && empty_sums, refinement == 0);
     pass.set_additive(refinement > 0);
     for (const TileRect& r : rects) {
         glScissor(r.x, r.y, r.w, r.h);
@@ -121,17 +142,29 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
     pass.set_additive(false);
     glDisable(GL_SCISSOR_TEST);
     // Reading the tiles back waits for them, and tells which pixels were cut
-    // short: the shader's alpha is 1, or 0 for a pixel cut short, so a sum
-    // whose count is short of the refinements drawn had one.
+    // short: the tracer's frag_whole is 0 for a sample cut short (a byte a
+    // pixel: reading the RGBA32F buffer instead cost a tenth of the depth-0
+    // pass); without it, the buffer's alpha, whose count in the sums is short
+    // of the refinements drawn where one was.
     const float whole = refinement == 0 ? 0.5f : static_cast<float>(refinement) - 0.5f;
     std::size_t cut = 0;
     for (const TileRect& r : rects) {
-        read_rgba(target, r.x, r.y, r.w, r.h, tile_);
+        const std::size_t n = static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h);
+        if (marks) {
+            glReadBuffer(GL_COLOR_ATTACHMENT1);
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            glReadPixels(r.x, r.y, r.w, r.h, GL_RED, GL_UNSIGNED_BYTE, whole_.data());
+            glReadBuffer(GL_COLOR_ATTACHMENT0);
+            if (std::all_of(whole_.begin(), whole_.begin() + static_cast<std::ptrdiff_t>(n), [](std::uint8_t b) { return b >= 128; }))
+                continue;
+        } else {
+            read_rgba(target, r.x, r.y, r.w, r.h, tile_);
+        }
+        auto short_at = [&](std::size_t i) { return marks ? whole_[i] < 128 : !(tile_[i * 4 + 3] >= whole); };
         bool new_cut = false;
         for (int row = 0; row < r.h; ++row)
             for (int col = 0; col < r.w; ++col) {
-                if (tile_[(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col)) * 4 + 3] >= whole)
-                    continue;
+                if (!short_at(static_cast<std::size_t>(row) * static_cast<std::size_t>(r.w) + static_cast<std::size_t>(col))) continue;
                 std::uint8_t& m = cut_[static_cast<std::size_t>(r.y + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(r.x + col)];
                 if (!m) m = 255, ++cut_count_, ++cut, new_cut = true;
             }
@@ -150,14 +183,29 @@ std::size_t Accumulator::draw_tiles(RenderPass& pass, const std::vector<TileRect
     return cut;
 }
 
+void Accumulator::bind_outputs(bool whole, bool zero_sums, bool first) {
+    // The first pass's buffer has the sums as its third; the sums' own has two.
+    const GLenum none = GL_NONE;
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, whole ? GLenum{GL_COLOR_ATTACHMENT1} : none,
+                              zero_sums && first ? GLenum{GL_COLOR_ATTACHMENT2} : none};
+    glDrawBuffers(first ? 3 : 2, buffers);
+}
+
 void Accumulator::warm_up(RenderPass& pass, int aa, bool refinement) {
     // Into pixel (0, 0) of the buffer the pass draws into (a 1x1 target of
     // the same format did not spare the first tile 5 ms). A refinement's
     // sample added there is cleared again, which warms up the scissored
     // clear a first pass makes (a draw of the driver's own).
     glBindFramebuffer(GL_FRAMEBUFFER, refinement ? accum_fbo_ : sample_fbo_);
+    const bool marks = pass.marks_whole();
     pass.set_additive(refinement);
-    pass.warm_up(width_, height_, aa);
+    // A first pass has two ways to draw: emptying the sums where it draws or
+    // not (llvmpipe compiles each set of outputs apart); zeros in the sums'
+    // pixel (0, 0) are the new picture's, or put back (warm_up_keeping_picture()).
+    for (const bool zero_sums : refinement || !marks ? std::vector{false} : std::vector{true, false}) {
+        bind_outputs(marks, zero_sums, !refinement);
+        pass.warm_up(width_, height_, aa);
+    }
     pass.set_additive(false);
     if (refinement) {
         glEnable(GL_SCISSOR_TEST);

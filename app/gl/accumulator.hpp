@@ -72,9 +72,16 @@ public:
     int height() const { return height_; }
 
 private:
+    // The bound buffer's draw buffers for the tracer's outputs (lib/main.glsl):
+    // the colour; frag_whole when the program writes it; frag_zero into the
+    // sums, in a first pass that empties them.
+    void bind_outputs(bool whole, bool zero_sums, bool first);
+
     Presenter presenter_;
     GLuint vao_ = 0;
     GLuint sample_tex_ = 0, sample_fbo_ = 0, accum_tex_ = 0, accum_fbo_ = 0, mask_tex_ = 0;
+    GLuint whole_rb_ = 0;              // frag_whole's byte a pixel, beside both buffers
+    std::vector<std::uint8_t> whole_;  // its read-back
     int width_ = 0, height_ = 0;
     float first_weight_ = 1.0f;  // the samples a first-pass pixel stands for (aa x aa)
     bool sums_zero_ = true;      // no refinement has added to the sums since they were emptied

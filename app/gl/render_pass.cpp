@@ -165,6 +165,8 @@ void RenderPass::locate_uniforms() {
     loc_sample_offset_ = program_->uniform("u_sample_offset");
 }
 
+bool RenderPass::marks_whole() const { return glGetFragDataLocation(program_->id(), "frag_whole") == 1; }
+
 bool RenderPass::would_build(const Scene& scene, const Toggles& toggles) const { return !cached(pick(scene, toggles)); }
 
 void RenderPass::update(const Scene& scene, const Toggles& toggles) {
@@ -291,11 +293,11 @@ void RenderPass::draw_with(Program& program, int x0, int y0, int w, int h, int a
     if (counters_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, counters_);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);
+    // Additive: the colour (draw buffer 0) one to one; the others replace.
+    glDisable(GL_BLEND);
     if (additive_) {
-        glEnable(GL_BLEND);
+        glEnablei(GL_BLEND, 0);
         glBlendFunc(GL_ONE, GL_ONE);
-    } else {
-        glDisable(GL_BLEND);
     }
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);

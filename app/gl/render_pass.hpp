@@ -72,6 +72,9 @@ public:
     // The viewer's refinements add their samples into the bound target
     // (blending one to one, alpha counting them); every other draw replaces.
     void set_additive(bool additive) { additive_ = additive; }
+    // Whether the program writes frag_whole and frag_zero (lib/main.glsl): an
+    // exercise's or a --shader's own main() may not.
+    bool marks_whole() const;
     // How many programs were built so far (the viewer counts its refreshes that compiled one apart).
     int programs_built() const { return built_; }
 

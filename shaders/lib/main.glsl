@@ -20,7 +20,13 @@ uniform int u_aa;             // aa x aa regular grid per pixel
 uniform vec2 u_sample_offset; // where in its grid cell each sample sits: 0.5 (the centre) for the
                               // spec's grid; the viewer jitters it to refine the picture
 
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;
+// For the viewer (app/gl/accumulator.cpp), which reads back only these bytes
+// to find the pixels the driver cut short: 1, or 0 for a sample cut short.
+layout(location = 1) out float frag_whole;
+// 0: a picture's first pass in the viewer empties its sums with it where it
+// draws (a clear of its own cost a seventh of the depth-0 pass).
+layout(location = 2) out vec4 frag_zero;
 
 void main() {
     // Row j = 0 is the top of the image: the host reads rows back in that order.
@@ -62,6 +68,8 @@ void main() {
     cut_short = turns < 2;
 #endif
     frag_color = vec4(sum / float(u_aa * u_aa), cut_short ? 0.0 : 1.0);
+    frag_whole = frag_color.a;
+    frag_zero = vec4(0.0);
 #ifdef WHITTED_UB_CHECKS
     // The checker's: alpha 2 + the bits of what this pixel called outside
     // its domain (lib/prelude.glsl).
