@@ -11,10 +11,12 @@
 # pass's tracing time, programs warmed up apart; pass 1 is the start-up
 # picture's, passes 2..N refine it, one sample a pixel like the aa 1 frame,
 # pass N+1 is the first of the picture after the change), then the same
-# for BEFORE. The scene is
+# for BEFORE, then `render` again. The scene is
 # scenes/seed.json at aa 1 unless the options say otherwise. Prints, per
-# depth, the medians over rounds and the viewer's UI refresh times, with the
-# load average before and after (other jobs on the machine move every number).
+# depth, the medians over rounds, each ratio the median of the rounds' own
+# (the viewer's pass over the mean of that round's two frames), and the
+# viewer's UI refresh times, with the load average before and after (other
+# jobs on the machine, and its drifting speed, move every number).
 set -euo pipefail
 rounds="${1:-3}"; depths="${2:-0,2,8,16}"; [ $# -gt 0 ] && shift; [ $# -gt 0 ] && shift
 whitted="${WHITTED:-build/bin/whitted}"
@@ -43,6 +45,10 @@ for r in $(seq "$rounds"); do
       "${xvfb[@]}" "$before" view scenes/seed.json "${opts[@]}" --depth "$d" --json --script "$tmp/script.txt" \
         2>"$tmp/view.log" | grep '^{' >"$tmp/before-$d-$r.json" || { cat "$tmp/view.log" >&2; exit 1; }
     fi
+    # render again after the viewers: the machine's speed drifts by tens of
+    # per cent over minutes, so each round's ratio is taken over the mean of
+    # the frames before and after.
+    "$whitted" render scenes/seed.json "${opts[@]}" --depth "$d" -o "$tmp/r.png" --json --quiet >"$tmp/render2-$d-$r.json"
   done
 done
 echo "load after:  $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -50,6 +56,8 @@ python3 - "$tmp" "$rounds" "$depths" "$before" <<'PY'
 import json, statistics, sys, os
 tmp, rounds, depths, before = sys.argv[1], int(sys.argv[2]), sys.argv[3].split(","), sys.argv[4]
 med = statistics.median
+def frame(d, r):
+    return 0.5 * sum(json.load(open(f"{tmp}/{k}-{d}-{r}.json"))["frame_ms"] for k in ("render", "render2"))
 def view(kind, d):
     first, rest, changed, ui = [], [], [], []
     n = 3 if int(d) >= 12 else 6
@@ -60,19 +68,20 @@ def view(kind, d):
         # The older viewer has no passes_ms: its last pass only.
         p = j.get("passes_ms") or [j["last_pass_ms"]] * (2 * n)
         first.append(p[0]); rest.append(med(p[1:n] + p[n + 1:])); changed.append(p[n]); ui.append(j["ui_ms"])
-    return med(first), med(rest), med(changed), ui
+    return first, rest, changed, ui
 print(f"{'depth':>5} {'render':>9} {'view 1st':>9} {'view 2nd+':>9} {'changed':>9} {'1st/r':>6} {'2nd/r':>6} {'chg/r':>6}  UI refresh in a pass: median / p95 / max (each round)")
 for d in depths:
-    render = med(json.load(open(f"{tmp}/render-{d}-{r}.json"))["frame_ms"] for r in range(1, rounds + 1))
+    frames = [frame(d, r) for r in range(1, rounds + 1)]
     for kind in ["view"] + (["before"] if before else []):
         v = view(kind, d)
         if v is None: continue
         first, rest, changed, ui = v
+        ratio = lambda xs: med(x / f for x, f in zip(xs, frames))
         uis = ", ".join(f"{u['median']:.0f}/{u['p95']:.0f}/{u['max']:.0f}" for u in ui)
         label = "" if kind == "view" else " (before)"
-        print(f"{d:>5} {render:9.1f} {first:9.1f} {rest:9.1f} {changed:9.1f} {first / render:6.2f} {rest / render:6.2f} {changed / render:6.2f}  {uis}{label}")
-print("ms; render: frame_ms, median over rounds; view 1st: the start-up picture's pass (the scene's aa grid, as render's frame),")
+        print(f"{d:>5} {med(frames):9.1f} {med(first):9.1f} {med(rest):9.1f} {med(changed):9.1f} {ratio(first):6.2f} {ratio(rest):6.2f} {ratio(changed):6.2f}  {uis}{label}")
+print("ms; render: frame_ms, each round's the mean of a frame before and one after its viewers, median over rounds; view 1st: the start-up picture's pass (the scene's aa grid, as render's frame),")
 print("2nd+: the median of the refinement passes (one sample a pixel: render's frame at aa 1); changed: the first pass of the")
-print("picture after a change (an orbit of 1 degree); 1st/r, 2nd/r, chg/r: over render's.")
+print("picture after a change (an orbit of 1 degree); 1st/r, 2nd/r, chg/r: over render's, the median of the rounds' ratios.")
 print("An older viewer without passes_ms reports its last pass only (in every column).")
 PY
