@@ -337,6 +337,19 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
     same(acc.screen(), frame, "redrawn whole: the new picture alone, no old sums");
 }
 
+// The viewer's session, as the viewer makes it, and n complete passes of it.
+gl::PassOptions viewer_options() {
+    gl::PassOptions options;
+    options.live_materials = true;
+    return options;
+}
+
+void complete_passes(viewer::RenderSession& session, int n) {
+    int allowed = n;
+    for (int i = 0; i < 1000 && allowed > 0; ++i) session.step(16.0, allowed);
+    ASSERT_EQ(allowed, 0);
+}
+
 // Issue 24: the viewer's session builds the live twin once the picture is
 // up, warmed up in the picture's own buffers with pixel (0, 0) put back
 // (warm_up() alone clears the refinements' sum there), and a slider's edit
@@ -344,17 +357,11 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
 TEST(GlRender, TheViewerBuildsTheLiveTwinKeepingThePictureAndAnEditAfterItBuildsNothing) {
     Inputs inputs;
     gl_context();
-    gl::PassOptions options;
-    options.live_materials = true;
     Scene scene = seed(64, 48, 2);
     scene.camera.look_at = {1.2, 1.0, 0.5};  // the mirror sphere in the top-left corner: the samples of pixel (0, 0) differ
     scene.camera.vfov_degrees = 8.0;
-    viewer::RenderSession session(scene, options, inputs);
-    auto passes = [&](int n) {
-        int allowed = n;
-        for (int i = 0; i < 1000 && allowed > 0; ++i) session.step(16.0, allowed);
-        ASSERT_EQ(allowed, 0);
-    };
+    viewer::RenderSession session(scene, viewer_options(), inputs);
+    auto passes = [&](int n) { complete_passes(session, n); };
     EXPECT_FALSE(session.twin_pending()) << "not before the picture is up";
     passes(1);
     EXPECT_FALSE(session.pass().features().live_materials);
@@ -468,15 +475,9 @@ TEST(GlRender, ShaderErrorsNameTheFileAndLine) {
 TEST(GlRender, TheViewerSizesItsRunsAfreshAfterANewDepthAndFromWhatItMeasuredAfterAnOrbit) {
     Inputs inputs;
     gl_context();
-    gl::PassOptions options;
-    options.live_materials = true;
     Scene scene = seed(64, 48, 2);
-    viewer::RenderSession session(scene, options, inputs);
-    auto complete_a_pass = [&] {
-        int allowed = 1;
-        for (int i = 0; i < 1000 && allowed > 0; ++i) session.step(16.0, allowed);
-        ASSERT_EQ(allowed, 0);
-    };
+    viewer::RenderSession session(scene, viewer_options(), inputs);
+    auto complete_a_pass = [&] { complete_passes(session, 1); };
     EXPECT_FALSE(session.measured());
     complete_a_pass();
     EXPECT_TRUE(session.measured());
