@@ -341,6 +341,7 @@ TEST(GlRender, TheViewersNewPictureKeepsTheOldOneUntilItsFirstPassRedrawsIt) {
 gl::PassOptions viewer_options() {
     gl::PassOptions options;
     options.live_materials = true;
+    options.twin_programs = true;
     return options;
 }
 

@@ -105,6 +105,7 @@ TEST_P(Scenes, TheViewersTwoProgramsGiveTheBitsOfTheBakedProgram) {
     Inputs inputs;
     gl::PassOptions options;
     options.live_materials = true;
+    options.twin_programs = true;
     gl::RenderPass pass(s, options, inputs);
     const Image first = gl::render_offscreen(pass).image;
     EXPECT_FALSE(pass.features().live_materials) << "the viewer draws the compiled-in program first";
@@ -137,6 +138,7 @@ TEST(SceneConstants, AnEditUploadedIntoTheLiveTwinGivesTheEditedScenesBits) {
     Inputs inputs;
     gl::PassOptions options;
     options.live_materials = true;
+    options.twin_programs = true;
     gl::RenderPass pass(s, options, inputs);
     gl::render_offscreen(pass);
     pass.with_live_twin([&] { gl::render_offscreen(pass); });
@@ -166,6 +168,27 @@ TEST(SceneConstants, AnEditUploadedIntoTheLiveTwinGivesTheEditedScenesBits) {
     EXPECT_FALSE(pass.features().live_materials) << "a new structure compiles the values it has in";
     EXPECT_TRUE(pass.live_twin_pending());
     EXPECT_EQ(channels_differing(gl::render_offscreen(pass).image, render_with(s, true).image), 0);
+}
+
+// The viewer with a --shader: one live program (a save compiles once), which
+// an edit reuses.
+TEST(SceneConstants, WithoutTwinsTheViewerDrawsTheLiveProgramFromTheStart) {
+    Scene s = scene_file("seed", 96, 72);
+    gl_context();
+    Inputs inputs;
+    gl::PassOptions options;
+    options.live_materials = true;
+    gl::RenderPass pass(s, options, inputs);
+    EXPECT_TRUE(pass.features().live_materials);
+    EXPECT_FALSE(pass.live_twin_pending());
+    const Image first = gl::render_offscreen(pass).image;
+    EXPECT_EQ(channels_differing(first, render_with(s, true).image), 0);
+    const int built = pass.programs_built();
+    s.materials[0].kd = Color(0.3, 0.6, 0.9);
+    EXPECT_FALSE(pass.would_build(s, options.toggles));
+    pass.update(s, options.toggles);
+    EXPECT_EQ(channels_differing(gl::render_offscreen(pass).image, render_with(s, true).image), 0);
+    EXPECT_EQ(pass.programs_built(), built);
 }
 
 // The copy and the one-sample program against the generic one, which has

@@ -101,7 +101,7 @@ bool RenderPass::cached(const ProgramFeatures& features) const {
 ProgramFeatures RenderPass::pick(const Scene& scene, const Toggles& toggles) const {
     ProgramOptions o = options_;
     o.toggles = toggles;
-    if (!options_.live_materials) return features_for(scene, o);
+    if (!options_.live_materials || !options_.twin_programs) return features_for(scene, o);
     o.live_materials = false;
     ProgramFeatures baked = features_for(scene, o);
     if (cached(baked)) return baked;
@@ -117,7 +117,7 @@ ProgramFeatures RenderPass::live_twin() const {
 }
 
 bool RenderPass::live_twin_pending() const {
-    if (!options_.live_materials || features_.live_materials) return false;
+    if (!options_.live_materials || !options_.twin_programs || features_.live_materials) return false;
     const ProgramFeatures twin = live_twin();
     return twin.live_materials && !cached(twin);  // without the copy there is nothing compiled in
 }

@@ -27,6 +27,11 @@ struct PassOptions : ProgramOptions {
     // about twice as fast there on llvmpipe. Specialised programs of the
     // tracer only: never for an exercise's or a probe's file.
     bool shallow_cells = true;
+    // With live_materials (the viewer with the tracer's own shaders): each
+    // structure's values compiled in first, the live program built apart as
+    // its twin (live_twin_pending()). A --shader's program changes at every
+    // save: it keeps the one live program, so that a save compiles once.
+    bool twin_programs = false;
     std::filesystem::path fragment_shader;  // empty: shader_dir()/whitted.frag.glsl
     // The checker's probes (app/classroom/probe_set.hpp): more #defines after
     // the features' own, and files assembled after the fragment shader.
@@ -84,7 +89,7 @@ public:
     void update(const Scene& scene, const Toggles& toggles);
     // Whether update() with these would build a program (none cached for them).
     bool would_build(const Scene& scene, const Toggles& toggles) const;
-    // With PassOptions::live_materials (the viewer), two programs serve a
+    // With PassOptions::twin_programs (the viewer), two programs serve a
     // structure: one with the materials, light colours, background and
     // ambient compiled in, as render's (on llvmpipe its passes cost 1.05 and
     // 1.1 times render's frame at depths 0 and 2, where the other's cost 1.4:

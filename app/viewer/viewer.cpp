@@ -80,10 +80,13 @@ public:
         glfwSetWindowUserPointer(win, this);
         gl::PassOptions po;
         po.fragment_shader = options.shader;
-        // Specialised on the scene's structure as `render` is, but with the
-        // materials and lights in the block: a slider step re-uploads the
-        // block and never compiles a program.
+        // Specialised on the scene's structure as `render` is; a slider step
+        // re-uploads the block and never compiles a program: it draws the
+        // live twin, which reads the materials and lights from the block
+        // (gl::RenderPass::live_twin_pending()), or with a --shader the one
+        // live program.
         po.live_materials = true;
+        po.twin_programs = options.shader.empty();
         presenter_ = std::make_unique<gl::Presenter>(inputs_);
         // Interactive: refine while below the sample cap; a script asks for its passes.
         trace_ = std::make_unique<TraceThread>(*window_, scene_, po, inputs_, options_.tile_budget_ms, runner_ ? 0 : options_.max_samples);
