@@ -168,6 +168,16 @@ TEST(SceneConstants, AnEditUploadedIntoTheLiveTwinGivesTheEditedScenesBits) {
     EXPECT_FALSE(pass.features().live_materials) << "a new structure compiles the values it has in";
     EXPECT_TRUE(pass.live_twin_pending());
     EXPECT_EQ(channels_differing(gl::render_offscreen(pass).image, render_with(s, true).image), 0);
+
+    // The shaders reloaded (someone edits them): the one live program from then on.
+    pass.reload_shaders();
+    EXPECT_TRUE(pass.features().live_materials);
+    EXPECT_FALSE(pass.live_twin_pending());
+    EXPECT_EQ(channels_differing(gl::render_offscreen(pass).image, render_with(s, true).image), 0);
+    const int reloaded = pass.programs_built();
+    s.materials[0].kd = Color(0.3, 0.6, 0.9);
+    pass.update(s, options.toggles);
+    EXPECT_EQ(pass.programs_built(), reloaded) << "an edit after a reload built a program";
 }
 
 // The viewer with a --shader: one live program (a save compiles once), which

@@ -187,8 +187,20 @@ void RenderPass::update(const Scene& scene, const Toggles& toggles) {
 }
 
 void RenderPass::reload_shaders() {
+    // Someone edits the shaders: from now on the one live program, as with a
+    // --shader, so that each save compiles once (twins would compile twice).
+    PassOptions one = options_;
+    one.twin_programs = false;
+    ProgramFeatures f = features_;
+    if (options_.twin_programs) {
+        ProgramOptions live = options_;
+        live.live_materials = true;
+        f = with_samples(features_for(scene_, live), features_.single_sample ? 1 : scene_.trace.aa);
+    }
     std::vector<std::filesystem::path> files;
-    auto fresh = build_program(features_, options_, *inputs_, &files);  // may throw: keep the old ones
+    auto fresh = build_program(f, one, *inputs_, &files);  // may throw: keep the old ones
+    options_ = one;
+    features_ = f;
     cache_.clear();
     cache_.emplace_back(features_, std::move(fresh));
     ++built_;

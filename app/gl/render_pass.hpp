@@ -105,7 +105,8 @@ public:
     // it then, not at a slider's first step.
     void with_live_twin(const std::function<void()>& warm);
     // Re-reads the shader files: builds the current program anew and, when
-    // that works, forgets every cached one. On error the old program stays.
+    // that works, forgets every cached one (with twin programs, the live
+    // one, and no twins from then on). On error the old program stays.
     void reload_shaders();
     // Every shader file the current program was assembled from.
     const std::vector<std::filesystem::path>& shader_files() const { return shader_files_; }
