@@ -74,6 +74,15 @@ int channels_differing(const Image& a, const Image& b) {
     return n;
 }
 
+// The viewer's pass options: the materials live, in a twin of the program
+// with them compiled in.
+gl::PassOptions viewer_options() {
+    gl::PassOptions options;
+    options.live_materials = true;
+    options.twin_programs = true;
+    return options;
+}
+
 class Scenes : public ::testing::TestWithParam<const char*> {};
 
 // Every float of the constant must read back to the bits the block holds,
@@ -103,9 +112,7 @@ TEST_P(Scenes, TheViewersTwoProgramsGiveTheBitsOfTheBakedProgram) {
     const Rendered baked = render_with(s, true);
     gl_context();
     Inputs inputs;
-    gl::PassOptions options;
-    options.live_materials = true;
-    options.twin_programs = true;
+    const gl::PassOptions options = viewer_options();
     gl::RenderPass pass(s, options, inputs);
     const Image first = gl::render_offscreen(pass).image;
     EXPECT_FALSE(pass.features().live_materials) << "the viewer draws the compiled-in program first";
@@ -136,9 +143,7 @@ TEST(SceneConstants, AnEditUploadedIntoTheLiveTwinGivesTheEditedScenesBits) {
     Scene s = loaded;
     gl_context();
     Inputs inputs;
-    gl::PassOptions options;
-    options.live_materials = true;
-    options.twin_programs = true;
+    const gl::PassOptions options = viewer_options();
     gl::RenderPass pass(s, options, inputs);
     gl::render_offscreen(pass);
     pass.with_live_twin([&] { gl::render_offscreen(pass); });
