@@ -208,9 +208,12 @@ void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std:
         // The live twin (RenderSession::prepare_twin()), once the picture
         // is up and nothing else was asked: a slider's first step then
         // builds nothing. A build like any other for the window and the panel.
+        // Asked once a change (the answer writes the twin's constants out).
         lock.lock();
-        if (change || reload) twin_failed_ = false;
-        if (!change && !reload && !failed_ && !twin_failed_ && session_->twin_pending()) {
+        if (change || reload) twin_settled_ = false;
+        const bool ask_twin = !change && !reload && !failed_ && !twin_settled_ && session_->has_picture();
+        if (ask_twin) twin_settled_ = true;
+        if (ask_twin && session_->twin_pending()) {
             status_.building = true;
             done_.notify_all();
             lock.unlock();
@@ -223,7 +226,7 @@ void TraceThread::run(Scene scene, gl::PassOptions options, Inputs& inputs, std:
             }
             const double ms = ms_since(t0);
             lock.lock();
-            if (!failure.empty()) twin_failed_ = true, note("program", failure);  // the compiled-in program goes on
+            if (!failure.empty()) note("program", failure);  // the compiled-in program goes on; no new try until a change
             news_.builds_ms.push_back(ms);
             status_.building = false;
             publish_locked();

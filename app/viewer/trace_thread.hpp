@@ -105,7 +105,7 @@ private:
     mutable std::mutex mutex_;
     std::condition_variable wake_, done_;
     bool failed_ = false;  // a step threw: no more steps
-    bool twin_failed_ = false;  // building the live twin threw: not again until the next change
+    bool twin_settled_ = false;  // the live twin built, not needed, or failed: not asked again until a change
     bool quit_ = false, running_ = false, window_waiting_ = false;
     std::optional<std::pair<Scene, gl::Toggles>> pending_scene_;
     bool pending_reload_ = false;
