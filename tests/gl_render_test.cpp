@@ -500,5 +500,32 @@ TEST(GlRender, TheViewerSizesItsRunsAfreshAfterANewDepthAndFromWhatItMeasuredAft
     EXPECT_FALSE(session.measured()) << "a switch";
 }
 
+// Issue 24: a pass that takes a few steps is drawn in a strip a thread
+// (each strip is a draw a step: in 8 strips the depth-0 pass took 7.7 ms,
+// in 2 6.7), one of many steps in four a thread (the threads then take the
+// runs as they come: at depth 16 8 strips beat 2 by 8%).
+TEST(GlRender, TheViewersPassIsAStripAThreadWhereItTakesAFewStepsAndFourWhereItTakesMany) {
+    Inputs inputs;
+    gl_context();
+    const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    Scene scene = seed(640, 16, 0);
+    viewer::RenderSession session(scene, viewer_options(), inputs);
+    EXPECT_FALSE(session.measured());
+    EXPECT_EQ(session.pass_strips(16.0), threads) << "depth 0, nothing measured yet";
+    scene.trace.max_depth = 8;
+    session.update(scene, {});
+    EXPECT_FALSE(session.measured());
+    EXPECT_EQ(session.pass_strips(16.0), 4 * threads) << "depth 8, nothing measured yet";
+    complete_passes(session, 1);
+    ASSERT_TRUE(session.measured());
+    EXPECT_EQ(session.pass_strips(16.0), threads) << "a pass of " << session.last_pass_ms() << " ms";
+    EXPECT_EQ(session.pass_strips(1e-4), 4 * threads) << "the same pass in steps of 0.1 us";
+    // A pass under way has the strips it began with.
+    int allowed = 1;
+    session.step(1e-4, allowed);
+    ASSERT_TRUE(session.in_pass());
+    EXPECT_EQ(session.strips(), 4 * threads);
+}
+
 }  // namespace
 }  // namespace whitted::test

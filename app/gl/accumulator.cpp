@@ -87,6 +87,18 @@ void Accumulator::resize(int w, int h) {
     // own buffer for the largest read so far.
     tile_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0.0f);
     read_rgba(sample_fbo_, 0, 0, w, h, tile_);
+    // The same for the bytes the tracer marks whole samples in: cleared
+    // (its first writes faulted too) and read whole once.
+    glBindFramebuffer(GL_FRAMEBUFFER, sample_fbo_);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    const GLenum bytes_only[] = {GL_NONE, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, bytes_only);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RED, GL_UNSIGNED_BYTE, whole_.data());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (!mask_tex_) glGenTextures(1, &mask_tex_);
     glBindTexture(GL_TEXTURE_2D, mask_tex_);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);

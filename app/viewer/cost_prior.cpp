@@ -49,7 +49,9 @@ CostPrior ray_count_prior(const Scene& scene, int cell, std::chrono::millisecond
     for (auto& t : pool) t.join();
     prior.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     prior.samples = scols * srows;
+    prior.threads = std::max(1, threads);
     if (late) return prior;
+    for (const float r : sampled) prior.traced += r;
     // Each block the most of its own square's sample and those of the
     // squares its neighbouring blocks lie in: at a sphere's edge the dear
     // side counts (a block costs as much as its dearest pixel, the driver

@@ -18,6 +18,12 @@ struct CostPrior {
     std::vector<float> rays;  // per block, row-major, kCell-pixel blocks; empty: no guess
     double ms = 0.0;          // what making it took
     int samples = 0;          // pixels traced
+    double traced = 0.0;      // rays traced for them
+    int threads = 1;          // on how many threads
+    // The CPU's thread-ms a ray, double precision one ray at a time (0:
+    // none traced): the GPU's tracer, many rays at once in floats, is
+    // faster: on llvmpipe 25 times at depth 0, 12 at depth 2, 6 at depth 8.
+    double ms_per_ray() const { return traced > 0 ? ms * threads / traced : 0.0; }
 };
 
 // For the scene's picture at one sample a pixel (its centre), in blocks of `cell` pixels,

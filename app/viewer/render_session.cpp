@@ -21,12 +21,9 @@ RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options,
     : pass_(std::make_unique<gl::RenderPass>(scene, options, inputs)), toggles_(options.toggles), accum_(inputs) {
     // llvmpipe runs a thread a core; a strip a thread keeps them all busy.
     threads_ = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-    // Four strips a thread, each run sized to its share of the threads'
-    // time: the threads take the runs as they come, so one run that costs
-    // more than predicted no longer leaves the other thread idle. The seed
-    // scene's depth-16 pass (materials baked) cost 1.28 times render's frame
-    // with a strip a thread, 1.20 with two, 1.13 with four (docs/benchmark.md).
+    // Up to four strips a thread (pass_strips()).
     strips_ = 4 * threads_;
+    stock_shaders_ = options.fragment_shader.empty() && options.appended_shaders.empty() && options.extra_defines.empty();
     warm_up();
     restart();
 }
@@ -70,6 +67,7 @@ void RenderSession::prepare_twin() {
 
 void RenderSession::reload_shaders() {
     pass_->reload_shaders();
+    stock_shaders_ = false;
     warm_up();
     restart();
 }
@@ -87,10 +85,11 @@ void RenderSession::restart() {
     // that ran out of time) for the same view.
     const PriorView view{s.camera.position, s.camera.look_at, s.camera.up, s.camera.vfov_degrees, s.width, s.height, s.trace.max_depth};
     if (!costs_.empty()) {
-        prior_ms_ = 0.0, prior_rays_.clear(), prior_tried_ = false;
+        prior_ms_ = prior_ms_per_ray_ = 0.0, prior_rays_.clear(), prior_tried_ = false;
     } else if (!prior_tried_ || !(view == prior_view_)) {
         CostPrior prior = ray_count_prior(s, CostMap::kCell, std::chrono::milliseconds(50), threads_);
         prior_ms_ = prior.ms;
+        prior_ms_per_ray_ = prior.ms_per_ray();
         prior_rays_ = std::move(prior.rays);
         prior_view_ = view;
         prior_tried_ = true;
@@ -103,7 +102,9 @@ void RenderSession::restart() {
             for (int x = 0; x < cols; ++x)
                 deep[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)] =
                     pass_->may_branch_at(x * CostMap::kCell, y * CostMap::kCell) ? 1 : 0;
-        costs_.set_prior(prior_rays_, std::move(deep));
+        // The first pass traces the aa grid: aa^2 rays where the guess has one.
+        const double bound = stock_shaders_ ? prior_ms_per_ray_ * s.trace.aa * s.trace.aa : 0.0;
+        costs_.set_prior(prior_rays_, std::move(deep), bound);
     }
     in_pass_ = false;
     passes_ = samples_ = 0;
@@ -117,9 +118,24 @@ std::size_t RenderSession::pixel_count() const {
     return static_cast<std::size_t>(accum_.width()) * static_cast<std::size_t>(accum_.height());
 }
 
-void RenderSession::begin_pass() {
+int RenderSession::pass_strips(double budget_ms) const {
+    // Four strips a thread where a pass takes many steps, each run sized
+    // to its share of the threads' time: the threads take the runs as they
+    // come, so one run that costs more than predicted no longer leaves the
+    // other thread idle. The seed scene's depth-16 pass (materials baked)
+    // cost 1.28 times render's frame with a strip a thread, 1.20 with two,
+    // 1.13 with four (docs/benchmark.md). A strip a thread where it takes a
+    // few: each strip is a draw a step, and the depth-0 pass took 6.7 ms in
+    // 2 strips, 7.7 in 8; unmeasured, the shallow depths.
     const Scene& s = pass_->scene();
-    plan_.reset(s.width, s.height, strips_);
+    const bool few_steps = measured() ? costs_.predict({0, 0, s.width, s.height}, ms_per_pixel_) / threads_ <= 4.0 * budget_ms
+                                      : s.trace.max_depth <= 2;
+    return few_steps ? threads_ : strips_;
+}
+
+void RenderSession::begin_pass(double budget_ms) {
+    const Scene& s = pass_->scene();
+    plan_.reset(s.width, s.height, pass_strips(budget_ms));
     first_ = passes_ == 0;
     ox_ = first_ ? 0.5f : halton(passes_, 2);
     oy_ = first_ ? 0.5f : halton(passes_, 3);
@@ -178,7 +194,7 @@ int RenderSession::step(double budget_ms, int& passes_allowed) {
     for (;;) {
         if (!in_pass_) {
             if (passes_allowed <= 0) break;
-            begin_pass();
+            begin_pass(budget_ms);
         }
         const double spent = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double room = std::max(0.0, budget_ms - spent);

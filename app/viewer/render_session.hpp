@@ -63,7 +63,10 @@ public:
     // or switch, whose costs the old values do not predict).
     bool measured() const { return !costs_.empty(); }
     int tiles_drawn() const { return tiles_; }
-    int strips() const { return strips_; }  // of a pass once the cost map has values        // since the start, all pictures
+    int strips() const { return in_pass_ ? plan_.strips() : strips_; }  // of the pass under way (else the most)
+    // The strips of a pass begun with steps of `budget_ms` (TilePlan): one
+    // a thread where it takes a few steps, else four.
+    int pass_strips(double budget_ms) const;
     std::size_t cut_short() const { return accum_.cut_short(); }
     std::size_t pixel_count() const;
 
@@ -81,7 +84,7 @@ public:
     const gl::RenderPass& pass() const { return *pass_; }
 
 private:
-    void begin_pass();
+    void begin_pass(double budget_ms);
     void warm_up();
     // The pixels a run from `at` may cover in `room_ms`, at the cost map's prediction.
     long long run_pixels(const TilePlan::Cursor& at, double room_ms) const;
@@ -91,7 +94,7 @@ private:
     gl::Accumulator accum_;
     TilePlan plan_;
     CostMap costs_;
-    int strips_ = 1;   // of a pass with a cost map (TilePlan)
+    int strips_ = 1;   // the most a pass has (TilePlan)
     int threads_ = 1;  // the driver's (llvmpipe runs one a core)
     bool in_pass_ = false, first_ = true;
     int passes_ = 0, samples_ = 0, tiles_ = 0;
@@ -113,6 +116,10 @@ private:
     };
     std::vector<float> prior_rays_;  // empty: none (or it ran out of time)
     double prior_ms_ = 0.0;
+    double prior_ms_per_ray_ = 0.0;  // the CPU's, the bound of the GPU's (CostMap::set_prior)
+    // The tracer's own shaders, as built at the start: the CPU's cost of a
+    // ray bounds theirs; not a --shader's, nor files edited since.
+    bool stock_shaders_ = true;
     PriorView prior_view_;
     bool prior_tried_ = false;  // for prior_view_
     std::vector<double> pass_times_;
