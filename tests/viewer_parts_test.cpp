@@ -323,54 +323,35 @@ TEST(CostMap, RaysWhereSecondaryRaysMayBeginArePricedApart) {
     EXPECT_NEAR(map.predict({0, 0, 8, 4}, 0.5, &unknown), 32 * 0.002, 1e-9);
 }
 
-// Issue 24: a bound on a ray's cost (the CPU's) prices the guess until
-// steps measure it, so that the first step need not be one block a strip;
-// a step of both kinds, one of them measured, prices the other.
-TEST(CostMap, ABoundPricesTheGuessUntilMeasuredAndAStepOfBothKindsPricesTheOther) {
-    // 16 x 2 blocks; the glass (blocks 2 and 3 of each row) traces 10 rays a pixel, the sky 1.
+// Issue 24: a bound on a ray's cost (the CPU's) prices the guess of the
+// blocks without secondary rays until a step measures them, so that the
+// first step need not be one block a strip; the glass's blocks stay
+// unknown (the caps on them kept) until a step of them prices their rays.
+TEST(CostMap, ABoundPricesTheSkysGuessUntilMeasuredAndNotTheGlasss) {
+    CostMap map;
+    map.resize(64, 8);  // 16 x 2 blocks; the glass (blocks 2 and 3 of each row) traces 10 rays a pixel, the sky 1
     std::vector<float> rays(32, 1.0f);
     std::vector<std::uint8_t> deep(32, 0);
     for (int row = 0; row < 2; ++row) rays[row * 16 + 2] = rays[row * 16 + 3] = 10.0f, deep[row * 16 + 2] = deep[row * 16 + 3] = 1;
-    auto fresh = [&] {
-        CostMap map;
-        map.resize(64, 8);
-        map.set_prior(rays, deep, 0.05);
-        // A step of sky (32 rays on two threads) measures the sky's rays.
-        map.learn({{0, 4, 4, 4}, {4, 4, 4, 4}}, 0.032, 0.5, 2);
-        return map;
-    };
-    {
-        CostMap map;
-        map.resize(64, 8);
-        map.set_prior(rays, deep, 0.05);
-        EXPECT_EQ(map.ms_per_ray(false), 0.05);
-        EXPECT_EQ(map.ms_per_ray(true), 0.05);
-        long long unknown = -1;
-        EXPECT_NEAR(map.predict({8, 0, 8, 4}, 0.5, &unknown), 32 * 10 * 0.05, 1e-6);
-        EXPECT_EQ(unknown, 0) << "priced by the bound, and trusted";
-        map.new_picture();
-        map.set_prior({}, {}, 0.05);
-        EXPECT_EQ(map.ms_per_ray(false), 0.0) << "no guess, nothing to price";
-    }
-    CostMap map = fresh();
+    map.set_prior(rays, deep, 0.05);
+    EXPECT_EQ(map.ms_per_ray(false), 0.05);
+    EXPECT_EQ(map.ms_per_ray(true), 0.0);
+    long long unknown = -1;
+    EXPECT_NEAR(map.predict({16, 0, 8, 4}, 0.5, &unknown), 32 * 0.05, 1e-9);
+    EXPECT_EQ(unknown, 0) << "the sky priced by the bound, and trusted";
+    map.predict({8, 0, 8, 4}, 0.5, &unknown);
+    EXPECT_EQ(unknown, 32) << "the glass";
+    // A step of sky (32 rays on two threads) replaces the bound.
+    map.learn({{0, 4, 4, 4}, {4, 4, 4, 4}}, 0.032, 0.5, 2);
     EXPECT_NEAR(map.ms_per_ray(false), 0.002, 1e-9);
-    EXPECT_EQ(map.ms_per_ray(true), 0.05) << "the glass's rays keep the bound";
-    // A step of both kinds on one thread: 12 blocks of sky (192 rays, 0.384
-    // ms at the sky's price) and one of glass (160 rays) in 1.344 ms: the
-    // glass's rays took the other 0.96 ms, 0.006 ms a ray.
-    map.learn({{8, 0, 4, 4}, {16, 0, 48, 4}}, 1.344, 0.5, 1);
-    EXPECT_NEAR(map.ms_per_ray(true), 0.006, 1e-9);
-    EXPECT_NEAR(map.ms_per_ray(false), 0.002, 1e-9) << "the sky's price is not the rest's";
-    // A step that took less than the sky's share prices nothing.
-    map.learn({{12, 0, 4, 4}, {16, 4, 16, 4}}, 0.0, 0.5, 1);
-    EXPECT_NEAR(map.ms_per_ray(true), 0.006, 1e-9);
-    // A step of mostly glass measures it by itself: what was attributed gives way.
+    EXPECT_EQ(map.ms_per_ray(true), 0.0);
+    // A step of glass prices the glass.
     map.learn({{8, 4, 8, 4}}, 12.8, 0.5, 1);
     EXPECT_NEAR(map.ms_per_ray(true), 12.8 / 320, 1e-9);
-    // A secondary ray is never priced below a primary one.
-    CostMap low = fresh();
-    low.learn({{8, 0, 4, 4}, {16, 0, 48, 4}}, 0.384 + 160 * 0.001, 0.5, 1);
-    EXPECT_NEAR(low.ms_per_ray(true), 0.002, 1e-9);
+    // No guess: nothing to price.
+    map.new_picture();
+    map.set_prior({}, {}, 0.05);
+    EXPECT_EQ(map.ms_per_ray(false), 0.0);
 }
 
 TEST(CostPrior, GlassCostsMoreRaysThanTheSkyAndARunOutBudgetGivesNoGuess) {

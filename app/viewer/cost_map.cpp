@@ -27,8 +27,13 @@ void CostMap::set_prior(std::vector<float> rays_per_pixel, std::vector<std::uint
     prior_deep_ = deep.size() == prior_.size() ? std::move(deep) : std::vector<std::uint8_t>{};
     for (int k = 0; k < 2; ++k) {
         calibrated_rays_[k] = calibrated_ms_[k] = 0.0;
-        dominant_[k] = false;
-        ms_per_ray_[k] = prior_.empty() ? 0.0 : std::max(0.0, ms_per_ray_bound);  // until learn() measures it
+        // The bound prices the rays into the sky until learn() measures
+        // them. Not the secondary rays': at depth 16 the guess of a glass
+        // block's rays can be off a hundredfold either way, and priced (by
+        // the bound, or by the rest of a step of both kinds), such blocks
+        // escaped the caps on blocks never measured, which a step then
+        // measured from a few blocks: the next took 190-370 ms of 16.
+        ms_per_ray_[k] = prior_.empty() || k == 1 ? 0.0 : std::max(0.0, ms_per_ray_bound);
     }
 }
 
@@ -93,27 +98,11 @@ void CostMap::learn(const std::vector<gl::TileRect>& runs, double ms, double fal
     const double all_rays = rays[0] + rays[1];
     // The threads' time: the step's, times the threads that had a run.
     const double thread_ms = ms * std::min<double>(threads, static_cast<double>(runs.size()));
-    if (all_rays > 0 && guessed_area >= 0.9 * area)
-        for (int k = 0; k < 2; ++k) {
-            const int o = 1 - k;
-            if (rays[k] >= 0.8 * all_rays) {
-                if (!dominant_[k]) calibrated_ms_[k] = calibrated_rays_[k] = 0.0;  // what was attributed gives way
-                dominant_[k] = true;
-                calibrated_ms_[k] += thread_ms;
-                calibrated_rays_[k] += all_rays;
-                ms_per_ray_[k] = calibrated_ms_[k] / calibrated_rays_[k];
-            } else if (!dominant_[k] && dominant_[o] && rays[k] >= 0.2 * all_rays) {
-                // A step of both kinds, the other's cost measured: the rest
-                // of its time is this kind's (else the glass's rays stayed at
-                // the bound through the start-up pass, its steps a fifth of
-                // their room). A secondary ray costs at least a primary one.
-                const double rest = thread_ms - rays[o] * ms_per_ray_[o];
-                if (rest <= 0) continue;
-                calibrated_ms_[k] += rest;
-                calibrated_rays_[k] += rays[k];
-                ms_per_ray_[k] = calibrated_ms_[k] / calibrated_rays_[k];
-                if (k == 1) ms_per_ray_[k] = std::max(ms_per_ray_[k], ms_per_ray_[o]);
-            }
+    for (int k = 0; k < 2; ++k)
+        if (all_rays > 0 && rays[k] >= 0.8 * all_rays && guessed_area >= 0.9 * area) {
+            calibrated_ms_[k] += thread_ms;
+            calibrated_rays_[k] += all_rays;
+            ms_per_ray_[k] = calibrated_ms_[k] / calibrated_rays_[k];
         }
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& r = runs[k];

@@ -35,10 +35,10 @@ public:
     // ray, shaded and pushed on the stack, costs more than a primary ray
     // into the sky: with one price for both, a step at depth 16, aa 2
     // traced 165 ms of its 16-ms budget). `ms_per_ray_bound` (0: none), a
-    // cost known to be above the GPU's, prices both kinds until steps
-    // measure them: without it the first step was a block a strip, mostly
-    // its wait, which priced a ray ten times too high, and the start-up
-    // pass crept up on its runs' size for 5-8 steps.
+    // cost known to be above the GPU's, prices the rays of blocks without
+    // secondary rays until a step measures them: without it the first step
+    // was a block a strip, mostly its wait, which priced a ray ten times
+    // too high, and the start-up pass crept up on its runs' size.
     void set_prior(std::vector<float> rays_per_pixel, std::vector<std::uint8_t> deep = {}, double ms_per_ray_bound = 0.0);
     // The thread-ms of a ray in blocks of that kind, as learnt (0: not yet).
     double ms_per_ray(bool deep = false) const { return ms_per_ray_[deep ? 1 : 0]; }
@@ -85,7 +85,6 @@ private:
     double ms_per_ray_[2] = {0, 0};        // thread-ms a ray, by kind: the steps' of it, all together
     double calibrated_ms_[2] = {0, 0};     // those steps' thread-ms
     double calibrated_rays_[2] = {0, 0};   // and rays
-    bool dominant_[2] = {false, false};    // measured by a step of mostly that kind
 };
 
 }  // namespace whitted::viewer
