@@ -4,8 +4,6 @@
 #include <chrono>
 #include <thread>
 
-#include "cost_prior.hpp"
-
 namespace whitted::viewer {
 
 float halton(int index, int base) {
@@ -24,8 +22,22 @@ RenderSession::RenderSession(const Scene& scene, const gl::PassOptions& options,
     // Up to four strips a thread (pass_strips()).
     strips_ = 4 * threads_;
     stock_shaders_ = options.fragment_shader.empty() && options.appended_shaders.empty() && options.extra_defines.empty();
+    start_prior(pass_->scene());
     warm_up();
     restart();
+}
+
+RenderSession::PriorView RenderSession::view_of(const Scene& s) {
+    return {s.camera.position, s.camera.look_at, s.camera.up, s.camera.vfov_degrees, s.width, s.height, s.trace.max_depth};
+}
+
+void RenderSession::start_prior(const Scene& scene) {
+    // The CPU's guess takes 0.3 ms at depth 0 to 25 at depth 16 (3-5% of
+    // the depth-0 pass); made while the driver compiles the program, the
+    // start-up pass counts only what is left of it when the pass begins.
+    prior_job_view_ = view_of(scene);
+    prior_job_ = std::async(std::launch::async,
+                            [scene, threads = threads_] { return ray_count_prior(scene, CostMap::kCell, std::chrono::milliseconds(50), threads); });
 }
 
 void RenderSession::warm_up() {
@@ -51,6 +63,8 @@ bool new_costs(const TraceSettings& a, const TraceSettings& b, const gl::Toggles
 void RenderSession::update(const Scene& scene, const gl::Toggles& toggles) {
     const int built = pass_->programs_built();
     const bool forget = new_costs(pass_->scene().trace, scene.trace, toggles_, toggles);
+    const bool resized = scene.width != pass_->scene().width || scene.height != pass_->scene().height;
+    if ((forget || resized) && pass_->would_build(scene, toggles)) start_prior(scene);
     pass_->update(scene, toggles);
     toggles_ = toggles;
     if (forget) costs_.forget();
@@ -83,12 +97,19 @@ void RenderSession::restart() {
     // sized from its second on; its time is the pass's. The viewer restarts
     // the picture more than once before its first step: one guess (or one
     // that ran out of time) for the same view.
-    const PriorView view{s.camera.position, s.camera.look_at, s.camera.up, s.camera.vfov_degrees, s.width, s.height, s.trace.max_depth};
+    const PriorView view = view_of(s);
     if (!costs_.empty()) {
         prior_ms_ = prior_ms_per_ray_ = 0.0, prior_rays_.clear(), prior_tried_ = false;
     } else if (!prior_tried_ || !(view == prior_view_)) {
-        CostPrior prior = ray_count_prior(s, CostMap::kCell, std::chrono::milliseconds(50), threads_);
-        prior_ms_ = prior.ms;
+        CostPrior prior;
+        if (prior_job_.valid() && prior_job_view_ == view) {
+            const auto t0 = std::chrono::steady_clock::now();
+            prior = prior_job_.get();
+            prior_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        } else {
+            prior = ray_count_prior(s, CostMap::kCell, std::chrono::milliseconds(50), threads_);
+            prior_ms_ = prior.ms;
+        }
         prior_ms_per_ray_ = prior.ms_per_ray();
         prior_rays_ = std::move(prior.rays);
         prior_view_ = view;

@@ -7,6 +7,7 @@
 // screen keeps the previous picture there.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "gl/accumulator.hpp"
 #include "gl/render_pass.hpp"
 #include "cost_map.hpp"
+#include "cost_prior.hpp"
 #include "tile_plan.hpp"
 
 namespace whitted::viewer {
@@ -107,13 +109,20 @@ private:
     double step_ms_ = 0.0, step_longest_ms_ = 0.0;
     double pass_ms_ = 0.0, last_pass_ms_ = 0.0;
     // The start-up picture's guess of each block's rays (cost_prior.hpp),
-    // what it took (the first pass's time) and the view it is of.
+    // what it took (the first pass's time: the wait for it, when it was
+    // made during the compile) and the view it is of.
     struct PriorView {
         glm::dvec3 position, look_at, up;
         double vfov = 0.0;
         int w = 0, h = 0, depth = 0;
         bool operator==(const PriorView&) const = default;
     };
+    static PriorView view_of(const Scene& s);
+    // Starts the guess for `scene` on threads of its own, to be taken by
+    // restart(): made while the driver compiles the program.
+    void start_prior(const Scene& scene);
+    std::future<CostPrior> prior_job_;
+    PriorView prior_job_view_;
     std::vector<float> prior_rays_;  // empty: none (or it ran out of time)
     double prior_ms_ = 0.0;
     double prior_ms_per_ray_ = 0.0;  // the CPU's, the bound of the GPU's (CostMap::set_prior)
