@@ -183,7 +183,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadUsage{"aa_zero", {"--aa", "0", "-o", "OUT"}, "--aa: must be between 1 and 16"},
                       BadUsage{"min_weight_above_one", {"--min-weight", "2", "-o", "OUT"}, "--min-weight: must be between"},
                       BadUsage{"backend_foo", {"--backend", "foo", "-o", "OUT"}, "--backend"},
-                      BadUsage{"jpg_output", {"--width", "8", "--height", "6", "-o", "JPG"}, "--output: "}),
+                      BadUsage{"jpg_output", {"--width", "8", "--height", "6", "-o", "JPG"}, "--output: "},
+                      // Issue 24: the parser's own errors say what is wrong and the fix.
+                      BadUsage{"misspelt_flag", {"--dpeth", "3", "-o", "OUT"}, "unknown option --dpeth (did you mean --depth?); extra argument 3"},
+                      BadUsage{"misspelt_flag_without_output", {"--widht=8"}, "unknown option --widht=8 (did you mean --width?); and --output is required"},
+                      BadUsage{"extra_words_in_order", {"-o", "OUT", "one", "two"}, "extra arguments one two"},
+                      BadUsage{"timeout_not_a_number", {"--timeout", "abc", "-o", "OUT"}, "--timeout: 'abc' is not a number; give 0 to 1e+09"},
+                      BadUsage{"timeout_too_long", {"--timeout", "1e12", "-o", "OUT"}, "--timeout: 1e12 is out of range; give 0 to 1e+09"}),
     [](const ::testing::TestParamInfo<BadUsage>& p) { return std::string(p.param.name); });
 
 TEST(Cli, NoSubcommandExitsTwo) {

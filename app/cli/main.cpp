@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <regex>
+#include <sstream>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -48,6 +49,42 @@ void add_value_checks(CLI::App& app) {
     for (CLI::App* sub : app.get_subcommands({})) add_value_checks(*sub);
 }
 
+// What the command line had that no option or positional took, in its
+// order: each unknown option with the nearest of the subcommand's (by edit
+// distance), then the extra words.
+std::string unknown_arguments(const std::vector<std::string>& args, const CLI::App& cmd) {
+    std::vector<std::string> names;
+    for (const CLI::Option* o : cmd.get_options()) {
+        for (const auto& l : o->get_lnames()) names.push_back("--" + l);
+        for (const auto& sn : o->get_snames()) names.push_back("-" + sn);
+    }
+    std::vector<std::string> parts, extra;
+    for (const std::string& a : args) {
+        const std::string shown = a.substr(0, 80);
+        if (a.size() < 2 || a[0] != '-') {
+            extra.push_back(shown);
+            continue;
+        }
+        const std::string flag = a.substr(0, a.find('='));
+        std::string near;
+        std::size_t best = std::string::npos;
+        for (const auto& n : names)
+            if (const std::size_t d = edit_distance(flag, n); d < best) best = d, near = n;
+        std::string part = "unknown option " + shown;
+        if (best <= std::max<std::size_t>(2, flag.size() / 3)) part += " (did you mean " + near + "?)";
+        parts.push_back(part);
+    }
+    if (!extra.empty()) parts.push_back("extra argument" + std::string(extra.size() > 1 ? "s " : " ") + joined(extra, " "));
+    return joined(parts, "; ");
+}
+
+// "0", "1e+09": a range's ends as a person writes them.
+std::string number_text(const std::string& text) {
+    std::ostringstream out;
+    out << std::stod(text);
+    return out.str();
+}
+
 // CLI11's messages in the style of the others: lower case, the option
 // first, what is wrong and the fix.
 std::string parser_message(const std::string& what, const CLI::App* cmd) {
@@ -55,9 +92,18 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
     static const std::regex convert(R"(^Could not convert: (\S+) = (.*)$)");
     static const std::regex missing(R"(^(\S+): \d+ required \S+ missing$)");
     static const std::regex excludes(R"(^(\S+) excludes (\S+)$)");
+    static const std::regex range(R"(^(\S+): Value (.*) not in range (\S+) to (\S+)$)");
     std::smatch m;
-    if (std::regex_match(what, m, unexpected))
+    if (std::regex_match(what, m, unexpected)) {
+        if (cmd && !cmd->remaining().empty()) return unknown_arguments(cmd->remaining(), *cmd);
         return "unknown option or extra argument: " + m[1].str();
+    }
+    if (std::regex_match(what, m, range)) {
+        double v = 0.0;
+        const std::string ends = "give " + number_text(m[3].str()) + " to " + number_text(m[4].str());
+        if (!CLI::detail::lexical_cast(m[2].str(), v)) return m[1].str() + ": '" + m[2].str() + "' is not a number; " + ends;
+        return m[1].str() + ": " + m[2].str() + " is out of range; " + ends;
+    }
     if (std::regex_match(what, m, convert)) {
         std::string kind = "a value of its kind";
         if (const CLI::Option* o = cmd ? cmd->get_option_no_throw(m[1].str()) : nullptr) {
@@ -164,6 +210,11 @@ int run(int argc, char** argv) {
             }
         if (argc < 2)
             report("give a subcommand: " + joined(names, ", ") + " (whitted --help explains them)");
+        else if (dynamic_cast<const CLI::RequiredError*>(&e) && parsed && !parsed->remaining().empty())
+            // CLI11 checks what is required before what is left over: a
+            // misspelt option would hide behind "--output is required".
+            report(unknown_arguments(parsed->remaining(), *parsed) + "; and " + parser_message(e.what(), parsed) + " (" + where +
+                   " --help lists the options)");
         else
             report(parser_message(e.what(), parsed) + " (" + where + " --help lists the options)");
         return static_cast<int>(ExitCode::Usage);
