@@ -80,8 +80,10 @@ std::string unknown_arguments(const std::vector<std::string>& args, const CLI::A
 
 // "0", "1e+09": a range's ends as a person writes them.
 std::string number_text(const std::string& text) {
+    double v = 0.0;
+    if (!CLI::detail::lexical_cast(text, v)) return text;
     std::ostringstream out;
-    out << std::stod(text);
+    out << v;
     return out.str();
 }
 
