@@ -23,7 +23,7 @@ try {
   await page.goto(`${server.url}/#/exercise/3`, { waitUntil: 'load' });
   // Stalls of the page while it compiles and draws: the longest gap between animation frames.
   await page.evaluate(() => {
-    window.__gaps = { worst: 0, last: performance.now(), js: 0, jsLast: performance.now() };
+    window.__gaps = { worst: 0, last: performance.now(), js: 0, jsLast: performance.now(), over100: [] };
     // The page's own thread: a timer every 10 ms, late by how much.
     setInterval(() => {
       const t = performance.now();
@@ -32,6 +32,8 @@ try {
     }, 10);
     const tick = () => {
       const t = performance.now();
+      // Each gap over 100 ms with when it was, to set beside the page's marks.
+      if (t - window.__gaps.last > 100) window.__gaps.over100.push([Math.round(window.__gaps.last), Math.round(t)]);
       window.__gaps.worst = Math.max(window.__gaps.worst, t - window.__gaps.last);
       window.__gaps.last = t;
       requestAnimationFrame(tick);
@@ -46,7 +48,7 @@ try {
     frameMs: window.whitted.lastFrame.ms,
     longestBandMs: window.whitted.lastFrame.longestBandMs,
     worstFrameGapMs: window.__gaps.worst,
-    worstTimerGapMs: window.__gaps.js,
+    worstTimerGapMs: window.__gaps.js, frameGapsOver100Ms: window.__gaps.over100,
     renderer: window.whitted.preview.renderer,
     marks: window.whitted.marks, firstBand: window.whitted.firstBand,
   }));
