@@ -524,7 +524,7 @@ TEST(GlRender, TheViewersPassIsAStripAThreadWhereItTakesAFewStepsAndFourWhereItT
     int allowed = 1;
     session.step(1e-4, allowed);
     ASSERT_TRUE(session.in_pass());
-    EXPECT_EQ(session.strips(), 4 * threads);
+    EXPECT_EQ(session.strips(), std::min(4 * threads, 640 / 64)) << "strips start at multiples of 64 columns";
 }
 
 }  // namespace
