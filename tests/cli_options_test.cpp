@@ -226,4 +226,23 @@ TEST(Cli, TheReferenceListsEveryOptionOfTheHelp) {
     EXPECT_FALSE(contains(whitted({"--help"}).out, "cli-reference"));
 }
 
+// compare without a threshold passes unless NaN or infinity: it says so, and
+// names the accuracy goal; with one it says the plain verdict.
+TEST(Cli, CompareWithoutAThresholdSaysWhatItsPassMeans) {
+    TempDir dir;
+    const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string();
+    ASSERT_EQ(whitted({"render", kSeed, "-o", a, "--width", "32", "--height", "24"}).status, 0);
+    ASSERT_EQ(whitted({"render", kSeed, "-o", b, "--width", "32", "--height", "24", "--depth", "0"}).status, 0);
+    const Result plain = whitted({"compare", a, b});
+    EXPECT_EQ(plain.status, 0) << plain.err;
+    EXPECT_TRUE(contains(plain.out, "result:        pass (no threshold given but NaN and infinity: --max-outside 0.001 is the accuracy goal)"))
+        << plain.out;
+    const Result gated = whitted({"compare", a, b, "--max-outside", "1"});
+    EXPECT_EQ(gated.status, 0) << gated.err;
+    EXPECT_TRUE(contains(gated.out, "result:        pass\n")) << gated.out;
+    const Result failed = whitted({"compare", a, b, "--max-outside", "0"});
+    EXPECT_EQ(failed.status, 1) << failed.out;
+    EXPECT_TRUE(contains(failed.out, "result:        FAIL\n")) << failed.out;
+}
+
 }  // namespace

@@ -158,7 +158,12 @@ Runner add_compare_command(CLI::App& app) {
                       << "outside 3x3:   " << percent(r.outside_neighbourhood) << " (tolerance " << r.neighbourhood_tolerance << " levels)\n"
                       << "NaN / Inf:     A " << r.nan_a << " / " << r.inf_a << ", B " << r.nan_b << " / " << r.inf_b << "\n";
             if (!opt->diff.empty()) std::cout << "diff:          " << printable(opt->diff) << "\n";
-            std::cout << (pass ? "result:        pass\n" : "result:        FAIL\n");
+            // Without a threshold only NaN and infinity can fail: say so,
+            // or a 12% disagreement reads as a pass.
+            const bool gated = opt->max_mean || opt->max_error || opt->max_over_1 || opt->max_over_2 || opt->max_over_8 ||
+                               opt->max_outside || opt->min_psnr;
+            std::cout << (pass ? "result:        pass" : "result:        FAIL")
+                      << (gated ? "" : " (no threshold given but NaN and infinity: --max-outside 0.001 is the accuracy goal)") << "\n";
             for (const auto& f : failures) std::cout << "  failed " << f << "\n";
         }
         return pass ? 0 : 1;
