@@ -191,12 +191,7 @@ void RenderPass::reload_shaders() {
     // --shader, so that each save compiles once (twins would compile twice).
     PassOptions one = options_;
     one.twin_programs = false;
-    ProgramFeatures f = features_;
-    if (options_.twin_programs) {
-        ProgramOptions live = options_;
-        live.live_materials = true;
-        f = with_samples(features_for(scene_, live), features_.single_sample ? 1 : scene_.trace.aa);
-    }
+    const ProgramFeatures f = options_.twin_programs ? live_twin() : features_;
     std::vector<std::filesystem::path> files;
     auto fresh = build_program(f, one, *inputs_, &files);  // may throw: keep the old ones
     options_ = one;
