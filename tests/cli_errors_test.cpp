@@ -189,7 +189,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadUsage{"misspelt_flag_without_output", {"--widht=8"}, "unknown option --widht=8 (did you mean --width?); and --output is required"},
                       BadUsage{"extra_words_in_order", {"-o", "OUT", "one", "two"}, "extra arguments one two"},
                       BadUsage{"timeout_not_a_number", {"--timeout", "abc", "-o", "OUT"}, "--timeout: 'abc' is not a number; give 0 to 1e+09"},
-                      BadUsage{"timeout_too_long", {"--timeout", "1e12", "-o", "OUT"}, "--timeout: 1e12 is out of range; give 0 to 1e+09"}),
+                      BadUsage{"timeout_too_long", {"--timeout", "1e12", "-o", "OUT"}, "--timeout: 1e12 is out of range; give 0 to 1e+09"},
+                      // A 120 KB word: std::regex on the parser's message overflowed the stack (a crash).
+                      BadUsage{"huge_flag", {"--" + std::string(120000, 'a'), "-o", "OUT"}, "unknown option --aaaaaaaa"},
+                      BadUsage{"huge_value", {"--depth", std::string(120000, 'a'), "-o", "OUT"}, "--depth: 'aaaaaaaa"},
+                      BadUsage{"huge_range_value", {"--timeout", std::string(120000, 'a'), "-o", "OUT"}, "is not a number; give 0 to 1e+09"}),
     [](const ::testing::TestParamInfo<BadUsage>& p) { return std::string(p.param.name); });
 
 TEST(Cli, NoSubcommandExitsTwo) {

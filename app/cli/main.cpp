@@ -68,13 +68,25 @@ std::string unknown_arguments(const std::vector<std::string>& args, const CLI::A
         const std::string flag = a.substr(0, a.find('='));
         std::string near;
         std::size_t best = std::string::npos;
+        // No option is near a word of hundreds of characters (and the
+        // distance's cost grows with its length).
         for (const auto& n : names)
-            if (const std::size_t d = edit_distance(flag, n); d < best) best = d, near = n;
+            if (const std::size_t d = flag.size() > 100 ? best : edit_distance(flag, n); d < best) best = d, near = n;
         std::string part = "unknown option " + shown;
         if (best <= std::max<std::size_t>(2, flag.size() / 3)) part += " (did you mean " + near + "?)";
         parts.push_back(part);
     }
-    if (!extra.empty()) parts.push_back("extra argument" + std::string(extra.size() > 1 ? "s " : " ") + joined(extra, " "));
+    if (!extra.empty()) {
+        const std::size_t shown = std::min<std::size_t>(extra.size(), 8);
+        std::string more = extra.size() > shown ? " and " + std::to_string(extra.size() - shown) + " more" : "";
+        parts.push_back("extra argument" + std::string(extra.size() > 1 ? "s " : " ") +
+                        joined(std::vector<std::string>(extra.begin(), extra.begin() + static_cast<std::ptrdiff_t>(shown)), " ") + more);
+    }
+    if (parts.size() > 8) {
+        const std::size_t n = parts.size();
+        parts.resize(8);
+        parts.push_back("and " + std::to_string(n - 8) + " more");
+    }
     return joined(parts, "; ");
 }
 
@@ -95,6 +107,14 @@ std::string parser_message(const std::string& what, const CLI::App* cmd) {
     static const std::regex missing(R"(^(\S+): \d+ required \S+ missing$)");
     static const std::regex excludes(R"(^(\S+) excludes (\S+)$)");
     static const std::regex range(R"(^(\S+): Value (.*) not in range (\S+) to (\S+)$)");
+    // std::regex recurses once a character: a message holding a huge
+    // argument (120 KB) overflowed the stack. What is left over is read
+    // from the parser itself; any other long message is matched with the
+    // middle of its value cut (its start, the option, and its end, a range, kept).
+    if (what.size() > 400) {
+        if (cmd && !cmd->remaining().empty()) return unknown_arguments(cmd->remaining(), *cmd);
+        return parser_message(what.substr(0, 150) + "..." + what.substr(what.size() - 100), cmd);
+    }
     std::smatch m;
     if (std::regex_match(what, m, unexpected)) {
         if (cmd && !cmd->remaining().empty()) return unknown_arguments(cmd->remaining(), *cmd);
