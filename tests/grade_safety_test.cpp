@@ -350,6 +350,36 @@ TEST(IncludeLines, AnIncludeErrorNamesItsFileAndLineAsFields) {
     }
 }
 
+// A student's file of 200 KB lines: the include parser was std::regex,
+// which recursed once a character and crashed (stack overflow). The forms
+// of an #include, each read as the old pattern read it, and a CRLF line.
+TEST(IncludeLines, HugeLinesAreRefusedWithAReasonAndEveryFormIsReadAsBefore) {
+    TempDir tmp;
+    auto reason = [&](const std::string& text) -> std::string {
+        write(tmp / "a.glsl", text);
+        write(tmp / "b.glsl", "float b_included;\n");
+        whitted::Inputs inputs;
+        try {
+            const auto src = whitted::gl::assemble_shader(tmp / "a.glsl", "", inputs);
+            return contains(src.text, "b_included") ? "included" : "not an include";
+        } catch (const whitted::InputError& e) {
+            return e.detail().reason;
+        }
+    };
+    const std::string huge(200000, 'a');
+    EXPECT_EQ(reason("#include \"" + huge + "\"\n"), "the #include names a file of 200000 characters");
+    EXPECT_EQ(reason("#include " + huge + "\n"), "malformed #include");
+    EXPECT_EQ(reason("// " + huge + "\n"), "not an include");
+    EXPECT_EQ(reason("#include \"b.glsl\"\n"), "included");
+    EXPECT_EQ(reason("  #  include   \"b.glsl\"   // the helper\n"), "included");
+    EXPECT_EQ(reason("#include \"b.glsl\"\r\n"), "included") << "a CRLF line";
+    EXPECT_EQ(reason("#include \"b.glsl\" x\n"), "malformed #include");
+    EXPECT_EQ(reason("#include \"\"\n"), "malformed #include");
+    EXPECT_EQ(reason("#include <b.glsl>\n"), "malformed #include");
+    EXPECT_EQ(reason("#includeb.glsl\n"), "malformed #include");
+    EXPECT_EQ(reason("#define include\n"), "not an include");
+}
+
 // The refusal of `include` from a student's file under an include root, or
 // "" when it was allowed.
 std::string include_result(const fs::path& student_dir, const std::string& include, const fs::path& root) {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <regex>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "core/data_files.hpp"
@@ -21,6 +22,35 @@ std::filesystem::path canonical_or_empty(const std::filesystem::path& p) {
     std::error_code ec;
     std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
     return ec ? std::filesystem::path() : c;
+}
+
+// An #include line's argument: what follows `include` (a line that is not
+// one: nullopt). By hand, not std::regex, which recurses once a character
+// and overflowed the stack on a student's 200 KB line.
+std::optional<std::string_view> include_argument(std::string_view line) {
+    auto skip_space = [&] {
+        while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+    };
+    skip_space();
+    if (line.empty() || line.front() != '#') return std::nullopt;
+    line.remove_prefix(1);
+    skip_space();
+    if (line.substr(0, 7) != "include") return std::nullopt;
+    line.remove_prefix(7);
+    skip_space();
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    return line;
+}
+
+// The file of `"file.glsl"`, maybe followed by a // comment (empty: malformed).
+std::string quoted_file(std::string_view arg) {
+    if (arg.size() < 3 || arg.front() != '"') return {};
+    const std::size_t close = arg.find('"', 1);
+    if (close == std::string_view::npos || close == 1) return {};
+    std::string_view rest = arg.substr(close + 1);
+    while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
+    if (!rest.empty() && rest.substr(0, 2) != "//") return {};
+    return std::string(arg.substr(1, close - 1));
 }
 
 std::filesystem::path library_or_empty() {
@@ -147,27 +177,28 @@ struct Assembler {
         out.names.push_back(display_path(file));
         std::string line;
         int number = 0;
-        static const std::regex include_re(R"(^\s*#\s*include\s*(.*)$)");
-        static const std::regex quoted_re(R"re(^"([^"]+)"\s*(//.*)?$)re");
         while (std::getline(in, line)) {
             ++number;
-            std::smatch m;
-            if (std::regex_match(line, m, include_re)) {
-                std::string arg = m[1].str();
-                std::smatch q;
+            if (const std::optional<std::string_view> arg = include_argument(line)) {
+                const std::string included = quoted_file(*arg);
                 const ErrorDetail where{.subject = display_path(file), .line = static_cast<std::size_t>(number)};
-                if (!std::regex_match(arg, q, quoted_re)) {
+                if (included.empty()) {
                     ErrorDetail malformed = where;
                     malformed.reason = "malformed #include", malformed.fix = "write #include \"file.glsl\"";
                     throw InputError(malformed);
                 }
+                // Its name in every message after: a path's whole length is 4096 at most.
+                if (included.size() > 4096)
+                    throw InputError({.subject = where.subject, .line = where.line,
+                                      .reason = "the #include names a file of " + std::to_string(included.size()) + " characters",
+                                      .fix = "write #include \"file.glsl\""});
                 // The same file may be included many times (no cycle), but
                 // each level doubling them would never end.
                 if (++includes > kMaxIncludes)
                     throw InputError({.subject = where.subject, .line = where.line,
                                       .reason = "more than " + std::to_string(kMaxIncludes) +
                                                 " #includes in all (is a file included over and over?)"});
-                add(resolve(file, q[1].str(), where), where);
+                add(resolve(file, included, where), where);
             } else {
                 append(line, index, number);
             }
