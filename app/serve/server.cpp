@@ -255,6 +255,15 @@ private:
                 log("cannot store the outcome of " + job->owner + "/" + job->exercise->id() + ": " + e.what());
             }
         }
+        // In the gradebook on disk before the student hears the verdict: a
+        // teacher (or a test) who reads it once every answer is in finds them all.
+        if (job->student >= 0) {
+            {
+                std::lock_guard lock(mutex_);
+                latest_[{job->student, job->exercise->number}] = o;
+            }
+            write_gradebook();
+        }
         {
             std::lock_guard lock(mutex_);
             job->state = Job::State::Done;
@@ -263,7 +272,6 @@ private:
             job->verdict = classroom::result_name(g.result);
             job->images = std::move(images);
             if (pending_.count(job->owner) && pending_[job->owner] == job->id) pending_.erase(job->owner);
-            if (job->student >= 0) latest_[{job->student, job->exercise->number}] = o;
             done_.push_back(job->id);
             while (done_.size() > kMaxJobsKept) {
                 jobs_.erase(done_.front());
@@ -274,7 +282,6 @@ private:
         if (!opt_.quiet)
             log("check " + job->exercise->id() + " by " + (job->student >= 0 ? job->owner : std::string("a visitor")) + ": " +
                 job->verdict + " in " + std::to_string(o.seconds).substr(0, 4) + " s");
-        if (job->student >= 0) write_gradebook();
     }
 
     void dispatcher() {
@@ -344,8 +351,11 @@ private:
 
     void write_gradebook() {
         try {
-            const classroom::Gradebook book = gradebook();
+            // The snapshot taken under the writers' lock: two checks ending
+            // together could otherwise write theirs in the wrong order, the
+            // older last (storage_ before mutex_, as everywhere).
             std::lock_guard lock(storage_);
+            const classroom::Gradebook book = gradebook();
             grade_tree_->write_files({{"gradebook.csv", classroom::gradebook_csv(book)},
                                       {"skipped.csv", classroom::skipped_csv(book)},
                                       {"gradebook.json", classroom::gradebook_json(book).dump(2, ' ', false, json::error_handler_t::replace) + "\n"}},
