@@ -19,14 +19,22 @@ try {
   const page = await browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  const t0 = Date.now();
-  await page.goto(`${server.url}/#/exercise/3`, { waitUntil: 'load' });
-  // Stalls of the page while it compiles and draws: the longest gap between animation frames.
-  await page.evaluate(() => {
-    window.__gaps = { worst: 0, last: performance.now(), js: 0, jsLast: performance.now(), over100: [] };
-    // The page's own thread: a timer every 10 ms, late by how much.
+  // A screenshot holds the page's frames while it is taken: its span (page
+  // time) is left out of the session's gaps.
+  const shots = [];
+  const screenshot = async (options) => {
+    const a = await page.evaluate(() => performance.now());
+    await page.screenshot(options);
+    shots.push([a, await page.evaluate(() => performance.now())]);
+  };
+  // Stalls of the page while it loads, compiles and draws, from the
+  // document's start: every gap between animation frames, and how late a
+  // 10 ms timer on the page's own thread comes.
+  await page.evaluateOnNewDocument(() => {
+    window.__gaps = { worst: 0, last: performance.now(), js: 0, jsLast: performance.now(), over100: [], jsOver100: [] };
     setInterval(() => {
       const t = performance.now();
+      if (t - window.__gaps.jsLast > 100) window.__gaps.jsOver100.push([Math.round(window.__gaps.jsLast), Math.round(t)]);
       window.__gaps.js = Math.max(window.__gaps.js, t - window.__gaps.jsLast);
       window.__gaps.jsLast = t;
     }, 10);
@@ -39,7 +47,14 @@ try {
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
+    // The browser's own record of the page thread's tasks over 50 ms.
+    window.__gaps.longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) window.__gaps.longTasks.push([Math.round(e.startTime), Math.round(e.duration)]);
+    }).observe({ type: 'longtask', buffered: true });
   });
+  const t0 = Date.now();
+  await page.goto(`${server.url}/#/exercise/3`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.whitted && window.whitted.frames > 0, { timeout: 120000 });
   const first = await page.evaluate(() => ({
     firstFrameMs: window.whitted.firstFrameAt - window.whitted.loadedAt,
@@ -66,7 +81,7 @@ try {
   });
   check(stats.width === 200 && stats.height === 150, `the stub's picture is the view's 200x150 (${stats.width}x${stats.height})`);
   check(stats.lit > 0.5, `the stub's picture is lit (${(stats.lit * 100).toFixed(1)}% of the pixels)`);
-  await page.screenshot({ path: join(args.out, 'session-1-stub.png') });
+  await screenshot({ path: join(args.out, 'session-1-stub.png') });
 
   // The viewer's controls: the depth slider, the aa grid, the orbit.
   const frameAfter = async (action) => {
@@ -128,7 +143,7 @@ try {
   check(/kt_of_nothing/.test(marked.message), `the compiler's message names the typo: "${marked.message}"`);
   check(marked.domLine === errorLine, `the editor marks line ${errorLine} (marked: line ${marked.domLine})`);
   check(marked.listed.startsWith(`line ${errorLine}:`), `the list under the editor says "${marked.listed}"`);
-  await page.screenshot({ path: join(args.out, 'session-2-error.png') });
+  await screenshot({ path: join(args.out, 'session-2-error.png') });
 
   // Fix it: delete the line typed.
   const frames = await page.evaluate(() => window.whitted.frames);
@@ -155,7 +170,7 @@ try {
   check(/shadow_factor/.test(fail.hint), `the hint names shadow_factor: "${fail.hint.slice(0, 120)}..."`);
   check(fail.images === 6, `yours, solution and diff for both views are shown (${fail.images} images)`);
   console.log('check round trip (stub):', (fail.roundTripMs / 1000).toFixed(2), 's, of which the check', fail.checkSeconds.toFixed(2), 's');
-  await page.screenshot({ path: join(args.out, 'session-3-fail.png'), fullPage: true });
+  await screenshot({ path: join(args.out, 'session-3-fail.png'), fullPage: true });
 
   // Write shadow_factor(): the function replaced in the editor.
   const good = readFileSync(new URL('./shadow_factor_right.glsl', import.meta.url), 'utf8');
@@ -169,9 +184,39 @@ try {
   const pass = await checkOnce();
   check(pass.verdict === 'pass' && pass.shown.startsWith('PASS'), `the written function passes (${pass.shown})`);
   console.log('check round trip (pass):', (pass.roundTripMs / 1000).toFixed(2), 's, of which the check', pass.checkSeconds.toFixed(2), 's');
-  await page.screenshot({ path: join(args.out, 'session-4-pass.png'), fullPage: true });
+  await screenshot({ path: join(args.out, 'session-4-pass.png'), fullPage: true });
   check(errors.length === 0, `no script error on the page (${errors.join('; ')})`);
-  writeFileSync(join(args.out, 'session.json'), JSON.stringify({ first, failRoundTripMs: fail.roundTripMs, passRoundTripMs: pass.roundTripMs }, null, 1));
+  // The whole session, from the document's start to PASS: its orbit, depth and
+  // aa changes, the editor's arrival, the typed error, its fix, two checks.
+  const session = await page.evaluate((shots) => {
+    const g = window.__gaps;
+    const outside = (gaps) => gaps.filter(([a, b]) => !shots.some(([s, e]) => a < e && b > s));
+    return { sessionMs: Math.round(performance.now()), frameGapsOver100Ms: outside(g.over100), timerGapsOver100Ms: outside(g.jsOver100),
+      longTasks: g.longTasks,
+      screenshots: shots.map(([a, b]) => [Math.round(a), Math.round(b)]) };
+  }, shots);
+  console.log('whole session:', JSON.stringify(session));
+  await browser.close();
+
+  // A browser with no WebGL2 (no GPU and no software fallback: Chrome since
+  // 139 without --enable-unsafe-swiftshader): the page says why there is no
+  // picture, and Check still gives the server's verdict.
+  browser = await launch(args.modules, ['--disable-gpu', '--disable-software-rasterizer']);
+  const bare = await browser.newPage();
+  bare.on('pageerror', (e) => errors.push(e.message));
+  await bare.goto(`${server.url}/#/exercise/3`, { waitUntil: 'load' });
+  await bare.waitForFunction(() => /no preview/.test(document.body.innerText), { timeout: 60000 });
+  const said = await bare.evaluate(() => document.body.innerText.split('\n').find((l) => /no preview/.test(l)));
+  check(/no WebGL2.*Check still works/.test(said), `without WebGL2 the page says so: "${said}"`);
+  const shown = await bare.evaluate(() => [...document.querySelectorAll('canvas, #depth, #reset-camera')].filter((e) => e.offsetParent !== null).length);
+  check(shown === 0, `and shows no empty picture or its controls (${shown} shown)`);
+  await bare.waitForFunction(() => window.whitted.editorReady, { timeout: 60000 });
+  await bare.click('#check');
+  await bare.waitForFunction(() => window.whitted.lastCheck, { timeout: 240000 });
+  const bareVerdict = await bare.evaluate(() => document.querySelector('#verdict')?.textContent || '');
+  check(bareVerdict.startsWith('FAIL'), `and Check gives the server's verdict on the stub (${bareVerdict})`);
+  check(errors.length === 0, `no script error on that page either (${errors.join('; ')})`);
+  writeFileSync(join(args.out, 'session.json'), JSON.stringify({ first, session, failRoundTripMs: fail.roundTripMs, passRoundTripMs: pass.roundTripMs }, null, 1));
 } catch (e) {
   console.error(e.message);
   console.error('server log (last lines):\n' + server.log().split('\n').slice(-15).join('\n'));

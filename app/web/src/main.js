@@ -170,14 +170,16 @@ async function exercise(main, kind, key, me) {
   const checkStatus = el('div', { id: 'check-status' });
   const report = el('div', { id: 'report' });
   const resetButton = el('button', { title: 'back to the stub as shipped' }, 'start over');
+  // The picture and what drives it, hidden whole when the browser has no preview.
+  const pictureControls = el('div', {}, el('div', { class: 'frame' }, canvas),
+    el('div', { class: 'row' }, el('label', {}, 'depth ', depth, depthOut), el('label', {}, ' aa ', aa),
+      el('button', { id: 'reset-camera', onclick: () => { state.camera = structuredClone(views[state.view].camera); refresh(); } }, 'reset camera')),
+    el('div', { class: 'muted' }, 'drag the picture to orbit, wheel to zoom'));
   main.append(
     el('h2', {}, kind === 'scene' ? ex.title : `Exercise ${ex.number}: ${ex.title}`),
     el('div', { class: 'work' },
       el('div', { class: 'left' }, editorBox, errors, kind === 'scene' ? null : el('div', { class: 'row' }, checkButton, resetButton, checkStatus)),
-      el('div', { class: 'right' }, viewTabs, why, el('div', { class: 'frame' }, canvas),
-        el('div', { class: 'row' }, el('label', {}, 'depth ', depth, depthOut), el('label', {}, ' aa ', aa),
-          el('button', { id: 'reset-camera', onclick: () => { state.camera = structuredClone(views[state.view].camera); refresh(); } }, 'reset camera')),
-        el('div', { class: 'muted' }, 'drag the picture to orbit, wheel to zoom'), status)),
+      el('div', { class: 'right' }, viewTabs, why, pictureControls, status)),
     report);
   aa.value = state.aa;
 
@@ -192,6 +194,7 @@ async function exercise(main, kind, key, me) {
     hooks.marks.ready = performance.now();
   } catch (e) {
     status.textContent = 'no preview: ' + e.message;
+    pictureControls.hidden = true;
     preview = null;
   }
   const editor = makeEditor(editorBox, source, (t) => {
@@ -446,8 +449,13 @@ function makeEditor(parent, text, onChange) {
   let real = null, current = text, marks = [];
   const placeholder = el('pre', { class: 'editor-loading' }, text);
   parent.append(placeholder);
-  const ready = editorWanted.then(loadEditor).then((bundle) => {
+  const ready = editorWanted.then(loadEditor).then(async (bundle) => {
+    // The bundle's evaluation and the editor's making are two tasks, not
+    // one: together they held the page's thread for up to 98 ms.
+    hooks.marks.editorScript = performance.now();
+    await new Promise((r) => setTimeout(r, 0));
     real = bundle.makeEditor(parent, current, onChange);
+    hooks.marks.editor = performance.now();
     placeholder.remove();
     real.mark(marks);
     return real;
