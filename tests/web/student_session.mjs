@@ -1,8 +1,10 @@
 // A student's session in a real browser (headless Chromium, WebGL2 on
 // SwiftShader): open exercise 3, see the stub's picture, type an error and
 // see it marked at its line, fix it, check and get FAIL with the hint, write
-// shadow_factor() and check again: PASS. Also: the page's first frame time,
-// its longest stall, and the check's round trip (docs/benchmark.md).
+// shadow_factor() and check again: PASS. Then, in a browser with no WebGL2:
+// the page says so, hides the picture, and Check still answers. Also: the
+// page's first frame time, its stalls over the whole session, and the
+// check's round trip (docs/benchmark.md).
 //   node student_session.mjs --whitted W --modules NODE_MODULES --source SRC --out DIR
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -197,6 +199,7 @@ try {
   }, shots);
   console.log('whole session:', JSON.stringify(session));
   await browser.close();
+  browser = null;
 
   // A browser with no WebGL2 (no GPU and no software fallback: Chrome since
   // 139 without --enable-unsafe-swiftshader): the page says why there is no
