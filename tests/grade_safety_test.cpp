@@ -466,6 +466,49 @@ TEST(Includes, ASubmissionReachesOnlyItsFolderAndTheLibrary) {
     EXPECT_TRUE(contains(whitted::gl::assemble_shader(ann / "free.glsl", "", inputs).text, "SECRET-8c1f"));
 }
 
+// A one-line `#include "exercises/solutions/03-shadows.glsl"` passed the
+// check (and so `grade` and `serve`): the solutions lie in the library.
+TEST(Includes, ASubmissionCannotIncludeAnExercisesSolution) {
+    TempDir tmp;
+    const fs::path ann = tmp / "class" / "ann";
+    const fs::path library = fs::canonical(whitted::shader_dir());
+    const fs::path solutions = library / "exercises" / "solutions";
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(solutions))
+        if (e.path().extension() == ".glsl") names.push_back(e.path().filename().string());
+    ASSERT_GE(names.size(), 8u);
+    write(ann / "x.glsl", "// ann's\n");
+    fs::create_directory_symlink(solutions, ann / "answers");
+    int n = 0;
+    for (const auto& name : names) {
+        fs::create_symlink(solutions / name, ann / ("link-" + name));
+        write(ann / "chain" / name, "#include \"exercises/solutions/" + name + "\"\n");
+        const std::vector<std::string> forms = {
+            "exercises/solutions/" + name, "./exercises/solutions/" + name, "lib/../exercises/solutions/" + name,
+            "exercises/../exercises/solutions/" + name, "exercises/solutions/./" + name, (solutions / name).string(),
+            "link-" + name, "answers/" + name, "chain/" + name};
+        for (const auto& inc : forms) {
+            const std::string why = include_result(ann, inc, ann);
+            ++n;
+            const bool solution = contains(why, "names an exercise's solution");
+            const bool outside = contains(why, "outside your folder and the tracer's library");
+            EXPECT_TRUE(solution || outside) << inc << ": " << (why.empty() ? "allowed" : why);
+            // The library's own names are refused as solutions, saying which line asked.
+            if (inc.rfind("link-", 0) != 0 && inc.rfind("answers/", 0) != 0 && inc.rfind("chain/", 0) != 0 && inc[0] != '/') {
+                EXPECT_TRUE(solution) << inc << ": " << why;
+            }
+            EXPECT_TRUE(contains(why, "01.glsl:1") || contains(why, name + ":1")) << inc << ": " << why;
+        }
+    }
+    EXPECT_GE(n, 72);
+    // The rest of the library stays open, and without a root (render, view) so do the solutions.
+    EXPECT_EQ(include_result(ann, "lib/scene.glsl", ann), "");
+    EXPECT_EQ(include_result(ann, "x.glsl", ann), "");
+    whitted::Inputs inputs;
+    write(ann / "free.glsl", "#include \"exercises/solutions/03-shadows.glsl\"\n");
+    EXPECT_NO_THROW(whitted::gl::assemble_shader(ann / "free.glsl", "", inputs));
+}
+
 // ---- the walk of a class folder ----
 
 TEST(Walk, EveryEntryIsGradedOrSkippedWithAReason) {

@@ -133,6 +133,22 @@ struct Assembler {
         throw InputError(outside);
     }
 
+    // A checked shader (one under an include root) may not include an
+    // exercise's solution: a one-line `#include "exercises/solutions/..."`
+    // would pass the check, in `whitted grade` and `serve` alike. By the
+    // canonical file, so that "lib/../exercises/solutions/x" and links count.
+    void refuse_a_solution(const std::filesystem::path& target, const std::string& name, const ErrorDetail& at) const {
+        if (root.empty() || library.empty()) return;
+        const std::filesystem::path canonical = canonical_or_empty(target);
+        if (canonical.empty() || !is_within(canonical, library / "exercises" / "solutions")) return;
+        ErrorDetail d = at;
+        d.key = "#include \"" + printable(name) + "\"";
+        d.reason = "names an exercise's solution, which a checked shader may not include";
+        d.fix = "write the stage yourself in your file; it may include only files in its own folder and the library's "
+                "(\"lib/scene.glsl\")";
+        throw InputError(d);
+    }
+
     void append(const std::string& line, int file, int number) {
         // An #include repeated at every level doubles the text each time.
         if (out.text.size() + line.size() >= kMaxTextBytes)
@@ -198,7 +214,9 @@ struct Assembler {
                     throw InputError({.subject = where.subject, .line = where.line,
                                       .reason = "more than " + std::to_string(kMaxIncludes) +
                                                 " #includes in all (is a file included over and over?)"});
-                add(resolve(file, included, where), where);
+                const std::filesystem::path target = resolve(file, included, where);
+                refuse_a_solution(target, included, where);
+                add(target, where);
             } else {
                 append(line, index, number);
             }
