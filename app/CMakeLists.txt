@@ -134,6 +134,7 @@ whitted_warnings(whitted_classroom)
 add_library(whitted_serve STATIC
   serve/web_course.cpp
   serve/class_roster.cpp
+  serve/slow_clients.cpp
   serve/server.cpp)
 target_link_libraries(whitted_serve PUBLIC whitted_classroom PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 whitted_warnings(whitted_serve)

@@ -22,6 +22,12 @@ namespace fs = std::filesystem;
 
 std::string shown(const fs::path& p) { return display_path(p); }
 
+// A rename or an unlink lasts a machine's crash only once its folder is
+// synced (the file's own fsync covers its bytes). Best effort: the change
+// is made by then, and a folder that cannot be synced (some network file
+// systems) is no reason to call it failed.
+void sync_folder(int fd) { (void)::fsync(fd); }
+
 [[noreturn]] void environment(const fs::path& where, const std::string& doing, int err) {
     throw EnvironmentError({.subject = shown(where),
                             .reason = "cannot " + doing + ": " + std::strerror(err) +
@@ -166,6 +172,7 @@ void OutputTree::write_with(const std::string& name, std::string_view what,
         throw;
     }
     forget_on_signal(slot);
+    sync_folder(fd_);
 }
 
 void OutputTree::write_file(const std::string& name, std::string_view bytes, std::string_view what) const {
@@ -215,6 +222,7 @@ void OutputTree::write_files(const std::vector<std::pair<std::string, std::strin
         discard_all();
         throw;
     }
+    sync_folder(fd_);
 }
 
 void OutputTree::remove_file(const std::string& name) const {
@@ -222,6 +230,7 @@ void OutputTree::remove_file(const std::string& name) const {
     struct stat st {};
     if (::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || S_ISDIR(st.st_mode)) return;
     if (::unlinkat(fd_, name.c_str(), 0) != 0 && errno != ENOENT) environment(path_ / name, "remove the old file", errno);
+    sync_folder(fd_);
 }
 
 bool OutputTree::has(const std::string& name) const {

@@ -19,11 +19,13 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "class_roster.hpp"
+#include "slow_clients.hpp"
 #include "classroom/check_process.hpp"
 #include "classroom/exercise_check.hpp"
 #include "classroom/gradebook.hpp"
@@ -48,8 +50,10 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kMaxBody = 256u << 10;     // a request's body
 constexpr std::size_t kMaxSource = 128u << 10;   // a submitted shader
 constexpr std::size_t kMaxJobsKept = 256;        // finished checks remembered (open mode: with their images)
-constexpr int kHttpThreads = 48;                 // connections served at once
-constexpr time_t kReadTimeout = 5;               // seconds a request may take to arrive
+constexpr std::size_t kHttpThreads = 48;         // threads kept for connections
+constexpr std::size_t kMostHttpThreads = 512;    // the most, while every one is busy
+constexpr time_t kReadTimeout = 5;               // seconds one read of a request may wait
+constexpr std::chrono::seconds kRequestDeadline{15};  // a connection's time to a whole request, and between requests
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -231,6 +235,28 @@ private:
             {display_path(job->out), "images"}};
         for (const auto& p : library_paths_) paths.push_back(p);
         if (!job->work.empty()) paths.push_back({job->work.string() + "/", ""});
+        // Where the server keeps the class, in every form a message may
+        // write it (as given, absolute, resolved, as displayed): a missing
+        // "sub/x.glsl" is named as the student wrote it, never by the
+        // server's folders.
+        const auto forms = [](const fs::path& d) {
+            std::error_code ec;
+            std::set<std::string> f = {d.string(), fs::absolute(d, ec).string(), display_path(d)};
+            const fs::path c = fs::weakly_canonical(d, ec);
+            if (!ec) f.insert(c.string());
+            f.erase("");
+            f.erase(".");
+            return f;
+        };
+        for (const auto& [dir, shown] : std::vector<std::pair<fs::path, std::string>>{
+                 {job->include_root, "your folder"}, {opt_.class_dir, "the class"}, {opt_.grade_dir, "the class's grades"}}) {
+            if (dir.empty()) continue;
+            for (const auto& f : forms(dir)) paths.push_back({f + "/", ""});
+            // The folder itself by its absolute name only: a relative one
+            // ("cls") could be any word of a message.
+            for (const auto& f : forms(dir))
+                if (f.front() == '/') paths.push_back({f, shown});
+        }
         scrub(report, paths);
         std::map<std::string, std::string> images;
         if (job->student < 0)
@@ -553,7 +579,7 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
     const classroom::Exercise* exercise = nullptr;
     for (const auto& e : exercises_)
         if (e.number == number) exercise = &e;
-    if (!exercise) return refuse(res, 404, "no exercise " + std::to_string(number));
+    if (!exercise) return refuse(res, 404, "no exercise " + body["exercise"].dump().substr(0, 40) + " (whitted check --list lists them)");
     const std::string source = body["source"].get<std::string>();
     if (source.size() > kMaxSource)
         return refuse(res, 413, "the shader is " + std::to_string(source.size() >> 10) + " KiB, more than the " +
@@ -580,8 +606,15 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
     auto job = make_job(student, owner, *exercise);
     try {
         if (student >= 0) {
-            // The student's latest submission, whole or not at all.
+            // The student's latest submission, whole or not at all. The
+            // last verdict goes first: it was the old file's, and a restart
+            // that found it would keep it for the new file, never checked.
             std::lock_guard storage(storage_);
+            students_tree_->folder(owner).folder(exercise->id()).remove_file("outcome.json");
+            {
+                std::lock_guard relock(mutex_);
+                latest_.erase({student, exercise->number});
+            }
             class_tree_->folder(owner).write_file(exercise->id() + ".glsl", source, "submission");
         } else {
             std::error_code ec;
@@ -681,7 +714,7 @@ void Server::get_mine(const httplib::Request& req, httplib::Response& res) {
 
 int Server::run() {
     httplib::Server http;
-    http.new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
+    http.new_task_queue = [] { return new GrowingPool(kHttpThreads, kMostHttpThreads); };
     http.set_payload_max_length(kMaxBody);
     http.set_read_timeout(kReadTimeout, 0);
     http.set_write_timeout(10, 0);
@@ -796,12 +829,19 @@ int Server::run() {
         log("internal error: " + what);
         refuse(res, 500, "the server failed on this request (its log says why)");
     });
-    if (!opt_.quiet)
-        http.set_logger([](const httplib::Request& req, const httplib::Response& res) {
-            // The method, the path (which never holds a token) and who; never a header.
-            log(req.remote_addr + " " + req.method + " " + req.path.substr(0, 200) + " " + std::to_string(res.status) +
-                (t_who.empty() ? "" : " " + t_who));
-        });
+    // Made once the port is known (below); the logger sees each answer.
+    std::unique_ptr<ConnectionDeadline> deadline;
+    http.set_logger([this, &deadline](const httplib::Request& req, const httplib::Response& res) {
+        if (deadline) deadline->answered(req.remote_addr, req.remote_port);
+        // No address: a connection cut before its request was whole (the
+        // deadline's own line counts them).
+        if (opt_.quiet || req.remote_addr.empty()) return;
+        // The method, the path and who; never a header. A path the server
+        // does not serve is not written: a token pasted into the address
+        // bar would be.
+        log(req.remote_addr + " " + req.method + " " + (res.status == 404 ? std::string("(a path not served)") : req.path.substr(0, 200)) +
+            " " + std::to_string(res.status) + (t_who.empty() ? "" : " " + t_who));
+    });
 
     if (opt_.port == 0) {
         port_ = http.bind_to_any_port(opt_.bind);
@@ -818,6 +858,7 @@ int Server::run() {
                                               " (is another server on that port? try --port with another number, or --port 0 for any)"});
     }
     widen_backlog(port_);
+    deadline = std::make_unique<ConnectionDeadline>(port_, kRequestDeadline, [](const std::string& m) { log(m); });
     const std::string host = opt_.bind.find(':') != std::string::npos ? "[" + opt_.bind + "]" : opt_.bind;
     std::cout << "whitted serve: http://" << (loopback_ ? "127.0.0.1" : host) << ":" << port_ << "/ ("
               << (class_mode() ? "class " + display_path(opt_.class_dir) + ", " + std::to_string(roster_.students.size()) + " students"
@@ -839,11 +880,15 @@ int Server::run() {
     sigemptyset(&sa.sa_mask);
     ::sigaction(SIGINT, &sa, nullptr);
     ::sigaction(SIGTERM, &sa, nullptr);
-    std::thread stopper([&http] {
+    std::thread stopper([&http, &deadline] {
         char c = 0;
         while (::read(stop_pipe[0], &c, 1) < 0 && errno == EINTR) {
         }
-        if (c == 's') http.stop();
+        if (c == 's') {
+            http.stop();
+            // The connections still open end now, not at their reads' timeouts.
+            deadline->cut_all();
+        }
     });
     const bool ok = http.listen_after_bind();
     {

@@ -13,11 +13,16 @@ checks what the promises say:
      the secret or of /etc/passwd; a roster with ../ or / in an id is refused
      (status 1, the line named) and writes nothing;
   2. a submission's #include of a file outside the student's folder is the
-     checker's refusal, with none of the file's bytes in the answer;
+     checker's refusal, with none of the file's bytes in the answer; one of a
+     missing file names it as written, not by the server's folders; one of
+     an exercise's solution is refused, never a PASS;
   3. sizes: a body over 256 KiB is 413; a Content-Length of a terabyte is
      refused within the read timeout (5 s); a source over 128 KiB is 413 with the limit named;
   4. slow bodies: 40 connections that trickle their requests do not stop
      another client from being answered within 2 s; the server closes them;
+  4b. slowloris: 120 connections (more than the 48 threads kept) that send a
+     header line every 3 s, never a whole request: others are answered
+     within 2 s meanwhile, and each is shut down 15 s after it opened;
   5. malformed JSON (truncated, wrong types, invalid UTF-8, 100,000 levels
      of nesting): 400 with a message, never a crash;
   6. tokens: none, malformed, wrong, another student's, the teacher's for a
@@ -32,6 +37,9 @@ checks what the promises say:
   9. 100 students at once against a queue of 20: every answer is 202 or
      503 (Retry-After, the queue's size named); every accepted check ends
      with a verdict; the gradebook has exactly the accepted ones;
+ 9b. a restart: a file stored while its check waited in the queue, the
+     server then killed (-9) and started again, gets its own verdict, not
+     the one of the file it replaced;
  10. a second server on the same port is refused (status 3), not let share it;
  11. after all of it the server still answers and has not crashed, and
      SIGTERM stops it with status 0 (under ASan: with no report).
@@ -193,6 +201,22 @@ def case_include_outside(ctx, p):
         expect(b"outside your folder" in text, "include %s: the report does not say why it is refused" % inc, p)
         # The student's own #include line is theirs to see again; no other path of the server's is.
         expect(ctx.class_dir.encode() not in text and ctx.source.encode() not in text, "include %s: the report shows the server's folders" % inc, p)
+    # A file missing from the student's folder is named as they wrote it, not by the server's folders.
+    src = source_for(ctx, '#include "sub/helper.glsl"\n')
+    st, data, _ = s.post("/api/check", {"exercise": 3, "source": src}, ctx.tokens["student006"])
+    j = s.wait_job(json.loads(data)["job"], ctx.tokens["student006"]) if st == 202 else None
+    text = json.dumps(j).encode()
+    expect(j is not None and j["verdict"] == "fail" and b"sub/helper.glsl" in text,
+           "a missing include: no FAIL naming it (%s)" % (j and j.get("verdict")), p)
+    # The server runs in ctx.work: the class is "class/" there, as a message may write it.
+    for folder in (ctx.class_dir, ctx.work, "class/student006"):
+        expect(folder.encode() not in text, "a missing include: the report shows the server's folder %s: %r" % (folder, text[:300]), p)
+    # An exercise's solution is not the library's to give: a one-line include of it once passed.
+    for inc in ['#include "exercises/solutions/03-shadows.glsl"', '#include "lib/../exercises/solutions/03-shadows.glsl"']:
+        st, data, _ = s.post("/api/check", {"exercise": 3, "source": inc + "\n"}, ctx.tokens["student005"])
+        j = s.wait_job(json.loads(data)["job"], ctx.tokens["student005"]) if st == 202 else None
+        expect(j is not None and j["verdict"] == "fail" and b"names an exercise's solution" in json.dumps(j).encode(),
+               "%s: verdict %s, expected FAIL naming the solution" % (inc, j and j.get("verdict")), p)
 
 
 def case_sizes(ctx, p):
@@ -246,6 +270,60 @@ def case_slow_bodies(ctx, p):
             closed += 1
         c.close()
     expect(closed == len(socks), "the server did not close %d slow connections" % (len(socks) - closed), p)
+
+
+def case_slowloris(ctx, p):
+    # 120 connections (more than the 48 threads kept) that each send a header
+    # line every 3 s, under the 5 s read timeout, and never end their request.
+    s = ctx.server
+    socks = []
+    for _ in range(120):
+        try:
+            c = socket.create_connection(("127.0.0.1", s.port), timeout=30)
+            c.sendall(b"POST /api/check HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % s.port)
+            socks.append(c)
+        except OSError:
+            break
+    expect(len(socks) == 120, "only %d slow connections could be opened" % len(socks), p)
+    t0 = time.time()
+    stop = threading.Event()
+
+    def drip():
+        while not stop.wait(3):
+            for c in socks:
+                try:
+                    c.sendall(b"X-Slow: 1\r\n")
+                except OSError:
+                    pass
+    dripper = threading.Thread(target=drip, daemon=True)
+    dripper.start()
+    for k in range(3):
+        time.sleep(3)
+        t = time.time()
+        st, _, _ = s.get("/api/info", timeout=10)
+        took = time.time() - t
+        expect(st == 200 and took < 2 * s.time_scale, "with 120 slowloris clients (%.0f s in), GET /api/info: status %d in %.1f s" % (time.time() - t0, st, took), p)
+    # Each is shut down 15 s after it opened (docs/cli.md): all by 22 s.
+    open_left = len(socks)
+    while time.time() - t0 < 22 * s.time_scale and open_left:
+        time.sleep(1)
+        open_left = 0
+        for c in socks:
+            try:
+                c.setblocking(False)
+                if c.recv(100) != b"":
+                    open_left += 1
+            except BlockingIOError:
+                open_left += 1
+            except OSError:
+                pass
+    stop.set()
+    dripper.join()
+    expect(open_left == 0, "%d slowloris connections still open %.0f s after they began (deadline 15 s)" % (open_left, time.time() - t0), p)
+    for c in socks:
+        c.close()
+    log = open(s.log_path, "rb").read()
+    expect(b"without a whole request in 15 s shut down" in log, "the log does not say that slow connections were shut down", p)
 
 
 def case_malformed_json(ctx, p):
@@ -378,6 +456,53 @@ def case_log(ctx, p):
     expect(len(log) > 0, "the server logged nothing", p)
 
 
+def case_restart(ctx, p):
+    # A server of its own: student b's endless check holds the one slot while
+    # student a's new file waits behind it; the server is killed (-9) then
+    # and started again. a's new file must be checked, not given the verdict
+    # of the file it replaced.
+    cls = os.path.join(ctx.work, "restart")
+    with open(os.path.join(ctx.work, "restart-roster.csv"), "w") as f:
+        f.write("id\na\nb\n")
+    r = subprocess.run([ctx.whitted, "serve", "--class", cls, "--roster", os.path.join(ctx.work, "restart-roster.csv"), "--roster-only"],
+                       capture_output=True, cwd=ctx.work)
+    expect(r.returncode == 0, "restart: the roster: %r" % r.stderr[:200], p)
+    tokens = dict(l.split(",") for l in open(cls + "-tokens.csv").read().split("\n") if l and not l.startswith("#"))
+    args = ["--class", cls, "--jobs", "1", "--timeout", "4"]
+    s = Server(ctx.whitted, ctx.work, args, ctx.server.time_scale)
+    try:
+        st, data, _ = s.post("/api/check", {"exercise": 3, "source": source_for(ctx, "")}, tokens["a"])
+        j = s.wait_job(json.loads(data)["job"], tokens["a"]) if st == 202 else None
+        expect(j is not None and j["verdict"] == "fail", "restart: the stub's first check: %s" % (j and j.get("verdict")), p)
+        slow = ("vec3 shadow_factor(Ray ray, float dist) {\n    float a = 0.0;\n"
+                "    for (int i = 0; i < 2000000000; ++i) a += sin(float(i) + ray.origin.x);\n    return vec3(1.0) + 1e-30 * a;\n}\n")
+        st, _, _ = s.post("/api/check", {"exercise": 3, "source": source_for(ctx, slow)}, tokens["b"])
+        expect(st == 202, "restart: b's slow check: status %d" % st, p)
+        time.sleep(0.5)
+        right = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "web", "shadow_factor_right.glsl")).read()
+        st, data, _ = s.post("/api/check", {"exercise": 3, "source": source_for(ctx, right)}, tokens["a"])
+        expect(st == 202 and json.loads(data).get("position", 0) >= 1, "restart: a's new file is not queued behind b's: %d %r" % (st, data[:200]), p)
+        s.proc.kill()
+        s.proc.wait(30)
+    finally:
+        s.stop()
+    s = Server(ctx.whitted, ctx.work, args, ctx.server.time_scale)
+    try:
+        verdict = None
+        end = time.time() + 60 * s.time_scale
+        while time.time() < end:
+            st, data, _ = s.get("/api/me", tokens["a"])
+            verdict = json.loads(data)["submissions"].get("3", {}).get("verdict") if st == 200 else None
+            if verdict:
+                break
+            time.sleep(0.3)
+        expect(verdict == "pass", "restart: a's new file, stored before the kill, has the verdict %r (expected pass, its own)" % verdict, p)
+    finally:
+        s.stop()
+    book = open(os.path.join(cls + "-grade", "gradebook.csv")).read()
+    expect(any(l.startswith("a,") and ",pass," in l for l in book.split("\n")), "restart: the gradebook's row of a is not pass:\n" + book, p)
+
+
 def case_port_in_use(ctx, p):
     r = subprocess.run([ctx.whitted, "serve", "--port", str(ctx.server.port)], capture_output=True, timeout=30)
     expect(r.returncode == 3 and b"in use" in r.stderr, "a second server on the port: status %d %r, expected 3 and the port named in use" % (r.returncode, r.stderr[:120]), p)
@@ -389,8 +514,8 @@ def case_alive(ctx, p):
     expect(s.alive() and st == 200, "the server is not answering after the cases (status %s)" % st, p)
 
 
-CASES = [case_traversal_paths, case_traversal_roster, case_include_outside, case_sizes, case_slow_bodies, case_malformed_json,
-         case_tokens, case_origins, case_rate, case_hundred, case_log, case_port_in_use, case_alive]
+CASES = [case_traversal_paths, case_traversal_roster, case_include_outside, case_sizes, case_slow_bodies, case_slowloris, case_malformed_json,
+         case_tokens, case_origins, case_rate, case_hundred, case_log, case_restart, case_port_in_use, case_alive]
 
 
 def main():
