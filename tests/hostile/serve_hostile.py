@@ -241,16 +241,22 @@ def case_sizes(ctx, p):
     expect(st in (400, 413, 431), "a 20 KB header: status %d" % st, p)
 
 
-def case_slow_bodies(ctx, p):
-    s = ctx.server
+def open_slow(s, n, more=b""):
+    """n connections that have sent the start of a POST's headers (and `more`), never its end."""
     socks = []
-    for _ in range(40):
+    for _ in range(n):
         try:
             c = socket.create_connection(("127.0.0.1", s.port), timeout=30)
-            c.sendall(b"POST /api/check HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Length: 100\r\n" % s.port)
+            c.sendall(b"POST /api/check HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % s.port + more)
             socks.append(c)
         except OSError:
             break
+    return socks
+
+
+def case_slow_bodies(ctx, p):
+    s = ctx.server
+    socks = open_slow(s, 40, b"Content-Length: 100\r\n")
     t0 = time.time()
     st, _, _ = s.get("/api/info", timeout=10)
     took = time.time() - t0
@@ -276,14 +282,7 @@ def case_slowloris(ctx, p):
     # 120 connections (more than the 48 threads kept) that each send a header
     # line every 3 s, under the 5 s read timeout, and never end their request.
     s = ctx.server
-    socks = []
-    for _ in range(120):
-        try:
-            c = socket.create_connection(("127.0.0.1", s.port), timeout=30)
-            c.sendall(b"POST /api/check HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % s.port)
-            socks.append(c)
-        except OSError:
-            break
+    socks = open_slow(s, 120)
     expect(len(socks) == 120, "only %d slow connections could be opened" % len(socks), p)
     t0 = time.time()
     stop = threading.Event()
