@@ -7,10 +7,12 @@
 #include <fcntl.h>
 #include <netdb.h>
 
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <deque>
 #include <fstream>
@@ -63,9 +65,21 @@ std::string read_whole(const fs::path& p) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// Each `from` that starts a path: not inside a longer name or path (a class
+// folder "c" must leave "/proc/..." and "etc/x.glsl" as they are).
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
     if (from.empty()) return;
-    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+    const auto in_a_name = [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '/' || c == '~';
+    };
+    for (std::size_t at = s.find(from); at != std::string::npos;) {
+        if (at > 0 && in_a_name(s[at - 1])) {
+            at = s.find(from, at + 1);
+            continue;
+        }
+        s.replace(at, from.size(), to);
+        at = s.find(from, at + to.size());
+    }
 }
 
 // Every string in `j` with the server's own paths replaced, so that a report
@@ -107,9 +121,15 @@ public:
                                         "WHITTED_WEB_DIR to the folder holding index.html, app.js, editor.js, preview-worker.js and app.css)"});
             pages_[name] = read_whole(p);
         }
-        library_paths_ = {{shader_dir().string() + "/", ""}, {resolved(shader_dir()).string() + "/", ""}};
+        library_paths_ = {{shader_dir().string() + "/", ""}, {resolved(shader_dir()).string() + "/", ""},
+                          {display_path(shader_dir()) + "/", ""}};
         limit_ = opt_.limit > 0.0 ? opt_.limit : 2.0 * opt_.timeout + 60.0;
-        if (!opt_.class_dir.empty()) open_class();
+        if (!opt_.class_dir.empty()) {
+            open_class();
+            // What was found, on disk at once: a kill between a verdict and
+            // its gradebook left the file one verdict behind.
+            write_gradebook();
+        }
     }
 
     int run();
@@ -251,9 +271,11 @@ private:
         for (const auto& [dir, shown] : std::vector<std::pair<fs::path, std::string>>{
                  {job->include_root, "your folder"}, {opt_.class_dir, "the class"}, {opt_.grade_dir, "the class's grades"}}) {
             if (dir.empty()) continue;
-            for (const auto& f : forms(dir)) paths.push_back({f + "/", ""});
-            // The folder itself by its absolute name only: a relative one
-            // ("cls") could be any word of a message.
+            // A relative name only for the student's own folder ("cls/ann/"):
+            // the class's alone ("lib/", "c/") could be a library name or
+            // any word of a message. The folder itself by its absolute name.
+            for (const auto& f : forms(dir))
+                if (f.front() == '/' || dir == job->include_root) paths.push_back({f + "/", ""});
             for (const auto& f : forms(dir))
                 if (f.front() == '/') paths.push_back({f, shown});
         }
@@ -497,6 +519,23 @@ bool port_in_use(const std::string& bind, int port) {
         in_use = ::bind(fd, found->ai_addr, found->ai_addrlen) != 0 && errno == EADDRINUSE;
         ::close(fd);
     }
+    // A bind refused for the connections a stopped server left in TIME_WAIT
+    // (its own, for a minute) is no other server: only one that answers a
+    // connection is. A wildcard address is asked on the loopback.
+    if (in_use) {
+        sockaddr_storage addr{};
+        std::memcpy(&addr, found->ai_addr, std::min<std::size_t>(found->ai_addrlen, sizeof addr));
+        if (addr.ss_family == AF_INET) {
+            auto* a = reinterpret_cast<sockaddr_in*>(&addr);
+            if (a->sin_addr.s_addr == htonl(INADDR_ANY)) a->sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        } else if (addr.ss_family == AF_INET6) {
+            auto* a = reinterpret_cast<sockaddr_in6*>(&addr);
+            if (IN6_IS_ADDR_UNSPECIFIED(&a->sin6_addr)) a->sin6_addr = in6addr_loopback;
+        }
+        const int probe = ::socket(found->ai_family, found->ai_socktype | SOCK_CLOEXEC, found->ai_protocol);
+        in_use = probe >= 0 && ::connect(probe, reinterpret_cast<sockaddr*>(&addr), found->ai_addrlen) == 0;
+        if (probe >= 0) ::close(probe);
+    }
     ::freeaddrinfo(found);
     return in_use;
 }
@@ -636,6 +675,9 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
         pending_.erase(owner);
         return refuse(res, 500, "the server could not store your submission; tell your teacher");
     }
+    // The new file's row says "waiting for its check" on disk too, not the
+    // old file's verdict, should the server be killed before the check ends.
+    if (student >= 0) write_gradebook();
     lock.lock();
     --reserved_;
     enqueue(job);

@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <netdb.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 
@@ -87,7 +88,15 @@ int local_port(int fd) {
 }  // namespace
 
 ConnectionDeadline::ConnectionDeadline(int port, std::chrono::seconds deadline, std::function<void(const std::string&)> log)
-    : port_(port), deadline_(deadline), log_(std::move(log)), thread_([this] { watch(); }) {}
+    : port_(port), deadline_(deadline), log_(std::move(log)), fd_dir_(::opendir("/proc/self/fd")), thread_([this] { watch(); }) {
+    // Descriptors up to the hard limit: at the usual soft 1024, slow
+    // clients held every one and nobody else could connect.
+    rlimit lim{};
+    if (::getrlimit(RLIMIT_NOFILE, &lim) == 0 && lim.rlim_cur < lim.rlim_max) {
+        lim.rlim_cur = lim.rlim_max;
+        ::setrlimit(RLIMIT_NOFILE, &lim);
+    }
+}
 
 ConnectionDeadline::~ConnectionDeadline() {
     {
@@ -96,6 +105,7 @@ ConnectionDeadline::~ConnectionDeadline() {
     }
     wake_.notify_all();
     thread_.join();
+    if (fd_dir_) ::closedir(fd_dir_);
 }
 
 void ConnectionDeadline::answered(const std::string& address, int port) {
@@ -128,9 +138,13 @@ void ConnectionDeadline::watch() {
 // descriptor closed and reused meanwhile is left alone (the window is the
 // two system calls between).
 void ConnectionDeadline::scan(bool everything) {
+    std::lock_guard scanning(scanning_);
     const auto now = std::chrono::steady_clock::now();
     std::vector<std::pair<int, unsigned long>> sockets;
-    if (DIR* dir = ::opendir("/proc/self/fd")) {
+    // Opened once, with the watcher: a server out of descriptors (slow
+    // clients hold them) must still find them.
+    if (DIR* dir = fd_dir_) {
+        ::rewinddir(dir);
         const int own = ::dirfd(dir);
         while (const dirent* e = ::readdir(dir)) {
             char* end = nullptr;
@@ -140,7 +154,6 @@ void ConnectionDeadline::scan(bool everything) {
             if (::fstat(static_cast<int>(fd), &st) != 0 || !S_ISSOCK(st.st_mode)) continue;
             sockets.emplace_back(static_cast<int>(fd), static_cast<unsigned long>(st.st_ino));
         }
-        ::closedir(dir);
     }
     std::set<unsigned long> present;
     std::vector<std::pair<int, unsigned long>> late;

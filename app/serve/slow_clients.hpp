@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include <dirent.h>
 #include <httplib.h>
 
 namespace whitted::serve {
@@ -76,6 +77,8 @@ private:
     std::map<std::string, std::chrono::steady_clock::time_point> answered_;
     std::size_t cut_ = 0;
     bool stopping_ = false;
+    std::mutex scanning_;  // one scan at a time (the watcher's, or cut_all's)
+    DIR* fd_dir_;          // /proc/self/fd, open for the watcher's life
     std::thread thread_;
 };
 

@@ -40,6 +40,8 @@ checks what the promises say:
  9b. a restart: a file stored while its check waited in the queue, the
      server then killed (-9) and started again, gets its own verdict, not
      the one of the file it replaced;
+ 9c. a server started again at once on the port of one just stopped (its
+     connections in TIME_WAIT) starts;
  10. a second server on the same port is refused (status 3), not let share it;
  11. after all of it the server still answers and has not crashed, and
      SIGTERM stops it with status 0 (under ASan: with no report).
@@ -502,6 +504,29 @@ def case_restart(ctx, p):
     expect(any(l.startswith("a,") and ",pass," in l for l in book.split("\n")), "restart: the gradebook's row of a is not pass:\n" + book, p)
 
 
+def case_restart_same_port(ctx, p):
+    # A stopped server leaves its closed connections in TIME_WAIT for a
+    # minute: a new one on the same port must start all the same.
+    probe = socket.socket()
+    probe.bind(("127.0.0.1", 0))
+    port = probe.getsockname()[1]
+    probe.close()
+    for attempt in range(2):
+        proc = subprocess.Popen([ctx.whitted, "serve", "--port", str(port)], cwd=ctx.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        line = proc.stdout.readline().decode()
+        started = ("127.0.0.1:%d/" % port) in line
+        if started:
+            c = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+            # "close": the server closes first, so the TIME_WAIT is its own.
+            c.request("GET", "/api/info", headers={"Host": "127.0.0.1:%d" % port, "Connection": "close"})
+            c.getresponse().read()
+            time.sleep(0.2)
+            c.close()
+        proc.terminate()
+        _, err = proc.communicate(timeout=30)
+        expect(started, "a server on port %d, %s: it did not start: %r %r" % (port, "again at once" if attempt else "first", line, err[-300:]), p)
+
+
 def case_port_in_use(ctx, p):
     r = subprocess.run([ctx.whitted, "serve", "--port", str(ctx.server.port)], capture_output=True, timeout=30)
     expect(r.returncode == 3 and b"in use" in r.stderr, "a second server on the port: status %d %r, expected 3 and the port named in use" % (r.returncode, r.stderr[:120]), p)
@@ -514,7 +539,7 @@ def case_alive(ctx, p):
 
 
 CASES = [case_traversal_paths, case_traversal_roster, case_include_outside, case_sizes, case_slow_bodies, case_slowloris, case_malformed_json,
-         case_tokens, case_origins, case_rate, case_hundred, case_log, case_restart, case_port_in_use, case_alive]
+         case_tokens, case_origins, case_rate, case_hundred, case_log, case_restart, case_restart_same_port, case_port_in_use, case_alive]
 
 
 def main():
