@@ -550,13 +550,7 @@ void widen_backlog(int port) {
         int listening = 0;
         socklen_t len = sizeof listening;
         if (::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &len) != 0 || !listening) continue;
-        sockaddr_storage addr{};
-        socklen_t alen = sizeof addr;
-        if (::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &alen) != 0) continue;
-        int p = -1;
-        if (addr.ss_family == AF_INET) p = ntohs(reinterpret_cast<sockaddr_in*>(&addr)->sin_port);
-        if (addr.ss_family == AF_INET6) p = ntohs(reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port);
-        if (p == port) ::listen(fd, SOMAXCONN);
+        if (local_port(fd) == port) ::listen(fd, SOMAXCONN);
     }
 }
 

@@ -41,11 +41,6 @@ void GrowingPool::shutdown() {
         if (t.joinable()) t.join();
 }
 
-std::size_t GrowingPool::threads() const {
-    std::lock_guard lock(mutex_);
-    return threads_.size();
-}
-
 void GrowingPool::work() {
     for (;;) {
         std::function<void()> fn;
@@ -76,6 +71,8 @@ std::string peer_of(int fd) {
     return std::string(host) + ":" + serv;
 }
 
+}  // namespace
+
 int local_port(int fd) {
     sockaddr_storage addr{};
     socklen_t len = sizeof addr;
@@ -84,8 +81,6 @@ int local_port(int fd) {
     if (addr.ss_family == AF_INET6) return ntohs(reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port);
     return -1;
 }
-
-}  // namespace
 
 ConnectionDeadline::ConnectionDeadline(int port, std::chrono::seconds deadline, std::function<void(const std::string&)> log)
     : port_(port), deadline_(deadline), log_(std::move(log)), fd_dir_(::opendir("/proc/self/fd")), thread_([this] { watch(); }) {
@@ -114,11 +109,6 @@ void ConnectionDeadline::answered(const std::string& address, int port) {
 }
 
 void ConnectionDeadline::cut_all() { scan(true); }
-
-std::size_t ConnectionDeadline::cut() const {
-    std::lock_guard lock(mutex_);
-    return cut_;
-}
 
 void ConnectionDeadline::watch() {
     std::unique_lock lock(mutex_);
@@ -166,7 +156,7 @@ void ConnectionDeadline::scan(bool everything) {
             if (local_port(fd) != port_) continue;
             present.insert(ino);
             auto it = open_.find(ino);
-            if (it == open_.end()) it = open_.emplace(ino, Connection{fd, peer_of(fd), now}).first;
+            if (it == open_.end()) it = open_.emplace(ino, Connection{peer_of(fd), now}).first;
             auto since = it->second.seen;
             if (const auto a = answered_.find(it->second.peer); a != answered_.end() && a->second > since) since = a->second;
             if (everything || now - since > deadline_) late.emplace_back(fd, ino);
@@ -193,7 +183,6 @@ void ConnectionDeadline::scan(bool everything) {
     if (n == 0) return;
     {
         std::lock_guard lock(mutex_);
-        cut_ += n;
         for (const auto& [fd, ino] : late) {
             (void)fd;
             open_.erase(ino);

@@ -33,7 +33,6 @@ public:
     ~GrowingPool() override;
     void enqueue(std::function<void()> fn) override;
     void shutdown() override;
-    std::size_t threads() const;
 
 private:
     void work();
@@ -58,11 +57,9 @@ public:
     void answered(const std::string& address, int port);
     // Shuts down every connection still open (the server is stopping).
     void cut_all();
-    std::size_t cut() const;
 
 private:
     struct Connection {
-        int fd;
         std::string peer;
         std::chrono::steady_clock::time_point seen;  // first seen open
     };
@@ -75,11 +72,13 @@ private:
     std::condition_variable wake_;
     std::map<unsigned long, Connection> open_;  // by the socket's inode: an fd number is reused
     std::map<std::string, std::chrono::steady_clock::time_point> answered_;
-    std::size_t cut_ = 0;
     bool stopping_ = false;
     std::mutex scanning_;  // one scan at a time (the watcher's, or cut_all's)
     DIR* fd_dir_;          // /proc/self/fd, open for the watcher's life
     std::thread thread_;
 };
+
+// The local port of a socket (IPv4 or IPv6); -1 if it has none.
+int local_port(int fd);
 
 }  // namespace whitted::serve
