@@ -111,6 +111,48 @@ TEST_P(Exercise, SolutionPassesAndWritesTheImages) {
     EXPECT_EQ(diffs, e.views);
 }
 
+// The reference solutions are the tracer's own stages: a file that brings
+// them in instead of writing them (it only includes the tracer, or it
+// defines the stub's WHITTED_OWN_ lines and #undefs them, or defines them
+// after the #include) hands in no work of its own, and fails with a
+// problem that says so, whatever its pictures.
+TEST_P(Exercise, TheTracersOwnStagesAreNotTheStudents) {
+    const auto& e = GetParam();
+    TempDir dir;
+    const std::string stub = read_file(kExercises / (e.id + ".glsl"));
+    const std::regex define_re(R"(#define (WHITTED_OWN_[A-Z_]+))");
+    std::vector<std::string> defines;
+    for (auto it = std::sregex_iterator(stub.begin(), stub.end(), define_re); it != std::sregex_iterator(); ++it)
+        defines.push_back((*it)[1].str());
+    ASSERT_FALSE(defines.empty()) << e.id;
+    const std::string headlight = e.number == 1 ? "#define WHITTED_HEADLIGHT\n" : "";  // exercise 1's pictures
+    std::string defined = headlight, undefined;
+    for (const auto& d : defines) {
+        defined += "#define " + d + "\n";
+        undefined += "#undef " + d + "\n";
+    }
+    const std::string include = "#include \"whitted.frag.glsl\"\n";
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"only-the-include.glsl", headlight + include},
+        {"undefined.glsl", defined + undefined + include},
+        {"defined-after.glsl", headlight + include + defined},
+    };
+    for (const auto& [name, text] : files) {
+        const Result r = check(dir, {std::to_string(e.number), dir.write(name, text).string(), "--json"});
+        EXPECT_EQ(r.status, 1) << name << "\n" << r.out << r.err;
+        const json j = json::parse(r.out);
+        EXPECT_EQ(j["failing"], "problem") << name;
+        const std::string hint = j["first_hint"];
+        if (name == "only-the-include.glsl")
+            EXPECT_TRUE(contains(hint, name + ": the line `#define " + defines[0] + "` of the exercise's file is missing")) << hint;
+        else
+            EXPECT_TRUE(std::regex_search(hint, std::regex(name + ": your program holds the tracer's own stage of WHITTED_OWN_[A-Z_]+ "
+                                                                  "\\(shaders/lib/\\), not yours")))
+                << hint;
+        EXPECT_TRUE(contains(hint, "#include line")) << hint;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Exercises, Exercise, ::testing::ValuesIn(exercises()),
                          [](const auto& p) { return "ex" + std::to_string(p.param.number); });
 
@@ -262,6 +304,31 @@ TEST(StatedAlternatives, EachFormulaTheGuideAllowsHasARightSubmission) {
     }
 }
 
+// Every stage of the library that a file may bring ends its guarded block
+// with its marker, by which the checker knows the tracer's own stage in a
+// student's program (a stage without one could be handed in unwritten).
+TEST(OneInclude, EveryStageOfTheLibraryEndsWithItsMarker) {
+    const std::regex open_re(R"((?:#ifndef |!defined\()WHITTED_OWN_([A-Z_]+))");
+    std::size_t stages = 0;
+    for (const auto& entry : fs::directory_iterator(kShaders / "lib")) {
+        if (entry.path().extension() != ".glsl") continue;
+        const std::string text = read_file(entry.path());
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), open_re); it != std::sregex_iterator(); ++it) {
+            const std::string stage = (*it)[1].str();
+            std::string lower = stage;
+            for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            const std::size_t begin = static_cast<std::size_t>(it->position()), end = text.find("#endif  // WHITTED_OWN_" + stage + "\n", begin);
+            ASSERT_NE(end, std::string::npos) << entry.path() << ": the block of WHITTED_OWN_" << stage << " ends with `#endif  // WHITTED_OWN_" << stage << "`";
+            const std::string marker = "void whitted_library_" + lower + "() {}";
+            const std::size_t at = text.rfind(marker, end);
+            EXPECT_TRUE(at != std::string::npos && at > begin && text.find("#endif", at) == end)
+                << entry.path() << ": WHITTED_OWN_" << stage << "'s block does not end with " << marker;
+            ++stages;
+        }
+    }
+    EXPECT_GE(stages, 14u);
+}
+
 // A file that defines a stage's WHITTED_OWN_ macro and the stage replaces
 // the tracer's: here a direct light of one flat colour, which the tracer's
 // Phong shading never gives, and which stages after it (trace()) use.
@@ -329,6 +396,15 @@ TEST_P(WrongSolution, FailsWithAHintAtTheMistake) {
     // The tracer with the mistake: a copy of shaders/ with one file edited.
     const fs::path shaders = dir / "shaders";
     fs::copy(kShaders, shaders, fs::copy_options::recursive);
+    // Its stages stand for a student's: without the marker by which the
+    // checker knows the tracer's own stages (a student's copy of a stage has none).
+    for (const auto& entry : fs::recursive_directory_iterator(shaders / "lib")) {
+        if (entry.path().extension() != ".glsl") continue;
+        std::string lib = read_file(entry.path());
+        for (auto at = lib.find("void whitted_library_"); at != std::string::npos; at = lib.find("void whitted_library_", at))
+            lib.erase(at, lib.find('\n', at) + 1 - at);
+        dir.write(fs::relative(entry.path(), dir.path()).string(), lib);
+    }
     const fs::path file = shaders / m.file;
     std::string text = read_file(file);
     for (const auto& [from, to] : m.edits) {
@@ -538,6 +614,10 @@ TEST(CheckProblems, ALoopTheDriverCutShortIsNamedNotJudged) {
     ASSERT_NE(lib.find(open), std::string::npos);
     ASSERT_NE(lib.find(close), std::string::npos);
     std::string own = lib.substr(lib.find('\n', lib.find(open)) + 1, lib.find(close) - lib.find('\n', lib.find(open)) - 1);
+    // Without the line that marks the tracer's own stage (a student's copy of it is theirs).
+    const std::string marker = "void whitted_library_shadow()";
+    ASSERT_NE(own.find(marker), std::string::npos);
+    own.erase(own.find(marker), own.find('\n', own.find(marker)) + 1 - own.find(marker));
     const std::string start = "vec3 shadow_factor(Ray ray, float dist) {\n    vec3 s = vec3(1.0);\n";
     ASSERT_NE(own.find(start), std::string::npos);
     own.insert(own.find(start) + start.size(),

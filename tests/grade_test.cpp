@@ -47,9 +47,16 @@ using whitted::test::whitted;
 const fs::path kSource = WHITTED_SOURCE_DIR;
 const fs::path kExercises = kSource / "shaders" / "exercises";
 
-// A solution as a student hands it in: its include relative to the
-// solutions folder ("../../whitted.frag.glsl") becomes the student files'
-// ("whitted.frag.glsl"), which resolves in the shader directory from anywhere.
+// A right submission, as a student writes it: the exercise's own stages in
+// the file (tests/exercises/submissions/). The reference solutions are the
+// tracer's own stages, which a student's file may not hand in.
+std::string right(const std::string& id) {
+    const std::map<std::string, std::string> files = {{"01-ray-casting", "01/right-geometric.glsl"},
+                                                      {"02-phong", "02/right-expanded-dot.glsl"}};
+    return read_file(kSource / "tests" / "exercises" / "submissions" / files.at(id));
+}
+// The reference solution as a student might hand it in: its include of the
+// tracer in the form that resolves from anywhere ("whitted.frag.glsl").
 std::string solution(const std::string& id) {
     std::string text = read_file(kExercises / "solutions" / (id + ".glsl"));
     const std::string from = "#include \"../../", to = "#include \"";
@@ -157,15 +164,15 @@ TEST(GradeNames, OtherNamesAreRefusedWithTheReason) {
 TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";
-    write(dir / "alice" / "01-ray-casting.glsl", solution("01-ray-casting"));                 // passes
+    write(dir / "alice" / "01-ray-casting.glsl", right("01-ray-casting"));                 // passes
     write(dir / "alice" / "ex2.glsl", stub("02-phong"));                                       // the stub: fails
     std::string broken = stub("02-phong");
     broken.replace(broken.find("return 0.0;  // TODO"), 20, "return r_dot_v ^ shininess;");
     write(dir / "bob" / "phong.glsl", broken);                                                 // does not compile
     write(dir / "bob" / "lab" / "8.glsl", endless_loop());                                     // never ends
-    write(dir / "bob" / "my-shader.glsl", solution("01-ray-casting"));                         // no exercise in its name
+    write(dir / "bob" / "my-shader.glsl", right("01-ray-casting"));                         // no exercise in its name
     write(dir / "bob" / "notes.txt", "done\n");
-    write(dir / "carol.glsl", solution("01-ray-casting"));                                    // a student's file: no exercise
+    write(dir / "carol.glsl", right("01-ray-casting"));                                    // a student's file: no exercise
 
     // 5 s: room for the right solution under a sanitizer on a loaded machine, where 2 s once ran out.
     const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "5"});
@@ -259,13 +266,13 @@ TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
 TEST(Grade, ASecondRunLeavesNothingStaleOfTheFirst) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";
-    write(dir / "ann" / "01.glsl", solution("01-ray-casting"));
+    write(dir / "ann" / "01.glsl", right("01-ray-casting"));
     Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "1"});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     const fs::path folder = out / "students" / "ann" / "01-ray-casting";
     ASSERT_TRUE(fs::exists(folder / "spheres-yours.png"));
     EXPECT_TRUE(contains(read_file(folder / "report.txt"), "PASS")) << read_file(folder / "report.txt");
-    std::string broken = solution("01-ray-casting");
+    std::string broken = right("01-ray-casting");
     broken += "\nthis is not GLSL\n";
     write(dir / "ann" / "01.glsl", broken);
     r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "1"});
@@ -280,10 +287,10 @@ TEST(Grade, ASecondRunLeavesNothingStaleOfTheFirst) {
 TEST(Grade, TheManifestMapsFilesAndTheCheckIsKilledAtTheLimit) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";
-    write(dir / "dora" / "lab-one.glsl", solution("01-ray-casting"));
+    write(dir / "dora" / "lab-one.glsl", right("01-ray-casting"));
     write(dir / "dora" / "slow.glsl", endless_loop());
     write(dir / "dora" / "helpers" / "util.glsl", "// not a submission\n");
-    write(dir / "01" / "gus.glsl", solution("01-ray-casting"));  // a folder per exercise, a file per student
+    write(dir / "01" / "gus.glsl", right("01-ray-casting"));  // a folder per exercise, a file per student
     write(dir / "grade.json", R"({ "files": [ { "glob": "*/helpers/*", "ignore": true },
                                               { "glob": "01/*", "exercise": 1, "student": "file" },
                                               { "glob": "*/lab-one.glsl", "exercise": "ray-casting" },
@@ -476,7 +483,7 @@ TEST(Grade, BadInputIsNamedAndNothingIsWritten) {
 
 TEST(CheckJson, ExitStatusesAreZeroPassOneFailTwoUsageThreeEnvironment) {
     TempDir tmp;
-    write(tmp / "mine" / "02-phong.glsl", solution("02-phong"));
+    write(tmp / "mine" / "02-phong.glsl", right("02-phong"));
     Result r = whitted({"check", "2", (tmp / "mine" / "02-phong.glsl").string(), "--json", "--out", (tmp / "out").string()});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     json report = json::parse(r.out);
@@ -579,7 +586,7 @@ TEST(ExerciseCopy, ThePrintedCommandsRunAsPrinted) {
     EXPECT_TRUE(contains(r.out, "\n  whitted view ")) << r.out;
 }
 
-TEST(ExerciseCopy, TheCopyFindsTheLibraryAndPassesWhenItIsTheSolution) {
+TEST(ExerciseCopy, TheCopyFindsTheLibraryAndPassesARightSolution) {
     TempDir tmp;
     const fs::path dir = tmp / "mine";
     ASSERT_EQ(whitted({"exercise", "1", dir.string()}).status, 0);
@@ -588,9 +595,14 @@ TEST(ExerciseCopy, TheCopyFindsTheLibraryAndPassesWhenItIsTheSolution) {
     Result r = whitted({"check", "1", copy.string(), "--out", (tmp / "out").string()});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_FALSE(contains(r.out, "does not compile")) << r.out;
-    write(copy, solution("01-ray-casting"));
+    write(copy, right("01-ray-casting"));
     r = whitted({"check", "1", copy.string(), "--out", (tmp / "out").string()});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
+    // The reference solution there (the tracer's own stages) is not the student's work.
+    write(copy, solution("01-ray-casting"));
+    r = whitted({"check", "1", copy.string(), "--out", (tmp / "out").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "the line `#define WHITTED_OWN_CAMERA` of the exercise's file is missing")) << r.out;
 }
 
 }  // namespace

@@ -186,6 +186,52 @@ std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource&
     return {};
 }
 
+// Every `#define WHITTED_OWN_...` of the exercise's stub: the stages the
+// student writes. The tracer's own version of each marks itself with a
+// function `whitted_library_<stage>()` (shaders/lib/); the checker appends
+// a second definition of each to a student's programs, so that a program
+// which compiled the tracer's stage instead of the student's does not
+// compile, whatever its preprocessor lines (a deleted #define, an #undef,
+// only `#include "whitted.frag.glsl"`): a one-line file used to pass.
+std::vector<std::string> own_stages(const Exercise& exercise, Inputs& inputs) {
+    static const std::regex define_re(R"(^\s*#\s*define\s+WHITTED_OWN_([A-Z_]+)\b)");
+    std::vector<std::string> stages;
+    std::string text;
+    try {
+        text = inputs.read(exercise.student, "exercise file", kMaxTextBytes);
+    } catch (const Error&) {
+        return stages;  // a manifest without its stub names no stage as the student's (as missing_own_define)
+    }
+    std::istringstream stub(text);
+    for (std::string line; std::getline(stub, line);) {
+        std::smatch m;
+        if (std::regex_search(line, m, define_re)) stages.push_back(m[1].str());
+    }
+    return stages;
+}
+
+std::string stage_markers(const std::vector<std::string>& stages) {
+    std::string text;
+    for (const auto& stage : stages) {
+        std::string lower = stage;
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        text += "void whitted_library_" + lower + "() {}\n";
+    }
+    return text;
+}
+
+// The stage whose marker the compiler's message names ("" if none).
+std::string stage_in_message(const std::vector<std::string>& stages, const std::string& message) {
+    for (const auto& stage : stages) {
+        std::string lower = stage;
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const std::string marker = "whitted_library_" + lower;
+        for (std::size_t at = message.find(marker); at != std::string::npos; at = message.find(marker, at + 1))
+            if (at + marker.size() >= message.size() || !identifier_char(message[at + marker.size()])) return stage;
+    }
+    return {};
+}
+
 // Per offset: its line (1-based) and how many `{` are still open there, so
 // that a hostile file of a megabyte is scanned in linear time.
 struct CodeIndex {
@@ -443,6 +489,16 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // (Said only when the compiler does complain: a file that brings no
     // stage of its own compiles, and its pictures are judged as they are.)
     const std::string missing_define = missing_own_define(exercise, assembled, inputs);
+    // The reference solutions are the tracer's own stages: one checked as
+    // itself (the manifest's own file) is the model, not a student's.
+    const auto same_file = [](const std::filesystem::path& a, const std::filesystem::path& b) {
+        std::error_code e;
+        return std::filesystem::equivalent(a, b, e);
+    };
+    bool reference = same_file(student, exercise.solution);
+    for (const auto& alternative : exercise.alternatives) reference = reference || same_file(student, alternative);
+    const std::vector<std::string> stages = reference ? std::vector<std::string>{} : own_stages(exercise, inputs);
+    const std::string markers = stage_markers(stages);
     const std::string student_text = inputs.read(student, "shader", kMaxTextBytes);
     const UndefinedBehaviour undefined = undefined_behaviour(student, student_text);
 
@@ -464,7 +520,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (const auto& f : exercise.probes) {
         const Scene scene = probe_scene(f, inputs);
         solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, probe_defines(f), {f.glsl, probe_main}, {}, false});
-        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root, true});
+        student_jobs.push_back({scene, student, exercise.switches, false, probe_defines(f), {f.glsl, probe_main}, options.include_root, true, markers});
     }
     // The views' programs end with a loop that tells whether the driver cut
     // any loop short (shaders/lib/main.glsl); the probes' always do.
@@ -472,7 +528,8 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (const auto& scene : scenes) solution_jobs.push_back({scene, exercise.solution, exercise.switches, true, sentinel, {}, {}});
     for (const auto& alternative : exercise.alternatives)
         for (const auto& scene : scenes) solution_jobs.push_back({scene, alternative, exercise.switches, true, sentinel, {}, {}});
-    for (const auto& scene : scenes) student_jobs.push_back({scene, student, exercise.switches, false, sentinel, {}, options.include_root, true});
+    for (const auto& scene : scenes)
+        student_jobs.push_back({scene, student, exercise.switches, false, sentinel, {}, options.include_root, true, markers});
     auto job_name = [&](int job) {
         const std::size_t k = static_cast<std::size_t>(std::max(0, job));
         if (k < n_probes) return "probe " + exercise.probes[k].name;
@@ -516,6 +573,21 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
                                   (rendered.message.find(exercise.probes[job].glsl.filename().string()) != std::string::npos ||
                                    rendered.message.find(probe_main.filename().string()) != std::string::npos ||
                                    rendered.message.find("unresolved reference to function") != std::string::npos);
+            if (const std::string stage = stage_in_message(stages, rendered.message); !stage.empty()) {
+                const std::string define = "WHITTED_OWN_" + stage;
+                report.problem = missing_define == define
+                                     ? display_path(student) + ": the line `#define " + define +
+                                           "` of the exercise's file is missing: it tells the tracer to use your functions "
+                                           "instead of its own; without it the tracer's own stage (shaders/lib/) is compiled "
+                                           "into your program, and that is not your work to hand in; put it back above the "
+                                           "#include line, as in " +
+                                           display_path(exercise.student)
+                                     : display_path(student) + ": your program holds the tracer's own stage of " + define +
+                                           " (shaders/lib/), not yours: keep the line `#define " + define +
+                                           "` above the #include line, as in " + display_path(exercise.student) +
+                                           ", with no #undef of it, and write the stage yourself";
+                return report;
+            }
             if (!missing_define.empty() && rendered.message.find("redefin") != std::string::npos) {
                 report.problem = display_path(student) + ": the line `#define " + missing_define +
                                  "` of the exercise's file is missing: it tells the tracer to use your functions instead of its "

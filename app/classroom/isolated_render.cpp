@@ -68,6 +68,7 @@ int child_main(const std::vector<RenderJob>& jobs, gl::Backend backend, std::chr
             options.toggles = jobs[k].toggles;
             options.extra_defines = jobs[k].extra_defines;
             options.appended_shaders = jobs[k].appended;
+            options.appended_text = jobs[k].appended_text;
             options.include_root = jobs[k].include_root;
             options.undefined_checks = jobs[k].undefined_checks;
             gl::RenderPass pass(jobs[k].scene, options, inputs);

@@ -29,6 +29,8 @@ struct RenderJob {
     std::filesystem::path include_root;
     // A student's program: undefined behaviour flagged (gl::PassOptions::undefined_checks).
     bool undefined_checks = false;
+    // Text after the appended files (gl::PassOptions::appended_text).
+    std::string appended_text = {};
 };
 
 struct IsolatedResult {

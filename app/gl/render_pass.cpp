@@ -23,6 +23,7 @@ std::unique_ptr<Program> build_program(const ProgramFeatures& features, const Pa
     ShaderSource fs = assemble_shader(frag, features.defines() + options.extra_defines + (options.undefined_checks ? "#define WHITTED_UB_CHECKS 1\n" : ""),
                                       inputs, features.count_rays ? "#version 430 core" : "#version 330 core", options.appended_shaders,
                                       options.include_root);
+    if (!options.appended_text.empty()) append_text(fs, "<the checker>", options.appended_text);
     if (files) {
         *files = vs.files;
         files->insert(files->end(), fs.files.begin(), fs.files.end());
@@ -221,7 +222,8 @@ ProgramFeatures shallow(ProgramFeatures f) {
 
 bool RenderPass::splits(const ProgramFeatures& f) const {
     return options_.shallow_cells && f.specialized && f.max_depth > 0 && (f.reflection || f.transmission) &&
-           options_.fragment_shader.empty() && options_.extra_defines.empty() && options_.appended_shaders.empty();
+           options_.fragment_shader.empty() && options_.extra_defines.empty() && options_.appended_shaders.empty() &&
+           options_.appended_text.empty();
 }
 
 double RenderPass::shallow_fraction() const {

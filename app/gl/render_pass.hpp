@@ -37,6 +37,9 @@ struct PassOptions : ProgramOptions {
     // the features' own, and files assembled after the fragment shader.
     std::string extra_defines;
     std::vector<std::filesystem::path> appended_shaders;
+    // Text after all of them, named "<the checker>" in messages (a student's
+    // programs: the library's stage markers, exercise_check.cpp).
+    std::string appended_text;
     // Confines the fragment shader's #include lines (shader_source.hpp); empty: none.
     std::filesystem::path include_root;
     // The checker's, for a student's programs: WHITTED_UB_CHECKS (pow() and

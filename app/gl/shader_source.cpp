@@ -264,6 +264,17 @@ ShaderSource assemble_shader(const std::filesystem::path& file, const std::strin
     return std::move(a.out);
 }
 
+void append_text(ShaderSource& source, const std::string& name, const std::string& text) {
+    const int file = static_cast<int>(source.names.size());
+    source.names.push_back(name);
+    std::istringstream in(text);
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+        source.text += line + "\n";
+        source.lines.push_back({file, ++number});
+    }
+}
+
 std::string map_info_log(const std::string& log, const ShaderSource& source) {
     static const std::regex mesa_re(R"(^(\d+):(\d+)\((\d+)\):)");
     static const std::regex nvidia_re(R"(^(\d+)\((\d+)\) ?:)");

@@ -24,6 +24,9 @@ struct ShaderSource {
     std::vector<std::filesystem::path> files; // every file read (for hot reload)
 };
 
+// Appends `text` to the source, its lines named `name` in messages.
+void append_text(ShaderSource& source, const std::string& name, const std::string& text);
+
 // Reads `file` (recording it and every include in `inputs`), resolving
 // includes relative to the including file (else relative to shader_dir(),
 // so a copied exercise finds the library), after

@@ -9,4 +9,5 @@ Ray primary_ray(vec2 pixel) {
     vec3 dir = scene.cam_forward.xyz + ndc.x * scene.cam_right.xyz + ndc.y * scene.cam_up.xyz;
     return Ray(scene.cam_origin.xyz, normalize(dir));  // 0: positions are camera-relative
 }
+void whitted_library_camera() {}  // the checker's sign of the tracer's own stage
 #endif  // WHITTED_OWN_CAMERA

@@ -33,4 +33,5 @@ bool hit_checker(Ray ray, float t_max, out float t, out vec3 p) {
          p.z < scene.checker_bounds.z || p.z > scene.checker_bounds.w)) return false;
     return true;
 }
+void whitted_library_checker() {}  // the checker's sign of the tracer's own stage
 #endif  // WHITTED_OWN_CHECKER

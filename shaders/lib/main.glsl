@@ -12,6 +12,7 @@
 vec2 sample_position(ivec2 pixel, int a, int b, int aa, vec2 offset) {
     return vec2(pixel) + (vec2(a, b) + offset) / float(aa);
 }
+void whitted_library_sample_position() {}  // the checker's sign of the tracer's own stage
 #endif  // WHITTED_OWN_SAMPLE_POSITION
 
 #if !defined(WHITTED_PROBE) && !defined(WHITTED_OWN_MAIN)
@@ -76,4 +77,5 @@ void main() {
     if (!cut_short && whitted_undefined != 0) frag_color.a = 2.0 + float(whitted_undefined);
 #endif
 }
-#endif
+void whitted_library_main() {}  // the checker's sign of the tracer's own stage
+#endif  // WHITTED_OWN_MAIN

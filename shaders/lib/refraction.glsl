@@ -33,4 +33,5 @@ bool refract_dir(vec3 d, vec3 N, float eta_i, float eta_t, out vec3 T) {
     T = safe_normalize(eta * d - (eta * cos_i + sqrt(k)) * N, d);
     return true;
 }
+void whitted_library_refraction() {}  // the checker's sign of the tracer's own stage
 #endif  // WHITTED_OWN_REFRACTION

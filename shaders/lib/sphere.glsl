@@ -111,6 +111,7 @@ bool hit_sphere_surface(Ray ray, vec3 center, float radius, float t_max, out flo
     sphere_surface_hit(ray, center, radius, t, rel, p, n, error);
     return true;
 }
+void whitted_library_sphere() {}  // the checker's sign of the tracer's own stage
 #endif  // WHITTED_OWN_SPHERE
 
 // How many times a straight segment (0, t_max) crosses one sphere surface.

@@ -16,6 +16,7 @@
 
 // The tracer (shaders/whitted.frag.glsl) takes these stages from this file
 // instead of its own; keep these lines as they are.
+#define WHITTED_OWN_SAMPLE_POSITION
 #define WHITTED_OWN_MAIN
 
 uniform ivec2 u_tile_origin;
@@ -24,6 +25,12 @@ uniform vec2 u_sample_offset;
 out vec4 frag_color;
 
 // ------------------------------------------------------------ your code --
+
+// (Written against an older stub, whose main() placed its samples itself;
+// sample_position() as the exercise's header states it.)
+vec2 sample_position(ivec2 pixel, int a, int b, int aa, vec2 offset) {
+    return vec2(pixel) + (vec2(a, b) + offset) / float(aa);
+}
 
 void main() {
     ivec2 ij = u_tile_origin + ivec2(gl_FragCoord.xy);
