@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <netdb.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <condition_variable>
@@ -21,7 +22,9 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -202,12 +205,49 @@ private:
         return job;
     }
 
-    // With mutex_ held.
-    void enqueue(const std::shared_ptr<Job>& job) {
+    // With mutex_ held. A check the student asked for is their one pending
+    // check; one the server makes again (recheck_includers) is not.
+    void enqueue(const std::shared_ptr<Job>& job, bool asked = true) {
         waiting_.push_back(job);
         jobs_[job->id] = job;
-        pending_[job->owner] = job->id;
+        if (asked) pending_[job->owner] = job->id;
         wake_.notify_all();
+    }
+
+    // The student's other stored files that include `changed`, directly or
+    // through another of theirs (an exercise 6 that reuses the student's own
+    // trace() of exercise 5): their verdicts were the old file's, so they
+    // are checked again, as `whitted grade` checks every file. Each at most
+    // once in the queue.
+    void recheck_includers(int student, const std::string& owner, const classroom::Exercise& changed) {
+        static const std::regex include_re(R"re(^[ \t]*#[ \t]*include[ \t]*"([^"]*)")re");
+        std::map<std::string, std::set<const classroom::Exercise*>> included_by;  // file name -> the exercises whose file includes it
+        for (const auto& e : exercises_) {
+            std::istringstream text(read_whole(submission_path(student, e)));
+            for (std::string line; std::getline(text, line);) {
+                std::smatch m;
+                if (std::regex_search(line, m, include_re)) included_by[fs::path(m[1].str()).filename().string()].insert(&e);
+            }
+        }
+        std::set<const classroom::Exercise*> stale;
+        std::vector<const classroom::Exercise*> todo = {&changed};
+        while (!todo.empty()) {
+            const classroom::Exercise* e = todo.back();
+            todo.pop_back();
+            for (const classroom::Exercise* by : included_by[e->id() + ".glsl"])
+                if (by != &changed && stale.insert(by).second) todo.push_back(by);
+        }
+        for (const classroom::Exercise* e : stale) {
+            {
+                std::lock_guard storage(storage_);
+                students_tree_->folder(owner).folder(e->id()).remove_file("outcome.json");
+            }
+            std::lock_guard lock(mutex_);
+            latest_.erase({student, e->number});
+            const bool queued = std::any_of(waiting_.begin(), waiting_.end(),
+                                            [&](const auto& w) { return w->student == student && w->exercise == e; });
+            if (!queued) enqueue(make_job(student, owner, *e), false);
+        }
     }
 
     // With mutex_ held: 1 for the next to start, 0 when running or done.
@@ -669,12 +709,22 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
         pending_.erase(owner);
         return refuse(res, 500, "the server could not store your submission; tell your teacher");
     }
-    // The new file's row says "waiting for its check" on disk too, not the
-    // old file's verdict, should the server be killed before the check ends.
-    if (student >= 0) write_gradebook();
     lock.lock();
     --reserved_;
     enqueue(job);
+    lock.unlock();
+    if (student >= 0) {
+        try {
+            recheck_includers(student, owner, *exercise);
+        } catch (const Error& e) {
+            log(std::string("cannot check again the files that include a submission: ") + e.what());
+        }
+        // The new file's row says "waiting for its check" on disk too, not
+        // the old file's verdict, should the server be killed before the
+        // check ends; so do the rows of the files that include it.
+        write_gradebook();
+    }
+    lock.lock();
     send_json(res, 202, job_json(*job));
 }
 

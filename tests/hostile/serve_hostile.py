@@ -34,6 +34,9 @@ checks what the promises say:
      changes state (GET /api/check creates no job); other methods are 405;
   8. rate: a student's second check while the first runs is 429; more than
      --per-minute a minute is 429 with Retry-After;
+ 8b. includers: a stored exercise 3 file that includes the student's own
+     02-phong.glsl gets a new verdict when that file changes; a file that
+     is only the tracer's include fails;
   9. 100 students at once against a queue of 20: every answer is 202 or
      503 (Retry-After, the queue's size named); every accepted check ends
      with a verdict; the gradebook has exactly the accepted ones;
@@ -416,6 +419,36 @@ def case_rate(ctx, p):
     expect(statuses == [202, 202, 429], "checks 2-4 within a minute with --per-minute 3: %r, expected [202, 202, 429]" % statuses, p)
 
 
+def case_includers(ctx, p):
+    """A stored file that includes another of the student's is checked
+    again when that one changes, as `whitted grade` checks every file."""
+    s = ctx.server
+    tok = ctx.tokens["student115"]
+    right = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "web", "shadow_factor_right.glsl")).read()
+    verdicts = []
+    for exercise, src in ((2, '#include "whitted.frag.glsl"\n'),
+                          (3, source_for(ctx, right).replace('#include "whitted.frag.glsl"', '#include "02-phong.glsl"')),
+                          (2, "this is not GLSL\n")):
+        st, data, _ = s.post("/api/check", {"exercise": exercise, "source": src}, tok)
+        j = s.wait_job(json.loads(data)["job"], tok) if st == 202 else None
+        verdicts.append(j and j["verdict"])
+    expect(verdicts == ["fail", "pass", "fail"], "includers: the three checks' verdicts %r, expected fail, pass, fail" % verdicts, p)
+    verdict = None
+    end = time.time() + 60 * s.time_scale
+    while time.time() < end:
+        st, data, _ = s.get("/api/me", tok)
+        verdict = json.loads(data)["submissions"].get("3", {}).get("verdict") if st == 200 else None
+        if verdict == "fail":
+            break
+        time.sleep(0.3)
+    expect(verdict == "fail", "includers: exercise 3, which includes the now broken 02-phong.glsl, keeps the verdict %r" % verdict, p)
+    st, data, _ = s.get("/api/gradebook", ctx.tokens["(teacher)"])
+    rows = [r for r in json.loads(data)["submissions"] if r.get("student") == "student115"] if st == 200 else []
+    row3 = [r for r in rows if r.get("exercise") == 3]
+    expect(len(row3) == 1 and row3[0].get("result") == "fail",
+           "includers: the teacher's gradebook row of exercise 3: %r" % [(r.get("exercise"), r.get("result")) for r in rows], p)
+
+
 def case_hundred(ctx, p):
     s = ctx.server
     src = source_for(ctx, "vec3 shadow_factor(Ray ray, float dist) { return vec3(0.5); }\n")
@@ -539,7 +572,7 @@ def case_alive(ctx, p):
 
 
 CASES = [case_traversal_paths, case_traversal_roster, case_include_outside, case_sizes, case_slow_bodies, case_slowloris, case_malformed_json,
-         case_tokens, case_origins, case_rate, case_hundred, case_log, case_restart, case_restart_same_port, case_port_in_use, case_alive]
+         case_tokens, case_origins, case_rate, case_includers, case_hundred, case_log, case_restart, case_restart_same_port, case_port_in_use, case_alive]
 
 
 def main():
