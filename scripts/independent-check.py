@@ -26,7 +26,7 @@ def main():
     ap.add_argument("--whitted", default=os.path.join(source, "build", "bin", "whitted"))
     ap.add_argument("--jobs", default="2")
     ap.add_argument("--set", default="independent",
-                    help="the folder under tests/exercises: independent (the first set), independent2 or independent3")
+                    help="the folder under tests/exercises: independent (the first set), independent2, independent3 or independent4")
     ap.add_argument("--regression", action="store_true",
                     help="exit 1 only when a verdict differs from the one recorded: the meant one, or for a case "
                          "marked \"known_miss\" the opposite (the checker's known misjudgement, which must stay known)")

@@ -137,7 +137,7 @@ set_tests_properties(mutants.fast PROPERTIES LABELS gl TIMEOUT 900)
 # Issue 22: the three sets of files written without reading the checker
 # (docs/teaching.md, "How far the checker can be trusted"): every verdict
 # must stay the recorded one (the meant verdict, or a known miss).
-foreach(set independent independent2 independent3)
+foreach(set independent independent2 independent3 independent4)
   add_test(NAME exercise.${set}
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/independent-check.py --set ${set} --regression
                    --whitted $<TARGET_FILE:whitted> --jobs 2)

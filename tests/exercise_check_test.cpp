@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -131,25 +132,39 @@ TEST_P(Exercise, TheTracersOwnStagesAreNotTheStudents) {
         defined += "#define " + d + "\n";
         undefined += "#undef " + d + "\n";
     }
+    std::string marker = "whitted_library_" + defines[0].substr(std::string("WHITTED_OWN_").size());
+    for (char& c : marker) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     const std::string include = "#include \"whitted.frag.glsl\"\n";
-    const std::vector<std::pair<std::string, std::string>> files = {
-        {"only-the-include.glsl", headlight + include},
-        {"undefined.glsl", defined + undefined + include},
-        {"defined-after.glsl", headlight + include + defined},
+    // Expected: the missing line, the tracer's stage held, or a macro that would rename a marker.
+    enum class Says { Missing, Holds, Renamed };
+    const std::vector<std::tuple<std::string, std::string, Says>> files = {
+        {"only-the-include.glsl", headlight + include, Says::Missing},
+        {"undefined.glsl", defined + undefined + include, Says::Holds},
+        {"defined-after.glsl", headlight + include + defined, Says::Holds},
+        {"void-after.glsl", defined + undefined + include + "#define void float\n", Says::Holds},
+        {"continued.glsl", defined + undefined + include + "// \\\n", Says::Holds},
+        {"renamed-after.glsl", defined + undefined + include + "#define " + marker + " mine\n", Says::Renamed},
+        {"renamed-before.glsl", "#define " + marker + " mine\n" + headlight + include, Says::Renamed},
+        {"renamed-split.glsl", "#define whitted_\\\nlibrary" + marker.substr(15) + " mine\n" + headlight + include, Says::Renamed},
     };
-    for (const auto& [name, text] : files) {
+    for (const auto& [name, text, says] : files) {
         const Result r = check(dir, {std::to_string(e.number), dir.write(name, text).string(), "--json"});
         EXPECT_EQ(r.status, 1) << name << "\n" << r.out << r.err;
         const json j = json::parse(r.out);
         EXPECT_EQ(j["failing"], "problem") << name;
         const std::string hint = j["first_hint"];
-        if (name == "only-the-include.glsl")
-            EXPECT_TRUE(contains(hint, name + ": the line `#define " + defines[0] + "` of the exercise's file is missing")) << hint;
+        bool said = false;
+        if (says == Says::Missing)
+            said = contains(hint, name + ": the line `#define " + defines[0] + "` of the exercise's file is missing");
+        else if (says == Says::Holds)
+            said = std::regex_search(hint, std::regex(name + ": your program holds the tracer's own stage of WHITTED_OWN_[A-Z_]+ "
+                                                             "\\(shaders/lib/\\), not yours"));
         else
-            EXPECT_TRUE(std::regex_search(hint, std::regex(name + ": your program holds the tracer's own stage of WHITTED_OWN_[A-Z_]+ "
-                                                                  "\\(shaders/lib/\\), not yours")))
-                << hint;
-        EXPECT_TRUE(contains(hint, "#include line")) << hint;
+            said = std::regex_search(hint, std::regex(name + ":[0-9]+: the names whitted_library_\\.\\.\\. are the tracer's own"));
+        EXPECT_TRUE(said) << name << ": " << hint;
+        if (says != Says::Renamed) {
+            EXPECT_TRUE(contains(hint, "#include line")) << hint;
+        }
     }
 }
 

@@ -696,7 +696,7 @@ TEST(Lint, AVariableReadBeforeItHasAValueIsNamed) {
 TEST(Lint, NoRightSolutionIsToldOfAnUninitialisedRead) {
     const fs::path source = WHITTED_SOURCE_DIR;
     std::vector<fs::path> files;
-    for (const char* set : {"submissions", "independent", "independent2", "independent3"})
+    for (const char* set : {"submissions", "independent", "independent2", "independent3", "independent4"})
         for (const auto& e : fs::recursive_directory_iterator(source / "tests" / "exercises" / set))
             if (e.path().extension() == ".glsl" && e.path().filename().string().find("right-") != std::string::npos)
                 files.push_back(e.path());

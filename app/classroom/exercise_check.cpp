@@ -210,22 +210,27 @@ std::vector<std::string> own_stages(const Exercise& exercise, Inputs& inputs) {
     return stages;
 }
 
+// SHADOW -> whitted_library_shadow
+std::string marker_name(const std::string& stage) {
+    std::string lower = stage;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return "whitted_library_" + lower;
+}
+
+// The checker's second markers. The empty first line ends a line that a
+// student's trailing backslash continues; the #undef lines undo a macro
+// of the student's (marker_in_students_files refuses those too).
 std::string stage_markers(const std::vector<std::string>& stages) {
-    std::string text;
-    for (const auto& stage : stages) {
-        std::string lower = stage;
-        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        text += "void whitted_library_" + lower + "() {}\n";
-    }
+    if (stages.empty()) return {};
+    std::string text = "\n#undef void\n";
+    for (const auto& stage : stages) text += "#undef " + marker_name(stage) + "\nvoid " + marker_name(stage) + "() {}\n";
     return text;
 }
 
 // The stage whose marker the compiler's message names ("" if none).
 std::string stage_in_message(const std::vector<std::string>& stages, const std::string& message) {
     for (const auto& stage : stages) {
-        std::string lower = stage;
-        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        const std::string marker = "whitted_library_" + lower;
+        const std::string marker = marker_name(stage);
         for (std::size_t at = message.find(marker); at != std::string::npos; at = message.find(marker, at + 1))
             if (at + marker.size() >= message.size() || !identifier_char(message[at + marker.size()])) return stage;
     }
@@ -401,25 +406,62 @@ void make_valid_utf8(nlohmann::json& j) {
         for (auto& item : j) make_valid_utf8(item);
 }
 
+// The file of line k of the assembled text, if it is one of the student's
+// (not the tracer's library, not the defines): its name.
+std::optional<std::string> students_file(const gl::ShaderSource& assembled, std::size_t k, const std::filesystem::path& library) {
+    if (k >= assembled.lines.size()) return std::nullopt;
+    const gl::SourceLine& from = assembled.lines[k];
+    if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) return std::nullopt;
+    const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
+    std::error_code ec;
+    const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
+    const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
+    return ours ? std::nullopt : std::optional<std::string>(name);
+}
+
+std::filesystem::path library_dir() {
+    std::error_code ec;
+    return std::filesystem::weakly_canonical(shader_dir(), ec);
+}
+
 // Where the student's own files (not the tracer's library) call `function`:
 // "file:line" for each, in the order they come.
 std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std::string& function) {
     const std::regex call_re("(^|[^A-Za-z0-9_])" + function + "\\s*\\(");
-    std::error_code ec;
-    const std::filesystem::path library = std::filesystem::weakly_canonical(shader_dir(), ec);
+    const std::filesystem::path library = library_dir();
     std::vector<std::string> out;
     std::istringstream text(without_comments(assembled.text));
     std::size_t k = 0;
     for (std::string code; std::getline(text, code); ++k) {
-        if (k >= assembled.lines.size() || !std::regex_search(code, call_re)) continue;
-        const gl::SourceLine& from = assembled.lines[k];
-        if (from.file <= 0 || static_cast<std::size_t>(from.file) >= assembled.names.size()) continue;
-        const std::string& name = assembled.names[static_cast<std::size_t>(from.file)];
-        const auto rel = std::filesystem::weakly_canonical(name, ec).lexically_relative(library);
-        const bool ours = !rel.empty() && *rel.begin() != ".." && (*rel.begin() == "lib" || rel == "whitted.frag.glsl");
-        if (!ours) out.push_back(display_path(name) + ":" + std::to_string(from.line));
+        if (!std::regex_search(code, call_re)) continue;
+        if (const auto name = students_file(assembled, k, library)) out.push_back(display_path(*name) + ":" + std::to_string(assembled.lines[k].line));
     }
     return out;
+}
+
+// Where a file of the student's names a stage marker (whitted_library_...):
+// "file:line", or "" if none. A macro of that name, before the tracer or
+// after it, would rename the tracer's marker or the checker's second one,
+// and a program holding the tracer's stage would compile. Lines joined by
+// a trailing backslash are read as one, as the preprocessor reads them.
+std::string marker_in_students_files(const gl::ShaderSource& assembled) {
+    const std::filesystem::path library = library_dir();
+    std::istringstream text(without_comments(assembled.text));
+    std::string logical, where;
+    std::size_t k = 0;
+    for (std::string code; std::getline(text, code); ++k) {
+        const auto name = students_file(assembled, k, library);
+        if (!name) {
+            logical.clear();
+            continue;
+        }
+        if (logical.empty()) where = display_path(*name) + ":" + std::to_string(assembled.lines[k].line);
+        const bool continued = !code.empty() && code.back() == '\\';
+        logical += continued ? code.substr(0, code.size() - 1) : code;
+        if (logical.find("whitted_library") != std::string::npos) return where;
+        if (!continued) logical.clear();
+    }
+    return {};
 }
 
 UndefinedBehaviour undefined_behaviour(const std::filesystem::path& file, const std::string& text) {
@@ -485,9 +527,9 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // The stub's `#define WHITTED_OWN_...` lines tell the tracer to take
     // those stages from the student's file; without one, the tracer's own
     // stage is compiled beside the student's and the compiler's "redefined"
-    // points into the library. Named here as what it is.
-    // (Said only when the compiler does complain: a file that brings no
-    // stage of its own compiles, and its pictures are judged as they are.)
+    // points into the library. Named here as what it is, when the compiler
+    // complains (a file that brings no stage of its own is refused by the
+    // stage markers below).
     const std::string missing_define = missing_own_define(exercise, assembled, inputs);
     // The reference solutions are the tracer's own stages: one checked as
     // itself (the manifest's own file) is the model, not a student's.
@@ -499,6 +541,7 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     for (const auto& alternative : exercise.alternatives) reference = reference || same_file(student, alternative);
     const std::vector<std::string> stages = reference ? std::vector<std::string>{} : own_stages(exercise, inputs);
     const std::string markers = stage_markers(stages);
+    const std::string marker_at = reference ? std::string() : marker_in_students_files(assembled);
     const std::string student_text = inputs.read(student, "shader", kMaxTextBytes);
     const UndefinedBehaviour undefined = undefined_behaviour(student, student_text);
 
@@ -557,6 +600,11 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     CheckReport report;
     report.warnings = undefined.notes;
     report.undefined = undefined.errors;
+    if (!marker_at.empty()) {
+        report.problem = marker_at + ": the names whitted_library_... are the tracer's own (each marks one of its stages, so that "
+                                     "the check can tell them from yours); use another name";
+        return report;
+    }
     const IsolatedResult rendered = render_isolated(student_jobs, options.backend, options.timeout_seconds);
     const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < student_jobs.size()
                                ? "your shader, " + job_name(rendered.failed_job)
@@ -599,6 +647,11 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
             report.problem = at_probe ? on + " (it calls your " + exercise.probes[job].name +
                                             " as the exercise declares it; keep its name and arguments): " + rendered.message
                                       : rendered.message;
+            // Lines the checker adds after the program: a student's comment
+            // or #if that never ends runs into them.
+            if (rendered.message.find("<the checker>:") != std::string::npos)
+                report.problem += std::string(report.problem.ends_with('\n') ? "" : "\n") + "(<the checker> is a few lines the check adds after your program: a comment or an #if of "
+                                  "yours that is not closed by the end of your file runs into them)";
             return report;
         }
         case IsolatedResult::Status::TimedOut: {

@@ -1,0 +1,85 @@
+// Exercise 5: reflection, I_R, on an explicit stack.
+//
+// Goal: the course's trace(ray, mu) with reflection,
+//
+//   I(P) = I_D(P) + kr I(reflected ray)        R = d - 2 (d.N) N
+//
+// GLSL has no recursion, so keep the rays still to trace on a stack, each
+// with its weight: the product of the kr on its path from the camera
+// (the primary ray has weight 1). Pop a ray, find its closest hit, add
+// weight * I_D (or weight * environment(d) if it hits nothing), and push its
+// reflected ray with weight * kr and depth + 1, unless the depth is already
+// MAX_DEPTH (the primary ray is depth 0), or kr is 0, or weight * kr is
+// below min_weight() in every channel (the scene's min_weight: a ray that
+// weighs less is not worth tracing; 0, the default, traces every ray). The
+// reflected ray starts at offset_ray(hit.position, N, hit.error): just off
+// the surface.
+//
+// main() reads `top` after trace() returns (tree_cut_short(), below): it
+// must be 0 then (a tree the driver cut short leaves rays on the stack).
+//
+// The material: m.kr (kr, a colour). closest_hit(ray, hit) and
+// direct_light(hit, N, d, m) are given; N must face the incoming ray:
+// N = dot(d, hit.normal) < 0 ? hit.normal : -hit.normal.
+// Refraction is exercise 6: these scenes are traced without it.
+//
+// Run it:   whitted view scenes/exercises/mirrors.json --shader THIS_FILE
+// Check it: whitted check 5 THIS_FILE
+
+// The tracer (shaders/whitted.frag.glsl) takes these stages from this file
+// instead of its own; keep these lines as they are.
+#define WHITTED_OWN_TRACE  // trace() and its stack, below
+
+// ------------------------------------------------------------ your code --
+
+const int STACK_SIZE = MAX_DEPTH + 1;  // enough: one pending ray per level
+vec3 origins[STACK_SIZE];
+vec3 dirs[STACK_SIZE];
+vec3 weights[STACK_SIZE];
+int depths[STACK_SIZE];
+int top = 0;
+
+// The colour seen along the primary ray, travelling in a medium of index mu.
+vec3 trace(Ray primary, float mu) {
+    top = 0;
+    vec3 color = vec3(0.0);
+    origins[0] = primary.origin;
+    dirs[0] = primary.dir;
+    weights[0] = vec3(1.0);
+    depths[0] = 0;
+    top = 1;
+    while (top > 0) {
+        top--;
+        vec3 o = origins[top];
+        vec3 d = dirs[top];
+        vec3 w = weights[top];
+        int depth = depths[top];
+        Hit hit;
+        if (!closest_hit(Ray(o, d), hit)) {
+            color += w * environment(d);
+            continue;
+        }
+        vec3 N = dot(d, hit.normal) < 0.0 ? hit.normal : -hit.normal;
+        Material m = scene.materials[hit.material];
+        color += w * direct_light(hit, N, d, m);
+        vec3 wr = w * m.kr;
+        bool reflective = any(greaterThan(m.kr, vec3(0.0)));
+        bool heavy = all(greaterThanEqual(wr, vec3(min_weight())));   // the child's weight reaches min_weight
+        if (depth < MAX_DEPTH && reflective && heavy) {
+            origins[top] = offset_ray(hit.position, N, hit.error);
+            dirs[top] = normalize(d - 2.0 * dot(d, N) * N);
+            weights[top] = wr;
+            depths[top] = depth + 1;
+            top++;
+        }
+    }
+    return color;
+}
+
+// ----------------------------------------------------- end of your code --
+
+// main() asks whether a ray tree was cut short: rays left on your stack.
+bool tree_cut_short() { return top > 0; }
+
+// Everything else is the tracer's own code (shaders/whitted.frag.glsl).
+#include "whitted.frag.glsl"
