@@ -446,11 +446,14 @@ std::vector<std::string> call_sites(const gl::ShaderSource& assembled, const std
 // a trailing backslash are read as one, as the preprocessor reads them.
 std::string marker_in_students_files(const gl::ShaderSource& assembled) {
     const std::filesystem::path library = library_dir();
+    std::map<int, std::optional<std::string>> of_file;  // a file's answer, once (a program has over a thousand lines)
     std::istringstream text(without_comments(assembled.text));
     std::string logical, where;
     std::size_t k = 0;
     for (std::string code; std::getline(text, code); ++k) {
-        const auto name = students_file(assembled, k, library);
+        const int file = k < assembled.lines.size() ? assembled.lines[k].file : -1;
+        if (!of_file.count(file)) of_file[file] = students_file(assembled, k, library);
+        const std::optional<std::string>& name = of_file[file];
         if (!name) {
             logical.clear();
             continue;
