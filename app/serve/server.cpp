@@ -218,8 +218,8 @@ private:
     // through another of theirs (an exercise 6 that reuses the student's own
     // trace() of exercise 5): their verdicts were the old file's, so they
     // are checked again, as `whitted grade` checks every file. Each at most
-    // once in the queue.
-    void recheck_includers(int student, const std::string& owner, const classroom::Exercise& changed) {
+    // once in the queue. True if there were any.
+    bool recheck_includers(int student, const std::string& owner, const classroom::Exercise& changed) {
         static const std::regex include_re(R"re(^[ \t]*#[ \t]*include[ \t]*"([^"]*)")re");
         std::map<std::string, std::set<const classroom::Exercise*>> included_by;  // file name -> the exercises whose file includes it
         for (const auto& e : exercises_) {
@@ -248,6 +248,7 @@ private:
                                             [&](const auto& w) { return w->student == student && w->exercise == e; });
             if (!queued) enqueue(make_job(student, owner, *e), false);
         }
+        return !stale.empty();
     }
 
     // With mutex_ held: 1 for the next to start, 0 when running or done.
@@ -709,20 +710,19 @@ void Server::post_check(const httplib::Request& req, httplib::Response& res) {
         pending_.erase(owner);
         return refuse(res, 500, "the server could not store your submission; tell your teacher");
     }
+    // The new file's row says "waiting for its check" on disk too, not the
+    // old file's verdict, should the server be killed before the check ends.
+    if (student >= 0) write_gradebook();
     lock.lock();
     --reserved_;
     enqueue(job);
     lock.unlock();
     if (student >= 0) {
         try {
-            recheck_includers(student, owner, *exercise);
+            if (recheck_includers(student, owner, *exercise)) write_gradebook();  // their rows wait too
         } catch (const Error& e) {
             log(std::string("cannot check again the files that include a submission: ") + e.what());
         }
-        // The new file's row says "waiting for its check" on disk too, not
-        // the old file's verdict, should the server be killed before the
-        // check ends; so do the rows of the files that include it.
-        write_gradebook();
     }
     lock.lock();
     send_json(res, 202, job_json(*job));
