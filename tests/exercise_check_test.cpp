@@ -127,10 +127,12 @@ TEST_P(Exercise, TheTracersOwnStagesAreNotTheStudents) {
         defines.push_back((*it)[1].str());
     ASSERT_FALSE(defines.empty()) << e.id;
     const std::string headlight = e.number == 1 ? "#define WHITTED_HEADLIGHT\n" : "";  // exercise 1's pictures
-    std::string defined = headlight, undefined;
+    std::string defined = headlight, undefined, commented = headlight, spaced = headlight;
     for (const auto& d : defines) {
         defined += "#define " + d + "\n";
         undefined += "#undef " + d + "\n";
+        commented += "/* #define " + d + " */\n";
+        spaced += "  #  define\t" + d + "  // mine\n#   undef  " + d + "\n";
     }
     std::string marker = "whitted_library_" + defines[0].substr(std::string("WHITTED_OWN_").size());
     for (char& c : marker) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -142,6 +144,9 @@ TEST_P(Exercise, TheTracersOwnStagesAreNotTheStudents) {
         {"undefined.glsl", defined + undefined + include, Says::Holds},
         {"defined-after.glsl", headlight + include + defined, Says::Holds},
         {"void-after.glsl", defined + undefined + include + "#define void float\n", Says::Holds},
+        {"in-a-comment.glsl", commented + include, Says::Missing},
+        {"under-if-0.glsl", "#if 0\n" + defined + "#endif\n" + headlight + include, Says::Holds},
+        {"spaced.glsl", spaced + include, Says::Holds},
         {"continued.glsl", defined + undefined + include + "// \\\n", Says::Holds},
         {"renamed-after.glsl", defined + undefined + include + "#define " + marker + " mine\n", Says::Renamed},
         {"renamed-before.glsl", "#define " + marker + " mine\n" + headlight + include, Says::Renamed},
