@@ -162,52 +162,50 @@ std::string first_line_of(const std::string& text) {
     return text.substr(0, text.find('\n'));
 }
 
-// The first `#define WHITTED_OWN_...` of the exercise's stub that the
-// student's file (as assembled, its own includes with it) does not have.
-std::string missing_own_define(const Exercise& exercise, const gl::ShaderSource& student, Inputs& inputs) {
-    static const std::regex define_re(R"(^\s*#\s*define\s+(WHITTED_OWN_[A-Z_]+)\b)");
-    std::string stub;
-    try {
-        stub = inputs.read(exercise.student, "exercise file", kMaxTextBytes);
-    } catch (const Error&) {
-        return {};  // no stub to compare with: the compiler will say what it says
-    }
-    std::set<std::string> have;
-    std::istringstream text(student.text);
-    for (std::string line; std::getline(text, line);) {
-        std::smatch m;
-        if (std::regex_search(line, m, define_re)) have.insert(m[1].str());
-    }
-    std::istringstream wanted(stub);
-    for (std::string line; std::getline(wanted, line);) {
-        std::smatch m;
-        if (std::regex_search(line, m, define_re) && !have.count(m[1].str())) return m[1].str();
-    }
-    return {};
+const std::regex& own_define_re() {
+    static const std::regex re(R"(^\s*#\s*define\s+WHITTED_OWN_([A-Z_]+)\b)");
+    return re;
 }
 
-// Every `#define WHITTED_OWN_...` of the exercise's stub: the stages the
-// student writes. The tracer's own version of each marks itself with a
-// function `whitted_library_<stage>()` (shaders/lib/); the checker appends
-// a second definition of each to a student's programs, so that a program
-// which compiled the tracer's stage instead of the student's does not
-// compile, whatever its preprocessor lines (a deleted #define, an #undef,
-// only `#include "whitted.frag.glsl"`): a one-line file used to pass.
+// Every `#define WHITTED_OWN_<STAGE>` of the exercise's stub: the stages the
+// student writes, as STAGE. None when the manifest's stub cannot be read
+// (the compiler will then say what it says).
+//
+// The tracer's own version of each marks itself with a function
+// `whitted_library_<stage>()` (shaders/lib/); the checker appends a second
+// definition of each to a student's programs, so that a program which
+// compiled the tracer's stage instead of the student's does not compile,
+// whatever its preprocessor lines (a deleted #define, an #undef, only
+// `#include "whitted.frag.glsl"`): a one-line file used to pass.
 std::vector<std::string> own_stages(const Exercise& exercise, Inputs& inputs) {
-    static const std::regex define_re(R"(^\s*#\s*define\s+WHITTED_OWN_([A-Z_]+)\b)");
     std::vector<std::string> stages;
     std::string text;
     try {
         text = inputs.read(exercise.student, "exercise file", kMaxTextBytes);
     } catch (const Error&) {
-        return stages;  // a manifest without its stub names no stage as the student's (as missing_own_define)
+        return stages;
     }
     std::istringstream stub(text);
     for (std::string line; std::getline(stub, line);) {
         std::smatch m;
-        if (std::regex_search(line, m, define_re)) stages.push_back(m[1].str());
+        if (std::regex_search(line, m, own_define_re())) stages.push_back(m[1].str());
     }
     return stages;
+}
+
+// The first of `stages` whose `#define WHITTED_OWN_...` line the student's
+// file (as assembled, its own includes with it) does not have, as the
+// whole macro name; "" if none.
+std::string missing_own_define(const std::vector<std::string>& stages, const gl::ShaderSource& student) {
+    std::set<std::string> have;
+    std::istringstream text(student.text);
+    for (std::string line; std::getline(text, line);) {
+        std::smatch m;
+        if (std::regex_search(line, m, own_define_re())) have.insert(m[1].str());
+    }
+    for (const auto& stage : stages)
+        if (!have.count(stage)) return "WHITTED_OWN_" + stage;
+    return {};
 }
 
 // SHADOW -> whitted_library_shadow
@@ -533,7 +531,6 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     // points into the library. Named here as what it is, when the compiler
     // complains (a file that brings no stage of its own is refused by the
     // stage markers below).
-    const std::string missing_define = missing_own_define(exercise, assembled, inputs);
     // The reference solutions are the tracer's own stages: one checked as
     // itself (the manifest's own file) is the model, not a student's.
     const auto same_file = [](const std::filesystem::path& a, const std::filesystem::path& b) {
@@ -542,11 +539,18 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     };
     bool reference = same_file(student, exercise.solution);
     for (const auto& alternative : exercise.alternatives) reference = reference || same_file(student, alternative);
-    const std::vector<std::string> stages = reference ? std::vector<std::string>{} : own_stages(exercise, inputs);
+    const std::vector<std::string> stub_stages = own_stages(exercise, inputs);
+    const std::string missing_define = missing_own_define(stub_stages, assembled);
+    const std::vector<std::string> stages = reference ? std::vector<std::string>{} : stub_stages;
     const std::string markers = stage_markers(stages);
-    const std::string marker_at = reference ? std::string() : marker_in_students_files(assembled);
     const std::string student_text = inputs.read(student, "shader", kMaxTextBytes);
     const UndefinedBehaviour undefined = undefined_behaviour(student, student_text);
+    if (const std::string at = reference ? std::string() : marker_in_students_files(assembled); !at.empty()) {
+        CheckReport refused;
+        refused.problem = at + ": the names whitted_library_... are the tracer's own (each marks one of its stages, so that "
+                               "the check can tell them from yours); use another name";
+        return refused;
+    }
 
     // Every image it will write, checked before the first: none may be an
     // input (the student's file), so none is written when one would be.
@@ -603,11 +607,6 @@ CheckReport check_exercise(const Exercise& exercise, const std::filesystem::path
     CheckReport report;
     report.warnings = undefined.notes;
     report.undefined = undefined.errors;
-    if (!marker_at.empty()) {
-        report.problem = marker_at + ": the names whitted_library_... are the tracer's own (each marks one of its stages, so that "
-                                     "the check can tell them from yours); use another name";
-        return report;
-    }
     const IsolatedResult rendered = render_isolated(student_jobs, options.backend, options.timeout_seconds);
     const std::string on = rendered.failed_job >= 0 && static_cast<std::size_t>(rendered.failed_job) < student_jobs.size()
                                ? "your shader, " + job_name(rendered.failed_job)
