@@ -164,15 +164,15 @@ TEST(GradeNames, OtherNamesAreRefusedWithTheReason) {
 TEST(Grade, AClassOfTwoStudentsGetsAGradebookWithEveryReason) {
     TempDir tmp;
     const fs::path dir = tmp / "class", out = tmp / "book";
-    write(dir / "alice" / "01-ray-casting.glsl", right("01-ray-casting"));                 // passes
+    write(dir / "alice" / "01-ray-casting.glsl", right("01-ray-casting"));                    // passes
     write(dir / "alice" / "ex2.glsl", stub("02-phong"));                                       // the stub: fails
     std::string broken = stub("02-phong");
     broken.replace(broken.find("return 0.0;  // TODO"), 20, "return r_dot_v ^ shininess;");
     write(dir / "bob" / "phong.glsl", broken);                                                 // does not compile
     write(dir / "bob" / "lab" / "8.glsl", endless_loop());                                     // never ends
-    write(dir / "bob" / "my-shader.glsl", right("01-ray-casting"));                         // no exercise in its name
+    write(dir / "bob" / "my-shader.glsl", right("01-ray-casting"));                            // no exercise in its name
     write(dir / "bob" / "notes.txt", "done\n");
-    write(dir / "carol.glsl", right("01-ray-casting"));                                    // a student's file: no exercise
+    write(dir / "carol.glsl", right("01-ray-casting"));                                        // a student's file: no exercise
 
     // 5 s: room for the right solution under a sanitizer on a loaded machine, where 2 s once ran out.
     const Result r = whitted({"grade", dir.string(), "--out", out.string(), "--jobs", "2", "--timeout", "5"});
